@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.16)
+project(rcll_bench CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+# Determinism: no fused multiply-add anywhere (architecture.md section 5).
+add_compile_options(-ffp-contract=off -Wall -Wextra -Wno-unused-parameter)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(box2d 2.4 CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Freetype)
+
+# LCM 1.3.1 ships no CMake config and its .pc file is unusable (platform.md).
+find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
+find_library(LCM_LIBRARY lcm REQUIRED)
+find_program(LCM_GEN lcm-gen REQUIRED)
+add_library(lcm::lcm UNKNOWN IMPORTED)
+set_target_properties(lcm::lcm PROPERTIES IMPORTED_LOCATION ${LCM_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${LCM_INCLUDE_DIR})
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(lcmtypes)
+add_subdirectory(domain)
+add_subdirectory(bus)
+add_subdirectory(sim)
+add_subdirectory(refbox)
+add_subdirectory(agent)
+add_subdirectory(render)
+add_subdirectory(bench)
+
+option(RCLL_BUILD_TESTS "Build the GoogleTest suites" ON)
+if(RCLL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+#pragma once
+// rcll-bench command line: run, layout, report, bench (see --help).
+namespace rcll::bench {
+int main_cli(int argc, char** argv);
+}

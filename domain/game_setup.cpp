@@ -1,0 +1,202 @@
+#include "domain/game_setup.h"
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "domain/error.h"
+#include "domain/yaml_reader.h"
+
+namespace rcll::domain {
+
+const MachinePlacement* FieldLayout::find(const std::string& name) const {
+  for (const auto& m : machines)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+void check_layout_basic(const FieldLayout& layout) {
+  std::map<Zone, std::string> used;
+  std::set<std::string> names;
+  for (const auto& m : layout.machines) {
+    auto where = [&](const std::string& msg) {
+      return InputError(format_location(layout.source, m.source_line, 0, "machines." + m.name, msg));
+    };
+    if (!is_machine_name(m.name)) throw where("unknown machine (expected one of C-BS C-CS1 C-CS2 C-DS C-RS1 C-RS2 C-SS and M-...)");
+    if (!names.insert(m.name).second) throw where("machine listed twice");
+    if (!m.zone.exists()) throw where("zone " + m.zone.name() + " cannot hold a machine (insertion area)");
+    if (m.rotation < 0 || m.rotation >= 360 || m.rotation % 45 != 0)
+      throw where("rotation " + std::to_string(m.rotation) + " is not one of 0, 45, ..., 315");
+    auto it = used.find(m.zone);
+    if (it != used.end()) throw where("zone " + m.zone.name() + " is already used by " + it->second);
+    used[m.zone] = m.name;
+  }
+}
+
+FieldLayout read_layout_machines(YamlMap& ms, const std::string& source) {
+  FieldLayout layout;
+  layout.source = source;
+  for (const auto& name : ms.keys()) {
+    YamlMap m = ms.map(name);
+    MachinePlacement p;
+    p.name = name;
+    p.source_line = ms.line_of(name);
+    std::string zs = m.get<std::string>("zone");
+    auto z = zone_from_name(zs);
+    if (!z) m.fail("zone", "unknown zone '" + zs + "' (expected C_Zxy or M_Zxy with x 1..7, y 1..8)");
+    p.zone = *z;
+    p.rotation = m.get<int>("rotation");
+    m.finish();
+    layout.machines.push_back(p);
+  }
+  std::sort(layout.machines.begin(), layout.machines.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
+  check_layout_basic(layout);
+  return layout;
+}
+
+FieldLayout load_layout_yaml(const std::string& file) {
+  YamlMap root = YamlMap::load_file(file);
+  YamlMap ms = root.map("machines");
+  FieldLayout layout = read_layout_machines(ms, file);
+  root.finish();
+  return layout;
+}
+
+namespace {
+using nlohmann::json;
+
+[[noreturn]] void jfail(const std::string& file, const std::string& path, const std::string& msg) {
+  throw InputError(format_location(file, 0, 0, path, msg));
+}
+
+const json& jget(const json& j, const std::string& key, const std::string& file, const std::string& path) {
+  if (!j.is_object() || !j.contains(key)) jfail(file, path + "." + key, "required key is missing");
+  return j.at(key);
+}
+
+int jint(const json& j, const std::string& key, const std::string& file, const std::string& path) {
+  const json& v = jget(j, key, file, path);
+  if (!v.is_number_integer()) jfail(file, path + "." + key, "expected an integer");
+  return v.get<int>();
+}
+
+std::string jstr(const json& j, const std::string& key, const std::string& file, const std::string& path) {
+  const json& v = jget(j, key, file, path);
+  if (!v.is_string()) jfail(file, path + "." + key, "expected a string");
+  return v.get<std::string>();
+}
+
+bool jbool(const json& j, const std::string& key, const std::string& file, const std::string& path) {
+  const json& v = jget(j, key, file, path);
+  if (v.is_boolean()) return v.get<bool>();
+  if (v.is_string() && (v == "TRUE" || v == "FALSE")) return v == "TRUE";
+  jfail(file, path + "." + key, "expected TRUE or FALSE");
+}
+}  // namespace
+
+GameSetup load_refbox_report(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(format_location(file, 0, 0, "", "cannot open file"));
+  json root;
+  try {
+    root = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(format_location(file, 0, 0, "", std::string("JSON syntax: ") + e.what()));
+  }
+  GameSetup g;
+  g.layout.source = file;
+  const json& ms = jget(root, "machines", file, "");
+  if (!ms.is_array()) jfail(file, "machines", "expected an array");
+  for (std::size_t i = 0; i < ms.size(); ++i) {
+    std::string p = "machines[" + std::to_string(i) + "]";
+    const json& m = ms[i];
+    MachinePlacement mp;
+    mp.name = jstr(m, "name", file, p);
+    std::string zs = jstr(m, "zone", file, p);
+    auto z = zone_from_name(zs);
+    if (!z) jfail(file, p + ".zone", "unknown zone '" + zs + "'");
+    mp.zone = *z;
+    mp.rotation = jint(m, "rotation", file, p);
+    if (m.contains("rs-ring-colors")) {
+      std::vector<RingColor> rc;
+      for (const auto& c : m.at("rs-ring-colors")) {
+        auto r = c.is_string() ? ring_from_string(c.get<std::string>()) : std::nullopt;
+        if (!r) jfail(file, p + ".rs-ring-colors", "unknown ring colour");
+        rc.push_back(*r);
+      }
+      g.rs_rings[mp.name] = rc;
+    }
+    g.layout.machines.push_back(mp);
+  }
+  std::sort(g.layout.machines.begin(), g.layout.machines.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
+  check_layout_basic(g.layout);
+  if (root.contains("ring-specs")) {
+    const json& rs = root.at("ring-specs");
+    for (std::size_t i = 0; i < rs.size(); ++i) {
+      std::string p = "ring-specs[" + std::to_string(i) + "]";
+      std::string cs = jstr(rs[i], "color", file, p);
+      auto c = ring_from_string(cs);
+      if (!c) jfail(file, p + ".color", "unknown ring colour '" + cs + "'");
+      g.ring_cost[*c] = jint(rs[i], "req-bases", file, p);
+    }
+  }
+  if (root.contains("orders")) {
+    const json& os = root.at("orders");
+    for (std::size_t i = 0; i < os.size(); ++i) {
+      std::string p = "orders[" + std::to_string(i) + "]";
+      const json& o = os[i];
+      Order ord;
+      ord.id = jint(o, "id", file, p);
+      std::string cx = jstr(o, "complexity", file, p);
+      if (cx.size() != 2 || cx[0] != 'C' || cx[1] < '0' || cx[1] > '3') jfail(file, p + ".complexity", "expected C0..C3");
+      ord.complexity = cx[1] - '0';
+      auto b = base_from_string(jstr(o, "base-color", file, p));
+      if (!b) jfail(file, p + ".base-color", "unknown base colour");
+      ord.base = *b;
+      for (const auto& c : jget(o, "ring-colors", file, p)) {
+        auto r = c.is_string() ? ring_from_string(c.get<std::string>()) : std::nullopt;
+        if (!r) jfail(file, p + ".ring-colors", "unknown ring colour");
+        ord.rings.push_back(*r);
+      }
+      if (static_cast<int>(ord.rings.size()) != ord.complexity)
+        jfail(file, p + ".ring-colors", "a C" + std::to_string(ord.complexity) + " order needs " +
+                                            std::to_string(ord.complexity) + " rings");
+      auto c = cap_from_string(jstr(o, "cap-color", file, p));
+      if (!c) jfail(file, p + ".cap-color", "unknown cap colour");
+      ord.cap = *c;
+      ord.quantity = jint(o, "quantity-requested", file, p);
+      const json& dp = jget(o, "delivery-period", file, p);
+      if (!dp.is_array() || dp.size() != 2) jfail(file, p + ".delivery-period", "expected [begin, end]");
+      ord.delivery_begin = dp[0].get<int>();
+      ord.delivery_end = dp[1].get<int>();
+      ord.gate = jint(o, "delivery-gate", file, p);
+      ord.activate_at = jint(o, "activate-at", file, p);
+      ord.competitive = jbool(o, "competitive", file, p);
+      ord.allow_overtime = jbool(o, "allow-overtime", file, p);
+      g.orders.push_back(ord);
+    }
+    std::sort(g.orders.begin(), g.orders.end(), [](const Order& a, const Order& b) { return a.id < b.id; });
+  }
+  return g;
+}
+
+GameSetup load_game_setup(const std::string& file) {
+  if (file.size() > 5 && file.substr(file.size() - 5) == ".json") return load_refbox_report(file);
+  GameSetup g;
+  g.layout = load_layout_yaml(file);
+  return g;
+}
+
+std::string layout_to_yaml(const FieldLayout& layout) {
+  std::ostringstream os;
+  os << "machines:\n";
+  for (const auto& m : layout.machines)
+    os << "  " << m.name << ": {zone: " << m.zone.name() << ", rotation: " << m.rotation << "}\n";
+  return os.str();
+}
+
+}  // namespace rcll::domain

@@ -1,0 +1,96 @@
+#pragma once
+// Strict reading of YAML mappings: every lookup knows its file, line and key path, and
+// finish() rejects keys nobody asked for. Errors are domain::InputError.
+//
+//   YamlMap m = YamlMap::load_file("scenarios/default.yaml");
+//   int seed = m.get<int>("seed", 1);
+//   YamlMap game = m.map("game");           // required mapping
+//   double t = game.get<double>("production_s", 1020.0);
+//   game.finish(); m.finish();              // unknown keys -> error naming them
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "domain/error.h"
+
+namespace rcll::domain {
+
+class YamlMap {
+ public:
+  YamlMap(YAML::Node node, std::string file, std::string path);
+  static YamlMap load_file(const std::string& file);
+  static YamlMap load_string(const std::string& text, const std::string& name);
+
+  bool has(const std::string& key) const;
+  /// Required key.
+  template <class T> T get(const std::string& key);
+  /// Optional key with a default.
+  template <class T> T get(const std::string& key, const T& def);
+  /// Required nested mapping / optional nested mapping (empty mapping if absent).
+  YamlMap map(const std::string& key);
+  YamlMap map_or_empty(const std::string& key);
+  /// Sequence of mappings under key (empty if absent).
+  std::vector<YamlMap> maps(const std::string& key);
+  /// Sequence of scalars under key (empty if absent).
+  template <class T> std::vector<T> list(const std::string& key);
+  /// All keys in file order (for maps whose keys are data, such as machine names).
+  std::vector<std::string> keys() const;
+  /// Marks key as known without reading it.
+  void touch(const std::string& key) { used_.insert(key); }
+  /// Throws if the mapping has keys that were never looked up.
+  void finish() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  std::string path_of(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& file() const { return file_; }
+  const YAML::Node& node() const { return node_; }
+  int line_of(const std::string& key) const;
+
+ private:
+  YAML::Node node_;
+  std::string file_, path_;
+  std::set<std::string> used_;
+  template <class T> T convert(const YAML::Node& n, const std::string& key) const;
+};
+
+std::string yaml_expected_name(const char* type_name);
+
+template <class T>
+T YamlMap::convert(const YAML::Node& n, const std::string& key) const {
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected " + yaml_expected_name(typeid(T).name()) + ", got '" +
+                  (n.IsScalar() ? n.Scalar() : std::string(n.IsSequence() ? "<sequence>" : "<mapping>")) + "'");
+  }
+}
+
+template <class T>
+T YamlMap::get(const std::string& key) {
+  used_.insert(key);
+  if (!has(key)) fail(key, "required key is missing");
+  return convert<T>(node_[key], key);
+}
+
+template <class T>
+T YamlMap::get(const std::string& key, const T& def) {
+  used_.insert(key);
+  if (!has(key)) return def;
+  return convert<T>(node_[key], key);
+}
+
+template <class T>
+std::vector<T> YamlMap::list(const std::string& key) {
+  used_.insert(key);
+  std::vector<T> out;
+  if (!has(key)) return out;
+  YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, "expected a sequence");
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(convert<T>(n[i], key + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+}  // namespace rcll::domain

@@ -1,0 +1,6 @@
+# rcll::render: off-screen pictures (OSMesa + libpng) of the field from world states.
+file(GLOB RENDER_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM RENDER_SRC ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(rcll_render STATIC ${RENDER_SRC})
+target_link_libraries(rcll_render PUBLIC rcll::domain rcll::lcmtypes PkgConfig::OSMESA PNG::PNG)
+add_library(rcll::render ALIAS rcll_render)

@@ -1,0 +1,8 @@
+# One sub-folder of tests per library; each adds its own GoogleTest executables.
+include(GoogleTest)
+file(GLOB TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(d ${TEST_DIRS})
+  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
+    add_subdirectory(${d})
+  endif()
+endforeach()
