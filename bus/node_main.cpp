@@ -1,5 +1,97 @@
 #include "bus/node_main.h"
 
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "bus/exit_codes.h"
+#include "bus/faults.h"
+#include "bus/participant.h"
+#include "domain/error.h"
+
 namespace rcll::bus {
-int run_node_main(int, char**, const NodeProgram&) { return 70; }
+
+const char* kDefaultBusUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304";
+
+int run_node_main(int argc, char** argv, const NodeProgram& program) {
+  CLI::App app{program.description, program.name};
+  std::string scenario_file, url = kDefaultBusUrl, team;
+  long long seed = -1;
+  int node = program.default_node, robot = 0;
+  double loss_timeout = 5, master_timeout = 30;
+  bool host_network = false;
+  app.add_option("--scenario", scenario_file, "resolved scenario YAML (rcll-bench writes it to the run directory)")
+      ->required();
+  app.add_option("--seed", seed, "override the scenario seed");
+  app.add_option("--bus", url, "LCM URL of the bus (udpm://... only inside rcll-bench's private network namespace)");
+  app.add_option("--node", node, "bus node id (0 sim, 1 refbox, 2-4 cyan agents, 5-7 magenta agents)");
+  app.add_option("--team", team, "agents: cyan or magenta (with --robot, instead of --node)");
+  app.add_option("--robot", robot, "agents: robot number 1..3");
+  app.add_option("--loss-timeout", loss_timeout, "wall seconds to wait for a missing bus packet before failing");
+  app.add_option("--master-timeout", master_timeout, "wall seconds without a tick before giving up");
+  app.add_flag("--host-network", host_network,
+               "allow udpm:// outside a private network namespace (never on a machine with a real network)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  }
+  if (!team.empty() || robot != 0) {
+    auto t = domain::team_from_string(team);
+    if (!t || robot < 1 || robot > 3) {
+      std::cerr << program.name << ": --team must be cyan or magenta and --robot 1..3\n";
+      return kExitBadInput;
+    }
+    node = domain::agent_node_id(*t, robot);
+  }
+  if (node < 0 || node > 7) {
+    std::cerr << program.name << ": give --node 0..7 (or --team and --robot)\n";
+    return kExitBadInput;
+  }
+  if (url.rfind("udpm://", 0) == 0 && !host_network && !std::getenv("RCLL_BENCH_NETNS")) {
+    std::cerr << program.name << ": refusing udpm:// outside rcll-bench's private network namespace "
+              << "(run the game with rcll-bench run, or pass --host-network if you know this host is isolated)\n";
+    return kExitBadInput;
+  }
+  std::unique_ptr<Node> n;
+  domain::Scenario scenario;
+  try {
+    scenario = domain::load_scenario(scenario_file);
+    if (seed >= 0) scenario.seed = static_cast<uint64_t>(seed);
+    n = program.factory(scenario, node);
+  } catch (const domain::InputError& e) {
+    std::cerr << program.name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    lcm::LCM lcm(url);
+    if (!lcm.good()) {
+      std::cerr << program.name << ": cannot open the bus at " << url << "\n";
+      return kExitBusError;
+    }
+    ParticipantOptions po;
+    po.node_id = node;
+    po.name = domain::node_name(node);
+    po.tick_us = scenario.tick_ms * 1000;
+    po.faults = parse_faults(scenario);
+    po.loss_timeout_s = loss_timeout;
+    po.master_timeout_s = master_timeout;
+    Participant p(lcm, *n, po);
+    int rc = p.run();
+    std::cerr << po.name << ": finished after tick " << p.last_stepped_tick() << " (exit " << rc << ")\n";
+    return rc;
+  } catch (const BusError& e) {
+    std::cerr << program.name << ": " << e.what() << "\n";
+    return e.code();
+  } catch (const domain::InputError& e) {
+    std::cerr << program.name << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << program.name << ": internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
 }
+
+}  // namespace rcll::bus

@@ -119,11 +119,13 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   }
 
   for (const char* k : {"sim", "refbox", "agent", "network", "expect"}) root.touch(k);
-  s.sim = root.node()["sim"];
-  s.refbox = root.node()["refbox"];
-  s.agent = root.node()["agent"];
-  s.network = root.node()["network"];
-  s.expect = root.node()["expect"];
+  // Copy-construct (never assign) from the lookup: yaml-cpp throws when assigning a missing node.
+  auto child = [&](const char* k) { return root.has(k) ? YAML::Node(root.node()[k]) : YAML::Node(); };
+  s.sim = child("sim");
+  s.refbox = child("refbox");
+  s.agent = child("agent");
+  s.network = child("network");
+  s.expect = child("expect");
   for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect})
     if (n->IsDefined() && !n->IsNull() && !n->IsMap())
       throw InputError(format_location(name, n->Mark().line + 1, n->Mark().column + 1, "", "expected a mapping"));
