@@ -1,15 +1,188 @@
+// The sim on the bus: decodes skill and machine commands, steps the World, encodes what it
+// sees. All physics and mechanics live in sim/world.h.
 #include "sim/sim_node.h"
+
+#include <rcll/mps_command_t.hpp>
+#include <rcll/mps_sensor_t.hpp>
+#include <rcll/report_event_t.hpp>
+#include <rcll/skill_command_t.hpp>
+#include <rcll/skill_status_t.hpp>
+#include <rcll/world_state_t.hpp>
+
+#include <map>
+
+#include "domain/layout_rules.h"
+#include "sim/world.h"
 
 namespace rcll::sim {
 namespace {
-// Placeholder until the sim component lands: takes part in every tick, does nothing.
-class IdleNode : public bus::Node {
+
+const char* const kSkillCommand[2] = {"CYAN/SKILL_COMMAND", "MAGENTA/SKILL_COMMAND"};
+const char* const kSkillStatus[2] = {"CYAN/SKILL_STATUS", "MAGENTA/SKILL_STATUS"};
+
+rcll::mps_state_t encode_machine(const MachineState& m) {
+  rcll::mps_state_t s;
+  s.name = m.name;
+  s.busy = m.busy();
+  s.ready = m.ready;
+  s.wp_input = m.wp[kSlotInput];
+  s.wp_middle = m.wp[kSlotMiddle];
+  s.wp_output = m.wp[kSlotOutput];
+  s.barcode = m.barcode;
+  s.slide_count = m.slide_count;
+  s.cap_buffered = m.cap_buffered;
+  if (m.type == domain::MachineType::CS) s.shelf.assign(m.shelf.begin(), m.shelf.end());
+  s.nshelf = static_cast<int8_t>(s.shelf.size());
+  s.light_red = m.lights[0];
+  s.light_yellow = m.lights[1];
+  s.light_green = m.lights[2];
+  return s;
+}
+
+rcll::skill_status_t encode_status(const SkillStatus& st) {
+  rcll::skill_status_t s;
+  s.team = static_cast<int8_t>(st.team);
+  s.robot = st.robot;
+  s.id = st.id;
+  s.skill = st.skill;
+  s.status = st.status;
+  s.reason = st.reason;
+  s.holding = st.holding;
+  s.x = st.x;
+  s.y = st.y;
+  s.ori = st.ori;
+  s.active = st.active;
+  return s;
+}
+
+class SimNode : public bus::Node {
  public:
-  void step(const bus::StepContext&, const std::vector<bus::Message>&, bus::Outbox&) override {}
+  SimNode(const SimConfig& cfg, const domain::FieldLayout& layout) : world_(cfg, layout) {}
+
+  bool wants(const std::string& ch) const override {
+    return ch == kSkillCommand[0] || ch == kSkillCommand[1] || ch == "MPS_COMMAND";
+  }
+
+  void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
+    std::vector<SkillCommand> skills;
+    std::vector<MpsCommand> mcmds;
+    for (const auto& msg : inbox) {
+      if (msg.channel == "MPS_COMMAND") {
+        rcll::mps_command_t c;
+        if (!msg.decode(c)) continue;
+        mcmds.push_back(MpsCommand{c.machine, c.id, c.command, c.arg1, c.arg2, c.arg3});
+      } else if (msg.channel == kSkillCommand[0] || msg.channel == kSkillCommand[1]) {
+        rcll::skill_command_t c;
+        if (!msg.decode(c)) continue;
+        SkillCommand s;
+        // the channel decides the team: a robot cannot command the other team's robots
+        s.team = msg.channel == kSkillCommand[0] ? domain::Team::Cyan : domain::Team::Magenta;
+        s.robot = c.team == static_cast<int8_t>(s.team) ? c.robot : -c.robot;
+        s.id = c.id;
+        s.skill = c.skill;
+        s.machine = c.machine;
+        s.side = c.side;
+        s.slot = c.slot;
+        s.x = c.x;
+        s.y = c.y;
+        s.ori = c.ori;
+        skills.push_back(std::move(s));
+      }
+    }
+    // the world's clock follows the bus: catch up if ticks were skipped
+    double dt = static_cast<double>(ctx.time_us + ctx.tick_us - world_.time_us()) * 1e-6;
+    if (dt <= 0) dt = ctx.dt();
+    World::StepResult res = world_.step(dt, skills, mcmds);
+
+    for (const auto& st : res.extra_statuses)
+      out.publish(kSkillStatus[static_cast<int>(st.team)], encode_status(st));
+    for (std::size_t i = 0; i < world_.robots().size(); ++i) {
+      SkillStatus st = world_.status(i);
+      out.publish(kSkillStatus[static_cast<int>(st.team)], encode_status(st));
+    }
+
+    bool refresh = ctx.tick == 0 || world_.time_us() >= next_refresh_us_;
+    if (refresh) next_refresh_us_ = world_.time_us() + 1000000;
+    for (const auto& [name, m] : world_.machines()) {
+      rcll::mps_sensor_t s;
+      s.ncommand_done = 0;
+      s.last_command_id = m.last_command_id;
+      s.state = encode_machine(m);
+      std::vector<uint8_t> buf(static_cast<std::size_t>(s.getEncodedSize()));
+      s.encode(buf.data(), 0, static_cast<int>(buf.size()));
+      auto& last = last_sensor_[name];
+      if (refresh || buf != last) {
+        last = buf;
+        out.publish_raw("MPS_SENSOR", std::move(buf));
+      }
+    }
+
+    for (const auto& f : res.faults) {
+      rcll::report_event_t e;
+      e.section = "faults";
+      e.t = f.t;
+      e.json = f.json;
+      out.publish("REPORT", e);
+    }
+    out.publish("WORLD_STATE", world_state());
+  }
+
+ private:
+  rcll::world_state_t world_state() const {
+    rcll::world_state_t w;
+    w.time_us = world_.time_us();
+    for (std::size_t i = 0; i < world_.robots().size(); ++i) {
+      const RobotState& r = world_.robots()[i];
+      rcll::robot_state_t s;
+      s.team = static_cast<int8_t>(r.team);
+      s.robot = r.number;
+      domain::Pose2 p = world_.robot_pose(i);
+      double om = 0;
+      Vec2 v = world_.robot_velocity(i, &om);
+      s.x = p.x;
+      s.y = p.y;
+      s.ori = p.ori;
+      s.vx = v.x;
+      s.vy = v.y;
+      s.omega = om;
+      s.holding = r.holding;
+      s.skill = r.status == skill::kRunning ? r.cmd.skill : 0;
+      s.active = r.active;
+      w.robots.push_back(s);
+    }
+    w.nrobots = static_cast<int32_t>(w.robots.size());
+    for (const auto& [id, p] : world_.workpieces()) {
+      rcll::workpiece_t s;
+      s.id = id;
+      s.base_color = static_cast<int8_t>(p.base);
+      for (auto rc : p.rings) s.ring_colors.push_back(static_cast<int8_t>(rc));
+      s.nrings = static_cast<int8_t>(s.ring_colors.size());
+      s.cap_color = static_cast<int8_t>(p.cap);
+      s.at = p.at;
+      s.holder = p.holder;
+      s.slot = static_cast<int8_t>(p.slot);
+      s.x = p.x;
+      s.y = p.y;
+      w.workpieces.push_back(s);
+    }
+    w.nworkpieces = static_cast<int32_t>(w.workpieces.size());
+    for (const auto& [name, m] : world_.machines()) w.machines.push_back(encode_machine(m));
+    w.nmachines = static_cast<int32_t>(w.machines.size());
+    return w;
+  }
+
+  World world_;
+  std::map<std::string, std::vector<uint8_t>> last_sensor_;
+  int64_t next_refresh_us_ = 0;
 };
+
 }  // namespace
 
-void validate_config(const domain::Scenario&) {}
-std::unique_ptr<bus::Node> make_node(const domain::Scenario&, int) { return std::make_unique<IdleNode>(); }
+void validate_config(const domain::Scenario& scenario) { (void)read_config(scenario); }
+
+std::unique_ptr<bus::Node> make_node(const domain::Scenario& scenario, int) {
+  SimConfig cfg = read_config(scenario);
+  return std::make_unique<SimNode>(cfg, domain::game_layout(scenario));
+}
 
 }  // namespace rcll::sim

@@ -1,0 +1,200 @@
+#include "sim/config.h"
+
+#include "domain/field.h"
+
+namespace rcll::sim {
+
+using domain::YamlMap;
+
+const char* to_string(ActionClass c) {
+  switch (c) {
+    case ActionClass::Move: return "move";
+    case ActionClass::ConveyorGet: return "conveyor_get";
+    case ActionClass::ConveyorPut: return "conveyor_put";
+    case ActionClass::ShelfGet: return "shelf_get";
+    case ActionClass::SlidePut: return "slide_put";
+    case ActionClass::Discard: return "discard";
+  }
+  return "?";
+}
+
+const char* to_string(FailEffect e) {
+  switch (e) {
+    case FailEffect::Retry: return "retry";
+    case FailEffect::Drop: return "drop";
+    case FailEffect::Misplace: return "misplace";
+  }
+  return "?";
+}
+
+std::string robot_name(domain::Team team, int robot) {
+  return std::string(domain::team_prefix(team)) + "-R" + std::to_string(robot);
+}
+
+namespace {
+
+double positive(YamlMap& m, const std::string& key, double def) {
+  double v = m.get<double>(key, def);
+  if (!(v > 0)) m.fail(key, "expected a positive number");
+  return v;
+}
+double non_negative(YamlMap& m, const std::string& key, double def) {
+  double v = m.get<double>(key, def);
+  if (!(v >= 0)) m.fail(key, "expected a number >= 0");
+  return v;
+}
+
+void read_robot_ref(YamlMap& m, const std::string& key, domain::Team& team, int& robot, const SimConfig& c) {
+  std::string n = m.get<std::string>(key);
+  bool ok = n.size() == 4 && (n[0] == 'C' || n[0] == 'M') && n[1] == '-' && n[2] == 'R' && n[3] >= '1' && n[3] <= '3';
+  if (!ok) m.fail(key, "expected a robot name such as C-R1 or M-R3, got '" + n + "'");
+  team = n[0] == 'C' ? domain::Team::Cyan : domain::Team::Magenta;
+  robot = n[3] - '0';
+  int have = team == domain::Team::Cyan ? c.cyan_robots : c.magenta_robots;
+  if (robot > have) m.fail(key, "robot " + n + " is not in the game (the team has " + std::to_string(have) + ")");
+}
+
+}  // namespace
+
+SimConfig read_config(const domain::Scenario& s) {
+  SimConfig c;
+  c.seed = s.seed;
+  c.cyan_robots = s.cyan.robots;
+  c.magenta_robots = s.magenta.robots;
+  for (const char* t : {"C", "M"}) {
+    c.shelves[std::string(t) + "-CS1"] = domain::CapColor::Grey;
+    c.shelves[std::string(t) + "-CS2"] = domain::CapColor::Black;
+  }
+
+  YamlMap m = s.section(s.sim, "sim");
+  c.physics_hz = m.get<int>("physics_hz", c.physics_hz);
+  if (c.physics_hz < 5 || c.physics_hz > 1000) m.fail("physics_hz", "expected 5..1000");
+
+  {
+    YamlMap r = m.map_or_empty("robot");
+    c.robot.radius = positive(r, "radius", c.robot.radius);
+    if (c.robot.radius > 0.4) r.fail("radius", "expected at most 0.4 m");
+    c.robot.max_speed = positive(r, "max_speed", c.robot.max_speed);
+    c.robot.max_omega = positive(r, "max_omega", c.robot.max_omega);
+    c.robot.max_accel = positive(r, "max_accel", c.robot.max_accel);
+    c.robot.max_alpha = positive(r, "max_alpha", c.robot.max_alpha);
+    r.finish();
+  }
+  {
+    YamlMap n = m.map_or_empty("nav");
+    c.nav.cell = positive(n, "cell", c.nav.cell);
+    if (c.nav.cell < 0.02 || c.nav.cell > 0.5) n.fail("cell", "expected 0.02..0.5 m");
+    c.nav.clearance = non_negative(n, "clearance", c.nav.clearance);
+    c.nav.move_timeout_s = positive(n, "move_timeout_s", c.nav.move_timeout_s);
+    c.nav.replan_after_s = positive(n, "replan_after_s", c.nav.replan_after_s);
+    n.finish();
+  }
+  {
+    YamlMap d = m.map_or_empty("durations");
+    auto& u = c.dur;
+    u.conveyor_get = non_negative(d, "conveyor_get", u.conveyor_get);
+    u.shelf_get = non_negative(d, "shelf_get", u.shelf_get);
+    u.conveyor_put = non_negative(d, "conveyor_put", u.conveyor_put);
+    u.slide_put = non_negative(d, "slide_put", u.slide_put);
+    u.discard = non_negative(d, "discard", u.discard);
+    u.in_to_mid = non_negative(d, "in_to_mid", u.in_to_mid);
+    u.mid_to_out = non_negative(d, "mid_to_out", u.mid_to_out);
+    u.cap = non_negative(d, "cap", u.cap);
+    u.ring = non_negative(d, "ring", u.ring);
+    u.dispense = non_negative(d, "dispense", u.dispense);
+    u.ss_retrieve = non_negative(d, "ss_retrieve", u.ss_retrieve);
+    if (d.has("ds_gates")) {
+      auto g = d.list<double>("ds_gates");
+      if (g.size() != 3) d.fail("ds_gates", "expected 3 durations (gates 1..3)");
+      for (int i = 0; i < 3; ++i) {
+        if (!(g[i] >= 0)) d.fail("ds_gates", "expected numbers >= 0");
+        u.ds_gates[i] = g[i];
+      }
+    }
+    d.finish();
+  }
+  {
+    YamlMap sh = m.map_or_empty("shelves");
+    for (const auto& k : sh.keys()) {
+      if (!domain::is_machine_name(k) || domain::machine_type(k) != domain::MachineType::CS)
+        sh.fail(k, "expected a cap station name (C-CS1, C-CS2, M-CS1, M-CS2)");
+      auto col = domain::cap_from_string(sh.get<std::string>(k));
+      if (!col || *col == domain::CapColor::None) sh.fail(k, "expected a cap colour BLACK or GREY");
+      c.shelves[k] = *col;
+    }
+    sh.finish();
+  }
+  if (m.has("ss_piece")) {
+    YamlMap p = m.map("ss_piece");
+    std::string b = p.get<std::string>("base", "BLACK");
+    if (b == "NONE") {
+      c.ss_piece.base = domain::BaseColor::None;
+    } else {
+      auto bc = domain::base_from_string(b);
+      if (!bc || *bc == domain::BaseColor::None) p.fail("base", "expected RED, BLACK, SILVER, CLEAR or NONE");
+      c.ss_piece.base = *bc;
+    }
+    c.ss_piece.rings.clear();
+    for (const auto& r : p.list<std::string>("rings")) {
+      auto rc = domain::ring_from_string(r);
+      if (!rc || *rc == domain::RingColor::None) p.fail("rings", "expected ring colours BLUE, GREEN, ORANGE, YELLOW");
+      c.ss_piece.rings.push_back(*rc);
+    }
+    if (c.ss_piece.rings.size() > 3) p.fail("rings", "at most 3 rings");
+    std::string cp = p.get<std::string>("cap", "BLACK");
+    if (cp == "NONE") {
+      c.ss_piece.cap = domain::CapColor::None;
+    } else {
+      auto cc = domain::cap_from_string(cp);
+      if (!cc) p.fail("cap", "expected BLACK, GREY or NONE");
+      c.ss_piece.cap = *cc;
+    }
+    p.finish();
+  }
+  {
+    YamlMap f = m.map_or_empty("failures");
+    for (int i = 0; i < kActionClasses; ++i) {
+      const char* key = to_string(static_cast<ActionClass>(i));
+      if (!f.has(key)) {
+        f.touch(key);
+        continue;
+      }
+      YamlMap e = f.map(key);
+      FailureSpec fs;
+      fs.p = e.get<double>("p", 0.0);
+      if (!(fs.p >= 0 && fs.p <= 1)) e.fail("p", "expected a probability 0..1");
+      std::string eff = e.get<std::string>("effect", "retry");
+      if (eff == "retry") fs.effect = FailEffect::Retry;
+      else if (eff == "drop") fs.effect = FailEffect::Drop;
+      else if (eff == "misplace") fs.effect = FailEffect::Misplace;
+      else e.fail("effect", "expected retry, drop or misplace, got '" + eff + "'");
+      e.finish();
+      c.failures[i] = fs;
+    }
+    f.finish();
+  }
+  c.stuck_p = m.get<double>("stuck_p", 0.0);
+  if (!(c.stuck_p >= 0 && c.stuck_p <= 1)) m.fail("stuck_p", "expected a probability 0..1");
+  for (auto& mf : m.maps("machine_faults")) {
+    MachineFaultSpec spec;
+    spec.machine = mf.get<std::string>("machine");
+    if (!domain::is_machine_name(spec.machine)) mf.fail("machine", "unknown machine '" + spec.machine + "'");
+    spec.at_s = non_negative(mf, "at_s", 0.0);
+    std::string kind = mf.get<std::string>("kind", "stuck");
+    if (kind != "stuck") mf.fail("kind", "expected 'stuck'");
+    mf.finish();
+    c.machine_faults.push_back(spec);
+  }
+  for (auto& o : m.maps("outages")) {
+    OutageSpec spec;
+    read_robot_ref(o, "robot", spec.team, spec.robot, c);
+    spec.at_s = non_negative(o, "at_s", 0.0);
+    spec.for_s = o.get<double>("for_s", -1.0);
+    o.finish();
+    c.outages.push_back(spec);
+  }
+  m.finish();
+  return c;
+}
+
+}  // namespace rcll::sim

@@ -1,0 +1,314 @@
+// Robot skills: command checks, driving (plan + follow), and the handling actions at
+// machines with their durations and injected failures.
+#include <box2d/box2d.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "sim/world.h"
+
+namespace rcll::sim {
+
+namespace {
+bool is_move(int8_t s) { return s == skill::kMoveToMachine || s == skill::kMoveToPoint || s == skill::kEnterField; }
+std::string side_name(int side) { return side == 1 ? "INPUT" : "OUTPUT"; }
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+}  // namespace
+
+double World::act_duration(int8_t sk) const {
+  switch (sk) {
+    case skill::kGetFromConveyor: return cfg_.dur.conveyor_get;
+    case skill::kGetFromShelf: return cfg_.dur.shelf_get;
+    case skill::kPutOnConveyor: return cfg_.dur.conveyor_put;
+    case skill::kPutOnSlide: return cfg_.dur.slide_put;
+    case skill::kDiscard: return cfg_.dur.discard;
+  }
+  return 0;
+}
+
+void World::finish_skill(std::size_t i, bool ok, const std::string& reason) {
+  RobotState& r = robots_[i];
+  r.status = ok ? skill::kSucceeded : skill::kFailed;
+  r.reason = reason;
+  r.phase = RobotState::Phase::None;
+  r.path.clear();
+  r.fail_at = -1;
+}
+
+void World::on_skill_command(const SkillCommand& c) {
+  int ii = robot_index(c.team, c.robot);
+  SkillStatus rej;
+  rej.team = c.team;
+  rej.robot = c.robot;
+  rej.id = c.id;
+  rej.skill = c.skill;
+  rej.status = skill::kFailed;
+  if (ii < 0) {
+    rej.reason = "unknown robot " + robot_name(c.team, c.robot);
+    rej.active = false;
+    out_->extra_statuses.push_back(rej);
+    return;
+  }
+  std::size_t i = static_cast<std::size_t>(ii);
+  RobotState& r = robots_[i];
+  auto reject = [&](const std::string& why) {
+    SkillStatus s = status(i);
+    s.id = c.id;
+    s.skill = c.skill;
+    s.status = skill::kFailed;
+    s.reason = why;
+    out_->extra_statuses.push_back(s);
+  };
+  if (r.status == skill::kRunning && c.id == r.cmd.id && c.skill == r.cmd.skill) return;  // repeated command
+  if (!r.active) return reject("robot " + r.name + " is out of order");
+  if (c.skill == skill::kStop) {
+    if (r.status == skill::kRunning) {
+      SkillStatus s = status(i);
+      s.status = skill::kFailed;
+      s.reason = "aborted by STOP";
+      out_->extra_statuses.push_back(s);
+    }
+    r.cmd = c;
+    finish_skill(i, true);
+    return;
+  }
+  if (r.status == skill::kRunning)
+    return reject("busy: skill " + std::to_string(r.cmd.id) + " is still running");
+
+  r.cmd = c;
+  r.status = skill::kRunning;
+  r.reason.clear();
+  auto fail = [&](const std::string& why) { finish_skill(i, false, why); };
+
+  const MachineState* m = nullptr;
+  bool machine_skill = c.skill == skill::kMoveToMachine || c.skill == skill::kGetFromConveyor ||
+                       c.skill == skill::kGetFromShelf || c.skill == skill::kPutOnConveyor ||
+                       c.skill == skill::kPutOnSlide;
+  if (machine_skill) {
+    m = machine(c.machine);
+    if (!m) return fail("unknown machine '" + c.machine + "'");
+    if (c.skill == skill::kGetFromShelf || c.skill == skill::kPutOnSlide) r.cmd.side = 1;
+    if (r.cmd.side != 1 && r.cmd.side != 2) return fail("bad side " + std::to_string(c.side) + " (1 input, 2 output)");
+    if (m->type == domain::MachineType::DS && r.cmd.side == 2) return fail(c.machine + " has no output side");
+  }
+  switch (c.skill) {
+    case skill::kMoveToMachine:
+      break;
+    case skill::kMoveToPoint:
+      if (!planner_->free(c.x, c.y))
+        return fail("unreachable point (" + fmt(c.x) + ", " + fmt(c.y) + "): outside the field or too close to a machine");
+      break;
+    case skill::kEnterField:
+      break;
+    case skill::kGetFromConveyor:
+      if (r.holding) return fail("gripper already holds workpiece " + std::to_string(r.holding));
+      break;
+    case skill::kGetFromShelf:
+      if (m->type != domain::MachineType::CS) return fail(c.machine + " has no shelf");
+      if (c.slot < 0 || c.slot > 2) return fail("bad shelf slot " + std::to_string(c.slot) + " (0..2)");
+      if (r.holding) return fail("gripper already holds workpiece " + std::to_string(r.holding));
+      break;
+    case skill::kPutOnConveyor:
+      if (!r.holding) return fail("gripper is empty");
+      if (r.cmd.side != 1) return fail("can only put on the input conveyor");
+      break;
+    case skill::kPutOnSlide:
+      if (m->type != domain::MachineType::RS) return fail(c.machine + " has no slide");
+      if (!r.holding) return fail("gripper is empty");
+      break;
+    case skill::kDiscard:
+      if (!r.holding) return fail("gripper is empty");
+      begin_act(i);
+      return;
+    default:
+      return fail("unknown skill " + std::to_string(c.skill));
+  }
+
+  domain::Pose2 goal;
+  if (machine_skill) {
+    goal = m->side_pose[r.cmd.side - 1];
+  } else if (c.skill == skill::kMoveToPoint) {
+    goal = domain::Pose2{c.x, c.y, c.ori};
+  } else {  // ENTER_FIELD: the free spot nearest to just in front of the robot's start box
+    std::vector<Vec2> others;
+    for (std::size_t j = 0; j < robots_.size(); ++j) {
+      if (j == i) continue;
+      domain::Pose2 q = robot_pose(j);
+      others.push_back(Vec2{q.x, q.y});
+      if (robots_[j].phase == RobotState::Phase::Drive) others.push_back(Vec2{robots_[j].goal.x, robots_[j].goal.y});
+    }
+    auto spot = planner_->nearest_free(Vec2{r.start.x, 1.6}, others, 2 * cfg_.robot.radius + 0.15);
+    if (!spot) return fail("no free spot to enter the field");
+    goal = domain::Pose2{spot->x, spot->y, M_PI / 2};
+  }
+  start_drive(i, goal);
+}
+
+void World::start_drive(std::size_t i, domain::Pose2 goal) {
+  RobotState& r = robots_[i];
+  r.goal = goal;
+  r.goal.ori = std::atan2(std::sin(goal.ori), std::cos(goal.ori));
+  r.phase = RobotState::Phase::Drive;
+  r.drive_start = now_;
+  r.blocked_since = -1;
+  r.next_replan = now_;
+  r.travelled = 0;
+  r.fail_at = -1;
+  if (!plan_path(i, false)) {
+    domain::Pose2 p = robot_pose(i);
+    (void)p;
+    finish_skill(i, false, "unreachable target (" + fmt(goal.x) + ", " + fmt(goal.y) + ")");
+    return;
+  }
+  if (is_move(r.cmd.skill)) {
+    auto& rng = rng_[i][static_cast<int>(ActionClass::Move)];
+    bool f = rng.chance(cfg_.failure(ActionClass::Move).p);
+    double frac = rng.uniform();
+    if (f) r.fail_at = frac * r.path_len;
+  }
+}
+
+bool World::plan_path(std::size_t i, bool around_robots) {
+  RobotState& r = robots_[i];
+  domain::Pose2 p = robot_pose(i);
+  std::vector<Vec2> discs;
+  if (around_robots)
+    for (std::size_t j = 0; j < robots_.size(); ++j) {
+      if (j == i) continue;
+      b2Vec2 q = bodies_[j]->GetPosition();
+      discs.push_back(Vec2{q.x, q.y});
+    }
+  auto path = planner_->plan(Vec2{p.x, p.y}, Vec2{r.goal.x, r.goal.y}, discs, 2 * cfg_.robot.radius + 0.12);
+  if (!path) return false;
+  r.path = std::move(*path);
+  r.wp = 0;
+  r.path_len = 0;
+  Vec2 prev{p.x, p.y};
+  for (const auto& q : r.path) {
+    r.path_len += std::hypot(q.x - prev.x, q.y - prev.y);
+    prev = q;
+  }
+  return true;
+}
+
+void World::begin_act(std::size_t i) {
+  RobotState& r = robots_[i];
+  const SkillCommand& c = r.cmd;
+  if (c.skill != skill::kDiscard) {
+    const MachineState& m = machines_.at(c.machine);
+    if (c.skill == skill::kGetFromConveyor) {
+      int slot = c.side == 1 ? kSlotInput : kSlotOutput;
+      if (!m.wp[slot]) return finish_skill(i, false, "no workpiece at " + c.machine + " " + side_name(c.side));
+    } else if (c.skill == skill::kGetFromShelf) {
+      if (!m.shelf[c.slot]) return finish_skill(i, false, c.machine + " shelf slot " + std::to_string(c.slot) + " is empty");
+    } else if (c.skill == skill::kPutOnConveyor) {
+      if (m.wp[kSlotInput]) return finish_skill(i, false, c.machine + " input conveyor is occupied");
+    }
+  }
+  r.phase = RobotState::Phase::Act;
+  r.act_end = now_ + act_duration(c.skill);
+}
+
+void World::end_act(std::size_t i) {
+  RobotState& r = robots_[i];
+  const SkillCommand c = r.cmd;
+  r.phase = RobotState::Phase::None;
+  domain::Pose2 p = robot_pose(i);
+  double fx = p.x + 0.35 * std::cos(p.ori), fy = p.y + 0.35 * std::sin(p.ori);
+
+  ActionClass cls = ActionClass::Discard;
+  switch (c.skill) {
+    case skill::kGetFromConveyor: cls = ActionClass::ConveyorGet; break;
+    case skill::kGetFromShelf: cls = ActionClass::ShelfGet; break;
+    case skill::kPutOnConveyor: cls = ActionClass::ConveyorPut; break;
+    case skill::kPutOnSlide: cls = ActionClass::SlidePut; break;
+    default: break;
+  }
+  const FailureSpec& fs = cfg_.failure(cls);
+  bool failed = rng_[i][static_cast<int>(cls)].chance(fs.p);
+  const char* kind = to_string(cls);
+
+  if (c.skill == skill::kDiscard) {
+    int id = r.holding;
+    r.holding = 0;
+    if (failed && fs.effect == FailEffect::Retry) {
+      r.holding = id;
+      fault("robot", r.name, kind, "retry", id);
+      return finish_skill(i, false, "discard failed (injected)");
+    }
+    if (failed) {  // drop or misplace: it falls to the floor instead of the bin
+      fault("robot", r.name, kind, "drop", id);
+      drop_to_floor(id, fx, fy);
+      return finish_skill(i, false, "workpiece fell to the floor (injected)");
+    }
+    auto& w = wps_[id];
+    w.at = at::kDiscarded;
+    w.holder.clear();
+    return finish_skill(i, true);
+  }
+
+  MachineState& m = machines_.at(c.machine);
+  if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
+    int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
+    int id = *src;
+    if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
+    if (failed) {
+      std::string eff = to_string(fs.effect);
+      fault("robot", r.name, kind, eff, id, c.machine);
+      if (fs.effect == FailEffect::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
+      if (fs.effect == FailEffect::Drop) {
+        *src = 0;
+        if (c.skill == skill::kGetFromConveyor) m.ready = false;
+        drop_to_floor(id, fx, fy);
+        return finish_skill(i, false, "workpiece dropped (injected)");
+      }
+      m.jam_next = true;  // knocked askew: it stays, and the machine's next operation jams
+      return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)");
+    }
+    *src = 0;
+    if (c.skill == skill::kGetFromConveyor) m.ready = false;
+    r.holding = id;
+    auto& w = wps_[id];
+    w.at = at::kGripper;
+    w.holder = r.name;
+    w.slot = 0;
+    return finish_skill(i, true);
+  }
+
+  // puts
+  int id = r.holding;
+  if (!id) return finish_skill(i, false, "gripper is empty");
+  if (c.skill == skill::kPutOnConveyor && m.wp[kSlotInput])
+    return finish_skill(i, false, c.machine + " input conveyor is occupied");
+  if (failed && fs.effect == FailEffect::Retry) {
+    fault("robot", r.name, kind, "retry", id, c.machine);
+    return finish_skill(i, false, std::string(kind) + " failed (injected)");
+  }
+  r.holding = 0;
+  if (failed && fs.effect == FailEffect::Drop) {
+    fault("robot", r.name, kind, "drop", id, c.machine);
+    drop_to_floor(id, fx, fy);
+    return finish_skill(i, false, "workpiece dropped (injected)");
+  }
+  if (failed) {  // misplaced: the robot believes it worked; the machine jams at its next operation
+    fault("robot", r.name, kind, "misplace", id, c.machine);
+    m.jam_next = true;
+  }
+  if (c.skill == skill::kPutOnConveyor) {
+    place_at_machine(m, id, kSlotInput);
+  } else {
+    auto& w = wps_[id];
+    w.at = at::kSlide;
+    w.holder = m.name;
+    w.slot = static_cast<int>(m.slide.size());
+    m.slide.push_back(id);
+    m.slide_count += 1;
+  }
+  finish_skill(i, true);
+}
+
+}  // namespace rcll::sim

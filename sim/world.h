@@ -1,0 +1,228 @@
+#pragma once
+// The physical world of a game: a Box2D field with walls, the 14 machines as static boxes,
+// holonomic disc robots with their skills, the MPS mechanics and every workpiece.
+// A step function: World::step(dt, skill commands, machine commands) -> what happened.
+// Configuration is const after construction; all mutable state lives in World::State.
+// No wall clock, no unseeded randomness: the same inputs give the same bits.
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "domain/field.h"
+#include "domain/game_setup.h"
+#include "domain/random.h"
+#include "sim/config.h"
+#include "sim/navigation.h"
+
+class b2World;
+class b2Body;
+
+namespace rcll::sim {
+
+/// Skill codes and statuses: the values of rcll::skill_command_t / skill_status_t.
+namespace skill {
+constexpr int8_t kNone = 0, kMoveToMachine = 1, kMoveToPoint = 2, kGetFromConveyor = 3, kGetFromShelf = 4,
+                 kPutOnConveyor = 5, kPutOnSlide = 6, kDiscard = 7, kEnterField = 8, kStop = 9;
+constexpr int8_t kIdle = 0, kRunning = 1, kSucceeded = 2, kFailed = 3;
+}  // namespace skill
+/// Machine command codes: the values of rcll::mps_command_t.
+namespace mps {
+constexpr int8_t kReset = 1, kDispenseBase = 2, kConveyorToMiddle = 3, kConveyorToOutput = 4, kMountRing = 5,
+                 kRetrieveCap = 6, kMountCap = 7, kDeliver = 8, kSsRetrieve = 9, kSetLights = 10,
+                 kConsumeSlide = 11;
+}  // namespace mps
+/// Where a workpiece is: the values of rcll::workpiece_t AT_*.
+namespace at {
+constexpr int8_t kNone = 0, kMachine = 1, kShelf = 2, kSlide = 3, kGripper = 4, kFloor = 5, kDiscarded = 6,
+                 kDelivered = 7;
+}  // namespace at
+/// Machine slots of a workpiece at a machine (workpiece slot field); 3 = inside the SS store.
+constexpr int kSlotInput = 0, kSlotMiddle = 1, kSlotOutput = 2, kSlotStore = 3;
+
+struct SkillCommand {
+  domain::Team team = domain::Team::Cyan;
+  int robot = 1;              // 1..3
+  int id = 0;                 // chosen by the agent, echoed
+  int8_t skill = 0;           // skill::k*
+  std::string machine;        // machine skills
+  int side = 1;               // 1 input, 2 output
+  int slot = 0;               // shelf slot 0..2
+  double x = 0, y = 0, ori = 0;  // MOVE_TO_POINT target
+};
+
+struct MpsCommand {
+  std::string machine;
+  int id = 0;
+  int8_t command = 0;  // mps::k*
+  int arg1 = 0, arg2 = 0, arg3 = 0;
+};
+
+struct SkillStatus {
+  domain::Team team = domain::Team::Cyan;
+  int robot = 1;
+  int id = 0;
+  int8_t skill = 0;
+  int8_t status = skill::kIdle;
+  std::string reason;
+  bool holding = false;
+  double x = 0, y = 0, ori = 0;
+  bool active = true;
+};
+
+/// An injected fault (published on REPORT, section "faults").
+struct FaultEvent {
+  double t = 0;     // simulated seconds
+  std::string json; // {"effect", "kind", "machine" or "robot", "t", ...}, keys sorted
+};
+
+struct Workpiece {
+  int id = 0;  // barcode
+  domain::BaseColor base = domain::BaseColor::Red;
+  std::vector<domain::RingColor> rings;
+  domain::CapColor cap = domain::CapColor::None;
+  int8_t at = at::kNone;
+  std::string holder;  // machine or robot name
+  int slot = 0;
+  double x = 0, y = 0;
+};
+
+struct MachineState {
+  std::string name;
+  domain::MachineType type = domain::MachineType::BS;
+  domain::Pose2 pose;
+  std::array<int, 3> wp{0, 0, 0};  // input, middle, output
+  bool ready = false;
+  int barcode = 0;
+  int slide_count = 0;             // bases put on the slide since the last RESET
+  std::vector<int> slide;          // workpieces physically on the slide, oldest first
+  bool cap_buffered = false;
+  domain::CapColor buffered_cap = domain::CapColor::None;
+  std::array<int, 3> shelf{0, 0, 0};
+  int store = 0;                   // SS: the stored piece
+  std::array<int8_t, 3> lights{0, 0, 0};  // red, yellow, green
+  std::array<domain::Pose2, 2> side_pose;  // where a robot docks: input, output
+  // PLC
+  std::deque<MpsCommand> queue;
+  bool op_active = false;
+  bool op_waiting = false;  // waits for a workpiece at the input
+  bool op_jammed = false;   // never finishes until RESET
+  MpsCommand op;
+  double op_end = 0;
+  bool jam_next = false;    // a misplaced workpiece: the next operation jams
+  std::vector<double> stuck_at;  // scheduled stuck faults not yet fired
+  int last_command_id = 0;
+  bool busy() const { return op_active || !queue.empty(); }
+};
+
+struct RobotState {
+  domain::Team team = domain::Team::Cyan;
+  int number = 1;
+  std::string name;
+  domain::Pose2 start;
+  bool active = true;
+  double back_at = -1;     // outage end (< 0: none; +inf: for good)
+  int holding = 0;
+  // current skill
+  SkillCommand cmd;
+  int8_t status = skill::kIdle;
+  std::string reason;
+  enum class Phase : int8_t { None, Drive, Act } phase = Phase::None;
+  domain::Pose2 goal;
+  std::vector<Vec2> path;
+  std::size_t wp = 0;
+  double drive_start = 0, blocked_since = -1, next_replan = 0, act_end = 0;
+  double path_len = 0, travelled = 0;
+  double fail_at = -1;     // injected move failure after this distance travelled (< 0 none)
+};
+
+class World {
+ public:
+  World(const SimConfig& config, const domain::FieldLayout& layout);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  struct StepResult {
+    std::vector<SkillStatus> extra_statuses;  // answers to rejected / aborted commands
+    std::vector<FaultEvent> faults;
+  };
+  /// Applies the commands at the current time, then advances the physics by dt seconds.
+  StepResult step(double dt, const std::vector<SkillCommand>& skills, const std::vector<MpsCommand>& machines);
+
+  const SimConfig& config() const { return cfg_; }
+  double time() const { return static_cast<double>(time_us_) * 1e-6; }
+  int64_t time_us() const { return time_us_; }
+
+  // ground truth
+  const std::vector<RobotState>& robots() const { return robots_; }
+  const RobotState* robot(domain::Team team, int number) const;
+  domain::Pose2 robot_pose(std::size_t i) const;
+  Vec2 robot_velocity(std::size_t i, double* omega = nullptr) const;
+  SkillStatus status(std::size_t i) const;
+  const std::map<std::string, MachineState>& machines() const { return machines_; }
+  const MachineState* machine(const std::string& name) const;
+  const std::map<int, Workpiece>& workpieces() const { return wps_; }
+  const Workpiece* workpiece(int id) const;
+  const GridPlanner& planner() const { return *planner_; }
+  /// Hash of all robot poses and velocities and all workpiece states (determinism tests).
+  uint64_t hash() const;
+
+  // test hooks (a test builds a situation without the refbox or an agent)
+  int spawn_workpiece(domain::BaseColor base, const std::string& machine, int slot);
+  void give_workpiece(domain::Team team, int robot, domain::BaseColor base);
+  void teleport(domain::Team team, int robot, domain::Pose2 pose);
+
+ private:
+  struct Impl;
+  const SimConfig cfg_;
+  std::unique_ptr<b2World> b2_;
+  std::unique_ptr<GridPlanner> planner_;
+  std::vector<b2Body*> bodies_;  // per robot, same order as robots_
+  std::vector<Obb> machine_boxes_;
+  int64_t time_us_ = 0;
+  double now_ = 0;  // time inside a step, s
+
+  // mutable state
+  std::vector<RobotState> robots_;  // cyan 1..n, then magenta 1..n
+  std::map<std::string, MachineState> machines_;
+  std::map<int, Workpiece> wps_;
+  std::map<int, int> next_barcode_;  // base colour -> next id
+  std::vector<std::vector<domain::Rng>> rng_;  // per robot, per ActionClass
+  std::map<std::string, domain::Rng> stuck_rng_;
+  std::vector<OutageSpec> outages_pending_;
+  StepResult* out_ = nullptr;
+
+  int new_workpiece(domain::BaseColor base);
+  int robot_index(domain::Team team, int number) const;
+  void fault(const std::string& who_key, const std::string& who, const std::string& kind, const std::string& effect,
+             int workpiece = 0, const std::string& detail = "");
+
+  // skills (skills.cpp)
+  void on_skill_command(const SkillCommand& c);
+  void finish_skill(std::size_t i, bool ok, const std::string& reason = "");
+  void start_drive(std::size_t i, domain::Pose2 goal);
+  bool plan_path(std::size_t i, bool around_robots);
+  void control_robot(std::size_t i, double h);
+  void begin_act(std::size_t i);
+  void end_act(std::size_t i);
+  void update_outages();
+  double act_duration(int8_t sk) const;
+  void drop_to_floor(int wp, double x, double y);
+
+  // machines (mps.cpp)
+  void on_mps_command(const MpsCommand& c);
+  void update_machine(MachineState& m);
+  bool start_op(MachineState& m);
+  void finish_op(MachineState& m);
+  void lose(int wp);
+  void place_at_machine(MachineState& m, int wp, int slot);
+  void update_piece_positions();
+};
+
+}  // namespace rcll::sim
