@@ -21,8 +21,11 @@
 //   request with priority (earlier request time, then lower robot number) and turns REJECTED.
 // - A rejoining agent (restarted mid-game, config.rejoining) grants nothing for max_age_s:
 //   any lease based on a promise it forgot has expired by then.
-// - Stale messages are recognised by request_id: it grows with every message an agent sends,
-//   so a RELEASE frees a promise only if it is newer than what created it.
+// - Stale messages are recognised by request_id: it grows with every REQUEST/RENEW/RELEASE an
+//   agent sends (GRANT/DENY echo the request's id), so a RELEASE frees a promise only if it is
+//   newer than what created it, and a REQUEST older than a RELEASE of its sender is ignored.
+//   REQUEST carries the session's start time in mutex_t.time (the tie priority); the other
+//   kinds carry the sender's current time.
 // Location locks are plain mutexes named location_mutex(machine, side) = "loc:C-BS-INPUT".
 // Goal resources may use "resource-<res>" (digest 5); names are free-form.
 //
@@ -117,6 +120,7 @@ class MutexManager {
     int64_t vote_last_id = -1;         // newest request_id of the owner that the vote covers
     double vote_expiry = 0;            // s
     double vote_owner_request_time = 0;// owner's request time (tie priority), s
+    std::map<int, int64_t> release_seen; // robot -> newest RELEASE id seen from it
   };
   struct Mut {
     std::map<std::string, Entry> entries;
