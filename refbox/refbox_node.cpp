@@ -1,15 +1,74 @@
 #include "refbox/refbox_node.h"
 
+#include "refbox/game.h"
+
 namespace rcll::refbox {
 namespace {
-// Placeholder until the refbox component lands: takes part in every tick, does nothing.
-class IdleNode : public bus::Node {
+
+std::optional<Team> channel_team(const std::string& ch, std::string& rest) {
+  for (Team t : {Team::Cyan, Team::Magenta}) {
+    std::string p = std::string(domain::to_string(t)) + "/";
+    if (ch.compare(0, p.size(), p) == 0) {
+      rest = ch.substr(p.size());
+      return t;
+    }
+  }
+  return std::nullopt;
+}
+
+/// The refbox on the bus: decodes the inbox into Inputs, steps the Game, publishes Outputs.
+class RefboxNode : public bus::Node {
  public:
-  void step(const bus::StepContext&, const std::vector<bus::Message>&, bus::Outbox&) override {}
+  explicit RefboxNode(Config c) : game_(std::move(c)) {}
+
+  bool wants(const std::string& ch) const override {
+    if (ch == "MPS_SENSOR") return true;
+    std::string rest;
+    if (!channel_team(ch, rest)) return false;
+    return rest == "BEACON" || rest == "PREPARE_MACHINE" || rest == "RESET_MACHINE" || rest == "MACHINE_REPORT";
+  }
+
+  void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
+    Inputs in;
+    for (const auto& m : inbox) {
+      if (m.channel == "MPS_SENSOR") {
+        rcll::mps_sensor_t s;
+        if (m.decode(s)) in.sensors.push_back(s);
+        else in.garbled.emplace_back(-1, "MPS_SENSOR from node " + std::to_string(m.sender));
+        continue;
+      }
+      std::string rest;
+      auto t = channel_team(m.channel, rest);
+      if (!t) continue;
+      bool ok = true;
+      if (rest == "BEACON") ok = decode_into(m, *t, in.beacons);
+      else if (rest == "PREPARE_MACHINE") ok = decode_into(m, *t, in.prepares);
+      else if (rest == "RESET_MACHINE") ok = decode_into(m, *t, in.resets);
+      else if (rest == "MACHINE_REPORT") ok = decode_into(m, *t, in.reports);
+      if (!ok) in.garbled.emplace_back(static_cast<int>(*t), m.channel + " from node " + std::to_string(m.sender));
+    }
+    Outputs o = game_.step(in, ctx.t());
+    for (const auto& p : o.pubs) std::visit([&](const auto& msg) { out.publish(p.channel, msg); }, p.msg);
+    if (o.stop) out.request_stop();
+  }
+
+ private:
+  template <class T>
+  static bool decode_into(const bus::Message& m, Team t, std::vector<Inputs::FromTeam<T>>& v) {
+    T msg;
+    if (!m.decode(msg)) return false;
+    v.push_back({t, msg});
+    return true;
+  }
+  Game game_;
 };
+
 }  // namespace
 
-void validate_config(const domain::Scenario&) {}
-std::unique_ptr<bus::Node> make_node(const domain::Scenario&, int) { return std::make_unique<IdleNode>(); }
+void validate_config(const domain::Scenario& scenario) { (void)read_config(scenario); }
+
+std::unique_ptr<bus::Node> make_node(const domain::Scenario& scenario, int) {
+  return std::make_unique<RefboxNode>(read_config(scenario));
+}
 
 }  // namespace rcll::refbox

@@ -1,0 +1,59 @@
+#include "refbox/config.h"
+
+#include "domain/layout_rules.h"
+
+namespace rcll::refbox {
+
+bool Config::plays(domain::Team t) const {
+  if (team_cyan.empty() && team_magenta.empty()) return true;
+  return !(t == domain::Team::Cyan ? team_cyan : team_magenta).empty();
+}
+
+Config read_config(const domain::Scenario& s) {
+  Config c;
+  c.seed = s.seed;
+  c.setup_s = s.setup_s;
+  c.exploration_s = s.exploration_s;
+  c.production_s = s.production_s;
+  c.overtime_s = s.overtime_s;
+  c.team_cyan = s.cyan.name;
+  c.team_magenta = s.magenta.name;
+  c.setup = s.setup;
+  c.layout = domain::game_layout(s);
+
+  domain::YamlMap m = s.section(s.refbox, "refbox");
+  std::string rules = m.get<std::string>("rules", "code");
+  if (rules == "rulebook") c.machine.prepare_timeout_s = 30;
+  else if (rules != "code") m.fail("rules", "expected 'code' or 'rulebook', got '" + rules + "'");
+  c.machine.prepare_timeout_s = m.get<double>("prepare_timeout_s", c.machine.prepare_timeout_s);
+  c.machine.processing_timeout_s = m.get<double>("processing_timeout_s", c.machine.processing_timeout_s);
+  c.machine.broken_s = m.get<double>("broken_s", c.machine.broken_s);
+  c.machine.wait_idle_s = m.get<double>("wait_idle_s", c.machine.wait_idle_s);
+  for (auto [k, v] : {std::pair<const char*, double>{"prepare_timeout_s", c.machine.prepare_timeout_s},
+                      {"processing_timeout_s", c.machine.processing_timeout_s},
+                      {"broken_s", c.machine.broken_s},
+                      {"wait_idle_s", c.machine.wait_idle_s}})
+    if (!(v > 0)) m.fail(k, "expected a positive number of seconds");
+  c.down_times = m.get<bool>("down_times", true);
+  c.tracking = m.get<bool>("workpiece_tracking", true);
+  c.fail_safe = m.get<bool>("fail_safe", true);
+  c.auto_confirm = m.get<bool>("auto_confirm", true);
+  for (auto& e : m.maps("maintenance")) {
+    MaintenanceSpec ms;
+    std::string team = e.get<std::string>("team");
+    auto t = domain::team_from_string(team);
+    if (!t) e.fail("team", "expected cyan or magenta, got '" + team + "'");
+    ms.team = *t;
+    ms.robot = e.get<int>("robot");
+    if (ms.robot < 1 || ms.robot > 3) e.fail("robot", "expected a robot number 1..3");
+    ms.at_s = e.get<double>("at_s");
+    ms.duration_s = e.get<double>("duration_s", 60.0);
+    if (ms.at_s < 0 || ms.duration_s < 0) e.fail("at_s", "expected non-negative seconds");
+    e.finish();
+    c.maintenance.push_back(ms);
+  }
+  m.finish();
+  return c;
+}
+
+}  // namespace rcll::refbox

@@ -1,0 +1,514 @@
+#include "refbox/game.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rcll::refbox {
+using domain::MachineType;
+using domain::Phase;
+using nlohmann::json;
+
+const char* to_string(MState s) {
+  switch (s) {
+    case MState::Idle: return "IDLE";
+    case MState::Prepared: return "PREPARED";
+    case MState::Processing: return "PROCESSING";
+    case MState::Processed: return "PROCESSED";
+    case MState::ReadyAtOutput: return "READY-AT-OUTPUT";
+    case MState::WaitIdle: return "WAIT-IDLE";
+    case MState::Broken: return "BROKEN";
+    case MState::Down: return "DOWN";
+  }
+  return "?";
+}
+
+int ScoringTable::delivery_points(double late_s) const {
+  if (late_s <= 0) return delivery;
+  if (late_s < late_window_s) return static_cast<int>(std::trunc(delivery - late_slope * std::floor(late_s)));
+  return late_after_window;
+}
+
+Game::Game(Config config) : cfg_(std::move(config)) {
+  GameOrders g = game_orders(cfg_.seed, cfg_.setup, static_cast<int>(std::lround(cfg_.production_s)));
+  rings_ = g.rings;
+  st_.orders = g.orders;
+  st_.tracking = cfg_.tracking;
+  for (const auto& o : st_.orders) st_.order_active[o.id] = false;
+  init_machines();
+}
+
+int Game::points(Team t) const {
+  int sum = 0;
+  for (const auto& [k, v] : st_.phase_points)
+    if (k.first == static_cast<int>(t)) sum += std::max(0, v);
+  return sum;
+}
+
+double Game::production_time() const {
+  if (st_.phase == Phase::Production) return st_.game_time;
+  if (st_.phase == Phase::PostGame) return cfg_.production_s + (st_.overtime ? cfg_.overtime_s : 0);
+  return 0;
+}
+
+Outputs Game::step(const Inputs& in, double now_s) {
+  Outputs out;
+  out_ = &out;
+  st_.now = now_s;
+  if (!st_.started) {
+    st_.started = true;
+    st_.phase_start = now_s;
+    st_.game_time = 0;
+    out.pubs.push_back({"GAME_STATE", game_state_msg()});
+    st_.last_gs = game_state_msg();
+    st_.gs_sent = true;
+    st_.next_game_state = now_s + cfg_.periods.game_state;
+  }
+  st_.game_time = now_s - st_.phase_start;
+  advance_phase();
+
+  for (const auto& [team, what] : in.garbled) attention(team, "Undecodable message refused: " + what);
+  for (const auto& s : in.sensors) on_sensor(s);
+  for (const auto& b : in.beacons) on_beacon(b);
+  for (const auto& r : in.reports) on_report(r);
+  if (st_.phase != Phase::PostGame) {
+    for (const auto& p : in.prepares) on_prepare(p);
+    for (const auto& r : in.resets) on_reset(r);
+  }
+  update_robots();
+  if (st_.phase == Phase::Production) {
+    update_orders();
+    update_machines();
+    confirm_deliveries();
+  }
+  for (auto& [n, m] : st_.machines) update_lights(m);
+  publish_periodic();
+  if (st_.phase == Phase::PostGame && !st_.ended) end_game();
+  out.stop = st_.phase == Phase::PostGame;
+  out_ = nullptr;
+  return out;
+}
+
+namespace {
+double duration_of(const Config& c, Phase p) {
+  switch (p) {
+    case Phase::Setup: return c.setup_s;
+    case Phase::Exploration: return c.exploration_s;
+    case Phase::Production: return c.production_s;
+    default: return 0;
+  }
+}
+Phase next_phase(Phase p) {
+  switch (p) {
+    case Phase::PreGame: return Phase::Setup;
+    case Phase::Setup: return Phase::Exploration;
+    case Phase::Exploration: return Phase::Production;
+    default: return Phase::PostGame;
+  }
+}
+}  // namespace
+
+void Game::advance_phase() {
+  for (int guard = 0; guard < 8 && st_.phase != Phase::PostGame; ++guard) {
+    if (st_.phase == Phase::PreGame) {
+      enter_phase(Phase::Setup);
+      continue;
+    }
+    double d = duration_of(cfg_, st_.phase);
+    if (st_.phase == Phase::Production) {
+      if (st_.game_time < d) return;
+      if (!st_.overtime && cfg_.overtime_s > 0 && points(Team::Cyan) == points(Team::Magenta)) {
+        st_.overtime = true;
+        attention(-1, "Scores tie: overtime", 10);
+        report("game", json{{"t", st_.game_time}, {"event", "overtime"}});
+      }
+      if (st_.overtime && st_.game_time < d + cfg_.overtime_s) return;
+      enter_phase(Phase::PostGame);
+      return;
+    }
+    if (d > 0 && st_.game_time < d) return;
+    enter_phase(next_phase(st_.phase));
+  }
+}
+
+void Game::enter_phase(Phase p) {
+  // Skip phases of 0 s (the carried-over time is dropped: game time resets per phase).
+  while (p != Phase::PostGame && duration_of(cfg_, p) <= 0) p = next_phase(p);
+  st_.phase = p;
+  st_.phase_start = st_.now;
+  st_.game_time = 0;
+  report("game", json{{"t", 0.0}, {"event", "phase"}, {"phase", domain::to_string(p)}});
+  if (p == Phase::Production) {
+    st_.next_order_info = st_.now;
+    st_.next_machine_info = st_.now;
+    st_.next_ring_info = st_.now;
+    st_.machine_burst_left = cfg_.periods.machine_info_burst_count;
+  }
+}
+
+rcll::game_state_t Game::game_state_msg() const {
+  rcll::game_state_t g{};
+  g.state = st_.state;
+  g.phase = static_cast<int8_t>(st_.phase);
+  g.game_time = st_.game_time;
+  g.overtime = st_.overtime;
+  g.points_cyan = points(Team::Cyan);
+  g.points_magenta = points(Team::Magenta);
+  g.team_cyan = cfg_.team_cyan;
+  g.team_magenta = cfg_.team_magenta;
+  return g;
+}
+
+void Game::publish_periodic() {
+  const double now = st_.now;
+  rcll::game_state_t gs = game_state_msg();
+  const auto& l = st_.last_gs;
+  bool changed = gs.state != l.state || gs.phase != l.phase || gs.overtime != l.overtime ||
+                 gs.points_cyan != l.points_cyan || gs.points_magenta != l.points_magenta;
+  if (changed || now >= st_.next_game_state) {
+    out_->pubs.push_back({"GAME_STATE", gs});
+    st_.last_gs = gs;
+    st_.next_game_state = now + cfg_.periods.game_state;
+  }
+  if (st_.phase == Phase::Production) {
+    if (now >= st_.next_order_info) {
+      out_->pubs.push_back({"ORDER_INFO", order_info_msg()});
+      if (st_.order_burst_left > 0) {
+        --st_.order_burst_left;
+        st_.next_order_info = now + cfg_.periods.order_info_burst;
+      } else {
+        st_.next_order_info = now + cfg_.periods.order_info;
+      }
+    }
+    if (now >= st_.next_machine_info) {
+      for (Team t : {Team::Cyan, Team::Magenta})
+        if (cfg_.plays(t)) out_->pubs.push_back({std::string(domain::to_string(t)) + "/MACHINE_INFO", machine_info_msg(t)});
+      if (st_.machine_burst_left > 0) {
+        --st_.machine_burst_left;
+        st_.next_machine_info = now + cfg_.periods.machine_info_burst;
+      } else {
+        st_.next_machine_info = now + cfg_.periods.machine_info;
+      }
+    }
+    if (now >= st_.next_ring_info) {
+      for (Team t : {Team::Cyan, Team::Magenta})
+        if (cfg_.plays(t)) out_->pubs.push_back({std::string(domain::to_string(t)) + "/RING_INFO", ring_info_msg()});
+      st_.next_ring_info = now + cfg_.periods.ring_info;
+    }
+  }
+  if (now >= st_.next_robot_info) {
+    out_->pubs.push_back({"ROBOT_INFO", robot_info_msg()});
+    st_.next_robot_info = now + cfg_.periods.robot_info;
+  }
+}
+
+rcll::machine_info_t Game::machine_info_msg(Team t) const {
+  rcll::machine_info_t mi{};
+  mi.team = static_cast<int8_t>(t);
+  for (const auto& [n, m] : st_.machines) {
+    if (m.team != t) continue;
+    rcll::machine_t x{};
+    x.name = m.name;
+    x.type = domain::to_string(m.type);
+    x.state = st_.phase == Phase::Production ? to_string(m.state) : "";
+    x.team = static_cast<int8_t>(m.team);
+    x.zone = m.zone;
+    x.rotation = m.rotation;
+    x.loaded_with = m.type == MachineType::RS ? unused_slide(m) : (m.type == MachineType::CS ? (m.cap_buffered ? 1 : 0) : 0);
+    for (auto r : m.rings) x.ring_colors.push_back(static_cast<int8_t>(r));
+    x.nrings = static_cast<int8_t>(x.ring_colors.size());
+    x.light_red = m.lights[0];
+    x.light_yellow = m.lights[1];
+    x.light_green = m.lights[2];
+    mi.machines.push_back(x);
+  }
+  mi.nmachines = static_cast<int32_t>(mi.machines.size());
+  return mi;
+}
+
+rcll::order_info_t Game::order_info_msg() const {
+  rcll::order_info_t oi{};
+  for (const auto& o : st_.orders) {
+    if (!order_is_active(o.id)) continue;
+    rcll::order_t x{};
+    x.id = o.id;
+    x.complexity = static_cast<int8_t>(o.complexity);
+    x.base_color = static_cast<int8_t>(o.base);
+    for (auto r : o.rings) x.ring_colors.push_back(static_cast<int8_t>(r));
+    x.nrings = static_cast<int8_t>(x.ring_colors.size());
+    x.cap_color = static_cast<int8_t>(o.cap);
+    x.quantity_requested = o.quantity;
+    auto dc = st_.delivered.find({0, o.id});
+    auto dm = st_.delivered.find({1, o.id});
+    x.quantity_delivered_cyan = dc == st_.delivered.end() ? 0 : dc->second;
+    x.quantity_delivered_magenta = dm == st_.delivered.end() ? 0 : dm->second;
+    x.delivery_period_begin = o.delivery_begin;
+    x.delivery_period_end = o.delivery_end;
+    x.delivery_gate = o.gate;
+    x.competitive = o.competitive;
+    oi.orders.push_back(x);
+  }
+  oi.norders = static_cast<int32_t>(oi.orders.size());
+  return oi;
+}
+
+rcll::ring_info_t Game::ring_info_msg() const {
+  rcll::ring_info_t ri{};
+  for (const auto& [c, cost] : rings_.cost) {
+    ri.ring_colors.push_back(static_cast<int8_t>(c));
+    ri.raw_material.push_back(static_cast<int8_t>(cost));
+  }
+  ri.nrings = static_cast<int8_t>(ri.ring_colors.size());
+  return ri;
+}
+
+rcll::robot_info_t Game::robot_info_msg() const {
+  rcll::robot_info_t ri{};
+  for (const auto& [k, r] : st_.robots) {
+    rcll::robot_t x{};
+    x.name = r.name;
+    x.team = static_cast<int8_t>(r.team);
+    x.number = r.number;
+    x.last_seen = r.last_seen;
+    x.lost = r.lost;
+    x.state = r.state;
+    x.maintenance_time_remaining =
+        r.state == rcll::robot_t::MAINTENANCE ? std::max(0.0, cfg_.robot.maintenance_max_s - (st_.now - r.maint_start)) : 0;
+    x.maintenance_cycles = r.maint_cycles;
+    x.x = r.x;
+    x.y = r.y;
+    x.ori = r.ori;
+    ri.robots.push_back(x);
+  }
+  ri.nrobots = static_cast<int32_t>(ri.robots.size());
+  return ri;
+}
+
+void Game::attention(int team, const std::string& text, double show_s) {
+  rcll::attention_t a{};
+  a.team = static_cast<int8_t>(team);
+  a.message = text;
+  a.time_to_show = show_s;
+  out_->pubs.push_back({"ATTENTION", a});
+  report("attention", json{{"t", st_.game_time},
+                           {"phase", domain::to_string(st_.phase)},
+                           {"team", team < 0 ? "" : domain::to_string(static_cast<Team>(team))},
+                           {"message", text}});
+}
+
+void Game::report(const std::string& section, const json& j) {
+  if (!out_) return;
+  rcll::report_event_t r{};
+  r.section = section;
+  r.t = st_.now;
+  r.json = j.dump();
+  out_->pubs.push_back({"REPORT", r});
+}
+
+void Game::award(Team t, int pts, const std::string& kind, json extra) {
+  st_.phase_points[{static_cast<int>(t), static_cast<int>(st_.phase)}] += pts;
+  extra["t"] = st_.game_time;
+  extra["phase"] = domain::to_string(st_.phase);
+  extra["team"] = domain::to_string(t);
+  extra["points"] = pts;
+  extra["kind"] = kind;
+  report("points", extra);
+}
+
+int Game::send(const std::string& machine, int8_t command, int a1, int a2, int a3) {
+  rcll::mps_command_t c{};
+  c.machine = machine;
+  c.id = st_.next_cmd++;
+  c.command = command;
+  c.arg1 = a1;
+  c.arg2 = a2;
+  c.arg3 = a3;
+  if (out_) out_->pubs.push_back({"MPS_COMMAND", c});
+  return c.id;
+}
+
+// ---- robots ----
+
+void Game::on_beacon(const Inputs::FromTeam<rcll::beacon_t>& b) {
+  if (b.msg.team != static_cast<int8_t>(b.channel_team)) {
+    attention(static_cast<int>(b.channel_team), "Beacon of robot " + std::to_string(b.msg.number) + " on the wrong team channel ignored");
+    return;
+  }
+  auto key = std::make_pair(static_cast<int>(b.channel_team), b.msg.number);
+  auto it = st_.robots.find(key);
+  if (it == st_.robots.end()) {
+    Robot r;
+    r.team = b.channel_team;
+    r.number = b.msg.number;
+    r.name = b.msg.peer_name;
+    r.team_name = b.msg.team_name;
+    it = st_.robots.emplace(key, r).first;
+    if (b.msg.number <= 0) attention(key.first, "Robot " + b.msg.peer_name + " sends robot number 0");
+    report("robots", json{{"t", st_.game_time}, {"event", "registered"}, {"team", domain::to_string(r.team)},
+                          {"number", r.number}, {"name", r.name}});
+  }
+  Robot& r = it->second;
+  if (r.lost) attention(key.first, "Robot " + r.name + " is back", 3);
+  r.lost = false;
+  r.last_seen = st_.now;
+  r.x = b.msg.x;
+  r.y = b.msg.y;
+  r.ori = b.msg.ori;
+}
+
+void Game::update_robots() {
+  for (auto it = st_.robots.begin(); it != st_.robots.end();) {
+    Robot& r = it->second;
+    double since = st_.now - r.last_seen;
+    if (!r.lost && since > cfg_.robot.lost_after_s) {
+      r.lost = true;
+      attention(static_cast<int>(r.team), "Robot " + r.name + " lost");
+    }
+    if (since > cfg_.robot.removed_after_s) {
+      it = st_.robots.erase(it);
+      continue;
+    }
+    ++it;
+  }
+  // scheduled maintenance (production seconds)
+  double pt = st_.phase == Phase::Production ? st_.game_time : -1;
+  for (std::size_t i = 0; i < cfg_.maintenance.size(); ++i) {
+    const auto& ms = cfg_.maintenance[i];
+    auto it = st_.robots.find({static_cast<int>(ms.team), ms.robot});
+    if (it == st_.robots.end()) continue;
+    Robot& r = it->second;
+    if (!st_.maint_done.count(2 * i) && pt >= ms.at_s) {
+      st_.maint_done.insert(2 * i);
+      if (r.state == rcll::robot_t::DISQUALIFIED) continue;
+      ++r.maint_cycles;
+      if (r.maint_cycles > cfg_.robot.maintenance_max_cycles) {
+        r.state = rcll::robot_t::DISQUALIFIED;
+        attention(static_cast<int>(r.team), "Robot " + r.name + " disqualified: third maintenance");
+        continue;
+      }
+      r.state = rcll::robot_t::MAINTENANCE;
+      r.maint_start = st_.now;
+      r.maint_warned = false;
+      int cost = cfg_.scoring.maintenance[static_cast<std::size_t>(std::min(r.maint_cycles, 2) - 1)];
+      award(r.team, cost, "maintenance", json{{"robot", r.number}, {"cycle", r.maint_cycles}});
+    }
+    if (st_.maint_done.count(2 * i) && !st_.maint_done.count(2 * i + 1) && r.state == rcll::robot_t::MAINTENANCE &&
+        pt >= ms.at_s + ms.duration_s) {
+      st_.maint_done.insert(2 * i + 1);
+      r.state = rcll::robot_t::ACTIVE;
+    }
+  }
+  for (auto& [k, r] : st_.robots) {
+    if (r.state != rcll::robot_t::MAINTENANCE) continue;
+    double in = st_.now - r.maint_start;
+    if (!r.maint_warned && in > cfg_.robot.maintenance_warn_s) {
+      r.maint_warned = true;
+      attention(static_cast<int>(r.team), "Robot " + r.name + ": maintenance ends in 30 s");
+    }
+    if (in > cfg_.robot.maintenance_max_s) {
+      r.state = rcll::robot_t::DISQUALIFIED;
+      attention(static_cast<int>(r.team), "Robot " + r.name + " disqualified: maintenance too long");
+    }
+  }
+}
+
+// ---- exploration ----
+
+void Game::on_report(const Inputs::FromTeam<rcll::machine_report_t>& r) {
+  Team t = r.channel_team;
+  if (st_.phase != Phase::Exploration) return;
+  if (r.msg.team != static_cast<int8_t>(t)) {
+    attention(static_cast<int>(t), "Machine report on the wrong team channel ignored");
+    return;
+  }
+  std::size_t n = std::min({r.msg.machine.size(), r.msg.zone.size(), r.msg.rotation.size()});
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string& name = r.msg.machine[i];
+    auto it = st_.machines.find(name);
+    if (it == st_.machines.end()) {
+      attention(static_cast<int>(t), "Machine report: unknown machine '" + name + "'");
+      continue;
+    }
+    const Machine& m = it->second;
+    if (m.team != t) continue;  // reports about the other team's machines are ignored
+    int& zs = st_.expl_zone_state[name];
+    int& rs = st_.expl_rot_state[name];
+    int zone = r.msg.zone[i], rot = r.msg.rotation[i];
+    if (zone != 0 && zs == 0) {
+      bool ok = zone == m.zone;
+      zs = ok ? 1 : 2;
+      award(t, ok ? cfg_.scoring.exploration_correct : cfg_.scoring.exploration_wrong, "exploration-zone",
+            json{{"machine", name}, {"zone", zone}, {"correct", ok}});
+    }
+    if (rot >= 0 && zs == 1 && rs == 0) {
+      bool ok = rot == m.rotation;
+      rs = ok ? 1 : 2;
+      award(t, ok ? cfg_.scoring.exploration_correct : cfg_.scoring.exploration_wrong, "exploration-rotation",
+            json{{"machine", name}, {"rotation", rot}, {"correct", ok}});
+    }
+  }
+}
+
+// ---- orders ----
+
+const domain::Order* Game::find_order(int id) const {
+  for (const auto& o : st_.orders)
+    if (o.id == id) return &o;
+  return nullptr;
+}
+
+bool Game::order_is_active(int id) const {
+  auto it = st_.order_active.find(id);
+  return it != st_.order_active.end() && it->second;
+}
+
+void Game::update_orders() {
+  for (const auto& o : st_.orders) {
+    bool& a = st_.order_active[o.id];
+    if (!a && st_.game_time >= o.activate_at) {
+      a = true;
+      st_.order_burst_left = cfg_.periods.order_info_burst_count;
+      st_.next_order_info = st_.now;
+      attention(-1, "New order " + std::to_string(o.id) + ": C" + std::to_string(o.complexity), 5);
+    }
+  }
+}
+
+void Game::end_game() {
+  st_.ended = true;
+  for (auto& [n, m] : st_.machines) m.lights_sent = m.lights_sent;  // lights handled by update_lights
+  for (const auto& o : st_.orders) {
+    json dl = json::array();
+    for (const auto& d : st_.deliveries)
+      if (d.order == o.id)
+        dl.push_back(json{{"team", domain::to_string(d.team)}, {"t", d.t}, {"confirmed", d.confirmed}, {"points", d.points}});
+    json rings = json::array();
+    for (auto r : o.rings) rings.push_back(domain::to_string(r));
+    auto dc = st_.delivered.find({0, o.id});
+    auto dm = st_.delivered.find({1, o.id});
+    report("orders", json{{"id", o.id},
+                          {"complexity", "C" + std::to_string(o.complexity)},
+                          {"base", domain::to_string(o.base)},
+                          {"rings", rings},
+                          {"cap", domain::to_string(o.cap)},
+                          {"quantity", o.quantity},
+                          {"delivery_begin", o.delivery_begin},
+                          {"delivery_end", o.delivery_end},
+                          {"gate", o.gate},
+                          {"activate_at", o.activate_at},
+                          {"competitive", o.competitive},
+                          {"allow_overtime", o.allow_overtime},
+                          {"delivered_cyan", dc == st_.delivered.end() ? 0 : dc->second},
+                          {"delivered_magenta", dm == st_.delivered.end() ? 0 : dm->second},
+                          {"deliveries", dl}});
+  }
+  for (Team t : {Team::Cyan, Team::Magenta}) {
+    json ph = json::object();
+    for (Phase p : {Phase::Setup, Phase::Exploration, Phase::Production}) {
+      auto it = st_.phase_points.find({static_cast<int>(t), static_cast<int>(p)});
+      ph[domain::to_string(p)] = it == st_.phase_points.end() ? 0 : it->second;
+    }
+    report("phase_totals", json{{"team", domain::to_string(t)}, {"phases", ph}, {"total", points(t)}});
+  }
+}
+
+}  // namespace rcll::refbox
