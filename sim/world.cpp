@@ -298,10 +298,11 @@ void World::control_robot(std::size_t i, double h) {
           begin_act(i);
       } else {
         // blocked by a robot ahead on the way to the current waypoint?
-        bool blocked = false;
+        bool blocked = false, yield = false;
         double ux = d > 1e-9 ? dx / d : 0, uy = d > 1e-9 ? dy / d : 0;
-        double look = std::min(d, 0.6);
-        for (std::size_t j = 0; j < robots_.size() && !blocked && d > 1e-9; ++j) {
+        double speed = std::hypot(v.x, v.y);
+        double look = std::min(d, 0.45 + 1.5 * speed * speed / (2 * P.max_accel));
+        for (std::size_t j = 0; j < robots_.size() && d > 1e-9; ++j) {
           if (j == i) continue;
           b2Vec2 q = bodies_[j]->GetPosition();
           double ox = q.x - p.x, oy = q.y - p.y;
@@ -309,11 +310,18 @@ void World::control_robot(std::size_t i, double h) {
           if (along <= 0) continue;
           double ca = std::min(along, look);
           double ex = ox - ca * ux, ey = oy - ca * uy;
-          if (std::hypot(ex, ey) < 2 * P.radius + 0.04) blocked = true;
+          if (std::hypot(ex, ey) < 2 * P.radius + 0.04) {
+            blocked = true;
+            // a driving robot of lower priority (higher index) gives way; a standing one is a
+            // fixed obstacle to plan around
+            if (j < i || robots_[j].phase != RobotState::Phase::Drive) yield = true;
+          }
         }
         if (blocked) {
           if (r.blocked_since < 0) r.blocked_since = now_;
-          if (now_ - r.blocked_since >= cfg_.nav.replan_after_s && now_ >= r.next_replan) {
+          double waited = now_ - r.blocked_since;
+          bool replan = yield ? waited >= cfg_.nav.replan_after_s : waited >= 4 * cfg_.nav.replan_after_s;
+          if (replan && now_ >= r.next_replan) {
             r.next_replan = now_ + cfg_.nav.replan_after_s;
             plan_path(i, true);
           }

@@ -1,0 +1,152 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim_test_util.h"
+
+namespace rcll::sim {
+namespace {
+using namespace test;
+
+double min_machine_distance(const World& w, double x, double y) {
+  double d = 1e9;
+  for (const auto& [n, m] : w.machines()) {
+    Obb b{m.pose.x, m.pose.y, m.pose.ori, domain::kMachineDepth / 2, domain::kMachineWidth / 2};
+    d = std::min(d, b.distance(x, y));
+  }
+  return d;
+}
+
+// Tests that the distance to an oriented box is zero inside and Euclidean outside.
+TEST(Obb, Distance) {
+  Obb b{1, 1, M_PI / 2, 0.175, 0.35};
+  EXPECT_EQ(b.distance(1, 1), 0.0);
+  EXPECT_NEAR(b.distance(1, 1.175 + 0.5), 0.5, 1e-9);  // along local x (world y)
+  EXPECT_NEAR(b.distance(1.35 + 0.2, 1), 0.2, 1e-9);
+}
+
+// Tests that a planned path keeps the robot radius plus clearance away from every machine.
+TEST(Planner, PathAvoidsMachines) {
+  Harness h(make_scenario("", 1));
+  const auto& pl = h.world.planner();
+  // from the cyan insertion area to the C-DS input (across the field)
+  auto path = pl.plan(Vec2{4.5, 0.5}, Vec2{h.world.machine("C-DS")->side_pose[0].x, h.world.machine("C-DS")->side_pose[0].y});
+  ASSERT_TRUE(path.has_value());
+  Vec2 prev{4.5, 0.5};
+  for (const auto& q : *path) {
+    for (int k = 0; k <= 20; ++k) {
+      double t = k / 20.0;
+      double x = prev.x + t * (q.x - prev.x), y = prev.y + t * (q.y - prev.y);
+      EXPECT_GT(min_machine_distance(h.world, x, y), 0.23 + 0.02) << x << "," << y;
+    }
+    prev = q;
+  }
+  EXPECT_LT(path->size(), 20u);  // shortcut by line of sight
+}
+
+// Tests that a goal inside a machine or outside the field has no path.
+TEST(Planner, UnreachableGoal) {
+  Harness h(make_scenario("", 1));
+  const auto& pl = h.world.planner();
+  EXPECT_FALSE(pl.plan(Vec2{4.5, 0.5}, Vec2{3.5, 3.5}).has_value());   // C-BS centre
+  EXPECT_FALSE(pl.plan(Vec2{4.5, 0.5}, Vec2{7.5, 3.5}).has_value());   // outside
+  EXPECT_FALSE(pl.free(3.5, 3.5));
+  EXPECT_TRUE(pl.free(6.5, 3.5));
+}
+
+// Tests that discs (other robots) are avoided when given to the planner.
+TEST(Planner, AvoidsDiscs) {
+  Harness h(make_scenario("", 1));
+  const auto& pl = h.world.planner();
+  std::vector<Vec2> discs{{6.5, 4.5}};
+  auto path = pl.plan(Vec2{6.5, 3.2}, Vec2{6.5, 5.8}, discs, 0.58);
+  ASSERT_TRUE(path.has_value());
+  Vec2 prev{6.5, 3.2};
+  for (const auto& q : *path) {
+    for (int k = 0; k <= 20; ++k) {
+      double t = k / 20.0;
+      EXPECT_GT(std::hypot(prev.x + t * (q.x - prev.x) - 6.5, prev.y + t * (q.y - prev.y) - 4.5), 0.5);
+    }
+    prev = q;
+  }
+  // the disc on the goal makes it unreachable
+  EXPECT_FALSE(pl.plan(Vec2{6.5, 3.2}, Vec2{6.5, 4.5}, discs, 0.58).has_value());
+}
+
+// Tests that a robot driving across the field to a machine never touches a machine.
+TEST(Navigation, DriveNeverTouchesMachines) {
+  Harness h(make_scenario("", 1));
+  SkillCommand c = move_to_machine("C-CS2", 1);
+  c.team = domain::Team::Cyan;
+  c.robot = 1;
+  c.id = 1;
+  h.tick({c});
+  double dmin = 1e9;
+  for (int i = 0; i < 600 && h.world.status(0).status == skill::kRunning; ++i) {
+    h.tick();
+    domain::Pose2 p = h.world.robot_pose(0);
+    dmin = std::min(dmin, min_machine_distance(h.world, p.x, p.y));
+  }
+  EXPECT_EQ(h.world.status(0).status, skill::kSucceeded) << h.world.status(0).reason;
+  EXPECT_GT(dmin, 0.23 + 0.01);
+}
+
+// Tests that two robots swapping places head-on both arrive without overlapping.
+TEST(Navigation, HeadOnSwap) {
+  Harness h(make_scenario("", 2));
+  h.world.teleport(domain::Team::Cyan, 1, {6.5, 3.2, 0});
+  h.world.teleport(domain::Team::Cyan, 2, {6.5, 5.8, 0});
+  SkillCommand a = move_to_point(6.5, 5.8, 0), b = move_to_point(6.5, 3.2, 0);
+  a.robot = 1;
+  a.id = 1;
+  b.robot = 2;
+  b.id = 2;
+  h.tick({a, b});
+  double dmin = 1e9;
+  for (int i = 0; i < 900; ++i) {
+    if (h.world.status(0).status != skill::kRunning && h.world.status(1).status != skill::kRunning) break;
+    h.tick();
+    domain::Pose2 p = h.world.robot_pose(0), q = h.world.robot_pose(1);
+    dmin = std::min(dmin, std::hypot(p.x - q.x, p.y - q.y));
+  }
+  EXPECT_EQ(h.world.status(0).status, skill::kSucceeded) << h.world.status(0).reason;
+  EXPECT_EQ(h.world.status(1).status, skill::kSucceeded) << h.world.status(1).reason;
+  EXPECT_GT(dmin, 2 * 0.23 - 0.01);
+  EXPECT_NEAR(h.world.robot_pose(0).y, 5.8, 0.03);
+  EXPECT_NEAR(h.world.robot_pose(1).y, 3.2, 0.03);
+}
+
+// Tests that a robot blocked by a standing robot waits, replans around it and arrives.
+TEST(Navigation, ReplansAroundStandingRobot) {
+  Harness h(make_scenario("", 2));
+  h.world.teleport(domain::Team::Cyan, 1, {6.5, 3.2, M_PI / 2});
+  h.world.teleport(domain::Team::Cyan, 2, {6.5, 4.5, 0});
+  SkillStatus s = h.skill(move_to_point(6.5, 5.8, M_PI / 2), 60, 1);
+  EXPECT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_NEAR(h.world.robot_pose(1).x, 6.5, 0.05);  // the standing robot was not pushed away
+  EXPECT_NEAR(h.world.robot_pose(1).y, 4.5, 0.05);
+}
+
+// Tests that a move whose goal is occupied by another robot fails with a timeout reason.
+TEST(Navigation, BlockedGoalTimesOut) {
+  Harness h(make_scenario("  nav: {move_timeout_s: 8}\n", 2));
+  h.world.teleport(domain::Team::Cyan, 2, {6.5, 4.5, 0});
+  h.world.teleport(domain::Team::Cyan, 1, {6.5, 3.0, 0});
+  SkillStatus s = h.skill(move_to_point(6.5, 4.5, 0), 30, 1);
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_NE(s.reason.find("timed out"), std::string::npos) << s.reason;
+  EXPECT_LT(h.world.time(), 10.0);
+}
+
+// Tests that robots collide as discs: a robot pushed into a machine's box stops at its face.
+TEST(Physics, RobotsCollideWithMachines) {
+  Harness h(make_scenario("", 1));
+  // aim at a point behind C-BS (3.5, 3.5): the planner goes around, so force a straight push
+  h.world.teleport(domain::Team::Cyan, 1, {3.5, 2.6, M_PI / 2});
+  for (int i = 0; i < 30; ++i) h.tick();
+  domain::Pose2 p = h.world.robot_pose(0);
+  EXPECT_GT(min_machine_distance(h.world, p.x, p.y), 0.23 - 0.02);
+}
+
+}  // namespace
+}  // namespace rcll::sim

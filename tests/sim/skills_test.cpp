@@ -1,0 +1,210 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim_test_util.h"
+
+namespace rcll::sim {
+namespace {
+using namespace test;
+using domain::BaseColor;
+using domain::Team;
+
+// Dispenses a base at the C-BS output and waits for it.
+int dispense(Harness& h, BaseColor col = BaseColor::Red) {
+  h.tick({}, {h.mps("C-BS", mps::kDispenseBase, static_cast<int>(col), 2)});
+  h.run(5);
+  return h.world.machine("C-BS")->wp[kSlotOutput];
+}
+
+// Tests that GET_FROM_CONVEYOR drives to the side, takes the configured grasp time and moves
+// the workpiece from the machine output into the gripper.
+TEST(Skills, GetFromConveyor) {
+  Harness h(make_scenario("", 1));
+  int id = dispense(h);
+  ASSERT_EQ(id, 1001);
+  EXPECT_TRUE(h.world.machine("C-BS")->ready);
+  ASSERT_EQ(h.skill(move_to_machine("C-BS", 2)).status, skill::kSucceeded);
+  double t0 = h.world.time();
+  SkillStatus s = h.skill(machine_skill(skill::kGetFromConveyor, "C-BS", 2));
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_NEAR(h.world.time() - t0, 10.0, 0.25);  // default grasp 10 s
+  EXPECT_TRUE(s.holding);
+  EXPECT_EQ(h.world.robots()[0].holding, id);
+  const Workpiece* w = h.world.workpiece(id);
+  EXPECT_EQ(w->at, at::kGripper);
+  EXPECT_EQ(w->holder, "C-R1");
+  EXPECT_EQ(h.world.machine("C-BS")->wp[kSlotOutput], 0);
+  EXPECT_FALSE(h.world.machine("C-BS")->ready);
+  // the held workpiece follows the robot
+  domain::Pose2 p = h.world.robot_pose(0);
+  EXPECT_NEAR(std::hypot(w->x - p.x, w->y - p.y), 0.26, 0.01);
+}
+
+// Tests that a machine skill far from the machine drives there first.
+TEST(Skills, MachineSkillDrivesFirst) {
+  Harness h(make_scenario("", 1));
+  dispense(h);
+  SkillStatus s = h.skill(machine_skill(skill::kGetFromConveyor, "C-BS", 2));
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_NEAR(s.x, h.world.machine("C-BS")->side_pose[1].x, 0.03);
+}
+
+// Tests that a get from an empty conveyor fails with a reason and the gripper stays empty.
+TEST(Skills, GetFromEmptyConveyorFails) {
+  Harness h(make_scenario("", 1));
+  SkillStatus s = h.skill(machine_skill(skill::kGetFromConveyor, "C-BS", 2));
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_NE(s.reason.find("no workpiece"), std::string::npos) << s.reason;
+  EXPECT_FALSE(s.holding);
+}
+
+// Tests that GET_FROM_SHELF takes the cap carrier (a clear base with a cap) out of a slot, and
+// that the emptied slot cannot be taken twice.
+TEST(Skills, GetFromShelf) {
+  Harness h(make_scenario("", 1));
+  const MachineState* cs = h.world.machine("C-CS2");
+  int id = cs->shelf[1];
+  ASSERT_NE(id, 0);
+  EXPECT_EQ(domain::base_of_barcode(id), BaseColor::Clear);
+  EXPECT_EQ(h.world.workpiece(id)->cap, domain::CapColor::Black);  // CS2 default: black caps
+  EXPECT_EQ(h.world.workpiece(h.world.machine("C-CS1")->shelf[0])->cap, domain::CapColor::Grey);
+  SkillStatus s = h.skill(machine_skill(skill::kGetFromShelf, "C-CS2", 1, 1));
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_EQ(h.world.robots()[0].holding, id);
+  EXPECT_EQ(cs->shelf[1], 0);
+  EXPECT_EQ(h.world.workpiece(id)->at, at::kGripper);
+  // drop it and try the same slot again
+  ASSERT_EQ(h.skill(SkillCommand{Team::Cyan, 1, 0, skill::kDiscard}).status, skill::kSucceeded);
+  s = h.skill(machine_skill(skill::kGetFromShelf, "C-CS2", 1, 1));
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_NE(s.reason.find("empty"), std::string::npos) << s.reason;
+}
+
+// Tests that PUT_ON_CONVEYOR makes the held workpiece the machine's input workpiece, and that
+// an occupied input refuses a second one.
+TEST(Skills, PutOnConveyor) {
+  Harness h(make_scenario("", 1));
+  h.world.give_workpiece(Team::Cyan, 1, BaseColor::Black);
+  int id = h.world.robots()[0].holding;
+  EXPECT_EQ(domain::base_of_barcode(id), BaseColor::Black);
+  SkillStatus s = h.skill(machine_skill(skill::kPutOnConveyor, "C-RS1", 1));
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_FALSE(s.holding);
+  EXPECT_EQ(h.world.machine("C-RS1")->wp[kSlotInput], id);
+  EXPECT_EQ(h.world.workpiece(id)->at, at::kMachine);
+  EXPECT_EQ(h.world.workpiece(id)->holder, "C-RS1");
+  h.world.give_workpiece(Team::Cyan, 1, BaseColor::Red);
+  s = h.skill(machine_skill(skill::kPutOnConveyor, "C-RS1", 1));
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_NE(s.reason.find("occupied"), std::string::npos) << s.reason;
+  EXPECT_TRUE(s.holding);
+}
+
+// Tests that PUT_ON_SLIDE adds the workpiece to the RS slide and counts it.
+TEST(Skills, PutOnSlide) {
+  Harness h(make_scenario("", 1));
+  h.world.give_workpiece(Team::Cyan, 1, BaseColor::Silver);
+  int id = h.world.robots()[0].holding;
+  SkillStatus s = h.skill(machine_skill(skill::kPutOnSlide, "C-RS1", 1));
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_EQ(h.world.machine("C-RS1")->slide_count, 1);
+  EXPECT_EQ(h.world.workpiece(id)->at, at::kSlide);
+  // not an RS: refused at once
+  h.world.give_workpiece(Team::Cyan, 1, BaseColor::Silver);
+  s = h.skill(machine_skill(skill::kPutOnSlide, "C-BS", 1));
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_NE(s.reason.find("no slide"), std::string::npos);
+}
+
+// Tests that DISCARD removes the held workpiece from the game where the robot stands.
+TEST(Skills, Discard) {
+  Harness h(make_scenario("", 1));
+  h.world.give_workpiece(Team::Cyan, 1, BaseColor::Red);
+  int id = h.world.robots()[0].holding;
+  double t0 = h.world.time();
+  SkillStatus s = h.skill(SkillCommand{Team::Cyan, 1, 0, skill::kDiscard});
+  ASSERT_EQ(s.status, skill::kSucceeded);
+  EXPECT_NEAR(h.world.time() - t0, 2.0, 0.15);
+  EXPECT_FALSE(s.holding);
+  EXPECT_EQ(h.world.workpiece(id)->at, at::kDiscarded);
+  s = h.skill(SkillCommand{Team::Cyan, 1, 0, skill::kDiscard});
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_EQ(s.reason, "gripper is empty");
+}
+
+// Tests that ENTER_FIELD takes each robot out of the insertion area to a distinct free spot.
+TEST(Skills, EnterField) {
+  Harness h(make_scenario("", 3));
+  std::vector<SkillCommand> cmds;
+  for (int r = 1; r <= 3; ++r) cmds.push_back(SkillCommand{Team::Cyan, r, 100 + r, skill::kEnterField});
+  h.tick(cmds);
+  for (int i = 0; i < 300; ++i) h.tick();
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(h.world.status(i).status, skill::kSucceeded) << h.world.status(i).reason;
+    EXPECT_GT(h.world.robot_pose(i).y, 1.0 + 0.23);
+    EXPECT_TRUE(h.world.planner().free(h.world.robot_pose(i).x, h.world.robot_pose(i).y));
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GT(std::hypot(h.world.robot_pose(i).x - h.world.robot_pose(j).x,
+                           h.world.robot_pose(i).y - h.world.robot_pose(j).y),
+                0.5);
+  }
+}
+
+// Tests that a second skill while one runs is refused with a reason, and the first goes on.
+TEST(Skills, BusyRobotRefusesSecondSkill) {
+  Harness h(make_scenario("", 1));
+  h.tick({SkillCommand{Team::Cyan, 1, 1, skill::kMoveToPoint, "", 1, 0, 6.5, 3.5, 0}});
+  h.tick({SkillCommand{Team::Cyan, 1, 2, skill::kMoveToPoint, "", 1, 0, 6.5, 4.5, 0}});
+  ASSERT_EQ(h.extra.size(), 1u);
+  EXPECT_EQ(h.extra[0].id, 2);
+  EXPECT_EQ(h.extra[0].status, skill::kFailed);
+  EXPECT_NE(h.extra[0].reason.find("busy"), std::string::npos);
+  EXPECT_EQ(h.world.status(0).id, 1);
+  EXPECT_EQ(h.world.status(0).status, skill::kRunning);
+  // the same command again (a repeat) is ignored silently
+  h.tick({SkillCommand{Team::Cyan, 1, 1, skill::kMoveToPoint, "", 1, 0, 6.5, 3.5, 0}});
+  EXPECT_EQ(h.extra.size(), 1u);
+}
+
+// Tests that STOP aborts a running skill, reporting it FAILED, and the robot comes to rest.
+TEST(Skills, StopAborts) {
+  Harness h(make_scenario("", 1));
+  h.tick({SkillCommand{Team::Cyan, 1, 1, skill::kMoveToPoint, "", 1, 0, 6.5, 3.5, 0}});
+  h.run(1.5);
+  h.tick({SkillCommand{Team::Cyan, 1, 2, skill::kStop}});
+  ASSERT_EQ(h.extra.size(), 1u);
+  EXPECT_EQ(h.extra[0].id, 1);
+  EXPECT_EQ(h.extra[0].reason, "aborted by STOP");
+  EXPECT_EQ(h.world.status(0).id, 2);
+  EXPECT_EQ(h.world.status(0).status, skill::kSucceeded);
+  h.run(2);
+  Vec2 v = h.world.robot_velocity(0);
+  EXPECT_LT(std::hypot(v.x, v.y), 1e-3);
+}
+
+// Tests that bad commands fail with reasons and never crash: unknown machine, unknown skill,
+// unreachable point, shelf on a non-CS, DS output side, full gripper.
+TEST(Skills, BadCommandsFail) {
+  Harness h(make_scenario("", 1));
+  auto expect_fail = [&](SkillCommand c, const std::string& part) {
+    SkillStatus s = h.skill(c);
+    EXPECT_EQ(s.status, skill::kFailed);
+    EXPECT_NE(s.reason.find(part), std::string::npos) << s.reason;
+  };
+  expect_fail(move_to_machine("C-XX", 1), "unknown machine");
+  expect_fail(SkillCommand{Team::Cyan, 1, 0, 42}, "unknown skill");
+  expect_fail(move_to_point(3.5, 3.5, 0), "unreachable");
+  expect_fail(move_to_point(9, 3, 0), "unreachable");
+  expect_fail(machine_skill(skill::kGetFromShelf, "C-BS", 1, 0), "no shelf");
+  expect_fail(machine_skill(skill::kGetFromShelf, "C-CS1", 1, 5), "bad shelf slot");
+  expect_fail(move_to_machine("C-DS", 2), "no output side");
+  expect_fail(move_to_machine("C-BS", 7), "bad side");
+  expect_fail(machine_skill(skill::kPutOnConveyor, "C-BS", 1), "gripper is empty");
+  h.world.give_workpiece(Team::Cyan, 1, BaseColor::Red);
+  expect_fail(machine_skill(skill::kGetFromConveyor, "C-BS", 2), "already holds");
+  expect_fail(machine_skill(skill::kPutOnConveyor, "C-BS", 2), "input conveyor");
+}
+
+}  // namespace
+}  // namespace rcll::sim
