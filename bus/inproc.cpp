@@ -21,7 +21,7 @@ MasterResult run_inproc(const MasterOptions& mopts, const std::vector<InprocNode
                         const std::function<void(Master&)>& configure) {
   lcm::LCM lcm("memq://");
   if (!lcm.good()) throw BusError(kExitBusError, "cannot create the memq:// LCM instance");
-  Master master(lcm, mopts);
+  Master master(lcm, lcm, mopts);
   std::map<int, Live> live;
   std::map<int, const InprocNode*> spec;
   std::vector<int> to_kill, to_start;
@@ -34,7 +34,7 @@ MasterResult run_inproc(const MasterOptions& mopts, const std::vector<InprocNode
     po.faults = faults;
     Live l;
     l.node = n.make();
-    l.part = std::make_unique<Participant>(lcm, *l.node, po);
+    l.part = std::make_unique<Participant>(lcm, lcm, *l.node, po);
     l.part->send_join();
     live[n.node_id] = std::move(l);
   };

@@ -16,9 +16,9 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
-Master::Master(lcm::LCM& lcm, MasterOptions opts) : lcm_(lcm), opts_(std::move(opts)) {
-  sub_join_ = lcm_.subscribe(kChanJoin, &Master::on_join, this);
-  sub_pkt_ = lcm_.subscribe(kChanPacket, &Master::on_packet, this);
+Master::Master(lcm::LCM& rx, lcm::LCM& tx, MasterOptions opts) : rx_(rx), tx_(tx), opts_(std::move(opts)) {
+  sub_join_ = rx_.subscribe(kChanJoin, &Master::on_join, this);
+  sub_pkt_ = rx_.subscribe(kChanPacket, &Master::on_packet, this);
   sub_join_->setQueueCapacity(1000);
   sub_pkt_->setQueueCapacity(10000);
   if (!opts_.log_path.empty()) {
@@ -29,8 +29,8 @@ Master::Master(lcm::LCM& lcm, MasterOptions opts) : lcm_(lcm), opts_(std::move(o
 }
 
 Master::~Master() {
-  if (sub_join_) lcm_.unsubscribe(sub_join_);
-  if (sub_pkt_) lcm_.unsubscribe(sub_pkt_);
+  if (sub_join_) rx_.unsubscribe(sub_join_);
+  if (sub_pkt_) rx_.unsubscribe(sub_pkt_);
 }
 
 void Master::on_join(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -69,19 +69,39 @@ bool Master::node_done(int node) const {
 }
 
 void Master::publish_tick(bool stop) {
-  rcll::bus_tick_t t;
-  t.tick = tick_;
-  t.time_us = tick_ * opts_.tick_us;
-  t.nnodes = static_cast<int16_t>(opts_.nodes.size());
+  rcll::bus_tick_t head;
+  head.tick = tick_;
+  head.time_us = tick_ * opts_.tick_us;
+  head.nnodes = static_cast<int16_t>(opts_.nodes.size());
   for (int n : opts_.nodes) {
-    t.node_ids.push_back(static_cast<int16_t>(n));
-    t.alive.push_back(alive_.count(n) > 0);
+    head.node_ids.push_back(static_cast<int16_t>(n));
+    head.alive.push_back(alive_.count(n) > 0);
     auto it = last_counts_.find(n);
-    t.packets.push_back(it == last_counts_.end() ? 0 : it->second);
+    head.packets.push_back(it == last_counts_.end() ? 0 : it->second);
   }
-  t.stop = stop;
-  if (opts_.realtime && !stop) std::this_thread::sleep_until(start_wall_ + std::chrono::microseconds(t.time_us));
-  if (lcm_.publish(kChanTick, &t) != 0) throw BusError(kExitBusError, "bus master: LCM publish failed");
+  head.stop = stop;
+  // Cut the relayed packets into parts that stay below the datagram limit.
+  std::vector<rcll::bus_tick_t> parts(1, head);
+  std::size_t bytes = 0;
+  if (!stop) {
+    for (auto& p : relay_) {
+      std::size_t sz = static_cast<std::size_t>(p.getEncodedSize());
+      if (bytes + sz > kMaxPacketBytes && !parts.back().pkts.empty()) {
+        parts.push_back(head);
+        bytes = 0;
+      }
+      parts.back().pkts.push_back(std::move(p));
+      bytes += sz;
+    }
+  }
+  relay_.clear();
+  if (opts_.realtime && !stop) std::this_thread::sleep_until(start_wall_ + std::chrono::microseconds(head.time_us));
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    parts[i].part = static_cast<int16_t>(i);
+    parts[i].nparts = static_cast<int16_t>(parts.size());
+    parts[i].npkts = static_cast<int32_t>(parts[i].pkts.size());
+    if (tx_.publish(kChanTick, &parts[i]) != 0) throw BusError(kExitBusError, "bus master: LCM publish failed");
+  }
   tick_started_ = Clock::now();
 }
 
@@ -121,12 +141,14 @@ void Master::finish_tick() {
   const int64_t k = tick_;
   write_log(k, k * opts_.tick_us);
   last_counts_.clear();
-  for (const auto& [sender, pkts] : packets_) {
+  relay_.clear();
+  for (auto& [sender, pkts] : packets_) {
     last_counts_[sender] = static_cast<int32_t>(pkts.size());
     if (!pkts.empty() && pkts.rbegin()->second.request_stop && !stop_requested_) {
       stop_requested_ = true;
       stop_requester_ = domain::node_name(sender);
     }
+    for (auto& [index, p] : pkts) relay_.push_back(std::move(p));
   }
   packets_.clear();
   if (on_progress) on_progress(k, k * opts_.tick_us);
@@ -140,6 +162,7 @@ void Master::finish_tick() {
       alive_.erase(o.node);
       last_counts_.erase(o.node);
       killed.push_back(o.node);
+      // What it sent in its last tick still reaches the others.
     }
     // Start the process early so it has joined when its tick comes.
     if (o.restart_tick > 0 && next >= std::max(o.kill_tick + 1, o.restart_tick - opts_.restart_lead_ticks) &&
@@ -152,7 +175,7 @@ void Master::finish_tick() {
     if (o.restart_tick > 0 && next == o.restart_tick - 1 && !joined_.count(o.node) && !admit_at_.count(o.node)) {
       auto wait_start = Clock::now();
       while (!joined_.count(o.node) && !admit_at_.count(o.node)) {
-        lcm_.handleTimeout(20);
+        rx_.handleTimeout(20);
         if (seconds_since(wait_start) > opts_.join_timeout_s)
           return stop_game(kExitComponentDied, domain::node_name(o.node) + " did not rejoin after its restart");
       }
@@ -237,7 +260,7 @@ bool Master::pump() {
 
 MasterResult Master::run() {
   while (!finished_) {
-    int r = lcm_.handleTimeout(10);
+    int r = rx_.handleTimeout(10);
     if (r < 0) throw BusError(kExitBusError, "bus master: LCM receive failed");
     while (pump()) {
     }

@@ -52,7 +52,9 @@ struct MasterResult {
 
 class Master {
  public:
-  Master(lcm::LCM& lcm, MasterOptions opts);
+  /// `rx` receives joins and packets from the nodes, `tx` carries the ticks to them (two udpm
+  /// groups in a game; the same memq instance in-process).
+  Master(lcm::LCM& rx, lcm::LCM& tx, MasterOptions opts);
   ~Master();
 
   /// Hooks for the supervisor (process mode) or the in-process runner.
@@ -81,7 +83,8 @@ class Master {
   void stop_game(int exit_code, const std::string& reason);
   void write_log(int64_t tick, int64_t time_us);
 
-  lcm::LCM& lcm_;
+  lcm::LCM& rx_;
+  lcm::LCM& tx_;
   MasterOptions opts_;
   lcm::Subscription* sub_join_ = nullptr;
   lcm::Subscription* sub_pkt_ = nullptr;
@@ -95,6 +98,7 @@ class Master {
   int64_t tick_ = -1;               // current tick (published, waiting for done)
   std::map<int, std::map<int, rcll::bus_packet_t>> packets_;  // current tick: sender -> index -> packet
   std::map<int, int32_t> last_counts_;  // packets per node of the previous tick
+  std::vector<rcll::bus_packet_t> relay_;  // the previous tick's packets, relayed with the next tick
   bool stop_requested_ = false;
   std::string stop_requester_;
   bool finished_ = false;

@@ -13,8 +13,6 @@
 
 namespace rcll::bus {
 
-const char* kDefaultBusUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304";
-
 int run_node_main(int argc, char** argv, const NodeProgram& program) {
   CLI::App app{program.description, program.name};
   std::string scenario_file, url = kDefaultBusUrl, team;
@@ -66,8 +64,9 @@ int run_node_main(int argc, char** argv, const NodeProgram& program) {
     return kExitBadInput;
   }
   try {
-    lcm::LCM lcm(url);
-    if (!lcm.good()) {
+    lcm::LCM rx(url);
+    lcm::LCM tx(master_url(url));
+    if (!rx.good() || !tx.good()) {
       std::cerr << program.name << ": cannot open the bus at " << url << "\n";
       return kExitBusError;
     }
@@ -78,7 +77,7 @@ int run_node_main(int argc, char** argv, const NodeProgram& program) {
     po.faults = parse_faults(scenario);
     po.loss_timeout_s = loss_timeout;
     po.master_timeout_s = master_timeout;
-    Participant p(lcm, *n, po);
+    Participant p(rx, tx, *n, po);
     int rc = p.run();
     std::cerr << po.name << ": finished after tick " << p.last_stepped_tick() << " (exit " << rc << ")\n";
     return rc;

@@ -22,17 +22,25 @@ int index_of(const rcll::bus_tick_t& t, int node) {
 }
 }  // namespace
 
-Participant::Participant(lcm::LCM& lcm, Node& node, ParticipantOptions opts)
-    : lcm_(lcm), node_(node), opts_(std::move(opts)) {
-  sub_tick_ = lcm_.subscribe(kChanTick, &Participant::on_tick, this);
-  sub_pkt_ = lcm_.subscribe(kChanPacket, &Participant::on_packet, this);
-  sub_tick_->setQueueCapacity(1000);
-  sub_pkt_->setQueueCapacity(10000);
+const char* const kDefaultBusUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304";
+
+std::string master_url(const std::string& url) {
+  if (url.rfind("udpm://", 0) != 0) return url;
+  std::size_t colon = url.find(':', 7);
+  if (colon == std::string::npos) return url;
+  std::size_t end = url.find_first_not_of("0123456789", colon + 1);
+  int port = std::stoi(url.substr(colon + 1, end - colon - 1));
+  return url.substr(0, colon + 1) + std::to_string(port + 1) + (end == std::string::npos ? "" : url.substr(end));
+}
+
+Participant::Participant(lcm::LCM& rx, lcm::LCM& tx, Node& node, ParticipantOptions opts)
+    : rx_(rx), tx_(tx), node_(node), opts_(std::move(opts)) {
+  sub_tick_ = rx_.subscribe(kChanTick, &Participant::on_tick, this);
+  sub_tick_->setQueueCapacity(10000);
 }
 
 Participant::~Participant() {
-  if (sub_tick_) lcm_.unsubscribe(sub_tick_);
-  if (sub_pkt_) lcm_.unsubscribe(sub_pkt_);
+  if (sub_tick_) rx_.unsubscribe(sub_tick_);
 }
 
 void Participant::send_join() {
@@ -40,62 +48,46 @@ void Participant::send_join() {
   j.node = static_cast<int16_t>(opts_.node_id);
   j.name = opts_.name;
   j.pid = static_cast<int32_t>(::getpid());
-  lcm_.publish(kChanJoin, &j);
+  tx_.publish(kChanJoin, &j);
 }
 
 void Participant::on_tick(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   rcll::bus_tick_t t;
   if (t.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) return;
   if (t.tick <= stepped_tick_) return;
-  ticks_[t.tick] = std::move(t);
+  int64_t k = t.tick;
+  int part = t.part;
+  ticks_[k][part] = std::move(t);
 }
 
-void Participant::on_packet(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-  rcll::bus_packet_t p;
-  if (p.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) return;
-  if (p.sender == opts_.node_id) return;
-  if (p.tick + 1 <= stepped_tick_) return;  // consumed already
-  int64_t tick = p.tick;
-  int sender = p.sender, index = p.index;
-  packets_[tick][sender][index] = std::move(p);
-}
-
-bool Participant::inputs_complete(const rcll::bus_tick_t& t) const {
-  if (t.tick == 0) return true;
-  auto it = packets_.find(t.tick - 1);
-  for (int i = 0; i < t.nnodes; ++i) {
-    int s = t.node_ids[static_cast<std::size_t>(i)];
-    int n = t.packets[static_cast<std::size_t>(i)];
-    if (s == opts_.node_id || n == 0) continue;
-    if (it == packets_.end()) return false;
-    auto ps = it->second.find(s);
-    if (ps == it->second.end() || static_cast<int>(ps->second.size()) < n) return false;
-    for (int k = 0; k < n; ++k)
-      if (!ps->second.count(k)) return false;
-  }
+bool Participant::inputs_complete(int64_t tick) const {
+  auto it = ticks_.find(tick);
+  if (it == ticks_.end() || it->second.empty()) return false;
+  int n = it->second.begin()->second.nparts;
+  if (static_cast<int>(it->second.size()) != n) return false;
+  for (int i = 0; i < n; ++i)
+    if (!it->second.count(i)) return false;
   return true;
 }
 
 std::string Participant::waiting_for() const {
   if (ticks_.empty()) return "waiting for tick " + std::to_string(stepped_tick_ + 1) + " from the master";
-  const auto& t = ticks_.begin()->second;
+  const auto& [k, parts] = *ticks_.begin();
+  int n = parts.begin()->second.nparts;
   std::ostringstream os;
-  os << "tick " << t.tick << ": missing packets of tick " << t.tick - 1 << " from";
-  auto it = packets_.find(t.tick - 1);
-  for (int i = 0; i < t.nnodes; ++i) {
-    int s = t.node_ids[static_cast<std::size_t>(i)];
-    int n = t.packets[static_cast<std::size_t>(i)];
-    if (s == opts_.node_id || n == 0) continue;
-    int have = 0;
-    if (it != packets_.end() && it->second.count(s)) have = static_cast<int>(it->second.at(s).size());
-    if (have < n) os << " " << domain::node_name(s) << " (expected " << n << ", got " << have << ")";
-  }
+  os << "tick " << k << ": got " << parts.size() << " of " << n << " parts from the master (missing";
+  for (int i = 0; i < n; ++i)
+    if (!parts.count(i)) os << " " << i;
+  os << ")";
   return os.str();
 }
 
 bool Participant::try_step() {
   if (finished_ || ticks_.empty()) return false;
-  const rcll::bus_tick_t& t = ticks_.begin()->second;
+  const int64_t k = ticks_.begin()->first;
+  if (!inputs_complete(k)) return false;
+  auto& parts = ticks_.begin()->second;
+  const rcll::bus_tick_t& t = parts.begin()->second;
   int idx = index_of(t, opts_.node_id);
   bool alive = idx >= 0 && t.alive[static_cast<std::size_t>(idx)];
   if (t.stop) {
@@ -109,44 +101,39 @@ bool Participant::try_step() {
       finished_ = true;
       return true;
     }
-    seen_tick_ = t.tick;
-    stepped_tick_ = t.tick;
-    packets_.erase(packets_.begin(), packets_.lower_bound(t.tick));
+    seen_tick_ = k;
+    stepped_tick_ = k;
     ticks_.erase(ticks_.begin());
     return true;
   }
   if (!admitted_) {
-    if (t.tick > 0 && seen_tick_ != t.tick - 1)
-      throw BusError(kExitBusError, opts_.name + ": admitted at tick " + std::to_string(t.tick) +
-                                        " without having heard tick " + std::to_string(t.tick - 1));
+    if (k > 0 && seen_tick_ != k - 1)
+      throw BusError(kExitBusError, opts_.name + ": admitted at tick " + std::to_string(k) +
+                                        " without having heard tick " + std::to_string(k - 1));
     admitted_ = true;
   }
-  if (!inputs_complete(t)) return false;
-  do_step(t);
+  do_step(parts);
   return true;
 }
 
-void Participant::do_step(const rcll::bus_tick_t& t) {
-  const int64_t k = t.tick;
+void Participant::do_step(std::map<int, rcll::bus_tick_t>& parts) {
+  const rcll::bus_tick_t& head = parts.begin()->second;
+  const int64_t k = head.tick;
+  const int64_t time_us = head.time_us;
   std::vector<Message> inbox;
-  auto pit = packets_.find(k - 1);
-  if (k > 0 && pit != packets_.end()) {
-    const double sent_s = static_cast<double>(t.time_us - opts_.tick_us) * 1e-6;
-    for (int i = 0; i < t.nnodes; ++i) {
-      int s = t.node_ids[static_cast<std::size_t>(i)];
-      int n = t.packets[static_cast<std::size_t>(i)];
-      if (s == opts_.node_id || n == 0) continue;
-      auto& ps = pit->second[s];
-      for (int pi = 0; pi < n; ++pi) {
-        for (auto& m : ps[pi].msgs) {
-          int fate = opts_.faults.fate(s, opts_.node_id, k - 1, m.seq, sent_s);
-          if (fate < 0) continue;
-          Message msg{static_cast<int16_t>(s), m.seq, k - 1, std::move(m.channel), std::move(m.data)};
-          if (fate > 0)
-            delayed_[k + fate].push_back(std::move(msg));
-          else if (node_.wants(msg.channel))
-            inbox.push_back(std::move(msg));
-        }
+  const double sent_s = static_cast<double>(time_us - opts_.tick_us) * 1e-6;
+  for (auto& [pi, part] : parts) {
+    for (auto& p : part.pkts) {
+      int s = p.sender;
+      if (s == opts_.node_id) continue;
+      for (auto& m : p.msgs) {
+        int fate = opts_.faults.fate(s, opts_.node_id, k - 1, m.seq, sent_s);
+        if (fate < 0) continue;
+        Message msg{static_cast<int16_t>(s), m.seq, k - 1, std::move(m.channel), std::move(m.data)};
+        if (fate > 0)
+          delayed_[k + fate].push_back(std::move(msg));
+        else if (node_.wants(msg.channel))
+          inbox.push_back(std::move(msg));
       }
     }
   }
@@ -161,14 +148,13 @@ void Participant::do_step(const rcll::bus_tick_t& t) {
   }
   StepContext ctx;
   ctx.tick = k;
-  ctx.time_us = t.time_us;
+  ctx.time_us = time_us;
   ctx.tick_us = opts_.tick_us;
   outbox_.clear();
   node_.step(ctx, inbox, outbox_);
   last_ctx_ = ctx;
   publish_outputs(k);
   stepped_tick_ = k;
-  packets_.erase(packets_.begin(), packets_.upper_bound(k - 1));
   ticks_.erase(ticks_.begin());
 }
 
@@ -201,7 +187,7 @@ void Participant::publish_outputs(int64_t tick) {
     p.npackets = p.last ? static_cast<int32_t>(pkts.size()) : 0;
     p.request_stop = p.last && outbox_.stop_requested();
     p.nmsgs = static_cast<int32_t>(p.msgs.size());
-    if (lcm_.publish(kChanPacket, &p) != 0)
+    if (tx_.publish(kChanPacket, &p) != 0)
       throw BusError(kExitBusError, opts_.name + ": LCM publish failed at tick " + std::to_string(tick));
   }
 }
@@ -211,7 +197,7 @@ int Participant::run() {
   auto last_join = Clock::now();
   auto last_progress = Clock::now();
   while (!finished_) {
-    int r = lcm_.handleTimeout(50);
+    int r = rx_.handleTimeout(50);
     if (r < 0) throw BusError(kExitBusError, opts_.name + ": LCM receive failed");
     bool progressed = false;
     while (try_step()) progressed = true;

@@ -26,6 +26,11 @@ constexpr const char* kChanJoin = "RCLL_JOIN";
 /// Packets are cut well below LCM's 64 KB fragmentation limit (platform.md).
 constexpr std::size_t kMaxPacketBytes = 48 * 1024;
 
+/// The default bus URL of a game (inside the private namespace) and the URL of the group the
+/// nodes send to the master on (the same host, port + 1; memq:// stays memq://).
+extern const char* const kDefaultBusUrl;
+std::string master_url(const std::string& bus_url);
+
 class BusError : public std::runtime_error {
  public:
   BusError(int code, const std::string& what) : std::runtime_error(what), code_(code) {}
@@ -45,7 +50,9 @@ struct ParticipantOptions {
 
 class Participant {
  public:
-  Participant(lcm::LCM& lcm, Node& node, ParticipantOptions opts);
+  /// `rx` receives the master's ticks, `tx` carries joins and packets to the master
+  /// (two udpm groups in a game; the same memq instance in-process).
+  Participant(lcm::LCM& rx, lcm::LCM& tx, Node& node, ParticipantOptions opts);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -65,20 +72,17 @@ class Participant {
 
  private:
   void on_tick(const lcm::ReceiveBuffer* rbuf, const std::string& chan);
-  void on_packet(const lcm::ReceiveBuffer* rbuf, const std::string& chan);
-  bool inputs_complete(const rcll::bus_tick_t& t) const;
-  void do_step(const rcll::bus_tick_t& t);
+  bool inputs_complete(int64_t tick) const;
+  void do_step(std::map<int, rcll::bus_tick_t>& parts);
   void publish_outputs(int64_t tick);
 
-  lcm::LCM& lcm_;
+  lcm::LCM& rx_;
+  lcm::LCM& tx_;
   Node& node_;
   ParticipantOptions opts_;
   lcm::Subscription* sub_tick_ = nullptr;
-  lcm::Subscription* sub_pkt_ = nullptr;
 
-  std::map<int64_t, rcll::bus_tick_t> ticks_;  // received, not yet processed
-  // packets[tick][sender][index]
-  std::map<int64_t, std::map<int, std::map<int, rcll::bus_packet_t>>> packets_;
+  std::map<int64_t, std::map<int, rcll::bus_tick_t>> ticks_;  // tick -> part -> received part
   std::map<int64_t, std::vector<Message>> delayed_;  // delivery tick -> messages
   int64_t stepped_tick_ = -1;   // last tick processed (stepped or skipped)
   int64_t seen_tick_ = -1;

@@ -183,7 +183,7 @@ TEST(Bus, SilentNodeTimesOut) {
   auto o = opts({1, 2}, 100);
   o.dead_timeout_s = 0.2;
   o.critical = {1};
-  Master m(lcm, o);
+  Master m(lcm, lcm, o);
   rcll::bus_join_t j1, j2;
   j1.node = 1; j1.name = "quiet"; j1.pid = 0;
   j2.node = 2; j2.name = "quiet2"; j2.pid = 0;
@@ -200,13 +200,13 @@ TEST(Bus, MissingJoinIsReported) {
   lcm::LCM lcm("memq://");
   auto o = opts({0, 6}, 100);
   o.join_timeout_s = 0.2;
-  Master m(lcm, o);
+  Master m(lcm, lcm, o);
   MasterResult r = m.run();
   EXPECT_EQ(r.exit_code, kExitComponentDied);
   EXPECT_NE(r.stop_reason.find("agent-magenta-2"), std::string::npos);
 }
 
-// Tests that a participant reports a lost packet with a clear error instead of going on.
+// Tests that a participant reports a lost part of a tick with a clear error instead of going on.
 TEST(Bus, LostPacketIsDetected) {
   lcm::LCM lcm("memq://");
   PingNode node(2, nullptr, nullptr);
@@ -214,30 +214,39 @@ TEST(Bus, LostPacketIsDetected) {
   po.node_id = 2;
   po.name = "agent-cyan-1";
   po.loss_timeout_s = 0.2;
-  Participant p(lcm, node, po);
-  auto tick = [&](int64_t k, int32_t count_of_0) {
+  Participant p(lcm, lcm, node, po);
+  auto tick = [&](int64_t k, int16_t part, int16_t nparts) {
     rcll::bus_tick_t t;
     t.tick = k;
     t.time_us = k * 100000;
+    t.part = part;
+    t.nparts = nparts;
     t.nnodes = 2;
     t.node_ids = {0, 2};
     t.alive = {true, true};
-    t.packets = {count_of_0, k > 0 ? 1 : 0};
+    t.packets = {0, 0};
     t.stop = false;
+    t.npkts = 0;
     lcm.publish(kChanTick, &t);
   };
-  tick(0, 0);
+  tick(0, 0, 1);
   while (lcm.handleTimeout(0) > 0) {}
   EXPECT_TRUE(p.try_step());
-  tick(1, 2);  // node 0 claims two packets in tick 0, none arrives
+  tick(1, 0, 2);  // the master says tick 1 has two parts; the second never arrives
   try {
     p.run();
     FAIL() << "expected a BusError";
   } catch (const BusError& e) {
     EXPECT_EQ(e.code(), kExitBusError);
-    EXPECT_NE(std::string(e.what()).find("lost message"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("sim (expected 2, got 0)"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("lost message"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("got 1 of 2 parts"), std::string::npos) << e.what();
   }
+}
+
+// Tests that the master's URL is the bus URL with the next port (memq stays memq).
+TEST(Bus, MasterUrl) {
+  EXPECT_EQ(master_url("udpm://239.255.76.67:7667?ttl=0"), "udpm://239.255.76.67:7668?ttl=0");
+  EXPECT_EQ(master_url("memq://"), "memq://");
 }
 
 // Tests that outputs larger than one packet are split and reassembled in order.

@@ -1,0 +1,493 @@
+#include "bench/game.h"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "agent/agent_node.h"
+#include "bench/report.h"
+#include "bus/exit_codes.h"
+#include "bus/faults.h"
+#include "bus/inproc.h"
+#include "bus/master.h"
+#include "bus/participant.h"
+#include "domain/error.h"
+#include "domain/layout_rules.h"
+#include "refbox/refbox_node.h"
+#include "sim/sim_node.h"
+
+namespace rcll::bench {
+namespace fs = std::filesystem;
+
+namespace {
+std::atomic<int> g_signal{0};
+void on_signal(int sig) { g_signal = sig; }
+
+struct Interrupted {
+  int sig;
+};
+
+const char* const kUdpmUrl = bus::kDefaultBusUrl;
+
+std::vector<int> game_nodes(const domain::Scenario& s) {
+  std::vector<int> nodes = {domain::kNodeSim, domain::kNodeRefbox};
+  for (int r = 1; r <= s.cyan.robots; ++r) nodes.push_back(domain::agent_node_id(domain::Team::Cyan, r));
+  for (int r = 1; r <= s.magenta.robots; ++r) nodes.push_back(domain::agent_node_id(domain::Team::Magenta, r));
+  return nodes;
+}
+
+bus::MasterOptions master_options(const domain::Scenario& s, const std::string& log_path, bool realtime) {
+  bus::MasterOptions o;
+  o.nodes = game_nodes(s);
+  o.critical = {domain::kNodeSim, domain::kNodeRefbox};
+  o.tick_us = s.tick_ms * 1000;
+  // The refbox ends the game; this is only a safety net (every phase plus overtime plus 10 s).
+  o.max_ticks = static_cast<int64_t>(std::ceil((s.max_game_seconds() + 10.0) * 1000.0 / s.tick_ms));
+  o.dead_timeout_s = s.dead_timeout_s;
+  o.realtime = realtime;
+  o.log_path = log_path;
+  for (const auto& r : s.restarts) {
+    bus::ScheduledOutage out;
+    out.node = domain::node_id_from_name(r.node);
+    out.kill_tick = std::llround(r.kill_at_s * 1000.0 / s.tick_ms);
+    out.restart_tick = r.restart_after_s < 0 ? -1 : out.kill_tick + std::max<int64_t>(2, std::llround(r.restart_after_s * 1000.0 / s.tick_ms));
+    o.outages.push_back(out);
+  }
+  return o;
+}
+
+std::unique_ptr<bus::Node> make_component(const domain::Scenario& s, int id) {
+  if (id == domain::kNodeSim) return sim::make_node(s, id);
+  if (id == domain::kNodeRefbox) return refbox::make_node(s, id);
+  return agent::make_node(s, id);
+}
+
+std::string program_of(int id) {
+  if (id == domain::kNodeSim) return "rcll-sim";
+  if (id == domain::kNodeRefbox) return "rcll-refbox";
+  return "rcll-agent";
+}
+
+std::string signal_name(int sig) {
+  const char* d = strsignal(sig);
+  return std::string(sigabbrev_np(sig) ? std::string("SIG") + sigabbrev_np(sig) : "signal " + std::to_string(sig)) +
+         (d ? std::string(" (") + d + ")" : "");
+}
+
+std::string describe_status(int status) {
+  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "killed by " + signal_name(WTERMSIG(status));
+  return "status " + std::to_string(status);
+}
+
+void progress_line(bool quiet, int64_t tick, int64_t time_us, double total_s, std::chrono::steady_clock::time_point t0) {
+  if (quiet) return;
+  static int64_t last_reported = -1;
+  int64_t every_s = 60;
+  int64_t sec = time_us / 1000000;
+  if (tick == 0) last_reported = -1;
+  if (sec / every_s == last_reported) return;
+  last_reported = sec / every_s;
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "  game time %5lld / %.0f s   tick %7lld   wall %6.2f s\n", static_cast<long long>(sec),
+               total_s, static_cast<long long>(tick), wall);
+}
+
+// ---------------------------------------------------------------------------------------
+// Private network namespace (platform.md): only loopback, multicast routed on lo.
+
+bool run_ip(const std::vector<std::string>& args, std::string& err) {
+  pid_t pid = fork();
+  if (pid < 0) {
+    err = "fork failed";
+    return false;
+  }
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::string prog = "ip";
+    argv.push_back(prog.data());
+    std::vector<std::string> a = args;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    int devnull = open("/dev/null", O_WRONLY);
+    if (devnull >= 0) dup2(devnull, 1);
+    execvp("ip", argv.data());
+    _exit(127);
+  }
+  int st = 0;
+  waitpid(pid, &st, 0);
+  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+    err = "'ip";
+    for (const auto& s : args) err += " " + s;
+    err += "' failed (" + describe_status(st) + "; is iproute2 installed?)";
+    return false;
+  }
+  return true;
+}
+
+bool write_file(const std::string& p, const std::string& text) {
+  int fd = open(p.c_str(), O_WRONLY);
+  if (fd < 0) return false;
+  bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  close(fd);
+  return ok;
+}
+
+void enter_private_netns() {
+  uid_t uid = geteuid();
+  gid_t gid = getegid();
+  if (uid == 0) {
+    if (unshare(CLONE_NEWNET) != 0)
+      throw bus::BusError(kExitNamespace, std::string("unshare(CLONE_NEWNET) failed: ") + std::strerror(errno));
+  } else {
+    if (unshare(CLONE_NEWUSER | CLONE_NEWNET) != 0)
+      throw bus::BusError(kExitNamespace, std::string("unshare(CLONE_NEWUSER|CLONE_NEWNET) failed: ") +
+                                              std::strerror(errno) + " (are unprivileged user namespaces enabled?)");
+    write_file("/proc/self/setgroups", "deny");
+    write_file("/proc/self/uid_map", "0 " + std::to_string(uid) + " 1");
+    write_file("/proc/self/gid_map", "0 " + std::to_string(gid) + " 1");
+  }
+  std::string err;
+  if (!run_ip({"link", "set", "lo", "up"}, err) || !run_ip({"route", "add", "224.0.0.0/4", "dev", "lo"}, err))
+    throw bus::BusError(kExitNamespace, "network namespace setup: " + err);
+  setenv("RCLL_BENCH_NETNS", "1", 1);
+}
+
+// ---------------------------------------------------------------------------------------
+// Child processes.
+
+struct Child {
+  int node = 0;
+  pid_t pid = -1;
+  bool running = false;
+  bool expected_exit = false;  // killed on purpose (scheduled outage)
+  int status = 0;
+  long max_rss_kb = 0;
+  int starts = 0;
+  std::string reason;          // how it ended
+};
+
+class Supervisor {
+ public:
+  Supervisor(std::string bin_dir, std::string out_dir, std::string scenario_file)
+      : bin_dir_(std::move(bin_dir)), out_dir_(std::move(out_dir)), scenario_(std::move(scenario_file)) {}
+  ~Supervisor() { kill_all(); }
+
+  void start(int node) {
+    Child& c = children_[node];
+    c.node = node;
+    std::string prog = (fs::path(bin_dir_) / program_of(node)).string();
+    if (access(prog.c_str(), X_OK) != 0)
+      throw bus::BusError(kExitInternal, "component executable not found: " + prog + " (build the project first)");
+    std::string log = (fs::path(out_dir_) / (domain::node_name(node) + ".log")).string();
+    pid_t parent = getpid();
+    pid_t pid = fork();
+    if (pid < 0) throw bus::BusError(kExitInternal, "fork failed");
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(127);
+      setpgid(0, 0);
+      int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        dup2(fd, 1);
+        dup2(fd, 2);
+        close(fd);
+      }
+      int devnull = open("/dev/null", O_RDONLY);
+      if (devnull >= 0) dup2(devnull, 0);
+      std::vector<std::string> args = {prog, "--scenario", scenario_, "--node", std::to_string(node), "--bus", kUdpmUrl};
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(prog.c_str(), argv.data());
+      std::fprintf(stderr, "exec %s failed: %s\n", prog.c_str(), std::strerror(errno));
+      _exit(127);
+    }
+    c.pid = pid;
+    c.running = true;
+    c.expected_exit = false;
+    ++c.starts;
+  }
+
+  void kill_node(int node) {
+    auto it = children_.find(node);
+    if (it == children_.end() || !it->second.running) return;
+    it->second.expected_exit = true;
+    ::kill(it->second.pid, SIGKILL);
+    reap(it->second, true);
+  }
+
+  /// Non-empty if the node's process has exited (reaps it).
+  std::string gone(int node) {
+    auto it = children_.find(node);
+    if (it == children_.end() || !it->second.running) return "";
+    reap(it->second, false);
+    return it->second.running ? "" : program_of(node) + " " + describe_status(it->second.status);
+  }
+
+  /// Gives every child `grace_s` to exit on its own, then kills what is left.
+  void wait_all(double grace_s) {
+    auto t0 = std::chrono::steady_clock::now();
+    while (true) {
+      bool any = false;
+      for (auto& [n, c] : children_) {
+        if (c.running) reap(c, false);
+        any |= c.running;
+      }
+      if (!any) return;
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > grace_s) break;
+      usleep(5000);
+    }
+    kill_all();
+  }
+
+  void kill_all() {
+    for (auto& [n, c] : children_) {
+      if (!c.running) continue;
+      ::kill(c.pid, SIGKILL);
+      reap(c, true);
+      c.reason = "killed by rcll-bench at the end";
+    }
+  }
+
+  std::vector<ProcessRecord> records() const {
+    std::vector<ProcessRecord> out;
+    for (const auto& [n, c] : children_) {
+      ProcessRecord r;
+      r.name = domain::node_name(n);
+      r.exit_status = describe_status(c.status) + (c.expected_exit ? " (scheduled outage)" : "");
+      if (!c.reason.empty()) r.exit_status += " (" + c.reason + ")";
+      r.exit_code = WIFEXITED(c.status) ? WEXITSTATUS(c.status) : -WTERMSIG(c.status);
+      r.max_rss_kb = c.max_rss_kb;
+      r.starts = c.starts;
+      out.push_back(r);
+    }
+    return out;
+  }
+
+ private:
+  void reap(Child& c, bool block) {
+    int st = 0;
+    struct rusage ru {};
+    pid_t r = wait4(c.pid, &st, block ? 0 : WNOHANG, &ru);
+    if (r == c.pid) {
+      c.running = false;
+      c.status = st;
+      c.max_rss_kb = std::max(c.max_rss_kb, ru.ru_maxrss);
+    }
+  }
+
+  std::string bin_dir_, out_dir_, scenario_;
+  std::map<int, Child> children_;
+};
+
+std::string self_dir() {
+  std::error_code ec;
+  fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : p.parent_path().string();
+}
+
+}  // namespace
+
+domain::Scenario load_and_validate(const std::string& file, long long seed) {
+  domain::Scenario s = domain::load_scenario(file);
+  if (seed >= 0) s.seed = static_cast<uint64_t>(seed);
+  if (s.layout_generate) {
+    s.setup.layout = domain::generate_layout(s.seed);
+    s.layout_generate = false;  // the resolved scenario names the machines
+  }
+  sim::validate_config(s);
+  refbox::validate_config(s);
+  agent::validate_config(s);
+  bus::parse_faults(s);
+  return s;
+}
+
+RunResult run_game(const RunOptions& opts) {
+  RunResult res;
+  auto t0 = std::chrono::steady_clock::now();
+  domain::Scenario s;
+  try {
+    s = load_and_validate(opts.scenario_file, opts.seed);
+  } catch (const domain::InputError& e) {
+    res.exit_code = kExitBadInput;
+    res.message = e.what();
+    return res;
+  }
+  res.out_dir = opts.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : opts.out_dir;
+  std::error_code ec;
+  fs::create_directories(res.out_dir, ec);
+  if (ec) {
+    res.exit_code = kExitBadInput;
+    res.message = "cannot create the run directory " + res.out_dir + ": " + ec.message();
+    return res;
+  }
+  for (const char* stale : {"game.lcmlog", "report.json"}) fs::remove(fs::path(res.out_dir) / stale, ec);
+  for (int n : game_nodes(s)) fs::remove(fs::path(res.out_dir) / (domain::node_name(n) + ".log"), ec);
+  std::string scen_path = (fs::path(res.out_dir) / "scenario.yaml").string();
+  std::string resolved = s.resolved_yaml();
+  { std::ofstream(scen_path) << resolved; }
+  // Every process reads the resolved scenario, so they all see the same game.
+  domain::Scenario rs = domain::load_scenario(scen_path);
+  std::string log_path = (fs::path(res.out_dir) / "game.lcmlog").string();
+  bus::MasterOptions mo = master_options(rs, log_path, opts.realtime);
+  const double total_s = rs.setup_s + rs.exploration_s + rs.production_s;
+  if (!opts.quiet)
+    std::fprintf(stderr, "rcll-bench: %s, seed %llu, %s, %zu nodes -> %s\n", rs.name.c_str(),
+                 static_cast<unsigned long long>(rs.seed), opts.inproc ? "in-process" : "multi-process",
+                 mo.nodes.size(), res.out_dir.c_str());
+  bus::MasterResult mr;
+  std::string mode = opts.inproc ? "inproc" : "multi-process";
+  struct sigaction sa {}, old_int {}, old_term {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  g_signal = 0;
+  try {
+    if (opts.inproc) {
+      std::vector<bus::InprocNode> nodes;
+      for (int id : mo.nodes) nodes.push_back({id, domain::node_name(id), [&rs, id] { return make_component(rs, id); }});
+      mr = bus::run_inproc(mo, nodes, bus::parse_faults(rs), [&](bus::Master& m) {
+        m.on_progress = [&](int64_t tick, int64_t us) {
+          if (g_signal) throw Interrupted{g_signal};
+          progress_line(opts.quiet, tick, us, total_s, t0);
+        };
+      });
+      struct rusage ru {};
+      getrusage(RUSAGE_SELF, &ru);
+      ProcessRecord pr;
+      pr.name = "rcll-bench (in-process)";
+      pr.exit_status = "exit 0";
+      pr.max_rss_kb = ru.ru_maxrss;
+      res.processes.push_back(pr);
+    } else {
+      pid_t game = fork();
+      if (game < 0) throw bus::BusError(kExitInternal, "fork failed");
+      if (game == 0) {
+        // The game supervisor: alone in a private network namespace with its children.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        int code = kExitInternal;
+        try {
+          enter_private_netns();
+          Supervisor sup(opts.bin_dir.empty() ? self_dir() : opts.bin_dir, res.out_dir, scen_path);
+          lcm::LCM tx(kUdpmUrl);
+          lcm::LCM rx(bus::master_url(kUdpmUrl));
+          if (!tx.good() || !rx.good()) throw bus::BusError(kExitBusError, "cannot open the bus " + std::string(kUdpmUrl));
+          bus::Master master(rx, tx, mo);
+          master.on_kill = [&](int n) { sup.kill_node(n); };
+          master.on_restart = [&](int n) { sup.start(n); };
+          master.on_progress = [&](int64_t tick, int64_t us) {
+            if (g_signal) throw Interrupted{g_signal};
+            progress_line(opts.quiet, tick, us, total_s, t0);
+          };
+          master.process_gone = [&](int n) {
+            if (g_signal) throw Interrupted{g_signal};
+            return sup.gone(n);
+          };
+          for (int n : mo.nodes) sup.start(n);
+          bus::MasterResult r = master.run();
+          sup.wait_all(5.0);
+          // Hand the result to the parent through a small file in the run directory.
+          nlohmann::json j;
+          j["exit_code"] = r.exit_code;
+          j["ticks"] = r.ticks;
+          j["stop_reason"] = r.stop_reason;
+          j["processes"] = nlohmann::json::array();
+          for (const auto& p : sup.records())
+            j["processes"].push_back({{"name", p.name}, {"exit_status", p.exit_status}, {"exit_code", p.exit_code},
+                                      {"max_rss_kb", p.max_rss_kb}, {"starts", p.starts}});
+          std::map<std::string, std::string> deaths;
+          for (const auto& [n, why] : r.deaths) deaths[domain::node_name(n)] = why;
+          j["deaths"] = deaths;
+          struct rusage ru {};
+          getrusage(RUSAGE_SELF, &ru);
+          j["supervisor_max_rss_kb"] = ru.ru_maxrss;
+          std::ofstream(fs::path(res.out_dir) / ".supervisor.json") << j.dump();
+          code = r.exit_code;
+        } catch (const Interrupted& i) {
+          std::fprintf(stderr, "rcll-bench: interrupted by %s; stopping every component\n", signal_name(i.sig).c_str());
+          code = kExitInterrupted;
+        } catch (const bus::BusError& e) {
+          std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+          code = e.code();
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "rcll-bench: internal error: %s\n", e.what());
+        }
+        std::fflush(stderr);
+        _exit(code);
+      }
+      int st = 0;
+      while (waitpid(game, &st, 0) < 0 && errno == EINTR) {
+        if (g_signal) ::kill(game, SIGTERM);
+      }
+      int code = WIFEXITED(st) ? WEXITSTATUS(st) : kExitInternal;
+      std::ifstream sj(fs::path(res.out_dir) / ".supervisor.json");
+      if (!sj) {
+        res.exit_code = code == kExitOk ? kExitInternal : code;
+        res.message = code == kExitInterrupted ? "interrupted" : "the game supervisor failed (" + describe_status(st) + ")";
+        sigaction(SIGINT, &old_int, nullptr);
+        sigaction(SIGTERM, &old_term, nullptr);
+        return res;
+      }
+      nlohmann::json j = nlohmann::json::parse(sj);
+      fs::remove(fs::path(res.out_dir) / ".supervisor.json", ec);
+      mr.exit_code = j["exit_code"];
+      mr.ticks = j["ticks"];
+      mr.stop_reason = j["stop_reason"];
+      for (const auto& p : j["processes"]) {
+        ProcessRecord pr;
+        pr.name = p["name"];
+        pr.exit_status = p["exit_status"];
+        pr.exit_code = p["exit_code"];
+        pr.max_rss_kb = p["max_rss_kb"];
+        pr.starts = p["starts"];
+        res.processes.push_back(pr);
+      }
+      ProcessRecord sup;
+      sup.name = "rcll-bench (supervisor)";
+      sup.exit_status = describe_status(st);
+      sup.exit_code = code;
+      sup.max_rss_kb = j["supervisor_max_rss_kb"];
+      res.processes.push_back(sup);
+      for (auto& [name, why] : j["deaths"].items()) mr.deaths[domain::node_id_from_name(name)] = why;
+    }
+  } catch (const Interrupted& i) {
+    res.exit_code = kExitInterrupted;
+    res.message = "interrupted by " + signal_name(i.sig);
+  } catch (const bus::BusError& e) {
+    res.exit_code = e.code();
+    res.message = e.what();
+  } catch (const domain::InputError& e) {
+    res.exit_code = kExitBadInput;
+    res.message = e.what();
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (res.exit_code != kExitOk) return res;
+  res.exit_code = mr.exit_code;
+  if (mr.exit_code != kExitOk) res.message = mr.stop_reason;
+  for (const auto& [n, why] : mr.deaths)
+    std::fprintf(stderr, "rcll-bench: %s died: %s\n", domain::node_name(n).c_str(), why.c_str());
+  nlohmann::json report = build_report(rs, log_path, res, mr.ticks, mr.stop_reason, mode);
+  std::ofstream(fs::path(res.out_dir) / "report.json") << report.dump(2) << "\n";
+  return res;
+}
+
+}  // namespace rcll::bench

@@ -1,0 +1,140 @@
+#include "bench/report.h"
+
+#include <lcm/lcm-cpp.hpp>
+#include <openssl/evp.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "domain/error.h"
+#include "rcll/game_state_t.hpp"
+#include "rcll/report_event_t.hpp"
+
+namespace rcll::bench {
+
+std::string sha256_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
+  EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
+  std::vector<char> buf(1 << 16);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    if (in.gcount() > 0) EVP_DigestUpdate(ctx, buf.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_DigestFinal_ex(ctx, md, &len);
+  EVP_MD_CTX_free(ctx);
+  std::ostringstream os;
+  for (unsigned int i = 0; i < len; ++i) os << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(md[i]);
+  return os.str();
+}
+
+nlohmann::json build_report(const domain::Scenario& s, const std::string& log_path, const RunResult& run,
+                            int64_t ticks, const std::string& stop_reason, const std::string& mode) {
+  using nlohmann::json;
+  json r;
+  r["seed"] = s.seed;
+  r["scenario"] = s.name;
+  r["scenario_file"] = s.file;
+  r["mode"] = mode;
+  r["ticks"] = ticks;
+  r["tick_ms"] = s.tick_ms;
+  r["sim_seconds"] = static_cast<double>(ticks) * s.tick_ms / 1000.0;
+  r["wall_seconds"] = run.wall_seconds;
+  r["realtime_factor"] = run.wall_seconds > 0 ? static_cast<double>(ticks) * s.tick_ms / 1000.0 / run.wall_seconds : 0.0;
+  r["stop_reason"] = stop_reason;
+  r["log_sha256"] = sha256_file(log_path);
+  json score = {{"cyan", 0}, {"magenta", 0}};
+  std::map<std::string, json> sections;
+  for (const char* k : {"points", "orders", "faults", "goals", "actions", "attention", "phase_totals"})
+    sections[k] = json::array();
+  uint64_t events = 0;
+  std::map<std::string, uint64_t> per_channel;
+  lcm::LogFile log(log_path, "r");
+  if (log.good()) {
+    while (const lcm::LogEvent* ev = log.readNextEvent()) {
+      ++events;
+      ++per_channel[ev->channel];
+      if (ev->channel == "GAME_STATE") {
+        rcll::game_state_t gs;
+        if (gs.decode(ev->data, 0, ev->datalen) == ev->datalen) {
+          score["cyan"] = gs.points_cyan;
+          score["magenta"] = gs.points_magenta;
+          r["final_phase"] = static_cast<int>(gs.phase);
+          r["overtime"] = gs.overtime;
+        }
+      } else if (ev->channel == "REPORT") {
+        rcll::report_event_t re;
+        if (re.decode(ev->data, 0, ev->datalen) == ev->datalen) {
+          json entry = json::parse(re.json, nullptr, false);
+          if (entry.is_discarded()) entry = {{"unparsed", re.json}};
+          if (entry.is_object() && !entry.contains("t")) entry["t"] = re.t;
+          if (!sections.count(re.section)) sections[re.section] = json::array();
+          sections[re.section].push_back(entry);
+        }
+      }
+    }
+  }
+  r["score"] = score;
+  r["log_events"] = events;
+  r["channels"] = per_channel;
+  for (auto& [k, v] : sections) r[k] = v;
+  json procs = json::array();
+  for (const auto& p : run.processes)
+    procs.push_back({{"name", p.name}, {"exit_status", p.exit_status}, {"exit_code", p.exit_code},
+                     {"max_rss_kb", p.max_rss_kb}, {"starts", p.starts}});
+  r["processes"] = procs;
+  return r;
+}
+
+std::string goal_table(const nlohmann::json& report) {
+  struct Row {
+    int finished = 0, failed = 0;
+    double t_finished = 0, t_failed = 0;
+  };
+  std::map<std::string, Row> rows;
+  if (report.contains("goals"))
+    for (const auto& g : report["goals"]) {
+      std::string cls = g.value("class", "?");
+      double d = g.value("end", 0.0) - g.value("start", 0.0);
+      std::string outcome = g.value("outcome", "");
+      Row& row = rows[cls];
+      if (outcome == "COMPLETED" || outcome == "completed") {
+        ++row.finished;
+        row.t_finished += d;
+      } else if (outcome == "FAILED" || outcome == "failed") {
+        ++row.failed;
+        row.t_failed += d;
+      }
+    }
+  std::ostringstream os;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-26s %8s %8s %12s %12s %9s %10s\n", "goal class", "finished", "failed",
+                "t finished", "t failed", "fail rate", "mean time");
+  os << line;
+  Row total;
+  for (const auto& [cls, r] : rows) {
+    int n = r.finished + r.failed;
+    std::snprintf(line, sizeof line, "%-26s %8d %8d %11.1fs %11.1fs %8.1f%% %9.1fs\n", cls.c_str(), r.finished,
+                  r.failed, r.t_finished, r.t_failed, n ? 100.0 * r.failed / n : 0.0,
+                  n ? (r.t_finished + r.t_failed) / n : 0.0);
+    os << line;
+    total.finished += r.finished;
+    total.failed += r.failed;
+    total.t_finished += r.t_finished;
+    total.t_failed += r.t_failed;
+  }
+  int n = total.finished + total.failed;
+  std::snprintf(line, sizeof line, "%-26s %8d %8d %11.1fs %11.1fs %8.1f%% %9.1fs\n", "total", total.finished,
+                total.failed, total.t_finished, total.t_failed, n ? 100.0 * total.failed / n : 0.0,
+                n ? (total.t_finished + total.t_failed) / n : 0.0);
+  os << line;
+  return os.str();
+}
+
+}  // namespace rcll::bench
