@@ -77,8 +77,30 @@ void World::on_mps_command(const MpsCommand& c) {
   }
 }
 
+namespace {
+bool applicable(const MachineState& m, int8_t cmd) {
+  using domain::MachineType;
+  switch (cmd) {
+    case mps::kDispenseBase: return m.type == MachineType::BS;
+    case mps::kMountRing: return m.type == MachineType::RS;
+    case mps::kRetrieveCap:
+    case mps::kMountCap: return m.type == MachineType::CS;
+    case mps::kDeliver: return m.type == MachineType::DS;
+    case mps::kSsRetrieve: return m.type == MachineType::SS;
+    case mps::kConveyorToMiddle:
+    case mps::kConveyorToOutput: return m.type != MachineType::DS;
+  }
+  return false;
+}
+}  // namespace
+
 bool World::start_op(MachineState& m) {
   const MpsCommand& c = m.op;
+  if (!applicable(m, c.command)) {  // a command the machine has no mechanics for: done at once
+    m.op_waiting = false;
+    m.op_end = now_;
+    return true;
+  }
   if (needs_input(m, c.command)) {
     m.op_waiting = true;
     return false;
