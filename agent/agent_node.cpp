@@ -1,15 +1,13 @@
 #include "agent/agent_node.h"
 
 #include <rcll/beacon_t.hpp>
-#include <rcll/game_state_t.hpp>
-#include <rcll/machine_info_t.hpp>
-#include <rcll/skill_command_t.hpp>
-#include <rcll/skill_status_t.hpp>
 
 #include <set>
 #include <string>
 #include <vector>
 
+#include "agent/coord_adapters.h"
+#include "agent/executive.h"
 #include "domain/error.h"
 #include "domain/field.h"
 #include "domain/types.h"
@@ -20,7 +18,6 @@ namespace {
 struct Identity {
   domain::Team team = domain::Team::Cyan;
   int robot = 1;  // 1..3
-  std::string team_channel() const { return domain::to_string(team); }
 };
 
 Identity identity_of(int node_id) {
@@ -32,96 +29,124 @@ Identity identity_of(int node_id) {
   return id;
 }
 
-// Walking skeleton: beacon every second; once the game runs, enter the field and then drive
-// between the sides of the team's machines, one skill at a time.
-class SkeletonNode : public bus::Node {
+// Reads the scenario's `agent` section strictly (unknown keys are errors).
+//   agent:
+//     enable_bot: true
+//     allowed_complexities: [C0, C1, C2, C3]
+//     c1_after_cutoff: false             # 2019 gating: C1 only after 540 s, C2/C3 blocked then
+//     competitive_priority: DEFAULT      # DEFAULT, HIGH, LOW
+//     cs_caps: {CS1: GREY, CS2: BLACK}   # cap colour on each CS shelf
+//     enter_field_delay_s: 10
+//     report_bookkeeping: false
+//     peer_locks: false                  # use the simple built-in locks instead of agent/coord
+ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
+  ExecConfig c;
+  domain::YamlMap m = s.section(s.agent, "agent");
+  c.enable_bot = m.get<bool>("enable_bot", true);
+  if (m.has("allowed_complexities")) {
+    c.allowed_complexities.clear();
+    for (const auto& x : m.list<std::string>("allowed_complexities")) {
+      if (x.size() != 2 || x[0] != 'C' || x[1] < '0' || x[1] > '3') m.fail("allowed_complexities", "expected C0..C3, got '" + x + "'");
+      c.allowed_complexities.insert(x[1] - '0');
+    }
+  }
+  c.c1_after_cutoff = m.get<bool>("c1_after_cutoff", false);
+  c.competitive_priority = m.get<std::string>("competitive_priority", "DEFAULT");
+  if (c.competitive_priority != "DEFAULT" && c.competitive_priority != "HIGH" && c.competitive_priority != "LOW")
+    m.fail("competitive_priority", "expected DEFAULT, HIGH or LOW");
+  domain::YamlMap caps = m.map_or_empty("cs_caps");
+  for (const auto& k : caps.keys()) {
+    if (k != "CS1" && k != "CS2") caps.fail(k, "expected CS1 or CS2");
+    auto col = domain::cap_from_string(caps.get<std::string>(k));
+    if (!col || *col == domain::CapColor::None) caps.fail(k, "expected BLACK or GREY");
+    for (auto t : {domain::Team::Cyan, domain::Team::Magenta})
+      c.cs_cap_color[std::string(domain::team_prefix(t)) + "-" + k] = static_cast<int>(*col);
+  }
+  caps.finish();
+  c.enter_field_delay_s = m.get<double>("enter_field_delay_s", 10.0);
+  c.report_bookkeeping = m.get<bool>("report_bookkeeping", false);
+  m.get<bool>("peer_locks", false);
+  m.finish();
+  if (id) {
+    c.team = id->team;
+    c.robot = id->robot;
+    const domain::TeamSpec& ts = id->team == domain::Team::Cyan ? s.cyan : s.magenta;
+    c.team_name = ts.name;
+    c.team_size = std::max(1, ts.robots);
+  }
+  c.seed = s.seed;
+  c.layout = s.setup.layout.machines;
+  return c;
+}
+
+// The agent node: decodes what the robot needs, runs the executive, publishes its outputs.
+class AgentNode : public bus::Node {
  public:
-  SkeletonNode(const domain::Scenario& s, int node_id) : id_(identity_of(node_id)) {
-    const std::string ch = id_.team_channel();
+  AgentNode(const domain::Scenario& s, int node_id) : id_(identity_of(node_id)), exec_(make_exec(s, id_)) {
+    const std::string ch = domain::to_string(id_.team);
     ch_beacon_ = ch + "/BEACON";
     ch_cmd_ = ch + "/SKILL_COMMAND";
     ch_status_ = ch + "/SKILL_STATUS";
     ch_minfo_ = ch + "/MACHINE_INFO";
-    team_name_ = id_.team == domain::Team::Cyan ? s.cyan.name : s.magenta.name;
+    ch_rinfo_ = ch + "/RING_INFO";
+    ch_prepare_ = ch + "/PREPARE_MACHINE";
+    ch_reset_ = ch + "/RESET_MACHINE";
+    ch_mutex_ = ch + "/MUTEX";
+    ch_wm_ = ch + "/WM_UPDATE";
   }
 
   bool wants(const std::string& c) const override {
-    return c == "GAME_STATE" || c == ch_status_ || c == ch_minfo_;
+    return c == "GAME_STATE" || c == "ORDER_INFO" || c == ch_status_ || c == ch_minfo_ || c == ch_rinfo_ || c == ch_mutex_ ||
+           c == ch_wm_;
   }
 
   void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
+    Inputs in;
     for (const auto& m : inbox) {
-      if (m.channel == "GAME_STATE") {
-        game_state_t g;
-        if (m.decode(g)) { state_ = g.state; phase_ = g.phase; game_time_ = g.game_time; }
-      } else if (m.channel == ch_status_) {
-        skill_status_t st;
-        if (m.decode(st) && st.robot == id_.robot) {
-          x_ = st.x; y_ = st.y; ori_ = st.ori;
-          if (busy_ && st.id == cmd_id_ && (st.status == skill_status_t::SUCCEEDED || st.status == skill_status_t::FAILED))
-            busy_ = false;
-        }
-      } else if (m.channel == ch_minfo_) {
-        machine_info_t mi;
-        if (m.decode(mi))
-          for (const auto& mc : mi.machines)
-            if (mc.team == static_cast<int8_t>(id_.team)) machines_.insert(mc.name);
-      }
+      if (m.channel == "GAME_STATE") decode_into(m, in.game_states);
+      else if (m.channel == "ORDER_INFO") decode_into(m, in.order_infos);
+      else if (m.channel == ch_minfo_) decode_into(m, in.machine_infos);
+      else if (m.channel == ch_rinfo_) decode_into(m, in.ring_infos);
+      else if (m.channel == ch_status_) decode_into(m, in.skill_status);
+      else if (m.channel == ch_mutex_) decode_into(m, in.mutexes);
+      else if (m.channel == ch_wm_) decode_into(m, in.wm_updates);
     }
-    if (ctx.t() >= next_beacon_) {
-      next_beacon_ = ctx.t() + 1.0;
-      beacon_t b;
-      b.team = static_cast<int8_t>(id_.team);
-      b.number = id_.robot;
-      b.team_name = team_name_;
-      b.peer_name = "R-" + std::to_string(id_.robot);
-      b.seq = beacon_seq_++;
-      b.time = game_time_;
-      b.x = x_; b.y = y_; b.ori = ori_;
-      b.task = busy_ ? "skill " + std::to_string(cmd_id_) : "";
-      out.publish(ch_beacon_, b);
-    }
-    const bool playing = state_ == game_state_t::STATE_RUNNING &&
-                         (phase_ == game_state_t::PHASE_PRODUCTION || phase_ == game_state_t::PHASE_EXPLORATION);
-    if (!playing || busy_) return;
-    skill_command_t c{};
-    c.team = static_cast<int8_t>(id_.team);
-    c.robot = id_.robot;
-    if (!entered_) {
-      if (game_time_ < 10.0 * (id_.robot - 1)) return;
-      c.skill = skill_command_t::ENTER_FIELD;
-      entered_ = true;
-    } else {
-      if (machines_.empty()) return;
-      std::vector<std::string> names(machines_.begin(), machines_.end());
-      const std::size_t k = static_cast<std::size_t>(target_++ + id_.robot) % (names.size() * 2);
-      c.skill = skill_command_t::MOVE_TO_MACHINE;
-      c.machine = names[k / 2];
-      c.side = k % 2 == 0 ? skill_command_t::SIDE_INPUT : skill_command_t::SIDE_OUTPUT;
-    }
-    c.id = ++cmd_id_;
-    busy_ = true;
-    out.publish(ch_cmd_, c);
+    Outputs o = exec_->step(in, ctx.t());
+    for (const auto& x : o.beacons) out.publish(ch_beacon_, x);
+    for (const auto& x : o.skills) out.publish(ch_cmd_, x);
+    for (const auto& x : o.prepares) out.publish(ch_prepare_, x);
+    for (const auto& x : o.resets) out.publish(ch_reset_, x);
+    for (const auto& x : o.mutexes) out.publish(ch_mutex_, x);
+    for (const auto& x : o.wm_updates) out.publish(ch_wm_, x);
+    for (const auto& x : o.reports) out.publish("REPORT", x);
   }
 
  private:
+  template <class T>
+  static void decode_into(const bus::Message& m, std::vector<T>& v) {
+    T x;
+    if (m.decode(x)) v.push_back(std::move(x));
+  }
+  static std::unique_ptr<Executive> make_exec(const domain::Scenario& s, const Identity& id) {
+    ExecConfig c = read_config(s, &id);
+    domain::YamlMap m = s.section(s.agent, "agent");
+    const bool peer_locks = m.get<bool>("peer_locks", false);
+    std::unique_ptr<LockService> locks;
+    if (!peer_locks) locks = make_coord_locks(c);
+    return std::make_unique<Executive>(c, std::move(locks));
+  }
+
   Identity id_;
-  std::string ch_beacon_, ch_cmd_, ch_status_, ch_minfo_, team_name_;
-  int8_t state_ = 0, phase_ = 0;
-  double game_time_ = 0, next_beacon_ = 0, x_ = 0, y_ = 0, ori_ = 0;
-  int64_t beacon_seq_ = 0;
-  int32_t cmd_id_ = 0;
-  bool busy_ = false, entered_ = false;
-  int target_ = 0;
-  std::set<std::string> machines_;
+  std::unique_ptr<Executive> exec_;
+  std::string ch_beacon_, ch_cmd_, ch_status_, ch_minfo_, ch_rinfo_, ch_prepare_, ch_reset_, ch_mutex_, ch_wm_;
 };
 
 }  // namespace
 
-void validate_config(const domain::Scenario&) {}
+void validate_config(const domain::Scenario& scenario) { read_config(scenario, nullptr); }
 
 std::unique_ptr<bus::Node> make_node(const domain::Scenario& scenario, int node_id) {
-  return std::make_unique<SkeletonNode>(scenario, node_id);
+  return std::make_unique<AgentNode>(scenario, node_id);
 }
 
 }  // namespace rcll::agent

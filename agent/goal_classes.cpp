@@ -1,0 +1,579 @@
+#include "agent/goal_classes.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "agent/executive.h"
+
+namespace rcll::agent {
+
+// ---------------------------------------------------------------------------------------------
+// Ctx: world-model queries
+
+namespace {
+int to_int(const std::string& s) { return std::atoi(s.c_str()); }
+std::string str(int v) { return std::to_string(v); }
+}  // namespace
+
+std::string Ctx::robot() const { return ex.robot_name(); }
+
+std::string Ctx::mname(const char* type, int index) const {
+  std::string n = ex.team_prefix() + std::string("-") + type;
+  if (index > 0) n += std::to_string(index);
+  return n;
+}
+
+std::vector<std::string> Ctx::machines_of(const char* type) const {
+  std::vector<std::string> out;
+  for (const auto& [n, m] : st.refbox.machines)
+    if (m.type == type) out.push_back(n);
+  return out;
+}
+
+std::string Ctx::mstate(const std::string& m) const { return st.refbox.state_of(m); }
+
+bool Ctx::usable(const std::string& m) const {
+  const std::string s = mstate(m);
+  return !s.empty() && s != "BROKEN" && s != "DOWN";
+}
+
+bool Ctx::side_free(const std::string& m, const std::string& side) const {
+  for (const auto& a : st.wm.query("wp-at"))
+    if (a.size() == 3 && a[1] == m && a[2] == side) return false;
+  return true;
+}
+
+bool Ctx::handling_pending(const std::string& m) const {
+  for (const auto& a : st.wm.query("mps-handling"))
+    if (!a.empty() && a[0] == m) return true;
+  return false;
+}
+
+int Ctx::cs_buffered(const std::string& m) const {
+  for (const auto& a : st.wm.query("cs-buffered"))
+    if (a.size() == 2 && a[0] == m) return to_int(a[1]);
+  return 0;
+}
+
+int Ctx::cs_color(const std::string& m) const {
+  auto it = cfg.cs_cap_color.find(m);
+  if (it != cfg.cs_cap_color.end()) return it->second;
+  return m.size() && m.back() == '1' ? 2 : 1;  // CS1 grey, CS2 black (the 2019 shelves)
+}
+
+int Ctx::rs_filled(const std::string& m) const {
+  for (const auto& a : st.wm.query("rs-filled"))
+    if (a.size() == 2 && a[0] == m) return to_int(a[1]);
+  return 0;
+}
+
+int Ctx::shelf_slot(const std::string& m) const {
+  for (int s = 0; s < 3; ++s)
+    if (!st.wm.has(fact("shelf-taken", {m, str(s)}))) return s;
+  return -1;
+}
+
+int Ctx::ring_cost(int color) const {
+  auto it = st.refbox.ring_cost.find(color);
+  return it == st.refbox.ring_cost.end() ? 0 : it->second;
+}
+
+std::string Ctx::rs_for_ring(int color) const {
+  for (const auto& [n, m] : st.refbox.machines)
+    if (m.type == "RS" && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
+  return "";
+}
+
+std::vector<WorkpieceView> Ctx::workpieces() const {
+  std::map<std::string, WorkpieceView> w;
+  for (const auto& a : st.wm.query("wp")) {
+    if (a.size() != 1) continue;
+    w[a[0]].id = a[0];
+  }
+  for (const auto& a : st.wm.query("wp-col")) {
+    if (a.size() != 4 || !w.count(a[0])) continue;
+    auto& v = w[a[0]];
+    v.base = to_int(a[1]);
+    v.rings.clear();
+    for (char ch : a[2])
+      if (ch >= '1' && ch <= '4') v.rings.push_back(ch - '0');
+    v.cap = to_int(a[3]);
+  }
+  for (const auto& a : st.wm.query("wp-at"))
+    if (a.size() == 3 && w.count(a[0])) {
+      w[a[0]].machine = a[1];
+      w[a[0]].side = a[2];
+    }
+  for (const auto& a : st.wm.query("wp-held"))
+    if (a.size() == 2 && w.count(a[0])) w[a[0]].held_by = a[1];
+  for (const auto& a : st.wm.query("wp-order"))
+    if (a.size() == 2 && w.count(a[0])) w[a[0]].order = to_int(a[1]);
+  std::vector<WorkpieceView> out;
+  for (auto& [k, v] : w) out.push_back(v);
+  return out;
+}
+
+std::optional<WorkpieceView> Ctx::wp(const std::string& id) const {
+  for (auto& v : workpieces())
+    if (v.id == id) return v;
+  return std::nullopt;
+}
+
+std::string Ctx::held() const { return ex.held_wp(); }
+
+std::string Ctx::spawned() const {
+  for (const auto& a : st.wm.query("spawned-for"))
+    if (a.size() == 2 && a[1] == robot()) return a[0];
+  return "";
+}
+
+bool Ctx::order_started(int order) const {
+  for (const auto& a : st.wm.query("wp-order"))
+    if (a.size() == 2 && to_int(a[1]) == order) return true;
+  return false;
+}
+
+int Ctx::delivered(const order_t& o) const {
+  return cfg.team == domain::Team::Cyan ? o.quantity_delivered_cyan : o.quantity_delivered_magenta;
+}
+
+bool Ctx::order_allowed(const order_t& o) const {
+  if (o.complexity == 1 && cfg.c1_after_cutoff && game_time < 540) return false;
+  if (o.complexity == 1 && cfg.c1_after_cutoff && game_time >= 540) return true;
+  if (!cfg.allowed_complexities.count(o.complexity)) return false;
+  if ((o.complexity == 2 || o.complexity == 3) && cfg.c1_after_cutoff && game_time >= 540) return false;  // blocked
+  return true;
+}
+
+bool Ctx::bs_usable() const { return usable(mname("BS")); }
+
+double Ctx::d(const std::string& place) const { return ex.dist_factor(place); }
+
+// ---------------------------------------------------------------------------------------------
+// Formulation
+
+namespace {
+
+Goal leaf(const std::string& cls, double prio, Params p, std::vector<std::string> req) {
+  Goal g;
+  g.cls = cls;
+  g.sub = SubType::Simple;
+  g.priority = prio;
+  g.params = std::move(p);
+  g.required = std::move(req);
+  return g;
+}
+
+std::string rings_str(const std::vector<int>& r) {
+  std::string s;
+  for (int x : r) s += std::to_string(x);
+  return s.empty() ? "0" : s;
+}
+
+bool colours_match(const WorkpieceView& w, const order_t& o) {
+  if (w.base != o.base_color || w.cap != o.cap_color) return false;
+  if (static_cast<int>(w.rings.size()) != o.nrings) return false;
+  for (int i = 0; i < o.nrings; ++i)
+    if (w.rings[i] != o.ring_colors[i]) return false;
+  return true;
+}
+
+// A bare base this robot holds that is bound to `order` (or unbound), right colour.
+bool holds_base_for(const Ctx& c, const order_t& o, std::string& wp) {
+  const std::string h = c.held();
+  if (h.empty()) return false;
+  auto w = c.wp(h);
+  if (!w || w->base != o.base_color || !w->rings.empty() || w->cap) return false;
+  if (w->order != 0 && w->order != o.id) return false;
+  if (w->order == 0 && c.order_started(o.id)) return false;
+  wp = h;
+  return true;
+}
+
+// The BS side to fetch from: OUTPUT unless only INPUT is free.
+std::string bs_side(const Ctx& c) {
+  const std::string bs = c.mname("BS");
+  if (c.ex.state().refbox.machine(bs) && c.side_free(bs, "OUTPUT")) return "OUTPUT";
+  return c.side_free(bs, "INPUT") ? "INPUT" : "OUTPUT";
+}
+
+bool competitive_high(const Ctx& c, const order_t& o) { return o.competitive && c.cfg.competitive_priority == "HIGH"; }
+bool competitive_low(const Ctx& c, const order_t& o) { return o.competitive && c.cfg.competitive_priority == "LOW"; }
+
+void f_reset_mps(const Ctx& c, std::vector<Candidate>& out) {
+  for (const auto& a : c.st.wm.query("reset-mps"))
+    if (a.size() == 1) out.push_back({leaf("RESET-MPS", 98, {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
+}
+
+void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
+  if (!c.held().empty()) return;
+  for (const auto& w : c.workpieces()) {
+    if (w.machine.empty() || w.side.empty()) continue;
+    const std::string& m = w.machine;
+    const auto* mv = c.st.refbox.machine(m);
+    if (!mv || mv->state != "READY-AT-OUTPUT") continue;
+    double prio = -1;
+    std::string node = "CLEAR";
+    if (mv->type == "BS") {
+      if (c.ex.lock_taken(m)) continue;  // a robot is fetching its base there
+      prio = 97;
+      node = "URGENT";
+    } else if (mv->type == "CS" && w.side == "OUTPUT") {
+      if (w.cap == 0 && w.base == 4) prio = 70 + (c.side_free(m, "INPUT") ? 0 : 1);
+      else if (w.order != 0) {
+        auto it = c.st.refbox.orders.find(w.order);
+        if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time) prio = 70;
+      } else if (w.cap == 0) prio = 70;
+    } else if (mv->type == "RS" && w.side == "OUTPUT") {
+      if (w.cap == 0 && (w.order == 0 || !c.st.refbox.orders.count(w.order))) prio = 55;
+    }
+    if (prio < 0) continue;
+    out.push_back({leaf("CLEAR-MPS", prio, {{"robot", c.robot()}, {"mps", m}, {"wp", w.id}, {"side", w.side}},
+                        {m + "-" + w.side, w.id}),
+                   node});
+  }
+}
+
+void f_deliver(const Ctx& c, std::vector<Candidate>& out) {
+  const std::string ds = c.mname("DS");
+  if (!c.usable(ds)) return;
+  const std::string held = c.held();
+  for (const auto& w : c.workpieces()) {
+    if (!w.order) continue;
+    auto it = c.st.refbox.orders.find(w.order);
+    if (it == c.st.refbox.orders.end()) continue;
+    const order_t& o = it->second;
+    if (!colours_match(w, o)) continue;
+    if (c.delivered(o) >= o.quantity_requested) continue;
+    if (!(o.delivery_period_begin < c.game_time + 60)) continue;
+    const bool holding_it = w.id == held;
+    if (!holding_it) {
+      if (!held.empty() || w.machine.empty() || w.side != "OUTPUT") continue;
+      const auto* mv = c.st.refbox.machine(w.machine);
+      if (!mv || (mv->type != "CS" && mv->type != "SS") || mv->state != "READY-AT-OUTPUT") continue;
+    }
+    Params p{{"robot", c.robot()}, {"mps", holding_it ? "" : w.machine}, {"order", str(o.id)}, {"wp", w.id},
+             {"ds", ds}, {"ds-gate", str(o.delivery_gate)}, {"base-color", str(o.base_color)},
+             {"ring-colors", rings_str(w.rings)}, {"cap-color", str(o.cap_color)}};
+    std::vector<std::string> req{"order-" + str(o.id), w.id};
+    if (!holding_it) req.insert(req.begin(), w.machine + "-OUTPUT");
+    const double prio = competitive_low(c, o) ? 99 : 100;
+    out.push_back({leaf("DELIVER", prio, p, req), competitive_high(c, o) ? "URGENT" : "DELIVER-PRODUCTS"});
+  }
+}
+
+// Shared by PRODUCE-C0 and MOUNT-FIRST-RING: which wp to use (spawned + fetch, or held).
+bool first_step_wp(const Ctx& c, const order_t& o, std::string& wp, bool& holding) {
+  holding = holds_base_for(c, o, wp);
+  if (holding) return true;
+  if (!c.held().empty()) return false;
+  if (c.order_started(o.id)) return false;
+  if (!c.bs_usable()) return false;
+  wp = c.spawned();
+  return !wp.empty();
+}
+
+void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
+  for (const auto& [id, o] : c.st.refbox.orders) {
+    if (o.complexity != 0 || !c.order_allowed(o)) continue;
+    if (c.delivered(o) >= o.quantity_requested) continue;
+    if (!(o.delivery_period_begin < c.game_time + 150 && o.delivery_period_end > c.game_time + 30)) continue;
+    std::string wp;
+    bool holding = false;
+    if (!first_step_wp(c, o, wp, holding)) continue;
+    for (const auto& cs : c.machines_of("CS")) {
+      if (!c.usable(cs) || !c.side_free(cs, "INPUT") || c.handling_pending(cs)) continue;
+      if (c.cs_buffered(cs) != o.cap_color) continue;
+      Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
+               {"mps", cs}, {"cs-color", str(o.cap_color)}, {"order", str(o.id)}, {"wp", wp}};
+      double prio = 90 + c.d(holding ? cs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]) - (competitive_low(c, o) ? 1 : 0);
+      out.push_back({leaf("PRODUCE-C0", prio, p, {cs + "-INPUT", "order-" + str(o.id), wp}),
+                     competitive_high(c, o) ? "URGENT" : "INTERMEDEATE-STEPS"});
+    }
+  }
+}
+
+bool blocked(const Ctx& c, const order_t& o) {
+  (void)c;
+  (void)o;
+  return false;  // (blocked C2/C3) is part of order_allowed()
+}
+
+void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
+  for (const auto& [id, o] : c.st.refbox.orders) {
+    if (o.complexity == 0 || o.nrings < 1 || !c.order_allowed(o) || blocked(c, o)) continue;
+    if (c.delivered(o) >= o.quantity_requested) continue;
+    if (!(o.delivery_period_end > c.game_time + 30)) continue;
+    const int col = o.ring_colors[0];
+    const std::string rs = c.rs_for_ring(col);
+    if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
+    const int cost = c.ring_cost(col);
+    if (c.rs_filled(rs) < cost) continue;
+    if (!c.side_free(rs, "INPUT") || !c.side_free(rs, "OUTPUT")) continue;
+    if (c.st.wm.has(fact("keep-free", {rs}))) continue;
+    std::string wp;
+    bool holding = false;
+    if (!first_step_wp(c, o, wp, holding)) continue;
+    Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
+             {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", "1"}, {"rs-before", str(c.rs_filled(rs))},
+             {"rs-after", str(c.rs_filled(rs) - cost)}, {"rs-req", str(cost)}, {"order", str(o.id)}, {"wp", wp}};
+    double prio = 91 + c.d(holding ? rs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]);
+    out.push_back({leaf("MOUNT-FIRST-RING", prio, p, {rs + "-INPUT", "order-" + str(o.id), wp}), "INTERMEDEATE-STEPS"});
+  }
+}
+
+void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
+  const std::string held = c.held();
+  for (const auto& w : c.workpieces()) {
+    if (!w.order || w.cap) continue;
+    auto it = c.st.refbox.orders.find(w.order);
+    if (it == c.st.refbox.orders.end()) continue;
+    const order_t& o = it->second;
+    const int k = static_cast<int>(w.rings.size());
+    if (o.complexity < 2 || k < 1 || k >= o.nrings) continue;
+    bool prefix_ok = true;
+    for (int i = 0; i < k; ++i) prefix_ok &= w.rings[i] == o.ring_colors[i];
+    if (!prefix_ok || w.base != o.base_color) continue;
+    const bool holding_it = w.id == held;
+    std::string prev;
+    if (!holding_it) {
+      if (!held.empty() || w.side != "OUTPUT") continue;
+      const auto* mv = c.st.refbox.machine(w.machine);
+      if (!mv || mv->type != "RS" || mv->state != "READY-AT-OUTPUT") continue;
+      prev = w.machine;
+    }
+    const int col = o.ring_colors[k];
+    const std::string rs = c.rs_for_ring(col);
+    if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
+    const int cost = c.ring_cost(col);
+    if (c.rs_filled(rs) < cost || !c.side_free(rs, "INPUT")) continue;
+    if (c.st.wm.has(fact("keep-free", {rs})) && prev != rs) continue;
+    Params p{{"robot", c.robot()}, {"prev-rs", prev}, {"prev-rs-side", prev.empty() ? "" : "OUTPUT"}, {"wp", w.id},
+             {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", str(k + 1)}, {"rs-before", str(c.rs_filled(rs))},
+             {"rs-after", str(c.rs_filled(rs) - cost)}, {"rs-req", str(cost)}, {"order", str(o.id)}};
+    std::vector<std::string> req{rs + "-INPUT", w.id};
+    if (!prev.empty() && prev + "-OUTPUT" != rs + "-INPUT") req.insert(req.begin() + 1, prev + "-OUTPUT");
+    out.push_back({leaf("MOUNT-NEXT-RING", 92 + (k + 1), p, req), "INTERMEDEATE-STEPS"});
+  }
+}
+
+void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
+  const std::string held = c.held();
+  for (const auto& w : c.workpieces()) {
+    if (!w.order || w.cap) continue;
+    auto it = c.st.refbox.orders.find(w.order);
+    if (it == c.st.refbox.orders.end()) continue;
+    const order_t& o = it->second;
+    if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || w.base != o.base_color) continue;
+    bool ok = true;
+    for (int i = 0; i < o.nrings; ++i) ok &= w.rings[i] == o.ring_colors[i];
+    if (!ok) continue;
+    const bool holding_it = w.id == held;
+    std::string rs;
+    if (!holding_it) {
+      if (!held.empty() || w.side != "OUTPUT") continue;
+      const auto* mv = c.st.refbox.machine(w.machine);
+      if (!mv || mv->type != "RS" || mv->state != "READY-AT-OUTPUT") continue;
+      rs = w.machine;
+    }
+    for (const auto& cs : c.machines_of("CS")) {
+      if (!c.usable(cs) || !c.side_free(cs, "INPUT") || c.handling_pending(cs)) continue;
+      if (c.cs_buffered(cs) != o.cap_color) continue;
+      Params p{{"robot", c.robot()}, {"wp", w.id}, {"rs", rs}, {"mps", cs}, {"cs-color", str(o.cap_color)},
+               {"order", str(o.id)}};
+      std::vector<std::string> req{cs + "-INPUT", w.id};
+      if (!rs.empty()) req.insert(req.begin() + 1, rs + "-OUTPUT");
+      out.push_back({leaf("PRODUCE-CX", 93 + o.complexity, p, req), "INTERMEDEATE-STEPS"});
+    }
+  }
+}
+
+void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
+  if (!c.held().empty()) return;
+  for (const auto& cs : c.machines_of("CS")) {
+    if (!c.usable(cs) || c.cs_buffered(cs) || c.handling_pending(cs)) continue;
+    if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
+    const int slot = c.shelf_slot(cs);
+    if (slot < 0) continue;
+    const int col = c.cs_color(cs);
+    bool needed = false;
+    for (const auto& [id, o] : c.st.refbox.orders) needed |= o.cap_color == col && c.order_started(id);
+    const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
+    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", str(col)}};
+    double prio = 50 + c.d(cs + "-INPUT") + (needed ? 1 : 0);
+    out.push_back({leaf("FILL-CAP", prio, p, {cs + "-INPUT", cs + "-SHELF"}), "PREPARE-CAPS"});
+  }
+}
+
+bool ring_bases_needed(const Ctx& c, const std::string& rs, int& boost) {
+  boost = 0;
+  const auto* mv = c.st.refbox.machine(rs);
+  if (!mv) return false;
+  bool needed = false;
+  for (const auto& [id, o] : c.st.refbox.orders) {
+    if (o.complexity == 0 || !c.order_allowed(o) || c.delivered(o) >= o.quantity_requested) continue;
+    for (int i = 0; i < o.nrings; ++i) {
+      const int col = o.ring_colors[i];
+      if (std::find(mv->ring_colors.begin(), mv->ring_colors.end(), col) == mv->ring_colors.end()) continue;
+      if (c.ring_cost(col) == 0) continue;
+      needed = true;
+      if (c.order_started(id) && c.rs_filled(rs) < c.ring_cost(col)) boost = std::max(boost, 2);
+      else if (i == 0 && !c.order_started(id)) boost = std::max(boost, 1);
+    }
+  }
+  return needed;
+}
+
+void f_get_base_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
+  if (!c.held().empty() || !c.bs_usable()) return;
+  const std::string wp = c.spawned();
+  if (wp.empty()) return;
+  for (const auto& rs : c.machines_of("RS")) {
+    int boost = 0;
+    if (!c.usable(rs) || c.rs_filled(rs) > 2 || !ring_bases_needed(c, rs, boost)) continue;
+    int color = 1;
+    if (!c.st.refbox.orders.empty()) color = c.st.refbox.orders.begin()->second.base_color;
+    const std::string side = bs_side(c);
+    Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", side}, {"bs-color", str(color)}, {"wp", wp}};
+    out.push_back({leaf("GET-BASE-TO-FILL-RS", 40 + c.d(c.mname("BS") + "-" + side), p, {wp}), "PREPARE-RINGS"});
+    return;
+  }
+}
+
+void f_get_shelf_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
+  if (!c.held().empty()) return;
+  bool need = false;
+  for (const auto& rs : c.machines_of("RS")) {
+    int boost = 0;
+    need |= c.usable(rs) && c.rs_filled(rs) < 3 && ring_bases_needed(c, rs, boost);
+  }
+  if (!need) return;
+  for (const auto& cs : c.machines_of("CS")) {
+    if (!c.usable(cs)) continue;
+    const int slot = c.shelf_slot(cs);
+    if (slot < 0) continue;
+    const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
+    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", str(c.cs_color(cs))}};
+    out.push_back({leaf("GET-SHELF-TO-FILL-RS", 30 + c.d(cs + "-INPUT"), p, {cc, cs + "-SHELF"}), "PREPARE-RINGS"});
+  }
+}
+
+void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
+  const std::string h = c.held();
+  if (h.empty()) return;
+  auto w = c.wp(h);
+  if (!w || w->order != 0 || w->cap != 0 || !w->rings.empty()) return;
+  for (const auto& rs : c.machines_of("RS")) {
+    const std::string s = c.mstate(rs);
+    if (s.empty() || s == "BROKEN" || c.rs_filled(rs) > 2) continue;
+    int boost = 0;
+    if (!ring_bases_needed(c, rs, boost)) continue;
+    Params p{{"robot", c.robot()}, {"mps", rs}, {"wp", h}, {"rs-before", str(c.rs_filled(rs))},
+             {"rs-after", str(c.rs_filled(rs) + 1)}};
+    double prio = 30 + boost + c.d(rs + "-INPUT") - (s == "DOWN" ? 1 : 0);
+    out.push_back({leaf("FILL-RS", prio, p, {rs, h}), "PREPARE-RINGS"});
+  }
+}
+
+void f_discard(const Ctx& c, std::vector<Candidate>& out) {
+  const std::string h = c.held();
+  if (h.empty()) return;
+  out.push_back({leaf("DISCARD-UNKNOWN", 10, {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
+}
+
+void f_wait_for_process(const Ctx& c, std::vector<Candidate>& out) {
+  if (!c.held().empty()) return;
+  const auto& zones = c.st.geometry.wait_zones();
+  if (zones.empty()) return;
+  std::string pos = zones[static_cast<std::size_t>(c.cfg.robot - 1) % zones.size()].name;
+  for (const auto& z : zones)
+    if (c.st.at_place == z.name) pos = z.name;
+  out.push_back({leaf("WAIT-FOR-MPS-PROCESS", 45, {{"robot", c.robot()}, {"pos", pos}}, {"WAIT-PROCESS", pos}),
+                 "WAIT-FOR-PROCESS"});
+}
+
+void f_wait(const Ctx& c, std::vector<Candidate>& out) {
+  for (const auto& z : c.st.geometry.wait_zones())
+    if (c.st.at_place == z.name)
+      out.push_back({leaf("WAIT", 2, {{"r", c.robot()}, {"point", z.name}}, {z.name}), "NO-PROGRESS"});
+}
+
+void f_go_wait(const Ctx& c, std::vector<Candidate>& out) {
+  const auto& zones = c.st.geometry.wait_zones();
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    if (c.st.at_place == zones[i].name) continue;
+    // nearer zones first
+    out.push_back({leaf("GO-WAIT", 1 + 0.01 * c.d(zones[i].name), {{"r", c.robot()}, {"point", zones[i].name}}, {zones[i].name}),
+                   "NO-PROGRESS"});
+  }
+}
+
+}  // namespace
+
+const std::vector<TreeNode>& production_tree() {
+  // name, parent, priority (cx-agent-2019.md 3.2; "INTERMEDEATE" as spelled in the original)
+  static const std::vector<TreeNode> t = {
+      {"PRODUCTION-SELECTOR", "", 1},
+      {"URGENT", "PRODUCTION-SELECTOR", 4},
+      {"FULFILL-ORDERS", "PRODUCTION-SELECTOR", 3},
+      {"DELIVER-PRODUCTS", "FULFILL-ORDERS", 2},
+      {"INTERMEDEATE-STEPS", "FULFILL-ORDERS", 1},
+      {"PREPARE-RESOURCES", "PRODUCTION-SELECTOR", 2},
+      {"CLEAR", "PREPARE-RESOURCES", 4},
+      {"PREPARE-CAPS", "PREPARE-RESOURCES", 3},
+      {"WAIT-FOR-PROCESS", "PREPARE-RESOURCES", 2},
+      {"PREPARE-RINGS", "PREPARE-RESOURCES", 1},
+      {"NO-PROGRESS", "PRODUCTION-SELECTOR", 1},
+  };
+  return t;
+}
+
+bool is_mounting_class(const std::string& cls) {
+  return cls == "PRODUCE-CX" || cls == "MOUNT-FIRST-RING" || cls == "MOUNT-NEXT-RING";
+}
+
+const std::map<std::string, GoalClass>& goal_classes() {
+  static const std::map<std::string, GoalClass> reg = [] {
+    std::map<std::string, GoalClass> r;
+    auto add = [&](const char* n, const char* node, const char* doc, std::function<void(const Ctx&, std::vector<Candidate>&)> f,
+                   bool book = false) { r[n] = GoalClass{n, doc, node, std::move(f), book}; };
+    // maintain roots (RUN-ENDLESS) and their children
+    add("BEACON-MAINTAIN", "", "RUN-ENDLESS root, every 1 s: child SEND-BEACON.", nullptr, true);
+    add("LOCKEXPIRE-MAINTAIN", "", "RUN-ENDLESS root, every 5 s in EXPLORATION/PRODUCTION: child EXPIRE-LOCKS.", nullptr, true);
+    add("WP-SPAWN-MAINTAIN", "", "RUN-ENDLESS root, 1 s, retract-on REJECTED; resource wp-spawn (one spawn master): child SPAWN-WP.", nullptr, true);
+    add("REFILL-SHELF-MAINTAIN", "", "RUN-ENDLESS root, 1 s, retract-on REJECTED; resource refill-shelf (one master): child REFILL-SHELF.", nullptr, true);
+    add("MPS-HANDLING-MAINTAIN", "", "RUN-ENDLESS root, 1 s, PRODUCTION and entered: child PROCESS-MPS.", nullptr, true);
+    add("PRODUCTION-MAINTAIN", "", "RUN-ENDLESS root, 1 s, PRODUCTION, RUNNING, entered, waitpoints known: the production tree.", nullptr, true);
+    add("SEND-BEACON", "", "Sends the beacon (send-beacon). No priority, no resources.", nullptr, true);
+    add("EXPIRE-LOCKS", "", "Expires team locks older than 30 s (expire-locks).", nullptr, true);
+    add("SPAWN-WP", "", "Reserves a fresh workpiece name for a robot without one (spawn-wp WP-<rand>).", nullptr, true);
+    add("REFILL-SHELF", "", "A CS shelf is empty: lock, refill-shelf, unlock (world model only; the field crew refills).", nullptr, true);
+    add("PROCESS-MPS", "", "A synced mps-handling request for an IDLE machine with a free output: lock m; prepare; process; unlock. Priority 98; resources m, m-INPUT, m-OUTPUT.", nullptr);
+    add("ENTER-FIELD", "", "Root leaf while waiting in the insertion area and the game runs: enter-field (R-1/2/3 wait 0/10/20 s).", nullptr);
+    // production leaves
+    add("RESET-MPS", "URGENT", "An evaluation asked to reset machine m: reset-mps. Priority 98; resource m.", f_reset_mps);
+    add("CLEAR-MPS", "CLEAR", "Not holding. BS READY-AT-OUTPUT with a wp: 97 (URGENT). Capless carrier at a CS output: 70 (+1 if its input is occupied); wp past its deadline at a CS output: 70; capless wp at an RS output: 55. Plan S; wp-get; L. Resources <m>-<side>, wp.", f_clear_mps);
+    add("DELIVER", "DELIVER-PRODUCTS", "A wp bound to an open order, all colours matching, delivery begins within 60 s, at a CS/SS output or held. Priority 100 (99 if competitive and LOW; URGENT if HIGH). Resources <mps>-OUTPUT, order, wp.", f_deliver);
+    add("PRODUCE-C0", "INTERMEDEATE-STEPS", "Allowed C0 order, window begin < now+150 and end > now+30, a CS buffered with its cap and a free input; spawned wp + usable BS, or holding this order's base. Priority 90+d. Resources <cs>-INPUT, order, wp.", f_produce_c0);
+    add("MOUNT-FIRST-RING", "INTERMEDEATE-STEPS", "C1-C3 order not started, its first ring's RS usable with enough bases, free input and output, no keep-free. Priority 91+d. Resources <rs>-INPUT, order, wp.", f_mount_first_ring);
+    add("MOUNT-NEXT-RING", "INTERMEDEATE-STEPS", "A C2/C3 wp lacking ring 2 or 3, at an RS output or held, the next RS has enough bases and a free input. Priority 92+ring-pos. Resources <rs>-INPUT, <prev>-OUTPUT, wp.", f_mount_next_ring);
+    add("PRODUCE-CX", "INTERMEDEATE-STEPS", "A wp with all its rings, at an RS output or held, a CS buffered with its cap. Priority C1 94, C2 95, C3 96. Resources <cs>-INPUT, <rs>-OUTPUT, wp.", f_produce_cx);
+    add("FILL-CAP", "PREPARE-CAPS", "Not holding; a CS without a buffered cap, free input and output, a cap carrier on its shelf. Priority 50+d (+1 if a started order needs the colour). Resources <cs>-INPUT, <cs>-SHELF.", f_fill_cap);
+    add("WAIT-FOR-MPS-PROCESS", "WAIT-FOR-PROCESS", "Not holding: wait at a general wait zone while machines work. Priority 45; resources WAIT-PROCESS token, the zone.", f_wait_for_process);
+    add("GET-BASE-TO-FILL-RS", "PREPARE-RINGS", "Not holding, spawned wp, usable BS, an RS with 0-2 bases that an open order needs a costly ring from. Priority 40+d. Resource wp. Plan GB (keeps the base).", f_get_base_to_fill_rs);
+    add("GET-SHELF-TO-FILL-RS", "PREPARE-RINGS", "Not holding; an RS needs bases; a cap carrier on a shelf. Priority 30+d. Plan S(CS INPUT); wp-get-shelf; L.", f_get_shelf_to_fill_rs);
+    add("FILL-RS", "PREPARE-RINGS", "Holding an unbound bare base or carrier; an RS with 0-2 bases that an order needs. Priority 30+boost+d (-1 if DOWN). Resources RS, wp. Plan S(RS INPUT); wp-put-slide-cc; L.", f_fill_rs);
+    add("DISCARD-UNKNOWN", "NO-PROGRESS", "Holding anything: wp-discard. Priority 10; resource wp.", f_discard);
+    add("WAIT", "NO-PROGRESS", "At a wait zone: wait 5 s. Priority 2; resource the zone.", f_wait);
+    add("GO-WAIT", "NO-PROGRESS", "Go to a general wait zone. Priority 1; resource the zone.", f_go_wait);
+    return r;
+  }();
+  return reg;
+}
+
+const GoalClass* find_goal_class(const std::string& name) {
+  auto it = goal_classes().find(name);
+  return it == goal_classes().end() ? nullptr : &it->second;
+}
+
+}  // namespace rcll::agent

@@ -1,0 +1,96 @@
+#pragma once
+// The goal classes of the 2019 RCLL agent (cx-agent-2019.md section 3) and the read-only
+// view of the world they are formulated from.
+//
+// Every class is registered by name with its documentation, the production-tree node it is
+// formulated under, and a formulation function. The production tree itself (nodes and their
+// priorities) is one table: production_tree().
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/goal.h"
+#include "agent/world_model.h"
+
+namespace rcll::agent {
+
+class Executive;
+struct ExecConfig;
+struct ExecState;
+
+/// A workpiece as the shared world model knows it.
+struct WorkpieceView {
+  std::string id;              // "WP-..." (bases) or "CC-..." (cap carriers)
+  int base = 0;                // 1 RED 2 BLACK 3 SILVER 4 CLEAR
+  std::vector<int> rings;      // mounted rings, first first
+  int cap = 0;                 // 0 none, 1 BLACK, 2 GREY
+  std::string machine, side;   // where it is ("" if held)
+  std::string held_by;         // robot name "R-2", "" if not held
+  int order = 0;               // bound order, 0 none
+};
+
+/// What formulation and plan expansion read: the executive's world model at one instant.
+struct Ctx {
+  const Executive& ex;
+  const ExecConfig& cfg;
+  const ExecState& st;
+  double now;        // simulated seconds
+  double game_time;  // production seconds
+
+  std::string robot() const;                       // "R-1"
+  std::string mname(const char* type, int index = 0) const;  // "C-BS", "C-CS1"
+  std::vector<std::string> machines_of(const char* type) const;  // known own machines of a type
+  std::string mstate(const std::string& m) const;  // refbox state, "" unknown
+  bool usable(const std::string& m) const;         // known and neither BROKEN nor DOWN
+  bool side_free(const std::string& m, const std::string& side) const;  // no wp there
+  bool handling_pending(const std::string& m) const;  // an mps-handling request waits
+  int cs_buffered(const std::string& m) const;     // cap colour buffered, 0 none
+  int cs_color(const std::string& m) const;        // cap colour on its shelf
+  int rs_filled(const std::string& m) const;       // unused bases on the slide
+  int shelf_slot(const std::string& m) const;      // a slot with a cap carrier, -1 none
+  int ring_cost(int color) const;                  // additional bases, 0 if unknown
+  std::string rs_for_ring(int color) const;        // own RS that mounts the colour, "" none
+  std::vector<WorkpieceView> workpieces() const;
+  std::optional<WorkpieceView> wp(const std::string& id) const;
+  std::string held() const;                        // wp held by this robot, "" none
+  std::string spawned() const;                     // wp spawned for this robot, "" none
+  bool order_started(int order) const;             // a wp is bound to it
+  int delivered(const order_t& o) const;           // by our team
+  bool order_allowed(const order_t& o) const;
+  bool bs_usable() const;
+  double d(const std::string& place) const;        // distance factor (0, 1]
+};
+
+/// One formulated goal and the tree node it goes under.
+struct Candidate {
+  Goal goal;
+  std::string node;  // e.g. "INTERMEDEATE-STEPS", "URGENT"
+};
+
+struct GoalClass {
+  std::string name;     // "DELIVER"
+  std::string doc;      // what it achieves, when it is formulated, its priority
+  std::string node;     // default tree node ("" for roots and maintain children)
+  std::function<void(const Ctx&, std::vector<Candidate>&)> formulate;
+  bool bookkeeping = false;  // periodic maintenance leaf, not recorded by default
+};
+
+/// All goal classes by name.
+const std::map<std::string, GoalClass>& goal_classes();
+const GoalClass* find_goal_class(const std::string& name);
+
+/// One inner node of the production tree (all RUN-ONE).
+struct TreeNode {
+  std::string name;
+  std::string parent;  // "" = child of PRODUCTION-MAINTAIN
+  double priority;     // higher first among siblings
+};
+/// The 2019 production tree, parents before children.
+const std::vector<TreeNode>& production_tree();
+
+/// Classes whose FORMULATED goals drop same-MPS goals outside URGENT (reject rule 7).
+bool is_mounting_class(const std::string& cls);
+
+}  // namespace rcll::agent

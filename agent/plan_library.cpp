@@ -1,0 +1,229 @@
+#include "agent/plan_library.h"
+
+#include <rcll/skill_command_t.hpp>
+
+#include "agent/executive.h"
+
+namespace rcll::agent {
+
+const std::map<std::string, ActionType>& action_types() {
+  static const std::map<std::string, ActionType> reg = [] {
+    std::map<std::string, ActionType> r;
+    auto add = [&](const char* n, ActionKind k, int8_t skill, const char* doc) { r[n] = ActionType{n, k, skill, doc}; };
+    using S = skill_command_t;
+    add("move", ActionKind::Skill, S::MOVE_TO_MACHINE, "drive in front of machine side (m, side)");
+    add("go-wait", ActionKind::Skill, S::MOVE_TO_POINT, "drive to a waiting point (point)");
+    add("wp-get", ActionKind::Skill, S::GET_FROM_CONVEYOR, "take wp from the conveyor at (m, side); retried twice");
+    add("wp-get-shelf", ActionKind::Skill, S::GET_FROM_SHELF, "take the cap carrier cc from shelf slot of m");
+    add("wp-put", ActionKind::Skill, S::PUT_ON_CONVEYOR, "put the held wp on the input conveyor of m");
+    add("wp-put-slide-cc", ActionKind::Skill, S::PUT_ON_SLIDE, "put the held wp on the slide of RS m (+1 base)");
+    add("wp-discard", ActionKind::Skill, S::DISCARD, "drop the held wp");
+    add("enter-field", ActionKind::Skill, S::ENTER_FIELD, "leave the insertion area");
+    add("lock", ActionKind::Lock, 0, "team mutex <name>; retried every 2 s");
+    add("unlock", ActionKind::Lock, 0, "release mutex <name>");
+    add("location-lock", ActionKind::Lock, 0, "team mutex loc:<m>-<side>; retried every 2 s");
+    add("location-unlock", ActionKind::Lock, 0, "release loc:<m>-<side> once the robot is 0.5 m away");
+    add("prepare-bs", ActionKind::Refbox, 0, "PREPARE_MACHINE BS (side, base colour)");
+    add("prepare-cs", ActionKind::Refbox, 0, "PREPARE_MACHINE CS (RETRIEVE_CAP / MOUNT_CAP)");
+    add("prepare-rs", ActionKind::Refbox, 0, "PREPARE_MACHINE RS (ring colour)");
+    add("prepare-ds", ActionKind::Refbox, 0, "PREPARE_MACHINE DS (order id)");
+    add("reset-mps", ActionKind::Refbox, 0, "RESET_MACHINE m; waits (sensed) for BROKEN");
+    add("bs-dispense", ActionKind::Exogenous, 0, "BS puts a base at side: READY-AT-OUTPUT");
+    add("cs-retrieve-cap", ActionKind::Exogenous, 0, "CS takes the cap off cc: READY-AT-OUTPUT, cap buffered");
+    add("cs-mount-cap", ActionKind::Exogenous, 0, "CS mounts the buffered cap: READY-AT-OUTPUT");
+    add("rs-mount-ring", ActionKind::Exogenous, 0, "RS mounts ring ring-pos: READY-AT-OUTPUT, slide bases used");
+    add("fulfill-order", ActionKind::Exogenous, 0, "DS delivers: our delivered count of the order grows");
+    add("request-cs-mount-cap", ActionKind::Local, 0, "asserts mps-handling MOUNT_CAP (PROCESS-MPS does it)");
+    add("request-cs-retrieve-cap", ActionKind::Local, 0, "asserts mps-handling RETRIEVE_CAP");
+    add("request-rs-mount-ring", ActionKind::Local, 0, "asserts mps-handling RING");
+    add("send-beacon", ActionKind::Local, 0, "publish the beacon");
+    add("expire-locks", ActionKind::Local, 0, "expire team locks older than 30 s");
+    add("spawn-wp", ActionKind::Local, 0, "assert spawned-for(wp, robot)");
+    add("refill-shelf", ActionKind::Local, 0, "mark the shelf of m full again");
+    add("wait", ActionKind::Local, 0, "wait duration seconds (default 5)");
+    return r;
+  }();
+  return reg;
+}
+
+const ActionType* find_action_type(const std::string& name) {
+  auto it = action_types().find(name);
+  return it == action_types().end() ? nullptr : &it->second;
+}
+
+namespace {
+
+struct Seq {
+  std::vector<Action> v;
+  Seq& a(const std::string& name, Params p) {
+    Action x;
+    x.name = name;
+    x.params = std::move(p);
+    v.push_back(std::move(x));
+    return *this;
+  }
+  // S(m, s): go-wait W(m,s); location-lock m s; move W(m,s) -> m s
+  Seq& S(const std::string& m, const std::string& side) {
+    a("go-wait", {{"point", "WAIT-" + m + "-" + side}});
+    a("location-lock", {{"m", m}, {"side", side}});
+    return a("move", {{"m", m}, {"side", side}, {"from", "WAIT-" + m + "-" + side}});
+  }
+  // L: location-unlock m s; go-wait to the next waiting point
+  Seq& L(const std::string& m, const std::string& side, const std::string& next = "") {
+    a("location-unlock", {{"m", m}, {"side", side}});
+    return a("go-wait", {{"point", next.empty() ? "WAIT-" + m + "-" + side : next}});
+  }
+  // GB: S(BS,side); lock BS; prepare-bs; bs-dispense; wp-get; unlock BS; L
+  Seq& GB(const std::string& bs, const std::string& side, const std::string& color, const std::string& wp,
+          const std::string& next) {
+    S(bs, side);
+    a("lock", {{"name", bs}});
+    a("prepare-bs", {{"m", bs}, {"side", side}, {"color", color}});
+    a("bs-dispense", {{"m", bs}, {"side", side}, {"wp", wp}, {"color", color}});
+    a("wp-get", {{"m", bs}, {"side", side}, {"wp", wp}});
+    a("unlock", {{"name", bs}});
+    return L(bs, side, next);
+  }
+};
+
+std::string P(const Goal& g, const char* k) {
+  auto it = g.params.find(k);
+  return it == g.params.end() ? "" : it->second;
+}
+std::string W(const std::string& m, const std::string& side) { return "WAIT-" + m + "-" + side; }
+
+std::map<std::string, PlanEntry> build() {
+  std::map<std::string, PlanEntry> r;
+  auto add = [&](const char* cls, const char* doc, std::function<void(const Goal&, const Ctx&, Seq&)> f) {
+    r[cls] = PlanEntry{cls, doc, [f](const Goal& g, const Ctx& c) {
+                         Seq s;
+                         f(g, c, s);
+                         return s.v;
+                       }};
+  };
+  add("ENTER-FIELD", "wait (R-n: (n-1)*10 s); enter-field", [](const Goal& g, const Ctx& c, Seq& s) {
+    const double delay = (c.cfg.robot - 1) * c.cfg.enter_field_delay_s;
+    if (delay > 0) s.a("wait", {{"duration", std::to_string(delay)}});
+    s.a("enter-field", {{"r", c.robot()}});
+  });
+  add("SEND-BEACON", "send-beacon", [](const Goal&, const Ctx&, Seq& s) { s.a("send-beacon", {}); });
+  add("EXPIRE-LOCKS", "expire-locks", [](const Goal&, const Ctx&, Seq& s) { s.a("expire-locks", {}); });
+  add("SPAWN-WP", "spawn-wp", [](const Goal& g, const Ctx&, Seq& s) {
+    s.a("spawn-wp", {{"wp", P(g, "wp")}, {"robot", P(g, "robot")}});
+  });
+  add("REFILL-SHELF", "lock m; refill-shelf; unlock m", [](const Goal& g, const Ctx&, Seq& s) {
+    s.a("lock", {{"name", P(g, "mps")}}).a("refill-shelf", {{"m", P(g, "mps")}}).a("unlock", {{"name", P(g, "mps")}});
+  });
+  add("PROCESS-MPS", "lock m; prepare-cs|prepare-rs; cs-mount-cap|cs-retrieve-cap|rs-mount-ring; unlock m",
+      [](const Goal& g, const Ctx&, Seq& s) {
+        const std::string m = P(g, "m"), op = P(g, "op");
+        s.a("lock", {{"name", m}});
+        if (op == "MOUNT_CAP" || op == "RETRIEVE_CAP") {
+          s.a("prepare-cs", {{"m", m}, {"op", op}});
+          s.a(op == "MOUNT_CAP" ? "cs-mount-cap" : "cs-retrieve-cap", {{"m", m}, {"wp", P(g, "wp")}, {"color", P(g, "color")}});
+        } else {
+          s.a("prepare-rs", {{"m", m}, {"color", P(g, "color")}});
+          s.a("rs-mount-ring", {{"m", m}, {"wp", P(g, "wp")}, {"color", P(g, "color")}, {"ring-pos", P(g, "ring-pos")},
+                                {"cost", P(g, "cost")}});
+        }
+        s.a("unlock", {{"name", m}});
+      });
+  add("RESET-MPS", "reset-mps", [](const Goal& g, const Ctx&, Seq& s) { s.a("reset-mps", {{"m", P(g, "m")}}); });
+  add("CLEAR-MPS", "S(m side); wp-get; L", [](const Goal& g, const Ctx&, Seq& s) {
+    const std::string m = P(g, "mps"), side = P(g, "side");
+    s.S(m, side).a("wp-get", {{"m", m}, {"side", side}, {"wp", P(g, "wp")}}).L(m, side);
+  });
+  add("DELIVER",
+      "(if not holding: S(mps OUTPUT); lock; wp-get; unlock; L); S(DS INPUT); lock DS; wp-put; prepare-ds; "
+      "fulfill-order; unlock; L",
+      [](const Goal& g, const Ctx& c, Seq& s) {
+        const std::string m = P(g, "mps"), ds = P(g, "ds"), wp = P(g, "wp");
+        if (!m.empty() && c.held() != wp) {
+          s.S(m, "OUTPUT").a("lock", {{"name", m}}).a("wp-get", {{"m", m}, {"side", "OUTPUT"}, {"wp", wp}});
+          s.a("unlock", {{"name", m}}).L(m, "OUTPUT", W(ds, "INPUT"));
+        }
+        s.S(ds, "INPUT").a("lock", {{"name", ds}}).a("wp-put", {{"m", ds}, {"wp", wp}});
+        s.a("prepare-ds", {{"m", ds}, {"order", P(g, "order")}});
+        s.a("fulfill-order", {{"m", ds}, {"order", P(g, "order")}, {"wp", wp}});
+        s.a("unlock", {{"name", ds}}).L(ds, "INPUT");
+      });
+  add("PRODUCE-C0", "(if not holding: GB); S(CS INPUT); wp-put; request-cs-mount-cap; L",
+      [](const Goal& g, const Ctx& c, Seq& s) {
+        const std::string cs = P(g, "mps"), wp = P(g, "wp");
+        if (c.held() != wp) s.GB(P(g, "bs"), P(g, "bs-side"), P(g, "bs-color"), wp, W(cs, "INPUT"));
+        s.S(cs, "INPUT").a("wp-put", {{"m", cs}, {"wp", wp}});
+        s.a("request-cs-mount-cap", {{"m", cs}, {"wp", wp}, {"color", P(g, "cs-color")}}).L(cs, "INPUT");
+      });
+  add("MOUNT-FIRST-RING", "(if not holding: GB); S(RS INPUT); wp-put; request-rs-mount-ring ONE; L",
+      [](const Goal& g, const Ctx& c, Seq& s) {
+        const std::string rs = P(g, "mps"), wp = P(g, "wp");
+        if (c.held() != wp) s.GB(P(g, "bs"), P(g, "bs-side"), P(g, "bs-color"), wp, W(rs, "INPUT"));
+        s.S(rs, "INPUT").a("wp-put", {{"m", rs}, {"wp", wp}});
+        s.a("request-rs-mount-ring", {{"m", rs}, {"wp", wp}, {"color", P(g, "ring-color")}, {"ring-pos", "1"},
+                                      {"cost", P(g, "rs-req")}});
+        s.L(rs, "INPUT");
+      });
+  add("MOUNT-NEXT-RING", "(if not holding: S(prev OUTPUT); wp-get; L); S(RS INPUT); wp-put; request-rs-mount-ring; L",
+      [](const Goal& g, const Ctx& c, Seq& s) {
+        const std::string rs = P(g, "mps"), wp = P(g, "wp"), prev = P(g, "prev-rs");
+        if (!prev.empty() && c.held() != wp)
+          s.S(prev, "OUTPUT").a("wp-get", {{"m", prev}, {"side", "OUTPUT"}, {"wp", wp}}).L(prev, "OUTPUT", W(rs, "INPUT"));
+        s.S(rs, "INPUT").a("wp-put", {{"m", rs}, {"wp", wp}});
+        s.a("request-rs-mount-ring", {{"m", rs}, {"wp", wp}, {"color", P(g, "ring-color")}, {"ring-pos", P(g, "ring-pos")},
+                                      {"cost", P(g, "rs-req")}});
+        s.L(rs, "INPUT");
+      });
+  add("PRODUCE-CX", "(if not holding: S(RS OUTPUT); lock; wp-get; unlock; L); S(CS INPUT); wp-put; request-cs-mount-cap; L",
+      [](const Goal& g, const Ctx& c, Seq& s) {
+        const std::string cs = P(g, "mps"), wp = P(g, "wp"), rs = P(g, "rs");
+        if (!rs.empty() && c.held() != wp) {
+          s.S(rs, "OUTPUT").a("lock", {{"name", rs}}).a("wp-get", {{"m", rs}, {"side", "OUTPUT"}, {"wp", wp}});
+          s.a("unlock", {{"name", rs}}).L(rs, "OUTPUT", W(cs, "INPUT"));
+        }
+        s.S(cs, "INPUT").a("wp-put", {{"m", cs}, {"wp", wp}});
+        s.a("request-cs-mount-cap", {{"m", cs}, {"wp", wp}, {"color", P(g, "cs-color")}}).L(cs, "INPUT");
+      });
+  add("FILL-CAP", "S(CS INPUT); wp-get-shelf; wp-put; request-cs-retrieve-cap; L", [](const Goal& g, const Ctx&, Seq& s) {
+    const std::string cs = P(g, "mps"), cc = P(g, "cc");
+    s.S(cs, "INPUT").a("wp-get-shelf", {{"m", cs}, {"slot", P(g, "slot")}, {"wp", cc}, {"color", P(g, "cap-color")}});
+    s.a("wp-put", {{"m", cs}, {"wp", cc}});
+    s.a("request-cs-retrieve-cap", {{"m", cs}, {"wp", cc}, {"color", P(g, "cap-color")}}).L(cs, "INPUT");
+  });
+  add("WAIT-FOR-MPS-PROCESS", "wait 5 s at pos, else go-wait pos", [](const Goal& g, const Ctx& c, Seq& s) {
+    if (c.st.at_place == P(g, "pos")) s.a("wait", {{"duration", "5"}});
+    else s.a("go-wait", {{"point", P(g, "pos")}});
+  });
+  add("GET-BASE-TO-FILL-RS", "GB (the robot keeps the base)", [](const Goal& g, const Ctx&, Seq& s) {
+    s.GB(P(g, "bs"), P(g, "bs-side"), P(g, "bs-color"), P(g, "wp"), "");
+  });
+  add("GET-SHELF-TO-FILL-RS", "S(CS INPUT); wp-get-shelf; L", [](const Goal& g, const Ctx&, Seq& s) {
+    const std::string cs = P(g, "mps");
+    s.S(cs, "INPUT").a("wp-get-shelf", {{"m", cs}, {"slot", P(g, "slot")}, {"wp", P(g, "cc")}, {"color", P(g, "cap-color")}});
+    s.L(cs, "INPUT");
+  });
+  add("FILL-RS", "S(RS INPUT); wp-put-slide-cc; L", [](const Goal& g, const Ctx&, Seq& s) {
+    const std::string rs = P(g, "mps");
+    s.S(rs, "INPUT").a("wp-put-slide-cc", {{"m", rs}, {"wp", P(g, "wp")}}).L(rs, "INPUT");
+  });
+  add("DISCARD-UNKNOWN", "wp-discard", [](const Goal& g, const Ctx&, Seq& s) { s.a("wp-discard", {{"wp", P(g, "wp")}}); });
+  add("WAIT", "wait 5 s", [](const Goal&, const Ctx&, Seq& s) { s.a("wait", {{"duration", "5"}}); });
+  add("GO-WAIT", "go-wait point", [](const Goal& g, const Ctx&, Seq& s) { s.a("go-wait", {{"point", P(g, "point")}}); });
+  return r;
+}
+
+}  // namespace
+
+const std::map<std::string, PlanEntry>& plan_library() {
+  static const std::map<std::string, PlanEntry> lib = build();
+  return lib;
+}
+
+std::vector<Action> expand_plan(const Goal& g, const Ctx& c) {
+  auto it = plan_library().find(g.cls);
+  if (it == plan_library().end()) return {};
+  std::vector<Action> v = it->second.expand(g, c);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i].id = static_cast<int>(i) + 1;
+  return v;
+}
+
+}  // namespace rcll::agent

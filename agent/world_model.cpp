@@ -1,0 +1,195 @@
+#include "agent/world_model.h"
+
+#include "agent/coord/wm_sync.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rcll::agent {
+
+std::string fact(const std::string& name, const std::vector<std::string>& args) {
+  std::string s = name + "(";
+  for (std::size_t i = 0; i < args.size(); ++i) s += (i ? "," : "") + args[i];
+  return s + ")";
+}
+
+bool parse_fact(const std::string& key, std::string& name, std::vector<std::string>& args) {
+  args.clear();
+  const auto open = key.find('(');
+  if (open == std::string::npos || key.empty() || key.back() != ')') return false;
+  name = key.substr(0, open);
+  std::string inner = key.substr(open + 1, key.size() - open - 2);
+  if (inner.empty()) return true;
+  std::size_t start = 0;
+  while (true) {
+    auto comma = inner.find(',', start);
+    args.push_back(inner.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return true;
+}
+
+struct FactStore::Impl {
+  std::unique_ptr<coord::WmSync> sync = std::make_unique<coord::WmSync>(coord::WmSyncConfig{});
+};
+
+FactStore::FactStore() : impl_(std::make_unique<Impl>()) {}
+FactStore::~FactStore() = default;
+FactStore::FactStore(FactStore&&) noexcept = default;
+FactStore& FactStore::operator=(FactStore&&) noexcept = default;
+
+void FactStore::configure(int team, int self, double tick_s, bool rejoining) {
+  coord::WmSyncConfig c;
+  c.team = team;
+  c.self = self;
+  c.tick_s = tick_s;
+  c.rejoining = rejoining;
+  impl_->sync = std::make_unique<coord::WmSync>(c);
+  for (const auto& k : facts_) impl_->sync->assert_fact(k);
+}
+
+bool FactStore::has(const std::string& key) const { return facts_.count(key) > 0; }
+
+void FactStore::assert_fact(const std::string& key, int64_t) {
+  if (facts_.insert(key).second) impl_->sync->assert_fact(key);
+}
+
+void FactStore::retract(const std::string& key, int64_t) {
+  if (facts_.erase(key)) impl_->sync->retract_fact(key);
+}
+
+std::vector<std::vector<std::string>> FactStore::query(const std::string& name) const {
+  std::vector<std::vector<std::string>> out;
+  const std::string prefix = name + "(";
+  for (auto it = facts_.lower_bound(prefix); it != facts_.end() && it->compare(0, prefix.size(), prefix) == 0; ++it) {
+    std::string n;
+    std::vector<std::string> args;
+    if (parse_fact(*it, n, args) && n == name) out.push_back(args);
+  }
+  return out;
+}
+
+std::vector<wm_update_t> FactStore::sync_step(double now, const std::vector<wm_update_t>& received) {
+  auto out = impl_->sync->step(now, received);
+  facts_.clear();
+  for (const auto& [k, f] : impl_->sync->facts())
+    if (f.present) facts_.insert(k);
+  return out;
+}
+
+void FactStore::clear() {
+  impl_->sync->clear();
+  facts_.clear();
+}
+
+double distance(const domain::Pose2& a, const domain::Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+namespace {
+domain::Side side_of(const std::string& s) { return s == "OUTPUT" ? domain::Side::Output : domain::Side::Input; }
+domain::Pose2 facing(double x, double y, const domain::Pose2& target) {
+  domain::Pose2 p;
+  p.x = x;
+  p.y = y;
+  p.ori = std::atan2(target.y - y, target.x - x);
+  return p;
+}
+}  // namespace
+
+void Geometry::update(const std::vector<domain::MachinePlacement>& machines, domain::Team team) {
+  std::map<std::string, domain::MachinePlacement> next;
+  for (const auto& m : machines) next[m.name] = m;
+  bool same = next.size() == placements_.size();
+  if (same)
+    for (const auto& [n, m] : next) {
+      auto it = placements_.find(n);
+      if (it == placements_.end() || !(it->second.zone == m.zone) || it->second.rotation != m.rotation) same = false;
+    }
+  if (same) return;
+  placements_ = std::move(next);
+  places_.clear();
+  zones_.clear();
+  ++version_;
+  // occupied zones: the machine zones and the zones in front of their sides
+  std::set<domain::Zone> blocked;
+  std::vector<domain::Pose2> centres;
+  for (const auto& [n, m] : placements_) {
+    blocked.insert(m.zone);
+    centres.push_back(domain::machine_pose(m.zone, m.rotation));
+    for (auto s : {domain::Side::Input, domain::Side::Output}) {
+      domain::Pose2 p = domain::machine_side_pose(m.zone, m.rotation, s, 0.8);
+      if (auto z = domain::zone_at(p.x, p.y)) blocked.insert(*z);
+    }
+  }
+  std::vector<domain::Zone> free;
+  for (auto half : {domain::Team::Cyan, domain::Team::Magenta})
+    for (int x = 1; x <= 7; ++x)
+      for (int y = 1; y <= 8; ++y) {
+        domain::Zone z{half, x, y};
+        if (!z.exists() || blocked.count(z)) continue;
+        if (y <= 2 && x >= 5) continue;  // insertion area and the field entry lane
+        free.push_back(z);
+      }
+  // per-side waiting points: nearest free zone, facing the side
+  for (const auto& [n, m] : placements_) {
+    for (const char* side : {"INPUT", "OUTPUT"}) {
+      if (domain::machine_type(n) == domain::MachineType::DS && std::string(side) == "OUTPUT") continue;
+      domain::Pose2 sp = domain::machine_side_pose(m.zone, m.rotation, side_of(side));
+      places_[n + "-" + side] = Place{n + "-" + side, sp};
+      const domain::Zone* best = nullptr;
+      double bd = std::numeric_limits<double>::max();
+      for (const auto& z : free) {
+        double d = std::hypot(z.cx() - sp.x, z.cy() - sp.y);
+        if (d < bd - 1e-9) {
+          bd = d;
+          best = &z;
+        }
+      }
+      if (best) {
+        const std::string wn = "WAIT-" + n + "-" + side;
+        places_[wn] = Place{wn, facing(best->cx(), best->cy(), sp)};
+      }
+    }
+  }
+  // general waiting zones: the three free own-half zones farthest from all machines
+  std::vector<std::pair<double, domain::Zone>> scored;
+  for (const auto& z : free) {
+    if (z.half != team) continue;
+    double dmin = std::numeric_limits<double>::max();
+    for (const auto& c : centres) dmin = std::min(dmin, std::hypot(z.cx() - c.x, z.cy() - c.y));
+    scored.emplace_back(-dmin, z);
+  }
+  std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return a.second < b.second;
+  });
+  for (std::size_t i = 0; i < scored.size() && zones_.size() < 3; ++i) {
+    const domain::Zone& z = scored[i].second;
+    std::string zn = z.name();  // "C_Z23"
+    std::string wn = std::string("WAIT-") + (z.half == domain::Team::Cyan ? "C" : "M") + "-Z" + std::to_string(z.x) +
+                     std::to_string(z.y);
+    domain::Pose2 p{z.cx(), z.cy(), 0};
+    Place pl{wn, p};
+    zones_.push_back(pl);
+    places_[wn] = pl;
+  }
+}
+
+std::optional<domain::Pose2> Geometry::side_pose(const std::string& machine, const std::string& side) const {
+  auto it = places_.find(machine + "-" + side);
+  if (it == places_.end()) return std::nullopt;
+  return it->second.pose;
+}
+
+std::optional<Place> Geometry::side_waitpoint(const std::string& machine, const std::string& side) const {
+  return place("WAIT-" + machine + "-" + side);
+}
+
+std::optional<Place> Geometry::place(const std::string& name) const {
+  auto it = places_.find(name);
+  if (it == places_.end()) return std::nullopt;
+  return it->second;
+}
+
+}  // namespace rcll::agent

@@ -1,0 +1,116 @@
+#pragma once
+// The agent's world model: the shared fact store (synced among the team over WM_UPDATE), the
+// refbox view (game state, orders, machines, ring costs) and the field geometry the agent
+// derives from machine zones (side poses, waiting points). Times are simulated seconds.
+#include <rcll/machine_t.hpp>
+#include <rcll/order_t.hpp>
+#include <rcll/wm_update_t.hpp>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "domain/field.h"
+#include "domain/game_setup.h"
+
+namespace rcll::agent {
+
+/// "name(a,b,c)" from a predicate name and arguments; parse_fact is its inverse.
+std::string fact(const std::string& name, const std::vector<std::string>& args);
+bool parse_fact(const std::string& key, std::string& name, std::vector<std::string>& args);
+
+/// Facts shared by the team's agents. A local view over the team replica (agent/coord
+/// WmSync: last writer wins by stamp, full dumps for rejoining agents): local changes are
+/// visible at once and published on the next sync_step().
+class FactStore {
+ public:
+  FactStore();
+  ~FactStore();
+  FactStore(FactStore&&) noexcept;
+  FactStore& operator=(FactStore&&) noexcept;
+  /// (Re)creates the replica for a team and robot; present facts are kept as local changes.
+  void configure(int team, int self, double tick_s, bool rejoining);
+  bool has(const std::string& key) const;
+  void assert_fact(const std::string& key, int64_t stamp = 0);
+  void retract(const std::string& key, int64_t stamp = 0);
+  /// Present facts whose predicate is `name`, as argument lists, in key order.
+  std::vector<std::vector<std::string>> query(const std::string& name) const;
+  /// Applies peers' updates and returns what to publish (deltas, dumps, sync requests).
+  std::vector<wm_update_t> sync_step(double now, const std::vector<wm_update_t>& received);
+  /// Present facts (key order).
+  const std::set<std::string>& keys() const { return facts_; }
+  /// Forgets everything (SETUP flush).
+  void clear();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::set<std::string> facts_;
+};
+
+/// One machine as the refbox reports it.
+struct MachineView {
+  std::string name, type, state;  // state "" until known
+  int zone = 0, rotation = 0;     // refbox zone code; degrees
+  std::vector<int> ring_colors;   // RS: its two colours
+  double state_since = 0;         // simulated seconds of the last state change
+  bool has_pose() const { return zone != 0; }
+};
+
+/// What the refbox tells the team.
+struct RefboxView {
+  int state = 0, phase = 0;      // game_state_t STATE_* / PHASE_*
+  double game_time = 0;          // seconds of the current phase (at game_time_at)
+  double game_time_at = -1;      // simulated seconds the game_time was received
+  std::map<int, order_t> orders;                 // active orders by id
+  std::map<std::string, MachineView> machines;   // own machines by name
+  std::map<int, int> ring_cost;                  // ring colour -> additional bases
+  /// Game time now (extrapolated while RUNNING).
+  double game_time_now(double now) const {
+    if (game_time_at < 0) return game_time;
+    return state == 2 ? game_time + (now - game_time_at) : game_time;
+  }
+  const MachineView* machine(const std::string& m) const {
+    auto it = machines.find(m);
+    return it == machines.end() ? nullptr : &it->second;
+  }
+  std::string state_of(const std::string& m) const {
+    const MachineView* v = machine(m);
+    return v ? v->state : "";
+  }
+};
+
+/// A named place a robot can be sent to: a machine side or a waiting point.
+struct Place {
+  std::string name;       // "C-BS-INPUT" or "WAIT-C-BS-INPUT" or "WAIT-C-Z23"
+  domain::Pose2 pose;
+};
+
+/// Field geometry derived from machine zones: side poses and waiting points.
+class Geometry {
+ public:
+  /// Recomputes from the known machine placements (own team's plus any other known ones).
+  void update(const std::vector<domain::MachinePlacement>& machines, domain::Team team);
+  std::optional<domain::Pose2> side_pose(const std::string& machine, const std::string& side) const;
+  /// WAIT-<m>-<side>: the nearest free zone, facing the side.
+  std::optional<Place> side_waitpoint(const std::string& machine, const std::string& side) const;
+  /// General waiting zones WAIT-<C|M>-Zxy (three, farthest from the machines).
+  const std::vector<Place>& wait_zones() const { return zones_; }
+  std::optional<Place> place(const std::string& name) const;
+  bool ready() const { return !placements_.empty(); }
+  std::size_t version() const { return version_; }
+
+ private:
+  std::map<std::string, domain::MachinePlacement> placements_;
+  std::map<std::string, Place> places_;
+  std::vector<Place> zones_;
+  std::size_t version_ = 0;
+};
+
+double distance(const domain::Pose2& a, const domain::Pose2& b);
+
+}  // namespace rcll::agent
