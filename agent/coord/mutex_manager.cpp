@@ -1,6 +1,7 @@
 #include "agent/coord/mutex_manager.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rcll::agent::coord {
 
@@ -243,6 +244,8 @@ std::vector<rcll::mutex_t> MutexManager::step(double now, const std::vector<rcll
   if (!s_.started) {
     s_.started = true;
     s_.start_time = now;
+    // ids of a restarted agent must exceed those of its earlier life (voters drop older ones)
+    s_.next_id = std::max<int64_t>(s_.next_id, (static_cast<int64_t>(std::llround(now * 1000.0)) << 20) + 1);
   }
   s_.now = now;
   s_.out.clear();

@@ -22,7 +22,8 @@
 // - A rejoining agent (restarted mid-game, config.rejoining) grants nothing for max_age_s:
 //   any lease based on a promise it forgot has expired by then.
 // - Stale messages are recognised by request_id: it grows with every REQUEST/RENEW/RELEASE an
-//   agent sends (GRANT/DENY echo the request's id), so a RELEASE frees a promise only if it is
+//   agent sends (GRANT/DENY echo the request's id) and starts at (ms of its first step) << 20,
+//   so a restarted agent's ids exceed its earlier ones. Thus a RELEASE frees a promise only if it is
 //   newer than what created it, and a REQUEST older than a RELEASE of its sender is ignored.
 //   REQUEST carries the session's start time in mutex_t.time (the tie priority); the other
 //   kinds carry the sender's current time.
