@@ -98,15 +98,4 @@ void YamlMap::finish() const {
   }
 }
 
-std::string yaml_expected_name(const char* type_name) {
-  std::string t = type_name;
-  if (t == typeid(int).name() || t == typeid(long).name() || t == typeid(int64_t).name() ||
-      t == typeid(uint64_t).name() || t == typeid(unsigned).name())
-    return "an integer";
-  if (t == typeid(double).name() || t == typeid(float).name()) return "a number";
-  if (t == typeid(bool).name()) return "true or false";
-  if (t == typeid(std::string).name()) return "a string";
-  return "a value of another type";
-}
-
 }  // namespace rcll::domain

@@ -12,6 +12,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "domain/error.h"
@@ -56,14 +57,21 @@ class YamlMap {
   template <class T> T convert(const YAML::Node& n, const std::string& key) const;
 };
 
-std::string yaml_expected_name(const char* type_name);
+template <class T>
+std::string yaml_expected_name() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  else if constexpr (std::is_integral_v<T>) return "an integer";
+  else if constexpr (std::is_floating_point_v<T>) return "a number";
+  else if constexpr (std::is_same_v<T, std::string>) return "a string";
+  else return "a value of another type";
+}
 
 template <class T>
 T YamlMap::convert(const YAML::Node& n, const std::string& key) const {
   try {
     return n.as<T>();
   } catch (const YAML::Exception&) {
-    fail(key, "expected " + yaml_expected_name(typeid(T).name()) + ", got '" +
+    fail(key, "expected " + yaml_expected_name<T>() + ", got '" +
                   (n.IsScalar() ? n.Scalar() : std::string(n.IsSequence() ? "<sequence>" : "<mapping>")) + "'");
   }
 }

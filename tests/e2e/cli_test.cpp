@@ -1,0 +1,88 @@
+// End-to-end: bad input gets a clear message and a non-zero exit, and no game starts.
+#include <gtest/gtest.h>
+
+#include "e2e_util.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kTeams = "teams: {cyan: {name: Carologistics, robots: 3}}\n";
+const std::string kField = "field: {layout: " RCLL_SOURCE_DIR "/field-layouts/default.yaml}\n";
+}  // namespace
+
+// Tests that an unknown scenario key is named with its file, line and key path.
+TEST(Cli, UnknownScenarioKey) {
+  std::string f = e2e::write_temp("unknown.yaml", "name: x\n" + kTeams + kField + "game:\n  prodution_s: 10\n");
+  std::string out = e2e::temp_dir("unknown");
+  auto r = e2e::bench("run " + f + " --out " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(f + ":5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("game.prodution_s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown key"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "no game may start on bad input";
+  fs::remove(f);
+}
+
+// Tests that a missing scenario file and malformed YAML are reported with a non-zero exit.
+TEST(Cli, MissingAndMalformedScenario) {
+  auto r = e2e::bench("run /nonexistent/scenario.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/scenario.yaml: cannot open"), std::string::npos) << r.output;
+  std::string f = e2e::write_temp("bad.yaml", "name: [unclosed\n");
+  auto r2 = e2e::bench("run " + f);
+  EXPECT_EQ(r2.code, 2);
+  EXPECT_NE(r2.output.find(f + ":"), std::string::npos) << r2.output;
+  EXPECT_NE(r2.output.find("YAML syntax"), std::string::npos) << r2.output;
+  fs::remove(f);
+}
+
+// Tests that a wrongly typed value names the key and what was expected.
+TEST(Cli, WrongType) {
+  std::string f = e2e::write_temp("type.yaml", "name: x\nseed: abc\n" + kTeams + kField);
+  auto r = e2e::bench("check " + f);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(f + ":2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("key 'seed': expected an integer"), std::string::npos) << r.output;
+  fs::remove(f);
+}
+
+// Tests that a layout naming an unknown machine or zone is refused naming the machine.
+TEST(Cli, BadLayout) {
+  std::string l = e2e::write_temp("layout.yaml", "machines:\n  C-BS: {zone: C_Z44, rotation: 90}\n  C-XS: {zone: C_Z45, rotation: 0}\n");
+  auto r = e2e::bench("layout check " + l);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(l + ":3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("machines.C-XS"), std::string::npos) << r.output;
+  std::string z = e2e::write_temp("zone.yaml", "machines:\n  C-BS: {zone: C_Z94, rotation: 90}\n");
+  auto r2 = e2e::bench("layout check " + z);
+  EXPECT_EQ(r2.code, 2);
+  EXPECT_NE(r2.output.find("unknown zone 'C_Z94'"), std::string::npos) << r2.output;
+  std::string s = e2e::write_temp("scen.yaml", "name: x\n" + kTeams + "field: {layout: " + z + "}\n");
+  auto r3 = e2e::bench("run " + s);
+  EXPECT_EQ(r3.code, 2);
+  EXPECT_NE(r3.output.find("C_Z94"), std::string::npos) << r3.output;
+  for (const auto& p : {l, z, s}) fs::remove(p);
+}
+
+// Tests that bad command-line arguments exit 2 with a usage message, and --help exits 0.
+TEST(Cli, BadArguments) {
+  auto r = e2e::bench("run scenarios/default.yaml --seed -3");
+  EXPECT_EQ(r.code, 2) << r.output;
+  auto r2 = e2e::bench("frobnicate");
+  EXPECT_EQ(r2.code, 2) << r2.output;
+  auto r3 = e2e::bench("--help");
+  EXPECT_EQ(r3.code, 0);
+  EXPECT_NE(r3.output.find("Exit codes"), std::string::npos);
+  EXPECT_NE(r3.output.find("run"), std::string::npos);
+}
+
+// Tests that every real refbox layout passes the layout checker.
+TEST(Cli, RealLayoutsPass) {
+  std::string dir = std::string(RCLL_SOURCE_DIR) + "/../shared/data/refbox-2019-games";
+  if (!fs::exists(dir)) GTEST_SKIP() << "no shared data at " << dir;
+  std::string files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") files += " " + e.path().string();
+  auto r = e2e::bench("layout check" + files);
+  EXPECT_EQ(r.code, 0) << r.output;
+}

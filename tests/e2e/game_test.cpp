@@ -1,0 +1,82 @@
+// End-to-end: the default 17-minute game, multi-process and in-process, and determinism.
+#include <gtest/gtest.h>
+
+#include "e2e_util.h"
+
+namespace fs = std::filesystem;
+
+// Tests that the default game runs its full production phase multi-process and leaves a
+// complete run directory.
+TEST(Game, DefaultGameMultiProcess) {
+  std::string out = e2e::temp_dir("default");
+  auto r = e2e::bench("run scenarios/default.yaml --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"game.lcmlog", "report.json", "scenario.yaml", "sim.log", "refbox.log", "agent-cyan-1.log",
+                        "agent-cyan-2.log", "agent-cyan-3.log"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  auto rep = e2e::report(out);
+  EXPECT_EQ(rep["seed"], 1);
+  EXPECT_EQ(rep["scenario"], "default");
+  EXPECT_GE(rep["sim_seconds"].get<double>(), 1020.0);
+  EXPECT_GT(rep["ticks"].get<int>(), 10000);
+  EXPECT_GT(rep["wall_seconds"].get<double>(), 0.0);
+  EXPECT_TRUE(rep["score"].contains("cyan"));
+  EXPECT_TRUE(rep["score"].contains("magenta"));
+  EXPECT_EQ(rep["log_sha256"].get<std::string>().size(), 64u);
+  EXPECT_EQ(rep["final_phase"], 40) << "the game ends in POST_GAME";
+  ASSERT_EQ(rep["processes"].size(), 6u);
+  for (const auto& p : rep["processes"]) EXPECT_EQ(p["exit_code"], 0) << p.dump();
+  // Every process talked: the log holds the channels of each component.
+  for (const char* ch : {"GAME_STATE", "WORLD_STATE", "CYAN/BEACON", "CYAN/SKILL_COMMAND", "CYAN/SKILL_STATUS",
+                         "CYAN/MACHINE_INFO", "ORDER_INFO"})
+    EXPECT_TRUE(rep["channels"].contains(ch)) << ch;
+  fs::remove_all(out);
+}
+
+// Tests that two multi-process runs and one in-process run of the same scenario and seed
+// write byte-identical game logs.
+TEST(Game, DeterministicAcrossRunsAndModes) {
+  std::string a = e2e::temp_dir("det-a"), b = e2e::temp_dir("det-b"), c = e2e::temp_dir("det-c");
+  auto ra = e2e::bench("run scenarios/default.yaml --seed 7 --quiet --out " + a);
+  auto rb = e2e::bench("run scenarios/default.yaml --seed 7 --quiet --out " + b);
+  auto rc = e2e::bench("run scenarios/default.yaml --seed 7 --quiet --inproc --out " + c);
+  ASSERT_EQ(ra.code, 0) << ra.output;
+  ASSERT_EQ(rb.code, 0) << rb.output;
+  ASSERT_EQ(rc.code, 0) << rc.output;
+  auto ja = e2e::report(a), jb = e2e::report(b), jc = e2e::report(c);
+  EXPECT_EQ(ja["seed"], 7);
+  EXPECT_EQ(ja["log_sha256"], jb["log_sha256"]);
+  EXPECT_EQ(ja["log_sha256"], jc["log_sha256"]);
+  EXPECT_EQ(ja["score"], jc["score"]);
+  auto other = e2e::temp_dir("det-d");
+  auto rd = e2e::bench("run scenarios/default.yaml --seed 8 --quiet --inproc --out " + other);
+  ASSERT_EQ(rd.code, 0) << rd.output;
+  EXPECT_NE(e2e::report(other)["log_sha256"], jc["log_sha256"]) << "another seed plays another game";
+  for (const auto& d : {a, b, c, other}) fs::remove_all(d);
+}
+
+// Tests that a scheduled agent outage kills and restarts the process and the game goes on.
+TEST(Game, ScheduledAgentRestart) {
+  std::string scen = e2e::write_temp("restart.yaml",
+                                     "name: restart\nseed: 3\ngame: {setup_s: 0, exploration_s: 0, production_s: 120, overtime_s: 0}\n"
+                                     "teams: {cyan: {name: Carologistics, robots: 3}}\n"
+                                     "field: {layout: " RCLL_SOURCE_DIR "/field-layouts/default.yaml}\n"
+                                     "restarts: [{node: agent-cyan-2, kill_at_s: 30, restart_after_s: 20}]\n");
+  std::string a = e2e::temp_dir("restart-a"), b = e2e::temp_dir("restart-b");
+  auto ra = e2e::bench("run " + scen + " --quiet --out " + a);
+  auto rb = e2e::bench("run " + scen + " --quiet --inproc --out " + b);
+  ASSERT_EQ(ra.code, 0) << ra.output;
+  ASSERT_EQ(rb.code, 0) << rb.output;
+  auto ja = e2e::report(a);
+  bool found = false;
+  for (const auto& p : ja["processes"])
+    if (p["name"] == "agent-cyan-2") {
+      found = true;
+      EXPECT_EQ(p["starts"], 2);
+    }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(ja["log_sha256"], e2e::report(b)["log_sha256"]);
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove(scen);
+}
