@@ -257,7 +257,7 @@ void Game::update_machine(Machine& m) {
         m.slide_seen = 0;
         m.slide_used = 0;
         m.cap_buffered = false;
-        m.reset_cmd = send(m.name, C::RESET);
+        m.reset_cmd = send(m.name, C::RESET, 1);  // full reset: slide and cap buffer emptied
         set_state(m, MState::Idle);
       }
       return;
