@@ -1,0 +1,155 @@
+// Tests of the shared RCLL vocabulary: zones, geometry, layouts, refbox reports, scenarios, RNG.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "domain/error.h"
+#include "domain/field.h"
+#include "domain/game_setup.h"
+#include "domain/random.h"
+#include "domain/scenario.h"
+
+using namespace rcll::domain;
+namespace fs = std::filesystem;
+
+namespace {
+std::string expect_error(const std::string& yaml) {
+  try {
+    load_scenario_string(yaml, "s.yaml", RCLL_SOURCE_DIR "/scenarios");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+const std::string kOk = "teams: {cyan: {name: A, robots: 3}}\nfield: {layout: field-layouts/default.yaml}\n";
+}  // namespace
+
+// Tests that zone names, refbox codes and centres follow the 2019 field frame.
+TEST(Zone, NamesCodesCentres) {
+  auto z = zone_from_name("C_Z44");
+  ASSERT_TRUE(z);
+  EXPECT_EQ(z->code(), 44);
+  EXPECT_DOUBLE_EQ(z->cx(), 3.5);
+  EXPECT_DOUBLE_EQ(z->cy(), 3.5);
+  auto m = zone_from_name("M_Z67");
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->code(), 1067);
+  EXPECT_DOUBLE_EQ(m->cx(), -5.5);
+  EXPECT_EQ(zone_from_code(1067)->name(), "M_Z67");
+  EXPECT_FALSE(zone_from_name("C_Z81"));
+  EXPECT_FALSE(zone_from_name("X_Z11"));
+  EXPECT_FALSE(zone_from_name("C_Z51")->exists());
+  EXPECT_TRUE(zone_from_name("C_Z52")->exists());
+  EXPECT_EQ(zone_at(-0.2, 7.9)->name(), "M_Z18");
+}
+
+// Tests that the input side faces the rotation and the output the opposite way.
+TEST(Field, MachineSides) {
+  Zone z = *zone_from_name("C_Z44");
+  Pose2 in = machine_side_pose(z, 0, Side::Input, 0.5);
+  Pose2 out = machine_side_pose(z, 0, Side::Output, 0.5);
+  EXPECT_NEAR(in.x, 3.5 + 0.175 + 0.5, 1e-9);
+  EXPECT_NEAR(out.x, 3.5 - 0.675, 1e-9);
+  EXPECT_NEAR(std::fabs(in.ori), M_PI, 1e-9);  // faces the machine
+  Pose2 up = machine_side_pose(z, 90, Side::Input, 0.5);
+  EXPECT_NEAR(up.y, 3.5 + 0.675, 1e-9);
+  EXPECT_EQ(machine_type("C-RS2"), MachineType::RS);
+  EXPECT_EQ(machine_team("M-CS1"), Team::Magenta);
+  EXPECT_EQ(machine_name(Team::Cyan, MachineType::CS, 2), "C-CS2");
+}
+
+// Tests that all twenty real refbox game reports import with 14 machines, ring specs and 9 orders.
+TEST(GameSetup, ImportsRealRefboxReports) {
+  fs::path dir = fs::path(RCLL_SOURCE_DIR) / ".." / "shared" / "data" / "refbox-2019-games";
+  if (!fs::exists(dir)) GTEST_SKIP();
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    GameSetup g = load_refbox_report(e.path().string());
+    EXPECT_EQ(g.layout.machines.size(), 14u) << e.path();
+    EXPECT_EQ(g.rs_rings.size(), 4u);
+    EXPECT_EQ(g.ring_cost.size(), 4u);
+    EXPECT_EQ(g.orders.size(), 9u);
+    for (const auto& o : g.orders) EXPECT_EQ(static_cast<int>(o.rings.size()), o.complexity);
+    ++n;
+  }
+  EXPECT_EQ(n, 20);
+}
+
+// Tests that layout errors name the file, line, machine and rule.
+TEST(GameSetup, LayoutErrors) {
+  auto check = [](const std::string& text) {
+    std::string p = (fs::temp_directory_path() / "rcll-domain-layout.yaml").string();
+    std::ofstream(p) << text;
+    try {
+      load_layout_yaml(p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(check("machines:\n  C-BS: {zone: C_Z44, rotation: 90}\n  C-DS: {zone: C_Z44, rotation: 0}\n")
+                .find(":3: key 'machines.C-DS': zone C_Z44 is already used by C-BS"),
+            std::string::npos);
+  EXPECT_NE(check("machines:\n  C-BS: {zone: C_Z61, rotation: 90}\n").find("insertion area"), std::string::npos);
+  EXPECT_NE(check("machines:\n  C-BS: {zone: C_Z44, rotation: 30}\n").find("rotation 30"), std::string::npos);
+  EXPECT_NE(check("machines:\n  C-BS: {zone: C_Z44}\n").find("machines.C-BS.rotation': required key"),
+            std::string::npos);
+  EXPECT_NE(check("machines:\n  C-BS: {zone: C_Z44, rotation: 90, colour: red}\n").find("unknown key"),
+            std::string::npos);
+}
+
+// Tests that scenario errors name the line and key path and the defaults are the rules'.
+TEST(Scenario, StrictKeysAndDefaults) {
+  Scenario s = load_scenario_string(kOk, "s.yaml", RCLL_SOURCE_DIR "/scenarios");
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_DOUBLE_EQ(s.production_s, 1020);
+  EXPECT_DOUBLE_EQ(s.setup_s, 300);
+  EXPECT_EQ(s.cyan.robots, 3);
+  EXPECT_EQ(s.setup.layout.machines.size(), 14u);
+  EXPECT_NE(expect_error(kOk + "speed: 3\n").find("s.yaml:3:1: key 'speed': unknown key"), std::string::npos);
+  EXPECT_NE(expect_error(kOk + "game: {production_s: -5}\n").find("game.production_s"), std::string::npos);
+  EXPECT_NE(expect_error(kOk + "bus: {tick_ms: 5}\n").find("expected 10..1000"), std::string::npos);
+  EXPECT_NE(expect_error("teams: {cyan: {name: A, robots: 4}}\nfield: {generate: true}\n").find("teams.cyan.robots"),
+            std::string::npos);
+  EXPECT_NE(expect_error("teams: {cyan: {name: A}}\nfield: {layout: nope.yaml}\n").find("'nope.yaml' not found"),
+            std::string::npos);
+  EXPECT_NE(expect_error(kOk + "restarts: [{node: sim, kill_at_s: 3}]\n").find("agent node"), std::string::npos);
+}
+
+// Tests that the resolved scenario loads again to the same game.
+TEST(Scenario, ResolvedRoundTrip) {
+  Scenario s = load_scenario_string(kOk + "seed: 9\nrestarts: [{node: agent-cyan-2, kill_at_s: 3, restart_after_s: 4}]\n",
+                                    "s.yaml", RCLL_SOURCE_DIR "/scenarios");
+  Scenario r = load_scenario_string(s.resolved_yaml(), "r.yaml", "");
+  EXPECT_EQ(r.seed, 9u);
+  EXPECT_EQ(r.restarts.size(), 1u);
+  ASSERT_EQ(r.setup.layout.machines.size(), 14u);
+  for (std::size_t i = 0; i < 14; ++i) {
+    EXPECT_EQ(r.setup.layout.machines[i].name, s.setup.layout.machines[i].name);
+    EXPECT_EQ(r.setup.layout.machines[i].zone, s.setup.layout.machines[i].zone);
+    EXPECT_EQ(r.setup.layout.machines[i].rotation, s.setup.layout.machines[i].rotation);
+  }
+}
+
+// Tests that named streams are reproducible, independent, and uniform_int stays in range.
+TEST(Random, NamedStreams) {
+  Rng a(7, "sim/grasp/cyan/2"), b(7, "sim/grasp/cyan/2"), c(7, "sim/grasp/cyan/3"), d(8, "sim/grasp/cyan/2");
+  uint64_t x = a.next();
+  EXPECT_EQ(x, b.next());
+  EXPECT_NE(x, c.next());
+  EXPECT_NE(x, d.next());
+  std::set<int64_t> seen;
+  for (int i = 0; i < 2000; ++i) {
+    int64_t v = a.uniform_int(650, 655);
+    EXPECT_GE(v, 650);
+    EXPECT_LE(v, 655);
+    seen.insert(v);
+  }
+  EXPECT_EQ(seen.size(), 6u);
+  EXPECT_EQ(hash_mix(1, 2, 3), hash_mix(1, 2, 3));
+  EXPECT_NE(hash_mix(1, 2, 3), hash_mix(1, 3, 2));
+}
