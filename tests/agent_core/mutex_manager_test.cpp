@@ -325,11 +325,12 @@ TEST(MutexManager, IgnoresOtherTeamAndSelf) {
 TEST(MutexManager, PropertyNeverTwoHoldersUnderFaults) {
   const std::vector<std::string> names = {"C-BS", "C-CS1", "loc:C-DS-INPUT"};
   int total_locks = 0;
-  for (uint64_t seed = 1; seed <= 8; ++seed) {
+  for (uint64_t seed = 1; seed <= 24; ++seed) {
     Net net(3, seed);
     rcll::domain::Rng rng(seed, "test/mutex/workload");
     net.loss = 0.05 * static_cast<double>(seed % 4);  // 0 .. 15 %
     net.max_delay = 1 + static_cast<int>(seed % 5);   // up to 5 ticks
+    const double request_rate = 0.01 + 0.05 * static_cast<double>(seed % 3);  // per tick and name
     std::map<std::pair<int, std::string>, double> release_at;
     double partition_until = -1;
     std::map<int, double> dead_until;
@@ -361,13 +362,13 @@ TEST(MutexManager, PropertyNeverTwoHoldersUnderFaults) {
           auto key = std::make_pair(i, n);
           if (st == MutexState::LOCKED) {
             if (!release_at.count(key)) release_at[key] = now + static_cast<double>(rng.uniform_int(1, 40));
-            if (now >= release_at[key]) {
+            if (now >= release_at[key] || rng.chance(0.01)) {
               net[i].release(n);
               release_at.erase(key);
             }
           } else {
             release_at.erase(key);
-            if (st != MutexState::PENDING && rng.chance(0.02)) net[i].request(n);
+            if (st != MutexState::PENDING && rng.chance(request_rate)) net[i].request(n);
           }
         }
       }
