@@ -64,15 +64,22 @@ rcll::wm_update_t WmSync::make_msg(bool full) const {
   m.full = full;
   m.nfacts = 0;
   m.request_sync = false;
-  if (full) {
-    for (const auto& [key, f] : s_.facts) {
-      m.key.push_back(key);
-      m.present.push_back(f.present);
-      m.stamp.push_back(f.stamp);
-    }
-    m.nfacts = static_cast<int32_t>(m.key.size());
-  }
   return m;
+}
+
+void WmSync::append(std::vector<rcll::wm_update_t>& out, std::size_t& bytes, bool full, const std::string& key,
+                    bool present, int64_t stamp) const {
+  const std::size_t fact_bytes = key.size() + 5 + 1 + 8;  // string (length, text, NUL), boolean, int64
+  if (out.empty() || (out.back().nfacts > 0 && bytes + fact_bytes > config_.max_message_bytes)) {
+    out.push_back(make_msg(full));
+    bytes = static_cast<std::size_t>(out.back().getEncodedSize());
+  }
+  bytes += fact_bytes;
+  auto& m = out.back();
+  m.key.push_back(key);
+  m.present.push_back(present);
+  m.stamp.push_back(stamp);
+  m.nfacts = static_cast<int32_t>(m.key.size());
 }
 
 std::vector<rcll::wm_update_t> WmSync::step(double now, const std::vector<rcll::wm_update_t>& received) {
@@ -109,25 +116,25 @@ std::vector<rcll::wm_update_t> WmSync::step(double now, const std::vector<rcll::
   }
 
   std::vector<rcll::wm_update_t> out;
-  rcll::wm_update_t delta = make_msg(false);
+  std::vector<rcll::wm_update_t> delta;
+  std::size_t bytes = 0;
   for (const auto& [key, present] : s_.pending) {
     int64_t stamp = stamp_for(key);
     s_.facts[key] = WmFact{present, stamp, config_.self};
-    delta.key.push_back(key);
-    delta.present.push_back(present);
-    delta.stamp.push_back(stamp);
+    append(delta, bytes, false, key, present, stamp);
   }
   s_.pending.clear();
-  delta.nfacts = static_cast<int32_t>(delta.key.size());
 
   bool periodic = config_.full_dump_period_s > 0 && now - s_.last_full_dump >= config_.full_dump_period_s;
   bool full = s_.synced && (s_.dump_requested || periodic);
-  if (full) {
-    out.push_back(make_msg(true));  // includes this step's local changes
+  if (full) {  // includes this step's local changes
+    bytes = 0;
+    for (const auto& [key, f] : s_.facts) append(out, bytes, true, key, f.present, f.stamp);
+    if (out.empty()) out.push_back(make_msg(true));
     s_.last_full_dump = now;
     s_.dump_requested = false;
-  } else if (delta.nfacts > 0) {
-    out.push_back(std::move(delta));
+  } else {
+    out = std::move(delta);
   }
   if (!s_.synced) {
     s_.dump_requested = false;  // nothing worth dumping yet

@@ -12,7 +12,7 @@
 // - A rejoining agent (config.rejoining, or after clear_and_resync()) sends request_sync every
 //   resync_interval_s until a full dump arrives (or resync_timeout_s passes); peers answer with
 //   full dumps. A full dump is also sent every full_dump_period_s (0 = never) so replicas
-//   converge after lost deltas.
+//   converge after lost deltas. Messages larger than max_message_bytes are split in several.
 //
 //   WmSync wm({/*team*/0, /*self*/2});
 //   wm.assert_fact("wp-at(WP1,C-CS1,OUTPUT)");
@@ -44,6 +44,7 @@ struct WmSyncConfig {
   double resync_interval_s = 1.0;    // request_sync resend while not synced
   double resync_timeout_s = 5.0;     // give up waiting for a dump (alone in the game)
   bool rejoining = false;            // restarted: rebuild from peers first
+  std::size_t max_message_bytes = 32 * 1024;  // larger deltas/dumps are split (bus packets hold 48 KB)
 };
 
 /// One fact of the replica.
@@ -103,6 +104,10 @@ class WmSync {
 
   int64_t stamp_for(const std::string& key) const;
   rcll::wm_update_t make_msg(bool full) const;
+  // Appends (key, present, stamp) to the last message of `out`, starting a new one when that
+  // would exceed max_message_bytes; `bytes` tracks the size of the last message.
+  void append(std::vector<rcll::wm_update_t>& out, std::size_t& bytes, bool full, const std::string& key,
+              bool present, int64_t stamp) const;
 
   const WmSyncConfig config_;
   Mut s_;

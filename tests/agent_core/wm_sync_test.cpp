@@ -292,3 +292,38 @@ TEST(WmSync, ClearFlushes) {
   EXPECT_TRUE(wm.synced());
   EXPECT_TRUE(wm.step(0.1, {}).empty());
 }
+
+// Tests that a large dump is split into messages below max_message_bytes, and still rebuilds.
+TEST(WmSync, SplitsLargeMessages) {
+  WmSyncConfig c;
+  c.self = 1;
+  c.max_message_bytes = 4096;
+  WmSync a(c);
+  for (int i = 0; i < 500; ++i) a.assert_fact("wp-at(WP" + std::to_string(i) + ",C-CS1,INPUT)");
+  auto delta = a.step(1.0, {});
+  ASSERT_GT(delta.size(), 3u);
+  std::size_t n = 0;
+  for (auto& m : delta) {
+    EXPECT_LE(static_cast<std::size_t>(m.getEncodedSize()), c.max_message_bytes);
+    EXPECT_FALSE(m.full);
+    n += static_cast<std::size_t>(m.nfacts);
+  }
+  EXPECT_EQ(n, 500u);
+  for (std::size_t i = 1; i < delta.size(); ++i) EXPECT_EQ(delta[i].seq, delta[i - 1].seq + 1);
+  WmSyncConfig rc;
+  rc.self = 2;
+  rc.rejoining = true;
+  WmSync b(rc);
+  auto req = b.step(2.0, {});
+  ASSERT_EQ(req.size(), 1u);
+  EXPECT_TRUE(req[0].request_sync);
+  auto dump = a.step(2.1, req);
+  ASSERT_GT(dump.size(), 3u);
+  for (auto& m : dump) {
+    EXPECT_TRUE(m.full);
+    EXPECT_LE(static_cast<std::size_t>(m.getEncodedSize()), c.max_message_bytes);
+  }
+  b.step(2.2, dump);
+  EXPECT_TRUE(b.synced());
+  EXPECT_EQ(b.present_keys(), a.present_keys());
+}
