@@ -171,6 +171,13 @@ void ActionModel::apply(const Effects& e, State& state, bool include_sensed) con
       if (l.positive) state.add(l.atom);
 }
 
+std::vector<Literal> ActionModel::unconfirmed(const Effects& e, const State& state) const {
+  std::vector<Literal> v;
+  for (const auto& l : e.sensed)
+    if (state.holds(l.atom) != l.positive) v.push_back(l);
+  return v;
+}
+
 bool ActionModel::execute(const GroundAction& a, State& state, bool include_sensed) const {
   if (!check(a, state).ok) return false;
   Effects e = effects(a, state);

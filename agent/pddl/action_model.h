@@ -10,6 +10,7 @@
 //   Check c = model.check(a, state);          // c.ok, c.unmet = {"at(R-1,C-BS,OUTPUT)", ...}
 //   Effects e = model.effects(a, state);      // e.add/e.del (applied), e.sensed (held)
 //   model.apply(e, state);                    // state := state - del + add
+//   ... later, after refbox updates:  if (model.unconfirmed(e, state).empty()) -> FINAL
 #include <set>
 #include <string>
 #include <vector>
@@ -78,6 +79,10 @@ class ActionModel {
   Effects effects(const GroundAction& a, const State& state) const;
   /// state := (state - del) + add; sensed effects too if include_sensed.
   void apply(const Effects& e, State& state, bool include_sensed = false) const;
+  /// The sensed effects of `e` that `state` does not show yet (empty: all confirmed, the action
+  /// may leave SENSED-EFFECTS-WAIT). A positive literal is confirmed when the atom holds, a
+  /// negative one when it does not.
+  std::vector<Literal> unconfirmed(const Effects& e, const State& state) const;
   /// check, effects, apply in one go; returns false (state unchanged) if not executable.
   bool execute(const GroundAction& a, State& state, bool include_sensed = false) const;
 

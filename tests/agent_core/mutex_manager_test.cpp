@@ -402,3 +402,28 @@ TEST(MutexManager, PropertyNeverTwoHoldersUnderFaults) {
   }
   EXPECT_GT(total_locks, 200);  // the workload really took locks
 }
+
+// Tests that the same seed gives the same message trace (no hidden state, no clock).
+TEST(MutexManager, DeterministicTrace) {
+  auto trace = [](uint64_t seed) {
+    Net net(3, seed);
+    net.loss = 0.1;
+    net.max_delay = 3;
+    rcll::domain::Rng rng(seed, "test/mutex/trace");
+    std::string t;
+    for (int k = 0; k < 2000; ++k) {
+      for (int i = 1; i <= 3; ++i) {
+        if (rng.chance(0.05)) net[i].request("m" + std::to_string(rng.uniform_int(1, 2)));
+        if (rng.chance(0.02)) net[i].release("m" + std::to_string(rng.uniform_int(1, 2)));
+      }
+      for (auto& m : net.step())
+        t += std::to_string(m.sender) + ":" + std::to_string(m.kind) + ":" + m.name + ":" + std::to_string(m.owner) +
+             ":" + std::to_string(m.request_id) + ";";
+    }
+    return t;
+  };
+  std::string a = trace(5);
+  EXPECT_EQ(a, trace(5));
+  EXPECT_NE(a, trace(6));
+  EXPECT_GT(a.size(), 1000u);
+}

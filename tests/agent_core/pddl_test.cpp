@@ -409,3 +409,37 @@ TEST(PddlRcll, LocationLockIsSensed) {
   EXPECT_EQ(m.check(m.ground("location-lock", {"C-BS", "R-1"}), s).unmet,
             (std::vector<std::string>{"argument 2 'R-1' of location-lock is a robot, expected mps-side"}));
 }
+
+// Tests that sensed effects count as confirmed only once the state shows them.
+TEST(PddlRcll, SensedEffectsConfirmedByObservation) {
+  ActionModel m = rcll_model();
+  State s = rcll_state();
+  s.add("locked(C-BS)");
+  Effects e = m.effects(m.ground("prepare-bs", {"R-1", "C-BS", "INPUT", "BASE_BLACK"}), s);
+  m.apply(e, s);
+  EXPECT_EQ(m.unconfirmed(e, s).size(), 2u);
+  s.add("mps-state(C-BS,READY-AT-OUTPUT)");  // the refbox reports the new state ...
+  ASSERT_EQ(m.unconfirmed(e, s).size(), 1u);
+  EXPECT_EQ(m.unconfirmed(e, s)[0].str(), "!mps-state(C-BS,IDLE)");
+  s.remove("mps-state(C-BS,IDLE)");  // ... which replaces the old one
+  EXPECT_TRUE(m.unconfirmed(e, s).empty());
+}
+
+// Tests imply in preconditions and nested conditional effects.
+TEST(PddlModel, ImplyAndNestedWhen) {
+  ActionModel m(parse_domain(R"P((define (domain d)
+    (:predicates (a) (b) (c) (d))
+    (:action x :parameters ()
+      :precondition (imply (a) (b))
+      :effect (when (c) (and (d) (when (a) (not (c)))))))
+)P"));
+  State s;
+  EXPECT_TRUE(m.executable(m.ground("x", {}), s));
+  s.add("a");
+  EXPECT_EQ(m.check(m.ground("x", {}), s).unmet, (std::vector<std::string>{"(imply a b)"}));
+  s.add("b");
+  s.add("c");
+  ASSERT_TRUE(m.execute(m.ground("x", {}), s));
+  EXPECT_TRUE(s.holds("d"));
+  EXPECT_FALSE(s.holds("c"));
+}
