@@ -101,6 +101,31 @@ GroundAction ActionModel::ground(const std::string& name, const std::vector<std:
   return GroundAction{name, args};
 }
 
+GroundAction ActionModel::ground_named(const std::string& name, const std::map<std::string, std::string>& params) const {
+  const ActionDecl* a = domain_.action(name);
+  if (!a) throw std::invalid_argument("unknown action '" + name + "'");
+  GroundAction g{name, {}};
+  std::string missing;
+  std::set<std::string> known;
+  for (const auto& p : a->params) {
+    std::string n = p.name.substr(1);
+    known.insert(n);
+    auto it = params.find(n);
+    if (it == params.end())
+      missing += (missing.empty() ? "" : ", ") + n;
+    else
+      g.args.push_back(it->second);
+  }
+  std::string unknown;
+  for (const auto& [k, v] : params)
+    if (!known.count(k)) unknown += (unknown.empty() ? "" : ", ") + k;
+  if (!missing.empty() || !unknown.empty())
+    throw std::invalid_argument("action '" + name + "': " + (missing.empty() ? "" : "missing parameter(s) " + missing) +
+                                (!missing.empty() && !unknown.empty() ? "; " : "") +
+                                (unknown.empty() ? "" : "unknown parameter(s) " + unknown));
+  return g;
+}
+
 std::string ActionModel::type_of(const std::string& object, const State& state) const {
   auto c = domain_.constants.find(object);
   if (c != domain_.constants.end()) return c->second;

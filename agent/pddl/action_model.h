@@ -11,6 +11,7 @@
 //   Effects e = model.effects(a, state);      // e.add/e.del (applied), e.sensed (held)
 //   model.apply(e, state);                    // state := state - del + add
 //   ... later, after refbox updates:  if (model.unconfirmed(e, state).empty()) -> FINAL
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -71,6 +72,9 @@ class ActionModel {
   /// Grounds an action. Throws std::invalid_argument for an unknown action or a wrong number
   /// of arguments (typing is checked by check()).
   GroundAction ground(const std::string& name, const std::vector<std::string>& args) const;
+  /// Grounds by parameter name without '?', e.g. ground_named("wp-put", {{"r","R-1"},{"wp","WP1"},
+  /// {"m","C-CS1"}}). Throws std::invalid_argument naming missing or unknown parameters.
+  GroundAction ground_named(const std::string& name, const std::map<std::string, std::string>& params) const;
   /// Typing of the arguments and the precondition against `state`.
   Check check(const GroundAction& a, const State& state) const;
   bool executable(const GroundAction& a, const State& state) const { return check(a, state).ok; }

@@ -443,3 +443,16 @@ TEST(PddlModel, ImplyAndNestedWhen) {
   EXPECT_TRUE(s.holds("d"));
   EXPECT_FALSE(s.holds("c"));
 }
+
+// Tests grounding by parameter names, and its errors.
+TEST(PddlModel, GroundByName) {
+  ActionModel m = rcll_model();
+  GroundAction g = m.ground_named("wp-put", {{"r", "R-1"}, {"wp", "WP1"}, {"m", "C-CS1"}});
+  EXPECT_EQ(g.str(), "wp-put(R-1,WP1,C-CS1)");
+  try {
+    m.ground_named("wp-put", {{"r", "R-1"}, {"m", "C-CS1"}, {"side", "INPUT"}});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "action 'wp-put': missing parameter(s) wp; unknown parameter(s) side");
+  }
+}
