@@ -969,7 +969,7 @@ void Executive::evaluate(double now, Outputs& out) {
         if (!bound) st_.wm.assert_fact(fact("wp-order", {P(g.params, "wp"), P(g.params, "order")}), s);
       }
       if (g.cls == "RESET-MPS") st_.wm.retract(fact("reset-mps", {m}), s);
-      if (g.cls == "PROCESS-MPS") {
+      if (g.cls == "PROCESS-MPS" && g.outcome != GoalOutcome::Rejected) {
         for (const auto& a : st_.wm.query("mps-handling"))
           if (a.size() == 6 && a[0] == m && a[1] == P(g.params, "op") && a[3] == P(g.params, "wp"))
             st_.wm.retract(fact("mps-handling", a), s);

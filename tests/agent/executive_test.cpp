@@ -1,0 +1,228 @@
+// Tests of the executive through its step function against a fake refbox/sim (fake_world.h).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+#include "agent/executive.h"
+#include "fake_world.h"
+
+namespace rcll::agent {
+namespace {
+
+using test::FakeWorld;
+
+std::vector<nlohmann::json> records(const FakeWorld& w, const std::string& section) {
+  std::vector<nlohmann::json> v;
+  for (const auto& r : w.reports)
+    if (r.section == section) v.push_back(nlohmann::json::parse(r.json));
+  return v;
+}
+
+bool has_goal(const FakeWorld& w, const std::string& cls, const std::string& outcome, const std::string& reason_prefix = "") {
+  for (const auto& j : records(w, "goals"))
+    if (j["class"] == cls && j["outcome"] == outcome &&
+        j["reason"].get<std::string>().rfind(reason_prefix, 0) == 0)
+      return true;
+  return false;
+}
+
+// Tests that the robot sends a beacon about every second with a growing sequence number.
+TEST(Executive, BeaconEverySecond) {
+  FakeWorld w;
+  Executive ex(test::single_robot_config());
+  w.run(ex, 10.0);
+  ASSERT_GE(w.beacons.size(), 9u);
+  ASSERT_LE(w.beacons.size(), 11u);
+  for (std::size_t i = 1; i < w.beacons.size(); ++i) EXPECT_EQ(w.beacons[i].seq, w.beacons[i - 1].seq + 1);
+  EXPECT_EQ(w.beacons[0].peer_name, "R-1");
+  EXPECT_EQ(w.beacons[0].team_name, "Carologistics");
+}
+
+// Tests that ENTER-FIELD is the first skill and that robot 2 waits 10 s before it.
+TEST(Executive, EnterFieldFirstWithRobotDelay) {
+  FakeWorld w;
+  ExecConfig c = test::single_robot_config();
+  c.robot = 2;
+  Executive ex(c);
+  w.run(ex, 9.5);
+  EXPECT_EQ(w.skill_log.size(), 0u);
+  w.run(ex, 12.0);
+  ASSERT_GE(w.skill_log.size(), 1u);
+  EXPECT_EQ(w.skill_log[0].skill, skill_command_t::ENTER_FIELD);
+  EXPECT_EQ(w.skill_log[0].robot, 2);
+  EXPECT_TRUE(ex.state().entered_field);
+}
+
+// Tests that one robot fills a CS with a cap, fetches a base, mounts the cap and delivers a C0 order.
+TEST(Executive, SingleRobotDeliversC0) {
+  FakeWorld w;
+  w.add_order(1, 0, /*base RED*/ 1, /*cap GREY*/ 2);
+  Executive ex(test::single_robot_config());
+  for (int i = 0; i < 4000 && w.delivered(1) == 0; ++i) w.run(ex, w.now + 0.1);
+  if (w.delivered(1) == 0)
+    for (const auto& r : w.reports) std::cerr << r.section << " " << r.json << "\n";
+  ASSERT_EQ(w.delivered(1), 1) << "no delivery by t=" << w.now;
+  EXPECT_LT(w.now, 300.0);
+  w.run(ex, w.now + 10);
+  // the machine sequence of a C0: retrieve cap at CS1, base at BS, mount cap, deliver
+  std::vector<std::string> seq;
+  for (const auto& p : w.prepare_log) {
+    if (p.machine == "C-CS2") continue;  // the other CS is filled with its black cap meanwhile
+    std::string s = p.machine;
+    if (p.machine == "C-CS1") s += p.cs_operation == prepare_machine_t::CS_RETRIEVE_CAP ? ":RETRIEVE" : ":MOUNT";
+    if (seq.empty() || seq.back() != s) seq.push_back(s);
+  }
+  std::vector<std::string> want{"C-CS1:RETRIEVE", "C-BS", "C-CS1:MOUNT", "C-DS"};
+  seq.resize(std::min<std::size_t>(seq.size(), 4));
+  EXPECT_EQ(seq, want);
+  for (const auto& p : w.prepare_log)
+    if (p.machine == "C-DS") EXPECT_EQ(p.ds_order_id, 1);
+  EXPECT_TRUE(has_goal(w, "FILL-CAP", "COMPLETED"));
+  EXPECT_TRUE(has_goal(w, "PRODUCE-C0", "COMPLETED"));
+  EXPECT_TRUE(has_goal(w, "DELIVER", "COMPLETED"));
+  EXPECT_TRUE(has_goal(w, "PROCESS-MPS", "COMPLETED"));
+  EXPECT_TRUE(has_goal(w, "CLEAR-MPS", "COMPLETED"));      // the capless carrier
+  EXPECT_TRUE(has_goal(w, "DISCARD-UNKNOWN", "COMPLETED"));
+}
+
+// Tests that goal and action records carry the keys report.json needs.
+TEST(Executive, RecordsGoalsAndActions) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  Executive ex(test::single_robot_config());
+  w.run(ex, 60.0);
+  auto goals = records(w, "goals");
+  auto actions = records(w, "actions");
+  ASSERT_FALSE(goals.empty());
+  ASSERT_FALSE(actions.empty());
+  for (const char* k : {"robot", "class", "params", "start", "end", "outcome", "reason"}) EXPECT_TRUE(goals[0].contains(k)) << k;
+  for (const char* k : {"robot", "name", "params", "start", "end", "outcome", "reason"}) EXPECT_TRUE(actions[0].contains(k)) << k;
+  EXPECT_EQ(goals[0]["robot"], "C-R1");
+  EXPECT_EQ(goals[0]["class"], "ENTER-FIELD");
+  bool entered = false;
+  for (const auto& a : actions) entered |= a["name"] == "enter-field" && a["outcome"] == "FINAL";
+  EXPECT_TRUE(entered);
+  EXPECT_LE(goals[0]["start"].get<double>(), goals[0]["end"].get<double>());
+}
+
+// Tests that a failed wp-get is retried twice (three attempts) and the product still gets delivered.
+TEST(Executive, WpGetRetriedTwice) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  w.fail_next[skill_command_t::GET_FROM_CONVEYOR] = 2;
+  Executive ex(test::single_robot_config());
+  for (int i = 0; i < 4000 && w.delivered(1) == 0; ++i) w.run(ex, w.now + 0.1);
+  EXPECT_EQ(w.delivered(1), 1);
+  EXPECT_TRUE(w.reset_log.empty());
+  int failed_gets = 0;
+  for (const auto& a : records(w, "actions")) failed_gets += a["name"] == "wp-get" && a["outcome"] == "FAILED";
+  EXPECT_EQ(failed_gets, 0);  // the retries are inside one action
+}
+
+// Tests that a wp-get failing three times fails the goal and leads to RESET-MPS of that machine.
+TEST(Executive, WpGetExhaustedResetsMachine) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  w.fail_next[skill_command_t::GET_FROM_CONVEYOR] = 3;
+  Executive ex(test::single_robot_config());
+  w.run(ex, 200.0);
+  EXPECT_TRUE(has_goal(w, "CLEAR-MPS", "FAILED", "wp-get"));
+  ASSERT_FALSE(w.reset_log.empty());
+  EXPECT_EQ(w.reset_log[0].machine.substr(0, 4), "C-CS");  // where the capless carrier was
+  EXPECT_TRUE(has_goal(w, "RESET-MPS", "COMPLETED"));
+}
+
+// Tests that a prepare the refbox ignores is resent every 3 s and aborted after 30 s.
+TEST(Executive, PrepareResentAndTimesOut) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  w.ignore_prepares = true;
+  Executive ex(test::single_robot_config());
+  w.run(ex, 120.0);
+  ASSERT_TRUE(has_goal(w, "PROCESS-MPS", "FAILED", "prepare-cs PREPARE-TIMEOUT"));
+  // first prepare and its resends within one 30 s window
+  int n = 0;
+  double first = -1;
+  for (const auto& r : records(w, "actions"))
+    if (r["name"] == "prepare-cs" && first < 0) first = r["start"].get<double>();
+  for (const auto& p : w.prepare_log) n += p.machine == "C-CS1";
+  EXPECT_GE(n, 10);
+  EXPECT_GT(first, 0);
+}
+
+// Tests that a goal whose machine breaks is aborted with MACHINE-BROKEN.
+TEST(Executive, BrokenMachineAbortsGoal) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  Executive ex(test::single_robot_config());
+  // run until a FILL-CAP is under way, then break its CS
+  std::string cs;
+  for (int i = 0; i < 600 && cs.empty(); ++i) {
+    w.run(ex, w.now + 0.1);
+    for (const auto& [id, g] : ex.state().goals.goals())
+      if (g.cls == "FILL-CAP" && g.mode == GoalMode::Dispatched) cs = g.params.at("mps");
+  }
+  ASSERT_FALSE(cs.empty());
+  w.machines[cs].state = "BROKEN";
+  w.machines[cs].t_state = w.now;
+  w.run(ex, w.now + 3.0);
+  EXPECT_TRUE(has_goal(w, "FILL-CAP", "FAILED", "MACHINE-BROKEN " + cs));
+}
+
+// Tests that no new action starts while the game is paused, and work resumes afterwards.
+TEST(Executive, PauseStopsNewActions) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  Executive ex(test::single_robot_config());
+  w.run(ex, 5.0);
+  w.game_state = game_state_t::STATE_PAUSED;
+  w.run(ex, 7.0);
+  const std::size_t n = w.skill_log.size();
+  w.run(ex, 30.0);
+  EXPECT_EQ(w.skill_log.size(), n);
+  w.game_state = game_state_t::STATE_RUNNING;
+  w.run(ex, 40.0);
+  EXPECT_GT(w.skill_log.size(), n);
+}
+
+// Tests that a skill the sim never starts fails after 5 s (SKILL-NOT-STARTED).
+TEST(Executive, SkillStartTimeout) {
+  FakeWorld w;
+  Executive ex(test::single_robot_config());
+  double now = 0;
+  for (; now < 8.0; now += 0.1) {
+    Inputs in = w.inputs();
+    in.skill_status.clear();  // the sim says nothing
+    Outputs o = ex.step(in, now);
+    for (auto& r : o.reports) w.reports.push_back(r);
+  }
+  bool found = false;
+  for (const auto& a : records(w, "actions")) found |= a["name"] == "enter-field" && a["reason"] == "SKILL-NOT-STARTED";
+  EXPECT_TRUE(found);
+  // a failed enter-field counts as entered (as in the 2019 agent)
+  EXPECT_TRUE(ex.state().entered_field);
+}
+
+// Tests that a wp-put at a machine that never frees its input times out after 30 s.
+TEST(Executive, PendingActionTimesOut) {
+  FakeWorld w;
+  Executive ex(test::single_robot_config());
+  ExecState& st = ex.mutable_state();
+  w.run(ex, 3.0);
+  // the robot holds a workpiece and the DS input is occupied: DISCARD is fine, put is not
+  st.wm.assert_fact("wp(WPX)");
+  st.wm.assert_fact("wp-col(WPX,1,0,2)");
+  st.wm.assert_fact("wp-held(WPX,R-1)");
+  st.wm.assert_fact("wp-order(WPX,1)");
+  st.wm.assert_fact("wp-at(WPY,C-DS,INPUT)");
+  st.wm.assert_fact("wp(WPY)");
+  w.add_order(1, 0, 1, 2);
+  w.machines["C-DS"].state = "IDLE";
+  w.run(ex, 80.0);
+  EXPECT_TRUE(has_goal(w, "DELIVER", "FAILED", "wp-put NOT-EXECUTABLE"));
+}
+
+}  // namespace
+}  // namespace rcll::agent
