@@ -399,6 +399,10 @@ TEST(MutexManager, PropertyNeverTwoHoldersUnderFaults) {
         EXPECT_EQ(net[i].info(n).vote_owner, 0) << "seed " << seed << " robot " << i << " " << n;
       }
     }
+    // and the survivors can lock everything again
+    for (const auto& n : names) net[2].request(n);
+    net.run(1.0);
+    for (const auto& n : names) EXPECT_EQ(net[2].state(n), MutexState::LOCKED) << "seed " << seed << " " << n;
   }
   EXPECT_GT(total_locks, 200);  // the workload really took locks
 }

@@ -194,7 +194,7 @@ TEST(WmSync, LocalChangeOverridesWhatWasSeen) {
   EXPECT_FALSE(wm.present("wp-at(WP1,C-BS,OUTPUT)"));
 }
 
-// Tests that three replicas converge under loss and delay (deltas plus periodic full dumps).
+// Tests that three replicas converge under loss, delay and a restart (deltas, dumps, resync).
 TEST(WmSync, ConvergesUnderLossAndDelay) {
   for (uint64_t seed = 1; seed <= 4; ++seed) {
     WmNet net(3, seed, 5.0);
@@ -202,6 +202,8 @@ TEST(WmSync, ConvergesUnderLossAndDelay) {
     net.max_delay = 4;
     rcll::domain::Rng rng(seed, "test/wm/workload");
     for (int k = 0; k < 1500; ++k) {
+      if (k == 400 + 100 * static_cast<int>(seed)) net.kill(static_cast<int>(seed % 3) + 1);
+      if (k == 700 + 100 * static_cast<int>(seed)) net.restart(static_cast<int>(seed % 3) + 1);  // rebuilds
       for (int i = 1; i <= 3; ++i)
         if (rng.chance(0.3)) {
           std::string key = "wp-at(WP" + std::to_string(rng.uniform_int(1, 12)) + ",C-CS1,INPUT)";
