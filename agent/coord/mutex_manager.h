@@ -102,7 +102,6 @@ class MutexManager {
   int majority() const { return config_.team_size / 2 + 1; }
 
  private:
-  struct Sent { double time = 0; };
   struct Entry {
     // our own request / lock
     MutexState state = MutexState::FREE;
