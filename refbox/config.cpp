@@ -35,6 +35,7 @@ Config read_config(const domain::Scenario& s) {
                       {"wait_idle_s", c.machine.wait_idle_s}})
     if (!(v > 0)) m.fail(k, "expected a positive number of seconds");
   c.down_times = m.get<bool>("down_times", true);
+  c.machine.prepare_timeout_during_down = m.get<bool>("prepare_timeout_during_down", true);
   c.tracking = m.get<bool>("workpiece_tracking", true);
   c.fail_safe = m.get<bool>("fail_safe", true);
   c.auto_confirm = m.get<bool>("auto_confirm", true);

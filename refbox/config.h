@@ -10,6 +10,7 @@
 //   broken_s: 30                  BROKEN -> IDLE
 //   wait_idle_s: 5                WAIT-IDLE -> IDLE
 //   down_times: true              one RS and one CS go DOWN once in production
+//   prepare_timeout_during_down: true   2019 bug kept: the prepare clock runs on while DOWN
 //   workpiece_tracking: true      track pieces through barcodes
 //   fail_safe: true               an untracked step turns tracking off; points paid at delivery
 //   auto_confirm: true            confirm deliveries automatically (else they stay unconfirmed)

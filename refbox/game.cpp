@@ -62,6 +62,7 @@ Outputs Game::step(const Inputs& in, double now_s) {
     st_.last_gs = game_state_msg();
     st_.gs_sent = true;
     st_.next_game_state = now_s + cfg_.periods.game_state;
+    report_setup();
   }
   st_.game_time = now_s - st_.phase_start;
   advance_phase();
@@ -122,6 +123,15 @@ void Game::advance_phase() {
         report("game", json{{"t", st_.game_time}, {"event", "overtime"}});
       }
       if (st_.overtime && st_.game_time < d + cfg_.overtime_s) return;
+      // The summary waits for pending confirmations: with auto-confirm they are scored now,
+      // still in production.
+      if (cfg_.auto_confirm)
+        for (auto& dl : st_.deliveries)
+          if (!dl.confirmed) {
+            dl.confirmed = true;
+            score_delivery(dl);
+          }
+      st_.state = rcll::game_state_t::STATE_PAUSED;
       enter_phase(Phase::PostGame);
       return;
     }
@@ -473,9 +483,29 @@ void Game::update_orders() {
   }
 }
 
+void Game::report_setup() {
+  json rs = json::object(), cost = json::object(), down = json::array();
+  for (const auto& [n, m] : st_.machines) {
+    if (m.type == MachineType::RS) {
+      json c = json::array();
+      for (auto r : m.rings) c.push_back(domain::to_string(r));
+      rs[n] = c;
+    }
+    if (m.down_start >= 0) down.push_back(json{{"machine", n}, {"start", m.down_start}, {"end", m.down_end}});
+  }
+  for (const auto& [c, v] : rings_.cost) cost[domain::to_string(c)] = v;
+  report("setup", json{{"rs_rings", rs},
+                       {"ring_cost", cost},
+                       {"down_times", down},
+                       {"orders_from_report", !cfg_.setup.orders.empty()},
+                       {"tracking", cfg_.tracking},
+                       {"fail_safe", cfg_.fail_safe},
+                       {"auto_confirm", cfg_.auto_confirm},
+                       {"prepare_timeout_s", cfg_.machine.prepare_timeout_s}});
+}
+
 void Game::end_game() {
   st_.ended = true;
-  for (auto& [n, m] : st_.machines) m.lights_sent = m.lights_sent;  // lights handled by update_lights
   for (const auto& o : st_.orders) {
     json dl = json::array();
     for (const auto& d : st_.deliveries)

@@ -224,6 +224,7 @@ class Game {
   rcll::ring_info_t ring_info_msg() const;
   rcll::robot_info_t robot_info_msg() const;
   void end_game();
+  void report_setup();
   // messages
   void attention(int team, const std::string& text, double show_s = 5);
   void report(const std::string& section, const nlohmann::json& j);

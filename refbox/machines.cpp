@@ -246,6 +246,7 @@ void Game::update_machine(Machine& m) {
       set_state(m, back);
       m.state_t = m.down_state_t;
       if (back == MState::Broken || back == MState::WaitIdle) m.state_t += m.down_end - m.down_start;
+      if (!cfg_.machine.prepare_timeout_during_down) m.prepared_t += m.down_end - m.down_start;
     }
   }
   switch (m.state) {
@@ -342,6 +343,15 @@ void Game::update_machine(Machine& m) {
     case Task::WaitReady:
       if (!m.sensor.ready) return;
       if (m.sensor.wp_output) m.wp = m.sensor.wp_output;
+      if (m.type == MachineType::SS) {
+        // the stored product (a capped C0, colour per barcode) becomes known to tracking
+        if (Workpiece* w = piece(m.wp, m.team)) {
+          w->capped = true;
+          w->cap_t = 0.1;
+          w->at = m.name;
+          tie_order(*w);
+        }
+      }
       m.task = Task::None;
       set_state(m, MState::ReadyAtOutput);
       return;

@@ -13,6 +13,7 @@ struct MachineTimings {
   double broken_s = 30;              // BROKEN -> IDLE
   double wait_idle_s = 5;            // WAIT-IDLE -> IDLE
   double ss_retrieve_delay_s = 5;    // SS prepare -> the stored piece is moved out
+  bool prepare_timeout_during_down = true;  // 2019: the 45 s clock runs on while DOWN (issue #6)
   double prepared_blink_s = 3;       // PREPARED: green blinks this long, then steady
   int rs_slide_max = 3;              // unused bases an RS slide holds; one more breaks it
   double down_min_s = 30, down_max_s = 60;  // down-time duration range

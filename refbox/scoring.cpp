@@ -207,6 +207,20 @@ void Game::score_delivery(Delivery& d) {
     auto it = st_.wps.find(d.wp);
     if (it != st_.wps.end()) w = &it->second;
   }
+  if (st_.tracking && !w) {
+    // The DS read failed: take the single fitting capped piece, else fail-safe turns tracking off.
+    std::vector<Workpiece*> fit;
+    for (auto& [id, p] : st_.wps)
+      if (p.capped && p.base == o->base && p.rings == o->rings) fit.push_back(&p);
+    if (fit.size() == 1) {
+      w = fit[0];
+    } else if (cfg_.fail_safe) {
+      st_.tracking = false;
+      st_.wps.clear();
+      attention(-1, "Workpiece tracking turned off (fail-safe): delivered piece unknown", 5);
+      report("tracking", json{{"t", st_.game_time}, {"event", "fail-safe"}, {"delivery", d.id}});
+    }
+  }
   if (!w) {
     sim.id = d.wp;
     sim.team = d.team;
