@@ -48,9 +48,9 @@ bool GridPlanner::free(double x, double y) const {
   return blocked_[static_cast<std::size_t>(index(cx, cy))] == 0;
 }
 
-std::vector<uint8_t> GridPlanner::occupancy(const std::vector<Vec2>& discs, double disc_r) const {
-  std::vector<uint8_t> occ = blocked_;
-  if (disc_r <= 0) return occ;
+const std::vector<uint8_t>& GridPlanner::occupancy(const std::vector<Vec2>& discs, double disc_r) const {
+  if (disc_r <= 0 || discs.empty()) return blocked_;
+  occ_ = blocked_;
   int r = static_cast<int>(std::ceil(disc_r / cell_)) + 1;
   for (const auto& d : discs) {
     int dx0, dy0;
@@ -58,10 +58,10 @@ std::vector<uint8_t> GridPlanner::occupancy(const std::vector<Vec2>& discs, doub
     for (int y = std::max(0, dy0 - r); y <= std::min(h_ - 1, dy0 + r); ++y)
       for (int x = std::max(0, dx0 - r); x <= std::min(w_ - 1, dx0 + r); ++x) {
         Vec2 c = centre(x, y);
-        if (std::hypot(c.x - d.x, c.y - d.y) < disc_r) occ[static_cast<std::size_t>(index(x, y))] = 1;
+        if (std::hypot(c.x - d.x, c.y - d.y) < disc_r) occ_[static_cast<std::size_t>(index(x, y))] = 1;
       }
   }
-  return occ;
+  return occ_;
 }
 
 bool GridPlanner::line_free(Vec2 a, Vec2 b, const std::vector<uint8_t>& occ) const {
@@ -76,94 +76,109 @@ bool GridPlanner::line_free(Vec2 a, Vec2 b, const std::vector<uint8_t>& occ) con
   return true;
 }
 
-namespace {
-int nearest_free_cell(const std::vector<uint8_t>& occ, int w, int h, int sx, int sy) {
-  sx = std::clamp(sx, 0, w - 1);
-  sy = std::clamp(sy, 0, h - 1);
-  std::vector<uint8_t> seen(occ.size(), 0);
-  std::deque<int> q;
-  q.push_back(sy * w + sx);
-  seen[static_cast<std::size_t>(sy * w + sx)] = 1;
+int GridPlanner::nearest_free_cell(const std::vector<uint8_t>& occ, int sx, int sy) const {
+  sx = std::clamp(sx, 0, w_ - 1);
+  sy = std::clamp(sy, 0, h_ - 1);
+  if (!occ[static_cast<std::size_t>(index(sx, sy))]) return index(sx, sy);
+  const std::size_t n = static_cast<std::size_t>(w_ * h_);
+  if (seen_.size() != n) seen_.assign(n, 0);
+  ++gen_;
+  queue_.clear();
+  queue_.push_back(index(sx, sy));
+  seen_[static_cast<std::size_t>(index(sx, sy))] = gen_;
   static const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
-  while (!q.empty()) {
-    int i = q.front();
-    q.pop_front();
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    int i = queue_[head];
     if (!occ[static_cast<std::size_t>(i)]) return i;
-    int x = i % w, y = i / w;
+    int x = i % w_, y = i / w_;
     for (int k = 0; k < 4; ++k) {
       int nx = x + dx[k], ny = y + dy[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      int j = ny * w + nx;
-      if (seen[static_cast<std::size_t>(j)]) continue;
-      seen[static_cast<std::size_t>(j)] = 1;
-      q.push_back(j);
+      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
+      int j = index(nx, ny);
+      if (seen_[static_cast<std::size_t>(j)] == gen_) continue;
+      seen_[static_cast<std::size_t>(j)] = gen_;
+      queue_.push_back(j);
     }
   }
   return -1;
 }
-}  // namespace
 
 std::optional<Vec2> GridPlanner::nearest_free(Vec2 p, const std::vector<Vec2>& discs, double disc_r) const {
-  auto occ = occupancy(discs, disc_r);
+  const auto& occ = occupancy(discs, disc_r);
   int cx, cy;
   cell_of(p.x, p.y, cx, cy);
-  int i = nearest_free_cell(occ, w_, h_, cx, cy);
+  int i = nearest_free_cell(occ, cx, cy);
   if (i < 0) return std::nullopt;
   return centre(i % w_, i / w_);
 }
 
 std::optional<std::vector<Vec2>> GridPlanner::plan(Vec2 from, Vec2 to, const std::vector<Vec2>& discs,
                                                    double disc_r) const {
-  auto occ = occupancy(discs, disc_r);
+  const auto& occ = occupancy(discs, disc_r);
   int gx, gy, sx, sy;
   if (!cell_of(to.x, to.y, gx, gy) || occ[static_cast<std::size_t>(index(gx, gy))]) return std::nullopt;
   cell_of(from.x, from.y, sx, sy);
-  int start = nearest_free_cell(occ, w_, h_, sx, sy);
+  int start = nearest_free_cell(occ, sx, sy);
   if (start < 0) return std::nullopt;
   int goal = index(gx, gy);
 
-  const int n = w_ * h_;
-  std::vector<int> g(static_cast<std::size_t>(n), INT32_MAX), parent(static_cast<std::size_t>(n), -1);
-  std::vector<uint8_t> closed(static_cast<std::size_t>(n), 0);
-  using Item = std::pair<int, int>;  // (f, cell)
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  auto hfun = [&](int i) {
-    int dx = std::abs(i % w_ - gx), dy = std::abs(i / w_ - gy);
-    return 10 * std::max(dx, dy) + 4 * std::min(dx, dy);
+  const std::size_t n = static_cast<std::size_t>(w_ * h_);
+  if (g_.size() != n) {
+    g_.assign(n, 0);
+    parent_.assign(n, -1);
+    closed_.assign(n, 0);
+  }
+  if (seen_.size() != n) seen_.assign(n, 0);
+  ++gen_;  // g_/parent_ valid where seen_ == gen_; closed where closed_ == gen_
+  heap_.clear();
+  auto hfun = [&](int x, int y) {
+    int dx = std::abs(x - gx), dy = std::abs(y - gy);
+    return dx > dy ? 10 * dx + 4 * dy : 10 * dy + 4 * dx;
   };
-  g[static_cast<std::size_t>(start)] = 0;
-  open.push({hfun(start), start});
+  // weighted A* (1.3) with ties to the node nearer the goal: few expansions; the line-of-sight
+  // pass below straightens what the weight costs
+  auto key = [](int gv, int hv) { return static_cast<int64_t>(10 * gv + 13 * hv) * 4096 + hv; };
+  auto cmp = std::greater<std::pair<int64_t, int>>();
+  seen_[static_cast<std::size_t>(start)] = gen_;
+  g_[static_cast<std::size_t>(start)] = 0;
+  parent_[static_cast<std::size_t>(start)] = -1;
+  heap_.push_back({key(0, hfun(start % w_, start / w_)), start});
   static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   bool found = false;
-  while (!open.empty()) {
-    int i = open.top().second;
-    open.pop();
-    if (closed[static_cast<std::size_t>(i)]) continue;
-    closed[static_cast<std::size_t>(i)] = 1;
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), cmp);
+    int i = heap_.back().second;
+    heap_.pop_back();
+    if (closed_[static_cast<std::size_t>(i)] == gen_) continue;
+    closed_[static_cast<std::size_t>(i)] = gen_;
     if (i == goal) {
       found = true;
       break;
     }
     int x = i % w_, y = i / w_;
+    int gi = g_[static_cast<std::size_t>(i)];
     for (int k = 0; k < 8; ++k) {
       int nx = x + dx[k], ny = y + dy[k];
       if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
       int j = index(nx, ny);
-      if (occ[static_cast<std::size_t>(j)] || closed[static_cast<std::size_t>(j)]) continue;
+      std::size_t ju = static_cast<std::size_t>(j);
+      if (occ[ju] || closed_[ju] == gen_) continue;
       if (k >= 4 && (occ[static_cast<std::size_t>(index(nx, y))] || occ[static_cast<std::size_t>(index(x, ny))]))
         continue;
-      int ng = g[static_cast<std::size_t>(i)] + (k < 4 ? 10 : 14);
-      if (ng < g[static_cast<std::size_t>(j)]) {
-        g[static_cast<std::size_t>(j)] = ng;
-        parent[static_cast<std::size_t>(j)] = i;
-        open.push({ng + hfun(j), j});
+      int ng = gi + (k < 4 ? 10 : 14);
+      if (seen_[ju] != gen_ || ng < g_[ju]) {
+        seen_[ju] = gen_;
+        g_[ju] = ng;
+        parent_[ju] = i;
+        heap_.push_back({key(ng, hfun(nx, ny)), j});
+        std::push_heap(heap_.begin(), heap_.end(), cmp);
       }
     }
   }
   if (!found) return std::nullopt;
 
   std::vector<Vec2> cells;
-  for (int i = goal; i >= 0; i = parent[static_cast<std::size_t>(i)]) cells.push_back(centre(i % w_, i / w_));
+  for (int i = goal; i >= 0; i = parent_[static_cast<std::size_t>(i)]) cells.push_back(centre(i % w_, i / w_));
   std::reverse(cells.begin(), cells.end());
   cells.back() = to;
 

@@ -47,7 +47,17 @@ class GridPlanner {
   bool cell_of(double x, double y, int& cx, int& cy) const;
   Vec2 centre(int cx, int cy) const;
   bool line_free(Vec2 a, Vec2 b, const std::vector<uint8_t>& occ) const;
-  std::vector<uint8_t> occupancy(const std::vector<Vec2>& discs, double disc_r) const;
+  /// The static grid, or a scratch copy with the discs added.
+  const std::vector<uint8_t>& occupancy(const std::vector<Vec2>& discs, double disc_r) const;
+  int nearest_free_cell(const std::vector<uint8_t>& occ, int sx, int sy) const;
+
+  // search scratch, reused between calls (single-threaded; values valid where stamp == gen)
+  mutable std::vector<uint8_t> occ_;
+  mutable std::vector<int> g_, parent_;
+  mutable std::vector<uint32_t> seen_, closed_;
+  mutable uint32_t gen_ = 0;
+  mutable std::vector<std::pair<int64_t, int>> heap_;
+  mutable std::vector<int> queue_;
 };
 
 }  // namespace rcll::sim

@@ -37,6 +37,7 @@ void World::finish_skill(std::size_t i, bool ok, const std::string& reason) {
   r.phase = RobotState::Phase::None;
   r.path.clear();
   r.fail_at = -1;
+  r.detour = false;
 }
 
 void World::on_skill_command(const SkillCommand& c) {
@@ -186,6 +187,7 @@ bool World::plan_path(std::size_t i, bool around_robots) {
   if (!path) return false;
   r.path = std::move(*path);
   r.wp = 0;
+  r.detour = false;
   r.path_len = 0;
   Vec2 prev{p.x, p.y};
   for (const auto& q : r.path) {

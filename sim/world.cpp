@@ -288,7 +288,11 @@ void World::control_robot(std::size_t i, double h) {
       double dx = tgt.x - p.x, dy = tgt.y - p.y, d = std::hypot(dx, dy);
       bool last = r.wp + 1 == r.path.size();
       double dth = wrap(r.goal.ori - p.ori);
-      if (last && d < 0.02 && std::fabs(dth) < 0.03) {
+      if (r.detour && last && d < 0.05) {  // out of the way: now head for the goal again
+        r.detour = false;
+        r.blocked_since = -1;
+        if (!plan_path(i, false)) finish_skill(i, false, "unreachable target");
+      } else if (last && d < 0.02 && std::fabs(dth) < 0.03) {
         r.phase = RobotState::Phase::None;
         r.path.clear();
         if (r.cmd.skill == skill::kMoveToMachine || r.cmd.skill == skill::kMoveToPoint ||
@@ -299,6 +303,7 @@ void World::control_robot(std::size_t i, double h) {
       } else {
         // blocked by a robot ahead on the way to the current waypoint?
         bool blocked = false, yield = false;
+        std::size_t blocker = 0;
         double ux = d > 1e-9 ? dx / d : 0, uy = d > 1e-9 ? dy / d : 0;
         double speed = std::hypot(v.x, v.y);
         double look = std::min(d, 0.45 + 1.5 * speed * speed / (2 * P.max_accel));
@@ -310,7 +315,11 @@ void World::control_robot(std::size_t i, double h) {
           if (along <= 0) continue;
           double ca = std::min(along, look);
           double ex = ox - ca * ux, ey = oy - ca * uy;
-          if (std::hypot(ex, ey) < 2 * P.radius + 0.04) {
+          double closest = std::hypot(ex, ey);
+          // blocked if the way ahead comes too close, unless it hardly closes in (sliding past
+          // or backing out of a contact)
+          if (closest < 2 * P.radius + 0.04 && closest < std::hypot(ox, oy) - 0.05) {
+            if (!blocked) blocker = j;
             blocked = true;
             // a driving robot of lower priority (higher index) gives way; a standing one is a
             // fixed obstacle to plan around
@@ -320,10 +329,12 @@ void World::control_robot(std::size_t i, double h) {
         if (blocked) {
           if (r.blocked_since < 0) r.blocked_since = now_;
           double waited = now_ - r.blocked_since;
-          bool replan = yield ? waited >= cfg_.nav.replan_after_s : waited >= 4 * cfg_.nav.replan_after_s;
+          bool replan = yield ? waited >= cfg_.nav.replan_after_s : waited >= 3 * cfg_.nav.replan_after_s;
           if (replan && now_ >= r.next_replan) {
             r.next_replan = now_ + cfg_.nav.replan_after_s;
-            plan_path(i, true);
+            if (!plan_path(i, true) && robots_[blocker].phase == RobotState::Phase::Drive &&
+                robots_[blocker].blocked_since >= 0)
+              retreat(i, blocker);  // a deadlock (e.g. each stands on the other's way out)
           }
         } else {
           r.blocked_since = -1;
@@ -377,6 +388,35 @@ void World::control_robot(std::size_t i, double h) {
     b->SetLinearVelocity(b2Vec2(static_cast<float>(nvx), static_cast<float>(nvy)));
     b->SetAngularVelocity(static_cast<float>(nw));
   }
+}
+
+void World::retreat(std::size_t i, std::size_t j) {
+  // the nearest free spot well away from j and the rest of j's way
+  const RobotState& o = robots_[j];
+  std::vector<Vec2> keep;
+  b2Vec2 q = bodies_[j]->GetPosition();
+  Vec2 prev{q.x, q.y};
+  keep.push_back(prev);
+  double len = 0;
+  for (std::size_t k = o.wp; k < o.path.size() && len < 4.0; ++k) {
+    Vec2 nx = o.path[k];
+    double seg = std::hypot(nx.x - prev.x, nx.y - prev.y);
+    for (double s = 0.15; s < seg; s += 0.15)
+      keep.push_back(Vec2{prev.x + (nx.x - prev.x) * s / seg, prev.y + (nx.y - prev.y) * s / seg});
+    keep.push_back(nx);
+    len += seg;
+    prev = nx;
+  }
+  domain::Pose2 p = robot_pose(i);
+  auto spot = planner_->nearest_free(Vec2{p.x, p.y}, keep, 2 * cfg_.robot.radius + 0.15);
+  if (!spot) return;
+  auto path = planner_->plan(Vec2{p.x, p.y}, *spot);
+  if (!path) return;
+  RobotState& r = robots_[i];
+  r.path = std::move(*path);
+  r.wp = 0;
+  r.detour = true;
+  r.blocked_since = -1;
 }
 
 void World::drop_to_floor(int id, double x, double y) {

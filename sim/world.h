@@ -139,6 +139,7 @@ struct RobotState {
   double drive_start = 0, blocked_since = -1, next_replan = 0, act_end = 0;
   double path_len = 0, travelled = 0;
   double fail_at = -1;     // injected move failure after this distance travelled (< 0 none)
+  bool detour = false;     // the path leads out of another robot's way, not to the goal
 };
 
 class World {
@@ -209,6 +210,7 @@ class World {
   void start_drive(std::size_t i, domain::Pose2 goal);
   bool plan_path(std::size_t i, bool around_robots);
   void control_robot(std::size_t i, double h);
+  void retreat(std::size_t i, std::size_t blocker);
   void begin_act(std::size_t i);
   void end_act(std::size_t i);
   void update_outages();
