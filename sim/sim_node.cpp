@@ -77,7 +77,9 @@ class SimNode : public bus::Node {
         SkillCommand s;
         // the channel decides the team: a robot cannot command the other team's robots
         s.team = msg.channel == kSkillCommand[0] ? domain::Team::Cyan : domain::Team::Magenta;
-        s.robot = c.team == static_cast<int8_t>(s.team) ? c.robot : -c.robot;
+        s.robot = c.robot;
+        if (c.team != static_cast<int8_t>(s.team))
+          s.reject = std::string("command for team ") + std::to_string(c.team) + " on channel " + msg.channel;
         s.id = c.id;
         s.skill = c.skill;
         s.machine = c.machine;

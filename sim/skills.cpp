@@ -48,8 +48,8 @@ void World::on_skill_command(const SkillCommand& c) {
   rej.id = c.id;
   rej.skill = c.skill;
   rej.status = skill::kFailed;
-  if (ii < 0) {
-    rej.reason = "unknown robot " + robot_name(c.team, c.robot);
+  if (!c.reject.empty() || ii < 0) {
+    rej.reason = !c.reject.empty() ? c.reject : "unknown robot " + robot_name(c.team, c.robot);
     rej.active = false;
     out_->extra_statuses.push_back(rej);
     return;
@@ -100,11 +100,16 @@ void World::on_skill_command(const SkillCommand& c) {
     case skill::kMoveToMachine:
       break;
     case skill::kMoveToPoint:
+      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return fail("bad target: not a number");
       if (!planner_->free(c.x, c.y))
         return fail("unreachable point (" + fmt(c.x) + ", " + fmt(c.y) + "): outside the field or too close to a machine");
       break;
-    case skill::kEnterField:
+    case skill::kEnterField: {
+      domain::Pose2 p = robot_pose(i);
+      bool in_insertion = std::fabs(p.x) > 4.0 - 0.05 && std::fabs(p.x) < 7.0 && p.y < 1.0;
+      if (!in_insertion) return finish_skill(i, true);  // already in the field
       break;
+    }
     case skill::kGetFromConveyor:
       if (r.holding) return fail("gripper already holds workpiece " + std::to_string(r.holding));
       break;

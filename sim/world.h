@@ -54,6 +54,7 @@ struct SkillCommand {
   int side = 1;               // 1 input, 2 output
   int slot = 0;               // shelf slot 0..2
   double x = 0, y = 0, ori = 0;  // MOVE_TO_POINT target
+  std::string reject;         // non-empty: refused with this reason (e.g. sent on the wrong channel)
 };
 
 struct MpsCommand {

@@ -13,6 +13,7 @@
 namespace rcll::sim {
 namespace {
 using namespace test;
+}  // namespace
 
 template <class T>
 bus::Message msg(const std::string& ch, const T& v) {
@@ -34,6 +35,7 @@ std::vector<T> decode_all(bus::Outbox& out, const std::string& ch) {
   return r;
 }
 
+namespace {
 // Tests that the node publishes a status per robot, WORLD_STATE and all MPS sensors every tick
 // and drives a robot from a SKILL_COMMAND to success.
 TEST(SimNode, CommandToStatus) {
@@ -101,6 +103,56 @@ TEST(SimNode, UnknownRobotFails) {
   EXPECT_EQ(st[0].robot, 3);
   EXPECT_EQ(st[0].status, skill::kFailed);
   EXPECT_NE(st[0].reason.find("unknown robot"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rcll::sim
+
+namespace rcll::sim {
+namespace {
+
+// Tests that a command whose team field does not match its channel is refused with a reason.
+TEST(SimNode, WrongChannelRefused) {
+  auto node = make_node(test::make_scenario("", 1, 1), 0);
+  bus::StepContext ctx;
+  bus::Outbox out;
+  rcll::skill_command_t c{};
+  c.team = 1;
+  c.robot = 1;
+  c.id = 9;
+  c.skill = skill::kEnterField;
+  node->step(ctx, {msg("CYAN/SKILL_COMMAND", c)}, out);
+  auto st = decode_all<rcll::skill_status_t>(out, "CYAN/SKILL_STATUS");
+  ASSERT_EQ(st.size(), 2u);
+  EXPECT_EQ(st[0].id, 9);
+  EXPECT_EQ(st[0].status, skill::kFailed);
+  EXPECT_NE(st[0].reason.find("channel"), std::string::npos);
+  // the magenta robot did not start anything
+  auto ms = decode_all<rcll::skill_status_t>(out, "MAGENTA/SKILL_STATUS");
+  ASSERT_EQ(ms.size(), 1u);
+  EXPECT_EQ(ms[0].status, skill::kIdle);
+}
+
+// Tests that a fault is published on REPORT with section "faults" and a sorted JSON object.
+TEST(SimNode, FaultsOnReport) {
+  auto node = make_node(test::make_scenario("  outages: [{robot: C-R1, at_s: 0.15, for_s: 1}]\n", 1), 0);
+  bus::Outbox out;
+  std::vector<rcll::report_event_t> evs;
+  for (int k = 0; k < 20; ++k) {
+    bus::StepContext ctx;
+    ctx.tick = k;
+    ctx.time_us = k * 100000;
+    out.clear();
+    node->step(ctx, {}, out);
+    for (auto& e : decode_all<rcll::report_event_t>(out, "REPORT")) evs.push_back(e);
+  }
+  ASSERT_EQ(evs.size(), 2u);
+  EXPECT_EQ(evs[0].section, "faults");
+  EXPECT_NEAR(evs[0].t, 0.15, 1e-9);  // at the first 25 ms sub-step boundary at or after at_s
+  EXPECT_EQ(evs[0].json.substr(0, 10), "{\"effect\":");
+  EXPECT_NE(evs[0].json.find("\"kind\":\"outage\""), std::string::npos);
+  EXPECT_NE(evs[0].json.find("\"robot\":\"C-R1\""), std::string::npos);
+  EXPECT_NE(evs[1].json.find("outage_end"), std::string::npos);
 }
 
 }  // namespace

@@ -151,6 +151,16 @@ TEST(Skills, EnterField) {
   }
 }
 
+// Tests that ENTER_FIELD for a robot already in the field succeeds at once without moving it.
+TEST(Skills, EnterFieldWhenInField) {
+  Harness h(make_scenario("", 1));
+  h.world.teleport(Team::Cyan, 1, {6.5, 3.5, 0});
+  SkillStatus s = h.skill(SkillCommand{Team::Cyan, 1, 0, skill::kEnterField});
+  EXPECT_EQ(s.status, skill::kSucceeded);
+  EXPECT_NEAR(s.x, 6.5, 1e-3);
+  EXPECT_NEAR(s.y, 3.5, 1e-3);
+}
+
 // Tests that a second skill while one runs is refused with a reason, and the first goes on.
 TEST(Skills, BusyRobotRefusesSecondSkill) {
   Harness h(make_scenario("", 1));
@@ -196,6 +206,7 @@ TEST(Skills, BadCommandsFail) {
   expect_fail(SkillCommand{Team::Cyan, 1, 0, 42}, "unknown skill");
   expect_fail(move_to_point(3.5, 3.5, 0), "unreachable");
   expect_fail(move_to_point(9, 3, 0), "unreachable");
+  expect_fail(move_to_point(std::nan(""), 3, 0), "not a number");
   expect_fail(machine_skill(skill::kGetFromShelf, "C-BS", 1, 0), "no shelf");
   expect_fail(machine_skill(skill::kGetFromShelf, "C-CS1", 1, 5), "bad shelf slot");
   expect_fail(move_to_machine("C-DS", 2), "no output side");
