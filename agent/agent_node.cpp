@@ -38,6 +38,7 @@ Identity identity_of(int node_id) {
 //     cs_caps: {CS1: GREY, CS2: BLACK}   # cap colour on each CS shelf
 //     enter_field_delay_s: 10
 //     report_bookkeeping: false
+//     refill_shelves: false              # true: empty shelves are refilled (REFILL-SHELF, as in 2019)
 //     peer_locks: false                  # use the simple built-in locks instead of agent/coord
 ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   ExecConfig c;
@@ -65,6 +66,7 @@ ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   caps.finish();
   c.enter_field_delay_s = m.get<double>("enter_field_delay_s", 10.0);
   c.report_bookkeeping = m.get<bool>("report_bookkeeping", false);
+  c.refill_shelves = m.get<bool>("refill_shelves", false);
   m.get<bool>("peer_locks", false);
   m.finish();
   if (id) {

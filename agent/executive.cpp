@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "agent/goal_classes.h"
+#include "agent/pddl/action_model.h"
 #include "agent/plan_library.h"
 
 namespace rcll::agent {
@@ -57,8 +58,16 @@ bool is_skill(const Action& a) {
 
 }  // namespace
 
+namespace {
+std::shared_ptr<const pddl::ActionModel> shipped_model() {
+  static const std::shared_ptr<const pddl::ActionModel> m = std::make_shared<const pddl::ActionModel>(
+      pddl::load_domain(pddl::rcll_domain_path()), pddl::rcll_model_config());
+  return m;
+}
+}  // namespace
+
 Executive::Executive(ExecConfig cfg, std::unique_ptr<LockService> locks)
-    : cfg_(std::move(cfg)), locks_(std::move(locks)), rng_(cfg_.seed, std::string("agent/") + domain::to_lower(cfg_.team) + "/" + std::to_string(cfg_.robot)) {
+    : cfg_(std::move(cfg)), model_(cfg_.use_pddl ? shipped_model() : nullptr), locks_(std::move(locks)), rng_(cfg_.seed, std::string("agent/") + domain::to_lower(cfg_.team) + "/" + std::to_string(cfg_.robot)) {
   if (!locks_) {
     PeerLocks::Config lc;
     lc.team = static_cast<int8_t>(cfg_.team);
@@ -76,7 +85,7 @@ std::string Executive::held_wp() const {
 }
 
 double Executive::dist_factor(const std::string& place) const {
-  auto p = st_.geometry.place(place);
+  auto p = st_.geometry.place(place, cfg_.robot);
   if (!p || !st_.pose_known) return 0.5;
   const double d = 1.0 - distance(st_.pose, p->pose) / 16.124;
   return std::clamp(d, 0.001, 1.0);
@@ -223,7 +232,7 @@ void Executive::maintain_roots(double now) {
   maintain("BEACON-MAINTAIN", 1, {}, false);
   if (phase == game_state_t::PHASE_EXPLORATION || prod) maintain("LOCKEXPIRE-MAINTAIN", 5, {}, false);
   if (prod && !locks_->held_by_other("res:wp-spawn")) maintain("WP-SPAWN-MAINTAIN", 1, {"wp-spawn"}, true);
-  if (prod && !locks_->held_by_other("res:refill-shelf")) maintain("REFILL-SHELF-MAINTAIN", 1, {"refill-shelf"}, true);
+  if (prod && cfg_.refill_shelves && !locks_->held_by_other("res:refill-shelf")) maintain("REFILL-SHELF-MAINTAIN", 1, {"refill-shelf"}, true);
   if (prod && running && st_.entered_field) maintain("MPS-HANDLING-MAINTAIN", 1, {}, false);
   if (prod && running && st_.entered_field && st_.geometry.ready()) maintain("PRODUCTION-MAINTAIN", 1, {}, false);
   if (!st_.entered_field && running && (prod || phase == game_state_t::PHASE_EXPLORATION) && !roots.count("ENTER-FIELD")) {
@@ -370,8 +379,12 @@ void Executive::leaf_transitions(double now, bool& changed) {
     if (g.sub != SubType::Simple) continue;
     if (g.mode == GoalMode::Selected) {
       std::vector<Action> plan = expand_plan(g, c);
-      if (plan.empty()) {
-        st_.goals.finish(id, GoalOutcome::Failed, "NO-PLAN", now);
+      std::string bad;
+      if (model_)
+        for (const auto& a : plan)
+          if (!model_->has_action(pddl_operator(a.name, a.params))) bad = pddl_operator(a.name, a.params);
+      if (plan.empty() || !bad.empty()) {
+        st_.goals.finish(id, GoalOutcome::Failed, plan.empty() ? "NO-PLAN" : "NO-PDDL-OPERATOR " + bad, now);
       } else {
         for (auto& a : plan) a.state_since = now;
         st_.plans[id] = std::move(plan);
@@ -479,7 +492,7 @@ int Executive::send_skill(int8_t skill, const Action& a, Outputs& out) {
   if (skill == skill_command_t::PUT_ON_CONVEYOR || skill == skill_command_t::PUT_ON_SLIDE) c.side = skill_command_t::SIDE_INPUT;
   c.slot = Pi(a.params, "slot");
   if (skill == skill_command_t::MOVE_TO_POINT) {
-    auto p = st_.geometry.place(P(a.params, "point"));
+    auto p = st_.geometry.place(P(a.params, "point"), cfg_.robot);
     if (p) {
       c.x = p->pose.x;
       c.y = p->pose.y;
@@ -498,9 +511,15 @@ bool Executive::executable(const Action& a, double now) const {
   if (a.name == "wp-get") {
     return st_.wm.has(fact("wp-at", {P(a.params, "wp"), m, P(a.params, "side")})) && ms == "READY-AT-OUTPUT";
   }
-  if (a.name == "wp-put") return c.side_free(m, "INPUT") && (ms == "IDLE" || ms == "READY-AT-OUTPUT" || ms == "PREPARED") && holding();
+  // only at an IDLE machine: the refbox resets the MPS on WAIT-IDLE -> IDLE, which clears its input
+  if (a.name == "wp-put") return c.side_free(m, "INPUT") && ms == "IDLE" && holding();
   if (a.name == "wp-put-slide-cc") return ms != "BROKEN" && c.rs_filled(m) <= 2 && holding();
   if (a.name == "wp-discard") return holding();
+  if (a.name == "prepare-ds") {
+    // deliver inside the window: the DS needs a few seconds, a delivery before the window scores 0
+    auto it = st_.refbox.orders.find(Pi(a.params, "order"));
+    if (it != st_.refbox.orders.end() && c.game_time + 1.0 < it->second.delivery_period_begin) return false;
+  }
   if (a.name.rfind("prepare-", 0) == 0) return ms == "IDLE";
   return true;
 }
@@ -658,12 +677,18 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         if (a.name == "wp-get" && a.retries < kMaxRetriesPick) {
           ++a.retries;  // MAX-RETRIES-PICK: back to PENDING
           set_state(a, ActionState::Pending, now);
+        } else if (a.name == "go-wait") {
+          a.error = "SKILL-FAILED " + st_.skill_reason;  // waiting points are a courtesy: go on
+          finish_action(g, a, true, "", now, out);
         } else {
           finish_action(g, a, false, "SKILL-FAILED " + st_.skill_reason, now, out);
         }
       } else if (mine && st_.skill_status == skill_status_t::RUNNING) {
         if (a.state == ActionState::Waiting) set_state(a, ActionState::Running, now);
-        else if (now - a.state_since > kSkillRunTimeout) finish_action(g, a, false, "SKILL-TIMEOUT", now, out);
+        else if (now - a.state_since > kSkillRunTimeout) {
+          send_skill(skill_command_t::STOP, a, out);
+          finish_action(g, a, false, "SKILL-TIMEOUT", now, out);
+        }
       } else if (a.state == ActionState::Waiting && now - a.state_since > kSkillStartTimeout) {
         finish_action(g, a, false, "SKILL-NOT-STARTED", now, out);
       }
@@ -748,6 +773,12 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
           return;
         }
         if (!executable(a, now)) {
+          auto it = st_.refbox.orders.find(Pi(a.params, "order"));
+          if (a.name == "prepare-ds" && it != st_.refbox.orders.end() &&
+              st_.refbox.game_time_now(now) + 1.0 < it->second.delivery_period_begin) {
+            set_state(a, ActionState::Pending, now);  // waiting for the window (< 60 s, see DELIVER) is fine
+            return;
+          }
           pending_timeout(kActionTimeout, "NOT-EXECUTABLE");
           return;
         }
@@ -1001,8 +1032,9 @@ void Executive::evaluate(double now, Outputs& out) {
           remove_wp(st_.wm, P(failed->params, "wp"), s);
         else if (failed->name == "wp-get" && failed->error.rfind("SKILL-FAILED", 0) == 0)
           st_.wm.assert_fact(fact("reset-mps", {fm}), s);
-        else if (failed->name == "wp-get-shelf")
-          st_.wm.assert_fact(fact("shelf-taken", {fm, P(failed->params, "slot")}), s);
+        else if (failed->name == "wp-get-shelf" &&
+                 (cfg_.refill_shelves || failed->error.find("empty") != std::string::npos))
+          st_.wm.assert_fact(fact("shelf-taken", {fm, P(failed->params, "slot")}), s);  // try another spot
         else if (find_action_type(failed->name) && find_action_type(failed->name)->kind == ActionKind::Exogenous &&
                  st_.refbox.state_of(fm) != "BROKEN" && failed->name != "fulfill-order")
           st_.wm.assert_fact(fact("reset-mps", {fm}), s);

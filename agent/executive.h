@@ -34,6 +34,10 @@
 
 namespace rcll::agent {
 
+namespace pddl {
+class ActionModel;
+}
+
 /// Configuration of one robot's executive; const after construction.
 struct ExecConfig {
   domain::Team team = domain::Team::Cyan;
@@ -49,6 +53,8 @@ struct ExecConfig {
   std::vector<domain::MachinePlacement> layout;  // known layout (scenario), used until MACHINE_INFO has zones
   double enter_field_delay_s = 10;        // robot n waits (n-1) * this before entering the field
   bool report_bookkeeping = false;        // also record SEND-BEACON / EXPIRE-LOCKS goals
+  bool refill_shelves = false;            // someone refills empty CS shelves (REFILL-SHELF); the bench's sim does not
+  bool use_pddl = true;                   // load agent/pddl/rcll-domain.pddl; plans must use its operators
 };
 
 /// Decoded messages of one step (only those the robot needs).
@@ -134,6 +140,8 @@ class Executive {
   const ExecConfig& config() const { return cfg_; }
   const ExecState& state() const { return st_; }
   ExecState& mutable_state() { return st_; }  // tests
+  /// The PDDL action model the plans are checked against (null if use_pddl is false).
+  const pddl::ActionModel* action_model() const { return model_.get(); }
   LockService& locks() { return *locks_; }
   std::string robot_name() const { return "R-" + std::to_string(cfg_.robot); }
   std::string team_prefix() const { return domain::team_prefix(cfg_.team); }
@@ -175,6 +183,7 @@ class Executive {
   bool goal_is_production(const Goal& g) const;
 
   const ExecConfig cfg_;
+  std::shared_ptr<const pddl::ActionModel> model_;  // the shipped PDDL domain (shared, immutable)
   std::unique_ptr<LockService> locks_;
   ExecState st_;
   domain::Rng rng_;

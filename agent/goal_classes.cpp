@@ -154,6 +154,12 @@ double Ctx::d(const std::string& place) const { return ex.dist_factor(place); }
 
 namespace {
 
+// Production lead times (seconds before the delivery window a product is started / capped), so
+// finished products do not block machine outputs for minutes. The 2019 agent declared such
+// windows but did not use them; here they are used.
+constexpr double kCapLead = 150;
+double start_lead(int complexity) { return complexity == 1 ? 300 : complexity == 2 ? 400 : 500; }
+
 Goal leaf(const std::string& cls, double prio, Params p, std::vector<std::string> req) {
   Goal g;
   g.cls = cls;
@@ -282,7 +288,7 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
     bool holding = false;
     if (!first_step_wp(c, o, wp, holding)) continue;
     for (const auto& cs : c.machines_of("CS")) {
-      if (!c.usable(cs) || !c.side_free(cs, "INPUT") || c.handling_pending(cs)) continue;
+      if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
       if (c.cs_buffered(cs) != o.cap_color) continue;
       Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
                {"mps", cs}, {"cs-color", str(o.cap_color)}, {"order", str(o.id)}, {"wp", wp}};
@@ -304,6 +310,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (o.complexity == 0 || o.nrings < 1 || !c.order_allowed(o) || blocked(c, o)) continue;
     if (c.delivered(o) >= o.quantity_requested) continue;
     if (!(o.delivery_period_end > c.game_time + 30)) continue;
+    if (!(o.delivery_period_begin < c.game_time + start_lead(o.complexity))) continue;
     const int col = o.ring_colors[0];
     const std::string rs = c.rs_for_ring(col);
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
@@ -347,6 +354,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
     const int cost = c.ring_cost(col);
     if (c.rs_filled(rs) < cost || !c.side_free(rs, "INPUT")) continue;
+    if (prev != rs && !c.side_free(rs, "OUTPUT")) continue;
     if (c.st.wm.has(fact("keep-free", {rs})) && prev != rs) continue;
     Params p{{"robot", c.robot()}, {"prev-rs", prev}, {"prev-rs-side", prev.empty() ? "" : "OUTPUT"}, {"wp", w.id},
              {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", str(k + 1)}, {"rs-before", str(c.rs_filled(rs))},
@@ -376,8 +384,9 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
       if (!mv || mv->type != "RS" || mv->state != "READY-AT-OUTPUT") continue;
       rs = w.machine;
     }
+    if (!(o.delivery_period_begin < c.game_time + kCapLead)) continue;  // do not park products at a CS output
     for (const auto& cs : c.machines_of("CS")) {
-      if (!c.usable(cs) || !c.side_free(cs, "INPUT") || c.handling_pending(cs)) continue;
+      if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
       if (c.cs_buffered(cs) != o.cap_color) continue;
       Params p{{"robot", c.robot()}, {"wp", w.id}, {"rs", rs}, {"mps", cs}, {"cs-color", str(o.cap_color)},
                {"order", str(o.id)}};
@@ -442,6 +451,7 @@ void f_get_base_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
 
 void f_get_shelf_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   if (!c.held().empty()) return;
+  if (!c.cfg.refill_shelves && c.bs_usable()) return;  // shelf caps are scarce: bases come from the BS
   bool need = false;
   for (const auto& rs : c.machines_of("RS")) {
     int boost = 0;

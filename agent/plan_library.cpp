@@ -144,7 +144,9 @@ std::map<std::string, PlanEntry> build() {
         }
         s.S(ds, "INPUT").a("lock", {{"name", ds}}).a("wp-put", {{"m", ds}, {"wp", wp}});
         s.a("prepare-ds", {{"m", ds}, {"order", P(g, "order")}});
-        s.a("fulfill-order", {{"m", ds}, {"order", P(g, "order")}, {"wp", wp}});
+        const std::string rings = P(g, "ring-colors");
+        const std::string cx = std::to_string(rings.empty() || rings == "0" ? 0 : rings.size());
+        s.a("fulfill-order", {{"m", ds}, {"order", P(g, "order")}, {"wp", wp}, {"complexity", cx}});
         s.a("unlock", {{"name", ds}}).L(ds, "INPUT");
       });
   add("PRODUCE-C0", "(if not holding: GB); S(CS INPUT); wp-put; request-cs-mount-cap; L",
@@ -212,6 +214,16 @@ std::map<std::string, PlanEntry> build() {
 }
 
 }  // namespace
+
+std::string pddl_operator(const std::string& action, const Params& params) {
+  auto get = [&](const char* k, const char* def) {
+    auto it = params.find(k);
+    return it == params.end() || it->second.empty() ? std::string(def) : it->second;
+  };
+  if (action == "rs-mount-ring") return "rs-mount-ring" + get("ring-pos", "1");
+  if (action == "fulfill-order") return "fulfill-order-c" + get("complexity", "0");
+  return action;
+}
 
 const std::map<std::string, PlanEntry>& plan_library() {
   static const std::map<std::string, PlanEntry> lib = build();

@@ -39,6 +39,11 @@ struct PlanEntry {
 };
 
 const std::map<std::string, PlanEntry>& plan_library();
+/// The operator of the shipped PDDL domain (agent/pddl/rcll-domain.pddl) an action is an
+/// instance of: rs-mount-ring -> rs-mount-ring<ring-pos>, fulfill-order -> fulfill-order-c<n>
+/// (n = number of rings of the order, param "complexity"), others by name.
+std::string pddl_operator(const std::string& action, const Params& params);
+
 /// The plan for a goal (actions numbered from 1); empty if the class has no entry.
 std::vector<Action> expand_plan(const Goal& g, const Ctx& c);
 

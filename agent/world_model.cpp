@@ -137,18 +137,17 @@ void Geometry::update(const std::vector<domain::MachinePlacement>& machines, dom
       if (domain::machine_type(n) == domain::MachineType::DS && std::string(side) == "OUTPUT") continue;
       domain::Pose2 sp = domain::machine_side_pose(m.zone, m.rotation, side_of(side));
       places_[n + "-" + side] = Place{n + "-" + side, sp};
-      const domain::Zone* best = nullptr;
-      double bd = std::numeric_limits<double>::max();
-      for (const auto& z : free) {
-        double d = std::hypot(z.cx() - sp.x, z.cy() - sp.y);
-        if (d < bd - 1e-9) {
-          bd = d;
-          best = &z;
-        }
-      }
-      if (best) {
-        const std::string wn = "WAIT-" + n + "-" + side;
-        places_[wn] = Place{wn, facing(best->cx(), best->cy(), sp)};
+      std::vector<std::pair<double, domain::Zone>> near;
+      for (const auto& z : free) near.emplace_back(std::hypot(z.cx() - sp.x, z.cy() - sp.y), z);
+      std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {
+        if (a.first != b.first) return a.first < b.first;
+        return a.second < b.second;
+      });
+      const std::string wn = "WAIT-" + n + "-" + side;
+      for (std::size_t k = 0; k < near.size() && k < 3; ++k) {
+        Place pl{wn, facing(near[k].second.cx(), near[k].second.cy(), sp)};
+        if (k == 0) places_[wn] = pl;
+        places_[wn + "#" + std::to_string(k + 1)] = pl;
       }
     }
   }
@@ -182,12 +181,13 @@ std::optional<domain::Pose2> Geometry::side_pose(const std::string& machine, con
   return it->second.pose;
 }
 
-std::optional<Place> Geometry::side_waitpoint(const std::string& machine, const std::string& side) const {
-  return place("WAIT-" + machine + "-" + side);
+std::optional<Place> Geometry::side_waitpoint(const std::string& machine, const std::string& side, int robot) const {
+  return place("WAIT-" + machine + "-" + side, robot);
 }
 
-std::optional<Place> Geometry::place(const std::string& name) const {
-  auto it = places_.find(name);
+std::optional<Place> Geometry::place(const std::string& name, int robot) const {
+  auto it = places_.find(name + "#" + std::to_string(robot));
+  if (it == places_.end()) it = places_.find(name);
   if (it == places_.end()) return std::nullopt;
   return it->second;
 }

@@ -96,11 +96,13 @@ class Geometry {
   /// Recomputes from the known machine placements (own team's plus any other known ones).
   void update(const std::vector<domain::MachinePlacement>& machines, domain::Team team);
   std::optional<domain::Pose2> side_pose(const std::string& machine, const std::string& side) const;
-  /// WAIT-<m>-<side>: the nearest free zone, facing the side.
-  std::optional<Place> side_waitpoint(const std::string& machine, const std::string& side) const;
+  /// WAIT-<m>-<side>: the nearest free zone, facing the side. Robot k (1..3) queues at the
+  /// k-th nearest one, so robots leaving a side never drive into one waiting for it.
+  std::optional<Place> side_waitpoint(const std::string& machine, const std::string& side, int robot = 1) const;
   /// General waiting zones WAIT-<C|M>-Zxy (three, farthest from the machines).
   const std::vector<Place>& wait_zones() const { return zones_; }
-  std::optional<Place> place(const std::string& name) const;
+  /// A place by name; for WAIT-<m>-<side> the variant of `robot` (see side_waitpoint).
+  std::optional<Place> place(const std::string& name, int robot = 1) const;
   bool ready() const { return !placements_.empty(); }
   std::size_t version() const { return version_; }
 

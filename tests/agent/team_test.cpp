@@ -1,0 +1,83 @@
+// Tests of three executives playing together against the fake world, with the agent/coord
+// mutexes and world-model sync carried between them as on the bus (one tick per message).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/coord_adapters.h"
+#include "agent/executive.h"
+#include "fake_world.h"
+
+namespace rcll::agent {
+namespace {
+
+struct Team {
+  test::FakeWorld w;
+  std::vector<std::unique_ptr<Executive>> ex;
+  std::vector<mutex_t> mutexes;       // sent in the last tick
+  std::vector<wm_update_t> updates;
+  int breaks = 0;
+  explicit Team(int n) {
+    for (int r = 1; r <= n; ++r) {
+      ExecConfig c;
+      c.robot = r;
+      c.team_size = n;
+      ex.push_back(std::make_unique<Executive>(c, make_coord_locks(c)));
+    }
+  }
+  void tick() {
+    Inputs base = w.inputs();
+    base.mutexes = mutexes;
+    base.wm_updates = updates;
+    mutexes.clear();
+    updates.clear();
+    Outputs all;
+    for (auto& e : ex) {
+      Outputs o = e->step(base, w.now);
+      for (auto& x : o.skills) all.skills.push_back(x);
+      for (auto& x : o.prepares) all.prepares.push_back(x);
+      for (auto& x : o.resets) all.resets.push_back(x);
+      for (auto& x : o.reports) all.reports.push_back(x);
+      for (auto& x : o.beacons) all.beacons.push_back(x);
+      for (auto& x : o.mutexes) mutexes.push_back(x);
+      for (auto& x : o.wm_updates) updates.push_back(x);
+    }
+    for (const auto& p : all.prepares)
+      if (w.machines[p.machine].state == "READY-AT-OUTPUT") ++breaks;
+    w.apply(all, w.now + 0.1);
+  }
+};
+
+// Tests that three robots deliver two C0 orders without ever breaking a machine by a bad prepare.
+TEST(Team, ThreeRobotsDeliverTwoC0) {
+  Team t(3);
+  t.w.add_order(1, 0, 1, 2);  // grey cap: C-CS1
+  t.w.add_order(2, 0, 2, 1);  // black cap: C-CS2
+  for (int i = 0; i < 6000 && (t.w.delivered(1) == 0 || t.w.delivered(2) == 0); ++i) t.tick();
+  EXPECT_EQ(t.w.delivered(1), 1);
+  EXPECT_EQ(t.w.delivered(2), 1);
+  EXPECT_EQ(t.breaks, 0);
+  EXPECT_LT(t.w.now, 400.0);
+  // every robot did some work
+  std::set<std::string> busy;
+  for (const auto& r : t.w.reports)
+    if (r.section == "goals") {
+      auto j = nlohmann::json::parse(r.json);
+      if (j["outcome"] == "COMPLETED" && j["class"] != "ENTER-FIELD") busy.insert(j["robot"].get<std::string>());
+    }
+  EXPECT_GE(busy.size(), 2u);
+}
+
+// Tests that the shared world model reaches every robot: all replicas hold the same facts.
+TEST(Team, WorldModelConverges) {
+  Team t(3);
+  t.w.add_order(1, 0, 1, 2);
+  for (int i = 0; i < 300; ++i) t.tick();
+  for (int i = 0; i < 3; ++i) t.tick();
+  EXPECT_EQ(t.ex[0]->state().wm.keys(), t.ex[1]->state().wm.keys());
+  EXPECT_EQ(t.ex[0]->state().wm.keys(), t.ex[2]->state().wm.keys());
+  EXPECT_FALSE(t.ex[0]->state().wm.keys().empty());
+}
+
+}  // namespace
+}  // namespace rcll::agent
