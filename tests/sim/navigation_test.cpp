@@ -138,14 +138,49 @@ TEST(Navigation, BlockedGoalTimesOut) {
   EXPECT_LT(h.world.time(), 10.0);
 }
 
-// Tests that robots collide as discs: a robot pushed into a machine's box stops at its face.
+// Tests that a robot placed overlapping a machine is pushed out by the contact solver.
 TEST(Physics, RobotsCollideWithMachines) {
   Harness h(make_scenario("", 1));
-  // aim at a point behind C-BS (3.5, 3.5): the planner goes around, so force a straight push
-  h.world.teleport(domain::Team::Cyan, 1, {3.5, 2.6, M_PI / 2});
-  for (int i = 0; i < 30; ++i) h.tick();
+  // C-BS stands at (3.5, 3.5) rotated 90 deg: its long side spans x 3.15..3.85 at y 3.325
+  h.world.teleport(domain::Team::Cyan, 1, {3.5, 3.2, M_PI / 2});
+  EXPECT_LT(min_machine_distance(h.world, 3.5, 3.2), 0.23);
+  for (int i = 0; i < 20; ++i) h.tick();
   domain::Pose2 p = h.world.robot_pose(0);
-  EXPECT_GT(min_machine_distance(h.world, p.x, p.y), 0.23 - 0.02);
+  EXPECT_GT(min_machine_distance(h.world, p.x, p.y), 0.23 - 0.01);
+}
+
+// Tests that two overlapping robots are separated by the contact solver.
+TEST(Physics, RobotsCollideWithEachOther) {
+  Harness h(make_scenario("", 2));
+  h.world.teleport(domain::Team::Cyan, 1, {6.3, 4.5, 0});
+  h.world.teleport(domain::Team::Cyan, 2, {6.5, 4.5, 0});
+  for (int i = 0; i < 20; ++i) h.tick();
+  domain::Pose2 a = h.world.robot_pose(0), b = h.world.robot_pose(1);
+  EXPECT_GT(std::hypot(a.x - b.x, a.y - b.y), 2 * 0.23 - 0.01);
+}
+
+// Tests the acceleration and turn-rate limits: speed grows by at most max_accel per second,
+// the turn rate never exceeds max_omega.
+TEST(Physics, AccelerationAndTurnLimits) {
+  Harness h(make_scenario("", 1));
+  h.world.teleport(domain::Team::Cyan, 1, {6.5, 2.0, 0});
+  h.tick({SkillCommand{domain::Team::Cyan, 1, 1, skill::kMoveToPoint, "", 1, 0, 6.5, 6.0, 3.0}});
+  Vec2 v0 = h.world.robot_velocity(0);
+  double vprev = std::hypot(v0.x, v0.y), dvmax = 0, wmax = 0;
+  EXPECT_LE(vprev, 0.1 + 1e-3);
+  for (int i = 0; i < 100; ++i) {
+    h.tick();
+    double w = 0;
+    Vec2 v = h.world.robot_velocity(0, &w);
+    double sp = std::hypot(v.x, v.y);
+    dvmax = std::max(dvmax, std::fabs(sp - vprev));
+    wmax = std::max(wmax, std::fabs(w));
+    vprev = sp;
+  }
+  EXPECT_LE(dvmax, 1.0 * 0.1 + 1e-3);
+  EXPECT_LE(wmax, 1.0 + 1e-3);
+  EXPECT_GT(wmax, 0.9);
+  EXPECT_EQ(h.world.status(0).status, skill::kSucceeded) << h.world.status(0).reason;
 }
 
 }  // namespace
