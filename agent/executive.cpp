@@ -613,6 +613,13 @@ void Executive::apply_effects(const Action& a, double now) {
     }
   } else if (a.name == "fulfill-order") {
     remove_wp(wm, w, s);
+    auto it = st_.refbox.orders.find(Pi(a.params, "order"));
+    if (it != st_.refbox.orders.end()) {
+      const int n = c.delivered(it->second);
+      for (const auto& d : wm.query("delivered"))
+        if (!d.empty() && d[0] == P(a.params, "order")) wm.retract(fact("delivered", d), s);
+      wm.assert_fact(fact("delivered", {P(a.params, "order"), std::to_string(std::max(n, a.baseline + 1))}), s);
+    }
   } else if (a.name == "request-cs-mount-cap" || a.name == "request-cs-retrieve-cap" || a.name == "request-rs-mount-ring") {
     const std::string op = a.name == "request-cs-mount-cap" ? "MOUNT_CAP" : a.name == "request-cs-retrieve-cap" ? "RETRIEVE_CAP" : "RING";
     const std::string pos = P(a.params, "ring-pos").empty() ? "0" : P(a.params, "ring-pos");

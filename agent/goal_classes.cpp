@@ -134,7 +134,16 @@ bool Ctx::order_started(int order) const {
 }
 
 int Ctx::delivered(const order_t& o) const {
-  return cfg.team == domain::Team::Cyan ? o.quantity_delivered_cyan : o.quantity_delivered_magenta;
+  int n = cfg.team == domain::Team::Cyan ? o.quantity_delivered_cyan : o.quantity_delivered_magenta;
+  // our own record bridges the ORDER_INFO period (a finished delivery shows up there later)
+  for (const auto& a : st.wm.query("delivered"))
+    if (a.size() == 2 && to_int(a[0]) == o.id) n = std::max(n, to_int(a[1]));
+  return n;
+}
+
+bool Ctx::order_open(int order) const {
+  auto it = st.refbox.orders.find(order);
+  return it != st.refbox.orders.end() && delivered(it->second) < it->second.quantity_requested;
 }
 
 bool Ctx::order_allowed(const order_t& o) const {
@@ -228,10 +237,11 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
       if (w.cap == 0 && w.base == 4) prio = 70 + (c.side_free(m, "INPUT") ? 0 : 1);
       else if (w.order != 0) {
         auto it = c.st.refbox.orders.find(w.order);
-        if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time) prio = 70;
+        if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time || !c.order_open(w.order))
+          prio = 70;
       } else if (w.cap == 0) prio = 70;
     } else if (mv->type == "RS" && w.side == "OUTPUT") {
-      if (w.cap == 0 && (w.order == 0 || !c.st.refbox.orders.count(w.order))) prio = 55;
+      if (w.cap == 0 && (w.order == 0 || !c.order_open(w.order))) prio = 55;
     }
     if (prio < 0) continue;
     out.push_back({leaf("CLEAR-MPS", prio, {{"robot", c.robot()}, {"mps", m}, {"wp", w.id}, {"side", w.side}},
@@ -336,6 +346,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     auto it = c.st.refbox.orders.find(w.order);
     if (it == c.st.refbox.orders.end()) continue;
     const order_t& o = it->second;
+    if (!c.order_open(o.id)) continue;
     const int k = static_cast<int>(w.rings.size());
     if (o.complexity < 2 || k < 1 || k >= o.nrings) continue;
     bool prefix_ok = true;
@@ -372,6 +383,7 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     auto it = c.st.refbox.orders.find(w.order);
     if (it == c.st.refbox.orders.end()) continue;
     const order_t& o = it->second;
+    if (!c.order_open(o.id)) continue;
     if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || w.base != o.base_color) continue;
     bool ok = true;
     for (int i = 0; i < o.nrings; ++i) ok &= w.rings[i] == o.ring_colors[i];

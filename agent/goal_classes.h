@@ -57,7 +57,8 @@ struct Ctx {
   std::string held() const;                        // wp held by this robot, "" none
   std::string spawned() const;                     // wp spawned for this robot, "" none
   bool order_started(int order) const;             // a wp is bound to it
-  int delivered(const order_t& o) const;           // by our team
+  int delivered(const order_t& o) const;           // by our team (refbox count or our own record)
+  bool order_open(int order) const;                // active and not yet delivered often enough
   bool order_allowed(const order_t& o) const;
   bool bs_usable() const;
   double d(const std::string& place) const;        // distance factor (0, 1]
