@@ -10,6 +10,8 @@ namespace {
 bool needs_input(const MachineState& m, int8_t cmd) {
   if (cmd == mps::kConveyorToMiddle || cmd == mps::kDeliver) return m.wp[kSlotInput] == 0;
   if (cmd == mps::kConveyorToOutput) return m.wp[kSlotInput] == 0 && m.wp[kSlotMiddle] == 0 && m.wp[kSlotOutput] == 0;
+  if (cmd == mps::kMountRing || cmd == mps::kRetrieveCap || cmd == mps::kMountCap)
+    return m.wp[kSlotInput] == 0 && m.wp[kSlotMiddle] == 0;
   return false;
 }
 bool is_move(int8_t cmd) {
@@ -114,9 +116,10 @@ bool World::start_op(MachineState& m) {
     case mps::kConveyorToOutput:
       dur = m.wp[kSlotOutput] ? 0 : m.wp[kSlotMiddle] ? d.mid_to_out : d.in_to_mid + d.mid_to_out;
       break;
-    case mps::kMountRing: dur = d.ring; break;
+    // a station operation on a piece still at the input first moves it to the middle
+    case mps::kMountRing: dur = d.ring + (m.wp[kSlotMiddle] ? 0 : d.in_to_mid); break;
     case mps::kRetrieveCap:
-    case mps::kMountCap: dur = d.cap; break;
+    case mps::kMountCap: dur = d.cap + (m.wp[kSlotMiddle] ? 0 : d.in_to_mid); break;
     case mps::kDeliver: dur = d.ds_gates[static_cast<std::size_t>(std::clamp(c.arg1, 1, 3) - 1)]; break;
     case mps::kSsRetrieve: dur = d.ss_retrieve; break;
     default: dur = 0;
@@ -147,6 +150,12 @@ bool World::start_op(MachineState& m) {
 void World::finish_op(MachineState& m) {
   const MpsCommand c = m.op;
   m.op_active = false;
+  bool station = c.command == mps::kMountRing || c.command == mps::kRetrieveCap || c.command == mps::kMountCap;
+  if (station && applicable(m, c.command) && !m.wp[kSlotMiddle] && m.wp[kSlotInput]) {
+    int id = m.wp[kSlotInput];
+    m.wp[kSlotInput] = 0;
+    place_at_machine(m, id, kSlotMiddle);
+  }
   switch (c.command) {
     case mps::kDispenseBase: {
       int slot = c.arg2 == 1 ? kSlotInput : kSlotOutput;

@@ -103,6 +103,20 @@ TEST(Mps, ConveyorWaitsForWorkpiece) {
   EXPECT_EQ(h.world.machine("C-RS1")->last_command_id, c.id);
 }
 
+// Tests that a station operation on a piece still at the input moves it to the middle first,
+// and waits for a piece when the machine is empty.
+TEST(Mps, StationOperationFromInput) {
+  Harness h(make_scenario("", 1));
+  h.tick({}, {h.mps("C-RS2", mps::kMountRing, 0, static_cast<int>(RingColor::Blue))});
+  h.run(20);
+  EXPECT_TRUE(h.world.machine("C-RS2")->busy());  // waiting for a workpiece
+  int id = h.world.spawn_workpiece(BaseColor::Black, "C-RS2", kSlotInput);
+  EXPECT_NEAR(wait_idle(h, "C-RS2"), 1.538 + 17.308, 0.2);
+  EXPECT_EQ(h.world.machine("C-RS2")->wp[kSlotMiddle], id);
+  ASSERT_EQ(h.world.workpiece(id)->rings.size(), 1u);
+  EXPECT_EQ(h.world.workpiece(id)->rings[0], RingColor::Blue);
+}
+
 // Tests that DELIVER takes the input piece into the order's gate in the gate's time.
 TEST(Mps, DeliveryStation) {
   Harness h(make_scenario("", 1));
