@@ -64,7 +64,8 @@ Outputs Game::step(const Inputs& in, double now_s) {
     st_.next_game_state = now_s + cfg_.periods.game_state;
     report_setup();
   }
-  st_.game_time = now_s - st_.phase_start;
+  // microsecond grid: keeps reported times free of floating noise (949.2, not 949.1999999999999)
+  st_.game_time = std::round((now_s - st_.phase_start) * 1e6) / 1e6;
   advance_phase();
 
   for (const auto& [team, what] : in.garbled) attention(team, "Undecodable message refused: " + what);
