@@ -62,8 +62,7 @@ class ScriptNode : public bus::Node {
   Script* s_;
 };
 
-// Tests that the sim node runs on the in-process lockstep bus: an agent's commands arrive one
-// tick later, statuses and world states come back, and the robot reaches its machine.
+// Tests that the sim node drives a scripted agent's robot to its machine on the in-process bus.
 TEST(Bus, InprocGameWithScriptedAgent) {
   auto scen = test::make_scenario("", 1);
   Script script;

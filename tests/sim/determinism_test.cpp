@@ -13,8 +13,7 @@ uint64_t run_game(uint64_t seed) {
   return w.hash();
 }
 
-// Tests that a scripted 1020 s game with six robots and injected failures gives the same hash
-// of all poses and workpieces twice, and the golden value of this build's physics.
+// Tests that a scripted 1020 s six-robot game with failures hashes the same twice and to the golden value.
 TEST(Determinism, ScriptedGameHash) {
   uint64_t a = run_game(3);
   uint64_t b = run_game(3);

@@ -21,8 +21,7 @@ nlohmann::json last_fault(const Harness& h) {
   return h.faults.empty() ? nlohmann::json() : nlohmann::json::parse(h.faults.back().json);
 }
 
-// Tests that a retryable grasp failure fails the skill, changes nothing and reports the fault
-// as a JSON object {effect, kind, robot, t, ...} on the faults section.
+// Tests that a retryable grasp failure changes nothing and is reported as a sorted JSON fault.
 TEST(Faults, RetryableGraspChangesNothing) {
   Harness h(make_scenario("  failures: {conveyor_get: {p: 1.0, effect: retry}}\n", 1));
   int id = dispense(h);
@@ -55,8 +54,7 @@ TEST(Faults, DropLosesWorkpiece) {
   EXPECT_EQ(last_fault(h)["effect"], "drop");
 }
 
-// Tests that a misplaced put looks successful to the robot, and the machine's next operation
-// jams (busy until a RESET), reported as a machine fault.
+// Tests that a misplaced put succeeds for the robot but jams the machine's next operation until RESET.
 TEST(Faults, MisplacedPutJamsNextOperation) {
   Harness h(make_scenario("  failures: {conveyor_put: {p: 1.0, effect: misplace}}\n", 1));
   h.world.give_workpiece(Team::Cyan, 1, BaseColor::Red);
@@ -96,8 +94,7 @@ TEST(Faults, StuckWorkpiece) {
   EXPECT_EQ(j["machine"], "C-RS1");
 }
 
-// Tests that a robot outage stops the robot at its time, fails its skill, refuses commands,
-// and that it comes back after the given duration.
+// Tests that an outage stops the robot, fails its skill, refuses commands, and ends after its duration.
 TEST(Faults, RobotOutage) {
   Harness h(make_scenario("  outages: [{robot: C-R1, at_s: 1.0, for_s: 5}, {robot: C-R2, at_s: 1.0}]\n", 2));
   h.tick({SkillCommand{Team::Cyan, 1, 1, skill::kMoveToPoint, "", 1, 0, 6.5, 5.5, 0}});
@@ -131,8 +128,7 @@ TEST(Faults, MoveFailure) {
   EXPECT_EQ(last_fault(h)["kind"], "move");
 }
 
-// Tests that failure decisions follow the configured probability, from a seeded stream that
-// is the same for the same seed and differs for another seed.
+// Tests that failures follow their probability from a stream that is fixed by the seed.
 TEST(Faults, ProbabilityAndSeeding) {
   auto run = [](uint64_t seed) {
     Harness h(make_scenario("  failures: {discard: {p: 0.35, effect: retry}}\n  durations: {discard: 0}\n", 1, 0, seed));

@@ -45,8 +45,7 @@ void check_invariants(const World& w) {
   }
 }
 
-// Tests that random, often invalid skill and machine commands never crash the world and keep
-// every workpiece in exactly one consistent place.
+// Tests that random, often invalid commands never crash and keep every workpiece in one consistent place.
 TEST(Fuzz, RandomCommandsKeepInvariants) {
   Harness h(make_scenario("  failures: {conveyor_get: {p: 0.3, effect: drop}, conveyor_put: {p: 0.3, effect: misplace},\n"
                           "             shelf_get: {p: 0.3, effect: drop}, slide_put: {p: 0.3, effect: drop}}\n"

@@ -16,8 +16,7 @@ double wait_idle(Harness& h, const std::string& m, double max_s = 60) {
   return h.world.time() - t0;
 }
 
-// Tests that DISPENSE_BASE makes a base with the colour's next barcode at the chosen side,
-// busy for dispense + conveyor time, then ready.
+// Tests that DISPENSE_BASE makes the colour's next barcode at the chosen side in dispense + conveyor time.
 TEST(Mps, DispenseBase) {
   Harness h(make_scenario("", 1));
   auto c = h.mps("C-BS", mps::kDispenseBase, 3, 2);
@@ -37,8 +36,7 @@ TEST(Mps, DispenseBase) {
   EXPECT_EQ(bs->wp[kSlotInput], 1001);
 }
 
-// Tests a ring mount: conveyor to the middle, MOUNT_RING for its duration (consuming slide
-// bases), then to the output.
+// Tests that a ring is mounted in the ring time, consuming slide bases, between the conveyor legs.
 TEST(Mps, RingStationFlow) {
   Harness h(make_scenario("", 1));
   int id = h.world.spawn_workpiece(BaseColor::Red, "C-RS1", kSlotInput);
@@ -60,8 +58,7 @@ TEST(Mps, RingStationFlow) {
   EXPECT_TRUE(h.world.machine("C-RS1")->ready);
 }
 
-// Tests the cap station: a cap carrier's cap is retrieved into the buffer, then mounted on a
-// base, each for the cap duration.
+// Tests that a CS retrieves a carrier's cap into its buffer and mounts it on a base, in the cap time.
 TEST(Mps, CapStationRetrieveAndMount) {
   Harness h(make_scenario("", 1));
   const MachineState* cs = h.world.machine("C-CS2");
@@ -103,8 +100,7 @@ TEST(Mps, ConveyorWaitsForWorkpiece) {
   EXPECT_EQ(h.world.machine("C-RS1")->last_command_id, c.id);
 }
 
-// Tests that a station operation on a piece still at the input moves it to the middle first,
-// and waits for a piece when the machine is empty.
+// Tests that a station operation first moves an input piece to the middle, and waits when there is none.
 TEST(Mps, StationOperationFromInput) {
   Harness h(make_scenario("", 1));
   h.tick({}, {h.mps("C-RS2", mps::kMountRing, 0, static_cast<int>(RingColor::Blue))});
@@ -142,8 +138,7 @@ TEST(Mps, StorageStation) {
   EXPECT_EQ(h.world.machine("C-SS")->store, 0);
 }
 
-// Tests that RESET loses the pieces on the conveyor but keeps the slide and cap buffer, and
-// that a full reset (arg1 = 1) clears them too.
+// Tests that RESET loses conveyor pieces but keeps the slide, and a full reset (arg1 = 1) clears it too.
 TEST(Mps, Reset) {
   Harness h(make_scenario("", 1));
   int a = h.world.spawn_workpiece(BaseColor::Red, "C-RS1", kSlotOutput);
@@ -160,7 +155,7 @@ TEST(Mps, Reset) {
   EXPECT_TRUE(rs->slide.empty());
 }
 
-// Tests SET_LIGHTS and CONSUME_SLIDE, which act at once.
+// Tests that SET_LIGHTS and CONSUME_SLIDE act at once.
 TEST(Mps, LightsAndConsumeSlide) {
   Harness h(make_scenario("", 1));
   auto l = h.mps("C-RS2", mps::kSetLights, 0, 2, 1);

@@ -159,8 +159,7 @@ TEST(Physics, RobotsCollideWithEachOther) {
   EXPECT_GT(std::hypot(a.x - b.x, a.y - b.y), 2 * 0.23 - 0.01);
 }
 
-// Tests the acceleration and turn-rate limits: speed grows by at most max_accel per second,
-// the turn rate never exceeds max_omega.
+// Tests that speed grows by at most max_accel per second and the turn rate stays within max_omega.
 TEST(Physics, AccelerationAndTurnLimits) {
   Harness h(make_scenario("", 1));
   h.world.teleport(domain::Team::Cyan, 1, {6.5, 2.0, 0});

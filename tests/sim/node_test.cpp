@@ -36,8 +36,7 @@ std::vector<T> decode_all(bus::Outbox& out, const std::string& ch) {
 }
 
 namespace {
-// Tests that the node publishes a status per robot, WORLD_STATE and all MPS sensors every tick
-// and drives a robot from a SKILL_COMMAND to success.
+// Tests that the node answers a SKILL_COMMAND with statuses, world states and sensors until success.
 TEST(SimNode, CommandToStatus) {
   auto scen = make_scenario("", 2);
   auto node = make_node(scen, 0);

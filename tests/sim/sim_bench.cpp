@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "bus/node.h"
 #include "scripted_game.h"
+#include "sim/sim_node.h"
 
 int main() {
   using namespace rcll::sim;
@@ -45,6 +47,25 @@ int main() {
                 sorted[sorted.size() * 99 / 100], sorted.back(), total);
     if (rep == 0)
       for (const auto& [k, n] : outcomes) std::printf("  %5d  %s\n", n, k.c_str());
+  }
+  // the bus node: six robots entering the field, then standing; includes the LCM encoding of
+  // statuses, sensors and the world state
+  {
+    auto node = make_node(s, 0);
+    rcll::bus::Outbox out;
+    std::vector<double> ticks;
+    for (int k = 0; k < 2000; ++k) {
+      rcll::bus::StepContext ctx;
+      ctx.tick = k;
+      ctx.time_us = int64_t(k) * 100000;
+      out.clear();
+      auto t0 = clock::now();
+      node->step(ctx, {}, out);
+      ticks.push_back(std::chrono::duration<double, std::micro>(clock::now() - t0).count());
+    }
+    std::sort(ticks.begin(), ticks.end());
+    std::printf("node: median tick %.1f us (step + LCM encoding of %zu messages)\n", ticks[ticks.size() / 2],
+                out.items().size());
   }
   return 0;
 }

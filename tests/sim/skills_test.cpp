@@ -17,8 +17,7 @@ int dispense(Harness& h, BaseColor col = BaseColor::Red) {
   return h.world.machine("C-BS")->wp[kSlotOutput];
 }
 
-// Tests that GET_FROM_CONVEYOR drives to the side, takes the configured grasp time and moves
-// the workpiece from the machine output into the gripper.
+// Tests that GET_FROM_CONVEYOR takes the grasp time and moves the output workpiece into the gripper.
 TEST(Skills, GetFromConveyor) {
   Harness h(make_scenario("", 1));
   int id = dispense(h);
@@ -59,8 +58,7 @@ TEST(Skills, GetFromEmptyConveyorFails) {
   EXPECT_FALSE(s.holding);
 }
 
-// Tests that GET_FROM_SHELF takes the cap carrier (a clear base with a cap) out of a slot, and
-// that the emptied slot cannot be taken twice.
+// Tests that GET_FROM_SHELF takes a slot's cap carrier once; the emptied slot then fails.
 TEST(Skills, GetFromShelf) {
   Harness h(make_scenario("", 1));
   const MachineState* cs = h.world.machine("C-CS2");
@@ -81,8 +79,7 @@ TEST(Skills, GetFromShelf) {
   EXPECT_NE(s.reason.find("empty"), std::string::npos) << s.reason;
 }
 
-// Tests that PUT_ON_CONVEYOR makes the held workpiece the machine's input workpiece, and that
-// an occupied input refuses a second one.
+// Tests that PUT_ON_CONVEYOR makes the held piece the input workpiece; an occupied input refuses one.
 TEST(Skills, PutOnConveyor) {
   Harness h(make_scenario("", 1));
   h.world.give_workpiece(Team::Cyan, 1, BaseColor::Black);
@@ -193,8 +190,7 @@ TEST(Skills, StopAborts) {
   EXPECT_LT(std::hypot(v.x, v.y), 1e-3);
 }
 
-// Tests that bad commands fail with reasons and never crash: unknown machine, unknown skill,
-// unreachable point, shelf on a non-CS, DS output side, full gripper.
+// Tests that bad skill commands (unknown names, bad sides/slots, NaN, full gripper) fail with reasons.
 TEST(Skills, BadCommandsFail) {
   Harness h(make_scenario("", 1));
   auto expect_fail = [&](SkillCommand c, const std::string& part) {
