@@ -1,5 +1,6 @@
 #include "refbox/config.h"
 
+#include "domain/field.h"
 #include "domain/layout_rules.h"
 
 namespace rcll::refbox {
@@ -52,6 +53,15 @@ Config read_config(const domain::Scenario& s) {
     if (ms.at_s < 0 || ms.duration_s < 0) e.fail("at_s", "expected non-negative seconds");
     e.finish();
     c.maintenance.push_back(ms);
+  }
+  for (auto& e : m.maps("breaks")) {
+    BreakSpec b;
+    b.machine = e.get<std::string>("machine");
+    if (!domain::is_machine_name(b.machine)) e.fail("machine", "unknown machine '" + b.machine + "' (expected C-BS ... M-SS)");
+    b.at_s = e.get<double>("at_s");
+    if (b.at_s < 0) e.fail("at_s", "expected non-negative seconds");
+    e.finish();
+    c.breaks.push_back(b);
   }
   m.finish();
   return c;

@@ -14,6 +14,8 @@
 //   workpiece_tracking: true      track pieces through barcodes
 //   fail_safe: true               an untracked step turns tracking off; points paid at delivery
 //   auto_confirm: true            confirm deliveries automatically (else they stay unconfirmed)
+//   breaks:                       scheduled machine breaks (the controller's SetMachineState BROKEN)
+//     - {machine: C-RS1, at_s: 300}                          at_s in production seconds
 //   maintenance:                  scheduled robot maintenance (the referee's SetRobotMaintenance)
 //     - {team: cyan, robot: 2, at_s: 100, duration_s: 60}   at_s in production seconds
 #include <cstdint>
@@ -34,6 +36,11 @@ struct MaintenanceSpec {
   double duration_s = 60;   // seconds until it returns
 };
 
+struct BreakSpec {
+  std::string machine;      // e.g. "C-RS1"
+  double at_s = 0;          // production seconds
+};
+
 struct Config {
   uint64_t seed = 1;
   // phase lengths, seconds (0 skips the phase)
@@ -50,6 +57,7 @@ struct Config {
   bool fail_safe = true;
   bool auto_confirm = true;
   std::vector<MaintenanceSpec> maintenance;
+  std::vector<BreakSpec> breaks;
 
   bool plays(domain::Team t) const;  // team has a name (or nobody has: training, both listed)
 };

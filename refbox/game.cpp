@@ -136,6 +136,10 @@ void Game::advance_phase() {
       enter_phase(Phase::PostGame);
       return;
     }
+    if (st_.phase == Phase::Setup && !st_.setup_warned && st_.game_time >= 0.9 * d) {
+      st_.setup_warned = true;
+      attention(-1, "Setup ends in " + std::to_string(static_cast<int>(std::lround(0.1 * d))) + " s", 5);
+    }
     if (d > 0 && st_.game_time < d) return;
     enter_phase(next_phase(st_.phase));
   }

@@ -185,6 +185,8 @@ struct GameState {
   int next_cmd = 1;
   int next_delivery = 1;
   std::set<std::size_t> maint_done;
+  std::set<std::size_t> breaks_done;   // indices of Config::breaks already applied
+  bool setup_warned = false;
   // publication schedule (run seconds of the next due publication)
   double next_game_state = 0, next_order_info = 0, next_machine_info = 0, next_ring_info = 0, next_robot_info = 0;
   int order_burst_left = 0, machine_burst_left = 0;
@@ -206,6 +208,7 @@ class Game {
   int points(Team t) const;                      // total: sum of phase sums, each floored at 0
   const RingSetup& rings() const { return rings_; }
   double production_time() const;                // production seconds now (0 before production)
+  int unused_slide_of(const std::string& machine) const;  // RS: unused bases on the slide (0 if unknown)
 
  private:
   const Config cfg_;

@@ -45,6 +45,11 @@ void Game::init_machines() {
 
 int Game::unused_slide(const Machine& m) const { return std::max(0, m.slide_seen - m.slide_used); }
 
+int Game::unused_slide_of(const std::string& name) const {
+  auto it = st_.machines.find(name);
+  return it == st_.machines.end() ? 0 : unused_slide(it->second);
+}
+
 bool Game::cmd_done(const Machine& m) const { return m.sensor_done >= m.wait_cmd && !m.sensor.busy; }
 
 void Game::set_state(Machine& m, MState s) {
@@ -222,6 +227,13 @@ void Game::on_sensor(const rcll::mps_sensor_t& s) {
 }
 
 void Game::update_machines() {
+  for (std::size_t i = 0; i < cfg_.breaks.size(); ++i) {
+    const auto& b = cfg_.breaks[i];
+    if (st_.breaks_done.count(i) || st_.game_time < b.at_s) continue;
+    st_.breaks_done.insert(i);
+    auto it = st_.machines.find(b.machine);
+    if (it != st_.machines.end() && it->second.state != MState::Down) break_machine(it->second, "set BROKEN by the controller");
+  }
   for (auto& [n, m] : st_.machines) update_machine(m);
 }
 

@@ -47,6 +47,9 @@ TEST(Config, StrictRefboxSection) {
   EXPECT_THROW(validate_config(scenario("refbox: {rules: fancy}\n")), domain::InputError);
   EXPECT_THROW(validate_config(scenario("refbox: {broken_s: -1}\n")), domain::InputError);
   EXPECT_THROW(validate_config(scenario("refbox: {maintenance: [{team: blue, robot: 1, at_s: 3}]}\n")), domain::InputError);
+  EXPECT_THROW(validate_config(scenario("refbox: {breaks: [{machine: C-XX, at_s: 3}]}\n")), domain::InputError);
+  EXPECT_THROW(validate_config(scenario("refbox: {breaks: [{machine: C-BS, at: 3}]}\n")), domain::InputError);
+  EXPECT_EQ(read_config(scenario("refbox: {breaks: [{machine: M-CS2, at_s: 30}]}\n")).breaks.at(0).machine, "M-CS2");
 }
 
 // Tests the option values: rulebook prepare timeout 30 s, explicit overrides, switches.
