@@ -1118,7 +1118,10 @@ Outputs Executive::step(const Inputs& in, double now) {
     if (!changed && round > 1) break;
   }
   process_deferred_unlocks(now);
-  if (st_.last_expire < 0) st_.last_expire = now;
+  if (held_wp() != st_.held_seen) {
+    st_.held_seen = held_wp();
+    st_.held_since = now;
+  }
   locks_->step({}, now, out.mutexes);
   for (auto& u : st_.wm.sync_step(now, {})) out.wm_updates.push_back(std::move(u));
   return out;

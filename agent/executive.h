@@ -120,6 +120,8 @@ struct ExecState {
   std::string skill_reason;
   int next_skill_id = 1;
   std::string at_place;                          // last place reached ("" unknown)
+  std::string held_seen;                         // wp held at held_since ("" none)
+  double held_since = 0;                         // simulated seconds since we hold held_seen
   // beacons
   int64_t beacon_seq = 0;
   bool started = false;                          // first step done

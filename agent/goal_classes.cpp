@@ -167,6 +167,7 @@ namespace {
 // finished products do not block machine outputs for minutes. The 2019 agent declared such
 // windows but did not use them; here they are used.
 constexpr double kCapLead = 150;
+constexpr double kKeepProductS = 90;  // seconds a robot keeps a product it cannot use before discarding it
 double start_lead(int complexity) { return complexity == 1 ? 300 : complexity == 2 ? 400 : 500; }
 
 Goal leaf(const std::string& cls, double prio, Params p, std::vector<std::string> req) {
@@ -500,6 +501,11 @@ void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
 void f_discard(const Ctx& c, std::vector<Candidate>& out) {
   const std::string h = c.held();
   if (h.empty()) return;
+  // a product of an open order is kept a while (e.g. its RS is being refilled after a failed put)
+  auto w = c.wp(h);
+  if (w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap) && c.st.held_seen == h &&
+      c.now - c.st.held_since < kKeepProductS)
+    return;
   out.push_back({leaf("DISCARD-UNKNOWN", 10, {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
 }
 
