@@ -72,7 +72,9 @@ TEST(Robustness, RandomInputsNeverCrash) {
     stopped = o.stop;
     for (const auto& [n, m] : g.game.state().machines) {
       ASSERT_GE(m.slide_seen - m.slide_used, -0) << n;
-      if (m.state != MState::Broken) ASSERT_LE(g.game.unused_slide_of(n), c.machine.rs_slide_max) << n;
+      if (m.state != MState::Broken) {
+        ASSERT_LE(g.game.unused_slide_of(n), c.machine.rs_slide_max) << n;
+      }
     }
     ASSERT_GE(g.game.points(Team::Cyan), 0);
     ASSERT_GE(g.game.points(Team::Magenta), 0);
