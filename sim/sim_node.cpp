@@ -92,7 +92,7 @@ class SimNode : public bus::Node {
       }
     }
     // the world's clock follows the bus: catch up if ticks were skipped
-    double dt = static_cast<double>(ctx.time_us + ctx.tick_us - world_.time_us()) * 1e-6;
+    double dt = static_cast<double>(ctx.time_us + ctx.tick_us - world_.time_us()) / 1e6;
     if (dt <= 0) dt = ctx.dt();
     World::StepResult res = world_.step(dt, skills, mcmds);
 

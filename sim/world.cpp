@@ -230,7 +230,7 @@ World::StepResult World::step(double dt, const std::vector<SkillCommand>& skills
   for (int k = 0; k < n; ++k) {
     for (std::size_t i = 0; i < robots_.size(); ++i) control_robot(i, h);
     b2_->Step(static_cast<float>(h), 6, 2);
-    now_ = static_cast<double>(time_us_ + dt_us * (k + 1) / n) * 1e-6;
+    now_ = static_cast<double>(time_us_ + dt_us * (k + 1) / n) / 1e6;  // exact decimals in reports
     update_outages();
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       RobotState& r = robots_[i];

@@ -158,7 +158,7 @@ class World {
   StepResult step(double dt, const std::vector<SkillCommand>& skills, const std::vector<MpsCommand>& machines);
 
   const SimConfig& config() const { return cfg_; }
-  double time() const { return static_cast<double>(time_us_) * 1e-6; }
+  double time() const { return static_cast<double>(time_us_) / 1e6; }
   int64_t time_us() const { return time_us_; }
 
   // ground truth

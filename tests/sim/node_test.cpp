@@ -149,6 +149,7 @@ TEST(SimNode, FaultsOnReport) {
   EXPECT_EQ(evs[0].section, "faults");
   EXPECT_NEAR(evs[0].t, 0.15, 1e-9);  // at the first 25 ms sub-step boundary at or after at_s
   EXPECT_EQ(evs[0].json.substr(0, 10), "{\"effect\":");
+  EXPECT_NE(evs[0].json.find("\"t\":0.15}"), std::string::npos) << evs[0].json;
   EXPECT_NE(evs[0].json.find("\"kind\":\"outage\""), std::string::npos);
   EXPECT_NE(evs[0].json.find("\"robot\":\"C-R1\""), std::string::npos);
   EXPECT_NE(evs[1].json.find("outage_end"), std::string::npos);
