@@ -224,5 +224,38 @@ TEST(Executive, PendingActionTimesOut) {
   EXPECT_TRUE(has_goal(w, "DELIVER", "FAILED", "wp-put NOT-EXECUTABLE"));
 }
 
+// Tests that a product finished before its delivery window waits at the DS and is delivered inside it.
+TEST(Executive, DeliveryWaitsForWindow) {
+  FakeWorld w;
+  order_t& o = w.add_order(1, 0, 1, 2);
+  o.delivery_period_begin = 110;
+  o.delivery_period_end = 300;
+  Executive ex(test::single_robot_config());
+  for (int i = 0; i < 4000 && w.delivered(1) == 0; ++i) w.run(ex, w.now + 0.1);
+  ASSERT_EQ(w.delivered(1), 1);
+  for (std::size_t i = 0; i < w.prepare_log.size(); ++i)
+    if (w.prepare_log[i].machine == "C-DS") EXPECT_GE(w.prepare_times[i], 109.0);
+  EXPECT_FALSE(has_goal(w, "DELIVER", "FAILED"));
+}
+
+// Tests that a held product of an open order is not discarded at once when nothing can use it.
+TEST(Executive, KeepsHeldProductBeforeDiscarding) {
+  FakeWorld w;
+  w.add_order(4, 2, 1, 2, {1, 3});
+  Executive ex(test::single_robot_config());
+  w.run(ex, 3.0);
+  ExecState& st = ex.mutable_state();
+  st.wm.assert_fact("wp(WPX)");
+  st.wm.assert_fact("wp-col(WPX,1,1,0)");
+  st.wm.assert_fact("wp-held(WPX,R-1)");
+  st.wm.assert_fact("wp-order(WPX,4)");
+  w.machines["C-RS2"].state = "BROKEN";  // the RS of ring 2 cannot take it
+  w.machines["C-RS2"].t_state = 1e9;
+  w.run(ex, 60.0);
+  EXPECT_FALSE(has_goal(w, "DISCARD-UNKNOWN", "COMPLETED"));
+  w.run(ex, 120.0);
+  EXPECT_TRUE(has_goal(w, "DISCARD-UNKNOWN", "COMPLETED"));
+}
+
 }  // namespace
 }  // namespace rcll::agent

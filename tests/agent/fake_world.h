@@ -35,6 +35,7 @@ class FakeWorld {
   std::map<int, order_t> orders;
   std::vector<skill_command_t> skill_log;
   std::vector<prepare_machine_t> prepare_log;
+  std::vector<double> prepare_times;  // when each prepare arrived
   std::vector<reset_machine_t> reset_log;
   std::vector<report_event_t> reports;
   std::vector<beacon_t> beacons;
@@ -167,6 +168,7 @@ class FakeWorld {
   }
   void prepare(const prepare_machine_t& p) {
     prepare_log.push_back(p);
+    prepare_times.push_back(now);
     if (ignore_prepares) return;
     FakeMachine& m = machines[p.machine];
     if (m.state == "READY-AT-OUTPUT") {
