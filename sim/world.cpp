@@ -494,7 +494,7 @@ uint64_t World::hash() const {
 
 int World::spawn_workpiece(domain::BaseColor base, const std::string& machine, int slot) {
   auto it = machines_.find(machine);
-  if (it == machines_.end() || slot < 0 || slot > 2) return 0;
+  if (it == machines_.end() || slot < 0 || slot > 2 || it->second.wp[slot]) return 0;
   int id = new_workpiece(base);
   place_at_machine(it->second, id, slot);
   update_piece_positions();
@@ -504,8 +504,9 @@ int World::spawn_workpiece(domain::BaseColor base, const std::string& machine, i
 void World::give_workpiece(domain::Team team, int robot, domain::BaseColor base) {
   int i = robot_index(team, robot);
   if (i < 0) return;
-  int id = new_workpiece(base);
   RobotState& r = robots_[static_cast<std::size_t>(i)];
+  if (r.holding) return;
+  int id = new_workpiece(base);
   r.holding = id;
   wps_[id].at = at::kGripper;
   wps_[id].holder = r.name;

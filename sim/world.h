@@ -176,7 +176,9 @@ class World {
   uint64_t hash() const;
 
   // test hooks (a test builds a situation without the refbox or an agent)
+  /// A new workpiece at a free machine slot (0 input, 1 middle, 2 output); its id, 0 if refused.
   int spawn_workpiece(domain::BaseColor base, const std::string& machine, int slot);
+  /// A new workpiece in an empty gripper (nothing if the gripper is full).
   void give_workpiece(domain::Team team, int robot, domain::BaseColor base);
   void teleport(domain::Team team, int robot, domain::Pose2 pose);
 
