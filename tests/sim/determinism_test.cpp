@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <rcll/skill_command_t.hpp>
+
+#include "bus/node.h"
 #include "scripted_game.h"
+#include "sim/sim_node.h"
 
 namespace rcll::sim {
 namespace {
@@ -39,6 +43,45 @@ TEST(Determinism, ScriptedGameDoesWork) {
   for (const auto& [id, wp] : w.workpieces()) rings += static_cast<int>(wp.rings.size());
   EXPECT_GT(rings, 0);
 }
+
+// Hash of every byte the node publishes over 60 s with a few commands and failures on.
+uint64_t node_output_hash() {
+  auto node = make_node(make_scenario(kScriptedSim, 3, 3, 5), 0);
+  uint64_t h = 1469598103934665603ULL;
+  bus::Outbox out;
+  for (int k = 0; k < 600; ++k) {
+    std::vector<bus::Message> in;
+    if (k % 50 == 1) {
+      for (int r = 1; r <= 3; ++r) {
+        rcll::skill_command_t c{};
+        c.team = 0;
+        c.robot = r;
+        c.id = k * 10 + r;
+        c.skill = k == 1 ? skill::kEnterField : skill::kMoveToMachine;
+        c.machine = r == 1 ? "C-BS" : r == 2 ? "C-CS2" : "C-DS";
+        c.side = 1;
+        bus::Message m;
+        m.channel = "CYAN/SKILL_COMMAND";
+        m.data.resize(static_cast<std::size_t>(c.getEncodedSize()));
+        c.encode(m.data.data(), 0, static_cast<int>(m.data.size()));
+        in.push_back(m);
+      }
+    }
+    bus::StepContext ctx;
+    ctx.tick = k;
+    ctx.time_us = int64_t(k) * 100000;
+    out.clear();
+    node->step(ctx, in, out);
+    for (auto& [ch, data] : out.items()) {
+      for (char c : ch) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+      for (uint8_t b : data) h = (h ^ b) * 1099511628211ULL;
+    }
+  }
+  return h;
+}
+
+// Tests that two runs of the bus node publish byte-identical messages (the game log's content).
+TEST(Determinism, NodeOutputBytes) { EXPECT_EQ(node_output_hash(), node_output_hash()); }
 
 }  // namespace
 }  // namespace rcll::sim
