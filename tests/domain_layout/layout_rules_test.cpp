@@ -71,7 +71,7 @@ TEST(LayoutRules, BlockedZones) {
   EXPECT_EQ(blocked_zones(MachineType::DS, 4, 4, 45), (V{{3, 4}, {4, 5}, {3, 5}}));
 }
 
-// Tests the mirror rotation (180 - theta) mod 360 and the CS/RS wall exception.
+// Tests that the mirror rotation is (180 - theta) mod 360 with the CS/RS wall exception.
 TEST(LayoutRules, MirrorRotation) {
   EXPECT_EQ(mirror_rotation(MachineType::BS, 4, 4, 90), 90);
   EXPECT_EQ(mirror_rotation(MachineType::CS, 2, 6, 315), 225);
@@ -83,7 +83,7 @@ TEST(LayoutRules, MirrorRotation) {
   EXPECT_EQ(mirror_rotation(MachineType::SS, 7, 5, 90), 90);    // SS: no exception
 }
 
-// Tests the edge-angle rules of each machine type.
+// Tests that the edge-angle rules of each machine type are enforced.
 TEST(LayoutRules, EdgeAngles) {
   EXPECT_TRUE(check_single(fp(MachineType::BS, "BS", 3, 8, 180)).empty());
   EXPECT_TRUE(has_rule(check_single(fp(MachineType::BS, "BS", 3, 8, 90)), "edge-angle"));
@@ -102,7 +102,7 @@ TEST(LayoutRules, EdgeAngles) {
   EXPECT_TRUE(check_single(fp(MachineType::BS, "BS", 6, 2, 180)).empty());
 }
 
-// Tests the insertion cells: Z51..Z71 unusable, Z52 holds no machine.
+// Tests that the insertion cells Z51..Z71 are unusable and Z52 holds no machine.
 TEST(LayoutRules, InsertionCells) {
   EXPECT_TRUE(has_rule(check_single(fp(MachineType::DS, "DS", 6, 1, 90)), "zone"));
   EXPECT_TRUE(has_rule(check_single(fp(MachineType::DS, "DS", 5, 2, 90)), "insertion"));
@@ -110,7 +110,7 @@ TEST(LayoutRules, InsertionCells) {
   EXPECT_TRUE(has_rule(check_single(fp(MachineType::BS, "BS", 4, 8, 90)), "blocked-outside"));
 }
 
-// Tests the corner rules: Z11 135, Z18 315, Z78 135, Z72 45, Z41 45.
+// Tests that the corner rules hold: Z11 135, Z18 315, Z78 135, Z72 45, Z41 45.
 TEST(LayoutRules, Corners) {
   EXPECT_TRUE(has_rule(check_single(fp(MachineType::DS, "DS", 1, 1, 90)), "corner"));
   EXPECT_TRUE(check_single(fp(MachineType::DS, "DS", 1, 1, 135)).empty());

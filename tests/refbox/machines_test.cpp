@@ -22,7 +22,7 @@ using Machines = Fixture;
 using Broken = Fixture;
 }  // namespace
 
-// Tests the BS flow: prepare -> PROCESSING -> PROCESSED -> READY-AT-OUTPUT -> pick-up -> WAIT-IDLE -> IDLE after 5 s with a reset.
+// Tests that the BS runs prepare -> PROCESSING -> READY-AT-OUTPUT -> pick-up -> WAIT-IDLE -> IDLE after 5 s with a reset.
 TEST_F(Machines, BaseStationFlow) {
   g.prepare(prep_bs("C-BS", P::SIDE_OUTPUT, 1), Team::Cyan);
   g.tick();
@@ -55,7 +55,7 @@ TEST_F(Machines, BaseStationPassesProcessed) {
   EXPECT_EQ(g.machine("C-BS").state, MState::ReadyAtOutput);
 }
 
-// Tests the RS flow: bases on the slide (+2 each), prepare, to middle, mount (PROCESSING), output (PROCESSED), READY-AT-OUTPUT.
+// Tests that the RS counts slide bases (+2 each), moves to middle, mounts (PROCESSING), outputs (PROCESSED), READY-AT-OUTPUT.
 TEST_F(Machines, RingStationFlow) {
   g.mps.add_base("C-RS1");
   g.mps.add_base("C-RS1");
@@ -78,7 +78,7 @@ TEST_F(Machines, RingStationFlow) {
   EXPECT_EQ(g.machine("C-RS1").slide_used, 2);
 }
 
-// Tests the CS flow: RETRIEVE_CAP (+2, cap buffered), then MOUNT_CAP (buffer cleared).
+// Tests that the CS RETRIEVE_CAP buffers a cap (+2) and MOUNT_CAP clears the buffer.
 TEST_F(Machines, CapStationFlow) {
   g.prepare(prep_cs("C-CS1", P::CS_RETRIEVE_CAP), Team::Cyan);
   g.tick();
@@ -97,7 +97,7 @@ TEST_F(Machines, CapStationFlow) {
   EXPECT_EQ(g.commands("C-CS1", C::MOUNT_CAP).size(), 1u);
 }
 
-// Tests the SS flow: PROCESSING at once, after 5 s the piece comes out (-10), READY-AT-OUTPUT; the SS is empty after.
+// Tests that the SS is PROCESSING at once, moves the piece out after 5 s (-10), READY-AT-OUTPUT, and is empty after.
 TEST_F(Machines, StorageStationFlow) {
   g.prepare(prep_ss("C-SS", P::SS_RETRIEVE), Team::Cyan);
   g.tick();
@@ -110,7 +110,7 @@ TEST_F(Machines, StorageStationFlow) {
   EXPECT_FALSE(g.machine("C-SS").ss_full);
 }
 
-// Tests the DS flow: PROCESSING at once, the PLC delivers to the order's gate, PROCESSED -> WAIT-IDLE -> IDLE.
+// Tests that the DS is PROCESSING at once, delivers to the order's gate, then PROCESSED -> WAIT-IDLE -> IDLE.
 TEST_F(Machines, DeliveryStationFlow) {
   g.prepare(prep_ds("C-DS", 1), Team::Cyan);
   g.tick();
@@ -179,7 +179,7 @@ TEST(MachinesPhase, PrepareOutsideProduction) {
   EXPECT_TRUE(has_attention(g, "outside production"));
 }
 
-// Tests the machine lights of IDLE, PREPARED (blink 3 s, then on), PROCESSING, READY-AT-OUTPUT, WAIT-IDLE, BROKEN.
+// Tests that the lights follow IDLE, PREPARED (blink 3 s, then on), PROCESSING, READY-AT-OUTPUT, WAIT-IDLE, BROKEN.
 TEST_F(Machines, Lights) {
   using L = std::array<int8_t, 3>;
   EXPECT_EQ(g.machine("C-RS1").lights, (L{0, 0, 1}));
@@ -300,7 +300,7 @@ TEST_F(Broken, PrepareAtReadyAtOutput) {
   EXPECT_EQ(g.machine("C-BS").state, MState::Broken);
 }
 
-// Tests the 45 s prepare timeout (strictly more than 45 s without a workpiece).
+// Tests that a prepared machine breaks after strictly more than 45 s without a workpiece.
 TEST_F(Broken, PrepareTimeout45) {
   g.prepare(prep_cs("C-CS1", P::CS_RETRIEVE_CAP), Team::Cyan);
   g.tick();
@@ -321,7 +321,7 @@ TEST_F(Broken, DeliveryTimeoutBaseExempt) {
   EXPECT_NE(g.machine("C-BS").state, MState::Broken);
 }
 
-// Tests the rulebook variant: prepare timeout 30 s.
+// Tests that the rulebook variant breaks a prepared machine after 30 s.
 TEST(BrokenRulebook, PrepareTimeout30) {
   Config c = fixed_config();
   c.machine.prepare_timeout_s = 30;
@@ -335,7 +335,7 @@ TEST(BrokenRulebook, PrepareTimeout30) {
   EXPECT_EQ(g.machine("C-RS1").state, MState::Broken);
 }
 
-// Tests the 90 s processing timeout when the PLC never finishes.
+// Tests that a machine breaks 90 s after processing started when the PLC never finishes.
 TEST_F(Broken, ProcessingTimeout90) {
   g.prepare(prep_cs("C-CS2", P::CS_RETRIEVE_CAP), Team::Cyan);
   g.tick();

@@ -18,7 +18,7 @@ T last(const Loop& g, const std::string& ch) {
 }
 }  // namespace
 
-// Tests MACHINE_INFO contents: own machines only, state names, zone code and rotation from the layout, RS colours, loaded_with.
+// Tests that MACHINE_INFO holds own machines only, state names, layout zone and rotation, RS colours, loaded_with.
 TEST(Messages, MachineInfo) {
   Loop g(fixed_config());
   g.ticks(2);
@@ -52,7 +52,7 @@ TEST(Messages, MachineInfo) {
   for (const auto& m : mm.machines) EXPECT_EQ(m.name[0], 'M');
 }
 
-// Tests RING_INFO: the four colours with their costs.
+// Tests that RING_INFO lists the four colours with their costs.
 TEST(Messages, RingInfo) {
   Loop g(fixed_config());
   g.ticks(2);
@@ -63,7 +63,7 @@ TEST(Messages, RingInfo) {
   EXPECT_EQ(cost, (std::map<int, int>{{1, 2}, {2, 0}, {3, 1}, {4, 0}}));
 }
 
-// Tests ORDER_INFO: active orders with their parameters and delivered counts per team.
+// Tests that ORDER_INFO lists active orders with their parameters and delivered counts per team.
 TEST(Messages, OrderInfo) {
   Loop g(fixed_config());
   g.ticks(2);
@@ -87,7 +87,7 @@ TEST(Messages, OrderInfo) {
   EXPECT_TRUE(oi.orders[2].competitive);
 }
 
-// Tests GAME_STATE contents: team names, points and overtime flag, published on a points change.
+// Tests that GAME_STATE carries team names and points and goes out on a points change.
 TEST(Messages, GameStateOnChange) {
   Loop g(fixed_config());
   g.ticks(3);

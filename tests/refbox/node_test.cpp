@@ -52,7 +52,7 @@ TEST(Config, StrictRefboxSection) {
   EXPECT_EQ(read_config(scenario("refbox: {breaks: [{machine: M-CS2, at_s: 30}]}\n")).breaks.at(0).machine, "M-CS2");
 }
 
-// Tests the option values: rulebook prepare timeout 30 s, explicit overrides, switches.
+// Tests that the options take effect: rulebook prepare timeout 30 s, explicit overrides, switches.
 TEST(Config, Options) {
   EXPECT_EQ(read_config(scenario("")).machine.prepare_timeout_s, 45);
   EXPECT_EQ(read_config(scenario("refbox: {rules: rulebook}\n")).machine.prepare_timeout_s, 30);
@@ -67,7 +67,7 @@ TEST(Config, Options) {
   EXPECT_TRUE(domain::check_layout_rules(c.layout).empty());
 }
 
-// Tests the bus node: GAME_STATE on tick 0, team channels decoded, garbled input becomes ATTENTION, stop at POST_GAME.
+// Tests that the bus node sends GAME_STATE on tick 0, decodes team channels, turns garbled input into ATTENTION, stops at POST_GAME.
 TEST(Node, RunsGameOnBus) {
   auto node = make_node(scenario(""), 1);
   EXPECT_TRUE(node->wants("CYAN/PREPARE_MACHINE"));

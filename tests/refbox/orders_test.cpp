@@ -104,7 +104,7 @@ TEST(Orders, RealGamesSatisfyInvariants) {
   }
 }
 
-// Tests the ring assignment: r1..r4 shuffled, RS1 = (r1, r2), RS2 = (r3, r4), each RS one costly and one free colour.
+// Tests that rings are assigned RS1 = (r1, r2), RS2 = (r3, r4) with one costly and one free colour per RS.
 TEST(Orders, RingAssignment) {
   std::map<RingColor, int> costly_count;
   for (uint64_t s = 1; s <= 200; ++s) {

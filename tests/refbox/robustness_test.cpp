@@ -94,7 +94,7 @@ TEST(Robustness, ScheduledBreak) {
   EXPECT_EQ(g.machine("C-RS1").state, MState::Broken);
 }
 
-// Tests the attention message at 90 % of the setup phase.
+// Tests that an attention message goes out at 90 % of the setup phase.
 TEST(Robustness, SetupWarning) {
   Config c = fixed_config();
   c.setup_s = 100;

@@ -61,7 +61,7 @@ struct Scoring : ::testing::Test {
 };
 }  // namespace
 
-// Tests each row of the late-delivery table: 20 in time, trunc(20 - 1.5 floor(d)) for 0 < d < 10, 5 from 10 s.
+// Tests that each row of the late-delivery table holds: 20 in time, trunc(20 - 1.5 floor(d)) for 0 < d < 10, 5 from 10 s.
 TEST(ScoringTableTest, LateDeliveryRows) {
   ScoringTable t;
   EXPECT_EQ(t.delivery_points(-100), 20);
@@ -75,7 +75,7 @@ TEST(ScoringTableTest, LateDeliveryRows) {
   EXPECT_EQ(t.delivery_points(500), 5);
 }
 
-// Tests a C0 production: cap retrieved +2, delivery in time +20, cap mounted +10 paid at delivery.
+// Tests that a C0 production scores cap retrieved +2, delivery in time +20, cap mounted +10 at delivery.
 TEST_F(Scoring, C0InTime) {
   cap(g, Team::Cyan, P::CS_RETRIEVE_CAP, 4001);
   int id = make_base(g, Team::Cyan, 1);
@@ -94,7 +94,7 @@ TEST_F(Scoring, C0InTime) {
   EXPECT_EQ(g.game.state().delivered.at({0, 1}), 1);
 }
 
-// Tests a C1 with a CC2 ring: additional bases +2 each, ring mounted +20, last ring of C1 +10.
+// Tests that a C1 with a CC2 ring scores additional bases +2 each, ring mounted +20, last ring of C1 +10.
 TEST_F(Scoring, C1RingPoints) {
   feed(g, "C-RS1", 2);
   int id = make_base(g, Team::Cyan, 2);
@@ -110,7 +110,7 @@ TEST_F(Scoring, C1RingPoints) {
   EXPECT_EQ(sum(g.points("additional-base")), 4);
 }
 
-// Tests a C2: rings CC0 +5 and CC1 +10, last ring of C2 +30.
+// Tests that a C2 scores rings CC0 +5 and CC1 +10 and the last ring of C2 +30.
 TEST_F(Scoring, C2RingPoints) {
   feed(g, "C-RS2", 1);
   int id = make_base(g, Team::Cyan, 1);
@@ -125,7 +125,7 @@ TEST_F(Scoring, C2RingPoints) {
   EXPECT_EQ(l[0]["points"], 30);
 }
 
-// Tests a C3: rings 10 + 20 + 5 and the last ring of C3 +80, then a full delivery with the cap.
+// Tests that a C3 scores rings 10 + 20 + 5, the last ring of C3 +80, then a full delivery with the cap.
 TEST_F(Scoring, C3FullProduct) {
   feed(g, "C-RS2", 1);
   int id = make_base(g, Team::Cyan, 2);
@@ -180,7 +180,7 @@ TEST_F(Scoring, BeforeWindow) {
   EXPECT_EQ(g.game.state().delivered.count({0, 3}) ? g.game.state().delivered.at({0, 3}) : 0, 0);
 }
 
-// Tests both competitive cases: the first team gets +10, the second loses min(points, 10).
+// Tests that in a competitive order the first team gets +10 and the second loses min(points, 10).
 TEST_F(Scoring, Competitive) {
   g.run_until(120);
   deliver(g, Team::Cyan, 3, 3001);
@@ -195,7 +195,7 @@ TEST_F(Scoring, Competitive) {
   EXPECT_EQ(d[1]["competitive_rank"], 2);
 }
 
-// Tests a late delivery 0 < d < 10 s (points from the table, late_seconds reported) and one >= 10 s late (+5).
+// Tests that a delivery 0 < d < 10 s late scores from the table (late_seconds reported) and one >= 10 s late +5.
 TEST_F(Scoring, LateDeliveries) {
   g.run_until(604);  // order 6 window [500, 600]
   deliver(g, Team::Cyan, 6, 1001);
@@ -246,7 +246,7 @@ TEST(ScoringConfirm, NoAutoConfirm) {
   EXPECT_FALSE(g.game.state().deliveries[0].confirmed);
 }
 
-// Tests fail-safe: a BS step without a workpiece turns tracking off; step points are then paid at delivery (t = 0.1).
+// Tests that fail-safe turns tracking off after a BS step without a piece and pays step points at delivery (t = 0.1).
 TEST(ScoringFailSafe, TrackingOffPaysAtDelivery) {
   Loop g(fixed_config());
   g.ticks(2);
@@ -271,7 +271,7 @@ TEST_F(Scoring, WrongPieceCorrected) {
   EXPECT_EQ(sum(g.points("cap-mounted")), 10);
 }
 
-// Tests exploration scoring: zone +1/-1, rotation +1/-1 only after a correct zone, first report counts, other team ignored, floor 0.
+// Tests that exploration scores zone +1/-1, rotation +1/-1 only after a correct zone, first report only, other team ignored, floor 0.
 TEST(Exploration, Reports) {
   Config c = fixed_config();
   c.exploration_s = 100;
@@ -316,7 +316,7 @@ TEST(Exploration, Reports) {
   EXPECT_EQ(g.game.points(Team::Magenta), 0);  // phase floor 0
 }
 
-// Tests robot maintenance: the first costs 0, the second -5, the third disqualifies.
+// Tests that the first maintenance costs 0, the second -5, and the third disqualifies the robot.
 TEST(Robots, Maintenance) {
   Config c = fixed_config();
   c.maintenance = {{Team::Cyan, 1, 10, 20}, {Team::Cyan, 1, 40, 20}, {Team::Cyan, 1, 70, 20}};

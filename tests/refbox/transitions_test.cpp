@@ -36,7 +36,7 @@ struct Transitions : ::testing::Test {
 };
 }  // namespace
 
-// Tests the exact state sequence of a BS cycle.
+// Tests that a BS cycle passes exactly the expected states.
 TEST_F(Transitions, BaseStation) {
   g.prepare(prep_bs("C-BS", P::SIDE_INPUT, 3), Team::Cyan);
   g.tick();
@@ -44,7 +44,7 @@ TEST_F(Transitions, BaseStation) {
   EXPECT_EQ(states(g, "C-BS"), (S{"IDLE", "PREPARED", "PROCESSING", "PROCESSED", "READY-AT-OUTPUT", "WAIT-IDLE", "IDLE"}));
 }
 
-// Tests the exact state sequence of an RS cycle.
+// Tests that an RS cycle passes exactly the expected states.
 TEST_F(Transitions, RingStation) {
   g.prepare(prep_rs("C-RS2", RingColor::Yellow), Team::Cyan);
   g.tick();
@@ -53,7 +53,7 @@ TEST_F(Transitions, RingStation) {
   EXPECT_EQ(states(g, "C-RS2"), (S{"IDLE", "PREPARED", "PROCESSING", "PROCESSED", "READY-AT-OUTPUT", "WAIT-IDLE", "IDLE"}));
 }
 
-// Tests the exact state sequence of a CS cycle.
+// Tests that a CS cycle passes exactly the expected states.
 TEST_F(Transitions, CapStation) {
   g.prepare(prep_cs("M-CS2", P::CS_RETRIEVE_CAP), Team::Magenta);
   g.tick();
@@ -62,7 +62,7 @@ TEST_F(Transitions, CapStation) {
   EXPECT_EQ(states(g, "M-CS2"), (S{"IDLE", "PREPARED", "PROCESSING", "PROCESSED", "READY-AT-OUTPUT", "WAIT-IDLE", "IDLE"}));
 }
 
-// Tests the exact state sequence of a DS cycle.
+// Tests that a DS cycle passes exactly the expected states.
 TEST_F(Transitions, DeliveryStation) {
   g.prepare(prep_ds("C-DS", 2), Team::Cyan);
   g.tick();
@@ -71,7 +71,7 @@ TEST_F(Transitions, DeliveryStation) {
   EXPECT_EQ(states(g, "C-DS"), (S{"IDLE", "PREPARED", "PROCESSING", "PROCESSED", "WAIT-IDLE", "IDLE"}));
 }
 
-// Tests the exact state sequence of an SS cycle.
+// Tests that an SS cycle passes exactly the expected states.
 TEST_F(Transitions, StorageStation) {
   g.prepare(prep_ss("C-SS", P::SS_RETRIEVE), Team::Cyan);
   g.tick();
@@ -79,7 +79,7 @@ TEST_F(Transitions, StorageStation) {
   EXPECT_EQ(states(g, "C-SS"), (S{"IDLE", "PREPARED", "PROCESSING", "PROCESSED", "READY-AT-OUTPUT", "WAIT-IDLE", "IDLE"}));
 }
 
-// Tests BROKEN -> IDLE and DOWN -> previous state in the transition record.
+// Tests that BROKEN returns to IDLE and DOWN to the previous state in the transition record.
 TEST(TransitionsDown, BrokenAndDown) {
   Config c = fixed_config();
   c.down_times = true;
