@@ -126,6 +126,7 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
   bool zones_changed = false;
   for (const auto& mi : in.machine_infos) {
     if (mi.team != team) continue;
+    ++st_.machine_infos;
     for (const auto& m : mi.machines) {
       if (m.team != team) continue;
       MachineView& v = st_.refbox.machines[m.name];
@@ -804,7 +805,10 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         finish_action(g, a, false, "PREPARE-TIMEOUT", now, out);
         return;
       }
-      if (ms == "IDLE" && (a.last_send < 0 || now - a.last_send >= kPrepareResend - 1e-9)) {
+      // Resend only when two MACHINE_INFO since the last send still say IDLE: a prepare that
+      // reaches a READY-AT-OUTPUT machine breaks it.
+      if (ms == "IDLE" && (a.last_send < 0 || (now - a.last_send >= kPrepareResend - 1e-9 &&
+                                               st_.machine_infos - a.infos_at_send >= 2))) {
         prepare_machine_t p{};
         p.team = static_cast<int8_t>(cfg_.team);
         p.machine = m;
@@ -820,6 +824,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         }
         out.prepares.push_back(p);
         a.last_send = now;
+        a.infos_at_send = st_.machine_infos;
       }
       return;
     }

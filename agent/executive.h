@@ -96,7 +96,7 @@ struct Action {
   int skill_id = 0;            // skill command id while a skill runs
   int retries = 0;             // wp-get re-tries so far
   double last_send = -1;       // prepare/reset/lock: last (re)send
-  double sent_at = -1;         // prepare: time of the last prepare message
+  int64_t infos_at_send = 0;   // prepare: MACHINE_INFO count when it was last sent
   int baseline = 0;            // fulfill-order: deliveries seen when it started
   bool seen_busy = false;      // exogenous: machine left its idle state once
   std::string error;
@@ -130,6 +130,7 @@ struct ExecState {
   std::map<std::string, domain::Pose2> deferred_unlocks;
   // per-goal plan-level locks taken by its actions (released if the goal fails)
   std::map<int, std::set<std::string>> goal_locks;
+  int64_t machine_infos = 0;                     // MACHINE_INFO messages of our team received so far
   int last_phase = -1;
   double last_expire = -1;
   int64_t spawn_counter = 0;
