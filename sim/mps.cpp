@@ -58,12 +58,14 @@ void World::on_mps_command(const MpsCommand& c) {
       m.barcode = 0;
       m.slide_count = 0;
       m.last_command_id = c.id;
+      m.deferred_id = 0;
       return;
     }
     case mps::kSetLights:
       m.lights = {static_cast<int8_t>(std::clamp(c.arg1, 0, 2)), static_cast<int8_t>(std::clamp(c.arg2, 0, 2)),
                   static_cast<int8_t>(std::clamp(c.arg3, 0, 2))};
       if (!m.busy()) m.last_command_id = c.id;
+      else m.deferred_id = std::max(m.deferred_id, c.id);
       return;
     case mps::kConsumeSlide: {
       int n = std::max(0, c.arg1);
@@ -72,6 +74,7 @@ void World::on_mps_command(const MpsCommand& c) {
         m.slide.erase(m.slide.begin());
       }
       if (!m.busy()) m.last_command_id = c.id;
+      else m.deferred_id = std::max(m.deferred_id, c.id);
       return;
     }
     default:
@@ -249,6 +252,8 @@ void World::finish_op(MachineState& m) {
     default: break;
   }
   m.last_command_id = c.id;
+  if (m.queue.empty() && m.deferred_id > c.id) m.last_command_id = m.deferred_id;  // ids stay in order
+  if (m.queue.empty()) m.deferred_id = 0;
 }
 
 void World::update_machine(MachineState& m) {

@@ -118,6 +118,7 @@ struct MachineState {
   bool jam_next = false;    // a misplaced workpiece: the next operation jams
   std::vector<double> stuck_at;  // scheduled stuck faults not yet fired
   int last_command_id = 0;
+  int deferred_id = 0;  // highest id of an immediate command (lights, slide) done while busy
   bool busy() const { return op_active || !queue.empty(); }
 };
 

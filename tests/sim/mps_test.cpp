@@ -169,6 +169,18 @@ TEST(Mps, LightsAndConsumeSlide) {
   EXPECT_TRUE(h.world.machine("C-RS2")->slide.empty());
 }
 
+// Tests that lights set while a machine works are reported done only after the work, in id order.
+TEST(Mps, LastCommandIdInOrder) {
+  Harness h(make_scenario("", 1));
+  auto d = h.mps("C-BS", mps::kDispenseBase, 1, 2);
+  auto l = h.mps("C-BS", mps::kSetLights, 0, 1, 0);
+  h.tick({}, {d, l});
+  EXPECT_EQ(h.world.machine("C-BS")->lights[1], 1);  // lights change at once
+  EXPECT_EQ(h.world.machine("C-BS")->last_command_id, 0);
+  wait_idle(h, "C-BS");
+  EXPECT_EQ(h.world.machine("C-BS")->last_command_id, l.id);
+}
+
 // Tests that commands for unknown machines or with bad codes are ignored without a crash.
 TEST(Mps, BadCommandsIgnored) {
   Harness h(make_scenario("", 1));
