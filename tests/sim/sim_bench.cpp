@@ -17,14 +17,13 @@ int main() {
   auto s = test::make_scenario(test::kScriptedSim, 3, 3, 3);
   SimConfig cfg = read_config(s);
   auto layout = rcll::domain::game_layout(s);
-  for (int rep = 0; rep < 2; ++rep) {
+  for (int rep = 0; rep < 3; ++rep) {
     World w(cfg, layout);
     std::vector<double> ticks;
     std::map<std::string, int> outcomes;  // skill outcomes of the run, by reason
     std::vector<int> seen(w.robots().size(), -1);
     ticks.reserve(10200);
     auto t_prev = clock::now();
-    auto t0 = t_prev;
     test::scripted_game(w, 1020, [&] {
       auto now = clock::now();
       ticks.push_back(std::chrono::duration<double, std::micro>(now - t_prev).count());
@@ -39,7 +38,6 @@ int main() {
     });
     double total = 0;  // the world's steps only (the script's bookkeeping is left out)
     for (double us : ticks) total += us * 1e-6;
-    (void)t0;
     std::vector<double> sorted = ticks;
     std::sort(sorted.begin(), sorted.end());
     std::printf("run %d: robots %zu, ticks %zu, median tick %.1f us, p99 %.1f us, max %.1f us, 1020 s game %.3f s\n",
