@@ -82,5 +82,14 @@ TEST(Config, ValidateConfig) {
   EXPECT_NO_THROW(validate_config(make_scenario()));
 }
 
+// Tests that the project's default scenario (its layout file, no sim section) makes a node.
+TEST(Config, DefaultScenarioFile) {
+  auto s = domain::load_scenario(std::string(RCLL_SOURCE_DIR) + "/scenarios/default.yaml");
+  EXPECT_NO_THROW(validate_config(s));
+  auto node = make_node(s, 0);
+  ASSERT_NE(node, nullptr);
+  EXPECT_TRUE(node->wants("MPS_COMMAND"));
+}
+
 }  // namespace
 }  // namespace rcll::sim

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "domain/layout_rules.h"
 #include "sim_test_util.h"
 
 namespace rcll::sim {
@@ -71,6 +72,21 @@ TEST(Planner, AvoidsDiscs) {
   }
   // the disc on the goal makes it unreachable
   EXPECT_FALSE(pl.plan(Vec2{6.5, 3.2}, Vec2{6.5, 4.5}, discs, 0.58).has_value());
+}
+
+// Tests that in generated layouts every machine side can be reached from both insertion areas.
+TEST(Planner, AllSidesReachableInGeneratedLayouts) {
+  SimConfig cfg = make_config("", 3, 3);
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    World w(cfg, domain::generate_layout(seed));
+    for (const auto& [name, m] : w.machines())
+      for (int side = 0; side < 2; ++side) {
+        if (m.type == domain::MachineType::DS && side == 1) continue;
+        for (double sx : {4.5, -4.5})
+          EXPECT_TRUE(w.planner().plan(Vec2{sx, 0.5}, Vec2{m.side_pose[side].x, m.side_pose[side].y}).has_value())
+              << "seed " << seed << " " << name << " side " << side + 1;
+      }
+  }
 }
 
 // Tests that a robot driving across the field to a machine never touches a machine.
