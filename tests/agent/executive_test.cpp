@@ -78,7 +78,9 @@ TEST(Executive, SingleRobotDeliversC0) {
   seq.resize(std::min<std::size_t>(seq.size(), 4));
   EXPECT_EQ(seq, want);
   for (const auto& p : w.prepare_log)
-    if (p.machine == "C-DS") EXPECT_EQ(p.ds_order_id, 1);
+    if (p.machine == "C-DS") {
+      EXPECT_EQ(p.ds_order_id, 1);
+    }
   EXPECT_TRUE(has_goal(w, "FILL-CAP", "COMPLETED"));
   EXPECT_TRUE(has_goal(w, "PRODUCE-C0", "COMPLETED"));
   EXPECT_TRUE(has_goal(w, "DELIVER", "COMPLETED"));
@@ -234,7 +236,9 @@ TEST(Executive, DeliveryWaitsForWindow) {
   for (int i = 0; i < 4000 && w.delivered(1) == 0; ++i) w.run(ex, w.now + 0.1);
   ASSERT_EQ(w.delivered(1), 1);
   for (std::size_t i = 0; i < w.prepare_log.size(); ++i)
-    if (w.prepare_log[i].machine == "C-DS") EXPECT_GE(w.prepare_times[i], 109.0);
+    if (w.prepare_log[i].machine == "C-DS") {
+      EXPECT_GE(w.prepare_times[i], 109.0);
+    }
   EXPECT_FALSE(has_goal(w, "DELIVER", "FAILED"));
 }
 
