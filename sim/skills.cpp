@@ -165,8 +165,6 @@ void World::start_drive(std::size_t i, domain::Pose2 goal) {
   r.travelled = 0;
   r.fail_at = -1;
   if (!plan_path(i, false)) {
-    domain::Pose2 p = robot_pose(i);
-    (void)p;
     finish_skill(i, false, "unreachable target (" + fmt(goal.x) + ", " + fmt(goal.y) + ")");
     return;
   }

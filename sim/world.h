@@ -184,7 +184,6 @@ class World {
   void teleport(domain::Team team, int robot, domain::Pose2 pose);
 
  private:
-  struct Impl;
   const SimConfig cfg_;
   std::unique_ptr<b2World> b2_;
   std::unique_ptr<GridPlanner> planner_;
