@@ -163,6 +163,40 @@ double Ctx::d(const std::string& place) const { return ex.dist_factor(place); }
 
 namespace {
 
+// Base priorities of the production leaves (cx-agent-2019.md 3.3 and 7), in one place.
+// Formulation adds d = 1 - dist/16.124 where the digest says "+d", and the listed bonuses.
+struct LeafPriority {
+  const char* cls;
+  const char* node;   // default tree node
+  double base;
+  const char* adjust; // what formulation adds
+};
+constexpr LeafPriority kLeafPriorities[] = {
+    {"DELIVER", "DELIVER-PRODUCTS", 100, "-1 if competitive and LOW (URGENT if HIGH)"},
+    {"RESET-MPS", "URGENT", 98, ""},
+    {"PROCESS-MPS", "(MPS-HANDLING-MAINTAIN)", 98, ""},
+    {"CLEAR-MPS-BS", "URGENT", 97, ""},
+    {"PRODUCE-CX", "INTERMEDEATE-STEPS", 93, "+complexity (C1 94, C2 95, C3 96)"},
+    {"MOUNT-NEXT-RING", "INTERMEDEATE-STEPS", 92, "+ring position"},
+    {"MOUNT-FIRST-RING", "INTERMEDEATE-STEPS", 91, "+d"},
+    {"PRODUCE-C0", "INTERMEDEATE-STEPS", 90, "+d, -1 if competitive and LOW"},
+    {"CLEAR-MPS-CS", "CLEAR", 70, "+1 if the CS input is occupied"},
+    {"CLEAR-MPS-RS", "CLEAR", 55, ""},
+    {"FILL-CAP", "PREPARE-CAPS", 50, "+d, +1 if a started order needs the colour"},
+    {"WAIT-FOR-MPS-PROCESS", "WAIT-FOR-PROCESS", 45, ""},
+    {"GET-BASE-TO-FILL-RS", "PREPARE-RINGS", 40, "+d"},
+    {"GET-SHELF-TO-FILL-RS", "PREPARE-RINGS", 30, "+d"},
+    {"FILL-RS", "PREPARE-RINGS", 30, "+boost (2 started order, 1 first ring) +d, -1 if DOWN"},
+    {"DISCARD-UNKNOWN", "NO-PROGRESS", 10, ""},
+    {"WAIT", "NO-PROGRESS", 2, ""},
+    {"GO-WAIT", "NO-PROGRESS", 1, "+0.01 d (nearer zones first)"},
+};
+double base(const char* cls) {
+  for (const auto& e : kLeafPriorities)
+    if (std::string(e.cls) == cls) return e.base;
+  return 0;
+}
+
 // Production lead times (seconds before the delivery window a product is started / capped), so
 // finished products do not block machine outputs for minutes. The 2019 agent declared such
 // windows but did not use them; here they are used.
@@ -218,7 +252,7 @@ bool competitive_low(const Ctx& c, const order_t& o) { return o.competitive && c
 
 void f_reset_mps(const Ctx& c, std::vector<Candidate>& out) {
   for (const auto& a : c.st.wm.query("reset-mps"))
-    if (a.size() == 1) out.push_back({leaf("RESET-MPS", 98, {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
+    if (a.size() == 1) out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
 }
 
 void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
@@ -232,17 +266,17 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
     std::string node = "CLEAR";
     if (mv->type == "BS") {
       if (c.ex.lock_taken(m)) continue;  // a robot is fetching its base there
-      prio = 97;
+      prio = base("CLEAR-MPS-BS");
       node = "URGENT";
     } else if (mv->type == "CS" && w.side == "OUTPUT") {
-      if (w.cap == 0 && w.base == 4) prio = 70 + (c.side_free(m, "INPUT") ? 0 : 1);
+      if (w.cap == 0 && w.base == 4) prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
       else if (w.order != 0) {
         auto it = c.st.refbox.orders.find(w.order);
         if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time || !c.order_open(w.order))
-          prio = 70;
-      } else if (w.cap == 0) prio = 70;
+          prio = base("CLEAR-MPS-CS");
+      } else if (w.cap == 0) prio = base("CLEAR-MPS-CS");
     } else if (mv->type == "RS" && w.side == "OUTPUT") {
-      if (w.cap == 0 && (w.order == 0 || !c.order_open(w.order))) prio = 55;
+      if (w.cap == 0 && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
     }
     if (prio < 0) continue;
     out.push_back({leaf("CLEAR-MPS", prio, {{"robot", c.robot()}, {"mps", m}, {"wp", w.id}, {"side", w.side}},
@@ -274,7 +308,7 @@ void f_deliver(const Ctx& c, std::vector<Candidate>& out) {
              {"ring-colors", rings_str(w.rings)}, {"cap-color", str(o.cap_color)}};
     std::vector<std::string> req{"order-" + str(o.id), w.id};
     if (!holding_it) req.insert(req.begin(), w.machine + "-OUTPUT");
-    const double prio = competitive_low(c, o) ? 99 : 100;
+    const double prio = base("DELIVER") - (competitive_low(c, o) ? 1 : 0);
     out.push_back({leaf("DELIVER", prio, p, req), competitive_high(c, o) ? "URGENT" : "DELIVER-PRODUCTS"});
   }
 }
@@ -303,7 +337,7 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
       if (c.cs_buffered(cs) != o.cap_color) continue;
       Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
                {"mps", cs}, {"cs-color", str(o.cap_color)}, {"order", str(o.id)}, {"wp", wp}};
-      double prio = 90 + c.d(holding ? cs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]) - (competitive_low(c, o) ? 1 : 0);
+      double prio = base("PRODUCE-C0") + c.d(holding ? cs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]) - (competitive_low(c, o) ? 1 : 0);
       out.push_back({leaf("PRODUCE-C0", prio, p, {cs + "-INPUT", "order-" + str(o.id), wp}),
                      competitive_high(c, o) ? "URGENT" : "INTERMEDEATE-STEPS"});
     }
@@ -335,7 +369,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
              {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", "1"}, {"rs-before", str(c.rs_filled(rs))},
              {"rs-after", str(c.rs_filled(rs) - cost)}, {"rs-req", str(cost)}, {"order", str(o.id)}, {"wp", wp}};
-    double prio = 91 + c.d(holding ? rs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]);
+    double prio = base("MOUNT-FIRST-RING") + c.d(holding ? rs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]);
     out.push_back({leaf("MOUNT-FIRST-RING", prio, p, {rs + "-INPUT", "order-" + str(o.id), wp}), "INTERMEDEATE-STEPS"});
   }
 }
@@ -373,7 +407,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
              {"rs-after", str(c.rs_filled(rs) - cost)}, {"rs-req", str(cost)}, {"order", str(o.id)}};
     std::vector<std::string> req{rs + "-INPUT", w.id};
     if (!prev.empty() && prev + "-OUTPUT" != rs + "-INPUT") req.insert(req.begin() + 1, prev + "-OUTPUT");
-    out.push_back({leaf("MOUNT-NEXT-RING", 92 + (k + 1), p, req), "INTERMEDEATE-STEPS"});
+    out.push_back({leaf("MOUNT-NEXT-RING", base("MOUNT-NEXT-RING") + (k + 1), p, req), "INTERMEDEATE-STEPS"});
   }
 }
 
@@ -405,7 +439,7 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
                {"order", str(o.id)}};
       std::vector<std::string> req{cs + "-INPUT", w.id};
       if (!rs.empty()) req.insert(req.begin() + 1, rs + "-OUTPUT");
-      out.push_back({leaf("PRODUCE-CX", 93 + o.complexity, p, req), "INTERMEDEATE-STEPS"});
+      out.push_back({leaf("PRODUCE-CX", base("PRODUCE-CX") + o.complexity, p, req), "INTERMEDEATE-STEPS"});
     }
   }
 }
@@ -422,7 +456,7 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
     for (const auto& [id, o] : c.st.refbox.orders) needed |= o.cap_color == col && c.order_started(id);
     const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
     Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", str(col)}};
-    double prio = 50 + c.d(cs + "-INPUT") + (needed ? 1 : 0);
+    double prio = base("FILL-CAP") + c.d(cs + "-INPUT") + (needed ? 1 : 0);
     out.push_back({leaf("FILL-CAP", prio, p, {cs + "-INPUT", cs + "-SHELF"}), "PREPARE-CAPS"});
   }
 }
@@ -457,7 +491,7 @@ void f_get_base_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
     if (!c.st.refbox.orders.empty()) color = c.st.refbox.orders.begin()->second.base_color;
     const std::string side = bs_side(c);
     Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", side}, {"bs-color", str(color)}, {"wp", wp}};
-    out.push_back({leaf("GET-BASE-TO-FILL-RS", 40 + c.d(c.mname("BS") + "-" + side), p, {wp}), "PREPARE-RINGS"});
+    out.push_back({leaf("GET-BASE-TO-FILL-RS", base("GET-BASE-TO-FILL-RS") + c.d(c.mname("BS") + "-" + side), p, {wp}), "PREPARE-RINGS"});
     return;
   }
 }
@@ -477,7 +511,7 @@ void f_get_shelf_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
     if (slot < 0) continue;
     const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
     Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", str(c.cs_color(cs))}};
-    out.push_back({leaf("GET-SHELF-TO-FILL-RS", 30 + c.d(cs + "-INPUT"), p, {cc, cs + "-SHELF"}), "PREPARE-RINGS"});
+    out.push_back({leaf("GET-SHELF-TO-FILL-RS", base("GET-SHELF-TO-FILL-RS") + c.d(cs + "-INPUT"), p, {cc, cs + "-SHELF"}), "PREPARE-RINGS"});
   }
 }
 
@@ -493,7 +527,7 @@ void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
     if (!ring_bases_needed(c, rs, boost)) continue;
     Params p{{"robot", c.robot()}, {"mps", rs}, {"wp", h}, {"rs-before", str(c.rs_filled(rs))},
              {"rs-after", str(c.rs_filled(rs) + 1)}};
-    double prio = 30 + boost + c.d(rs + "-INPUT") - (s == "DOWN" ? 1 : 0);
+    double prio = base("FILL-RS") + boost + c.d(rs + "-INPUT") - (s == "DOWN" ? 1 : 0);
     out.push_back({leaf("FILL-RS", prio, p, {rs, h}), "PREPARE-RINGS"});
   }
 }
@@ -506,7 +540,7 @@ void f_discard(const Ctx& c, std::vector<Candidate>& out) {
   if (w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap) && c.st.held_seen == h &&
       c.now - c.st.held_since < kKeepProductS)
     return;
-  out.push_back({leaf("DISCARD-UNKNOWN", 10, {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
+  out.push_back({leaf("DISCARD-UNKNOWN", base("DISCARD-UNKNOWN"), {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
 }
 
 void f_wait_for_process(const Ctx& c, std::vector<Candidate>& out) {
@@ -516,14 +550,14 @@ void f_wait_for_process(const Ctx& c, std::vector<Candidate>& out) {
   std::string pos = zones[static_cast<std::size_t>(c.cfg.robot - 1) % zones.size()].name;
   for (const auto& z : zones)
     if (c.st.at_place == z.name) pos = z.name;
-  out.push_back({leaf("WAIT-FOR-MPS-PROCESS", 45, {{"robot", c.robot()}, {"pos", pos}}, {"WAIT-PROCESS", pos}),
+  out.push_back({leaf("WAIT-FOR-MPS-PROCESS", base("WAIT-FOR-MPS-PROCESS"), {{"robot", c.robot()}, {"pos", pos}}, {"WAIT-PROCESS", pos}),
                  "WAIT-FOR-PROCESS"});
 }
 
 void f_wait(const Ctx& c, std::vector<Candidate>& out) {
   for (const auto& z : c.st.geometry.wait_zones())
     if (c.st.at_place == z.name)
-      out.push_back({leaf("WAIT", 2, {{"r", c.robot()}, {"point", z.name}}, {z.name}), "NO-PROGRESS"});
+      out.push_back({leaf("WAIT", base("WAIT"), {{"r", c.robot()}, {"point", z.name}}, {z.name}), "NO-PROGRESS"});
 }
 
 void f_go_wait(const Ctx& c, std::vector<Candidate>& out) {
@@ -531,7 +565,7 @@ void f_go_wait(const Ctx& c, std::vector<Candidate>& out) {
   for (std::size_t i = 0; i < zones.size(); ++i) {
     if (c.st.at_place == zones[i].name) continue;
     // nearer zones first
-    out.push_back({leaf("GO-WAIT", 1 + 0.01 * c.d(zones[i].name), {{"r", c.robot()}, {"point", zones[i].name}}, {zones[i].name}),
+    out.push_back({leaf("GO-WAIT", base("GO-WAIT") + 0.01 * c.d(zones[i].name), {{"r", c.robot()}, {"point", zones[i].name}}, {zones[i].name}),
                    "NO-PROGRESS"});
   }
 }
