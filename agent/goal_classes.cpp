@@ -445,7 +445,19 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
 }
 
 void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
-  if (!c.held().empty()) return;
+  // holding a cap carrier whose put failed: bring it to a CS of its colour (caps are scarce)
+  const std::string h = c.held();
+  if (!h.empty()) {
+    auto w = c.wp(h);
+    if (!w || w->base != 4 || w->cap == 0) return;
+    for (const auto& cs : c.machines_of("CS")) {
+      if (!c.usable(cs) || c.cs_buffered(cs) || c.handling_pending(cs) || c.cs_color(cs) != w->cap) continue;
+      if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
+      Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", h}, {"slot", ""}, {"cap-color", str(w->cap)}};
+      out.push_back({leaf("FILL-CAP", base("FILL-CAP") + c.d(cs + "-INPUT"), p, {cs + "-INPUT", h}), "PREPARE-CAPS"});
+    }
+    return;
+  }
   for (const auto& cs : c.machines_of("CS")) {
     if (!c.usable(cs) || c.cs_buffered(cs) || c.handling_pending(cs)) continue;
     if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
@@ -537,9 +549,9 @@ void f_discard(const Ctx& c, std::vector<Candidate>& out) {
   if (h.empty()) return;
   // a product of an open order is kept a while (e.g. its RS is being refilled after a failed put)
   auto w = c.wp(h);
-  if (w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap) && c.st.held_seen == h &&
-      c.now - c.st.held_since < kKeepProductS)
-    return;
+  const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap);
+  const bool capped_carrier = w && w->base == 4 && w->cap;
+  if ((product || capped_carrier) && c.st.held_seen == h && c.now - c.st.held_since < kKeepProductS) return;
   out.push_back({leaf("DISCARD-UNKNOWN", base("DISCARD-UNKNOWN"), {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
 }
 

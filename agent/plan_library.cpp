@@ -185,9 +185,11 @@ std::map<std::string, PlanEntry> build() {
         s.S(cs, "INPUT").a("wp-put", {{"m", cs}, {"wp", wp}});
         s.a("request-cs-mount-cap", {{"m", cs}, {"wp", wp}, {"color", P(g, "cs-color")}}).L(cs, "INPUT");
       });
-  add("FILL-CAP", "S(CS INPUT); wp-get-shelf; wp-put; request-cs-retrieve-cap; L", [](const Goal& g, const Ctx&, Seq& s) {
+  add("FILL-CAP", "S(CS INPUT); (if not holding: wp-get-shelf); wp-put; request-cs-retrieve-cap; L",
+      [](const Goal& g, const Ctx& c, Seq& s) {
     const std::string cs = P(g, "mps"), cc = P(g, "cc");
-    s.S(cs, "INPUT").a("wp-get-shelf", {{"m", cs}, {"slot", P(g, "slot")}, {"wp", cc}, {"color", P(g, "cap-color")}});
+    s.S(cs, "INPUT");
+    if (c.held() != cc) s.a("wp-get-shelf", {{"m", cs}, {"slot", P(g, "slot")}, {"wp", cc}, {"color", P(g, "cap-color")}});
     s.a("wp-put", {{"m", cs}, {"wp", cc}});
     s.a("request-cs-retrieve-cap", {{"m", cs}, {"wp", cc}, {"color", P(g, "cap-color")}}).L(cs, "INPUT");
   });

@@ -82,6 +82,16 @@ TEST_F(PlanFixture, OtherPlans) {
   EXPECT_EQ(names(expand_plan(goal("DISCARD-UNKNOWN", {{"wp", "WP1"}}), ctx())), (std::vector<std::string>{"wp-discard"}));
 }
 
+// Tests that FILL-CAP with a held cap carrier (after a failed put) skips the shelf.
+TEST_F(PlanFixture, FillCapWhenHoldingCarrier) {
+  ex.mutable_state().wm.assert_fact("wp(CC1)");
+  ex.mutable_state().wm.assert_fact("wp-col(CC1,4,0,1)");
+  ex.mutable_state().wm.assert_fact("wp-held(CC1,R-1)");
+  EXPECT_EQ(names(expand_plan(goal("FILL-CAP", {{"mps", "C-CS2"}, {"cc", "CC1"}, {"slot", ""}, {"cap-color", "1"}}), ctx())),
+            (std::vector<std::string>{"go-wait", "location-lock", "move", "wp-put", "request-cs-retrieve-cap",
+                                      "location-unlock", "go-wait"}));
+}
+
 // Tests that every production leaf class is registered with documentation and a plan.
 TEST(GoalClasses, RegistryIsComplete) {
   for (const char* c : {"RESET-MPS", "CLEAR-MPS", "DELIVER", "PRODUCE-C0", "MOUNT-FIRST-RING", "MOUNT-NEXT-RING",
