@@ -180,26 +180,35 @@ std::vector<LayoutViolation> check_layout_rules(const FieldLayout& layout) {
 }
 
 namespace {
+// Seeded search in the solver's order: first the zones of all seven machines (random values,
+// depth-first with forward checking), then their rotations (random values, depth-first within
+// a budget; on failure new zones are drawn). Choosing zones first, as the refbox's Gecode model
+// branches, gives the real layouts' statistics (few diagonal machines, many at the walls).
 struct Search {
   Rng rng;
-  std::vector<FramePlacement> placed;
-  std::set<XY> used, occupied;
-  long budget = 200000;
+  std::vector<FramePlacement> ms;  // order fixed; x/y set in stage 1, rotation in stage 2
+  std::set<XY> zones;              // machine zones placed so far
+  std::set<XY> blocked;            // blocked zones of machines whose rotation is set
+  long budget = 20000;
 
-  explicit Search(uint64_t seed) : rng(seed, "domain/layout") {}
+  explicit Search(uint64_t seed) : rng(seed, "domain/layout") {
+    for (const char* n : kTypeOrder) ms.push_back({machine_type(std::string("C-") + n), n, 0, 0, 0});
+  }
 
-  bool fits(const FramePlacement& p) {
-    if (!check_single(p).empty()) return false;
-    std::vector<XY> zs = blocked_zones(p.type, p.x, p.y, p.rotation);
-    zs.push_back({p.x, p.y});
-    std::set<XY> mine;
-    for (auto z : zs)
-      if (used.count(z) || !mine.insert(z).second) return false;
-    static const std::vector<std::pair<XY, XY>> pairs = {{{2, 1}, {1, 2}}, {{2, 8}, {1, 7}}, {{6, 8}, {7, 7}}, {{6, 2}, {7, 3}}};
+  static bool any_rotation(FramePlacement p) {
+    for (int r = 0; r < 360; r += 45) {
+      p.rotation = r;
+      if (check_single(p).empty()) return true;
+    }
+    return false;
+  }
+  bool zone_fits(const FramePlacement& p) const {
     XY me{p.x, p.y};
+    if (zones.count(me) || !any_rotation(p)) return false;
+    static const std::vector<std::pair<XY, XY>> pairs = {{{2, 1}, {1, 2}}, {{2, 8}, {1, 7}}, {{6, 8}, {7, 7}}, {{6, 2}, {7, 3}}};
     for (auto [a, b] : pairs)
-      if ((a == me && occupied.count(b)) || (b == me && occupied.count(a))) return false;
-    auto occ = [&](int x, int y) { return occupied.count({x, y}) > 0 || (x == p.x && y == p.y); };
+      if ((a == me && zones.count(b)) || (b == me && zones.count(a))) return false;
+    auto occ = [&](int x, int y) { return zones.count({x, y}) > 0 || (x == p.x && y == p.y); };
     for (XY d : {XY{1, 0}, XY{0, 1}, XY{1, 1}, XY{1, -1}})
       for (int k = -2; k <= 0; ++k) {
         int x0 = p.x + k * d.first, y0 = p.y + k * d.second;
@@ -207,35 +216,76 @@ struct Search {
       }
     return true;
   }
-  void add(const FramePlacement& p, bool on) {
-    std::vector<XY> zs = blocked_zones(p.type, p.x, p.y, p.rotation);
-    zs.push_back({p.x, p.y});
-    for (auto z : zs) {
-      if (on) used.insert(z);
-      else used.erase(z);
+  // Forward check: every machine with a zone keeps a rotation whose blocked zones miss all zones.
+  bool still_rotatable(std::size_t placed) const {
+    for (std::size_t i = 0; i < placed; ++i) {
+      FramePlacement q = ms[i];
+      bool ok = false;
+      for (int r = 0; r < 360 && !ok; r += 45) {
+        q.rotation = r;
+        if (!check_single(q).empty()) continue;
+        ok = true;
+        for (auto z : blocked_zones(q.type, q.x, q.y, r))
+          if (zones.count(z)) ok = false;
+      }
+      if (!ok) return false;
     }
-    if (on) {
-      occupied.insert({p.x, p.y});
-      placed.push_back(p);
-    } else {
-      occupied.erase({p.x, p.y});
-      placed.pop_back();
-    }
+    return true;
   }
-  bool place(std::size_t i, const std::vector<std::string>& order) {
-    if (i == order.size()) return true;
+  bool rotation_fits(const FramePlacement& p) const {
+    if (!check_single(p).empty()) return false;
+    std::set<XY> mine;
+    for (auto z : blocked_zones(p.type, p.x, p.y, p.rotation))
+      if (zones.count(z) || blocked.count(z) || !mine.insert(z).second) return false;
+    return true;
+  }
+  /// Zones first (depth-first with forward checking), then rotations with a small budget;
+  /// when the rotations fail, new zones are drawn.
+  bool solve() {
+    for (int round = 0; round < 200; ++round) {
+      zones.clear();
+      blocked.clear();
+      budget = 20000;
+      if (!place(0, ms.size())) continue;
+      budget = 3000;
+      if (place(ms.size(), 2 * ms.size())) return true;
+    }
+    return false;
+  }
+  bool place(std::size_t level, std::size_t stop) {
     if (--budget < 0) return false;
-    std::vector<FramePlacement> cand;
-    MachineType t = machine_type("C-" + order[i]);
-    for (int x = 1; x <= 7; ++x)
-      for (int y = 1; y <= 8; ++y)
-        for (int r = 0; r < 360; r += 45) cand.push_back({t, order[i], x, y, r});
-    rng.shuffle(cand);
-    for (const auto& c : cand) {
-      if (!fits(c)) continue;
-      add(c, true);
-      if (place(i + 1, order)) return true;
-      add(c, false);
+    const std::size_t n = ms.size();
+    if (level == stop) return true;
+    FramePlacement& p = ms[level % n];
+    if (level < n) {
+      std::vector<XY> cand;
+      for (int x = 1; x <= 7; ++x)
+        for (int y = 1; y <= 8; ++y) cand.push_back({x, y});
+      rng.shuffle(cand);
+      for (auto [x, y] : cand) {
+        p.x = x;
+        p.y = y;
+        if (!zone_fits(p)) continue;
+        zones.insert({x, y});
+        if (!still_rotatable(level + 1)) {
+          zones.erase({x, y});
+          continue;
+        }
+        if (place(level + 1, stop)) return true;
+        zones.erase({x, y});
+        if (budget < 0) return false;
+      }
+      return false;
+    }
+    std::vector<int> rots = {0, 45, 90, 135, 180, 225, 270, 315};
+    rng.shuffle(rots);
+    for (int r : rots) {
+      p.rotation = r;
+      if (!rotation_fits(p)) continue;
+      auto bz = blocked_zones(p.type, p.x, p.y, r);
+      for (auto z : bz) blocked.insert(z);
+      if (place(level + 1, stop)) return true;
+      for (auto z : bz) blocked.erase(z);
       if (budget < 0) return false;
     }
     return false;
@@ -244,15 +294,14 @@ struct Search {
 }  // namespace
 
 FieldLayout generate_layout(uint64_t seed) {
-  for (uint64_t attempt = 0; attempt < 64; ++attempt) {
+  for (uint64_t attempt = 0; attempt < 8; ++attempt) {
     Search s(seed + attempt * 0x9E3779B97F4A7C15ULL);
-    std::vector<std::string> order(std::begin(kTypeOrder), std::end(kTypeOrder));
-    if (!s.place(0, order)) continue;
+    if (!s.solve()) continue;
     Rng swap_rng(seed, "domain/layout/swap");
     int rs_swap = static_cast<int>(swap_rng.uniform_int(1, 2));
     int cs_swap = static_cast<int>(swap_rng.uniform_int(1, 2));
     FieldLayout l;
-    for (const auto& p : s.placed) {
+    for (const auto& p : s.ms) {
       MachinePlacement m{"M-" + p.name, Zone{Team::Magenta, p.x, p.y}, p.rotation, 0};
       MachinePlacement c{"C-" + p.name, Zone{Team::Cyan, p.x, p.y}, mirror_rotation(p.type, p.x, p.y, p.rotation), 0};
       bool swap = p.name == "RS" + std::to_string(rs_swap) || p.name == "CS" + std::to_string(cs_swap);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -53,6 +55,35 @@ TEST(LayoutRules, GeneratedLayoutsPass) {
     ASSERT_TRUE(v.empty()) << "seed " << s << "\n" << dump(v) << layout_to_yaml(l);
     EXPECT_NO_THROW(check_layout_basic(l));
   }
+}
+
+namespace {
+struct LayoutStats {
+  double diagonal = 0, edge = 0, n = 0;
+  void add(const FieldLayout& l) {
+    for (const auto& m : l.machines) {
+      if (m.zone.half != Team::Magenta) continue;
+      n += 1;
+      diagonal += m.rotation % 90 != 0;
+      edge += m.zone.x == 1 || m.zone.x == 7 || m.zone.y == 1 || m.zone.y == 8;
+    }
+  }
+};
+}  // namespace
+
+// Tests that generated layouts have the real layouts' statistics (share of diagonal machines and of machines at the walls).
+TEST(LayoutRules, StatisticsMatchRealLayouts) {
+  auto files = game_files();
+  if (files.empty()) GTEST_SKIP() << "no refbox games at " << RCLL_GAMES_DIR;
+  LayoutStats real, gen;
+  for (const auto& f : files) real.add(load_refbox_report(f).layout);
+  for (int s = 1; s <= 300; ++s) gen.add(generate_layout(static_cast<uint64_t>(s)));
+  auto tol = [&](double p) { return 4 * std::sqrt(p * (1 - p) / real.n) + 0.01; };
+  double gd = gen.diagonal / gen.n, ge = gen.edge / gen.n;
+  std::printf("diagonal: real %.3f generated %.3f; at a wall: real %.3f generated %.3f\n", real.diagonal / real.n, gd,
+              real.edge / real.n, ge);
+  EXPECT_NEAR(real.diagonal / real.n, gd, tol(gd));
+  EXPECT_NEAR(real.edge / real.n, ge, tol(ge));
 }
 
 // Tests that generation is deterministic in the seed and differs between seeds.
