@@ -1,9 +1,96 @@
 #pragma once
-// Off-screen field pictures. Filled in by the renderer work; the library exists so that the
-// dependency rule (render meets the others only in lcmtypes and domain) holds from day one.
+// Off-screen pictures of the field (OSMesa, llvmpipe, legacy GL) written as PNG (libpng).
+// Everything is drawn from a game log alone: the sim's rcll::world_state_t on WORLD_STATE
+// (robots, workpieces, machine lights) plus the refbox's rcll::game_state_t on GAME_STATE
+// (header line) and the field layout (where the machines stand).
+//
+// Output is deterministic: the same inputs give byte-identical RGBA buffers and PNG files
+// (no clock, no randomness, no anti-aliasing that depends on the driver's threads).
+//
+// Wiring for the bench (`rcll-bench render RUN_DIR --at T... --every S --out DIR`):
+//   FieldLayout layout = ...;                              // the run's resolved layout
+//   std::string log = RUN_DIR + "/game.lcmlog";
+//   if (!at.empty())  n  = rcll::render::render_log(log, layout, at, out, opts);
+//   if (every > 0)    n += rcll::render::render_replay(log, layout, every, out, opts);
+//   // optional video: if ffmpeg is present, run rcll::render::video_command(out, 1.0 / every)
+// Both throw std::runtime_error naming the file on a missing/unreadable log, a message that
+// does not decode, or an output file that cannot be written.
+#include <cstdint>
 #include <string>
+#include <vector>
+
+#include <rcll/game_state_t.hpp>
+#include <rcll/world_state_t.hpp>
+
+#include "domain/game_setup.h"
 
 namespace rcll::render {
+
 /// Library version string, for --version output.
 const char* version();
-}
+
+struct FrameOptions {
+  int width = 1280;     // pixels
+  int height = 760;     // pixels; the top header_px rows hold the header line
+  bool labels = true;   // machine names, robot numbers and the header text (needs FreeType)
+};
+
+/// Height of the header band at the top of every frame, pixels.
+constexpr int kHeaderPx = 40;
+
+/// Maps field metres to frame pixels (top row 0, x to the right), as draw_frame uses it.
+struct FieldView {
+  double scale = 0;    // pixels per metre
+  double x0 = 0;       // pixel column of field x = 0 (the centre line)
+  double y0 = 0;       // pixel row of field y = 0 (the back wall; y grows upwards on screen)
+  double px(double x) const { return x0 + x * scale; }
+  double py(double y) const { return y0 - y * scale; }
+};
+FieldView field_view(const FrameOptions& opts);
+
+/// Colours used by draw_frame, RGB (tests and legends refer to them).
+struct Rgb {
+  uint8_t r, g, b;
+};
+constexpr Rgb kCyan{0, 168, 204};          // cyan team (robots, machines)
+constexpr Rgb kMagenta{204, 0, 153};       // magenta team
+constexpr Rgb kFloorCyan{226, 244, 248};   // floor of the cyan half (x > 0)
+constexpr Rgb kFloorMagenta{248, 230, 242};  // floor of the magenta half (x < 0)
+constexpr Rgb kBackground{48, 48, 52};     // around the field and the header band
+
+/// Draws one frame: the field at world state `ws` (layout gives the machines; `gs` may be
+/// null, then the header shows only the simulated time). Returns width*height*4 RGBA bytes,
+/// top row first. Throws std::runtime_error if the off-screen context cannot be made or the
+/// size is not positive.
+std::vector<uint8_t> draw_frame(const domain::FieldLayout& layout, const rcll::world_state_t& ws,
+                                const rcll::game_state_t* gs, const FrameOptions& opts);
+
+/// Writes RGBA pixels (top row first, w*h*4 bytes) as an 8-bit RGBA PNG, compression level 1,
+/// PNG_FILTER_NONE. Throws std::runtime_error naming `path` on any failure.
+void write_png(const std::string& path, const std::vector<uint8_t>& rgba, int w, int h);
+
+/// File name of the snapshot at simulated time t seconds: "frame_0120.0.png" (tenths,
+/// zero-padded to four integer digits so that names sort by time).
+std::string frame_name(double t_s);
+
+/// Snapshots: for each requested simulated time (seconds of simulated time since the log's
+/// start, i.e. event timestamp / 1e6) writes out_dir/frame_name(t) drawn from the last
+/// WORLD_STATE at or before t (and the last GAME_STATE at or before t). Times before the first
+/// WORLD_STATE write nothing; duplicate times write one file. Creates out_dir if needed.
+/// Returns the number of frames written.
+int render_log(const std::string& log_path, const domain::FieldLayout& layout,
+               const std::vector<double>& times_s, const std::string& out_dir,
+               const FrameOptions& opts);
+
+/// Replay: a frame every `every_s` simulated seconds, t = 0, every_s, 2*every_s, ... up to the
+/// last WORLD_STATE of the log, written as out_dir/replay_00000.png, replay_00001.png, ...
+/// (consecutive numbers, as ffmpeg's image2 demuxer wants). Returns the number of frames.
+/// Throws std::runtime_error if every_s <= 0.
+int render_replay(const std::string& log_path, const domain::FieldLayout& layout, double every_s,
+                  const std::string& out_dir, const FrameOptions& opts);
+
+/// The ffmpeg command that turns a replay directory into out_dir/replay.mp4 at `fps` frames
+/// per second. Only a string: the caller decides whether ffmpeg exists and runs it.
+std::string video_command(const std::string& out_dir, double fps);
+
+}  // namespace rcll::render
