@@ -383,6 +383,8 @@ void Canvas::draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* h
 std::vector<uint8_t> Canvas::draw(const domain::FieldLayout& layout, const rcll::world_state_t& ws,
                                   const rcll::game_state_t* gs) {
   const int W = opts_.width, Hh = opts_.height;
+  if (!OSMesaMakeCurrent(ctx_, buf_.data(), GL_UNSIGNED_BYTE, W, Hh))
+    throw std::runtime_error("render: OSMesaMakeCurrent failed");
   v_ = field_view(opts_);
   labels_.clear();
   glViewport(0, 0, W, Hh);

@@ -5,7 +5,8 @@
 // (header line) and the field layout (where the machines stand).
 //
 // Output is deterministic: the same inputs give byte-identical RGBA buffers and PNG files
-// (no clock, no randomness, no anti-aliasing that depends on the driver's threads).
+// (no clock, no randomness, no anti-aliasing). Not thread-safe: call from one thread at a
+// time (one OSMesa context is current per thread; the FreeType faces are shared).
 //
 // Wiring for the bench (`rcll-bench render RUN_DIR --at T... --every S --out DIR`):
 //   FieldLayout layout = ...;                              // the run's resolved layout

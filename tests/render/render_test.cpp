@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -184,6 +185,23 @@ TEST(Render, MachineInputSideIsDarker) {
   render::Rgb edge = pixel(px, o, z.cx() + 0.2, z.cy() + domain::kMachineDepth / 2 - 0.02);
   EXPECT_LT(edge.g, render::kCyan.g);
   EXPECT_TRUE(same(pixel(px, o, z.cx() + 0.3, z.cy() + 0.02), render::kCyan));
+}
+
+// Tests that machine lights show their state and a held workpiece sits in front of its robot.
+TEST(Render, LightsAndHeldWorkpiece) {
+  render::FrameOptions o;
+  o.labels = false;
+  auto ws = test_world();
+  ws.robots[1].active = false;
+  auto px = render::draw_frame(test_layout(), ws, nullptr, o);
+  domain::Zone z = *domain::zone_from_name("C_Z33");  // C-BS, rotation 90: lights along -x..+x
+  EXPECT_TRUE(same(pixel(px, o, z.cx() + 0.2, z.cy() - 0.09), render::Rgb{40, 220, 70}));  // green on
+  EXPECT_TRUE(same(pixel(px, o, z.cx() + 0.025, z.cy() - 0.09), render::Rgb{255, 215, 0}));  // yellow blink
+  EXPECT_TRUE(same(pixel(px, o, z.cx() - 0.2, z.cy() - 0.09), render::Rgb{80, 30, 30}));  // red off
+  const double d = 0.26;
+  EXPECT_TRUE(same(pixel(px, o, 1.5 + d * std::cos(0.3), 1.5 + d * std::sin(0.3)),
+                   render::Rgb{35, 35, 35}));  // C-R1 holds black base 2001
+  EXPECT_TRUE(same(pixel(px, o, 5.5, 0.5), render::Rgb{150, 150, 150}));  // inactive C-R2 is grey
 }
 
 // Tests that two renders of the same world are byte-identical and match the golden hash.
