@@ -240,6 +240,10 @@ class Canvas {
     quad_w(q, c);
   }
 
+  // Label sizes follow the field scale (the sizes given are for the default 85 px/m).
+  int label_px(int at_default) const {
+    return std::max(7, int(std::lround(at_default * v_.scale / 85.0)));
+  }
   void draw_field();
   void draw_machine(const domain::MachinePlacement& m, const rcll::mps_state_t* st);
   void draw_piece(const rcll::workpiece_t& w, double x, double y);
@@ -333,7 +337,8 @@ void Canvas::draw_machine(const domain::MachinePlacement& m, const rcll::mps_sta
     }
   }
   if (opts_.labels) {
-    labels_.push_back({m.name, v_.px(p.x), v_.py(p.y) + 0.44 * v_.scale, 13, kLabelText, true});
+    labels_.push_back({m.name, v_.px(p.x), v_.py(p.y) + 0.44 * v_.scale, label_px(13), kLabelText,
+                       true});
   }
 }
 
@@ -376,7 +381,7 @@ void Canvas::draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* h
   if (opts_.labels) {
     // The number sits behind the centre, so the heading line stays readable.
     labels_.push_back({std::to_string(r.robot), v_.px(r.x - 0.07 * ux), v_.py(r.y - 0.07 * uy),
-                       15, kWhite, true});
+                       label_px(15), kWhite, true});
   }
 }
 
@@ -437,24 +442,26 @@ std::vector<uint8_t> Canvas::draw(const domain::FieldLayout& layout, const rcll:
     TextPainter text(out, W, Hh);
     for (const auto& l : labels_) text.draw(l.text, l.x, l.y, l.size, l.color, l.bold);
     char head[256];
+    const double hf = std::min(1.0, W / 1280.0);  // narrow frames get a smaller header
+    const int small = std::max(8, int(std::lround(18 * hf))), big = std::max(9, int(std::lround(20 * hf)));
     const double t = ws.time_us / 1e6;
     if (gs) {
       int gt = int(std::floor(gs->game_time));
       std::snprintf(head, sizeof head, "%s %s%s  %02d:%02d    sim %.1f s", phase_name(gs->phase),
                     state_name(gs->state), gs->overtime ? " OVERTIME" : "", gt / 60, gt % 60, t);
-      text.draw(head, 16, kHeaderPx / 2.0, 18, kHeaderText, false, TextPainter::Left);
+      text.draw(head, 16 * hf, kHeaderPx / 2.0, small, kHeaderText, false, TextPainter::Left);
       // Score as the field is seen: magenta (x < 0) on the left, cyan on the right.
       std::string cyan = gs->team_cyan.empty() ? "CYAN" : gs->team_cyan;
       std::string mag = gs->team_magenta.empty() ? "MAGENTA" : gs->team_magenta;
       const double cx = W * 0.75, cy = kHeaderPx / 2.0;
-      text.draw(mag + "  " + std::to_string(gs->points_magenta), cx - 10, cy, 20,
+      text.draw(mag + "  " + std::to_string(gs->points_magenta), cx - 10 * hf, cy, big,
                 Rgb{255, 110, 210}, true, TextPainter::Right);
-      text.draw(":", cx, cy, 20, kHeaderText, true);
-      text.draw(std::to_string(gs->points_cyan) + "  " + cyan, cx + 10, cy, 20,
+      text.draw(":", cx, cy, big, kHeaderText, true);
+      text.draw(std::to_string(gs->points_cyan) + "  " + cyan, cx + 10 * hf, cy, big,
                 Rgb{90, 220, 250}, true, TextPainter::Left);
     } else {
       std::snprintf(head, sizeof head, "sim %.1f s", t);
-      text.draw(head, 16, kHeaderPx / 2.0, 18, kHeaderText, false, TextPainter::Left);
+      text.draw(head, 16 * hf, kHeaderPx / 2.0, small, kHeaderText, false, TextPainter::Left);
     }
   }
   return out;
