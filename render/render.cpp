@@ -530,6 +530,14 @@ void ensure_dir(const std::string& dir) {
 
 }  // namespace
 
+bool text_available() {
+#ifdef RCLL_RENDER_FREETYPE
+  return fonts().regular != nullptr;
+#else
+  return false;
+#endif
+}
+
 FieldView field_view(const FrameOptions& o) {
   const double margin = 20;
   const double avail_w = o.width - 2 * margin, avail_h = o.height - kHeaderPx - 2 * margin;

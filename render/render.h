@@ -30,6 +30,10 @@ namespace rcll::render {
 /// Library version string, for --version output.
 const char* version();
 
+/// Whether labels can be drawn (FreeType built in and DejaVuSans found); without it frames
+/// are drawn without text.
+bool text_available();
+
 struct FrameOptions {
   int width = 1280;     // pixels
   int height = 760;     // pixels; the top header_px rows hold the header line

@@ -212,12 +212,14 @@ TEST(Render, DeterministicGoldenHash) {
   auto a = render::draw_frame(test_layout(), ws, &gs, o);
   auto b = render::draw_frame(test_layout(), ws, &gs, o);
   EXPECT_EQ(a, b);
+  if (!render::text_available()) GTEST_SKIP() << "golden hash needs FreeType and DejaVuSans";
   // Golden value for Mesa 22.3.6 llvmpipe + DejaVuSans (Debian 12); update deliberately.
   EXPECT_EQ(fnv1a(a), 0x72102f958620b1edull) << std::hex << fnv1a(a);
 }
 
 // Tests that labels change the frame and the header band is drawn.
 TEST(Render, LabelsDrawText) {
+  if (!render::text_available()) GTEST_SKIP() << "built without FreeType or DejaVuSans";
   render::FrameOptions o;
   auto gs = test_game();
   auto with = render::draw_frame(test_layout(), test_world(), &gs, o);
@@ -277,6 +279,9 @@ TEST(Render, RenderLogWritesRequestedFrames) {
   ASSERT_EQ(w, o.width);
   EXPECT_TRUE(same(pixel(px, o, 3.5, 1.5), render::kCyan));
   EXPECT_TRUE(same(pixel(px, o, 1.5, 1.5), render::kFloorCyan));
+  // A time equal to a state's timestamp sees that state (x = 2.5 at 1 s).
+  auto px1 = read_png((out / "frame_0001.0.png").string(), w, h);
+  EXPECT_TRUE(same(pixel(px1, o, 2.5, 1.5), render::kCyan));
   // Identical to drawing that state directly.
   auto ws = test_world(2000000);
   ws.robots[0].x = 3.5;
