@@ -66,7 +66,8 @@ constexpr Rgb kBackground{48, 48, 52};     // around the field and the header ba
 /// Draws one frame: the field at world state `ws` (layout gives the machines; `gs` may be
 /// null, then the header shows only the simulated time). Returns width*height*4 RGBA bytes,
 /// top row first. Throws std::runtime_error if the off-screen context cannot be made or the
-/// size is not positive.
+/// size is too small (height must exceed kHeaderPx). Each call makes its own OSMesa context
+/// (about 50 ms on llvmpipe); render_log / render_replay make one for all their frames.
 std::vector<uint8_t> draw_frame(const domain::FieldLayout& layout, const rcll::world_state_t& ws,
                                 const rcll::game_state_t* gs, const FrameOptions& opts);
 
