@@ -2,6 +2,8 @@
 
 #include <rcll/beacon_t.hpp>
 
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -121,6 +123,12 @@ class AgentNode : public bus::Node {
     for (const auto& x : o.mutexes) out.publish(ch_mutex_, x);
     for (const auto& x : o.wm_updates) out.publish(ch_wm_, x);
     for (const auto& x : o.reports) out.publish("REPORT", x);
+  }
+
+  void finish(const bus::StepContext&) override {
+    // diagnostics: RCLL_AGENT_DUMP=1 prints the final world model of every robot
+    if (std::getenv("RCLL_AGENT_DUMP"))
+      for (const auto& k : exec_->state().wm.keys()) std::fprintf(stderr, "%s R-%d %s\n", domain::to_string(id_.team), id_.robot, k.c_str());
   }
 
  private:

@@ -670,7 +670,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
           for (const auto& x : pl)
             if (&x != &a && is_skill(x) && (x.state == ActionState::Waiting || x.state == ActionState::Running)) busy = true;
         if (busy || !executable(a, now)) {
-          const bool busy_machine = a.name == "wp-put" && ms != "IDLE" && ms != "READY-AT-OUTPUT";
+          const bool busy_machine = a.name == "wp-put" && ms != "IDLE";  // incl. a product waiting at its output
           pending_timeout(busy_machine ? kBusyPutTimeout : kActionTimeout, "NOT-EXECUTABLE");
           return;
         }
@@ -1006,7 +1006,7 @@ void Executive::evaluate(double now, Outputs& out) {
           if (a.state == ActionState::Failed) failed = &a;
       const std::string m = P(g.params, "m").empty() ? P(g.params, "mps") : P(g.params, "m");
       // class-specific evaluation
-      if ((g.cls == "PRODUCE-C0" || g.cls == "MOUNT-FIRST-RING") && st_.wm.has(fact("wp", {P(g.params, "wp")}))) {
+      if ((g.cls == "PRODUCE-C0" || g.cls == "MOUNT-FIRST-RING") && g.started && st_.wm.has(fact("wp", {P(g.params, "wp")}))) {
         bool bound = false;
         for (const auto& a : st_.wm.query("wp-order")) bound |= !a.empty() && a[0] == P(g.params, "wp");
         if (!bound) st_.wm.assert_fact(fact("wp-order", {P(g.params, "wp"), P(g.params, "order")}), s);

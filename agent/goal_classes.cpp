@@ -363,6 +363,10 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (c.rs_filled(rs) < cost) continue;
     if (!c.side_free(rs, "INPUT") || !c.side_free(rs, "OUTPUT")) continue;
     if (c.st.wm.has(fact("keep-free", {rs}))) continue;
+    // deadlock guard: another RS keeps a free output for products moving on
+    bool other_free = false;
+    for (const auto& r2 : c.machines_of("RS")) other_free |= r2 != rs && c.side_free(r2, "OUTPUT");
+    if (!other_free) continue;
     std::string wp;
     bool holding = false;
     if (!first_step_wp(c, o, wp, holding)) continue;
@@ -400,7 +404,8 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
     const int cost = c.ring_cost(col);
     if (c.rs_filled(rs) < cost || !c.side_free(rs, "INPUT")) continue;
-    if (prev != rs && !c.side_free(rs, "OUTPUT")) continue;
+    // The target's output may still hold another product: the put waits until that one is
+    // taken (two products crossing between the two RS resolve this way).
     if (c.st.wm.has(fact("keep-free", {rs})) && prev != rs) continue;
     Params p{{"robot", c.robot()}, {"prev-rs", prev}, {"prev-rs-side", prev.empty() ? "" : "OUTPUT"}, {"wp", w.id},
              {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", str(k + 1)}, {"rs-before", str(c.rs_filled(rs))},
