@@ -156,6 +156,16 @@ bool Ctx::order_allowed(const order_t& o) const {
 
 bool Ctx::bs_usable() const { return usable(mname("BS")); }
 
+bool Ctx::cap_available(int color) const {
+  for (const auto& cs : machines_of("CS")) {
+    if (cs_buffered(cs) == color) return true;
+    if (cs_color(cs) == color && shelf_slot(cs) >= 0) return true;
+  }
+  for (const auto& w : workpieces())
+    if (w.base == 4 && w.cap == color) return true;  // a carrier on its way
+  return false;
+}
+
 double Ctx::d(const std::string& place) const { return ex.dist_factor(place); }
 
 // ---------------------------------------------------------------------------------------------
@@ -277,6 +287,9 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
       } else if (w.cap == 0) prio = base("CLEAR-MPS-CS");
     } else if (mv->type == "RS" && w.side == "OUTPUT") {
       if (w.cap == 0 && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
+      auto it = c.st.refbox.orders.find(w.order);
+      if (w.cap == 0 && w.order && it != c.st.refbox.orders.end() && !c.cap_available(it->second.cap_color))
+        prio = base("CLEAR-MPS-RS");  // its ring points are earned; free the RS
     }
     if (prio < 0) continue;
     out.push_back({leaf("CLEAR-MPS", prio, {{"robot", c.robot()}, {"mps", m}, {"wp", w.id}, {"side", w.side}},
@@ -356,6 +369,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (c.delivered(o) >= o.quantity_requested) continue;
     if (!(o.delivery_period_end > c.game_time + 30)) continue;
     if (!(o.delivery_period_begin < c.game_time + start_lead(o.complexity))) continue;
+    if (!c.cap_available(o.cap_color)) continue;  // the shelves are not refilled: no cap, no product
     const int col = o.ring_colors[0];
     const std::string rs = c.rs_for_ring(col);
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
@@ -554,7 +568,9 @@ void f_discard(const Ctx& c, std::vector<Candidate>& out) {
   if (h.empty()) return;
   // a product of an open order is kept a while (e.g. its RS is being refilled after a failed put)
   auto w = c.wp(h);
-  const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap);
+  auto oit = w ? c.st.refbox.orders.find(w->order) : c.st.refbox.orders.end();
+  const bool cap_ok = w && (w->cap || (oit != c.st.refbox.orders.end() && c.cap_available(oit->second.cap_color)));
+  const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap) && cap_ok;
   const bool capped_carrier = w && w->base == 4 && w->cap;
   if ((product || capped_carrier) && c.st.held_seen == h && c.now - c.st.held_since < kKeepProductS) return;
   out.push_back({leaf("DISCARD-UNKNOWN", base("DISCARD-UNKNOWN"), {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});

@@ -61,6 +61,8 @@ struct Ctx {
   bool order_open(int order) const;                // active and not yet delivered often enough
   bool order_allowed(const order_t& o) const;
   bool bs_usable() const;
+  /// A cap of this colour can still be had: buffered in a CS or a carrier on a shelf of its colour.
+  bool cap_available(int color) const;
   double d(const std::string& place) const;        // distance factor (0, 1]
 };
 
