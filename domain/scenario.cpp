@@ -64,7 +64,7 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   s.seed = static_cast<uint64_t>(seed);
 
   YamlMap bus = root.map_or_empty("bus");
-  s.tick_ms = bus.get<int>("tick_ms", 100);
+  s.tick_ms = bus.get<int>("tick_ms", 200);
   if (s.tick_ms < 10 || s.tick_ms > 1000) bus.fail("tick_ms", "expected 10..1000 milliseconds");
   s.dead_timeout_s = bus.get<double>("dead_timeout_s", 10.0);
   positive(bus, "dead_timeout_s", s.dead_timeout_s, false);

@@ -30,7 +30,7 @@ struct Scenario {
   std::string file;            // where it was read from
   std::string name;
   uint64_t seed = 1;
-  int tick_ms = 100;           // bus tick period, milliseconds of simulated time
+  int tick_ms = 200;           // bus tick period, milliseconds of simulated time (docs/bus.md: why 200)
   double dead_timeout_s = 10;  // wall seconds of silence before a node is declared dead
 
   // game phases, seconds (rules defaults 300/180/1020/300; the default scenario sets 0/0)

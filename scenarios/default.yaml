@@ -3,7 +3,7 @@
 name: default
 seed: 1
 bus:
-  tick_ms: 100
+  tick_ms: 200
 game:
   setup_s: 0
   exploration_s: 0

@@ -18,7 +18,8 @@ TEST(Game, DefaultGameMultiProcess) {
   EXPECT_EQ(rep["seed"], 1);
   EXPECT_EQ(rep["scenario"], "default");
   EXPECT_GE(rep["sim_seconds"].get<double>(), 1020.0);
-  EXPECT_GT(rep["ticks"].get<int>(), 10000);
+  EXPECT_EQ(rep["ticks"].get<int>(), static_cast<int>(rep["sim_seconds"].get<double>() * 1000 / rep["tick_ms"].get<int>() + 0.5));
+  EXPECT_GE(rep["ticks"].get<int>(), 1020 * 1000 / rep["tick_ms"].get<int>());
   EXPECT_GT(rep["wall_seconds"].get<double>(), 0.0);
   EXPECT_TRUE(rep["score"].contains("cyan"));
   EXPECT_TRUE(rep["score"].contains("magenta"));
