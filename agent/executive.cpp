@@ -45,6 +45,8 @@ constexpr double kUnlockDistance = 0.5;
 constexpr int kMaxRetriesPick = 2;
 constexpr double kLockMaxAge = 30;
 
+void remove_wp(FactStore& wm, const std::string& w, int64_t s);
+
 std::string P(const Params& p, const char* k) {
   auto it = p.find(k);
   return it == p.end() ? "" : it->second;
@@ -174,6 +176,27 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
   }
   for (auto& u : st_.wm.sync_step(now, in.wm_updates)) out.wm_updates.push_back(std::move(u));
   (void)out;
+}
+
+// A machine that has been READY-AT-OUTPUT for a while with no workpiece we know of there (e.g.
+// the robot that fetched it died before it could tell the team) gets an unknown workpiece at
+// its output, so CLEAR-MPS takes it away; the digest's "create a wp" rule, done right.
+void Executive::adopt_unknown_outputs(double now) {
+  constexpr double kUnknownAfterS = 20;
+  for (const auto& [m, v] : st_.refbox.machines) {
+    const std::string w = "WP-UNK-" + m;
+    if (v.state != "READY-AT-OUTPUT") {
+      if (st_.wm.has(fact("wp", {w})) && st_.wm.has(fact("wp-at", {w, m, "OUTPUT"}))) remove_wp(st_.wm, w, 0);
+      continue;
+    }
+    if (v.type == "DS" || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
+    bool known = false;
+    for (const auto& a : st_.wm.query("wp-at")) known |= a.size() == 3 && a[1] == m;
+    if (known) continue;
+    st_.wm.assert_fact(fact("wp", {w}));
+    st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}));
+    st_.wm.assert_fact(fact("wp-at", {w, m, "OUTPUT"}));
+  }
 }
 
 void Executive::on_machine_broken(const std::string& m, double now) {
@@ -1103,6 +1126,7 @@ Outputs Executive::step(const Inputs& in, double now) {
   }
   ingest(in, now, out);
   locks_->step(in.mutexes, now, out.mutexes);
+  adopt_unknown_outputs(now);
   maintain_roots(now);
   auto can_dispatch = [](const Goal& g) {
     for (const auto& r : g.required)

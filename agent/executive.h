@@ -165,6 +165,7 @@ class Executive {
   friend struct PlanCtx;
   void ingest(const Inputs& in, double now, Outputs& out);
   void on_machine_broken(const std::string& m, double now);
+  void adopt_unknown_outputs(double now);
   void maintain_roots(double now);
   void expand_roots(double now);
   void build_production_tree(int root, double now);
