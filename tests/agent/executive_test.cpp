@@ -261,5 +261,16 @@ TEST(Executive, KeepsHeldProductBeforeDiscarding) {
   EXPECT_TRUE(has_goal(w, "DISCARD-UNKNOWN", "COMPLETED"));
 }
 
+// Tests that a machine left READY-AT-OUTPUT with no workpiece anyone knows of gets cleared.
+TEST(Executive, ClearsUnknownWorkpieceAtStuckMachine) {
+  FakeWorld w;
+  Executive ex(test::single_robot_config());
+  w.machines["C-BS"].state = "READY-AT-OUTPUT";
+  w.machines["C-BS"].wp_out = true;
+  w.run(ex, 60.0);
+  EXPECT_TRUE(has_goal(w, "CLEAR-MPS", "COMPLETED"));
+  EXPECT_EQ(w.machines["C-BS"].state, "IDLE");
+}
+
 }  // namespace
 }  // namespace rcll::agent
