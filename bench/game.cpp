@@ -30,6 +30,7 @@
 #include "domain/error.h"
 #include "domain/layout_rules.h"
 #include "refbox/refbox_node.h"
+#include "render/render.h"
 #include "sim/sim_node.h"
 
 namespace rcll::bench {
@@ -487,6 +488,12 @@ RunResult run_game(const RunOptions& opts) {
     std::fprintf(stderr, "rcll-bench: %s died: %s\n", domain::node_name(n).c_str(), why.c_str());
   nlohmann::json report = build_report(rs, log_path, res, mr.ticks, mr.stop_reason, mode);
   std::ofstream(fs::path(res.out_dir) / "report.json") << report.dump(2) << "\n";
+  // A snapshot of the final moment, drawn from the log alone.
+  try {
+    render::render_log(log_path, rs.setup.layout, {static_cast<double>(mr.ticks - 1) * rs.tick_ms / 1000.0}, res.out_dir, {});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcll-bench: warning: no final snapshot: %s\n", e.what());
+  }
   return res;
 }
 
