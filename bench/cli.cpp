@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -159,23 +160,28 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
+// Each game runs as its own `rcll-bench run` process, so peak RSS figures are per game.
 int cmd_bench(const std::string& scenario, int n, const std::string& out_root) {
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    std::fprintf(stderr, "rcll-bench bench: cannot find its own executable\n");
+    return kExitInternal;
+  }
   std::printf("speed benchmark: %s, %d runs per mode\n", scenario.c_str(), n);
   for (bool inproc : {false, true}) {
     std::vector<double> walls, rtfs;
     std::map<std::string, long> rss;
     for (int i = 0; i < n; ++i) {
-      RunOptions o;
-      o.scenario_file = scenario;
-      o.inproc = inproc;
-      o.quiet = true;
-      o.out_dir = (fs::path(out_root) / ((inproc ? "inproc-" : "multi-") + std::to_string(i))).string();
-      RunResult r = run_game(o);
-      if (r.exit_code != kExitOk) {
-        std::fprintf(stderr, "rcll-bench bench: run failed (exit %d): %s\n", r.exit_code, r.message.c_str());
-        return r.exit_code;
+      std::string dir = (fs::path(out_root) / ((inproc ? "inproc-" : "multi-") + std::to_string(i))).string();
+      std::string cmd = "'" + self.string() + "' run '" + scenario + "' --quiet --out '" + dir + "'" +
+                        (inproc ? " --inproc" : "") + " >/dev/null";
+      int st = std::system(cmd.c_str());
+      if (st != 0) {
+        std::fprintf(stderr, "rcll-bench bench: run failed: %s\n", cmd.c_str());
+        return WIFEXITED(st) && WEXITSTATUS(st) ? WEXITSTATUS(st) : kExitInternal;
       }
-      std::ifstream in(fs::path(o.out_dir) / "report.json");
+      std::ifstream in(fs::path(dir) / "report.json");
       nlohmann::json rep = nlohmann::json::parse(in);
       walls.push_back(rep["wall_seconds"]);
       rtfs.push_back(rep["realtime_factor"]);

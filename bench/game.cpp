@@ -271,11 +271,12 @@ class Supervisor {
     std::vector<ProcessRecord> out;
     for (const auto& [n, c] : children_) {
       ProcessRecord r;
+      long own = peak_rss_from_log(n);
       r.name = domain::node_name(n);
       r.exit_status = describe_status(c.status) + (c.expected_exit ? " (scheduled outage)" : "");
       if (!c.reason.empty()) r.exit_status += " (" + c.reason + ")";
       r.exit_code = WIFEXITED(c.status) ? WEXITSTATUS(c.status) : -WTERMSIG(c.status);
-      r.max_rss_kb = c.max_rss_kb;
+      r.max_rss_kb = own > 0 ? own : c.max_rss_kb;
       r.starts = c.starts;
       out.push_back(r);
     }
@@ -283,6 +284,18 @@ class Supervisor {
   }
 
  private:
+  // The last "peak_rss_kb=N" the component wrote to its log (0 if none, e.g. killed).
+  long peak_rss_from_log(int node) const {
+    std::ifstream in(fs::path(out_dir_) / (domain::node_name(node) + ".log"));
+    std::string line;
+    long kb = 0;
+    while (std::getline(in, line)) {
+      auto p = line.find("peak_rss_kb=");
+      if (p != std::string::npos) kb = std::atol(line.c_str() + p + 12);
+    }
+    return kb;
+  }
+
   void reap(Child& c, bool block) {
     int st = 0;
     struct rusage ru {};

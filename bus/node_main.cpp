@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -79,7 +80,17 @@ int run_node_main(int argc, char** argv, const NodeProgram& program) {
     po.master_timeout_s = master_timeout;
     Participant p(rx, tx, *n, po);
     int rc = p.run();
-    std::cerr << po.name << ": finished after tick " << p.last_stepped_tick() << " (exit " << rc << ")\n";
+    // Peak RSS of this program (VmHWM), read by rcll-bench from the log: wait4() would also
+    // count the pages of the forked parent before exec.
+    long hwm = 0;
+    if (FILE* f = std::fopen("/proc/self/status", "r")) {
+      char line[256];
+      while (std::fgets(line, sizeof line, f))
+        if (std::sscanf(line, "VmHWM: %ld kB", &hwm) == 1) break;
+      std::fclose(f);
+    }
+    std::cerr << po.name << ": finished after tick " << p.last_stepped_tick() << " (exit " << rc
+              << ", peak_rss_kb=" << hwm << ")\n";
     return rc;
   } catch (const BusError& e) {
     std::cerr << program.name << ": " << e.what() << "\n";
