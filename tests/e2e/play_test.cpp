@@ -1,0 +1,58 @@
+// End-to-end: the agents play. The default game delivers a C0 and a C2 or C3, and the team
+// keeps scoring under the paper's handling failure rates.
+#include <gtest/gtest.h>
+
+#include "e2e_util.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+std::map<std::string, int> deliveries(const nlohmann::json& rep) {
+  std::map<std::string, int> by_complexity;
+  for (const auto& p : rep["points"])
+    if (p["kind"] == "delivery" && p["team"] == "CYAN") ++by_complexity[p["complexity"].get<std::string>()];
+  return by_complexity;
+}
+}  // namespace
+
+// Tests that without injected failures the team delivers at least one C0 and one C2 or C3,
+// and that goal and action records reach the report.
+TEST(Play, DefaultGameDeliversC0AndHigher) {
+  std::string out = e2e::temp_dir("play");
+  auto r = e2e::bench("run scenarios/default.yaml --inproc --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto rep = e2e::report(out);
+  auto d = deliveries(rep);
+  EXPECT_GE(d["C0"], 1) << rep["points"].dump();
+  EXPECT_GE(d["C2"] + d["C3"], 1) << rep["points"].dump();
+  EXPECT_GE(rep["score"]["cyan"].get<int>(), 100);
+  EXPECT_GT(rep["goals"].size(), 10u);
+  EXPECT_GT(rep["actions"].size(), 10u);
+  for (const auto& g : rep["goals"]) {
+    ASSERT_TRUE(g.contains("class") && g.contains("outcome") && g.contains("start") && g.contains("end")) << g.dump();
+    EXPECT_LE(g["start"].get<double>(), g["end"].get<double>());
+  }
+  auto t = e2e::bench("report " + out);
+  EXPECT_EQ(t.code, 0);
+  EXPECT_NE(t.output.find("DELIVER"), std::string::npos) << t.output;
+  fs::remove_all(out);
+}
+
+// Tests that under the paper's failure rates faults are injected and recorded and the team
+// still delivers and scores.
+TEST(Play, KeepsScoringUnderPaperFailureRates) {
+  std::string out = e2e::temp_dir("play-fail");
+  auto r = e2e::bench("run scenarios/paper-failures.yaml --inproc --quiet --seed 2 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto rep = e2e::report(out);
+  EXPECT_GT(rep["faults"].size(), 5u);
+  auto d = deliveries(rep);
+  int total = 0;
+  for (auto& [c, n] : d) total += n;
+  EXPECT_GE(total, 1);
+  EXPECT_GE(rep["score"]["cyan"].get<int>(), 100);
+  bool failed_goal = false;
+  for (const auto& g : rep["goals"]) failed_goal |= g["outcome"] == "FAILED";
+  EXPECT_TRUE(failed_goal) << "injected failures show as failed goals";
+  fs::remove_all(out);
+}
