@@ -67,7 +67,8 @@ bus::MasterOptions master_options(const domain::Scenario& s, const std::string& 
     bus::ScheduledOutage out;
     out.node = domain::node_id_from_name(r.node);
     out.kill_tick = std::llround(r.kill_at_s * 1000.0 / s.tick_ms);
-    out.restart_tick = r.restart_after_s < 0 ? -1 : out.kill_tick + std::max<int64_t>(2, std::llround(r.restart_after_s * 1000.0 / s.tick_ms));
+    // At least 3 ticks: the restarted node is started one tick and must have joined the next.
+    out.restart_tick = r.restart_after_s < 0 ? -1 : out.kill_tick + std::max<int64_t>(3, std::llround(r.restart_after_s * 1000.0 / s.tick_ms));
     o.outages.push_back(out);
   }
   return o;

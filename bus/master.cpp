@@ -222,7 +222,8 @@ void Master::check_timeouts() {
     return;
   }
   if (stage_ != Stage::Running) return;
-  if (process_gone) {
+  if (process_gone && seconds_since(last_process_check_) > 0.02) {
+    last_process_check_ = Clock::now();
     std::vector<int> alive(alive_.begin(), alive_.end());
     for (int n : alive) {
       std::string why = process_gone(n);

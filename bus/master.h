@@ -104,7 +104,7 @@ class Master {
   bool finished_ = false;
   MasterResult result_;
   uint64_t eventnum_ = 0;
-  std::chrono::steady_clock::time_point tick_started_, start_wall_, join_started_;
+  std::chrono::steady_clock::time_point tick_started_, start_wall_, join_started_, last_process_check_;
 };
 
 }  // namespace rcll::bus
