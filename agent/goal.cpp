@@ -50,6 +50,7 @@ int GoalTree::add(Goal g, double now) {
   g.formulated_at = now;
   g.last_formulated = now;
   const int id = g.id;
+  kids_[g.parent].emplace(g.order, id);
   goals_[id] = std::move(g);
   return id;
 }
@@ -65,6 +66,15 @@ const Goal* GoalTree::find(int id) const {
 }
 
 std::vector<int> GoalTree::children(int id) const {
+  auto it = kids_.find(id);
+  if (it == kids_.end()) return {};
+  std::vector<int> out;
+  out.reserve(it->second.size());
+  for (const auto& p : it->second) out.push_back(p.second);
+  return out;
+}
+
+std::vector<int> GoalTree::children_by_scan(int id) const {
   std::vector<std::pair<int, int>> v;
   for (const auto& [gid, g] : goals_)
     if (g.parent == id) v.emplace_back(g.order, gid);
@@ -76,7 +86,15 @@ std::vector<int> GoalTree::children(int id) const {
 
 void GoalTree::erase_subtree(int id) {
   for (int c : children(id)) erase_subtree(c);
-  goals_.erase(id);
+  kids_.erase(id);
+  auto it = goals_.find(id);
+  if (it == goals_.end()) return;
+  auto pk = kids_.find(it->second.parent);
+  if (pk != kids_.end()) {
+    pk->second.erase({it->second.order, id});
+    if (pk->second.empty()) kids_.erase(pk);
+  }
+  goals_.erase(it);
 }
 
 void GoalTree::finish(int id, GoalOutcome o, const std::string& error, double now) {

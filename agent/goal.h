@@ -6,7 +6,9 @@
 // step(); what the "user" (the agent) does for leaves — select, expand, commit, dispatch,
 // finish, evaluate — is done by the Executive through the same public fields.
 #include <map>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rcll::agent {
@@ -52,8 +54,12 @@ class GoalTree {
   Goal* find(int id);
   const Goal* find(int id) const;
   const std::map<int, Goal>& goals() const { return goals_; }
+  /// Mutable access to the goals. A goal's `parent` and `order` are fixed by add(): do not
+  /// change them afterwards (the children index is keyed on them), nor insert/erase here.
   std::map<int, Goal>& goals() { return goals_; }
-  std::vector<int> children(int id) const;  // in creation order
+  std::vector<int> children(int id) const;  // in creation order (O(children), from an index)
+  /// children() computed by scanning every goal (the index's reference; tests).
+  std::vector<int> children_by_scan(int id) const;
   /// Removes a goal and all its descendants.
   void erase_subtree(int id);
   /// Sets FINISHED with outcome and error (also forces unfinished descendants to FINISHED/FAILED).
@@ -71,6 +77,8 @@ class GoalTree {
   void react_to_child(Goal& g, Goal& child, double now);
   void commit_next(Goal& g, double now);
   std::map<int, Goal> goals_;
+  // parent id -> its children as (order, id), i.e. in creation order; kept by add/erase_subtree
+  std::map<int, std::set<std::pair<int, int>>> kids_;
   int next_id_ = 1;
   int next_order_ = 0;
 };

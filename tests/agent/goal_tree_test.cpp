@@ -1,6 +1,8 @@
 // Tests of the goal lifecycle and the compound-goal rules of GoalTree (cx-agent-2019.md 1-2).
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "agent/goal.h"
 
 namespace rcll::agent {
@@ -302,6 +304,37 @@ TEST_F(TreeFixture, DispatchWaitsForResources) {
   EXPECT_EQ(mode(root), GoalMode::Committed);
   step();
   EXPECT_EQ(mode(root), GoalMode::Dispatched);
+}
+
+// Tests that the children index matches a full scan (same children, same order) through
+// adds, retries (erasing a child's subtree) and root removal.
+TEST_F(TreeFixture, ChildrenIndexMatchesScan) {
+  auto check = [&] {
+    std::set<int> ids{0};
+    for (const auto& [id, g] : t.goals()) { ids.insert(id); ids.insert(g.parent); }
+    for (int id : ids) EXPECT_EQ(t.children(id), t.children_by_scan(id)) << id;
+  };
+  int root = add("ROOT", SubType::Retry, 0, 0, {{"max-tries", "3"}});
+  int mid = add("MID", SubType::RunAll, root);
+  add("A", SubType::Simple, mid, 1);
+  add("B", SubType::Simple, mid, 5);
+  add("C", SubType::Simple, mid, 1);
+  check();
+  t.find(root)->mode = GoalMode::Selected;
+  step();
+  check();
+  t.erase_subtree(mid);
+  check();
+  int other = add("OTHER", SubType::RunOne, 0);
+  add("D", SubType::Simple, other);
+  add("E", SubType::Simple, 99);  // orphan
+  check();
+  t.erase_subtree(99);
+  check();
+  t.erase_subtree(root);
+  t.erase_subtree(other);
+  check();
+  EXPECT_TRUE(t.goals().empty());
 }
 
 }  // namespace
