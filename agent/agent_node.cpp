@@ -42,6 +42,7 @@ Identity identity_of(int node_id) {
 //     report_bookkeeping: false
 //     refill_shelves: false              # true: empty shelves are refilled (REFILL-SHELF, as in 2019)
 //     peer_locks: false                  # use the simple built-in locks instead of agent/coord
+//     special_role_robot: 0              # 1..3: that robot takes only production-critical goals; 0 off
 ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   ExecConfig c;
   domain::YamlMap m = s.section(s.agent, "agent");
@@ -70,6 +71,8 @@ ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   c.report_bookkeeping = m.get<bool>("report_bookkeeping", false);
   c.refill_shelves = m.get<bool>("refill_shelves", false);
   m.get<bool>("peer_locks", false);
+  c.special_role_robot = m.get<int>("special_role_robot", 0);
+  if (c.special_role_robot < 0 || c.special_role_robot > 3) m.fail("special_role_robot", "expected 0 (off) or a robot 1..3");
   m.finish();
   if (id) {
     c.team = id->team;

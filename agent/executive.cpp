@@ -93,6 +93,12 @@ double Executive::dist_factor(const std::string& place) const {
   return std::clamp(d, 0.001, 1.0);
 }
 
+bool is_production_critical_class(const std::string& cls) {
+  static const std::set<std::string> critical{"DELIVER",  "PRODUCE-C0",      "MOUNT-FIRST-RING", "MOUNT-NEXT-RING", "PRODUCE-CX",
+                                              "FILL-CAP", "DISCARD-UNKNOWN", "WAIT",             "GO-WAIT"};
+  return critical.count(cls) > 0;
+}
+
 bool Executive::goal_is_production(const Goal& g) const {
   const Goal* cur = &g;
   while (cur->parent) {
@@ -346,8 +352,10 @@ void Executive::build_production_tree(int root, double now) {
     node_id[n.name] = st_.goals.add(std::move(g), now);
   }
   std::vector<int> leaves;
+  const bool special = cfg_.special_role_robot != 0 && cfg_.special_role_robot == cfg_.robot;
   for (const auto& [name, gc] : goal_classes()) {
     if (gc.node.empty() || !gc.formulate) continue;
+    if (special && !is_production_critical_class(name)) continue;  // special role: critical goals only
     std::vector<Candidate> cands;
     gc.formulate(c, cands);
     for (auto& cd : cands) {

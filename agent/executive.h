@@ -55,7 +55,15 @@ struct ExecConfig {
   bool report_bookkeeping = false;        // also record SEND-BEACON / EXPIRE-LOCKS goals
   bool refill_shelves = false;            // someone refills empty CS shelves (REFILL-SHELF); the bench's sim does not
   bool use_pddl = true;                   // load agent/pddl/rcll-domain.pddl; plans must use its operators
+  int special_role_robot = 0;             // 1..3: that robot formulates only production-critical leaves; 0 off
 };
+
+/// Production-tree leaf classes the special-role robot takes (the paper: starting an order,
+/// continuing an order, preparing an empty CS; plus the final steps and idling): DELIVER,
+/// PRODUCE-C0, MOUNT-FIRST-RING, MOUNT-NEXT-RING, PRODUCE-CX, FILL-CAP, DISCARD-UNKNOWN, WAIT,
+/// GO-WAIT. Not: RESET-MPS, CLEAR-MPS, WAIT-FOR-MPS-PROCESS, GET-BASE-TO-FILL-RS,
+/// GET-SHELF-TO-FILL-RS, FILL-RS.
+bool is_production_critical_class(const std::string& cls);
 
 /// Decoded messages of one step (only those the robot needs).
 struct Inputs {

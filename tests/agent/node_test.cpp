@@ -30,6 +30,9 @@ TEST(AgentNode, ValidateConfig) {
     EXPECT_NE(std::string(e.what()).find("enable_bots"), std::string::npos) << e.what();
   }
   EXPECT_THROW(validate_config(scenario("agent: {allowed_complexities: [C4]}\n")), domain::InputError);
+  EXPECT_NO_THROW(validate_config(scenario("agent: {special_role_robot: 3}\n")));
+  EXPECT_THROW(validate_config(scenario("agent: {special_role_robot: 4}\n")), domain::InputError);
+  EXPECT_THROW(validate_config(scenario("agent: {special_role_robot: yes}\n")), domain::InputError);
   EXPECT_THROW(make_node(scenario(""), 1), domain::InputError);  // node 1 is the refbox
 }
 

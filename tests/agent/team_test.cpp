@@ -6,6 +6,7 @@
 
 #include "agent/coord_adapters.h"
 #include "agent/executive.h"
+#include "agent/goal_classes.h"
 #include "fake_world.h"
 
 namespace rcll::agent {
@@ -17,11 +18,12 @@ struct Team {
   std::vector<mutex_t> mutexes;       // sent in the last tick
   std::vector<wm_update_t> updates;
   int breaks = 0;
-  explicit Team(int n) {
+  explicit Team(int n, int special_role_robot = 0) {
     for (int r = 1; r <= n; ++r) {
       ExecConfig c;
       c.robot = r;
       c.team_size = n;
+      c.special_role_robot = special_role_robot;
       ex.push_back(std::make_unique<Executive>(c, make_coord_locks(c)));
     }
   }
@@ -77,6 +79,39 @@ TEST(Team, WorldModelConverges) {
   EXPECT_EQ(t.ex[0]->state().wm.keys(), t.ex[1]->state().wm.keys());
   EXPECT_EQ(t.ex[0]->state().wm.keys(), t.ex[2]->state().wm.keys());
   EXPECT_FALSE(t.ex[0]->state().wm.keys().empty());
+}
+
+// Tests the special role: robot 3 never formulates (so never selects) a production goal outside
+// the production-critical classes, while the other robots do take such goals (FILL-RS, ...).
+TEST(Team, SpecialRoleRobotTakesOnlyCriticalGoals) {
+  Team t(3, 3);
+  t.w.add_order(1, 1, 1, 2, {1});     // C1: ring from C-RS1 (costly rings need FILL-RS)
+  t.w.add_order(2, 2, 2, 1, {3, 2});  // C2
+  t.w.add_order(3, 0, 3, 2);
+  std::map<int, std::set<std::string>> classes;  // robot -> production leaf classes ever formulated
+  for (int i = 0; i < 4000; ++i) {
+    t.tick();
+    for (std::size_t r = 0; r < t.ex.size(); ++r)
+      for (const auto& [id, g] : t.ex[r]->state().goals.goals())
+        if (g.sub == SubType::Simple && find_goal_class(g.cls) && !find_goal_class(g.cls)->node.empty())
+          classes[static_cast<int>(r) + 1].insert(g.cls);
+  }
+  for (const auto& c : classes[3]) EXPECT_TRUE(is_production_critical_class(c)) << "R-3 formulated " << c;
+  EXPECT_FALSE(classes[3].empty());
+  bool others_non_critical = false;
+  for (int r : {1, 2})
+    for (const auto& c : classes[r]) others_non_critical |= !is_production_critical_class(c);
+  EXPECT_TRUE(others_non_critical);
+  // R-3 still works on production
+  std::set<std::string> r3_done;
+  for (const auto& r : t.w.reports)
+    if (r.section == "goals") {
+      auto j = nlohmann::json::parse(r.json);
+      if (j["robot"] == "C-R3" && j["outcome"] == "COMPLETED") r3_done.insert(j["class"].get<std::string>());
+    }
+  bool r3_critical = false;
+  for (const auto& c : r3_done) r3_critical |= c != "ENTER-FIELD" && is_production_critical_class(c) && c != "GO-WAIT" && c != "WAIT";
+  EXPECT_TRUE(r3_critical);
 }
 
 }  // namespace
