@@ -1,11 +1,8 @@
 #include "bench/game.h"
 
-#include <fcntl.h>
-#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,7 +18,9 @@
 #include <map>
 
 #include "agent/agent_node.h"
+#include "bench/netns.h"
 #include "bench/report.h"
+#include "bench/supervisor.h"
 #include "bus/exit_codes.h"
 #include "bus/faults.h"
 #include "bus/inproc.h"
@@ -80,24 +79,6 @@ std::unique_ptr<bus::Node> make_component(const domain::Scenario& s, int id) {
   return agent::make_node(s, id);
 }
 
-std::string program_of(int id) {
-  if (id == domain::kNodeSim) return "rcll-sim";
-  if (id == domain::kNodeRefbox) return "rcll-refbox";
-  return "rcll-agent";
-}
-
-std::string signal_name(int sig) {
-  const char* d = strsignal(sig);
-  return std::string(sigabbrev_np(sig) ? std::string("SIG") + sigabbrev_np(sig) : "signal " + std::to_string(sig)) +
-         (d ? std::string(" (") + d + ")" : "");
-}
-
-std::string describe_status(int status) {
-  if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return "killed by " + signal_name(WTERMSIG(status));
-  return "status " + std::to_string(status);
-}
-
 void progress_line(bool quiet, int64_t tick, int64_t time_us, double total_s, std::chrono::steady_clock::time_point t0) {
   if (quiet) return;
   static int64_t last_reported = -1;
@@ -110,207 +91,6 @@ void progress_line(bool quiet, int64_t tick, int64_t time_us, double total_s, st
   std::fprintf(stderr, "  game time %5lld / %.0f s   tick %7lld   wall %6.2f s\n", static_cast<long long>(sec),
                total_s, static_cast<long long>(tick), wall);
 }
-
-// ---------------------------------------------------------------------------------------
-// Private network namespace (platform.md): only loopback, multicast routed on lo.
-
-bool run_ip(const std::vector<std::string>& args, std::string& err) {
-  pid_t pid = fork();
-  if (pid < 0) {
-    err = "fork failed";
-    return false;
-  }
-  if (pid == 0) {
-    std::vector<char*> argv;
-    std::string prog = "ip";
-    argv.push_back(prog.data());
-    std::vector<std::string> a = args;
-    for (auto& s : a) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    int devnull = open("/dev/null", O_WRONLY);
-    if (devnull >= 0) dup2(devnull, 1);
-    execvp("ip", argv.data());
-    _exit(127);
-  }
-  int st = 0;
-  waitpid(pid, &st, 0);
-  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
-    err = "'ip";
-    for (const auto& s : args) err += " " + s;
-    err += "' failed (" + describe_status(st) + "; is iproute2 installed?)";
-    return false;
-  }
-  return true;
-}
-
-bool write_file(const std::string& p, const std::string& text) {
-  int fd = open(p.c_str(), O_WRONLY);
-  if (fd < 0) return false;
-  bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  close(fd);
-  return ok;
-}
-
-void enter_private_netns() {
-  uid_t uid = geteuid();
-  gid_t gid = getegid();
-  if (uid == 0) {
-    if (unshare(CLONE_NEWNET) != 0)
-      throw bus::BusError(kExitNamespace, std::string("unshare(CLONE_NEWNET) failed: ") + std::strerror(errno));
-  } else {
-    if (unshare(CLONE_NEWUSER | CLONE_NEWNET) != 0)
-      throw bus::BusError(kExitNamespace, std::string("unshare(CLONE_NEWUSER|CLONE_NEWNET) failed: ") +
-                                              std::strerror(errno) + " (are unprivileged user namespaces enabled?)");
-    write_file("/proc/self/setgroups", "deny");
-    write_file("/proc/self/uid_map", "0 " + std::to_string(uid) + " 1");
-    write_file("/proc/self/gid_map", "0 " + std::to_string(gid) + " 1");
-  }
-  std::string err;
-  if (!run_ip({"link", "set", "lo", "up"}, err) || !run_ip({"route", "add", "224.0.0.0/4", "dev", "lo"}, err))
-    throw bus::BusError(kExitNamespace, "network namespace setup: " + err);
-  setenv("RCLL_BENCH_NETNS", "1", 1);
-}
-
-// ---------------------------------------------------------------------------------------
-// Child processes.
-
-struct Child {
-  int node = 0;
-  pid_t pid = -1;
-  bool running = false;
-  bool expected_exit = false;  // killed on purpose (scheduled outage)
-  int status = 0;
-  long max_rss_kb = 0;
-  int starts = 0;
-  std::string reason;          // how it ended
-};
-
-class Supervisor {
- public:
-  Supervisor(std::string bin_dir, std::string out_dir, std::string scenario_file)
-      : bin_dir_(std::move(bin_dir)), out_dir_(std::move(out_dir)), scenario_(std::move(scenario_file)) {}
-  ~Supervisor() { kill_all(); }
-
-  void start(int node) {
-    Child& c = children_[node];
-    c.node = node;
-    std::string prog = (fs::path(bin_dir_) / program_of(node)).string();
-    if (access(prog.c_str(), X_OK) != 0)
-      throw bus::BusError(kExitInternal, "component executable not found: " + prog + " (build the project first)");
-    std::string log = (fs::path(out_dir_) / (domain::node_name(node) + ".log")).string();
-    pid_t parent = getpid();
-    pid_t pid = fork();
-    if (pid < 0) throw bus::BusError(kExitInternal, "fork failed");
-    if (pid == 0) {
-      prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (getppid() != parent) _exit(127);
-      setpgid(0, 0);
-      int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-      if (fd >= 0) {
-        dup2(fd, 1);
-        dup2(fd, 2);
-        close(fd);
-      }
-      int devnull = open("/dev/null", O_RDONLY);
-      if (devnull >= 0) dup2(devnull, 0);
-      std::vector<std::string> args = {prog, "--scenario", scenario_, "--node", std::to_string(node), "--bus", kUdpmUrl};
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(prog.c_str(), argv.data());
-      std::fprintf(stderr, "exec %s failed: %s\n", prog.c_str(), std::strerror(errno));
-      _exit(127);
-    }
-    c.pid = pid;
-    c.running = true;
-    c.expected_exit = false;
-    ++c.starts;
-  }
-
-  void kill_node(int node) {
-    auto it = children_.find(node);
-    if (it == children_.end() || !it->second.running) return;
-    it->second.expected_exit = true;
-    ::kill(it->second.pid, SIGKILL);
-    reap(it->second, true);
-  }
-
-  /// Non-empty if the node's process has exited (reaps it).
-  std::string gone(int node) {
-    auto it = children_.find(node);
-    if (it == children_.end() || !it->second.running) return "";
-    reap(it->second, false);
-    return it->second.running ? "" : program_of(node) + " " + describe_status(it->second.status);
-  }
-
-  /// Gives every child `grace_s` to exit on its own, then kills what is left.
-  void wait_all(double grace_s) {
-    auto t0 = std::chrono::steady_clock::now();
-    while (true) {
-      bool any = false;
-      for (auto& [n, c] : children_) {
-        if (c.running) reap(c, false);
-        any |= c.running;
-      }
-      if (!any) return;
-      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > grace_s) break;
-      usleep(5000);
-    }
-    kill_all();
-  }
-
-  void kill_all() {
-    for (auto& [n, c] : children_) {
-      if (!c.running) continue;
-      ::kill(c.pid, SIGKILL);
-      reap(c, true);
-      c.reason = "killed by rcll-bench at the end";
-    }
-  }
-
-  std::vector<ProcessRecord> records() const {
-    std::vector<ProcessRecord> out;
-    for (const auto& [n, c] : children_) {
-      ProcessRecord r;
-      long own = peak_rss_from_log(n);
-      r.name = domain::node_name(n);
-      r.exit_status = describe_status(c.status) + (c.expected_exit ? " (scheduled outage)" : "");
-      if (!c.reason.empty()) r.exit_status += " (" + c.reason + ")";
-      r.exit_code = WIFEXITED(c.status) ? WEXITSTATUS(c.status) : -WTERMSIG(c.status);
-      r.max_rss_kb = own > 0 ? own : c.max_rss_kb;
-      r.starts = c.starts;
-      out.push_back(r);
-    }
-    return out;
-  }
-
- private:
-  // The last "peak_rss_kb=N" the component wrote to its log (0 if none, e.g. killed).
-  long peak_rss_from_log(int node) const {
-    std::ifstream in(fs::path(out_dir_) / (domain::node_name(node) + ".log"));
-    std::string line;
-    long kb = 0;
-    while (std::getline(in, line)) {
-      auto p = line.find("peak_rss_kb=");
-      if (p != std::string::npos) kb = std::atol(line.c_str() + p + 12);
-    }
-    return kb;
-  }
-
-  void reap(Child& c, bool block) {
-    int st = 0;
-    struct rusage ru {};
-    pid_t r = wait4(c.pid, &st, block ? 0 : WNOHANG, &ru);
-    if (r == c.pid) {
-      c.running = false;
-      c.status = st;
-      c.max_rss_kb = std::max(c.max_rss_kb, ru.ru_maxrss);
-    }
-  }
-
-  std::string bin_dir_, out_dir_, scenario_;
-  std::map<int, Child> children_;
-};
 
 std::string self_dir() {
   std::error_code ec;
