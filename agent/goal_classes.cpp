@@ -146,6 +146,13 @@ bool Ctx::order_open(int order) const {
   return it != st.refbox.orders.end() && delivered(it->second) < it->second.quantity_requested;
 }
 
+const order_t* Ctx::open_order_of(const WorkpieceView& w) const {
+  if (!w.order || w.cap) return nullptr;
+  auto it = st.refbox.orders.find(w.order);
+  if (it == st.refbox.orders.end() || !order_open(it->second.id)) return nullptr;
+  return &it->second;
+}
+
 bool Ctx::order_allowed(const order_t& o) const {
   if (o.complexity == 1 && cfg.c1_after_cutoff && game_time < 540) return false;
   if (o.complexity == 1 && cfg.c1_after_cutoff && game_time >= 540) return true;
@@ -395,11 +402,9 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
 void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
   const std::string held = c.held();
   for (const auto& w : c.workpieces()) {
-    if (!w.order || w.cap) continue;
-    auto it = c.st.refbox.orders.find(w.order);
-    if (it == c.st.refbox.orders.end()) continue;
-    const order_t& o = it->second;
-    if (!c.order_open(o.id)) continue;
+    const order_t* op = c.open_order_of(w);
+    if (!op) continue;
+    const order_t& o = *op;
     const int k = static_cast<int>(w.rings.size());
     if (o.complexity < 2 || k < 1 || k >= o.nrings) continue;
     bool prefix_ok = true;
@@ -433,11 +438,9 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
 void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
   const std::string held = c.held();
   for (const auto& w : c.workpieces()) {
-    if (!w.order || w.cap) continue;
-    auto it = c.st.refbox.orders.find(w.order);
-    if (it == c.st.refbox.orders.end()) continue;
-    const order_t& o = it->second;
-    if (!c.order_open(o.id)) continue;
+    const order_t* op = c.open_order_of(w);
+    if (!op) continue;
+    const order_t& o = *op;
     if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || w.base != o.base_color) continue;
     bool ok = true;
     for (int i = 0; i < o.nrings; ++i) ok &= w.rings[i] == o.ring_colors[i];

@@ -59,6 +59,8 @@ struct Ctx {
   bool order_started(int order) const;             // a wp is bound to it
   int delivered(const order_t& o) const;           // by our team (refbox count or our own record)
   bool order_open(int order) const;                // active and not yet delivered often enough
+  /// The open order an uncapped workpiece is bound to, or nullptr.
+  const order_t* open_order_of(const WorkpieceView& w) const;
   bool order_allowed(const order_t& o) const;
   bool bs_usable() const;
   /// A cap of this colour can still be had: buffered in a CS or a carrier on a shelf of its colour.

@@ -91,6 +91,17 @@ Outputs Game::step(const Inputs& in, double now_s) {
 }
 
 namespace {
+// A message with a burst rate after an event: the next send time, burst_period while the
+// burst lasts, then the normal period.
+void reschedule(double& next, int& burst_left, double now, double burst_period, double period) {
+  if (burst_left > 0) {
+    --burst_left;
+    next = now + burst_period;
+  } else {
+    next = now + period;
+  }
+}
+
 double duration_of(const Config& c, Phase p) {
   switch (p) {
     case Phase::Setup: return c.setup_s;
@@ -187,22 +198,13 @@ void Game::publish_periodic() {
   if (st_.phase == Phase::Production) {
     if (now >= st_.next_order_info) {
       out_->pubs.push_back({"ORDER_INFO", order_info_msg()});
-      if (st_.order_burst_left > 0) {
-        --st_.order_burst_left;
-        st_.next_order_info = now + cfg_.periods.order_info_burst;
-      } else {
-        st_.next_order_info = now + cfg_.periods.order_info;
-      }
+      reschedule(st_.next_order_info, st_.order_burst_left, now, cfg_.periods.order_info_burst, cfg_.periods.order_info);
     }
     if (now >= st_.next_machine_info) {
       for (Team t : {Team::Cyan, Team::Magenta})
         if (cfg_.plays(t)) out_->pubs.push_back({std::string(domain::to_string(t)) + "/MACHINE_INFO", machine_info_msg(t)});
-      if (st_.machine_burst_left > 0) {
-        --st_.machine_burst_left;
-        st_.next_machine_info = now + cfg_.periods.machine_info_burst;
-      } else {
-        st_.next_machine_info = now + cfg_.periods.machine_info;
-      }
+      reschedule(st_.next_machine_info, st_.machine_burst_left, now, cfg_.periods.machine_info_burst,
+                 cfg_.periods.machine_info);
     }
     if (now >= st_.next_ring_info) {
       for (Team t : {Team::Cyan, Team::Magenta})
