@@ -8,6 +8,7 @@
 
 #include "agent/goal_classes.h"
 #include "agent/pddl/action_model.h"
+#include "agent/pddl_bridge.h"
 #include "agent/plan_library.h"
 
 namespace rcll::agent {
@@ -69,7 +70,7 @@ std::shared_ptr<const pddl::ActionModel> shipped_model() {
 }  // namespace
 
 Executive::Executive(ExecConfig cfg, std::unique_ptr<LockService> locks)
-    : cfg_(std::move(cfg)), model_(cfg_.use_pddl ? shipped_model() : nullptr), locks_(std::move(locks)), rng_(cfg_.seed, std::string("agent/") + domain::to_lower(cfg_.team) + "/" + std::to_string(cfg_.robot)) {
+    : cfg_(std::move(cfg)), model_(shipped_model()), locks_(std::move(locks)), rng_(cfg_.seed, std::string("agent/") + domain::to_lower(cfg_.team) + "/" + std::to_string(cfg_.robot)) {
   if (!locks_) {
     PeerLocks::Config lc;
     lc.team = static_cast<int8_t>(cfg_.team);
@@ -412,9 +413,8 @@ void Executive::leaf_transitions(double now, bool& changed) {
     if (g.mode == GoalMode::Selected) {
       std::vector<Action> plan = expand_plan(g, c);
       std::string bad;
-      if (model_)
-        for (const auto& a : plan)
-          if (!model_->has_action(pddl_operator(a.name, a.params))) bad = pddl_operator(a.name, a.params);
+      for (const auto& a : plan)
+        if (!model_->has_action(pddl_operator(a.name, a.params))) bad = pddl_operator(a.name, a.params);
       if (plan.empty() || !bad.empty()) {
         st_.goals.finish(id, GoalOutcome::Failed, plan.empty() ? "NO-PLAN" : "NO-PDDL-OPERATOR " + bad, now);
       } else {
@@ -535,25 +535,34 @@ int Executive::send_skill(int8_t skill, const Action& a, Outputs& out) {
   return c.id;
 }
 
-bool Executive::executable(const Action& a, double now) const {
-  (void)now;
-  const std::string m = P(a.params, "m");
-  const std::string ms = st_.refbox.state_of(m);
+std::vector<std::string> Executive::not_executable(int goal_id, const Action& a, double now) const {
   Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
-  if (a.name == "wp-get") {
-    return st_.wm.has(fact("wp-at", {P(a.params, "wp"), m, P(a.params, "side")})) && ms == "READY-AT-OUTPUT";
+  std::vector<std::string> why;
+  static const std::set<pddl::Atom> none;
+  auto ga = st_.goal_atoms.find(goal_id);
+  try {
+    PddlView v = pddl_view(*model_, a, c, *locks_, ga == st_.goal_atoms.end() ? none : ga->second);
+    why = model_->check(v.action, v.state).unmet;
+  } catch (const std::invalid_argument& e) {
+    why.push_back(e.what());
   }
-  // only at an IDLE machine: the refbox resets the MPS on WAIT-IDLE -> IDLE, which clears its input
-  if (a.name == "wp-put") return c.side_free(m, "INPUT") && ms == "IDLE" && holding();
-  if (a.name == "wp-put-slide-cc") return ms != "BROKEN" && c.rs_filled(m) <= 2 && holding();
-  if (a.name == "wp-discard") return holding();
+  // what the domain does not say: deliver inside the window (the DS needs a few seconds, a
+  // delivery before the window scores nothing)
   if (a.name == "prepare-ds") {
-    // deliver inside the window: the DS needs a few seconds, a delivery before the window scores 0
     auto it = st_.refbox.orders.find(Pi(a.params, "order"));
-    if (it != st_.refbox.orders.end() && c.game_time + 1.0 < it->second.delivery_period_begin) return false;
+    if (it != st_.refbox.orders.end() && c.game_time + 1.0 < it->second.delivery_period_begin)
+      why.push_back("delivery window opens at " + std::to_string(it->second.delivery_period_begin));
   }
-  if (a.name.rfind("prepare-", 0) == 0) return ms == "IDLE";
-  return true;
+  return why;
+}
+
+bool Executive::executable(const Goal& g, const Action& a, double now, std::string* why) const {
+  const std::vector<std::string> v = not_executable(g.id, a, now);
+  if (why) {
+    why->clear();
+    for (const auto& x : v) *why += (why->empty() ? "" : " ") + x;
+  }
+  return v.empty();
 }
 
 namespace {
@@ -562,89 +571,34 @@ void remove_wp(FactStore& wm, const std::string& w, int64_t s) {
     for (const auto& a : wm.query(pred))
       if (!a.empty() && a[0] == w) wm.retract(fact(pred, a), s);
 }
-void place_wp(FactStore& wm, const std::string& w, const std::vector<std::string>& at, bool held, int64_t s) {
-  for (const char* pred : {"wp-at", "wp-held"})
-    for (const auto& a : wm.query(pred))
-      if (!a.empty() && a[0] == w) wm.retract(fact(pred, a), s);
-  std::vector<std::string> args{w};
-  args.insert(args.end(), at.begin(), at.end());
-  wm.assert_fact(fact(held ? "wp-held" : "wp-at", args), s);
-}
-void set_colour(FactStore& wm, const std::string& w, int base, const std::string& rings, int cap, int64_t s) {
-  for (const auto& a : wm.query("wp-col"))
-    if (!a.empty() && a[0] == w) wm.retract(fact("wp-col", a), s);
-  wm.assert_fact(fact("wp-col", {w, std::to_string(base), rings, std::to_string(cap)}), s);
-}
-bool colour_of(const FactStore& wm, const std::string& w, int& base, std::string& rings, int& cap) {
-  for (const auto& a : wm.query("wp-col"))
-    if (a.size() == 4 && a[0] == w) {
-      base = std::atoi(a[1].c_str());
-      rings = a[2];
-      cap = std::atoi(a[3].c_str());
-      return true;
-    }
-  return false;
-}
-void set_filled(FactStore& wm, const std::string& m, int n, int64_t s) {
-  for (const auto& a : wm.query("rs-filled"))
-    if (!a.empty() && a[0] == m) wm.retract(fact("rs-filled", a), s);
-  if (n > 0) wm.assert_fact(fact("rs-filled", {m, std::to_string(n)}), s);
-}
 }  // namespace
 
-void Executive::apply_effects(const Action& a, double now) {
+std::vector<pddl::Literal> Executive::unconfirmed(const Goal& g, const Action& a, double now) const {
+  Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+  static const std::set<pddl::Atom> none;
+  auto ga = st_.goal_atoms.find(g.id);
+  PddlView v = pddl_view(*model_, a, c, *locks_, ga == st_.goal_atoms.end() ? none : ga->second);
+  pddl::Effects e;
+  e.sensed = a.sensed;
+  return model_->unconfirmed(e, v.state);
+}
+
+std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action& a, double now) {
   const int64_t s = stamp(now);
   FactStore& wm = st_.wm;
   const std::string m = P(a.params, "m"), w = P(a.params, "wp");
+  // the domain's effects, in the state of now (re-grounded: e.g. an RS slide may have changed)
+  std::vector<pddl::Literal> pending;
+  {
+    Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+    PddlView v = pddl_view(*model_, a, c, *locks_, st_.goal_atoms[g.id]);
+    const pddl::Effects e = model_->effects(v.action, v.state);
+    write_back(*model_, v, e, PddlSink{wm, st_.at_place, st_.entered_field, st_.goal_atoms[g.id], s});
+    if (model_->waits_for_sensed(v.action.name)) pending = model_->unconfirmed(e, v.state);
+  }
+  // the executive's own bookkeeping, outside the domain
   Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
-  if (a.name == "enter-field") {
-    st_.entered_field = true;
-  } else if (a.name == "go-wait") {
-    st_.at_place = P(a.params, "point");
-  } else if (a.name == "move") {
-    st_.at_place = m + "-" + P(a.params, "side");
-  } else if (a.name == "wp-get") {
-    place_wp(wm, w, {robot_name()}, true, s);
-  } else if (a.name == "wp-get-shelf") {
-    wm.assert_fact(fact("wp", {w}), s);
-    set_colour(wm, w, 4, "0", Pi(a.params, "color"), s);
-    place_wp(wm, w, {robot_name()}, true, s);
-    wm.assert_fact(fact("shelf-taken", {m, P(a.params, "slot")}), s);
-  } else if (a.name == "wp-put") {
-    place_wp(wm, w, {m, "INPUT"}, false, s);
-  } else if (a.name == "wp-put-slide-cc") {
-    remove_wp(wm, w, s);
-    set_filled(wm, m, c.rs_filled(m) + 1, s);
-  } else if (a.name == "wp-discard") {
-    remove_wp(wm, w, s);
-  } else if (a.name == "bs-dispense") {
-    wm.assert_fact(fact("wp", {w}), s);
-    set_colour(wm, w, Pi(a.params, "color"), "0", 0, s);
-    place_wp(wm, w, {m, P(a.params, "side")}, false, s);
-    for (const auto& sp : wm.query("spawned-for"))
-      if (!sp.empty() && sp[0] == w) wm.retract(fact("spawned-for", sp), s);
-  } else if (a.name == "cs-retrieve-cap" || a.name == "cs-mount-cap" || a.name == "rs-mount-ring") {
-    int base = 0, cap = 0;
-    std::string rings = "0";
-    colour_of(wm, w, base, rings, cap);
-    if (a.name == "cs-retrieve-cap") {
-      wm.assert_fact(fact("cs-buffered", {m, std::to_string(cap ? cap : Pi(a.params, "color"))}), s);
-      cap = 0;
-    } else if (a.name == "cs-mount-cap") {
-      for (const auto& b : wm.query("cs-buffered"))
-        if (!b.empty() && b[0] == m) wm.retract(fact("cs-buffered", b), s);
-      cap = Pi(a.params, "color");
-    } else {
-      if (rings == "0") rings.clear();
-      rings += P(a.params, "color");
-      set_filled(wm, m, std::max(0, c.rs_filled(m) - Pi(a.params, "cost")), s);
-    }
-    if (wm.has(fact("wp", {w}))) {
-      set_colour(wm, w, base, rings, cap, s);
-      place_wp(wm, w, {m, "OUTPUT"}, false, s);
-    }
-  } else if (a.name == "fulfill-order") {
-    remove_wp(wm, w, s);
+  if (a.name == "fulfill-order") {
     auto it = st_.refbox.orders.find(Pi(a.params, "order"));
     if (it != st_.refbox.orders.end()) {
       const int n = c.delivered(it->second);
@@ -657,24 +611,26 @@ void Executive::apply_effects(const Action& a, double now) {
     const std::string pos = P(a.params, "ring-pos").empty() ? "0" : P(a.params, "ring-pos");
     const std::string cost = P(a.params, "cost").empty() ? "0" : P(a.params, "cost");
     wm.assert_fact(fact("mps-handling", {m, op, P(a.params, "color"), w, pos, cost}), s);
-  } else if (a.name == "spawn-wp") {
-    wm.assert_fact(fact("spawned-for", {w, P(a.params, "robot")}), s);
   } else if (a.name == "refill-shelf") {
-    for (int slot = 0; slot < 3; ++slot) wm.retract(fact("shelf-taken", {m, std::to_string(slot)}), s);
+    for (int slot = 0; slot < 3; ++slot) wm.retract(fact("shelf-taken", {m, std::to_string(slot)}), s);  // the whole shelf
   }
+  return pending;
 }
 
 void Executive::finish_action(Goal& g, Action& a, bool ok, const std::string& err, double now, Outputs& out) {
   if (ok) {
     set_state(a, ActionState::ExecSucceeded, now);
-    apply_effects(a, now);
+    a.sensed = apply_effects(g, a, now);
+    if (!a.sensed.empty()) {
+      set_state(a, ActionState::SensedEffectsWait, now);  // FINAL once the world shows them
+      return;
+    }
     set_state(a, ActionState::Final, now);
   } else {
     set_state(a, ActionState::Failed, now);
     a.error = err;
   }
   a.end = now;
-  (void)g;
   record_action(a, now, out);
 }
 
@@ -686,9 +642,30 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
   }
   const std::string m = P(a.params, "m");
   const std::string ms = st_.refbox.state_of(m);
-  auto pending_timeout = [&](double limit, const char* why) {
+  auto pending_timeout = [&](double limit, const std::string& why) {
     if (now - a.state_since > limit) finish_action(g, a, false, why, now, out);
   };
+  if (a.state == ActionState::SensedEffectsWait && !a.sensed.empty()) {
+    // executed; FINAL once the refbox / lock service shows the sensed effects
+    a.sensed = unconfirmed(g, a, now);
+    if (a.sensed.empty()) {
+      set_state(a, ActionState::Final, now);
+      a.end = now;
+      record_action(a, now, out);
+    } else if (now - a.state_since > kActionTimeout) {
+      std::string what;
+      for (const auto& l : a.sensed) what += " " + l.str();
+      finish_action(g, a, false, "SENSED-EFFECTS-TIMEOUT" + what, now, out);
+    } else if (a.name == "reset-mps" && now - a.last_send >= kResetResend - 1e-9) {
+      reset_machine_t r{};
+      r.team = static_cast<int8_t>(cfg_.team);
+      r.machine = m;
+      out.resets.push_back(r);
+      a.last_send = now;
+    }
+    return;
+  }
+  std::string why;
   switch (t->kind) {
     case ActionKind::Skill: {
       if (a.state == ActionState::Pending) {
@@ -700,9 +677,13 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         for (const auto& [gid, pl] : st_.plans)
           for (const auto& x : pl)
             if (&x != &a && is_skill(x) && (x.state == ActionState::Waiting || x.state == ActionState::Running)) busy = true;
-        if (busy || !executable(a, now)) {
+        if (busy) {
+          pending_timeout(kActionTimeout, "NOT-EXECUTABLE another skill runs");
+          return;
+        }
+        if (!executable(g, a, now, &why)) {
           const bool busy_machine = a.name == "wp-put" && ms != "IDLE";  // incl. a product waiting at its output
-          pending_timeout(busy_machine ? kBusyPutTimeout : kActionTimeout, "NOT-EXECUTABLE");
+          pending_timeout(busy_machine ? kBusyPutTimeout : kActionTimeout, "NOT-EXECUTABLE " + why);
           return;
         }
         a.skill_id = send_skill(t->skill, a, out);
@@ -734,6 +715,10 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       return;
     }
     case ActionKind::Lock: {
+      if (a.state == ActionState::Pending && !executable(g, a, now, &why)) {
+        pending_timeout(kActionTimeout, "NOT-EXECUTABLE " + why);
+        return;
+      }
       if (a.name == "lock" || a.name == "location-lock") {
         std::string name = a.name == "lock" ? P(a.params, "name") : "loc:" + m + "-" + P(a.params, "side");
         if (a.state == ActionState::Pending) set_state(a, ActionState::Running, now);
@@ -791,19 +776,19 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
     }
     case ActionKind::Refbox: {
       if (a.name == "reset-mps") {
-        if (ms == "BROKEN") {
-          finish_action(g, a, true, "", now, out);
-          return;
-        }
-        if (a.state == ActionState::Pending) set_state(a, ActionState::SensedEffectsWait, now);
-        if (a.last_send < 0 || now - a.last_send >= kResetResend - 1e-9) {
+        if (ms != "BROKEN") {
+          if (!executable(g, a, now, &why)) {
+            pending_timeout(kActionTimeout, "NOT-EXECUTABLE " + why);
+            return;
+          }
           reset_machine_t r{};
           r.team = static_cast<int8_t>(cfg_.team);
           r.machine = m;
           out.resets.push_back(r);
           a.last_send = now;
         }
-        if (now - a.state_since > kRefboxAbort) finish_action(g, a, false, "RESET-TIMEOUT", now, out);
+        // sent: SENSED-EFFECTS-WAIT for mps-state BROKEN (resent every second, see above)
+        finish_action(g, a, true, "", now, out);
         return;
       }
       if (a.state == ActionState::Pending) {
@@ -811,14 +796,14 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
           finish_action(g, a, false, "MACHINE-BROKEN", now, out);
           return;
         }
-        if (!executable(a, now)) {
-          auto it = st_.refbox.orders.find(Pi(a.params, "order"));
-          if (a.name == "prepare-ds" && it != st_.refbox.orders.end() &&
-              st_.refbox.game_time_now(now) + 1.0 < it->second.delivery_period_begin) {
+        const std::vector<std::string> unmet = not_executable(g.id, a, now);
+        if (!unmet.empty()) {
+          if (unmet.size() == 1 && unmet[0].rfind("delivery window", 0) == 0) {
             set_state(a, ActionState::Pending, now);  // waiting for the window (< 60 s, see DELIVER) is fine
             return;
           }
-          pending_timeout(kActionTimeout, "NOT-EXECUTABLE");
+          for (const auto& x : unmet) why += " " + x;
+          pending_timeout(kActionTimeout, "NOT-EXECUTABLE" + why);
           return;
         }
         set_state(a, ActionState::Running, now);
@@ -870,6 +855,14 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         finish_action(g, a, false, "MACHINE-BROKEN", now, out);
         return;
       }
+      if (a.state == ActionState::Pending) {
+        // the machine's process is under way once the domain says the operator applies
+        if (!executable(g, a, now, &why)) {
+          pending_timeout(kExogenousTimeout, "NOT-EXECUTABLE " + why);
+          return;
+        }
+        set_state(a, ActionState::Running, now);
+      }
       bool done = false;
       if (a.name == "fulfill-order") {
         auto it = st_.refbox.orders.find(Pi(a.params, "order"));
@@ -881,10 +874,14 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         done = ms == "READY-AT-OUTPUT";
       }
       if (done) finish_action(g, a, true, "", now, out);
-      else pending_timeout(kExogenousTimeout, "TIMEOUT");
+      else if (now - a.start > kExogenousTimeout) finish_action(g, a, false, "TIMEOUT", now, out);
       return;
     }
     case ActionKind::Local: {
+      if (a.state == ActionState::Pending && !executable(g, a, now, &why)) {
+        pending_timeout(kActionTimeout, "NOT-EXECUTABLE " + why);
+        return;
+      }
       if (a.name == "wait") {
         if (a.state == ActionState::Pending) set_state(a, ActionState::Running, now);
         const double dur = P(a.params, "duration").empty() ? 5.0 : std::atof(P(a.params, "duration").c_str());
@@ -1107,7 +1104,12 @@ void Executive::release_retracted(double now) {
   }
   for (auto it = st_.plans.begin(); it != st_.plans.end();) {
     const Goal* g = st_.goals.find(it->first);
-    it = (!g || g->mode == GoalMode::Retracted) ? st_.plans.erase(it) : std::next(it);
+    if (!g || g->mode == GoalMode::Retracted) {
+      st_.goal_atoms.erase(it->first);
+      it = st_.plans.erase(it);
+    } else {
+      it = std::next(it);
+    }
   }
 }
 

@@ -27,6 +27,7 @@
 
 #include "agent/goal.h"
 #include "agent/locks.h"
+#include "agent/pddl/state.h"
 #include "agent/world_model.h"
 #include "domain/game_setup.h"
 #include "domain/random.h"
@@ -54,7 +55,6 @@ struct ExecConfig {
   double enter_field_delay_s = 10;        // robot n waits (n-1) * this before entering the field
   bool report_bookkeeping = false;        // also record SEND-BEACON / EXPIRE-LOCKS goals
   bool refill_shelves = false;            // someone refills empty CS shelves (REFILL-SHELF); the bench's sim does not
-  bool use_pddl = true;                   // load agent/pddl/rcll-domain.pddl; plans must use its operators
   int special_role_robot = 0;             // 1..3: that robot formulates only production-critical leaves; 0 off
 };
 
@@ -107,6 +107,7 @@ struct Action {
   int64_t infos_at_send = 0;   // prepare: MACHINE_INFO count when it was last sent
   int baseline = 0;            // fulfill-order: deliveries seen when it started
   bool seen_busy = false;      // exogenous: machine left its idle state once
+  std::vector<pddl::Literal> sensed;  // SENSED-EFFECTS-WAIT: the sensed effects not confirmed yet
   std::string error;
 };
 
@@ -138,6 +139,8 @@ struct ExecState {
   std::map<std::string, domain::Pose2> deferred_unlocks;
   // per-goal plan-level locks taken by its actions (released if the goal fails)
   std::map<int, std::set<std::string>> goal_locks;
+  // per-goal private PDDL atoms (bs-prepared-color, ds-prepared-order, ...; see pddl_bridge.h)
+  std::map<int, std::set<pddl::Atom>> goal_atoms;
   int64_t machine_infos = 0;                     // MACHINE_INFO messages of our team received so far
   int last_phase = -1;
   double last_expire = -1;
@@ -151,8 +154,11 @@ class Executive {
   const ExecConfig& config() const { return cfg_; }
   const ExecState& state() const { return st_; }
   ExecState& mutable_state() { return st_; }  // tests
-  /// The PDDL action model the plans are checked against (null if use_pddl is false).
-  const pddl::ActionModel* action_model() const { return model_.get(); }
+  /// The PDDL action model that decides executability and effects of every action.
+  const pddl::ActionModel& action_model() const { return *model_; }
+  /// Why `a` (an action of goal `goal_id`) may not run now: the domain's unmet preconditions
+  /// in the projected state, or the executive's own timing conditions; empty if it may.
+  std::vector<std::string> not_executable(int goal_id, const Action& a, double now) const;
   LockService& locks() { return *locks_; }
   std::string robot_name() const { return "R-" + std::to_string(cfg_.robot); }
   std::string team_prefix() const { return domain::team_prefix(cfg_.team); }
@@ -188,8 +194,11 @@ class Executive {
   void process_deferred_unlocks(double now);
   void record_goal(const Goal& g, double now, Outputs& out);
   void record_action(const Action& a, double now, Outputs& out);
-  bool executable(const Action& a, double now) const;
-  void apply_effects(const Action& a, double now);
+  bool executable(const Goal& g, const Action& a, double now, std::string* why = nullptr) const;
+  /// Applies the domain effects of `a` (and the executive's bookkeeping); returns the sensed
+  /// effects the world does not show yet.
+  std::vector<pddl::Literal> apply_effects(const Goal& g, const Action& a, double now);
+  std::vector<pddl::Literal> unconfirmed(const Goal& g, const Action& a, double now) const;
   void set_state(Action& a, ActionState s, double now);
   int send_skill(int8_t skill, const Action& a, Outputs& out);
   bool goal_is_production(const Goal& g) const;

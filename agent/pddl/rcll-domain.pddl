@@ -11,7 +11,10 @@
 ; - spawn-wp, ss-store-wp: effects name the parameter ?wp, not a literal `wp`.
 ; - ss-retrieve-c0: no unbound ?r.
 ; - reset-mps: a real precondition (self) instead of a tautology.
-; - wp-get: READY-AT-OUTPUT -> IDLE only when the machine was READY-AT-OUTPUT (when-effect).
+; - wp-get: only from a machine that is READY-AT-OUTPUT (the original took from any state).
+; - wp-put: only onto an IDLE machine (the refbox clears the input of a machine going
+;   WAIT-IDLE -> IDLE, and a machine still holding a product breaks on a second one).
+; - wait: waits where the robot is (?at ?side), not only at a waitpoint.
 ; - bs-dispense, fulfill-order-*, cs-*: stale prepared-* facts are deleted by the process step.
 ; - The sides INPUT, OUTPUT, WAIT are constants, so the file stands alone.
 ; - Numeric order windows (delivery-begin/end) are left to the executive.
@@ -120,17 +123,17 @@
     :effect (and (not (at ?r ?from ?from-side)) (at ?r ?to WAIT)))
 
   (:action wait
-    :parameters (?r - robot ?point - waitpoint)
-    :precondition (and (self ?r) (at ?r ?point WAIT))
+    :parameters (?r - robot ?at - location ?side - mps-side)
+    :precondition (and (self ?r) (at ?r ?at ?side))
     :effect (and))
 
   ; ---------------------------------------------------------------- workpiece handling
   (:action wp-get
     :parameters (?r - robot ?wp - workpiece ?m - mps ?side - mps-side)
-    :precondition (and (self ?r) (at ?r ?m ?side) (can-hold ?r) (wp-at ?wp ?m ?side) (wp-usable ?wp))
+    :precondition (and (self ?r) (at ?r ?m ?side) (can-hold ?r) (wp-at ?wp ?m ?side) (wp-usable ?wp)
+                       (mps-state ?m READY-AT-OUTPUT))
     :effect (and (holding ?r ?wp) (not (can-hold ?r)) (not (wp-at ?wp ?m ?side)) (mps-side-free ?m ?side)
-                 (when (mps-state ?m READY-AT-OUTPUT)
-                       (and (not (mps-state ?m READY-AT-OUTPUT)) (mps-state ?m IDLE)))))
+                 (not (mps-state ?m READY-AT-OUTPUT)) (mps-state ?m IDLE)))
 
   (:action wp-get-shelf
     :parameters (?r - robot ?cc - cap-carrier ?m - mps ?spot - shelf-spot)
@@ -140,7 +143,7 @@
 
   (:action wp-put
     :parameters (?r - robot ?wp - workpiece ?m - mps)
-    :precondition (and (self ?r) (at ?r ?m INPUT) (holding ?r ?wp) (mps-side-free ?m INPUT))
+    :precondition (and (self ?r) (at ?r ?m INPUT) (holding ?r ?wp) (mps-side-free ?m INPUT) (mps-state ?m IDLE))
     :effect (and (wp-at ?wp ?m INPUT) (not (holding ?r ?wp)) (can-hold ?r) (not (mps-side-free ?m INPUT))))
 
   (:action wp-put-slide-cc

@@ -12,8 +12,7 @@ namespace {
 TEST(PddlMapping, ActionsAreDomainOperators) {
   ExecConfig c;
   Executive ex(c);
-  const pddl::ActionModel* m = ex.action_model();
-  ASSERT_NE(m, nullptr);
+  const pddl::ActionModel* m = &ex.action_model();
   for (const auto& [name, t] : action_types()) {
     for (const char* pos : {"1", "2", "3"}) {
       const std::string op = pddl_operator(name, {{"ring-pos", pos}, {"complexity", pos}});

@@ -340,7 +340,7 @@ TEST(PddlRcll, GetBaseSequence) {
   EXPECT_FALSE(s.holds("mps-side-free(C-BS,OUTPUT)"));
   GroundAction get = m.ground("wp-get", {"R-1", "WP1", "C-BS", "OUTPUT"});
   Effects e = m.effects(get, s);
-  ASSERT_EQ(e.sensed.size(), 2u);  // READY-AT-OUTPUT -> IDLE only because it was READY-AT-OUTPUT
+  ASSERT_EQ(e.sensed.size(), 2u);  // READY-AT-OUTPUT -> IDLE
   EXPECT_EQ(e.sensed[0].str(), "mps-state(C-BS,IDLE)");  // sorted by atom
   EXPECT_EQ(e.sensed[1].str(), "!mps-state(C-BS,READY-AT-OUTPUT)");
   ASSERT_TRUE(m.execute(get, s));
@@ -349,12 +349,13 @@ TEST(PddlRcll, GetBaseSequence) {
   EXPECT_TRUE(s.holds("mps-side-free(C-BS,OUTPUT)"));
   // a second get is not executable: not holding-capable, wp gone
   EXPECT_EQ(m.check(get, s).unmet, (std::vector<std::string>{"can-hold(R-1)", "wp-at(WP1,C-BS,OUTPUT)"}));
-  // on an IDLE machine, no sensed effect
+  // nothing is taken from a machine that is not READY-AT-OUTPUT (the fixed precondition)
   State t = rcll_state();
   t.add("at(R-1,C-BS,INPUT)");
   t.add("wp-at(WP1,C-BS,INPUT)");
   t.add("wp-usable(WP1)");
-  EXPECT_TRUE(m.effects(m.ground("wp-get", {"R-1", "WP1", "C-BS", "INPUT"}), t).sensed.empty());
+  EXPECT_EQ(m.check(m.ground("wp-get", {"R-1", "WP1", "C-BS", "INPUT"}), t).unmet,
+            (std::vector<std::string>{"mps-state(C-BS,READY-AT-OUTPUT)"}));
 }
 
 // Tests the fixed wp-put-slide-cc: a broken RS refuses bases; the count goes up by one.
