@@ -40,6 +40,7 @@ class FakeWorld {
   std::vector<report_event_t> reports;
   std::vector<beacon_t> beacons;
   bool ignore_prepares = false;
+  bool ignore_resets = false;     // reset messages are logged but do not break the machine
   int8_t game_state = game_state_t::STATE_RUNNING;
 
   FakeWorld() {
@@ -133,7 +134,7 @@ class FakeWorld {
     for (const auto& p : o.prepares) prepare(p);
     for (const auto& r : o.resets) {
       reset_log.push_back(r);
-      set(machines[r.machine], "BROKEN");
+      if (!ignore_resets) set(machines[r.machine], "BROKEN");
     }
     for (const auto& r : o.reports) reports.push_back(r);
     for (const auto& b : o.beacons) beacons.push_back(b);
