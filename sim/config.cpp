@@ -85,6 +85,8 @@ SimConfig read_config(const domain::Scenario& s) {
     c.nav.cell = positive(n, "cell", c.nav.cell);
     if (c.nav.cell < 0.02 || c.nav.cell > 0.5) n.fail("cell", "expected 0.02..0.5 m");
     c.nav.clearance = non_negative(n, "clearance", c.nav.clearance);
+    c.nav.tight_clearance = non_negative(n, "tight_clearance", c.nav.tight_clearance);
+    if (c.nav.tight_clearance > c.nav.clearance) n.fail("tight_clearance", "expected at most clearance");
     c.nav.move_timeout_s = positive(n, "move_timeout_s", c.nav.move_timeout_s);
     c.nav.replan_after_s = positive(n, "replan_after_s", c.nav.replan_after_s);
     n.finish();

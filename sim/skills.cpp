@@ -187,6 +187,8 @@ bool World::plan_path(std::size_t i, bool around_robots) {
       discs.push_back(Vec2{q.x, q.y});
     }
   auto path = planner_->plan(Vec2{p.x, p.y}, Vec2{r.goal.x, r.goal.y}, discs, 2 * cfg_.robot.radius + 0.12);
+  // real layouts can ring a machine side with gaps of ~0.7 m that the normal clearance closes
+  if (!path) path = tight_planner_->plan(Vec2{p.x, p.y}, Vec2{r.goal.x, r.goal.y}, discs, 2 * cfg_.robot.radius + 0.12);
   if (!path) return false;
   r.path = std::move(*path);
   r.wp = 0;

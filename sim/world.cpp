@@ -72,6 +72,8 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
     machines_.emplace(m.name, std::move(m));
   }
   planner_ = std::make_unique<GridPlanner>(machine_boxes_, cfg_.nav.cell, cfg_.robot.radius + cfg_.nav.clearance);
+  tight_planner_ =
+      std::make_unique<GridPlanner>(machine_boxes_, cfg_.nav.cell, cfg_.robot.radius + cfg_.nav.tight_clearance);
 
   // shelves: clear bases carrying a cap; the SS store
   for (auto& [name, m] : machines_) {

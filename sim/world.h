@@ -187,6 +187,7 @@ class World {
   const SimConfig cfg_;
   std::unique_ptr<b2World> b2_;
   std::unique_ptr<GridPlanner> planner_;
+  std::unique_ptr<GridPlanner> tight_planner_;  // nav.tight_clearance: for gaps planner_ cannot pass
   std::vector<b2Body*> bodies_;  // per robot, same order as robots_
   std::vector<Obb> machine_boxes_;
   int64_t time_us_ = 0;

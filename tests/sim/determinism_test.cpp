@@ -22,7 +22,7 @@ TEST(Determinism, ScriptedGameHash) {
   uint64_t a = run_game(3);
   uint64_t b = run_game(3);
   EXPECT_EQ(a, b);
-  EXPECT_EQ(a, 0xc0e599065ca6d70cULL) << std::hex << "hash 0x" << a;
+  EXPECT_EQ(a, 0xe689d1b1347eb216ULL) << std::hex << "hash 0x" << a;
 }
 
 // Tests that the scripted game did real work: robots moved, workpieces went through machines.

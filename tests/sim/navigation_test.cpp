@@ -107,6 +107,51 @@ TEST(Navigation, DriveNeverTouchesMachines) {
   EXPECT_GT(dmin, 0.23 + 0.01);
 }
 
+// Tests that a machine side ringed by machines with ~0.7 m gaps (the 2019 game setup
+// benchmark_013: six machines around the field centre) is reached through a gap that the
+// normal clearance closes, without touching a machine.
+TEST(Navigation, NarrowGapIntoRingedPocket) {
+  const std::string text = R"(name: ring
+seed: 1
+teams:
+  cyan: {name: A, robots: 1}
+field:
+  machines:
+    C-BS: {zone: C_Z23, rotation: 90}
+    C-CS1: {zone: C_Z14, rotation: 90}
+    C-CS2: {zone: M_Z37, rotation: 180}
+    C-DS: {zone: C_Z12, rotation: 270}
+    C-RS1: {zone: C_Z73, rotation: 90}
+    C-RS2: {zone: M_Z64, rotation: 270}
+    C-SS: {zone: C_Z36, rotation: 180}
+    M-BS: {zone: M_Z23, rotation: 90}
+    M-CS1: {zone: M_Z14, rotation: 90}
+    M-CS2: {zone: C_Z37, rotation: 0}
+    M-DS: {zone: M_Z12, rotation: 270}
+    M-RS1: {zone: M_Z73, rotation: 270}
+    M-RS2: {zone: C_Z64, rotation: 270}
+    M-SS: {zone: M_Z36, rotation: 0}
+)";
+  Harness h(domain::load_scenario_string(text, "ring.yaml", "."));
+  const auto& cs1 = h.world.machines().at("C-CS1");
+  const Vec2 goal{cs1.side_pose[1].x, cs1.side_pose[1].y};
+  EXPECT_FALSE(h.world.planner().plan(Vec2{4.5, 0.5}, goal).has_value());  // closed at 0.07 m clearance
+  SkillCommand c = move_to_machine("C-CS1", 2);
+  c.team = domain::Team::Cyan;
+  c.robot = 1;
+  c.id = 1;
+  h.tick({c});
+  double dmin = 1e9;
+  for (int i = 0; i < 900 && h.world.status(0).status == skill::kRunning; ++i) {
+    h.tick();
+    domain::Pose2 p = h.world.robot_pose(0);
+    dmin = std::min(dmin, min_machine_distance(h.world, p.x, p.y));
+  }
+  EXPECT_EQ(h.world.status(0).status, skill::kSucceeded) << h.world.status(0).reason;
+  EXPECT_GT(dmin, 0.23);
+  EXPECT_LT(std::hypot(h.world.robot_pose(0).x - goal.x, h.world.robot_pose(0).y - goal.y), 0.1);
+}
+
 // Tests that two robots swapping places head-on both arrive without overlapping.
 TEST(Navigation, HeadOnSwap) {
   Harness h(make_scenario("", 2));
