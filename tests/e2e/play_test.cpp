@@ -2,15 +2,17 @@
 // keeps scoring under the paper's handling failure rates.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "e2e_util.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-std::map<std::string, int> deliveries(const nlohmann::json& rep) {
+std::map<std::string, int> deliveries(const nlohmann::json& rep, const std::string& team = "CYAN") {
   std::map<std::string, int> by_complexity;
   for (const auto& p : rep["points"])
-    if (p["kind"] == "delivery" && p["team"] == "CYAN") ++by_complexity[p["complexity"].get<std::string>()];
+    if (p["kind"] == "delivery" && p["team"] == team) ++by_complexity[p["complexity"].get<std::string>()];
   return by_complexity;
 }
 }  // namespace
@@ -55,4 +57,36 @@ TEST(Play, KeepsScoringUnderPaperFailureRates) {
   for (const auto& g : rep["goals"]) failed_goal |= g["outcome"] == "FAILED";
   EXPECT_TRUE(failed_goal) << "injected failures show as failed goals";
   fs::remove_all(out);
+}
+
+// Tests that both teams play a shared field: each delivers and scores, and each team's
+// robots are recorded under their own names.
+TEST(Play, TwoTeamsBothScore) {
+  std::string out = e2e::temp_dir("play-two");
+  auto r = e2e::bench("run scenarios/two-teams.yaml --inproc --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto rep = e2e::report(out);
+  for (const char* team : {"CYAN", "MAGENTA"}) {
+    int total = 0;
+    for (auto& [c, n] : deliveries(rep, team)) total += n;
+    EXPECT_GE(total, 1) << team;
+  }
+  EXPECT_GE(rep["score"]["cyan"].get<int>(), 100);
+  EXPECT_GE(rep["score"]["magenta"].get<int>(), 100);
+  std::set<std::string> robots;
+  for (const auto& g : rep["goals"]) robots.insert(g["robot"].get<std::string>());
+  EXPECT_EQ(robots, (std::set<std::string>{"C-R1", "C-R2", "C-R3", "M-R1", "M-R2", "M-R3"}));
+  fs::remove_all(out);
+}
+
+// Tests that every shipped scenario is valid.
+TEST(Play, ShippedScenariosAreValid) {
+  int n = 0;
+  for (const auto& f : fs::directory_iterator(fs::path(RCLL_SOURCE_DIR) / "scenarios")) {
+    if (f.path().extension() != ".yaml") continue;
+    auto r = e2e::bench("check scenarios/" + f.path().filename().string());
+    EXPECT_EQ(r.code, 0) << f.path() << ": " << r.output;
+    ++n;
+  }
+  EXPECT_GE(n, 4);
 }
