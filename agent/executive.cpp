@@ -185,6 +185,22 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
   (void)out;
 }
 
+// The robot is out of order (sim outage): production goals that still need it to move or
+// handle something fail, so their locks and resources go to the peers; goals whose robot part
+// is done (e.g. a DELIVER waiting for the DS) go on.
+void Executive::abort_for_inactive_robot() {
+  for (auto& [id, g] : st_.goals.goals()) {
+    if (g.sub != SubType::Simple || g.mode != GoalMode::Dispatched || g.meta.count("abort") || !goal_is_production(g)) continue;
+    auto it = st_.plans.find(id);
+    if (it == st_.plans.end()) continue;
+    for (const auto& a : it->second)
+      if (a.state != ActionState::Final && is_skill(a)) {
+        g.meta["abort"] = "ROBOT-INACTIVE";
+        break;
+      }
+  }
+}
+
 // A machine that has been READY-AT-OUTPUT for a while with no workpiece we know of there (e.g.
 // the robot that fetched it died before it could tell the team) gets an unknown workpiece at
 // its output, so CLEAR-MPS takes it away; the digest's "create a wp" rule, done right.
@@ -197,6 +213,9 @@ void Executive::adopt_unknown_outputs(double now) {
       continue;
     }
     if (v.type == "DS" || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
+    // the name is in use (e.g. held by the robot that just took it while the refbox still
+    // says READY-AT-OUTPUT): adopting it again would make the model forget it is held
+    if (st_.wm.has(fact("wp", {w}))) continue;
     bool known = false;
     for (const auto& a : st_.wm.query("wp-at")) known |= a.size() == 3 && a[1] == m;
     if (known) continue;
@@ -204,6 +223,36 @@ void Executive::adopt_unknown_outputs(double now) {
     st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}));
     st_.wm.assert_fact(fact("wp-at", {w, m, "OUTPUT"}));
   }
+}
+
+// The gripper sensor is the truth about the robot's own hand. A piece in the gripper the world
+// model does not know (its facts lost, e.g. to a peer's rule) becomes WP-UNK-R-<n>, which
+// DISCARD-UNKNOWN drops; a piece the model thinks held while the gripper has been empty for a
+// while (it fell) is forgotten. Judged only while no skill of ours runs (gets and puts change
+// the sensor before they report).
+void Executive::reconcile_gripper(double now) {
+  constexpr double kMismatchS = 3;
+  bool skill_running = false;
+  for (const auto& [gid, pl] : st_.plans)
+    for (const auto& x : pl) skill_running |= is_skill(x) && (x.state == ActionState::Waiting || x.state == ActionState::Running);
+  const std::string held = held_wp();
+  const bool mismatch = st_.pose_known && !skill_running && st_.holding_sensed != !held.empty();
+  if (!mismatch) {
+    st_.gripper_mismatch_since = -1;
+    return;
+  }
+  if (st_.gripper_mismatch_since < 0) st_.gripper_mismatch_since = now;
+  if (now - st_.gripper_mismatch_since < kMismatchS - 1e-9) return;
+  const int64_t s = stamp(now);
+  if (held.empty()) {
+    const std::string w = "WP-UNK-" + robot_name();
+    st_.wm.assert_fact(fact("wp", {w}), s);
+    st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}), s);
+    st_.wm.assert_fact(fact("wp-held", {w, robot_name()}), s);
+  } else {
+    remove_wp(st_.wm, held, s);
+  }
+  st_.gripper_mismatch_since = -1;
 }
 
 void Executive::on_machine_broken(const std::string& m, double now) {
@@ -317,7 +366,7 @@ void Executive::expand_roots(double now) {
     } else if (cls == "MPS-HANDLING-MAINTAIN") {
       build_mps_handling(id, now);
     } else if (cls == "PRODUCTION-MAINTAIN") {
-      build_production_tree(id, now);
+      if (st_.robot_active) build_production_tree(id, now);  // an inactive robot takes no production goals
     }
   }
 }
@@ -1080,7 +1129,21 @@ void Executive::evaluate(double now, Outputs& out) {
           st_.wm.assert_fact(fact("reset-mps", {fm}), s);
       }
       if (g.outcome == GoalOutcome::Failed || g.outcome == GoalOutcome::Rejected) {
-        for (const auto& name : st_.goal_locks[id]) locks_->release(name, now);
+        for (const auto& name : st_.goal_locks[id]) {
+          // a machine side the robot still stands at stays locked until it is 0.5 m away
+          // (location-unlock's rule; an inactive robot keeps blocking it physically)
+          if (name.rfind("loc:", 0) == 0) {
+            const std::string place = name.substr(4);
+            const auto dash = place.rfind('-');
+            auto sp = dash == std::string::npos ? std::nullopt
+                                                : st_.geometry.side_pose(place.substr(0, dash), place.substr(dash + 1));
+            if (sp && st_.pose_known && distance(*sp, st_.pose) <= kUnlockDistance) {
+              st_.deferred_unlocks[name] = *sp;
+              continue;
+            }
+          }
+          locks_->release(name, now);
+        }
       }
       st_.goal_locks.erase(id);
       const GoalClass* gc = find_goal_class(g.cls);
@@ -1135,8 +1198,10 @@ Outputs Executive::step(const Inputs& in, double now) {
     st_.wm.configure(static_cast<int>(cfg_.team), cfg_.robot, 0.1, st_.rejoining);
   }
   ingest(in, now, out);
+  if (!st_.robot_active) abort_for_inactive_robot();
   locks_->step(in.mutexes, now, out.mutexes);
   adopt_unknown_outputs(now);
+  reconcile_gripper(now);
   maintain_roots(now);
   auto can_dispatch = [](const Goal& g) {
     for (const auto& r : g.required)

@@ -122,6 +122,7 @@ struct ExecState {
   domain::Pose2 pose;
   bool pose_known = false;
   bool holding_sensed = false;                   // gripper sensor
+  double gripper_mismatch_since = -1;            // sensor and world model disagree since (s)
   bool robot_active = true;
   bool entered_field = false;
   int last_skill_status_id = 0;
@@ -179,6 +180,8 @@ class Executive {
   friend struct PlanCtx;
   void ingest(const Inputs& in, double now, Outputs& out);
   void on_machine_broken(const std::string& m, double now);
+  void abort_for_inactive_robot();
+  void reconcile_gripper(double now);
   void adopt_unknown_outputs(double now);
   void maintain_roots(double now);
   void expand_roots(double now);

@@ -253,6 +253,7 @@ TEST(Executive, KeepsHeldProductBeforeDiscarding) {
   st.wm.assert_fact("wp-col(WPX,1,1,0)");
   st.wm.assert_fact("wp-held(WPX,R-1)");
   st.wm.assert_fact("wp-order(WPX,4)");
+  w.set_holding(1, true);
   w.machines["C-RS2"].state = "BROKEN";  // the RS of ring 2 cannot take it
   w.machines["C-RS2"].t_state = 1e9;
   w.run(ex, 60.0);
@@ -270,6 +271,64 @@ TEST(Executive, ClearsUnknownWorkpieceAtStuckMachine) {
   w.run(ex, 60.0);
   EXPECT_TRUE(has_goal(w, "CLEAR-MPS", "COMPLETED"));
   EXPECT_EQ(w.machines["C-BS"].state, "IDLE");
+}
+
+// Tests that the gripper sensor wins over the world model: a piece the model does not know
+// becomes WP-UNK-R-1 and is discarded; a piece the model thinks held while the gripper is empty
+// is forgotten (no goal keeps waiting for it).
+TEST(Executive, GripperSensorReconcilesWorldModel) {
+  {
+    FakeWorld w;
+    ExecConfig c = test::single_robot_config();
+    c.enable_bot = false;  // nothing but NO-PROGRESS: the robot fetches nothing itself
+    Executive ex(c);
+    w.run(ex, 3.0);
+    w.set_holding(1, true);
+    w.run(ex, 30.0);
+    EXPECT_TRUE(has_goal(w, "DISCARD-UNKNOWN", "COMPLETED"));
+    bool discarded_unknown = false;
+    for (const auto& j : records(w, "goals"))
+      discarded_unknown |= j["class"] == "DISCARD-UNKNOWN" && j["params"]["wp"] == "WP-UNK-R-1";
+    EXPECT_TRUE(discarded_unknown);
+    EXPECT_EQ(w.count_skill(skill_command_t::DISCARD), 1);
+  }
+  {
+    FakeWorld w;
+    ExecConfig c = test::single_robot_config();
+    c.enable_bot = false;  // nothing but NO-PROGRESS: the robot fetches nothing itself
+    Executive ex(c);
+    w.run(ex, 3.0);
+    ex.mutable_state().wm.assert_fact("wp(WPY)");
+    ex.mutable_state().wm.assert_fact("wp-col(WPY,1,0,0)");
+    ex.mutable_state().wm.assert_fact("wp-held(WPY,R-1)");
+    w.run(ex, 4.0);
+    EXPECT_EQ(ex.held_wp(), "WPY");  // not yet: the sensor gets 3 s
+    w.run(ex, 8.0);
+    EXPECT_EQ(ex.held_wp(), "");
+    EXPECT_FALSE(ex.state().wm.has("wp(WPY)"));
+  }
+}
+
+// Tests that a robot out of order (sim outage) gives up production goals that need it to move,
+// takes no new ones while out, and produces again once it is back.
+TEST(Executive, InactiveRobotGivesUpProductionGoals) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  Executive ex(test::single_robot_config());
+  w.run(ex, 8.0);
+  w.set_active(1, false);
+  w.run(ex, 40.0);
+  bool aborted = false;
+  for (const auto& j : records(w, "goals")) aborted |= j["outcome"] == "FAILED" && j["reason"] == "ROBOT-INACTIVE";
+  EXPECT_TRUE(aborted);
+  const std::size_t skills = w.skill_log.size();
+  w.run(ex, 100.0);
+  EXPECT_EQ(w.skill_log.size(), skills) << "no skills while the robot is out";
+  for (const auto& [id, g] : ex.state().goals.goals())
+    if (g.sub == SubType::Simple && g.mode == GoalMode::Dispatched) EXPECT_FALSE(is_production_critical_class(g.cls)) << g.cls;
+  w.set_active(1, true);
+  for (int i = 0; i < 4000 && w.delivered(1) == 0; ++i) w.run(ex, w.now + 0.1);
+  EXPECT_EQ(w.delivered(1), 1);
 }
 
 }  // namespace

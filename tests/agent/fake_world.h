@@ -127,7 +127,7 @@ class FakeWorld {
       s.skill = c.skill;
       s.status = skill_status_t::RUNNING;
       s.holding = status_[c.robot].holding;
-      s.active = true;
+      s.active = !active_.count(c.robot) || active_[c.robot];
       status_[c.robot] = s;
       running_[c.robot] = {c, now + skill_time};
     }
@@ -156,6 +156,13 @@ class FakeWorld {
   }
 
   int delivered(int order) { return orders[order].quantity_delivered_cyan; }
+  /// Puts a piece into (or takes it out of) the gripper of a robot that has reported once.
+  void set_holding(int robot, bool h) { status_[robot].holding = h; }
+  /// An outage: the robot reports active = false (the fake still answers its skills).
+  void set_active(int robot, bool a) {
+    active_[robot] = a;
+    status_[robot].active = a;
+  }
   int count_skill(int8_t skill) const {
     int n = 0;
     for (auto& c : skill_log) n += c.skill == skill;
@@ -227,6 +234,7 @@ class FakeWorld {
     }
   }
   std::map<int, skill_status_t> status_;
+  std::map<int, bool> active_;
   std::map<int, std::pair<skill_command_t, double>> running_;
 };
 
