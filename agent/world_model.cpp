@@ -73,9 +73,11 @@ std::vector<std::vector<std::string>> FactStore::query(const std::string& name) 
 
 std::vector<wm_update_t> FactStore::sync_step(double now, const std::vector<wm_update_t>& received) {
   auto out = impl_->sync->step(now, received);
-  facts_.clear();
-  for (const auto& [k, f] : impl_->sync->facts())
-    if (f.present) facts_.insert(k);
+  // local changes are mirrored in facts_ already; only the peers' changes are new here
+  for (const auto& c : impl_->sync->changes()) {
+    if (impl_->sync->present(c.key)) facts_.insert(c.key);
+    else facts_.erase(c.key);
+  }
   return out;
 }
 
