@@ -206,6 +206,7 @@ void Executive::abort_for_inactive_robot() {
 // its output, so CLEAR-MPS takes it away; the digest's "create a wp" rule, done right.
 void Executive::adopt_unknown_outputs(double now) {
   constexpr double kUnknownAfterS = 20;
+  finish_orphaned_handling(now, kUnknownAfterS);
   for (const auto& [m, v] : st_.refbox.machines) {
     const std::string w = "WP-UNK-" + m;
     if (v.state != "READY-AT-OUTPUT") {
@@ -225,9 +226,46 @@ void Executive::adopt_unknown_outputs(double now) {
   }
 }
 
+// A machine process whose PROCESS-MPS goal died with its agent (killed after the prepare):
+// the machine has been READY-AT-OUTPUT for a while, nobody holds its lock and the handling
+// request is still there. The process has happened, so its domain effects (cs-retrieve-cap,
+// cs-mount-cap, rs-mount-ring: the piece at the output, the cap buffered, the ring on, the
+// slide used) are applied as the dead goal would have, with the prepare it had made.
+void Executive::finish_orphaned_handling(double now, double after_s) {
+  for (const auto& h : st_.wm.query("mps-handling")) {
+    if (h.size() != 6) continue;
+    const std::string& m = h[0];
+    const MachineView* v = st_.refbox.machine(m);
+    if (!v || v->state != "READY-AT-OUTPUT" || now - v->state_since < after_s || lock_taken(m)) continue;
+    if (!st_.wm.has(fact("wp-at", {h[3], m, "INPUT"}))) continue;
+    bool mine = false;  // a goal of ours on it is alive: not orphaned
+    for (const auto& [id, g] : st_.goals.goals()) mine |= g.cls == "PROCESS-MPS" && g.mode <= GoalMode::Dispatched && g.params.count("m") && g.params.at("m") == m;
+    if (mine) continue;
+    Action a;
+    a.params = {{"m", m}, {"wp", h[3]}, {"color", h[2]}, {"ring-pos", h[4]}, {"cost", h[5]}};
+    std::set<pddl::Atom> prepared;
+    try {
+      if (h[1] == "RING") {
+        a.name = "rs-mount-ring";
+        prepared.insert(pddl::Atom{"rs-prepared-color", {m, pddl_ring(std::atoi(h[2].c_str()))}});
+      } else {
+        a.name = h[1] == "MOUNT_CAP" ? "cs-mount-cap" : "cs-retrieve-cap";
+        prepared.insert(pddl::Atom{"cs-prepared-for", {m, h[1]}});
+      }
+      Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+      PddlView view = pddl_view(*model_, a, c, *locks_, prepared);
+      const pddl::Effects e = model_->effects(view.action, view.state);
+      write_back(*model_, view, e, PddlSink{st_.wm, st_.at_place, st_.entered_field, prepared, stamp(now)});
+    } catch (const std::invalid_argument&) {
+      // a handling the domain cannot express: leave it to the WP-UNK rule below
+    }
+    st_.wm.retract(fact("mps-handling", h), stamp(now));
+  }
+}
+
 // The gripper sensor is the truth about the robot's own hand. A piece in the gripper the world
-// model does not know (its facts lost, e.g. to a peer's rule) becomes WP-UNK-R-<n>, which
-// DISCARD-UNKNOWN drops; a piece the model thinks held while the gripper has been empty for a
+// model does not know is the one last known at the machine side the robot stands at (a get that
+// finished while this agent was down), else it becomes WP-UNK-R-<n>, which DISCARD-UNKNOWN drops; a piece the model thinks held while the gripper has been empty for a
 // while (it fell) is forgotten. Judged only while no skill of ours runs (gets and puts change
 // the sensor before they report).
 void Executive::reconcile_gripper(double now) {
@@ -245,6 +283,17 @@ void Executive::reconcile_gripper(double now) {
   if (now - st_.gripper_mismatch_since < kMismatchS - 1e-9) return;
   const int64_t s = stamp(now);
   if (held.empty()) {
+    // most likely the piece last known at the machine side the robot stands at (e.g. a get
+    // that finished while this agent was down): that one is in the gripper now
+    for (const auto& a : st_.wm.query("wp-at")) {
+      if (a.size() != 3) continue;
+      auto sp = st_.geometry.side_pose(a[1], a[2]);
+      if (!sp || distance(*sp, st_.pose) > kUnlockDistance) continue;
+      st_.wm.retract(fact("wp-at", a), s);
+      st_.wm.assert_fact(fact("wp-held", {a[0], robot_name()}), s);
+      st_.gripper_mismatch_since = -1;
+      return;
+    }
     const std::string w = "WP-UNK-" + robot_name();
     st_.wm.assert_fact(fact("wp", {w}), s);
     st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}), s);
@@ -770,6 +819,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       }
       if (a.name == "lock" || a.name == "location-lock") {
         std::string name = a.name == "lock" ? P(a.params, "name") : "loc:" + m + "-" + P(a.params, "side");
+        st_.deferred_unlocks.erase(name);  // still ours: a pending deferred release must not free the new hold
         if (a.state == ActionState::Pending) set_state(a, ActionState::Running, now);
         if (a.last_send < 0 || now - a.last_send >= kLockRetry - 1e-9 || locks_->state(name) == LockState::Pending ||
             locks_->state(name) == LockState::Acquired) {
@@ -1130,9 +1180,10 @@ void Executive::evaluate(double now, Outputs& out) {
       }
       if (g.outcome == GoalOutcome::Failed || g.outcome == GoalOutcome::Rejected) {
         for (const auto& name : st_.goal_locks[id]) {
-          // a machine side the robot still stands at stays locked until it is 0.5 m away
-          // (location-unlock's rule; an inactive robot keeps blocking it physically)
-          if (name.rfind("loc:", 0) == 0) {
+          // a robot out of order blocks the side it stands at: the side stays locked until it
+          // is back and 0.5 m away (an active robot is released at once: the sim makes idle
+          // robots yield, and holding the lock would keep peers out instead)
+          if (!st_.robot_active && name.rfind("loc:", 0) == 0) {
             const std::string place = name.substr(4);
             const auto dash = place.rfind('-');
             auto sp = dash == std::string::npos ? std::nullopt

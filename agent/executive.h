@@ -183,6 +183,7 @@ class Executive {
   void abort_for_inactive_robot();
   void reconcile_gripper(double now);
   void adopt_unknown_outputs(double now);
+  void finish_orphaned_handling(double now, double after_s);
   void maintain_roots(double now);
   void expand_roots(double now);
   void build_production_tree(int root, double now);

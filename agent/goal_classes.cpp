@@ -575,15 +575,7 @@ void f_discard(const Ctx& c, std::vector<Candidate>& out) {
   const bool cap_ok = w && (w->cap || (oit != c.st.refbox.orders.end() && c.cap_available(oit->second.cap_color)));
   const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap) && cap_ok;
   const bool capped_carrier = w && w->base == 4 && w->cap;
-  // a bare base an RS slide still needs is kept too (its FILL-RS may wait for the RS resource)
-  bool slide_base = false;
-  if (w && !w->order && !w->cap && w->rings.empty())
-    for (const auto& rs : c.machines_of("RS")) {
-      int boost = 0;
-      const std::string s = c.mstate(rs);
-      slide_base |= !s.empty() && s != "BROKEN" && c.rs_filled(rs) <= 2 && ring_bases_needed(c, rs, boost);
-    }
-  if ((product || capped_carrier || slide_base) && c.st.held_seen == h && c.now - c.st.held_since < kKeepProductS) return;
+  if ((product || capped_carrier) && c.st.held_seen == h && c.now - c.st.held_since < kKeepProductS) return;
   out.push_back({leaf("DISCARD-UNKNOWN", base("DISCARD-UNKNOWN"), {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
 }
 

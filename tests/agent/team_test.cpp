@@ -7,6 +7,7 @@
 #include "agent/coord_adapters.h"
 #include "agent/executive.h"
 #include "agent/goal_classes.h"
+#include "agent/plan_library.h"
 #include "fake_world.h"
 
 namespace rcll::agent {
@@ -35,6 +36,7 @@ struct Team {
     updates.clear();
     Outputs all;
     for (auto& e : ex) {
+      if (!e) continue;  // killed
       Outputs o = e->step(base, w.now);
       for (auto& x : o.skills) all.skills.push_back(x);
       for (auto& x : o.prepares) all.prepares.push_back(x);
@@ -112,6 +114,41 @@ TEST(Team, SpecialRoleRobotTakesOnlyCriticalGoals) {
   bool r3_critical = false;
   for (const auto& c : r3_done) r3_critical |= c != "ENTER-FIELD" && is_production_critical_class(c) && c != "GO-WAIT" && c != "WAIT";
   EXPECT_TRUE(r3_critical);
+}
+
+// Tests reinsertion after an agent dies in the middle of a machine process (its PROCESS-MPS had
+// prepared the machine): once its locks expire a peer applies the finished process's effects
+// (the piece at the output, the cap buffered) and production goes on; the restarted agent
+// rebuilds its world model from its peers.
+TEST(Team, PeersFinishTheProcessOfADeadAgent) {
+  Team t(3);
+  t.w.add_order(1, 0, 1, 2);
+  int victim = -1;
+  for (int i = 0; i < 3000 && victim < 0; ++i) {
+    t.tick();
+    for (std::size_t r = 0; r < t.ex.size() && victim < 0; ++r)
+      for (const auto& [id, g] : t.ex[r]->state().goals.goals()) {
+        if (g.cls != "PROCESS-MPS" || g.mode != GoalMode::Dispatched) continue;
+        auto pl = t.ex[r]->state().plans.find(id);
+        if (pl == t.ex[r]->state().plans.end()) continue;
+        for (const auto& a : pl->second)
+          if (find_action_type(a.name) && find_action_type(a.name)->kind == ActionKind::Exogenous &&
+              a.state != ActionState::Formulated && a.state != ActionState::Final)
+            victim = static_cast<int>(r);
+      }
+  }
+  ASSERT_GE(victim, 0) << "no PROCESS-MPS reached its machine process";
+  t.ex[static_cast<std::size_t>(victim)].reset();  // killed after the prepare
+  for (int i = 0; i < 600; ++i) t.tick();           // 60 s: its locks expire, the machine finishes
+  ExecConfig c;
+  c.robot = victim + 1;
+  c.team_size = 3;
+  t.ex[static_cast<std::size_t>(victim)] = std::make_unique<Executive>(c, make_coord_locks(c));
+  for (int i = 0; i < 6000 && t.w.delivered(1) == 0; ++i) t.tick();
+  EXPECT_EQ(t.w.delivered(1), 1);
+  for (int i = 0; i < 50; ++i) t.tick();
+  for (const auto& e : t.ex) EXPECT_TRUE(e->state().wm.query("mps-handling").empty());
+  EXPECT_EQ(t.ex[0]->state().wm.keys(), t.ex[static_cast<std::size_t>(victim)]->state().wm.keys());
 }
 
 }  // namespace
