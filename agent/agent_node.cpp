@@ -43,6 +43,7 @@ Identity identity_of(int node_id) {
 //     refill_shelves: false              # true: empty shelves are refilled (REFILL-SHELF, as in 2019)
 //     peer_locks: false                  # use the simple built-in locks instead of agent/coord
 //     special_role_robot: 0              # 1..3: that robot takes only production-critical goals; 0 off
+//     domain: my-domain.pddl             # PDDL domain instead of the shipped agent/pddl/rcll-domain.pddl
 ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   ExecConfig c;
   domain::YamlMap m = s.section(s.agent, "agent");
@@ -73,6 +74,11 @@ ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   m.get<bool>("peer_locks", false);
   c.special_role_robot = m.get<int>("special_role_robot", 0);
   if (c.special_role_robot < 0 || c.special_role_robot > 3) m.fail("special_role_robot", "expected 0 (off) or a robot 1..3");
+  if (m.has("domain")) {
+    c.domain_file = m.get<std::string>("domain");  // resolved by the scenario loader
+    if (c.domain_file.empty()) m.fail("domain", "expected the path of a PDDL domain file");
+    action_model_for(c.domain_file);                // parse errors name file:line:col
+  }
   m.finish();
   if (id) {
     c.team = id->team;

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <mutex>
+
+#include "domain/error.h"
 
 #include "agent/goal_classes.h"
 #include "agent/pddl/action_model.h"
@@ -61,16 +64,27 @@ bool is_skill(const Action& a) {
 
 }  // namespace
 
-namespace {
-std::shared_ptr<const pddl::ActionModel> shipped_model() {
-  static const std::shared_ptr<const pddl::ActionModel> m = std::make_shared<const pddl::ActionModel>(
-      pddl::load_domain(pddl::rcll_domain_path()), pddl::rcll_model_config());
+std::shared_ptr<const pddl::ActionModel> action_model_for(const std::string& domain_file) {
+  static std::mutex mu;
+  static std::map<std::string, std::shared_ptr<const pddl::ActionModel>> cache;
+  const std::string path = domain_file.empty() ? pddl::rcll_domain_path() : domain_file;
+  std::lock_guard<std::mutex> lock(mu);
+  auto it = cache.find(path);
+  if (it != cache.end()) return it->second;
+  auto m = std::make_shared<const pddl::ActionModel>(pddl::load_domain(path), pddl::rcll_model_config());
+  for (const auto& [name, t] : action_types())
+    for (const char* n : {"0", "1", "2", "3"}) {
+      const std::string op = pddl_operator(name, {{"ring-pos", n[0] == '0' ? "1" : n}, {"complexity", n}});
+      if (!m->has_action(op))
+        throw domain::InputError(path + ": the domain has no operator '" + op + "', which the plan library's action '" +
+                                 name + "' needs");
+    }
+  cache[path] = m;
   return m;
 }
-}  // namespace
 
 Executive::Executive(ExecConfig cfg, std::unique_ptr<LockService> locks)
-    : cfg_(std::move(cfg)), model_(shipped_model()), locks_(std::move(locks)), rng_(cfg_.seed, std::string("agent/") + domain::to_lower(cfg_.team) + "/" + std::to_string(cfg_.robot)) {
+    : cfg_(std::move(cfg)), model_(action_model_for(cfg_.domain_file)), locks_(std::move(locks)), rng_(cfg_.seed, std::string("agent/") + domain::to_lower(cfg_.team) + "/" + std::to_string(cfg_.robot)) {
   if (!locks_) {
     PeerLocks::Config lc;
     lc.team = static_cast<int8_t>(cfg_.team);

@@ -56,6 +56,7 @@ struct ExecConfig {
   bool report_bookkeeping = false;        // also record SEND-BEACON / EXPIRE-LOCKS goals
   bool refill_shelves = false;            // someone refills empty CS shelves (REFILL-SHELF); the bench's sim does not
   int special_role_robot = 0;             // 1..3: that robot formulates only production-critical leaves; 0 off
+  std::string domain_file;                // PDDL domain to run with; "" = the shipped agent/pddl/rcll-domain.pddl
 };
 
 /// Production-tree leaf classes the special-role robot takes (the paper: starting an order,
@@ -64,6 +65,11 @@ struct ExecConfig {
 /// GO-WAIT. Not: RESET-MPS, CLEAR-MPS, WAIT-FOR-MPS-PROCESS, GET-BASE-TO-FILL-RS,
 /// GET-SHELF-TO-FILL-RS, FILL-RS.
 bool is_production_critical_class(const std::string& cls);
+
+/// The action model of a PDDL domain file ("" = the shipped one), parsed once per path and
+/// shared. Throws domain::InputError (file:line:col) for a broken file, and for a domain that
+/// lacks an operator the plan library uses.
+std::shared_ptr<const pddl::ActionModel> action_model_for(const std::string& domain_file);
 
 /// Decoded messages of one step (only those the robot needs).
 struct Inputs {

@@ -129,6 +129,17 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect})
     if (n->IsDefined() && !n->IsNull() && !n->IsMap())
       throw InputError(format_location(name, n->Mark().line + 1, n->Mark().column + 1, "", "expected a mapping"));
+  // agent.domain (a PDDL file) is a path like field.layout: resolved here, written back absolute
+  // so the resolved scenario of a run directory still finds it
+  if (s.agent.IsMap() && s.agent["domain"].IsScalar()) {
+    YAML::Node d = s.agent["domain"];
+    const std::string given = d.as<std::string>();
+    const std::string p = resolve_path(given, base_dir);
+    if (!given.empty() && !fs::exists(p))
+      throw InputError(format_location(name, d.Mark().line + 1, d.Mark().column + 1, "agent.domain",
+                                       "PDDL domain file '" + given + "' not found"));
+    if (!given.empty()) s.agent["domain"] = fs::absolute(p).lexically_normal().string();
+  }
   root.finish();
   return s;
 }

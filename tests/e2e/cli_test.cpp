@@ -1,6 +1,8 @@
 // End-to-end: bad input gets a clear message and a non-zero exit, and no game starts.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "e2e_util.h"
 
 namespace fs = std::filesystem;
@@ -85,4 +87,36 @@ TEST(Cli, RealLayoutsPass) {
     if (e.path().extension() == ".json") files += " " + e.path().string();
   auto r = e2e::bench("layout check" + files);
   EXPECT_EQ(r.code, 0) << r.output;
+}
+
+// Tests agent.domain: a PDDL domain with an error is reported with its file, line and column,
+// one lacking an operator the plan library needs is refused, a missing file is named with the
+// scenario's line; no game starts.
+TEST(Cli, BadPddlDomain) {
+  std::ifstream in(RCLL_SOURCE_DIR "/agent/pddl/rcll-domain.pddl");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string good = ss.str();
+  std::string typo = good;
+  typo.replace(typo.find("(:action wait"), 0, "(:action broken\n    :parameters (?x - nosuchtype)\n    :effect (and))\n  ");
+  std::string lacking = good;
+  lacking.replace(lacking.find("(:action wp-discard"), 19, "(:action wp-drop");
+  const std::string bad_pddl = e2e::write_temp("typo.pddl", typo), lacking_pddl = e2e::write_temp("lacking.pddl", lacking);
+  struct Case {
+    std::string domain, expect;
+  };
+  for (const Case& c : {Case{bad_pddl, bad_pddl + ":"}, Case{bad_pddl, "unknown type 'nosuchtype'"},
+                        Case{lacking_pddl, "no operator 'wp-discard'"}, Case{"/nonexistent/x.pddl", ":6:"}}) {
+    std::string f = e2e::write_temp("dom.yaml", "name: x\n" + kTeams + kField + "agent:\n  enable_bot: true\n  domain: " + c.domain + "\n");
+    std::string out = e2e::temp_dir("dom");
+    auto r = e2e::bench("run " + f + " --out " + out);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.expect << " in: " << r.output;
+    EXPECT_FALSE(fs::exists(out)) << "no game may start on bad input";
+    fs::remove(f);
+  }
+  auto ok = e2e::bench("check " + e2e::write_temp("ok.yaml", "name: x\n" + kTeams + kField + "agent:\n  domain: " RCLL_SOURCE_DIR "/agent/pddl/rcll-domain.pddl\n"));
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  fs::remove(bad_pddl);
+  fs::remove(lacking_pddl);
 }
