@@ -18,6 +18,22 @@ double min_machine_distance(const World& w, double x, double y) {
   return d;
 }
 
+// Sends a move to cyan robot 1 and steps until it stops running (at most max_s); returns the
+// smallest distance the robot kept from any machine on the way.
+double drive_cyan_1(Harness& h, SkillCommand c, double max_s) {
+  c.team = domain::Team::Cyan;
+  c.robot = 1;
+  c.id = 1;
+  h.tick({c});
+  double dmin = 1e9;
+  for (int i = 0; i < static_cast<int>(max_s * 10) && h.world.status(0).status == skill::kRunning; ++i) {
+    h.tick();
+    domain::Pose2 p = h.world.robot_pose(0);
+    dmin = std::min(dmin, min_machine_distance(h.world, p.x, p.y));
+  }
+  return dmin;
+}
+
 // Tests that the distance to an oriented box is zero inside and Euclidean outside.
 TEST(Obb, Distance) {
   Obb b{1, 1, M_PI / 2, 0.175, 0.35};
@@ -92,17 +108,7 @@ TEST(Planner, AllSidesReachableInGeneratedLayouts) {
 // Tests that a robot driving across the field to a machine never touches a machine.
 TEST(Navigation, DriveNeverTouchesMachines) {
   Harness h(make_scenario("", 1));
-  SkillCommand c = move_to_machine("C-CS2", 1);
-  c.team = domain::Team::Cyan;
-  c.robot = 1;
-  c.id = 1;
-  h.tick({c});
-  double dmin = 1e9;
-  for (int i = 0; i < 600 && h.world.status(0).status == skill::kRunning; ++i) {
-    h.tick();
-    domain::Pose2 p = h.world.robot_pose(0);
-    dmin = std::min(dmin, min_machine_distance(h.world, p.x, p.y));
-  }
+  const double dmin = drive_cyan_1(h, move_to_machine("C-CS2", 1), 60);
   EXPECT_EQ(h.world.status(0).status, skill::kSucceeded) << h.world.status(0).reason;
   EXPECT_GT(dmin, 0.23 + 0.01);
 }
@@ -136,17 +142,7 @@ field:
   const auto& cs1 = h.world.machines().at("C-CS1");
   const Vec2 goal{cs1.side_pose[1].x, cs1.side_pose[1].y};
   EXPECT_FALSE(h.world.planner().plan(Vec2{4.5, 0.5}, goal).has_value());  // closed at 0.07 m clearance
-  SkillCommand c = move_to_machine("C-CS1", 2);
-  c.team = domain::Team::Cyan;
-  c.robot = 1;
-  c.id = 1;
-  h.tick({c});
-  double dmin = 1e9;
-  for (int i = 0; i < 900 && h.world.status(0).status == skill::kRunning; ++i) {
-    h.tick();
-    domain::Pose2 p = h.world.robot_pose(0);
-    dmin = std::min(dmin, min_machine_distance(h.world, p.x, p.y));
-  }
+  const double dmin = drive_cyan_1(h, move_to_machine("C-CS1", 2), 90);
   EXPECT_EQ(h.world.status(0).status, skill::kSucceeded) << h.world.status(0).reason;
   EXPECT_GT(dmin, 0.23);
   EXPECT_LT(std::hypot(h.world.robot_pose(0).x - goal.x, h.world.robot_pose(0).y - goal.y), 0.1);
