@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 
@@ -689,10 +690,14 @@ std::vector<pddl::Literal> Executive::unconfirmed(const Goal& g, const Action& a
   Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
   static const std::set<pddl::Atom> none;
   auto ga = st_.goal_atoms.find(g.id);
-  PddlView v = pddl_view(*model_, a, c, *locks_, ga == st_.goal_atoms.end() ? none : ga->second);
-  pddl::Effects e;
-  e.sensed = a.sensed;
-  return model_->unconfirmed(e, v.state);
+  try {
+    PddlView v = pddl_view(*model_, a, c, *locks_, ga == st_.goal_atoms.end() ? none : ga->second);
+    pddl::Effects e;
+    e.sensed = a.sensed;
+    return model_->unconfirmed(e, v.state);
+  } catch (const std::invalid_argument&) {
+    return a.sensed;  // cannot judge now: keep waiting (the 30 s timeout applies)
+  }
 }
 
 std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action& a, double now) {
@@ -701,12 +706,16 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
   const std::string m = P(a.params, "m"), w = P(a.params, "wp");
   // the domain's effects, in the state of now (re-grounded: e.g. an RS slide may have changed)
   std::vector<pddl::Literal> pending;
-  {
+  try {
     Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
     PddlView v = pddl_view(*model_, a, c, *locks_, st_.goal_atoms[g.id]);
     const pddl::Effects e = model_->effects(v.action, v.state);
     write_back(*model_, v, e, PddlSink{wm, st_.at_place, st_.entered_field, st_.goal_atoms[g.id], s});
     if (model_->waits_for_sensed(v.action.name)) pending = model_->unconfirmed(e, v.state);
+  } catch (const std::invalid_argument& e) {
+    // the world changed so that the action can no longer be grounded (e.g. its order is gone):
+    // it ran, but the domain cannot say what it did; the peers' facts and the sensors will
+    std::fprintf(stderr, "agent R-%d: no effects for %s: %s\n", cfg_.robot, a.name.c_str(), e.what());
   }
   // the executive's own bookkeeping, outside the domain
   Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};

@@ -208,3 +208,42 @@ TEST(PddlSensed, ResetWaitsForBrokenMachine) {
 
 }  // namespace
 }  // namespace rcll::agent
+
+namespace rcll::agent {
+namespace {
+
+// Tests that an order vanishing from ORDER_INFO while its delivery runs does not stop the
+// executive: the fulfill-order of an unknown order is not executable (with the reason), and
+// the DELIVER goal ends instead of hanging.
+TEST(PddlSensed, VanishedOrderDoesNotStopTheExecutive) {
+  test::FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  Executive ex(test::single_robot_config());
+  bool removed = false;
+  for (int i = 0; i < 4000 && !removed; ++i) {
+    w.run(ex, w.now + 0.1);
+    if (w.machines["C-DS"].state == "PROCESSING") {
+      w.orders.clear();  // the refbox no longer lists it
+      removed = true;
+    }
+  }
+  ASSERT_TRUE(removed) << "no delivery reached the DS";
+  Action f;
+  f.name = "fulfill-order";
+  f.params = {{"m", "C-DS"}, {"order", "1"}, {"wp", "X"}, {"complexity", "0"}};
+  EXPECT_NO_THROW(w.run(ex, w.now + 0.2));
+  const auto why = ex.not_executable(0, f, w.now);
+  ASSERT_FALSE(why.empty());
+  EXPECT_NE(why[0].find("order 1 is unknown"), std::string::npos) << why[0];
+  EXPECT_NO_THROW(w.run(ex, w.now + 120));
+  bool deliver_ended = false;
+  for (const auto& r : w.reports)
+    if (r.section == "goals") {
+      auto j = nlohmann::json::parse(r.json);
+      deliver_ended |= j["class"] == "DELIVER";
+    }
+  EXPECT_TRUE(deliver_ended);
+}
+
+}  // namespace
+}  // namespace rcll::agent

@@ -63,8 +63,8 @@ TEST(Field, MachineSides) {
 
 // Tests that all twenty real refbox game reports import with 14 machines, ring specs and 9 orders.
 TEST(GameSetup, ImportsRealRefboxReports) {
-  fs::path dir = fs::path(RCLL_SOURCE_DIR) / ".." / "shared" / "data" / "refbox-2019-games";
-  if (!fs::exists(dir)) GTEST_SKIP();
+  fs::path dir = fs::path(RCLL_SOURCE_DIR) / "field-layouts" / "refbox-2019";
+  ASSERT_TRUE(fs::exists(dir)) << dir;
   int n = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".json") continue;

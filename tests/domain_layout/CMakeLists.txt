@@ -1,5 +1,5 @@
 add_executable(domain_layout_test layout_rules_test.cpp)
 target_link_libraries(domain_layout_test rcll::domain GTest::gtest_main)
-get_filename_component(RCLL_GAMES_DIR ${CMAKE_SOURCE_DIR}/../shared/data/refbox-2019-games ABSOLUTE)
+get_filename_component(RCLL_GAMES_DIR ${CMAKE_SOURCE_DIR}/field-layouts/refbox-2019 ABSOLUTE)
 target_compile_definitions(domain_layout_test PRIVATE RCLL_GAMES_DIR="${RCLL_GAMES_DIR}")
 gtest_discover_tests(domain_layout_test)

@@ -35,7 +35,7 @@ FramePlacement fp(MachineType t, const char* name, int x, int y, int r) { return
 // Tests that every one of the 20 real 2019 layouts passes the checker.
 TEST(LayoutRules, RealLayoutsPass) {
   auto files = game_files();
-  if (files.empty()) GTEST_SKIP() << "no refbox games at " << RCLL_GAMES_DIR;
+  ASSERT_FALSE(files.empty()) << "no refbox games at " << RCLL_GAMES_DIR;
   EXPECT_EQ(files.size(), 20u);
   for (const auto& f : files) {
     GameSetup g = load_refbox_report(f);
@@ -74,7 +74,7 @@ struct LayoutStats {
 // Tests that generated layouts have the real layouts' statistics (share of diagonal machines and of machines at the walls).
 TEST(LayoutRules, StatisticsMatchRealLayouts) {
   auto files = game_files();
-  if (files.empty()) GTEST_SKIP() << "no refbox games at " << RCLL_GAMES_DIR;
+  ASSERT_FALSE(files.empty()) << "no refbox games at " << RCLL_GAMES_DIR;
   LayoutStats real, gen;
   for (const auto& f : files) real.add(load_refbox_report(f).layout);
   for (int s = 1; s <= 300; ++s) gen.add(generate_layout(static_cast<uint64_t>(s)));

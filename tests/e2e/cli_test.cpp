@@ -80,8 +80,8 @@ TEST(Cli, BadArguments) {
 
 // Tests that every real refbox layout passes the layout checker.
 TEST(Cli, RealLayoutsPass) {
-  std::string dir = std::string(RCLL_SOURCE_DIR) + "/../shared/data/refbox-2019-games";
-  if (!fs::exists(dir)) GTEST_SKIP() << "no shared data at " << dir;
+  std::string dir = std::string(RCLL_SOURCE_DIR) + "/field-layouts/refbox-2019";
+  ASSERT_TRUE(fs::exists(dir)) << dir;
   std::string files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".json") files += " " + e.path().string();

@@ -1,6 +1,6 @@
 file(GLOB REFBOX_TEST_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(refbox_test ${REFBOX_TEST_SRC})
 target_link_libraries(refbox_test rcll::refbox GTest::gtest_main)
-get_filename_component(RCLL_GAMES_DIR ${CMAKE_SOURCE_DIR}/../shared/data/refbox-2019-games ABSOLUTE)
+get_filename_component(RCLL_GAMES_DIR ${CMAKE_SOURCE_DIR}/field-layouts/refbox-2019 ABSOLUTE)
 target_compile_definitions(refbox_test PRIVATE RCLL_GAMES_DIR="${RCLL_GAMES_DIR}" RCLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(refbox_test)

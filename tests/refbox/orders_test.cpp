@@ -97,7 +97,7 @@ TEST(Orders, GeneratedInvariants) {
 // Tests that the 20 real refbox games satisfy the same invariants.
 TEST(Orders, RealGamesSatisfyInvariants) {
   auto games = real_games();
-  if (games.empty()) GTEST_SKIP() << "no refbox games at " << RCLL_GAMES_DIR;
+  ASSERT_FALSE(games.empty()) << "no refbox games at " << RCLL_GAMES_DIR;
   for (const auto& g : games) {
     auto bad = invariants(g.orders, g.ring_cost);
     EXPECT_TRUE(bad.empty()) << g.layout.source << "\n" << join(bad);
@@ -127,7 +127,7 @@ TEST(Orders, RingAssignment) {
 // Tests that generated order statistics match the 20 real games (window start, length and lead per order; competitive choice).
 TEST(Orders, StatisticsMatchRealGames) {
   auto games = real_games();
-  if (games.empty()) GTEST_SKIP() << "no refbox games at " << RCLL_GAMES_DIR;
+  ASSERT_FALSE(games.empty()) << "no refbox games at " << RCLL_GAMES_DIR;
   const int n = 2000;
   for (std::size_t k = 0; k < 9; ++k) {
     for (int what = 0; what < 3; ++what) {
@@ -160,7 +160,7 @@ TEST(Orders, StatisticsMatchRealGames) {
 // Tests that a refbox report's orders, RS colours and ring costs replace the generated ones.
 TEST(Orders, ReportSetupUsed) {
   auto games = real_games();
-  if (games.empty()) GTEST_SKIP() << "no refbox games at " << RCLL_GAMES_DIR;
+  ASSERT_FALSE(games.empty()) << "no refbox games at " << RCLL_GAMES_DIR;
   const auto& g = games[0];
   GameOrders o = game_orders(99, g);
   ASSERT_EQ(o.orders.size(), g.orders.size());
