@@ -106,6 +106,7 @@ class AgentNode : public bus::Node {
     ch_reset_ = ch + "/RESET_MACHINE";
     ch_mutex_ = ch + "/MUTEX";
     ch_wm_ = ch + "/WM_UPDATE";
+    ch_report_ = ch + "/MACHINE_REPORT";
   }
 
   bool wants(const std::string& c) const override {
@@ -132,6 +133,7 @@ class AgentNode : public bus::Node {
     for (const auto& x : o.mutexes) out.publish(ch_mutex_, x);
     for (const auto& x : o.wm_updates) out.publish(ch_wm_, x);
     for (const auto& x : o.reports) out.publish("REPORT", x);
+    for (const auto& x : o.machine_reports) out.publish(ch_report_, x);
   }
 
   void finish(const bus::StepContext&) override {
@@ -157,7 +159,7 @@ class AgentNode : public bus::Node {
 
   Identity id_;
   std::unique_ptr<Executive> exec_;
-  std::string ch_beacon_, ch_cmd_, ch_status_, ch_minfo_, ch_rinfo_, ch_prepare_, ch_reset_, ch_mutex_, ch_wm_;
+  std::string ch_beacon_, ch_cmd_, ch_status_, ch_minfo_, ch_rinfo_, ch_prepare_, ch_reset_, ch_mutex_, ch_wm_, ch_report_;
 };
 
 }  // namespace

@@ -195,6 +195,9 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
     st_.last_skill_status_id = s.id;
     st_.skill_status = s.status;
     st_.skill_reason = s.reason;
+    st_.skill_seen.clear();
+    const std::size_t n = std::min({s.seen_machine.size(), s.seen_zone.size(), s.seen_rotation.size()});
+    for (std::size_t k = 0; k < n; ++k) st_.skill_seen.push_back({s.seen_machine[k], s.seen_zone[k], s.seen_rotation[k]});
   }
   for (auto& u : st_.wm.sync_step(now, in.wm_updates)) out.wm_updates.push_back(std::move(u));
   (void)out;
@@ -276,6 +279,34 @@ void Executive::finish_orphaned_handling(double now, double after_s) {
     }
     st_.wm.retract(fact("mps-handling", h), stamp(now));
   }
+}
+
+bool Executive::all_own_machines_explored() const {
+  int own = 0, found = 0;
+  for (const auto& [n, v] : st_.refbox.machines) {
+    ++own;
+    for (const auto& e : st_.wm.query("explored")) found += !e.empty() && e[0] == n;
+  }
+  return own > 0 && found >= own;
+}
+
+// EXPLORATION: every second, the own machines found so far go to the refbox (its first report
+// of a machine counts; repeats are harmless and cover lost messages).
+void Executive::report_machines(double now, Outputs& out) {
+  if (st_.refbox.phase != game_state_t::PHASE_EXPLORATION || st_.refbox.state != game_state_t::STATE_RUNNING) return;
+  if (st_.last_machine_report >= 0 && now - st_.last_machine_report < 1.0 - 1e-9) return;
+  machine_report_t r{};
+  r.team = static_cast<int8_t>(cfg_.team);
+  for (const auto& e : st_.wm.query("explored")) {
+    if (e.size() != 3) continue;
+    r.machine.push_back(e[0]);
+    r.zone.push_back(std::atoi(e[1].c_str()));
+    r.rotation.push_back(std::atoi(e[2].c_str()));
+  }
+  r.nentries = static_cast<int32_t>(r.machine.size());
+  if (r.nentries == 0) return;
+  out.machine_reports.push_back(r);
+  st_.last_machine_report = now;
 }
 
 // The gripper sensor is the truth about the robot's own hand. A piece in the gripper the world
@@ -379,6 +410,16 @@ void Executive::maintain_roots(double now) {
   if (prod && cfg_.refill_shelves && !locks_->held_by_other("res:refill-shelf")) maintain("REFILL-SHELF-MAINTAIN", 1, {"refill-shelf"}, true);
   if (prod && running && st_.entered_field) maintain("MPS-HANDLING-MAINTAIN", 1, {}, false);
   if (prod && running && st_.entered_field && st_.geometry.ready()) maintain("PRODUCTION-MAINTAIN", 1, {}, false);
+  const bool expl = phase == game_state_t::PHASE_EXPLORATION;
+  if (expl && running && st_.entered_field && !st_.exploration_done && !roots.count("EXPLORATION")) {
+    Goal g;
+    g.cls = "EXPLORATION";
+    g.params["r"] = robot_name();
+    st_.goals.add(std::move(g), now);
+  }
+  if (!expl)
+    for (auto& [id, g] : st_.goals.goals())
+      if (g.cls == "EXPLORATION" && g.mode == GoalMode::Dispatched && !g.meta.count("abort")) g.meta["abort"] = "EXPLORATION-OVER";
   if (!st_.entered_field && running && (prod || phase == game_state_t::PHASE_EXPLORATION) && !roots.count("ENTER-FIELD")) {
     Goal g;
     g.cls = "ENTER-FIELD";
@@ -636,6 +677,12 @@ int Executive::send_skill(int8_t skill, const Action& a, Outputs& out) {
   c.side = side == "OUTPUT" ? skill_command_t::SIDE_OUTPUT : skill_command_t::SIDE_INPUT;
   if (skill == skill_command_t::PUT_ON_CONVEYOR || skill == skill_command_t::PUT_ON_SLIDE) c.side = skill_command_t::SIDE_INPUT;
   c.slot = Pi(a.params, "slot");
+  if (skill == skill_command_t::EXPLORE) {
+    if (auto z = domain::zone_from_name(P(a.params, "zone"))) {
+      c.x = z->cx();
+      c.y = z->cy();
+    }
+  }
   if (skill == skill_command_t::MOVE_TO_POINT) {
     auto p = st_.geometry.place(P(a.params, "point"), cfg_.robot);
     if (p) {
@@ -734,6 +781,15 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
     wm.assert_fact(fact("mps-handling", {m, op, P(a.params, "color"), w, pos, cost}), s);
   } else if (a.name == "refill-shelf") {
     for (int slot = 0; slot < 3; ++slot) wm.retract(fact("shelf-taken", {m, std::to_string(slot)}), s);  // the whole shelf
+  } else if (a.name == "explore-zone" && st_.last_skill_status_id == a.skill_id) {
+    // exploration findings (synced): own machines in sight, with zone and rotation as seen
+    for (const auto& x : st_.skill_seen) {
+      if (x.machine.rfind(team_prefix() + "-", 0) != 0) continue;
+      const std::string key = fact("explored", {x.machine, std::to_string(x.zone), std::to_string(x.rotation)});
+      for (const auto& e : wm.query("explored"))
+        if (!e.empty() && e[0] == x.machine && fact("explored", e) != key) wm.retract(fact("explored", e), s);
+      if (!wm.has(key)) wm.assert_fact(key, s);
+    }
   }
   return pending;
 }
@@ -789,6 +845,10 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
   std::string why;
   switch (t->kind) {
     case ActionKind::Skill: {
+      if (a.state == ActionState::Pending && a.name == "explore-zone" && all_own_machines_explored()) {
+        finish_action(g, a, true, "", now, out);  // nothing left to find
+        return;
+      }
       if (a.state == ActionState::Pending) {
         if (a.name == "go-wait" && !st_.geometry.place(P(a.params, "point"))) {
           finish_action(g, a, true, "", now, out);  // nowhere known to wait: nothing to do
@@ -1050,7 +1110,7 @@ void Executive::run_actions(double now, Outputs& out) {
       continue;
     }
     std::vector<Action>& plan = pit->second;
-    const bool needs_running = goal_is_production(g);
+    const bool needs_running = goal_is_production(g) || g.cls == "EXPLORATION";
     for (int guard = 0; guard < 16; ++guard) {
       Action* cur = nullptr;
       for (auto& a : plan)
@@ -1183,6 +1243,7 @@ void Executive::evaluate(double now, Outputs& out) {
         const std::string prev = g.cls == "PRODUCE-CX" ? P(g.params, "rs") : P(g.params, "prev-rs");
         if (!prev.empty()) st_.wm.retract(fact("keep-free", {prev}), s);
       }
+      if (g.cls == "EXPLORATION") st_.exploration_done = true;
       if (g.cls == "ENTER-FIELD" && g.outcome == GoalOutcome::Failed) {
         st_.entered_field = true;  // a failed enter-field counts as done
         g.outcome = GoalOutcome::Completed;
@@ -1296,6 +1357,7 @@ Outputs Executive::step(const Inputs& in, double now) {
     if (!changed && round > 1) break;
   }
   process_deferred_unlocks(now);
+  report_machines(now, out);
   if (held_wp() != st_.held_seen) {
     st_.held_seen = held_wp();
     st_.held_since = now;

@@ -8,6 +8,7 @@
 #include <rcll/beacon_t.hpp>
 #include <rcll/game_state_t.hpp>
 #include <rcll/machine_info_t.hpp>
+#include <rcll/machine_report_t.hpp>
 #include <rcll/mutex_t.hpp>
 #include <rcll/order_info_t.hpp>
 #include <rcll/prepare_machine_t.hpp>
@@ -90,6 +91,7 @@ struct Outputs {
   std::vector<mutex_t> mutexes;
   std::vector<wm_update_t> wm_updates;
   std::vector<report_event_t> reports;
+  std::vector<machine_report_t> machine_reports;  // EXPLORATION: own machines found so far
 };
 
 /// Action states (cx-agent-2019.md section 6).
@@ -134,6 +136,13 @@ struct ExecState {
   int last_skill_status_id = 0;
   int skill_status = 0;                          // skill_status_t::IDLE..FAILED of last_skill_status_id
   std::string skill_reason;
+  struct Seen {
+    std::string machine;
+    int zone = 0, rotation = 0;
+  };
+  std::vector<Seen> skill_seen;                  // EXPLORE of last_skill_status_id: machines in sight
+  bool exploration_done = false;                 // EXPLORATION goal finished (or every own machine found)
+  double last_machine_report = -1;
   int next_skill_id = 1;
   std::string at_place;                          // last place reached ("" unknown)
   std::string held_seen;                         // wp held at held_since ("" none)
@@ -188,6 +197,8 @@ class Executive {
   void on_machine_broken(const std::string& m, double now);
   void abort_for_inactive_robot();
   void reconcile_gripper(double now);
+  bool all_own_machines_explored() const;
+  void report_machines(double now, Outputs& out);
   void adopt_unknown_outputs(double now);
   void finish_orphaned_handling(double now, double after_s);
   void maintain_roots(double now);

@@ -648,6 +648,7 @@ const std::map<std::string, GoalClass>& goal_classes() {
     add("REFILL-SHELF", "", "A CS shelf is empty: lock, refill-shelf, unlock (world model only; the field crew refills).", nullptr, true);
     add("PROCESS-MPS", "", "A synced mps-handling request for an IDLE machine with a free output: lock m; prepare; process; unlock. Priority 98; resources m, m-INPUT, m-OUTPUT.", nullptr);
     add("ENTER-FIELD", "", "Root leaf while waiting in the insertion area and the game runs: enter-field (R-1/2/3 wait 0/10/20 s).", nullptr);
+    add("EXPLORATION", "", "Root leaf in EXPLORATION once entered: explore-zone over this robot's share of 24 look-outs covering the field (snake order, cyan from +x, magenta from -x); own machines seen are synced (explored) and reported every second; stops when every own machine is found.", nullptr);
     // production leaves
     add("RESET-MPS", "URGENT", "An evaluation asked to reset machine m: reset-mps. Priority 98; resource m.", f_reset_mps);
     add("CLEAR-MPS", "CLEAR", "Not holding. BS READY-AT-OUTPUT with a wp: 97 (URGENT). Capless carrier at a CS output: 70 (+1 if its input is occupied); wp past its deadline at a CS output: 70; capless wp at an RS output: 55. Plan S; wp-get; L. Resources <m>-<side>, wp.", f_clear_mps);

@@ -265,6 +265,10 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
     std::string before, after;
     rs_nums(req, before, after);
     args = {r, m, w, pddl_num(Pi(a.params, "ring-pos")), pddl_ring(Pi(a.params, "color")), before, after, pddl_num(req)};
+  } else if (op == "explore-zone") {
+    const std::string z = P(a.params, "zone");
+    pr.s.add_object(z, "zone");
+    args = {r, z};
   } else if (op == "send-beacon") {
     args = {};
   } else if (op == "expire-locks") {

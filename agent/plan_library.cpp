@@ -2,6 +2,8 @@
 
 #include <rcll/skill_command_t.hpp>
 
+#include <algorithm>
+
 #include "agent/executive.h"
 
 namespace rcll::agent {
@@ -19,6 +21,7 @@ const std::map<std::string, ActionType>& action_types() {
     add("wp-put-slide-cc", ActionKind::Skill, S::PUT_ON_SLIDE, "put the held wp on the slide of RS m (+1 base)");
     add("wp-discard", ActionKind::Skill, S::DISCARD, "drop the held wp");
     add("enter-field", ActionKind::Skill, S::ENTER_FIELD, "leave the insertion area");
+    add("explore-zone", ActionKind::Skill, S::EXPLORE, "look around near the centre of zone (zone); machines in sight are recorded");
     add("lock", ActionKind::Lock, 0, "team mutex <name>; retried every 2 s");
     add("unlock", ActionKind::Lock, 0, "release mutex <name>");
     add("location-lock", ActionKind::Lock, 0, "team mutex loc:<m>-<side>; retried every 2 s");
@@ -105,6 +108,9 @@ std::map<std::string, PlanEntry> build() {
     const double delay = (c.cfg.robot - 1) * c.cfg.enter_field_delay_s;
     if (delay > 0) s.a("wait", {{"duration", std::to_string(delay)}});
     s.a("enter-field", {{"r", c.robot()}});
+  });
+  add("EXPLORATION", "explore-zone over the robot's look-outs (exploration_zones())", [](const Goal&, const Ctx& c, Seq& s) {
+    for (const auto& z : exploration_zones(c.cfg.team, c.cfg.robot, c.cfg.team_size)) s.a("explore-zone", {{"zone", z}});
   });
   add("SEND-BEACON", "send-beacon", [](const Goal&, const Ctx&, Seq& s) { s.a("send-beacon", {}); });
   add("EXPIRE-LOCKS", "expire-locks", [](const Goal&, const Ctx&, Seq& s) { s.a("expire-locks", {}); });
@@ -216,6 +222,24 @@ std::map<std::string, PlanEntry> build() {
 }
 
 }  // namespace
+
+std::vector<std::string> exploration_zones(domain::Team team, int robot, int team_size) {
+  // 24 look-outs 2 m / 2-3 m apart: zone centres x = +-0.5, 2.5, 4.5, 6.5 and y = 1.5, 4.5, 6.5,
+  // so every point of the field is within 1.8 m of one (EXPLORE sees 2 m); snake order
+  std::vector<std::string> all;
+  const int cols[8][2] = {{'C', 7}, {'C', 5}, {'C', 3}, {'C', 1}, {'M', 1}, {'M', 3}, {'M', 5}, {'M', 7}};
+  for (int k = 0; k < 8; ++k) {
+    const int c = team == domain::Team::Cyan ? k : 7 - k;  // start on the own half (insertion side)
+    std::vector<int> rows{2, 5, 7};
+    if (k % 2) std::reverse(rows.begin(), rows.end());
+    for (int y : rows)
+      all.push_back(std::string(1, static_cast<char>(cols[c][0])) + "_Z" + std::to_string(cols[c][1]) + std::to_string(y));
+  }
+  const int n = std::max(1, team_size), r = std::clamp(robot, 1, n);
+  const std::size_t from = all.size() * static_cast<std::size_t>(r - 1) / static_cast<std::size_t>(n);
+  const std::size_t to = all.size() * static_cast<std::size_t>(r) / static_cast<std::size_t>(n);
+  return std::vector<std::string>(all.begin() + static_cast<long>(from), all.begin() + static_cast<long>(to));
+}
 
 std::string pddl_operator(const std::string& action, const Params& params) {
   auto get = [&](const char* k, const char* def) {

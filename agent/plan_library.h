@@ -8,6 +8,7 @@
 
 #include "agent/goal.h"
 #include "agent/goal_classes.h"
+#include "domain/types.h"
 
 namespace rcll::agent {
 
@@ -43,6 +44,9 @@ const std::map<std::string, PlanEntry>& plan_library();
 /// instance of: rs-mount-ring -> rs-mount-ring<ring-pos>, fulfill-order -> fulfill-order-c<n>
 /// (n = number of rings of the order, param "complexity"), others by name.
 std::string pddl_operator(const std::string& action, const Params& params);
+
+/// The look-outs (zone names) robot `robot` of `team_size` explores in EXPLORATION, in order.
+std::vector<std::string> exploration_zones(domain::Team team, int robot, int team_size);
 
 /// The plan for a goal (actions numbered from 1); empty if the class has no entry.
 std::vector<Action> expand_plan(const Goal& g, const Ctx& c);

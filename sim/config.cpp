@@ -86,6 +86,7 @@ SimConfig read_config(const domain::Scenario& s) {
     if (c.nav.cell < 0.02 || c.nav.cell > 0.5) n.fail("cell", "expected 0.02..0.5 m");
     c.nav.clearance = non_negative(n, "clearance", c.nav.clearance);
     c.nav.tight_clearance = non_negative(n, "tight_clearance", c.nav.tight_clearance);
+    c.nav.explore_range = positive(n, "explore_range", c.nav.explore_range);
     if (c.nav.tight_clearance > c.nav.clearance) n.fail("tight_clearance", "expected at most clearance");
     c.nav.move_timeout_s = positive(n, "move_timeout_s", c.nav.move_timeout_s);
     c.nav.replan_after_s = positive(n, "replan_after_s", c.nav.replan_after_s);

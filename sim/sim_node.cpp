@@ -52,6 +52,12 @@ rcll::skill_status_t encode_status(const SkillStatus& st) {
   s.y = st.y;
   s.ori = st.ori;
   s.active = st.active;
+  for (const auto& x : st.seen) {
+    s.seen_machine.push_back(x.machine);
+    s.seen_zone.push_back(x.zone);
+    s.seen_rotation.push_back(x.rotation);
+  }
+  s.nseen = static_cast<int32_t>(s.seen_machine.size());
   return s;
 }
 

@@ -2,6 +2,7 @@
 // machines with their durations and injected failures.
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -10,7 +11,9 @@
 namespace rcll::sim {
 
 namespace {
-bool is_move(int8_t s) { return s == skill::kMoveToMachine || s == skill::kMoveToPoint || s == skill::kEnterField; }
+bool is_move(int8_t s) {
+  return s == skill::kMoveToMachine || s == skill::kMoveToPoint || s == skill::kEnterField || s == skill::kExplore;
+}
 std::string side_name(int side) { return side == 1 ? "INPUT" : "OUTPUT"; }
 std::string fmt(double v) {
   char b[32];
@@ -104,6 +107,11 @@ void World::on_skill_command(const SkillCommand& c) {
       if (!planner_->free(c.x, c.y))
         return fail("unreachable point (" + fmt(c.x) + ", " + fmt(c.y) + "): outside the field or too close to a machine");
       break;
+    case skill::kExplore:
+      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return fail("bad target: not a number");
+      if (std::fabs(c.x) > domain::kFieldHalfWidth || c.y < 0 || c.y > domain::kFieldHeight)
+        return fail("explore point (" + fmt(c.x) + ", " + fmt(c.y) + ") is outside the field");
+      break;
     case skill::kEnterField: {
       domain::Pose2 p = robot_pose(i);
       bool in_insertion = std::fabs(p.x) > 4.0 - 0.05 && std::fabs(p.x) < 7.0 && p.y < 1.0;
@@ -139,6 +147,12 @@ void World::on_skill_command(const SkillCommand& c) {
     goal = m->side_pose[r.cmd.side - 1];
   } else if (c.skill == skill::kMoveToPoint) {
     goal = domain::Pose2{c.x, c.y, c.ori};
+  } else if (c.skill == skill::kExplore) {
+    // a look-out near the point: the free cell nearest to it (machines may stand there)
+    auto spot = planner_->nearest_free(Vec2{c.x, c.y});
+    if (!spot) return fail("no free spot near (" + fmt(c.x) + ", " + fmt(c.y) + ")");
+    goal = domain::Pose2{spot->x, spot->y, c.ori};
+    r.seen.clear();
   } else {  // ENTER_FIELD: the free spot nearest to just in front of the robot's start box
     std::vector<Vec2> others;
     for (std::size_t j = 0; j < robots_.size(); ++j) {
@@ -174,6 +188,20 @@ void World::start_drive(std::size_t i, domain::Pose2 goal) {
     double frac = rng.uniform();
     if (f) r.fail_at = frac * r.path_len;
   }
+}
+
+void World::look_around(std::size_t i) {
+  RobotState& r = robots_[i];
+  r.seen.clear();
+  const domain::Pose2 p = robot_pose(i);
+  std::vector<std::pair<double, const MachineState*>> in_sight;
+  for (const auto& [name, m] : machines_) {
+    const double d = std::hypot(m.pose.x - p.x, m.pose.y - p.y);
+    if (d <= cfg_.nav.explore_range) in_sight.push_back({d, &m});
+  }
+  std::sort(in_sight.begin(), in_sight.end(),
+            [](const auto& a, const auto& b) { return a.first != b.first ? a.first < b.first : a.second->name < b.second->name; });
+  for (const auto& [d, m] : in_sight) r.seen.push_back(SkillStatus::Seen{m->name, m->zone_code, m->rotation});
 }
 
 bool World::plan_path(std::size_t i, bool around_robots) {

@@ -62,6 +62,8 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
     m.pose = domain::machine_pose(mp.zone, mp.rotation);
     m.side_pose[0] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Input);
     m.side_pose[1] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Output);
+    m.zone_code = mp.zone.code();
+    m.rotation = mp.rotation;
     Obb box{m.pose.x, m.pose.y, m.pose.ori, domain::kMachineDepth / 2, domain::kMachineWidth / 2};
     machine_boxes_.push_back(box);
     make_static_box(*b2_, box.cx, box.cy, box.hx, box.hy, box.ori, 1000 + machine_boxes_.size());
@@ -202,6 +204,7 @@ SkillStatus World::status(std::size_t i) const {
   s.y = p.y;
   s.ori = p.ori;
   s.active = r.active;
+  if (r.cmd.skill == skill::kExplore && r.status == skill::kSucceeded) s.seen = r.seen;
   return s;
 }
 
@@ -298,10 +301,14 @@ void World::control_robot(std::size_t i, double h) {
         r.phase = RobotState::Phase::None;
         r.path.clear();
         if (r.cmd.skill == skill::kMoveToMachine || r.cmd.skill == skill::kMoveToPoint ||
-            r.cmd.skill == skill::kEnterField)
+            r.cmd.skill == skill::kEnterField) {
           finish_skill(i, true);
-        else
+        } else if (r.cmd.skill == skill::kExplore) {
+          look_around(i);
+          finish_skill(i, true);
+        } else {
           begin_act(i);
+        }
       } else {
         // blocked by a robot ahead on the way to the current waypoint?
         bool blocked = false, yield = false;

@@ -28,7 +28,7 @@ namespace rcll::sim {
 /// Skill codes and statuses: the values of rcll::skill_command_t / skill_status_t.
 namespace skill {
 constexpr int8_t kNone = 0, kMoveToMachine = 1, kMoveToPoint = 2, kGetFromConveyor = 3, kGetFromShelf = 4,
-                 kPutOnConveyor = 5, kPutOnSlide = 6, kDiscard = 7, kEnterField = 8, kStop = 9;
+                 kPutOnConveyor = 5, kPutOnSlide = 6, kDiscard = 7, kEnterField = 8, kStop = 9, kExplore = 10;
 constexpr int8_t kIdle = 0, kRunning = 1, kSucceeded = 2, kFailed = 3;
 }  // namespace skill
 /// Machine command codes: the values of rcll::mps_command_t.
@@ -53,7 +53,7 @@ struct SkillCommand {
   std::string machine;        // machine skills
   int side = 1;               // 1 input, 2 output
   int slot = 0;               // shelf slot 0..2
-  double x = 0, y = 0, ori = 0;  // MOVE_TO_POINT target
+  double x = 0, y = 0, ori = 0;  // MOVE_TO_POINT / EXPLORE target
   std::string reject;         // non-empty: refused with this reason (e.g. sent on the wrong channel)
 };
 
@@ -74,6 +74,12 @@ struct SkillStatus {
   bool holding = false;
   double x = 0, y = 0, ori = 0;
   bool active = true;
+  /// A machine in sight at the end of an EXPLORE (name, refbox zone code, rotation in degrees).
+  struct Seen {
+    std::string machine;
+    int zone = 0, rotation = 0;
+  };
+  std::vector<Seen> seen;  // EXPLORE that SUCCEEDED only, nearest first
 };
 
 /// An injected fault (published on REPORT, section "faults").
@@ -108,6 +114,7 @@ struct MachineState {
   int store = 0;                   // SS: the stored piece
   std::array<int8_t, 3> lights{0, 0, 0};  // red, yellow, green
   std::array<domain::Pose2, 2> side_pose;  // where a robot docks: input, output
+  int zone_code = 0, rotation = 0;         // layout placement (what EXPLORE reports)
   // PLC
   std::deque<MpsCommand> queue;
   bool op_active = false;
@@ -142,6 +149,7 @@ struct RobotState {
   double path_len = 0, travelled = 0;
   double fail_at = -1;     // injected move failure after this distance travelled (< 0 none)
   bool detour = false;     // the path leads out of another robot's way, not to the goal
+  std::vector<SkillStatus::Seen> seen;  // EXPLORE: machines in sight on arrival
 };
 
 class World {
@@ -213,6 +221,7 @@ class World {
   void finish_skill(std::size_t i, bool ok, const std::string& reason = "");
   void start_drive(std::size_t i, domain::Pose2 goal);
   bool plan_path(std::size_t i, bool around_robots);
+  void look_around(std::size_t i);  // EXPLORE arrival: the machines within nav.explore_range
   void control_robot(std::size_t i, double h);
   void retreat(std::size_t i, std::size_t blocker);
   void begin_act(std::size_t i);

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "agent/executive.h"
+#include "agent/plan_library.h"
 #include "fake_world.h"
 
 namespace rcll::agent {
@@ -329,6 +330,51 @@ TEST(Executive, InactiveRobotGivesUpProductionGoals) {
   w.set_active(1, true);
   for (int i = 0; i < 4000 && w.delivered(1) == 0; ++i) w.run(ex, w.now + 0.1);
   EXPECT_EQ(w.delivered(1), 1);
+}
+
+// Tests EXPLORATION: after entering the field the robot explores its look-outs, reports every
+// own machine it has seen with the zone and rotation it saw, and stops once all are found.
+TEST(Executive, ExplorationFindsAndReportsMachines) {
+  FakeWorld w;
+  w.phase = game_state_t::PHASE_EXPLORATION;
+  Executive ex(test::single_robot_config());  // alone: all 24 look-outs are its own
+  w.run(ex, 180.0);
+  std::map<std::string, std::pair<int, int>> reported;
+  for (const auto& r : w.machine_reports) {
+    EXPECT_EQ(r.team, 0);
+    for (int i = 0; i < r.nentries; ++i) reported[r.machine[i]] = {r.zone[i], r.rotation[i]};
+  }
+  ASSERT_EQ(reported.size(), w.machines.size());
+  for (const auto& [n, m] : w.machines) {
+    EXPECT_EQ(reported[n].first, m.zone) << n;
+    EXPECT_EQ(reported[n].second, m.rotation) << n;
+  }
+  EXPECT_LT(w.count_skill(skill_command_t::EXPLORE), 24) << "stops once every own machine is found";
+  EXPECT_TRUE(has_goal(w, "EXPLORATION", "COMPLETED"));
+  EXPECT_EQ(w.count_skill(skill_command_t::GET_FROM_SHELF), 0) << "no production in EXPLORATION";
+}
+
+// Tests the look-outs: split without overlap among the robots, 24 in all, each team starting
+// on its own half.
+TEST(PlanLibrary, ExplorationZonesCoverTheField) {
+  std::set<std::string> all;
+  for (int r = 1; r <= 3; ++r) {
+    auto z = exploration_zones(domain::Team::Cyan, r, 3);
+    EXPECT_EQ(z.size(), 8u);
+    for (const auto& x : z) EXPECT_TRUE(all.insert(x).second) << x;
+  }
+  EXPECT_EQ(all.size(), 24u);
+  EXPECT_EQ(exploration_zones(domain::Team::Cyan, 1, 3).front().substr(0, 2), "C_");
+  EXPECT_EQ(exploration_zones(domain::Team::Magenta, 1, 3).front().substr(0, 2), "M_");
+  for (double x = -6.9; x < 7; x += 0.25)
+    for (double y = 0.1; y < 8; y += 0.25) {
+      double best = 1e9;
+      for (const auto& n : all) {
+        auto z = domain::zone_from_name(n);
+        best = std::min(best, std::hypot(z->cx() - x, z->cy() - y));
+      }
+      EXPECT_LE(best, 1.81) << x << "," << y;
+    }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // A tiny stand-in for the refbox and the sim for executive tests: answers skill commands
 // (success after a fixed time, or scripted failures), runs machines through their refbox
 // states on prepare messages, counts deliveries. Everything in simulated seconds.
+#include <cmath>
 #include <deque>
 #include <map>
 #include <set>
@@ -39,6 +40,9 @@ class FakeWorld {
   std::vector<reset_machine_t> reset_log;
   std::vector<report_event_t> reports;
   std::vector<beacon_t> beacons;
+  std::vector<machine_report_t> machine_reports;
+  int8_t phase = game_state_t::PHASE_PRODUCTION;
+  double explore_range = 2.0;     // EXPLORE sees machines whose zone centre is this close
   bool ignore_prepares = false;
   bool ignore_resets = false;     // reset messages are logged but do not break the machine
   int8_t game_state = game_state_t::STATE_RUNNING;
@@ -82,7 +86,7 @@ class FakeWorld {
     Inputs in;
     game_state_t g{};
     g.state = game_state;
-    g.phase = game_state_t::PHASE_PRODUCTION;
+    g.phase = phase;
     g.game_time = now;
     in.game_states.push_back(g);
     order_info_t oi{};
@@ -137,6 +141,7 @@ class FakeWorld {
       if (!ignore_resets) set(machines[r.machine], "BROKEN");
     }
     for (const auto& r : o.reports) reports.push_back(r);
+    for (const auto& r : o.machine_reports) machine_reports.push_back(r);
     for (const auto& b : o.beacons) beacons.push_back(b);
     now = next;
     for (auto& [robot, run] : running_) {
@@ -219,6 +224,18 @@ class FakeWorld {
       return;
     }
     s.status = skill_status_t::SUCCEEDED;
+    s.seen_machine.clear();
+    s.seen_zone.clear();
+    s.seen_rotation.clear();
+    if (c.skill == skill_command_t::EXPLORE)
+      for (const auto& [n, m] : machines) {
+        auto z = domain::zone_from_code(m.zone);
+        if (!z || std::hypot(z->cx() - c.x, z->cy() - c.y) > explore_range) continue;
+        s.seen_machine.push_back(n);
+        s.seen_zone.push_back(m.zone);
+        s.seen_rotation.push_back(m.rotation);
+      }
+    s.nseen = static_cast<int32_t>(s.seen_machine.size());
     auto it = machines.find(c.machine);
     if (c.skill == skill_command_t::GET_FROM_CONVEYOR && it != machines.end()) {
       it->second.wp_out = false;

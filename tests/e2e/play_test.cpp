@@ -90,3 +90,28 @@ TEST(Play, ShippedScenariosAreValid) {
   }
   EXPECT_GE(n, 4);
 }
+
+// Tests a game with the 2019 exploration phase (multi-process): the team explores, reports its
+// seven machines with zone and rotation and gets the full 14 exploration points.
+TEST(Play, ExplorationPhaseScoresEveryMachine) {
+  std::string scen = e2e::write_temp("explore.yaml",
+                                     "name: explore\nseed: 2\ngame: {setup_s: 0, exploration_s: 180, production_s: 30, overtime_s: 0}\n"
+                                     "teams: {cyan: {name: Carologistics, robots: 3}}\n"
+                                     "field: {layout: " RCLL_SOURCE_DIR "/field-layouts/default.yaml}\n");
+  std::string out = e2e::temp_dir("explore");
+  auto r = e2e::bench("run " + scen + " --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto rep = e2e::report(out);
+  int zone = 0, rotation = 0;
+  std::set<std::string> machines;
+  for (const auto& p : rep["points"]) {
+    if (p["kind"] == "exploration-zone") zone += p["points"].get<int>();
+    if (p["kind"] == "exploration-rotation") rotation += p["points"].get<int>();
+    if (p["kind"] == "exploration-zone") machines.insert(p["machine"].get<std::string>());
+  }
+  EXPECT_EQ(zone, 7) << rep["points"].dump();
+  EXPECT_EQ(rotation, 7);
+  EXPECT_EQ(machines.size(), 7u);
+  fs::remove_all(out);
+  fs::remove(scen);
+}

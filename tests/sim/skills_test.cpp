@@ -215,3 +215,52 @@ TEST(Skills, BadCommandsFail) {
 
 }  // namespace
 }  // namespace rcll::sim
+
+namespace rcll::sim {
+namespace {
+using namespace test;
+
+// Tests EXPLORE: the robot drives near the point and reports the machines within 2 m with their
+// layout zone and rotation, nearest first; a point on a machine is replaced by a free spot.
+TEST(Skills, ExploreReportsMachinesInSight) {
+  Harness h(make_scenario("", 1));
+  const auto& bs = h.world.machines().at("C-BS");  // C_Z44, 90 deg in the default layout
+  SkillCommand c;
+  c.skill = skill::kExplore;
+  c.x = bs.pose.x;  // on the machine itself
+  c.y = bs.pose.y - 1.2;
+  SkillStatus s = h.skill(c);
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  ASSERT_FALSE(s.seen.empty());
+  bool found = false;
+  for (const auto& m : s.seen) {
+    const auto& mm = h.world.machines().at(m.machine);
+    EXPECT_LE(std::hypot(mm.pose.x - s.x, mm.pose.y - s.y), 2.0 + 1e-9) << m.machine;
+    if (m.machine == "C-BS") {
+      found = true;
+      EXPECT_EQ(m.zone, domain::zone_from_name("C_Z44")->code());
+      EXPECT_EQ(m.rotation, 90);
+    }
+  }
+  EXPECT_TRUE(found);
+  for (std::size_t k = 1; k < s.seen.size(); ++k) {
+    const auto& a = h.world.machines().at(s.seen[k - 1].machine);
+    const auto& b = h.world.machines().at(s.seen[k].machine);
+    EXPECT_LE(std::hypot(a.pose.x - s.x, a.pose.y - s.y), std::hypot(b.pose.x - s.x, b.pose.y - s.y) + 1e-9);
+  }
+  // a point on a machine: the robot looks out from the nearest free spot
+  c.x = bs.pose.x;
+  c.y = bs.pose.y;
+  s = h.skill(c);
+  EXPECT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_TRUE(h.world.planner().free(s.x, s.y));
+  // outside the field
+  c.x = 9;
+  s = h.skill(c);
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_NE(s.reason.find("outside the field"), std::string::npos) << s.reason;
+  EXPECT_TRUE(s.seen.empty());
+}
+
+}  // namespace
+}  // namespace rcll::sim
