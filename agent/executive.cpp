@@ -311,9 +311,10 @@ void Executive::report_machines(double now, Outputs& out) {
 
 // The gripper sensor is the truth about the robot's own hand. A piece in the gripper the world
 // model does not know is the one last known at the machine side the robot stands at (a get that
-// finished while this agent was down), else it becomes WP-UNK-R-<n>, which DISCARD-UNKNOWN drops; a piece the model thinks held while the gripper has been empty for a
-// while (it fell) is forgotten. Judged only while no skill of ours runs (gets and puts change
-// the sensor before they report).
+// finished while this agent was down), else it becomes WP-UNK-R-<n>, which DISCARD-UNKNOWN
+// drops; a piece the model thinks held while the gripper has been empty for a while (it fell)
+// is forgotten. Judged only while no skill of ours runs (gets and puts change the sensor
+// before they report).
 void Executive::reconcile_gripper(double now) {
   constexpr double kMismatchS = 3;
   bool skill_running = false;
@@ -695,13 +696,18 @@ int Executive::send_skill(int8_t skill, const Action& a, Outputs& out) {
   return c.id;
 }
 
+PddlView Executive::view_of(int goal_id, const Action& a, double now) const {
+  static const std::set<pddl::Atom> none;
+  const auto ga = st_.goal_atoms.find(goal_id);
+  const Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+  return pddl_view(*model_, a, c, *locks_, ga == st_.goal_atoms.end() ? none : ga->second);
+}
+
 std::vector<std::string> Executive::not_executable(int goal_id, const Action& a, double now) const {
   Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
   std::vector<std::string> why;
-  static const std::set<pddl::Atom> none;
-  auto ga = st_.goal_atoms.find(goal_id);
   try {
-    PddlView v = pddl_view(*model_, a, c, *locks_, ga == st_.goal_atoms.end() ? none : ga->second);
+    const PddlView v = view_of(goal_id, a, now);
     why = model_->check(v.action, v.state).unmet;
   } catch (const std::invalid_argument& e) {
     why.push_back(e.what());
@@ -734,11 +740,8 @@ void remove_wp(FactStore& wm, const std::string& w, int64_t s) {
 }  // namespace
 
 std::vector<pddl::Literal> Executive::unconfirmed(const Goal& g, const Action& a, double now) const {
-  Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
-  static const std::set<pddl::Atom> none;
-  auto ga = st_.goal_atoms.find(g.id);
   try {
-    PddlView v = pddl_view(*model_, a, c, *locks_, ga == st_.goal_atoms.end() ? none : ga->second);
+    const PddlView v = view_of(g.id, a, now);
     pddl::Effects e;
     e.sensed = a.sensed;
     return model_->unconfirmed(e, v.state);
@@ -754,8 +757,7 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
   // the domain's effects, in the state of now (re-grounded: e.g. an RS slide may have changed)
   std::vector<pddl::Literal> pending;
   try {
-    Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
-    PddlView v = pddl_view(*model_, a, c, *locks_, st_.goal_atoms[g.id]);
+    const PddlView v = view_of(g.id, a, now);
     const pddl::Effects e = model_->effects(v.action, v.state);
     write_back(*model_, v, e, PddlSink{wm, st_.at_place, st_.entered_field, st_.goal_atoms[g.id], s});
     if (model_->waits_for_sensed(v.action.name)) pending = model_->unconfirmed(e, v.state);

@@ -39,6 +39,7 @@ namespace rcll::agent {
 namespace pddl {
 class ActionModel;
 }
+struct PddlView;
 
 /// Configuration of one robot's executive; const after construction.
 struct ExecConfig {
@@ -220,6 +221,8 @@ class Executive {
   /// effects the world does not show yet.
   std::vector<pddl::Literal> apply_effects(const Goal& g, const Action& a, double now);
   std::vector<pddl::Literal> unconfirmed(const Goal& g, const Action& a, double now) const;
+  /// The action as a ground operator and its projected state (pddl_bridge.h), with the goal's private atoms.
+  PddlView view_of(int goal_id, const Action& a, double now) const;
   void set_state(Action& a, ActionState s, double now);
   int send_skill(int8_t skill, const Action& a, Outputs& out);
   bool goal_is_production(const Goal& g) const;
