@@ -40,6 +40,7 @@ namespace {
 constexpr double kActionTimeout = 30;       // PENDING / SENSED-EFFECTS-WAIT
 constexpr double kBusyPutTimeout = 120;     // wp-put waiting at a busy machine
 constexpr double kExogenousTimeout = 90;    // machine processing (the refbox breaks a machine after 90 s)
+constexpr double kStuckAfter = 45;          // a machine PREPARED/PROCESSING this long on our piece is stuck (~2x the longest process)
 constexpr double kSkillStartTimeout = 5;
 constexpr double kSkillRunTimeout = 180;    // safety net, the CX has none
 constexpr double kLockRetry = 2;
@@ -1037,6 +1038,14 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       }
       if (ms == "BROKEN") {
         finish_action(g, a, false, "MACHINE-BROKEN", now, out);
+        return;
+      }
+      // a process takes at most ~25 s (cap or ring + conveyor legs): a machine that has shown the
+      // same PREPARED/PROCESSING state for 45 s is stuck; failing here gets it reset (evaluate)
+      // instead of waiting for the refbox to break it at 90 s
+      if (const MachineView* mv = st_.refbox.machine(m);
+          mv && (ms == "PREPARED" || ms == "PROCESSING") && now - std::max(mv->state_since, a.start) > kStuckAfter) {
+        finish_action(g, a, false, "MACHINE-STUCK " + ms, now, out);
         return;
       }
       if (a.state == ActionState::Pending) {

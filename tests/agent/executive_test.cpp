@@ -332,6 +332,28 @@ TEST(Executive, InactiveRobotGivesUpProductionGoals) {
   EXPECT_EQ(w.delivered(1), 1);
 }
 
+// Tests that a machine process that does not finish (the machine shows PROCESSING for 45 s,
+// about twice the longest process) fails as MACHINE-STUCK and the machine gets reset, rather
+// than waiting for the refbox to break it at 90 s.
+TEST(Executive, StuckMachineIsResetAfter45s) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  w.process_time = 1e6;  // nothing ever finishes
+  Executive ex(test::single_robot_config());
+  w.run(ex, 200.0);
+  bool stuck = false;
+  for (const auto& j : records(w, "actions"))
+    if (j["outcome"] == "FAILED" && j["reason"] == "MACHINE-STUCK PROCESSING") {
+      stuck = true;
+      const double waited = j["end"].get<double>() - j["start"].get<double>();
+      EXPECT_GT(waited, 45.0);
+      EXPECT_LT(waited, 48.0);
+    }
+  EXPECT_TRUE(stuck);
+  EXPECT_FALSE(w.reset_log.empty());
+  EXPECT_TRUE(has_goal(w, "RESET-MPS", "COMPLETED"));
+}
+
 // Tests EXPLORATION: after entering the field the robot explores its look-outs, reports every
 // own machine it has seen with the zone and rotation it saw, and stops once all are found.
 TEST(Executive, ExplorationFindsAndReportsMachines) {
