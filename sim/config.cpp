@@ -178,6 +178,8 @@ SimConfig read_config(const domain::Scenario& s) {
   }
   c.stuck_p = m.get<double>("stuck_p", 0.0);
   if (!(c.stuck_p >= 0 && c.stuck_p <= 1)) m.fail("stuck_p", "expected a probability 0..1");
+  c.shelf_refill_s = m.get<double>("shelf_refill_s", 0.0);
+  if (!(c.shelf_refill_s >= 0)) m.fail("shelf_refill_s", "expected seconds >= 0 (0: never)");
   for (auto& mf : m.maps("machine_faults")) {
     MachineFaultSpec spec;
     spec.machine = mf.get<std::string>("machine");

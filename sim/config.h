@@ -14,6 +14,7 @@
 //     failures:                   # per action class: probability and consequence
 //       conveyor_get: {p: 0.15, effect: retry}          # effect: retry | drop | misplace
 //     stuck_p: 0.0                # chance that a conveyor move of a machine gets stuck
+//     shelf_refill_s: 0           # the field crew refills an empty CS shelf after this long; 0 never
 //     machine_faults: [{machine: C-RS1, at_s: 300}]   # the first move at/after at_s sticks
 //     outages: [{robot: C-R2, at_s: 200, for_s: 60}]  # for_s absent or < 0: for good
 #include <array>
@@ -97,6 +98,7 @@ struct SimConfig {
   PieceSpec ss_piece;
   std::array<FailureSpec, kActionClasses> failures{};
   double stuck_p = 0;
+  double shelf_refill_s = 0;  // > 0: an empty CS shelf gets three new carriers after this long
   std::vector<MachineFaultSpec> machine_faults;
   std::vector<OutageSpec> outages;
   int cyan_robots = 3, magenta_robots = 0;

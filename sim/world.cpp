@@ -79,19 +79,7 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
 
   // shelves: clear bases carrying a cap; the SS store
   for (auto& [name, m] : machines_) {
-    if (m.type == domain::MachineType::CS) {
-      auto it = cfg_.shelves.find(name);
-      domain::CapColor cap = it != cfg_.shelves.end() ? it->second : domain::CapColor::Grey;
-      for (int k = 0; k < 3; ++k) {
-        int id = new_workpiece(domain::BaseColor::Clear);
-        auto& w = wps_[id];
-        w.cap = cap;
-        w.at = at::kShelf;
-        w.holder = name;
-        w.slot = k;
-        m.shelf[k] = id;
-      }
-    }
+    if (m.type == domain::MachineType::CS) fill_shelf(m);
     if (m.type == domain::MachineType::SS && cfg_.ss_piece.base != domain::BaseColor::None) {
       int id = new_workpiece(cfg_.ss_piece.base);
       auto& w = wps_[id];
@@ -144,6 +132,37 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
 }
 
 World::~World() = default;
+
+void World::fill_shelf(MachineState& m) {
+  auto it = cfg_.shelves.find(m.name);
+  const domain::CapColor cap = it != cfg_.shelves.end() ? it->second : domain::CapColor::Grey;
+  for (int k = 0; k < 3; ++k) {
+    if (m.shelf[k]) continue;
+    int id = new_workpiece(domain::BaseColor::Clear);
+    auto& w = wps_[id];
+    w.cap = cap;
+    w.at = at::kShelf;
+    w.holder = m.name;
+    w.slot = k;
+    m.shelf[k] = id;
+  }
+  m.shelf_empty_since = -1;
+}
+
+void World::refill_shelves() {
+  if (cfg_.shelf_refill_s <= 0) return;
+  for (auto& [name, m] : machines_) {
+    if (m.type != domain::MachineType::CS) continue;
+    const bool empty = !m.shelf[0] && !m.shelf[1] && !m.shelf[2];
+    if (!empty) {
+      m.shelf_empty_since = -1;
+    } else if (m.shelf_empty_since < 0) {
+      m.shelf_empty_since = now_;
+    } else if (now_ - m.shelf_empty_since >= cfg_.shelf_refill_s - 1e-9) {
+      fill_shelf(m);
+    }
+  }
+}
 
 int World::new_workpiece(domain::BaseColor base) {
   int b = static_cast<int>(base);
@@ -245,6 +264,7 @@ World::StepResult World::step(double dt, const std::vector<SkillCommand>& skills
   }
   time_us_ += dt_us;
   now_ = time();
+  refill_shelves();
   update_piece_positions();
   out_ = nullptr;
   return res;

@@ -115,6 +115,7 @@ struct MachineState {
   std::array<int8_t, 3> lights{0, 0, 0};  // red, yellow, green
   std::array<domain::Pose2, 2> side_pose;  // where a robot docks: input, output
   int zone_code = 0, rotation = 0;         // layout placement (what EXPLORE reports)
+  double shelf_empty_since = -1;           // CS: when the shelf ran empty (< 0: not empty)
   // PLC
   std::deque<MpsCommand> queue;
   bool op_active = false;
@@ -233,6 +234,8 @@ class World {
   // machines (mps.cpp)
   void on_mps_command(const MpsCommand& c);
   void update_machine(MachineState& m);
+  void fill_shelf(MachineState& m);  // three carriers with the shelf's cap into the empty slots
+  void refill_shelves();             // the field crew: shelf_refill_s after a CS shelf ran empty
   bool start_op(MachineState& m);
   void finish_op(MachineState& m);
   void lose(int wp);

@@ -72,6 +72,8 @@ TEST(Config, StrictErrors) {
   EXPECT_NE(e.find("ds_gates"), std::string::npos) << e;
   e = error_of("  machine_faults: [{machine: C-XX, at_s: 1}]\n");
   EXPECT_NE(e.find("unknown machine"), std::string::npos) << e;
+  e = error_of("  shelf_refill_s: -1\n");
+  EXPECT_NE(e.find("sim.shelf_refill_s"), std::string::npos) << e;
   e = error_of("  nav: {clearance: 0.05, tight_clearance: 0.06}\n");
   EXPECT_NE(e.find("sim.nav.tight_clearance"), std::string::npos) << e;
   EXPECT_NE(e.find("at most clearance"), std::string::npos) << e;

@@ -264,3 +264,46 @@ TEST(Skills, ExploreReportsMachinesInSight) {
 
 }  // namespace
 }  // namespace rcll::sim
+
+namespace rcll::sim {
+namespace {
+using namespace test;
+
+// Tests sim.shelf_refill_s: the field crew puts three new carriers (the shelf's cap colour) on
+// a CS shelf that has been empty that long; without it the shelf stays empty.
+TEST(Skills, EmptyShelfIsRefilled) {
+  for (double refill : {0.0, 20.0}) {
+    Harness h(make_scenario(refill > 0 ? "  shelf_refill_s: 20\n" : "", 1));
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(h.skill(machine_skill(skill::kGetFromShelf, "C-CS1", 1, k)).status, skill::kSucceeded);
+      SkillCommand d;
+      d.skill = skill::kDiscard;
+      ASSERT_EQ(h.skill(d).status, skill::kSucceeded);
+    }
+    const auto& cs = h.world.machines().at("C-CS1");
+    ASSERT_EQ(cs.shelf[0] + cs.shelf[1] + cs.shelf[2], 0);
+    // it ran empty during the last grasp (shelf_get 10 s) and the discard (2 s) before now
+    const double seen_empty = h.world.time();
+    double refilled = -1;
+    for (int i = 0; i < 400 && refilled < 0; ++i) {
+      h.tick();
+      if (cs.shelf[0]) refilled = h.world.time();
+    }
+    if (refill > 0) {
+      ASSERT_GT(refilled, 0);
+      EXPECT_GT(refilled - seen_empty, 20.0 - 12.5);
+      EXPECT_LE(refilled - seen_empty, 20.0 + 0.15);
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_NE(cs.shelf[k], 0);
+        EXPECT_EQ(h.world.workpieces().at(cs.shelf[k]).cap, domain::CapColor::Grey);  // CS1 default
+        EXPECT_EQ(h.world.workpieces().at(cs.shelf[k]).base, domain::BaseColor::Clear);
+      }
+      EXPECT_EQ(h.skill(machine_skill(skill::kGetFromShelf, "C-CS1", 1, 0)).status, skill::kSucceeded);
+    } else {
+      EXPECT_LT(refilled, 0) << "no field crew: the shelf stays empty";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rcll::sim
