@@ -107,11 +107,12 @@ class AgentNode : public bus::Node {
     ch_mutex_ = ch + "/MUTEX";
     ch_wm_ = ch + "/WM_UPDATE";
     ch_report_ = ch + "/MACHINE_REPORT";
+    ch_report_info_ = ch + "/MACHINE_REPORT_INFO";
   }
 
   bool wants(const std::string& c) const override {
     return c == "GAME_STATE" || c == "ORDER_INFO" || c == ch_status_ || c == ch_minfo_ || c == ch_rinfo_ || c == ch_mutex_ ||
-           c == ch_wm_;
+           c == ch_wm_ || c == ch_report_info_;
   }
 
   void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
@@ -124,6 +125,7 @@ class AgentNode : public bus::Node {
       else if (m.channel == ch_status_) decode_into(m, in.skill_status);
       else if (m.channel == ch_mutex_) decode_into(m, in.mutexes);
       else if (m.channel == ch_wm_) decode_into(m, in.wm_updates);
+      else if (m.channel == ch_report_info_) decode_into(m, in.report_infos);
     }
     Outputs o = exec_->step(in, ctx.t());
     for (const auto& x : o.beacons) out.publish(ch_beacon_, x);
@@ -159,7 +161,7 @@ class AgentNode : public bus::Node {
 
   Identity id_;
   std::unique_ptr<Executive> exec_;
-  std::string ch_beacon_, ch_cmd_, ch_status_, ch_minfo_, ch_rinfo_, ch_prepare_, ch_reset_, ch_mutex_, ch_wm_, ch_report_;
+  std::string ch_beacon_, ch_cmd_, ch_status_, ch_minfo_, ch_rinfo_, ch_prepare_, ch_reset_, ch_mutex_, ch_wm_, ch_report_, ch_report_info_;
 };
 
 }  // namespace

@@ -185,6 +185,8 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
     for (auto& [n, p] : pl) list.push_back(p);
     st_.geometry.update(list, cfg_.team);
   }
+  for (const auto& rr : in.report_infos)
+    if (rr.team == team) st_.refbox.reported = std::set<std::string>(rr.reported_machines.begin(), rr.reported_machines.end());
   for (const auto& ri : in.ring_infos)
     for (int i = 0; i < ri.nrings; ++i) st_.refbox.ring_cost[ri.ring_colors[i]] = ri.raw_material[i];
   for (const auto& s : in.skill_status) {
@@ -291,15 +293,15 @@ bool Executive::all_own_machines_explored() const {
   return own > 0 && found >= own;
 }
 
-// EXPLORATION: every second, the own machines found so far go to the refbox (its first report
-// of a machine counts; repeats are harmless and cover lost messages).
+// EXPLORATION: every second, the own machines found so far that the refbox has no report of yet
+// (MACHINE_REPORT_INFO) go to it; its first report of a machine counts, so nothing is re-sent.
 void Executive::report_machines(double now, Outputs& out) {
   if (st_.refbox.phase != game_state_t::PHASE_EXPLORATION || st_.refbox.state != game_state_t::STATE_RUNNING) return;
   if (st_.last_machine_report >= 0 && now - st_.last_machine_report < 1.0 - 1e-9) return;
   machine_report_t r{};
   r.team = static_cast<int8_t>(cfg_.team);
   for (const auto& e : st_.wm.query("explored")) {
-    if (e.size() != 3) continue;
+    if (e.size() != 3 || st_.refbox.reported.count(e[0])) continue;
     r.machine.push_back(e[0]);
     r.zone.push_back(std::atoi(e[1].c_str()));
     r.rotation.push_back(std::atoi(e[2].c_str()));

@@ -8,6 +8,7 @@
 #include <rcll/beacon_t.hpp>
 #include <rcll/game_state_t.hpp>
 #include <rcll/machine_info_t.hpp>
+#include <rcll/machine_report_info_t.hpp>
 #include <rcll/machine_report_t.hpp>
 #include <rcll/mutex_t.hpp>
 #include <rcll/order_info_t.hpp>
@@ -82,6 +83,7 @@ struct Inputs {
   std::vector<skill_status_t> skill_status;   // any robot of the team; filtered by number
   std::vector<mutex_t> mutexes;
   std::vector<wm_update_t> wm_updates;
+  std::vector<machine_report_info_t> report_infos;  // EXPLORATION: what the refbox has on record
 };
 
 struct Outputs {

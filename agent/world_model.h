@@ -69,6 +69,7 @@ struct RefboxView {
   std::map<int, order_t> orders;                 // active orders by id
   std::map<std::string, MachineView> machines;   // own machines by name
   std::map<int, int> ring_cost;                  // ring colour -> additional bases
+  std::set<std::string> reported;                // own machines the refbox has an exploration report of
   /// Game time now (extrapolated while RUNNING).
   double game_time_now(double now) const {
     if (game_time_at < 0) return game_time;

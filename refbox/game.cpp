@@ -212,6 +212,20 @@ void Game::publish_periodic() {
       st_.next_ring_info = now + cfg_.periods.ring_info;
     }
   }
+  if (st_.phase == Phase::Exploration && now >= st_.next_report_info) {
+    for (Team t : {Team::Cyan, Team::Magenta}) {
+      if (!cfg_.plays(t)) continue;
+      rcll::machine_report_info_t ri{};
+      ri.team = static_cast<int8_t>(t);
+      for (const auto& [n, m] : st_.machines) {
+        auto z = st_.expl_zone_state.find(n);
+        if (m.team == t && z != st_.expl_zone_state.end() && z->second != 0) ri.reported_machines.push_back(n);
+      }
+      ri.nreported = static_cast<int32_t>(ri.reported_machines.size());
+      out_->pubs.push_back({std::string(domain::to_string(t)) + "/MACHINE_REPORT_INFO", ri});
+    }
+    st_.next_report_info = now + cfg_.periods.machine_report_info;
+  }
   if (now >= st_.next_robot_info) {
     out_->pubs.push_back({"ROBOT_INFO", robot_info_msg()});
     st_.next_robot_info = now + cfg_.periods.robot_info;

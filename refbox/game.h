@@ -22,6 +22,7 @@
 #include "rcll/beacon_t.hpp"
 #include "rcll/game_state_t.hpp"
 #include "rcll/machine_info_t.hpp"
+#include "rcll/machine_report_info_t.hpp"
 #include "rcll/machine_report_t.hpp"
 #include "rcll/mps_command_t.hpp"
 #include "rcll/mps_sensor_t.hpp"
@@ -55,7 +56,8 @@ struct Inputs {
 
 /// One message to publish on a logical channel (lcmtypes/README.md).
 using Payload = std::variant<rcll::game_state_t, rcll::order_info_t, rcll::machine_info_t, rcll::ring_info_t,
-                             rcll::robot_info_t, rcll::attention_t, rcll::mps_command_t, rcll::report_event_t>;
+                             rcll::robot_info_t, rcll::attention_t, rcll::mps_command_t, rcll::report_event_t,
+                             rcll::machine_report_info_t>;
 struct Publication {
   std::string channel;
   Payload msg;
@@ -189,6 +191,7 @@ struct GameState {
   bool setup_warned = false;
   // publication schedule (run seconds of the next due publication)
   double next_game_state = 0, next_order_info = 0, next_machine_info = 0, next_ring_info = 0, next_robot_info = 0;
+  double next_report_info = 0;
   int order_burst_left = 0, machine_burst_left = 0;
   rcll::game_state_t last_gs{};
   bool gs_sent = false;

@@ -35,6 +35,7 @@ struct Periods {
   double machine_info = 2.0, machine_info_burst = 0.5; int machine_info_burst_count = 30;
   double ring_info = 2.0;
   double robot_info = 2.5;
+  double machine_report_info = 1.0;  // EXPLORATION only
 };
 
 /// The 2019 production scoring table (points).

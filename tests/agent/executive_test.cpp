@@ -372,6 +372,11 @@ TEST(Executive, ExplorationFindsAndReportsMachines) {
     EXPECT_EQ(reported[n].second, m.rotation) << n;
   }
   EXPECT_LT(w.count_skill(skill_command_t::EXPLORE), 24) << "stops once every own machine is found";
+  // what the refbox has on record (MACHINE_REPORT_INFO) is not sent again
+  std::map<std::string, int> sent;
+  for (const auto& r : w.machine_reports)
+    for (const auto& m : r.machine) ++sent[m];
+  for (const auto& [m, n] : sent) EXPECT_EQ(n, 1) << m;
   EXPECT_TRUE(has_goal(w, "EXPLORATION", "COMPLETED"));
   EXPECT_EQ(w.count_skill(skill_command_t::GET_FROM_SHELF), 0) << "no production in EXPLORATION";
 }

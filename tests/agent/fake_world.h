@@ -41,6 +41,7 @@ class FakeWorld {
   std::vector<report_event_t> reports;
   std::vector<beacon_t> beacons;
   std::vector<machine_report_t> machine_reports;
+  std::set<std::string> reported;  // as the refbox's MACHINE_REPORT_INFO has them (sent in EXPLORATION)
   int8_t phase = game_state_t::PHASE_PRODUCTION;
   double explore_range = 2.0;     // EXPLORE sees machines whose zone centre is this close
   bool ignore_prepares = false;
@@ -117,6 +118,12 @@ class FakeWorld {
     ri.nrings = 4;
     in.ring_infos.push_back(ri);
     for (auto& s : status_) in.skill_status.push_back(s.second);
+    if (phase == game_state_t::PHASE_EXPLORATION) {
+      machine_report_info_t ri{};
+      ri.reported_machines.assign(reported.begin(), reported.end());
+      ri.nreported = static_cast<int32_t>(ri.reported_machines.size());
+      in.report_infos.push_back(ri);
+    }
     return in;
   }
 
@@ -141,7 +148,10 @@ class FakeWorld {
       if (!ignore_resets) set(machines[r.machine], "BROKEN");
     }
     for (const auto& r : o.reports) reports.push_back(r);
-    for (const auto& r : o.machine_reports) machine_reports.push_back(r);
+    for (const auto& r : o.machine_reports) {
+      machine_reports.push_back(r);
+      reported.insert(r.machine.begin(), r.machine.end());
+    }
     for (const auto& b : o.beacons) beacons.push_back(b);
     now = next;
     for (auto& [robot, run] : running_) {

@@ -316,6 +316,32 @@ TEST(Exploration, Reports) {
   EXPECT_EQ(g.game.points(Team::Magenta), 0);  // phase floor 0
 }
 
+// Tests MachineReportInfo: every second in EXPLORATION each team hears which of its machines a
+// report is on record for (right or wrong), never the other team's.
+TEST(Exploration, ReportInfoListsReportedMachines) {
+  Config c = fixed_config();
+  c.exploration_s = 100;
+  Loop g(c);
+  g.ticks(2);
+  ASSERT_EQ(g.game.state().phase, domain::Phase::Exploration);
+  rcll::machine_report_t r{};
+  r.team = 0;
+  r.machine = {"C-BS", "C-RS1", "M-BS"};
+  r.zone = {g.machine("C-BS").zone, 1011, 1044};
+  r.rotation = {g.machine("C-BS").rotation, 0, 90};
+  r.nentries = 3;
+  g.next.reports.push_back({Team::Cyan, r});
+  std::vector<rcll::machine_report_info_t> cyan;
+  for (int i = 0; i < 15; ++i) {
+    auto v = g.tick().all<rcll::machine_report_info_t>("CYAN/MACHINE_REPORT_INFO");
+    cyan.insert(cyan.end(), v.begin(), v.end());
+  }
+  ASSERT_GE(cyan.size(), 1u);
+  EXPECT_LE(cyan.size(), 2u);  // 1 s period, 0.1 s ticks
+  EXPECT_EQ(cyan.back().reported_machines, (std::vector<std::string>{"C-BS", "C-RS1"}));
+  EXPECT_EQ(cyan.back().nreported, 2);
+}
+
 // Tests that the first maintenance costs 0, the second -5, and the third disqualifies the robot.
 TEST(Robots, Maintenance) {
   Config c = fixed_config();
