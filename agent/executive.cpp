@@ -10,12 +10,15 @@
 
 #include "domain/error.h"
 
+#include "agent/executive_detail.h"
 #include "agent/goal_classes.h"
 #include "agent/pddl/action_model.h"
 #include "agent/pddl_bridge.h"
 #include "agent/plan_library.h"
 
 namespace rcll::agent {
+
+using namespace detail;
 
 const char* to_string(ActionState s) {
   switch (s) {
@@ -34,37 +37,6 @@ const char* to_string(ActionState s) {
   return "?";
 }
 
-namespace {
-
-// Monitoring numbers (cx-agent-2019.md section 7).
-constexpr double kActionTimeout = 30;       // PENDING / SENSED-EFFECTS-WAIT
-constexpr double kBusyPutTimeout = 120;     // wp-put waiting at a busy machine
-constexpr double kExogenousTimeout = 90;    // machine processing (the refbox breaks a machine after 90 s)
-constexpr double kStuckAfter = 45;          // a machine PREPARED/PROCESSING this long on our piece is stuck (~2x the longest process)
-constexpr double kSkillStartTimeout = 5;
-constexpr double kSkillRunTimeout = 180;    // safety net, the CX has none
-constexpr double kLockRetry = 2;
-constexpr double kPrepareResend = 3;        // see report: never resend before a fresh MACHINE_INFO
-constexpr double kResetResend = 1;
-constexpr double kRefboxAbort = 30;
-constexpr double kUnlockDistance = 0.5;
-constexpr int kMaxRetriesPick = 2;
-constexpr double kLockMaxAge = 30;
-
-void remove_wp(FactStore& wm, const std::string& w, int64_t s);
-
-std::string P(const Params& p, const char* k) {
-  auto it = p.find(k);
-  return it == p.end() ? "" : it->second;
-}
-int Pi(const Params& p, const char* k) { return std::atoi(P(p, k).c_str()); }
-
-bool is_skill(const Action& a) {
-  const ActionType* t = find_action_type(a.name);
-  return t && t->kind == ActionKind::Skill;
-}
-
-}  // namespace
 
 std::shared_ptr<const pddl::ActionModel> action_model_for(const std::string& domain_file) {
   static std::mutex mu;
@@ -204,187 +176,6 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
   }
   for (auto& u : st_.wm.sync_step(now, in.wm_updates)) out.wm_updates.push_back(std::move(u));
   (void)out;
-}
-
-// The robot is out of order (sim outage): production goals that still need it to move or
-// handle something fail, so their locks and resources go to the peers; goals whose robot part
-// is done (e.g. a DELIVER waiting for the DS) go on.
-void Executive::abort_for_inactive_robot() {
-  for (auto& [id, g] : st_.goals.goals()) {
-    if (g.sub != SubType::Simple || g.mode != GoalMode::Dispatched || g.meta.count("abort") || !goal_is_production(g)) continue;
-    auto it = st_.plans.find(id);
-    if (it == st_.plans.end()) continue;
-    for (const auto& a : it->second)
-      if (a.state != ActionState::Final && is_skill(a)) {
-        g.meta["abort"] = "ROBOT-INACTIVE";
-        break;
-      }
-  }
-}
-
-// A machine that has been READY-AT-OUTPUT for a while with no workpiece we know of there (e.g.
-// the robot that fetched it died before it could tell the team) gets an unknown workpiece at
-// its output, so CLEAR-MPS takes it away; the digest's "create a wp" rule, done right.
-void Executive::adopt_unknown_outputs(double now) {
-  constexpr double kUnknownAfterS = 20;
-  finish_orphaned_handling(now, kUnknownAfterS);
-  for (const auto& [m, v] : st_.refbox.machines) {
-    const std::string w = "WP-UNK-" + m;
-    if (v.state != "READY-AT-OUTPUT") {
-      if (st_.wm.has(fact("wp", {w})) && st_.wm.has(fact("wp-at", {w, m, "OUTPUT"}))) remove_wp(st_.wm, w, 0);
-      continue;
-    }
-    if (v.type == "DS" || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
-    // the name is in use (e.g. held by the robot that just took it while the refbox still
-    // says READY-AT-OUTPUT): adopting it again would make the model forget it is held
-    if (st_.wm.has(fact("wp", {w}))) continue;
-    bool known = false;
-    for (const auto& a : st_.wm.query("wp-at")) known |= a.size() == 3 && a[1] == m;
-    if (known) continue;
-    st_.wm.assert_fact(fact("wp", {w}));
-    st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}));
-    st_.wm.assert_fact(fact("wp-at", {w, m, "OUTPUT"}));
-  }
-}
-
-// A machine process whose PROCESS-MPS goal died with its agent (killed after the prepare):
-// the machine has been READY-AT-OUTPUT for a while, nobody holds its lock and the handling
-// request is still there. The process has happened, so its domain effects (cs-retrieve-cap,
-// cs-mount-cap, rs-mount-ring: the piece at the output, the cap buffered, the ring on, the
-// slide used) are applied as the dead goal would have, with the prepare it had made.
-void Executive::finish_orphaned_handling(double now, double after_s) {
-  for (const auto& h : st_.wm.query("mps-handling")) {
-    if (h.size() != 6) continue;
-    const std::string& m = h[0];
-    const MachineView* v = st_.refbox.machine(m);
-    if (!v || v->state != "READY-AT-OUTPUT" || now - v->state_since < after_s || lock_taken(m)) continue;
-    if (!st_.wm.has(fact("wp-at", {h[3], m, "INPUT"}))) continue;
-    bool mine = false;  // a goal of ours on it is alive: not orphaned
-    for (const auto& [id, g] : st_.goals.goals()) mine |= g.cls == "PROCESS-MPS" && g.mode <= GoalMode::Dispatched && g.params.count("m") && g.params.at("m") == m;
-    if (mine) continue;
-    Action a;
-    a.params = {{"m", m}, {"wp", h[3]}, {"color", h[2]}, {"ring-pos", h[4]}, {"cost", h[5]}};
-    std::set<pddl::Atom> prepared;
-    try {
-      if (h[1] == "RING") {
-        a.name = "rs-mount-ring";
-        prepared.insert(pddl::Atom{"rs-prepared-color", {m, pddl_ring(std::atoi(h[2].c_str()))}});
-      } else {
-        a.name = h[1] == "MOUNT_CAP" ? "cs-mount-cap" : "cs-retrieve-cap";
-        prepared.insert(pddl::Atom{"cs-prepared-for", {m, h[1]}});
-      }
-      Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
-      PddlView view = pddl_view(*model_, a, c, *locks_, prepared);
-      const pddl::Effects e = model_->effects(view.action, view.state);
-      write_back(*model_, view, e, PddlSink{st_.wm, st_.at_place, st_.entered_field, prepared, stamp(now)});
-    } catch (const std::invalid_argument&) {
-      // a handling the domain cannot express: leave it to the WP-UNK rule below
-    }
-    st_.wm.retract(fact("mps-handling", h), stamp(now));
-  }
-}
-
-bool Executive::all_own_machines_explored() const {
-  int own = 0, found = 0;
-  for (const auto& [n, v] : st_.refbox.machines) {
-    ++own;
-    for (const auto& e : st_.wm.query("explored")) found += !e.empty() && e[0] == n;
-  }
-  return own > 0 && found >= own;
-}
-
-// EXPLORATION: every second, the own machines found so far that the refbox has no report of yet
-// (MACHINE_REPORT_INFO) go to it; its first report of a machine counts, so nothing is re-sent.
-void Executive::report_machines(double now, Outputs& out) {
-  if (st_.refbox.phase != game_state_t::PHASE_EXPLORATION || st_.refbox.state != game_state_t::STATE_RUNNING) return;
-  if (st_.last_machine_report >= 0 && now - st_.last_machine_report < 1.0 - 1e-9) return;
-  machine_report_t r{};
-  r.team = static_cast<int8_t>(cfg_.team);
-  for (const auto& e : st_.wm.query("explored")) {
-    if (e.size() != 3 || st_.refbox.reported.count(e[0])) continue;
-    r.machine.push_back(e[0]);
-    r.zone.push_back(std::atoi(e[1].c_str()));
-    r.rotation.push_back(std::atoi(e[2].c_str()));
-  }
-  r.nentries = static_cast<int32_t>(r.machine.size());
-  if (r.nentries == 0) return;
-  out.machine_reports.push_back(r);
-  st_.last_machine_report = now;
-}
-
-// The gripper sensor is the truth about the robot's own hand. A piece in the gripper the world
-// model does not know is the one last known at the machine side the robot stands at (a get that
-// finished while this agent was down), else it becomes WP-UNK-R-<n>, which DISCARD-UNKNOWN
-// drops; a piece the model thinks held while the gripper has been empty for a while (it fell)
-// is forgotten. Judged only while no skill of ours runs (gets and puts change the sensor
-// before they report).
-void Executive::reconcile_gripper(double now) {
-  constexpr double kMismatchS = 3;
-  bool skill_running = false;
-  for (const auto& [gid, pl] : st_.plans)
-    for (const auto& x : pl) skill_running |= is_skill(x) && (x.state == ActionState::Waiting || x.state == ActionState::Running);
-  const std::string held = held_wp();
-  const bool mismatch = st_.pose_known && !skill_running && st_.holding_sensed != !held.empty();
-  if (!mismatch) {
-    st_.gripper_mismatch_since = -1;
-    return;
-  }
-  if (st_.gripper_mismatch_since < 0) st_.gripper_mismatch_since = now;
-  if (now - st_.gripper_mismatch_since < kMismatchS - 1e-9) return;
-  const int64_t s = stamp(now);
-  if (held.empty()) {
-    // most likely the piece last known at the machine side the robot stands at (e.g. a get
-    // that finished while this agent was down): that one is in the gripper now
-    for (const auto& a : st_.wm.query("wp-at")) {
-      if (a.size() != 3) continue;
-      auto sp = st_.geometry.side_pose(a[1], a[2]);
-      if (!sp || distance(*sp, st_.pose) > kUnlockDistance) continue;
-      st_.wm.retract(fact("wp-at", a), s);
-      st_.wm.assert_fact(fact("wp-held", {a[0], robot_name()}), s);
-      st_.gripper_mismatch_since = -1;
-      return;
-    }
-    const std::string w = "WP-UNK-" + robot_name();
-    st_.wm.assert_fact(fact("wp", {w}), s);
-    st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}), s);
-    st_.wm.assert_fact(fact("wp-held", {w, robot_name()}), s);
-  } else {
-    remove_wp(st_.wm, held, s);
-  }
-  st_.gripper_mismatch_since = -1;
-}
-
-void Executive::on_machine_broken(const std::string& m, double now) {
-  const int64_t s = stamp(now);
-  // abort dispatched goals that still need the machine; reject goals not yet dispatched
-  for (auto& [id, g] : st_.goals.goals()) {
-    if (g.sub != SubType::Simple) continue;
-    bool names_m = false;
-    for (const auto& [k, v] : g.params) names_m |= v == m;
-    if (g.mode == GoalMode::Dispatched) {
-      auto it = st_.plans.find(id);
-      if (it == st_.plans.end()) continue;
-      for (const auto& a : it->second)
-        if (a.state != ActionState::Final)
-          for (const auto& [k, v] : a.params)
-            if (v == m && a.name != "reset-mps") g.meta["abort"] = "MACHINE-BROKEN " + m;
-    } else if (g.mode < GoalMode::Dispatched && names_m && g.cls != "RESET-MPS") {
-      st_.goals.finish(id, GoalOutcome::Rejected, "MACHINE-BROKEN " + m, now);
-    }
-  }
-  // the refbox resets the machine: whatever was there is gone
-  for (const char* pred : {"mps-handling", "cs-buffered", "rs-filled"})
-    for (const auto& a : st_.wm.query(pred))
-      if (!a.empty() && a[0] == m) st_.wm.retract(fact(pred, a), s);
-  st_.wm.retract(fact("reset-mps", {m}), s);
-  st_.wm.retract(fact("keep-free", {m}), s);
-  std::vector<std::string> gone;
-  for (const auto& a : st_.wm.query("wp-at"))
-    if (a.size() == 3 && a[1] == m) gone.push_back(a[0]);
-  for (const auto& w : gone)
-    for (const char* pred : {"wp", "wp-col", "wp-at", "wp-held", "wp-order"})
-      for (const auto& a : st_.wm.query(pred))
-        if (!a.empty() && a[0] == w) st_.wm.retract(fact(pred, a), s);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -734,13 +525,6 @@ bool Executive::executable(const Goal& g, const Action& a, double now, std::stri
   return v.empty();
 }
 
-namespace {
-void remove_wp(FactStore& wm, const std::string& w, int64_t s) {
-  for (const char* pred : {"wp", "wp-col", "wp-at", "wp-held", "wp-order"})
-    for (const auto& a : wm.query(pred))
-      if (!a.empty() && a[0] == w) wm.retract(fact(pred, a), s);
-}
-}  // namespace
 
 std::vector<pddl::Literal> Executive::unconfirmed(const Goal& g, const Action& a, double now) const {
   try {
