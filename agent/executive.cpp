@@ -461,6 +461,14 @@ void Executive::set_state(Action& a, ActionState s, double now) {
   a.state_since = now;
 }
 
+void Executive::send_reset(Action& a, double now, Outputs& out) {
+  reset_machine_t r{};
+  r.team = static_cast<int8_t>(cfg_.team);
+  r.machine = P(a.params, "m");
+  out.resets.push_back(r);
+  a.last_send = now;
+}
+
 int Executive::send_skill(int8_t skill, const Action& a, Outputs& out) {
   skill_command_t c{};
   c.team = static_cast<int8_t>(cfg_.team);
@@ -623,11 +631,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       for (const auto& l : a.sensed) what += " " + l.str();
       finish_action(g, a, false, "SENSED-EFFECTS-TIMEOUT" + what, now, out);
     } else if (a.name == "reset-mps" && now - a.last_send >= kResetResend - 1e-9) {
-      reset_machine_t r{};
-      r.team = static_cast<int8_t>(cfg_.team);
-      r.machine = m;
-      out.resets.push_back(r);
-      a.last_send = now;
+      send_reset(a, now, out);
     }
     return;
   }
@@ -643,11 +647,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
           finish_action(g, a, true, "", now, out);  // nowhere known to wait: nothing to do
           return;
         }
-        bool busy = false;
-        for (const auto& [gid, pl] : st_.plans)
-          for (const auto& x : pl)
-            if (&x != &a && is_skill(x) && (x.state == ActionState::Waiting || x.state == ActionState::Running)) busy = true;
-        if (busy) {
+        if (skill_running(st_.plans, &a)) {
           pending_timeout(kActionTimeout, "NOT-EXECUTABLE another skill runs");
           return;
         }
@@ -752,11 +752,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
             pending_timeout(kActionTimeout, "NOT-EXECUTABLE " + why);
             return;
           }
-          reset_machine_t r{};
-          r.team = static_cast<int8_t>(cfg_.team);
-          r.machine = m;
-          out.resets.push_back(r);
-          a.last_send = now;
+          send_reset(a, now, out);
         }
         // sent: SENSED-EFFECTS-WAIT for mps-state BROKEN (resent every second, see above)
         finish_action(g, a, true, "", now, out);
@@ -1049,7 +1045,7 @@ void Executive::evaluate(double now, Outputs& out) {
       if (failed) {
         const std::string fm = P(failed->params, "m");
         if ((failed->name == "wp-put" || failed->name == "wp-put-slide-cc") && !st_.holding_sensed)
-          remove_wp(st_.wm, P(failed->params, "wp"), s);
+          forget_workpiece(st_.wm, P(failed->params, "wp"), s);
         else if (failed->name == "wp-get" && failed->error.rfind("SKILL-FAILED", 0) == 0)
           st_.wm.assert_fact(fact("reset-mps", {fm}), s);
         else if (failed->name == "wp-get-shelf" &&

@@ -227,6 +227,7 @@ class Executive {
   PddlView view_of(int goal_id, const Action& a, double now) const;
   void set_state(Action& a, ActionState s, double now);
   int send_skill(int8_t skill, const Action& a, Outputs& out);
+  void send_reset(Action& a, double now, Outputs& out);  // RESET_MACHINE for a reset-mps action
   bool goal_is_production(const Goal& g) const;
 
   const ExecConfig cfg_;

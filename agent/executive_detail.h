@@ -2,7 +2,9 @@
 // Internal to the executive's translation units (executive.cpp, world_rules.cpp): the
 // monitoring numbers and small helpers they share. Not part of the agent's interface.
 #include <cstdlib>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "agent/executive.h"
 #include "agent/plan_library.h"
@@ -35,11 +37,12 @@ inline bool is_skill(const Action& a) {
   return t && t->kind == ActionKind::Skill;
 }
 
-/// Forgets a workpiece: its wp, wp-col, wp-at, wp-held and wp-order facts.
-inline void remove_wp(FactStore& wm, const std::string& w, int64_t s) {
-  for (const char* pred : {"wp", "wp-col", "wp-at", "wp-held", "wp-order"})
-    for (const auto& a : wm.query(pred))
-      if (!a.empty() && a[0] == w) wm.retract(fact(pred, a), s);
+/// True if a skill action of any plan other than `except` is WAITING or RUNNING (one skill at a time).
+inline bool skill_running(const std::map<int, std::vector<Action>>& plans, const Action* except = nullptr) {
+  for (const auto& [gid, pl] : plans)
+    for (const auto& x : pl)
+      if (&x != except && is_skill(x) && (x.state == ActionState::Waiting || x.state == ActionState::Running)) return true;
+  return false;
 }
 
 }  // namespace rcll::agent::detail

@@ -303,10 +303,6 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
 
 namespace {
 
-void retract_all(FactStore& wm, const char* pred, const std::string& first, int64_t s) {
-  for (const auto& a : wm.query(pred))
-    if (!a.empty() && a[0] == first) wm.retract(fact(pred, a), s);
-}
 // Makes `pred(first, ...)` exactly `want` (nothing if want is empty), touching nothing that is already right.
 void set_only(FactStore& wm, const char* pred, const std::string& first, const std::vector<std::string>& want, int64_t s) {
   const std::string key = want.empty() ? "" : fact(pred, want);
@@ -337,7 +333,6 @@ void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl
   for (const auto& a : e.add)
     if (kPrivate.count(a.predicate)) sink.private_atoms.insert(a);
   // the robot
-  const std::string self = view.action.args.empty() ? "" : view.action.args[0];
   for (const auto& a : e.add) {
     if (a.predicate == "at" && a.args.size() == 3) {
       const std::string& loc = a.args[1];
@@ -369,7 +364,7 @@ void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl
     const bool usable = after.holds(Atom{"wp-usable", {w}});
     set_only(sink.wm, "spawned-for", w, spawned_for.empty() ? std::vector<std::string>{} : std::vector<std::string>{w, spawned_for}, s);
     if (!usable || loc.empty()) {
-      for (const char* pred : {"wp", "wp-col", "wp-at", "wp-held", "wp-order"}) retract_all(sink.wm, pred, w, s);
+      forget_workpiece(sink.wm, w, s);
       continue;
     }
     set_only(sink.wm, "wp", w, {w}, s);

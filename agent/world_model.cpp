@@ -86,6 +86,12 @@ void FactStore::clear() {
   facts_.clear();
 }
 
+void forget_workpiece(FactStore& wm, const std::string& w, int64_t stamp) {
+  for (const char* pred : {"wp", "wp-col", "wp-at", "wp-held", "wp-order"})
+    for (const auto& a : wm.query(pred))
+      if (!a.empty() && a[0] == w) wm.retract(fact(pred, a), stamp);
+}
+
 double distance(const domain::Pose2& a, const domain::Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 namespace {

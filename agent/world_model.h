@@ -23,6 +23,10 @@ namespace rcll::agent {
 std::string fact(const std::string& name, const std::vector<std::string>& args);
 bool parse_fact(const std::string& key, std::string& name, std::vector<std::string>& args);
 
+class FactStore;
+/// Forgets a workpiece: its wp, wp-col, wp-at, wp-held and wp-order facts.
+void forget_workpiece(FactStore& wm, const std::string& w, int64_t stamp);
+
 /// Facts shared by the team's agents. A local view over the team replica (agent/coord
 /// WmSync: last writer wins by stamp, full dumps for rejoining agents): local changes are
 /// visible at once and published on the next sync_step().

@@ -3,6 +3,7 @@
 // machines, and the exploration reports. Members of Executive (executive.h).
 #include <algorithm>
 #include <cstdio>
+#include <set>
 #include <stdexcept>
 
 #include "agent/executive.h"
@@ -40,7 +41,7 @@ void Executive::adopt_unknown_outputs(double now) {
   for (const auto& [m, v] : st_.refbox.machines) {
     const std::string w = "WP-UNK-" + m;
     if (v.state != "READY-AT-OUTPUT") {
-      if (st_.wm.has(fact("wp", {w})) && st_.wm.has(fact("wp-at", {w, m, "OUTPUT"}))) remove_wp(st_.wm, w, 0);
+      if (st_.wm.has(fact("wp", {w})) && st_.wm.has(fact("wp-at", {w, m, "OUTPUT"}))) forget_workpiece(st_.wm, w, 0);
       continue;
     }
     if (v.type == "DS" || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
@@ -94,12 +95,12 @@ void Executive::finish_orphaned_handling(double now, double after_s) {
 }
 
 bool Executive::all_own_machines_explored() const {
-  int own = 0, found = 0;
-  for (const auto& [n, v] : st_.refbox.machines) {
-    ++own;
-    for (const auto& e : st_.wm.query("explored")) found += !e.empty() && e[0] == n;
-  }
-  return own > 0 && found >= own;
+  std::set<std::string> explored;
+  for (const auto& e : st_.wm.query("explored"))
+    if (!e.empty()) explored.insert(e[0]);
+  for (const auto& [n, v] : st_.refbox.machines)
+    if (!explored.count(n)) return false;
+  return !st_.refbox.machines.empty();
 }
 
 // EXPLORATION: every second, the own machines found so far that the refbox has no report of yet
@@ -129,11 +130,8 @@ void Executive::report_machines(double now, Outputs& out) {
 // before they report).
 void Executive::reconcile_gripper(double now) {
   constexpr double kMismatchS = 3;
-  bool skill_running = false;
-  for (const auto& [gid, pl] : st_.plans)
-    for (const auto& x : pl) skill_running |= is_skill(x) && (x.state == ActionState::Waiting || x.state == ActionState::Running);
   const std::string held = held_wp();
-  const bool mismatch = st_.pose_known && !skill_running && st_.holding_sensed != !held.empty();
+  const bool mismatch = st_.pose_known && !skill_running(st_.plans) && st_.holding_sensed != !held.empty();
   if (!mismatch) {
     st_.gripper_mismatch_since = -1;
     return;
@@ -158,7 +156,7 @@ void Executive::reconcile_gripper(double now) {
     st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}), s);
     st_.wm.assert_fact(fact("wp-held", {w, robot_name()}), s);
   } else {
-    remove_wp(st_.wm, held, s);
+    forget_workpiece(st_.wm, held, s);
   }
   st_.gripper_mismatch_since = -1;
 }

@@ -326,7 +326,9 @@ TEST(Executive, InactiveRobotGivesUpProductionGoals) {
   w.run(ex, 100.0);
   EXPECT_EQ(w.skill_log.size(), skills) << "no skills while the robot is out";
   for (const auto& [id, g] : ex.state().goals.goals())
-    if (g.sub == SubType::Simple && g.mode == GoalMode::Dispatched) EXPECT_FALSE(is_production_critical_class(g.cls)) << g.cls;
+    if (g.sub == SubType::Simple && g.mode == GoalMode::Dispatched) {
+      EXPECT_FALSE(is_production_critical_class(g.cls)) << g.cls;
+    }
   w.set_active(1, true);
   for (int i = 0; i < 4000 && w.delivered(1) == 0; ++i) w.run(ex, w.now + 0.1);
   EXPECT_EQ(w.delivered(1), 1);

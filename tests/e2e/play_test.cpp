@@ -15,6 +15,11 @@ std::map<std::string, int> deliveries(const nlohmann::json& rep, const std::stri
     if (p["kind"] == "delivery" && p["team"] == team) ++by_complexity[p["complexity"].get<std::string>()];
   return by_complexity;
 }
+int total_deliveries(const nlohmann::json& rep, const std::string& team = "CYAN") {
+  int total = 0;
+  for (const auto& [c, n] : deliveries(rep, team)) total += n;
+  return total;
+}
 }  // namespace
 
 // Tests that without injected failures the team delivers at least one C0 and one C2 or C3,
@@ -48,10 +53,7 @@ TEST(Play, KeepsScoringUnderPaperFailureRates) {
   ASSERT_EQ(r.code, 0) << r.output;
   auto rep = e2e::report(out);
   EXPECT_GT(rep["faults"].size(), 5u);
-  auto d = deliveries(rep);
-  int total = 0;
-  for (auto& [c, n] : d) total += n;
-  EXPECT_GE(total, 1);
+  EXPECT_GE(total_deliveries(rep), 1);
   EXPECT_GE(rep["score"]["cyan"].get<int>(), 100);
   bool failed_goal = false;
   for (const auto& g : rep["goals"]) failed_goal |= g["outcome"] == "FAILED";
@@ -66,11 +68,7 @@ TEST(Play, TwoTeamsBothScore) {
   auto r = e2e::bench("run scenarios/two-teams.yaml --inproc --quiet --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   auto rep = e2e::report(out);
-  for (const char* team : {"CYAN", "MAGENTA"}) {
-    int total = 0;
-    for (auto& [c, n] : deliveries(rep, team)) total += n;
-    EXPECT_GE(total, 1) << team;
-  }
+  for (const char* team : {"CYAN", "MAGENTA"}) EXPECT_GE(total_deliveries(rep, team), 1) << team;
   EXPECT_GE(rep["score"]["cyan"].get<int>(), 100);
   EXPECT_GE(rep["score"]["magenta"].get<int>(), 100);
   std::set<std::string> robots;
