@@ -10,6 +10,12 @@ endif()
 # Determinism: no fused multiply-add anywhere (architecture.md section 5).
 add_compile_options(-ffp-contract=off -Wall -Wextra -Wno-unused-parameter)
 
+# A compiler cache when the machine has one (never required; CI builds without it).
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
