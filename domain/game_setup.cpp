@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "domain/bounded_file.h"
 #include "domain/error.h"
 #include "domain/yaml_reader.h"
 
@@ -80,7 +81,15 @@ const json& jget(const json& j, const std::string& key, const std::string& file,
 int jint(const json& j, const std::string& key, const std::string& file, const std::string& path) {
   const json& v = jget(j, key, file, path);
   if (!v.is_number_integer()) jfail(file, path + "." + key, "expected an integer");
-  return v.get<int>();
+  const long long x = v.get<long long>();
+  if (x < -1000000 || x > 1000000) jfail(file, path + "." + key, "expected an integer of magnitude <= 1000000");
+  return static_cast<int>(x);
+}
+
+const json& jarray(const json& j, const std::string& key, const std::string& file, const std::string& path) {
+  const json& v = jget(j, key, file, path);
+  if (!v.is_array()) jfail(file, path.empty() ? key : path + "." + key, "expected an array");
+  return v;
 }
 
 std::string jstr(const json& j, const std::string& key, const std::string& file, const std::string& path) {
@@ -98,18 +107,21 @@ bool jbool(const json& j, const std::string& key, const std::string& file, const
 }  // namespace
 
 GameSetup load_refbox_report(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(format_location(file, 0, 0, "", "cannot open file"));
+  const std::string text = read_bounded_file(file, "refbox game report");
   json root;
   try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
+    // refbox reports nest 4 levels; the callback bounds the depth of anything else
+    root = json::parse(text, [&](int depth, json::parse_event_t, json&) {
+      if (depth > 32) throw InputError(format_location(file, 0, 0, "", "JSON nested deeper than 32 levels"));
+      return true;
+    });
+  } catch (const json::exception& e) {
     throw InputError(format_location(file, 0, 0, "", std::string("JSON syntax: ") + e.what()));
   }
+  if (!root.is_object()) throw InputError(format_location(file, 0, 0, "", "expected a JSON object at the top level"));
   GameSetup g;
   g.layout.source = file;
-  const json& ms = jget(root, "machines", file, "");
-  if (!ms.is_array()) jfail(file, "machines", "expected an array");
+  const json& ms = jarray(root, "machines", file, "");
   for (std::size_t i = 0; i < ms.size(); ++i) {
     std::string p = "machines[" + std::to_string(i) + "]";
     const json& m = ms[i];
@@ -122,7 +134,7 @@ GameSetup load_refbox_report(const std::string& file) {
     mp.rotation = jint(m, "rotation", file, p);
     if (m.contains("rs-ring-colors")) {
       std::vector<RingColor> rc;
-      for (const auto& c : m.at("rs-ring-colors")) {
+      for (const auto& c : jarray(m, "rs-ring-colors", file, p)) {
         auto r = c.is_string() ? ring_from_string(c.get<std::string>()) : std::nullopt;
         if (!r) jfail(file, p + ".rs-ring-colors", "unknown ring colour");
         rc.push_back(*r);
@@ -135,7 +147,7 @@ GameSetup load_refbox_report(const std::string& file) {
             [](const auto& a, const auto& b) { return a.name < b.name; });
   check_layout_basic(g.layout);
   if (root.contains("ring-specs")) {
-    const json& rs = root.at("ring-specs");
+    const json& rs = jarray(root, "ring-specs", file, "");
     for (std::size_t i = 0; i < rs.size(); ++i) {
       std::string p = "ring-specs[" + std::to_string(i) + "]";
       std::string cs = jstr(rs[i], "color", file, p);
@@ -145,7 +157,7 @@ GameSetup load_refbox_report(const std::string& file) {
     }
   }
   if (root.contains("orders")) {
-    const json& os = root.at("orders");
+    const json& os = jarray(root, "orders", file, "");
     for (std::size_t i = 0; i < os.size(); ++i) {
       std::string p = "orders[" + std::to_string(i) + "]";
       const json& o = os[i];
@@ -157,7 +169,7 @@ GameSetup load_refbox_report(const std::string& file) {
       auto b = base_from_string(jstr(o, "base-color", file, p));
       if (!b) jfail(file, p + ".base-color", "unknown base colour");
       ord.base = *b;
-      for (const auto& c : jget(o, "ring-colors", file, p)) {
+      for (const auto& c : jarray(o, "ring-colors", file, p)) {
         auto r = c.is_string() ? ring_from_string(c.get<std::string>()) : std::nullopt;
         if (!r) jfail(file, p + ".ring-colors", "unknown ring colour");
         ord.rings.push_back(*r);
@@ -170,7 +182,9 @@ GameSetup load_refbox_report(const std::string& file) {
       ord.cap = *c;
       ord.quantity = jint(o, "quantity-requested", file, p);
       const json& dp = jget(o, "delivery-period", file, p);
-      if (!dp.is_array() || dp.size() != 2) jfail(file, p + ".delivery-period", "expected [begin, end]");
+      if (!dp.is_array() || dp.size() != 2 || !dp[0].is_number_integer() || !dp[1].is_number_integer() ||
+          dp[0].get<long long>() < 0 || dp[1].get<long long>() < dp[0].get<long long>() || dp[1].get<long long>() > 100000)
+        jfail(file, p + ".delivery-period", "expected [begin, end], integer seconds 0 <= begin <= end");
       ord.delivery_begin = dp[0].get<int>();
       ord.delivery_end = dp[1].get<int>();
       ord.gate = jint(o, "delivery-gate", file, p);

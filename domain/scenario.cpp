@@ -1,9 +1,8 @@
 #include "domain/scenario.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "domain/bounded_file.h"
 #include "domain/error.h"
 
 namespace rcll::domain {
@@ -21,6 +20,23 @@ int node_id_from_name(const std::string& name) {
   for (int i = 0; i <= 7; ++i)
     if (node_name(i) == name) return i;
   return -1;
+}
+
+bool Expectations::any() const {
+  for (int t = 0; t < 2; ++t)
+    if (min_score[t] >= 0 || max_score[t] >= 0 || min_deliveries[t] >= 0) return true;
+  return false;
+}
+
+std::string run_name_problem(const std::string& name) {
+  if (name.empty()) return "expected a non-empty name";
+  if (name.size() > 100) return "expected a name of at most 100 characters";
+  if (name == "." || name.find("..") != std::string::npos) return "expected a name without '..'";
+  for (unsigned char c : name) {
+    if (c == '/' || c == '\\') return "expected a name without path separators";
+    if (c < 0x20 || c == 0x7f) return "expected a name without control characters";
+  }
+  return "";
 }
 
 YamlMap Scenario::section(const YAML::Node& n, const std::string& key) const {
@@ -59,6 +75,8 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   Scenario s;
   s.file = name;
   s.name = root.get<std::string>("name", fs::path(name).stem().string());
+  if (std::string why = run_name_problem(s.name); !why.empty())
+    root.fail(root.has("name") ? "name" : "", why + " (it names the run directory), got '" + s.name + "'");
   long long seed = root.get<long long>("seed", 1);
   if (seed < 0) root.fail("seed", "expected an integer >= 0");
   s.seed = static_cast<uint64_t>(seed);
@@ -68,6 +86,7 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   if (s.tick_ms < 10 || s.tick_ms > 1000) bus.fail("tick_ms", "expected 10..1000 milliseconds");
   s.dead_timeout_s = bus.get<double>("dead_timeout_s", 10.0);
   positive(bus, "dead_timeout_s", s.dead_timeout_s, false);
+  if (s.dead_timeout_s > 3600) bus.fail("dead_timeout_s", "expected at most 3600 wall seconds");
   bus.finish();
 
   YamlMap game = root.map_or_empty("game");
@@ -79,6 +98,9 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   positive(game, "exploration_s", s.exploration_s, true);
   positive(game, "production_s", s.production_s, false);
   positive(game, "overtime_s", s.overtime_s, true);
+  if (s.max_game_seconds() > kMaxGameSeconds)
+    game.fail("production_s", "expected phases of at most 86400 simulated seconds in total (24 h), got " +
+                                  std::to_string(static_cast<long long>(s.max_game_seconds())));
   game.finish();
 
   YamlMap teams = root.map_or_empty("teams");
@@ -106,19 +128,60 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   }
   field.finish();
 
+  {
+    YamlMap ex = root.map_or_empty("expect");
+    auto per_team = [&](const char* key, int (&out)[2]) {
+      if (!ex.has(key)) {
+        ex.touch(key);
+        return;
+      }
+      YamlMap m = ex.map(key);
+      const char* teams_[2] = {"cyan", "magenta"};
+      for (int t = 0; t < 2; ++t) {
+        if (!m.has(teams_[t])) continue;
+        int v = m.get<int>(teams_[t]);
+        if (v < 0) m.fail(teams_[t], "expected an integer >= 0");
+        if ((t == 0 ? s.cyan.robots : s.magenta.robots) == 0)
+          m.fail(teams_[t], std::string("team ") + teams_[t] + " does not play in this scenario");
+        out[t] = v;
+      }
+      m.finish();
+    };
+    per_team("min_score", s.expectations.min_score);
+    per_team("max_score", s.expectations.max_score);
+    per_team("min_deliveries", s.expectations.min_deliveries);
+    s.expectations.audit_ok = ex.get<bool>("audit_ok", true);
+    if (!s.expectations.audit_ok)
+      ex.fail("audit_ok", "expected true (every game is audited; a broken invariant always fails the run)");
+    for (int t = 0; t < 2; ++t)
+      if (s.expectations.min_score[t] >= 0 && s.expectations.max_score[t] >= 0 &&
+          s.expectations.min_score[t] > s.expectations.max_score[t])
+        ex.fail("max_score", "expected max_score >= min_score");
+    ex.finish();
+  }
+
   for (auto& r : root.maps("restarts")) {
     RestartSpec rs;
     rs.node = r.get<std::string>("node");
     int id = node_id_from_name(rs.node);
     if (id < 2) r.fail("node", "expected an agent node name such as agent-cyan-2");
+    const bool cyan_node = id <= 4;
+    const int robot = cyan_node ? id - 1 : id - 4;
+    const int have = cyan_node ? s.cyan.robots : s.magenta.robots;
+    if (robot > have)
+      r.fail("node", "agent '" + rs.node + "' is not in the game (team " + (cyan_node ? "cyan" : "magenta") +
+                         " has " + std::to_string(have) + " robot" + (have == 1 ? "" : "s") + ")");
     rs.kill_at_s = r.get<double>("kill_at_s");
     positive(r, "kill_at_s", rs.kill_at_s, false);
+    if (rs.kill_at_s > s.max_game_seconds())
+      r.fail("kill_at_s", "expected a time inside the game (at most " +
+                              std::to_string(static_cast<long long>(s.max_game_seconds())) + " s)");
     rs.restart_after_s = r.get<double>("restart_after_s", -1.0);
     r.finish();
     s.restarts.push_back(rs);
   }
 
-  for (const char* k : {"sim", "refbox", "agent", "network", "expect"}) root.touch(k);
+  for (const char* k : {"sim", "refbox", "agent", "network"}) root.touch(k);
   // Copy-construct (never assign) from the lookup: yaml-cpp throws when assigning a missing node.
   auto child = [&](const char* k) { return root.has(k) ? YAML::Node(root.node()[k]) : YAML::Node(); };
   s.sim = child("sim");
@@ -145,11 +208,7 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
 }
 
 Scenario load_scenario(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(format_location(file, 0, 0, "", "cannot open scenario file"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_scenario_string(ss.str(), file, fs::path(file).parent_path().string());
+  return load_scenario_string(read_bounded_file(file, "scenario file"), file, fs::path(file).parent_path().string());
 }
 
 std::string Scenario::resolved_yaml() const {

@@ -26,6 +26,19 @@ struct RestartSpec {
   double restart_after_s = -1;
 };
 
+/// The scenario's `expect:` section: checks on the finished game's report; an unmet one makes
+/// `rcll-bench run` exit 1 (kExitFailure) naming it. Index 0 cyan, 1 magenta; -1 = no bound.
+struct Expectations {
+  int min_score[2] = {-1, -1};
+  int max_score[2] = {-1, -1};
+  int min_deliveries[2] = {-1, -1};  // delivered products (points records with reason "delivered ...")
+  bool audit_ok = true;              // the game audit passes (always checked; `audit: false` is refused)
+  bool any() const;
+};
+
+/// Longest game a scenario may ask for (sum of the phases plus overtime), simulated seconds.
+constexpr double kMaxGameSeconds = 24 * 3600.0;
+
 struct Scenario {
   std::string file;            // where it was read from
   std::string name;
@@ -46,6 +59,7 @@ struct Scenario {
   std::vector<RestartSpec> restarts;
 
   YAML::Node sim, refbox, agent, network, expect;  // component sections (may be null)
+  Expectations expectations;   // the `expect:` section, read and checked at load
 
   /// Game seconds of the whole run (phases plus possible overtime), for progress output.
   double max_game_seconds() const { return setup_s + exploration_s + production_s + overtime_s; }
@@ -59,6 +73,10 @@ struct Scenario {
 /// against the scenario's folder first, then the working directory.
 Scenario load_scenario(const std::string& file);
 Scenario load_scenario_string(const std::string& text, const std::string& name, const std::string& base_dir);
+
+/// "" if name may name a run directory (runs/<name>-seed<N>), else why not: no path
+/// separators, no "..", no control characters, 1..100 bytes.
+std::string run_name_problem(const std::string& name);
 
 /// Node ids on the bus (architecture.md section 3).
 constexpr int kNodeSim = 0;

@@ -66,10 +66,25 @@ std::string yaml_expected_name() {
   else return "a value of another type";
 }
 
+/// Bounds every number read from a scenario must keep whatever its key: finite, and
+/// |v| <= kYamlMaxMagnitude; keys named `*_s` are seconds (|v| <= kYamlMaxSeconds, one week of
+/// game time); keys named `p`, `*_p`, `loss` or `*_rate` are probabilities (0..1).
+constexpr double kYamlMaxMagnitude = 1e9;
+constexpr double kYamlMaxSeconds = 7 * 24 * 3600.0;
+/// "" if v is acceptable for key, else what was expected.
+std::string yaml_number_problem(const std::string& key, double v);
+
 template <class T>
 T YamlMap::convert(const YAML::Node& n, const std::string& key) const {
   try {
-    return n.as<T>();
+    if constexpr (std::is_floating_point_v<T>) {
+      T v = n.as<T>();
+      std::string why = yaml_number_problem(key, static_cast<double>(v));
+      if (!why.empty()) fail(key, why + ", got '" + n.Scalar() + "'");
+      return v;
+    } else {
+      return n.as<T>();
+    }
   } catch (const YAML::Exception&) {
     fail(key, "expected " + yaml_expected_name<T>() + ", got '" +
                   (n.IsScalar() ? n.Scalar() : std::string(n.IsSequence() ? "<sequence>" : "<mapping>")) + "'");
