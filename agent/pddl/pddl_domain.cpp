@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "domain/bounded_file.h"
 #include "domain/error.h"
 
 #ifndef RCLL_AGENT_PDDL_DIR
@@ -37,7 +38,7 @@ class Reader {
   SExpr read_document() {
     skip();
     if (pos_ >= t_.size()) fail(line_, col_, "expected '(define (domain ...) ...)', found end of file");
-    SExpr e = read();
+    SExpr e = read(0);
     skip();
     if (pos_ < t_.size()) fail(line_, col_, "expected end of file after the domain definition");
     return e;
@@ -69,13 +70,17 @@ class Reader {
       }
     }
   }
-  SExpr read() {
+  SExpr read(int depth) {
     SExpr e;
     e.line = line_;
     e.col = col_;
     char c = t_[pos_];
     if (c == ')') fail(line_, col_, "unexpected ')'");
     if (c == '(') {
+      // The reader (and the formula builder after it) recurse once per level: bound the depth
+      // so that no input can overflow the stack. The RCLL domain nests 7 levels.
+      if (depth >= kMaxDepth)
+        fail(line_, col_, "expressions nested deeper than " + std::to_string(kMaxDepth) + " levels");
       e.list = true;
       advance();
       while (true) {
@@ -87,7 +92,7 @@ class Reader {
           advance();
           return e;
         }
-        e.items.push_back(read());
+        e.items.push_back(read(depth + 1));
       }
     }
     while (pos_ < t_.size()) {
@@ -99,6 +104,7 @@ class Reader {
     return e;
   }
 
+  static constexpr int kMaxDepth = 100;
   const std::string& t_;
   const std::string& file_;
   std::size_t pos_ = 0;
@@ -419,11 +425,7 @@ Domain parse_domain(const std::string& text, const std::string& file) {
 }
 
 Domain load_domain(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw rcll::domain::InputError(rcll::domain::format_location(path, 0, 0, "", "cannot read the PDDL domain file"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_domain(ss.str(), path);
+  return parse_domain(rcll::domain::read_bounded_file(path, "PDDL domain file"), path);
 }
 
 std::string pddl_dir() { return RCLL_AGENT_PDDL_DIR; }

@@ -181,7 +181,7 @@ TEST(PddlErrors, MissingFile) {
     load_domain("/nonexistent/x.pddl");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.pddl: cannot read the PDDL domain file");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.pddl: cannot open PDDL domain file: No such file or directory");
   }
 }
 
