@@ -1,6 +1,5 @@
 #include "bench/report.h"
 
-#include <lcm/lcm-cpp.hpp>
 #include <openssl/evp.h>
 
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "bus/log_reader.h"
 #include "domain/error.h"
 #include "rcll/game_state_t.hpp"
 #include "rcll/report_event_t.hpp"
@@ -55,22 +55,24 @@ nlohmann::json build_report(const domain::Scenario& s, const std::string& log_pa
     sections[k] = json::array();
   uint64_t events = 0;
   std::map<std::string, uint64_t> per_channel;
-  lcm::LogFile log(log_path, "r");
-  if (log.good()) {
-    while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  std::string problem;
+  try {
+    bus::LogReader log(log_path);
+    bus::LogEvent ev;
+    rcll::game_state_t gs;
+    rcll::report_event_t re;
+    while (log.next(ev)) {
       ++events;
-      ++per_channel[ev->channel];
-      if (ev->channel == "GAME_STATE") {
-        rcll::game_state_t gs;
-        if (gs.decode(ev->data, 0, ev->datalen) == ev->datalen) {
+      ++per_channel[ev.channel];
+      if (ev.channel == "GAME_STATE") {
+        if (bus::decode_message(gs, ev.data)) {
           score["cyan"] = gs.points_cyan;
           score["magenta"] = gs.points_magenta;
           r["final_phase"] = static_cast<int>(gs.phase);
           r["overtime"] = gs.overtime;
         }
-      } else if (ev->channel == "REPORT") {
-        rcll::report_event_t re;
-        if (re.decode(ev->data, 0, ev->datalen) == ev->datalen) {
+      } else if (ev.channel == "REPORT") {
+        if (bus::decode_message(re, ev.data)) {
           json entry = json::parse(re.json, nullptr, false);
           if (entry.is_discarded()) entry = {{"unparsed", re.json}};
           if (entry.is_object() && !entry.contains("t")) entry["t"] = re.t;
@@ -79,7 +81,11 @@ nlohmann::json build_report(const domain::Scenario& s, const std::string& log_pa
         }
       }
     }
+    problem = log.problem();
+  } catch (const bus::LogReadError& e) {
+    problem = e.what();
   }
+  if (!problem.empty()) r["log_problem"] = problem;
   r["score"] = score;
   r["log_events"] = events;
   r["channels"] = per_channel;
@@ -92,17 +98,47 @@ nlohmann::json build_report(const domain::Scenario& s, const std::string& log_pa
   return r;
 }
 
+std::string report_shape_problem(const nlohmann::json& j) {
+  if (!j.is_object()) return "expected a JSON object at the top level";
+  if (!j.contains("scenario") || !j["scenario"].is_string()) return "key 'scenario': expected a string";
+  if (!j.contains("seed") || !j["seed"].is_number_unsigned()) return "key 'seed': expected an integer >= 0";
+  if (!j.contains("score") || !j["score"].is_object()) return "key 'score': expected an object {cyan, magenta}";
+  for (const char* t : {"cyan", "magenta"})
+    if (!j["score"].contains(t) || !j["score"][t].is_number_integer() || std::llabs(j["score"][t].get<long long>()) > 1000000)
+      return std::string("key 'score.") + t + "': expected an integer";
+  if (!j.contains("log_sha256") || !j["log_sha256"].is_string() || j["log_sha256"].get<std::string>().size() != 64)
+    return "key 'log_sha256': expected a SHA-256 hex string";
+  for (const char* k : {"wall_seconds", "realtime_factor", "sim_seconds"})
+    if (!j.contains(k) || !j[k].is_number()) return std::string("key '") + k + "': expected a number";
+  if (!j.contains("processes") || !j["processes"].is_array()) return "key 'processes': expected an array";
+  for (const auto& p : j["processes"])
+    if (!p.is_object() || !p.contains("name") || !p["name"].is_string() || !p.contains("max_rss_kb") ||
+        !p["max_rss_kb"].is_number_integer())
+      return "key 'processes': expected objects with name (string) and max_rss_kb (integer)";
+  for (const char* k : {"points", "goals", "actions", "faults"})
+    if (j.contains(k) && !j[k].is_array()) return std::string("key '") + k + "': expected an array";
+  if (j.contains("goals"))
+    for (const auto& g : j["goals"])
+      if (!g.is_object()) return "key 'goals': expected objects";
+  return "";
+}
+
 std::string goal_table(const nlohmann::json& report) {
   struct Row {
     int finished = 0, failed = 0;
     double t_finished = 0, t_failed = 0;
   };
   std::map<std::string, Row> rows;
-  if (report.contains("goals"))
+  if (report.contains("goals") && report["goals"].is_array())
     for (const auto& g : report["goals"]) {
-      std::string cls = g.value("class", "?");
-      double d = g.value("end", 0.0) - g.value("start", 0.0);
-      std::string outcome = g.value("outcome", "");
+      if (!g.is_object()) continue;
+      auto str = [&](const char* k, const char* def) {
+        return g.contains(k) && g[k].is_string() ? g[k].get<std::string>() : std::string(def);
+      };
+      auto num = [&](const char* k) { return g.contains(k) && g[k].is_number() ? g[k].get<double>() : 0.0; };
+      std::string cls = str("class", "?");
+      double d = num("end") - num("start");
+      std::string outcome = str("outcome", "");
       Row& row = rows[cls];
       if (outcome == "COMPLETED" || outcome == "completed") {
         ++row.finished;

@@ -1,5 +1,7 @@
 #include "bus/master.h"
 
+#include <cerrno>
+
 #include <lcm/lcm-cpp.hpp>
 
 #include <iostream>
@@ -262,7 +264,9 @@ bool Master::pump() {
 MasterResult Master::run() {
   while (!finished_) {
     int r = rx_.handleTimeout(10);
-    if (r < 0) throw BusError(kExitBusError, "bus master: LCM receive failed");
+    // A signal interrupting the wait is not a bus error: the owner's hooks (on_progress,
+    // process_gone) see the signal and stop the game with their own code.
+    if (r < 0 && errno != EINTR) throw BusError(kExitBusError, "bus master: LCM receive failed");
     while (pump()) {
     }
     check_timeouts();

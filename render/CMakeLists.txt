@@ -2,7 +2,7 @@
 file(GLOB RENDER_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM RENDER_SRC ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(rcll_render STATIC ${RENDER_SRC})
-target_link_libraries(rcll_render PUBLIC rcll::domain rcll::lcmtypes PkgConfig::OSMESA PNG::PNG)
+target_link_libraries(rcll_render PUBLIC rcll::domain rcll::bus rcll::lcmtypes PkgConfig::OSMESA PNG::PNG)
 # Labels need FreeType and the DejaVu fonts; without FreeType the frames have no text.
 if(TARGET Freetype::Freetype)
   target_link_libraries(rcll_render PRIVATE Freetype::Freetype)

@@ -13,7 +13,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include <lcm/lcm-cpp.hpp>
+#include "bus/log_reader.h"
 
 #ifdef RCLL_RENDER_FREETYPE
 #include <ft2build.h>
@@ -478,8 +478,9 @@ template <class TimeOf, class Frame>
 int walk_log(const std::string& log_path, TimeOf time_of, size_t nwanted, bool open_ended,
              Frame frame) {
   if (!std::filesystem::exists(log_path)) throw std::runtime_error(fs_error("no such log", log_path));
-  lcm::LogFile log(log_path, "r");
-  if (!log.good()) throw std::runtime_error(fs_error("cannot read log", log_path));
+  // bus::LogReader: bounded reading; a truncated or corrupt log names its byte offset.
+  bus::LogReader log(log_path);
+  bus::LogEvent ev;
   rcll::world_state_t ws;
   rcll::game_state_t gs;
   bool have_ws = false, have_gs = false;
@@ -498,22 +499,26 @@ int walk_log(const std::string& log_path, TimeOf time_of, size_t nwanted, bool o
     }
   };
   while (k < nwanted) {
-    const lcm::LogEvent* ev = log.readNextEvent();
-    if (!ev) break;
-    const bool is_ws = ev->channel == "WORLD_STATE", is_gs = ev->channel == "GAME_STATE";
+    if (!log.next(ev)) {
+      if (!log.problem().empty())
+        throw std::runtime_error(fs_error(log.problem() + " in", log_path) + " (drawn up to " +
+                                 std::to_string(last_ws_us / 1000000.0) + " s)");
+      break;
+    }
+    const bool is_ws = ev.channel == "WORLD_STATE", is_gs = ev.channel == "GAME_STATE";
     if (!is_ws && !is_gs) continue;
-    flush_until(ev->timestamp);  // wanted times strictly before this event
+    flush_until(ev.timestamp_us);  // wanted times strictly before this event
     if (k >= nwanted) break;
     if (is_ws) {
-      if (ws.decode(ev->data, 0, ev->datalen) < 0)
-        throw std::runtime_error(fs_error("bad WORLD_STATE message at " +
-                                          std::to_string(ev->timestamp) + " us in", log_path));
+      if (!bus::decode_message(ws, ev.data))
+        throw std::runtime_error(fs_error("bad WORLD_STATE message at byte " + std::to_string(ev.offset) + " (" +
+                                          std::to_string(ev.timestamp_us) + " us) in", log_path));
       have_ws = true;
-      last_ws_us = ev->timestamp;
+      last_ws_us = ev.timestamp_us;
     } else {
-      if (gs.decode(ev->data, 0, ev->datalen) < 0)
-        throw std::runtime_error(fs_error("bad GAME_STATE message at " +
-                                          std::to_string(ev->timestamp) + " us in", log_path));
+      if (!bus::decode_message(gs, ev.data))
+        throw std::runtime_error(fs_error("bad GAME_STATE message at byte " + std::to_string(ev.offset) + " (" +
+                                          std::to_string(ev.timestamp_us) + " us) in", log_path));
       have_gs = true;
     }
   }
