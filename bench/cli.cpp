@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,7 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/game.h"
+#include "bench/process.h"
 #include "bench/report.h"
+#include "bench/supervisor.h"
+#include "bus/log_reader.h"
+#include "domain/bounded_file.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
 #include "domain/game_setup.h"
@@ -37,13 +43,22 @@ int cmd_run(const RunOptions& o) {
     std::fprintf(stderr, "rcll-bench: %s\n", r.message.c_str());
     return r.exit_code;
   }
+  if (r.exit_code == kExitInterrupted) {
+    std::fprintf(stderr, "rcll-bench: %s\n", r.message.c_str());
+    return r.exit_code;
+  }
+  if (r.exit_code == kExitFailure) {
+    std::fprintf(stderr, "rcll-bench: %s\n", r.message.c_str());
+    std::fprintf(stderr, "rcll-bench: the run directory is %s (report.json: audit, expectations)\n", r.out_dir.c_str());
+    return r.exit_code;
+  }
   if (r.exit_code != kExitOk) {
     std::fprintf(stderr, "rcll-bench: game failed (exit %d): %s\n", r.exit_code, r.message.c_str());
     if (!r.out_dir.empty()) std::fprintf(stderr, "rcll-bench: process logs are in %s\n", r.out_dir.c_str());
     return r.exit_code;
   }
   std::ifstream in(fs::path(r.out_dir) / "report.json");
-  nlohmann::json rep = nlohmann::json::parse(in);
+  nlohmann::json rep = nlohmann::json::parse(in);  // written by this process a moment ago
   std::printf("%s: score cyan %d, magenta %d; %.0f s simulated in %.2f s wall (%.0fx); log %s\n",
               rep["scenario"].get<std::string>().c_str(), rep["score"]["cyan"].get<int>(),
               rep["score"]["magenta"].get<int>(), rep["sim_seconds"].get<double>(), rep["wall_seconds"].get<double>(),
@@ -96,29 +111,68 @@ int cmd_layout_generate(long long seed, const std::string& out) {
   }
 }
 
-int cmd_report(const std::string& dir) {
-  fs::path p = fs::path(dir) / "report.json";
-  std::ifstream in(p);
-  if (!in) {
-    std::fprintf(stderr, "rcll-bench: %s: no report.json (is this a run directory?)\n", dir.c_str());
+// Reads RUN_DIR/report.json (bounded, checked shape) and verifies RUN_DIR/game.lcmlog against
+// its log_sha256. Returns kExitOk or prints why not and returns the exit code.
+int load_run_report(const std::string& dir, bool force, nlohmann::json& rep) {
+  const fs::path p = fs::path(dir) / "report.json";
+  std::string text;
+  try {
+    text = domain::read_bounded_file(p.string(), "report.json", std::size_t{256} << 20);
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench: %s (is %s a run directory?)\n", e.what(), dir.c_str());
     return kExitBadInput;
   }
-  nlohmann::json rep = nlohmann::json::parse(in, nullptr, false);
+  rep = nlohmann::json::parse(text, nullptr, false);
   if (rep.is_discarded()) {
     std::fprintf(stderr, "rcll-bench: %s: not valid JSON\n", p.string().c_str());
     return kExitBadInput;
   }
-  std::printf("%s (seed %llu): cyan %d, magenta %d; %zu point awards, %zu goals, %zu actions, %zu faults\n\n",
-              rep.value("scenario", "?").c_str(), rep.value("seed", 0ull), rep["score"].value("cyan", 0),
-              rep["score"].value("magenta", 0), rep.value("points", nlohmann::json::array()).size(),
-              rep.value("goals", nlohmann::json::array()).size(), rep.value("actions", nlohmann::json::array()).size(),
-              rep.value("faults", nlohmann::json::array()).size());
+  std::string why = report_shape_problem(rep);
+  if (!why.empty()) {
+    std::fprintf(stderr, "rcll-bench: %s: %s\n", p.string().c_str(), why.c_str());
+    return kExitBadInput;
+  }
+  const fs::path log = fs::path(dir) / "game.lcmlog";
+  const std::string want = rep["log_sha256"].get<std::string>();
+  std::error_code ec;
+  if (!fs::is_regular_file(log, ec)) {
+    std::fprintf(stderr, "rcll-bench: %s: no game log to verify the report against%s\n", log.string().c_str(),
+                 force ? " (--force: going on)" : " (--force to use the report anyway)");
+    return force ? kExitOk : kExitBadInput;
+  }
+  const std::string have = sha256_file(log.string());
+  if (have != want) {
+    std::fprintf(stderr, "rcll-bench: %s: SHA-256 %s does not match the report's log_sha256 %s: the log is not "
+                 "the one this report was made from%s\n",
+                 log.string().c_str(), have.substr(0, 16).c_str(), want.substr(0, 16).c_str(),
+                 force ? " (--force: going on)" : " (--force to go on anyway)");
+    if (!force) return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+int cmd_report(const std::string& dir, bool force) {
+  nlohmann::json rep;
+  if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
+  auto size_of = [&](const char* k) { return rep.contains(k) && rep[k].is_array() ? rep[k].size() : std::size_t{0}; };
+  const auto& sc = rep["score"];
+  std::printf("%s (seed %llu): cyan %d, magenta %d; %zu point awards, %zu goals, %zu actions, %zu faults\n",
+              rep["scenario"].get<std::string>().c_str(), rep["seed"].get<unsigned long long>(), sc["cyan"].get<int>(),
+              sc["magenta"].get<int>(), size_of("points"), size_of("goals"), size_of("actions"), size_of("faults"));
+  if (rep.contains("audit") && rep["audit"].is_object()) {
+    const auto& a = rep["audit"];
+    const bool ok = a.contains("ok") && a["ok"].is_boolean() && a["ok"].get<bool>();
+    std::printf("audit: %s\n", ok ? "every invariant holds" : "BROKEN");
+    if (!ok && a.contains("broken") && a["broken"].is_array())
+      for (const auto& b : a["broken"]) std::printf("  - %s\n", b.is_string() ? b.get<std::string>().c_str() : b.dump().c_str());
+  }
+  std::printf("\n");
   std::fputs(goal_table(rep).c_str(), stdout);
   return kExitOk;
 }
 
 int cmd_render(const std::string& dir, const std::vector<double>& at, double every, std::string out, int width,
-               int height) {
+               int height, bool force) {
   fs::path scen = fs::path(dir) / "scenario.yaml", log = fs::path(dir) / "game.lcmlog";
   if (!fs::exists(log)) {
     std::fprintf(stderr, "rcll-bench: %s: no game.lcmlog (is this a run directory?)\n", dir.c_str());
@@ -128,7 +182,37 @@ int cmd_render(const std::string& dir, const std::vector<double>& at, double eve
     std::fprintf(stderr, "rcll-bench: render needs --at T... or --every S\n");
     return kExitBadInput;
   }
+  for (double t : at)
+    if (!std::isfinite(t) || t < 0 || t > domain::kMaxGameSeconds) {
+      std::fprintf(stderr, "rcll-bench: --at %g: expected simulated seconds 0..86400\n", t);
+      return kExitBadInput;
+    }
+  {
+    nlohmann::json rep;
+    if (fs::exists(fs::path(dir) / "report.json") || !force)
+      if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
+  }
   try {
+    // What the log can show: refuse times it does not reach, name a truncation or corruption.
+    bus::LogSummary sum = bus::summarize_log(log.string());
+    if (sum.last_world_us < 0) {
+      std::fprintf(stderr, "rcll-bench: %s: nothing to draw: %s\n", log.string().c_str(),
+                   sum.problem.empty() ? "the log holds no WORLD_STATE" : sum.problem.c_str());
+      return kExitBadInput;
+    }
+    const double first = sum.first_world_us / 1e6, last = sum.last_world_us / 1e6;
+    if (!sum.problem.empty())
+      std::fprintf(stderr, "rcll-bench: %s: %s; the game can be drawn from %.1f s to %.1f s\n", log.string().c_str(),
+                   sum.problem.c_str(), first, last);
+    std::vector<double> beyond;
+    for (double t : at)
+      if (t > last + 1e-9) beyond.push_back(t);
+    if (!beyond.empty()) {
+      std::fprintf(stderr, "rcll-bench: --at %g: beyond the end of what the log shows (%.1f s .. %.1f s)%s\n", beyond.front(),
+                   first, last, sum.problem.empty() ? "" : " (the log is damaged, see above)");
+      return kExitFailure;
+    }
+    std::vector<double> at_ok = at;
     domain::Scenario s = domain::load_scenario(scen.string());
     domain::FieldLayout layout = s.setup.layout;
     if (s.layout_generate) layout = domain::generate_layout(s.seed);
@@ -137,7 +221,7 @@ int cmd_render(const std::string& dir, const std::vector<double>& at, double eve
     fo.width = width;
     fo.height = height;
     int n = 0;
-    if (!at.empty()) n += render::render_log(log.string(), layout, at, out, fo);
+    if (!at_ok.empty()) n += render::render_log(log.string(), layout, at_ok, out, fo);
     if (every > 0) {
       std::fprintf(stderr, "rendering a frame every %.1f s ...\n", every);
       n += render::render_replay(log.string(), layout, every, out, fo);
@@ -146,6 +230,9 @@ int cmd_render(const std::string& dir, const std::vector<double>& at, double eve
     if (every > 0) std::printf("video (optional, needs ffmpeg): %s\n", render::video_command(out, 10.0).c_str());
     return n > 0 ? kExitOk : kExitFailure;
   } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const bus::LogReadError& e) {
     std::fprintf(stderr, "rcll-bench: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
@@ -174,15 +261,21 @@ int cmd_bench(const std::string& scenario, int n, const std::string& out_root) {
     std::map<std::string, long> rss;
     for (int i = 0; i < n; ++i) {
       std::string dir = (fs::path(out_root) / ((inproc ? "inproc-" : "multi-") + std::to_string(i))).string();
-      std::string cmd = "'" + self.string() + "' run '" + scenario + "' --quiet --out '" + dir + "'" +
-                        (inproc ? " --inproc" : "") + " >/dev/null";
-      int st = std::system(cmd.c_str());
+      // fork/exec with an argument vector: no shell ever sees the scenario path or --out
+      std::vector<std::string> args = {self.string(), "run", scenario, "--quiet", "--out", dir};
+      if (inproc) args.push_back("--inproc");
+      int st = run_process(args, true);
       if (st != 0) {
-        std::fprintf(stderr, "rcll-bench bench: run failed: %s\n", cmd.c_str());
-        return WIFEXITED(st) && WEXITSTATUS(st) ? WEXITSTATUS(st) : kExitInternal;
+        std::fprintf(stderr, "rcll-bench bench: run %d (%s) failed: %s\n", i + 1, inproc ? "in-process" : "multi-process",
+                     st < 0 ? "could not start" : describe_status(st).c_str());
+        return st > 0 && WIFEXITED(st) && WEXITSTATUS(st) ? WEXITSTATUS(st) : kExitInternal;
       }
       std::ifstream in(fs::path(dir) / "report.json");
-      nlohmann::json rep = nlohmann::json::parse(in);
+      nlohmann::json rep = nlohmann::json::parse(in, nullptr, false);
+      if (rep.is_discarded() || !report_shape_problem(rep).empty()) {
+        std::fprintf(stderr, "rcll-bench bench: %s/report.json is unreadable\n", dir.c_str());
+        return kExitInternal;
+      }
       walls.push_back(rep["wall_seconds"]);
       rtfs.push_back(rep["realtime_factor"]);
       for (const auto& p : rep["processes"]) {
@@ -199,9 +292,44 @@ int cmd_bench(const std::string& scenario, int n, const std::string& out_root) {
   return kExitOk;
 }
 
+// --seed: 0 .. 2^63-1, the range a scenario's seed has; anything else is refused, never clamped.
+std::string seed_problem(const std::string& text, long long& out) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto [ptr, ec] = std::from_chars(b, e, out);
+  if (text.empty() || ec == std::errc::invalid_argument || ptr != e || text[0] == '+')
+    return "--seed " + text + ": expected an integer 0..9223372036854775807";
+  if (ec == std::errc::result_out_of_range || out < 0)
+    return "--seed " + text + ": out of range (expected 0..9223372036854775807)";
+  return "";
+}
+
+int dispatch(int argc, char** argv);
+
 }  // namespace
 
+// One place where every error of every subcommand becomes an exit code: input errors 2, the
+// rest (bugs) 70 with the message; no exception leaves main.
 int main_cli(int argc, char** argv) {
+  try {
+    return dispatch(argc, argv);
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const bus::LogReadError& e) {
+    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "rcll-bench: out of memory\n");
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcll-bench: internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+}
+
+namespace {
+int dispatch(int argc, char** argv) {
   CLI::App app{"rcll-bench: simulation-in-the-loop test bench for the RoboCup Logistics League", "rcll-bench"};
   app.require_subcommand(1);
   app.footer(kExitTable);
@@ -209,7 +337,8 @@ int main_cli(int argc, char** argv) {
   RunOptions ro;
   auto* run = app.add_subcommand("run", "play one game and leave a run directory (game.lcmlog, report.json, logs)");
   run->add_option("scenario", ro.scenario_file, "scenario YAML, e.g. scenarios/default.yaml")->required();
-  run->add_option("--seed", ro.seed, "override the scenario's seed (>= 0)")->check(CLI::NonNegativeNumber);
+  std::string run_seed, check_seed_text;
+  run->add_option("--seed", run_seed, "override the scenario's seed (0 .. 2^63-1)");
   run->add_option("--out", ro.out_dir, "run directory (default runs/<scenario>-seed<N>)");
   run->add_flag("--realtime", ro.realtime, "pace the game with the wall clock (for live viewing)");
   run->add_flag("--inproc", ro.inproc, "run every component in this process over memq:// instead of processes");
@@ -220,7 +349,7 @@ int main_cli(int argc, char** argv) {
   long long check_seed = -1;
   auto* check = app.add_subcommand("check", "validate a scenario (and every component section) without running it");
   check->add_option("scenario", check_file, "scenario YAML")->required();
-  check->add_option("--seed", check_seed, "seed to resolve a generated layout with");
+  check->add_option("--seed", check_seed_text, "seed to resolve a generated layout with (0 .. 2^63-1)");
 
   auto* layout = app.add_subcommand("layout", "field layouts: check or generate");
   layout->require_subcommand(1);
@@ -236,6 +365,8 @@ int main_cli(int argc, char** argv) {
   std::string report_dir;
   auto* report = app.add_subcommand("report", "print a run's summary and the per-goal-class table (paper Figure 6)");
   report->add_option("run_dir", report_dir, "run directory")->required();
+  bool report_force = false, render_force = false;
+  report->add_flag("--force", report_force, "go on when game.lcmlog does not match the report's log_sha256");
 
   std::string render_dir, render_out;
   std::vector<double> render_at;
@@ -248,6 +379,7 @@ int main_cli(int argc, char** argv) {
   rend->add_option("--out", render_out, "output folder (default RUN_DIR/frames)");
   rend->add_option("--width", render_w, "pixels (default 1280)")->check(CLI::Range(160, 7680));
   rend->add_option("--height", render_h, "pixels (default 760)")->check(CLI::Range(120, 4320));
+  rend->add_flag("--force", render_force, "draw even when game.lcmlog does not match the report's log_sha256");
 
   std::string bench_scen = "scenarios/default.yaml", bench_out = "runs/bench";
   int bench_n = 3;
@@ -263,6 +395,13 @@ int main_cli(int argc, char** argv) {
     int rc = app.exit(e);
     return rc == 0 ? kExitOk : kExitBadInput;
   }
+  for (auto [text, out] : {std::pair<const std::string*, long long*>{&run_seed, &ro.seed}, {&check_seed_text, &check_seed}}) {
+    if (text->empty()) continue;
+    if (std::string why = seed_problem(*text, *out); !why.empty()) {
+      std::fprintf(stderr, "rcll-bench: %s\n", why.c_str());
+      return kExitBadInput;
+    }
+  }
   if (*run) return cmd_run(ro);
   if (*check) {
     try {
@@ -277,10 +416,11 @@ int main_cli(int argc, char** argv) {
   }
   if (*lcheck) return cmd_layout_check(layout_files);
   if (*lgen) return cmd_layout_generate(gen_seed, gen_out);
-  if (*report) return cmd_report(report_dir);
-  if (*rend) return cmd_render(render_dir, render_at, render_every, render_out, render_w, render_h);
+  if (*report) return cmd_report(report_dir, report_force);
+  if (*rend) return cmd_render(render_dir, render_at, render_every, render_out, render_w, render_h, render_force);
   if (*bench) return cmd_bench(bench_scen, bench_n, bench_out);
   return kExitInternal;
 }
+}  // namespace
 
 }  // namespace rcll::bench

@@ -18,8 +18,10 @@
 #include <map>
 
 #include "agent/agent_node.h"
+#include "bench/audit.h"
 #include "bench/netns.h"
 #include "bench/report.h"
+#include "bench/run_dir.h"
 #include "bench/supervisor.h"
 #include "bus/exit_codes.h"
 #include "bus/faults.h"
@@ -107,6 +109,16 @@ domain::Scenario load_and_validate(const std::string& file, long long seed) {
     s.setup.layout = domain::generate_layout(s.seed);
     s.layout_generate = false;  // the resolved scenario names the machines
   }
+  // Every machine of a team that plays must be on the field (a team without its base station
+  // cannot score; a layout with machines missing used to play and score 0).
+  std::string missing;
+  for (const auto& m : domain::all_machine_names()) {
+    const bool plays = domain::machine_team(m) == domain::Team::Cyan ? s.cyan.robots > 0 : s.magenta.robots > 0;
+    if (plays && !s.setup.layout.find(m)) missing += (missing.empty() ? "" : ", ") + m;
+  }
+  if (!missing.empty())
+    throw domain::InputError(domain::format_location(s.layout_file.empty() ? s.file : s.layout_file, 0, 0, "field",
+                                                     "the layout lacks machines of a team that plays: " + missing));
   sim::validate_config(s);
   refbox::validate_config(s);
   agent::validate_config(s);
@@ -114,8 +126,35 @@ domain::Scenario load_and_validate(const std::string& file, long long seed) {
   return s;
 }
 
+namespace {
+// The handlers are installed for the whole of run_game (from before the scenario is read to
+// after the report is written), so SIGINT/SIGTERM at any point ends in kExitInterrupted.
+struct SignalScope {
+  struct sigaction old_int {}, old_term {};
+  SignalScope() {
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    g_signal = 0;
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+  }
+  ~SignalScope() {
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+  }
+};
+
+RunResult interrupted(RunResult res) {
+  res.exit_code = kExitInterrupted;
+  res.message = "interrupted by " + signal_name(g_signal) + "; every child was stopped";
+  return res;
+}
+}  // namespace
+
 RunResult run_game(const RunOptions& opts) {
   RunResult res;
+  SignalScope signals;
   auto t0 = std::chrono::steady_clock::now();
   domain::Scenario s;
   try {
@@ -125,21 +164,48 @@ RunResult run_game(const RunOptions& opts) {
     res.message = e.what();
     return res;
   }
+  if (g_signal) return interrupted(res);
+  const std::string bin_dir = opts.bin_dir.empty() ? self_dir() : opts.bin_dir;
+  if (!opts.inproc) {
+    for (const char* prog : {"rcll-sim", "rcll-refbox", "rcll-agent"}) {
+      const std::string p = (fs::path(bin_dir) / prog).string();
+      if (access(p.c_str(), X_OK) != 0) {
+        res.exit_code = kExitBadInput;
+        res.message = "--bin-dir " + bin_dir + ": no executable " + prog + " there (" + std::strerror(errno) + ")";
+        return res;
+      }
+    }
+  }
   res.out_dir = opts.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : opts.out_dir;
-  std::error_code ec;
-  fs::create_directories(res.out_dir, ec);
-  if (ec) {
+  if (std::string why = prepare_run_dir(res.out_dir); !why.empty()) {
     res.exit_code = kExitBadInput;
-    res.message = "cannot create the run directory " + res.out_dir + ": " + ec.message();
+    res.message = why;
+    res.out_dir.clear();
     return res;
   }
-  for (const char* stale : {"game.lcmlog", "report.json"}) fs::remove(fs::path(res.out_dir) / stale, ec);
-  for (int n : game_nodes(s)) fs::remove(fs::path(res.out_dir) / (domain::node_name(n) + ".log"), ec);
+  std::error_code ec;
   std::string scen_path = (fs::path(res.out_dir) / "scenario.yaml").string();
   std::string resolved = s.resolved_yaml();
-  { std::ofstream(scen_path) << resolved; }
+  {
+    std::ofstream f(scen_path);
+    f << resolved;
+    f.flush();
+    if (!f) {
+      res.exit_code = kExitBadInput;
+      res.message = "cannot write " + scen_path;
+      return res;
+    }
+  }
   // Every process reads the resolved scenario, so they all see the same game.
-  domain::Scenario rs = domain::load_scenario(scen_path);
+  domain::Scenario rs;
+  try {
+    rs = domain::load_scenario(scen_path);
+  } catch (const domain::InputError& e) {
+    res.exit_code = kExitInternal;
+    res.message = std::string("the resolved scenario does not load again: ") + e.what();
+    return res;
+  }
+  if (g_signal) return interrupted(res);
   std::string log_path = (fs::path(res.out_dir) / "game.lcmlog").string();
   bus::MasterOptions mo = master_options(rs, log_path, opts.realtime);
   const double total_s = rs.setup_s + rs.exploration_s + rs.production_s;
@@ -149,11 +215,6 @@ RunResult run_game(const RunOptions& opts) {
                  mo.nodes.size(), res.out_dir.c_str());
   bus::MasterResult mr;
   std::string mode = opts.inproc ? "inproc" : "multi-process";
-  struct sigaction sa {}, old_int {}, old_term {};
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  g_signal = 0;
   try {
     if (opts.inproc) {
       std::vector<bus::InprocNode> nodes;
@@ -180,7 +241,7 @@ RunResult run_game(const RunOptions& opts) {
         int code = kExitInternal;
         try {
           enter_private_netns();
-          Supervisor sup(opts.bin_dir.empty() ? self_dir() : opts.bin_dir, res.out_dir, scen_path);
+          Supervisor sup(bin_dir, res.out_dir, scen_path);
           lcm::LCM tx(kUdpmUrl);
           lcm::LCM rx(bus::master_url(kUdpmUrl));
           if (!tx.good() || !rx.good()) throw bus::BusError(kExitBusError, "cannot open the bus " + std::string(kUdpmUrl));
@@ -228,19 +289,28 @@ RunResult run_game(const RunOptions& opts) {
         _exit(code);
       }
       int st = 0;
-      while (waitpid(game, &st, 0) < 0 && errno == EINTR) {
-        if (g_signal) ::kill(game, SIGTERM);
+      bool forwarded = false;
+      while (true) {
+        // The signal may have come between the fork and here: pass it on (the same one).
+        if (g_signal && !forwarded) {
+          ::kill(game, g_signal);
+          forwarded = true;
+        }
+        if (waitpid(game, &st, 0) >= 0) break;
+        if (errno != EINTR) throw bus::BusError(kExitInternal, std::string("waitpid: ") + std::strerror(errno));
       }
-      int code = WIFEXITED(st) ? WEXITSTATUS(st) : kExitInternal;
+      int code = WIFEXITED(st) ? WEXITSTATUS(st) : kExitComponentDied;
+      if (g_signal) return interrupted(res);
       std::ifstream sj(fs::path(res.out_dir) / ".supervisor.json");
       if (!sj) {
         res.exit_code = code == kExitOk ? kExitInternal : code;
-        res.message = code == kExitInterrupted ? "interrupted" : "the game supervisor failed (" + describe_status(st) + ")";
-        sigaction(SIGINT, &old_int, nullptr);
-        sigaction(SIGTERM, &old_term, nullptr);
+        res.message = WIFSIGNALED(st) ? "the game supervisor died (" + describe_status(st) + "); its components died with it"
+                                      : "the game supervisor failed (" + describe_status(st) + ")";
         return res;
       }
-      nlohmann::json j = nlohmann::json::parse(sj);
+      nlohmann::json j = nlohmann::json::parse(sj, nullptr, false);
+      if (j.is_discarded() || !j.is_object())
+        throw bus::BusError(kExitInternal, "the game supervisor left an unreadable .supervisor.json");
       fs::remove(fs::path(res.out_dir) / ".supervisor.json", ec);
       mr.exit_code = j["exit_code"];
       mr.ticks = j["ticks"];
@@ -264,16 +334,18 @@ RunResult run_game(const RunOptions& opts) {
     }
   } catch (const Interrupted& i) {
     res.exit_code = kExitInterrupted;
-    res.message = "interrupted by " + signal_name(i.sig);
+    res.message = "interrupted by " + signal_name(i.sig) + "; every child was stopped";
   } catch (const bus::BusError& e) {
     res.exit_code = e.code();
     res.message = e.what();
   } catch (const domain::InputError& e) {
     res.exit_code = kExitBadInput;
     res.message = e.what();
+  } catch (const nlohmann::json::exception& e) {
+    res.exit_code = kExitInternal;
+    res.message = std::string("the game supervisor's result is malformed: ") + e.what();
   }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
+  if (g_signal && res.exit_code != kExitInterrupted) return interrupted(res);
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (res.exit_code != kExitOk) return res;
   res.exit_code = mr.exit_code;
@@ -281,13 +353,37 @@ RunResult run_game(const RunOptions& opts) {
   for (const auto& [n, why] : mr.deaths)
     std::fprintf(stderr, "rcll-bench: %s died: %s\n", domain::node_name(n).c_str(), why.c_str());
   nlohmann::json report = build_report(rs, log_path, res, mr.ticks, mr.stop_reason, mode);
-  std::ofstream(fs::path(res.out_dir) / "report.json") << report.dump(2) << "\n";
+  // The audit and the scenario's expectations, from the game log (never changes the log).
+  Audit audit = audit_game(rs, log_path, report);
+  report["audit"] = audit.to_json();
+  std::vector<std::string> unmet = check_expectations(rs.expectations, report);
+  report["expectations"] = {{"checked", rs.expectations.any()}, {"unmet", unmet}};
+  {
+    std::ofstream f(fs::path(res.out_dir) / "report.json");
+    f << report.dump(2) << "\n";
+    f.flush();
+    if (!f) {
+      res.exit_code = kExitBadInput;
+      res.message = "cannot write " + (fs::path(res.out_dir) / "report.json").string();
+      return res;
+    }
+  }
+  if (res.exit_code != kExitOk) {
+    // the game itself failed: that code stands
+  } else if (!audit.ok()) {
+    res.exit_code = kExitFailure;
+    res.message = "game audit failed: " + audit.summary();
+  } else if (!unmet.empty()) {
+    res.exit_code = kExitFailure;
+    res.message = "expectation unmet: " + unmet.front() + (unmet.size() > 1 ? " (and " + std::to_string(unmet.size() - 1) + " more)" : "");
+  }
   // A snapshot of the final moment, drawn from the log alone.
   try {
     render::render_log(log_path, rs.setup.layout, {static_cast<double>(mr.ticks - 1) * rs.tick_ms / 1000.0}, res.out_dir, {});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rcll-bench: warning: no final snapshot: %s\n", e.what());
   }
+  if (g_signal) return interrupted(res);
   return res;
 }
 

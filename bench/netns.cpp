@@ -37,7 +37,12 @@ bool run_ip(const std::vector<std::string>& args, std::string& err) {
     _exit(127);
   }
   int st = 0;
-  waitpid(pid, &st, 0);
+  while (waitpid(pid, &st, 0) < 0) {
+    if (errno != EINTR) {
+      err = "waitpid failed";
+      return false;
+    }
+  }
   if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
     err = "'ip";
     for (const auto& s : args) err += " " + s;

@@ -152,7 +152,10 @@ long Supervisor::peak_rss_from_log(int node) const {
 void Supervisor::reap(Child& c, bool block) {
   int st = 0;
   struct rusage ru {};
-  pid_t r = wait4(c.pid, &st, block ? 0 : WNOHANG, &ru);
+  pid_t r;
+  do {
+    r = wait4(c.pid, &st, block ? 0 : WNOHANG, &ru);
+  } while (r < 0 && errno == EINTR);
   if (r == c.pid) {
     c.running = false;
     c.status = st;

@@ -1,0 +1,371 @@
+#include "bench/audit.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "bus/log_reader.h"
+#include "rcll/game_state_t.hpp"
+#include "rcll/mutex_t.hpp"
+#include "rcll/workpiece_t.hpp"
+#include "rcll/world_state_t.hpp"
+
+namespace rcll::bench {
+using nlohmann::json;
+
+std::string Audit::summary() const {
+  std::string s;
+  for (std::size_t i = 0; i < broken.size() && i < 3; ++i) s += (i ? "; " : "") + broken[i];
+  if (broken.size() > 3) s += "; and " + std::to_string(broken.size() - 3) + " more (report.json: audit.broken)";
+  return s;
+}
+
+json Audit::to_json() const {
+  json j = details;
+  j["ok"] = ok();
+  j["broken"] = broken;
+  return j;
+}
+
+namespace {
+
+const char* place_name(int at) {
+  switch (at) {
+    case rcll::workpiece_t::AT_MACHINE: return "machine";
+    case rcll::workpiece_t::AT_SHELF: return "shelf";
+    case rcll::workpiece_t::AT_SLIDE: return "slide";
+    case rcll::workpiece_t::AT_GRIPPER: return "gripper";
+    case rcll::workpiece_t::AT_FLOOR: return "lost";
+    case rcll::workpiece_t::AT_DISCARDED: return "discarded";
+    case rcll::workpiece_t::AT_DELIVERED: return "delivered";
+    default: return "nowhere";
+  }
+}
+
+std::string robot_label(int team, int robot) { return std::string(team == 0 ? "C" : "M") + "-R" + std::to_string(robot); }
+
+// --- mutex votes ------------------------------------------------------------------------
+struct Promise {
+  int owner = 0;
+  int64_t echoed_id = 0;  // request id the vote answers (self vote: the session's REQUEST id)
+  double start = 0, renewed = 0, end = 1e300;  // end: the owner's RELEASE
+};
+
+struct VoteAudit {
+  double max_age_s = 30;
+  // (team, mutex, voter) -> current promise
+  std::map<std::tuple<int, std::string, int>, Promise> promises;
+  std::map<std::tuple<int, int>, double> killed_at, rejoin_until;  // (team, robot)
+  // (team, mutex, owner) -> highest request id of the owner's RELEASEs so far: a vote given
+  // later for an older request is freed by it as soon as the voter reads it
+  std::map<std::tuple<int, std::string, int>, int64_t> released;
+  std::vector<std::string> broken;
+  int64_t grants = 0, sessions = 0;
+  std::set<std::string> names;
+
+  bool active(const Promise& p, double t) const { return t < p.end && t < p.renewed + max_age_s; }
+
+  void take(int team, const std::string& name, int voter, int owner, int64_t id, double t, bool renew_only) {
+    auto key = std::make_tuple(team, name, voter);
+    auto it = promises.find(key);
+    auto rel = released.find(std::make_tuple(team, name, owner));
+    const bool stale = rel != released.end() && rel->second > id;  // already released: freed on arrival
+    if (it != promises.end() && active(it->second, t)) {
+      if (it->second.owner == owner) {
+        it->second.renewed = t;
+        it->second.echoed_id = std::max(it->second.echoed_id, id);
+        if (stale) it->second.end = std::min(it->second.end, t);
+        return;
+      }
+      if (broken.size() < 20)
+        broken.push_back("mutex " + name + ": " + robot_label(team, voter) + " gave its vote to " +
+                         robot_label(team, owner) + " at " + json(t).dump() + " s while it was promised to " +
+                         robot_label(team, it->second.owner) + " (two holders possible)");
+      else if (broken.size() == 20)
+        broken.push_back("(further mutex conflicts not listed)");
+    }
+    if (renew_only) return;
+    Promise p;
+    p.owner = owner;
+    p.echoed_id = id;
+    p.start = p.renewed = t;
+    if (stale) p.end = t;
+    promises[key] = p;
+  }
+
+  void on(const rcll::mutex_t& m, double t) {
+    const int team = m.team;
+    names.insert(m.name);
+    auto k = killed_at.find({team, m.sender});
+    switch (m.kind) {
+      case rcll::mutex_t::GRANT:
+        ++grants;
+        take(team, m.name, m.sender, m.owner, m.request_id, t, false);
+        break;
+      case rcll::mutex_t::REQUEST: {
+        if (m.owner != m.sender) break;
+        auto rj = rejoin_until.find({team, m.sender});
+        if (rj != rejoin_until.end() && t < rj->second) break;  // a rejoining agent does not vote
+        auto key = std::make_tuple(team, m.name, m.sender);
+        auto it = promises.find(key);
+        // resends of a pending request keep the session's vote as it is
+        if (it != promises.end() && it->second.owner == m.sender && active(it->second, t)) break;
+        ++sessions;
+        take(team, m.name, m.sender, m.sender, m.request_id, t, false);
+        break;
+      }
+      case rcll::mutex_t::RENEW: {
+        auto key = std::make_tuple(team, m.name, m.sender);
+        auto it = promises.find(key);
+        if (it != promises.end() && it->second.owner == m.sender && active(it->second, t)) it->second.renewed = t;
+        break;
+      }
+      case rcll::mutex_t::RELEASE: {
+        if (m.owner != m.sender) break;
+        {
+          int64_t& r = released[std::make_tuple(team, m.name, m.sender)];
+          r = std::max(r, m.request_id);
+        }
+        // frees every vote promised to the sender for a request older than this release
+        for (auto& [key, p] : promises)
+          if (std::get<0>(key) == team && std::get<1>(key) == m.name && p.owner == m.sender && m.request_id > p.echoed_id)
+            p.end = std::min(p.end, std::max(p.start, t));
+        break;
+      }
+      default:
+        break;
+    }
+    (void)k;
+  }
+
+  void kill(int team, int robot, double t, double restart_t) {
+    for (auto& [key, p] : promises)
+      if (std::get<0>(key) == team && (std::get<2>(key) == robot || p.owner == robot)) p.end = std::min(p.end, t);
+    killed_at[{team, robot}] = t;
+    if (restart_t >= 0) rejoin_until[{team, robot}] = restart_t + max_age_s + 1.0;
+  }
+};
+
+}  // namespace
+
+Audit audit_game(const domain::Scenario& s, const std::string& log_path, const json& report) {
+  Audit a;
+  // --- read the log once ---
+  std::map<int, rcll::workpiece_t> first_seen;  // every workpiece ever in a WORLD_STATE
+  rcll::world_state_t last_ws;
+  bool have_ws = false;
+  rcll::game_state_t last_gs;
+  bool have_gs = false;
+  VoteAudit votes;
+  const bool coord_locks = !(s.agent.IsMap() && s.agent["peer_locks"].IsScalar() && s.agent["peer_locks"].as<std::string>() == "true");
+  struct Outage {
+    int team, robot;
+    double kill_s, restart_s;
+    bool done = false;
+  };
+  std::vector<Outage> outages;
+  for (const auto& r : s.restarts) {
+    int id = domain::node_id_from_name(r.node);
+    if (id < 2) continue;
+    Outage o{id <= 4 ? 0 : 1, id <= 4 ? id - 1 : id - 4, r.kill_at_s, r.restart_after_s < 0 ? -1.0 : r.kill_at_s + r.restart_after_s};
+    outages.push_back(o);
+  }
+  std::string log_problem;
+  uint64_t decode_failures = 0;
+  try {
+    bus::LogReader reader(log_path);
+    bus::LogEvent ev;
+    rcll::world_state_t ws;
+    rcll::mutex_t mx;
+    while (reader.next(ev)) {
+      const double t = ev.timestamp_us / 1e6;
+      for (auto& o : outages)
+        if (!o.done && t >= o.kill_s) {
+          votes.kill(o.team, o.robot, o.kill_s, o.restart_s);
+          o.done = true;
+        }
+      if (ev.channel == "WORLD_STATE") {
+        if (!bus::decode_message(ws, ev.data)) {
+          ++decode_failures;
+          continue;
+        }
+        for (const auto& w : ws.workpieces) first_seen.emplace(w.id, w);
+        last_ws = ws;
+        have_ws = true;
+      } else if (ev.channel == "GAME_STATE") {
+        if (bus::decode_message(last_gs, ev.data)) have_gs = true;
+        else ++decode_failures;
+      } else if (coord_locks && (ev.channel == "CYAN/MUTEX" || ev.channel == "MAGENTA/MUTEX")) {
+        if (bus::decode_message(mx, ev.data)) votes.on(mx, t);
+        else ++decode_failures;
+      }
+    }
+    log_problem = reader.problem();
+  } catch (const bus::LogReadError& e) {
+    log_problem = e.what();
+  }
+  if (!log_problem.empty()) a.broken.push_back("game log: " + log_problem);
+  if (decode_failures) a.broken.push_back("game log: " + std::to_string(decode_failures) + " messages that do not decode");
+  if (!have_ws) a.broken.push_back("game log: no WORLD_STATE (no ground truth to audit)");
+
+  // --- workpieces ---
+  json wp = json::object();
+  std::map<std::string, int> places;
+  json lost = json::array();
+  if (have_ws) {
+    std::map<int, const rcll::workpiece_t*> final_by_id;
+    for (const auto& w : last_ws.workpieces)
+      if (!final_by_id.emplace(w.id, &w).second)
+        a.broken.push_back("workpiece " + std::to_string(w.id) + " is in two places at the end");
+    std::map<int, json> drop_fault;  // workpiece -> the fault that dropped it
+    if (report.contains("faults") && report["faults"].is_array())
+      for (const auto& f : report["faults"])
+        if (f.is_object() && f.value("effect", "") == "drop" && f.contains("workpiece") && f["workpiece"].is_number_integer())
+          drop_fault[f["workpiece"].get<int>()] = f;
+    std::map<std::string, int> holding;  // robot label -> workpiece held
+    for (const auto& r : last_ws.robots)
+      if (r.holding) holding[robot_label(r.team, r.robot)] = r.holding;
+    std::map<std::tuple<std::string, int, int>, int> position;  // (holder, at, slot) -> id
+    for (const auto& [id, w0] : first_seen) {
+      auto it = final_by_id.find(id);
+      if (it == final_by_id.end()) {
+        a.broken.push_back("workpiece " + std::to_string(id) + " vanished (made, then missing from the sim's final state)");
+        continue;
+      }
+      const rcll::workpiece_t& w = *it->second;
+      const std::string place = place_name(w.at);
+      ++places[place];
+      if (place == "nowhere") a.broken.push_back("workpiece " + std::to_string(id) + " is nowhere (at=" + std::to_string(w.at) + ")");
+      if (w.at == rcll::workpiece_t::AT_GRIPPER) {
+        auto h = holding.find(w.holder);
+        if (h == holding.end() || h->second != id)
+          a.broken.push_back("workpiece " + std::to_string(id) + " is in the gripper of " + w.holder +
+                             ", which holds " + (h == holding.end() ? std::string("nothing") : std::to_string(h->second)));
+      }
+      if (w.at == rcll::workpiece_t::AT_MACHINE || w.at == rcll::workpiece_t::AT_SHELF) {
+        auto key = std::make_tuple(w.holder, static_cast<int>(w.at), static_cast<int>(w.slot));
+        auto [pit, fresh] = position.emplace(key, id);
+        if (!fresh)
+          a.broken.push_back("workpieces " + std::to_string(pit->second) + " and " + std::to_string(id) + " share " +
+                             w.holder + " " + (w.at == rcll::workpiece_t::AT_SHELF ? "shelf slot " : "position ") +
+                             std::to_string(w.slot));
+      }
+      if (w.at == rcll::workpiece_t::AT_FLOOR) {
+        auto f = drop_fault.find(id);
+        if (f == drop_fault.end())
+          a.broken.push_back("workpiece " + std::to_string(id) + " lies on the floor without a fault that dropped it");
+        else
+          lost.push_back({{"workpiece", id}, {"cause", f->second}});
+      }
+    }
+    for (const auto& [robot, id] : holding) {
+      auto it = final_by_id.find(id);
+      if (it == final_by_id.end() || it->second->at != rcll::workpiece_t::AT_GRIPPER || it->second->holder != robot)
+        a.broken.push_back(robot + " holds workpiece " + std::to_string(id) + ", which is not in its gripper");
+    }
+    if (report.contains("deliveries") && report["deliveries"].is_array())
+      for (const auto& d : report["deliveries"]) {
+        if (!d.is_object() || !d.contains("workpiece") || !d["workpiece"].is_number_integer()) continue;
+        const int id = d["workpiece"].get<int>();
+        if (id <= 0) continue;
+        auto it = final_by_id.find(id);
+        if (it == final_by_id.end() || it->second->at != rcll::workpiece_t::AT_DELIVERED)
+          a.broken.push_back("the refbox recorded delivery of workpiece " + std::to_string(id) +
+                             ", which the sim has " + (it == final_by_id.end() ? "never made" : place_name(it->second->at)));
+      }
+  }
+  wp["made"] = first_seen.size();
+  wp["places"] = places;
+  wp["lost"] = lost;
+  a.details["workpieces"] = wp;
+
+  // --- score ---
+  json score = json::object();
+  std::map<std::string, std::map<std::string, long long>> awards;  // team -> phase -> sum
+  if (report.contains("points") && report["points"].is_array())
+    for (const auto& p : report["points"]) {
+      if (!p.is_object() || !p.contains("points") || !p["points"].is_number_integer()) {
+        a.broken.push_back("a point award without an integer 'points'");
+        continue;
+      }
+      awards[p.value("team", "?")][p.value("phase", "?")] += p["points"].get<long long>();
+    }
+  std::map<std::string, json> totals;
+  if (report.contains("phase_totals") && report["phase_totals"].is_array())
+    for (const auto& t : report["phase_totals"])
+      if (t.is_object()) totals[t.value("team", "?")] = t;
+  for (const char* team : {"CYAN", "MAGENTA"}) {
+    long long floored = 0;
+    json per_phase = json::object();
+    for (const auto& [phase, sum] : awards[team]) {
+      per_phase[phase] = sum;
+      floored += std::max(0LL, sum);
+    }
+    const long long final_score = !have_gs ? -1 : std::string(team) == "CYAN" ? last_gs.points_cyan : last_gs.points_magenta;
+    score[team] = {{"awards_per_phase", per_phase}, {"sum_floored", floored}, {"final", final_score}};
+    if (have_gs && floored != final_score)
+      a.broken.push_back(std::string("score of ") + team + ": the awards add up to " + std::to_string(floored) +
+                         " but the final score is " + std::to_string(final_score));
+    auto tt = totals.find(team);
+    if (tt != totals.end()) {
+      const json& ph = tt->second.contains("phases") && tt->second["phases"].is_object() ? tt->second["phases"] : json::object();
+      for (auto it = ph.begin(); it != ph.end(); ++it) {
+        long long want = awards[team].count(it.key()) ? awards[team][it.key()] : 0;
+        if (!it.value().is_number_integer() || it.value().get<long long>() != want)
+          a.broken.push_back(std::string("score of ") + team + ": the refbox's total for " + it.key() + " is " +
+                             it.value().dump() + " but its awards add up to " + std::to_string(want));
+      }
+      if (have_gs && tt->second.contains("total") && tt->second["total"] != final_score)
+        a.broken.push_back(std::string("score of ") + team + ": phase_totals.total " + tt->second["total"].dump() +
+                           " differs from the final score " + std::to_string(final_score));
+    }
+    if (!have_gs) a.broken.push_back("game log: no GAME_STATE (no final score to audit)");
+    if (!have_gs) break;
+  }
+  a.details["score"] = score;
+
+  // --- mutexes ---
+  json mx = json::object();
+  if (!coord_locks) {
+    mx["checked"] = false;
+    mx["why"] = "agent.peer_locks: the built-in DENY-based locks send no votes to audit";
+  } else {
+    mx["checked"] = true;
+    mx["mutexes"] = votes.names.size();
+    mx["sessions"] = votes.sessions;
+    mx["grants"] = votes.grants;
+    mx["conflicts"] = votes.broken;
+    for (const auto& b : votes.broken) a.broken.push_back(b);
+  }
+  a.details["mutexes"] = mx;
+  return a;
+}
+
+std::vector<std::string> check_expectations(const domain::Expectations& e, const json& report) {
+  std::vector<std::string> out;
+  const char* teams[2] = {"cyan", "magenta"};
+  const char* upper[2] = {"CYAN", "MAGENTA"};
+  for (int t = 0; t < 2; ++t) {
+    int score = 0;
+    if (report.contains("score") && report["score"].is_object() && report["score"].contains(teams[t]) &&
+        report["score"][teams[t]].is_number_integer())
+      score = report["score"][teams[t]].get<int>();
+    if (e.min_score[t] >= 0 && score < e.min_score[t])
+      out.push_back(std::string("expect.min_score.") + teams[t] + ": " + std::to_string(score) + " < " + std::to_string(e.min_score[t]));
+    if (e.max_score[t] >= 0 && score > e.max_score[t])
+      out.push_back(std::string("expect.max_score.") + teams[t] + ": " + std::to_string(score) + " > " + std::to_string(e.max_score[t]));
+    if (e.min_deliveries[t] >= 0) {
+      int n = 0;
+      if (report.contains("deliveries") && report["deliveries"].is_array())
+        for (const auto& d : report["deliveries"])
+          if (d.is_object() && d.value("team", "") == upper[t]) ++n;
+      if (n < e.min_deliveries[t])
+        out.push_back(std::string("expect.min_deliveries.") + teams[t] + ": " + std::to_string(n) + " < " +
+                      std::to_string(e.min_deliveries[t]));
+    }
+  }
+  return out;
+}
+
+}  // namespace rcll::bench

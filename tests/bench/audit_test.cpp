@@ -1,0 +1,215 @@
+// Tests of the game audit on small hand-made logs: each invariant holds on a consistent log and
+// is reported broken (naming what broke) when the log or the report contradicts it.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench/audit.h"
+#include "rcll/game_state_t.hpp"
+#include "rcll/mutex_t.hpp"
+#include "rcll/world_state_t.hpp"
+
+using namespace rcll::bench;
+using nlohmann::json;
+
+namespace {
+class LogWriter {
+ public:
+  explicit LogWriter(const std::string& name)
+      : path_((std::filesystem::temp_directory_path() / ("rcll-audit-" + std::to_string(getpid()) + "-" + name)).string()) {
+    std::filesystem::remove(path_);
+    f_ = std::make_unique<lcm::LogFile>(path_, "w");
+  }
+  ~LogWriter() { std::filesystem::remove(path_); }
+  template <class T>
+  void add(const std::string& channel, double t_s, const T& m) {
+    std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(b.data(), 0, static_cast<int>(b.size()));
+    lcm::LogEvent ev{};
+    ev.eventnum = n_++;
+    ev.timestamp = static_cast<int64_t>(t_s * 1e6);
+    ev.channel = channel;
+    ev.datalen = static_cast<int32_t>(b.size());
+    ev.data = b.data();
+    f_->writeEvent(&ev);
+  }
+  const std::string& close() {
+    f_.reset();
+    return path_;
+  }
+
+ private:
+  std::string path_;
+  std::unique_ptr<lcm::LogFile> f_;
+  int64_t n_ = 0;
+};
+
+rcll::workpiece_t wp(int id, int8_t at, const std::string& holder, int8_t slot = 0) {
+  rcll::workpiece_t w{};
+  w.id = id;
+  w.at = at;
+  w.holder = holder;
+  w.slot = slot;
+  w.nrings = 0;
+  return w;
+}
+
+rcll::world_state_t world(std::vector<rcll::workpiece_t> wps, int holding = 0) {
+  rcll::world_state_t w{};
+  rcll::robot_state_t r{};
+  r.team = 0;
+  r.robot = 1;
+  r.holding = holding;
+  w.robots = {r};
+  w.nrobots = 1;
+  w.workpieces = std::move(wps);
+  w.nworkpieces = static_cast<int32_t>(w.workpieces.size());
+  w.nmachines = 0;
+  return w;
+}
+
+rcll::game_state_t game(int cyan) {
+  rcll::game_state_t g{};
+  g.points_cyan = cyan;
+  g.team_cyan = "A";
+  return g;
+}
+
+rcll::mutex_t mutex(int sender, int8_t kind, int owner, int64_t id, const std::string& name = "C-BS") {
+  rcll::mutex_t m{};
+  m.team = 0;
+  m.sender = sender;
+  m.kind = kind;
+  m.name = name;
+  m.owner = owner;
+  m.request_id = id;
+  return m;
+}
+
+rcll::domain::Scenario scenario() {
+  return rcll::domain::load_scenario_string(
+      "teams: {cyan: {name: A, robots: 3}}\nfield: {machines: {C-BS: {zone: C_Z44, rotation: 90}}}\n", "t.yaml", "");
+}
+
+json points(std::vector<std::pair<std::string, int>> awards) {
+  json r = {{"points", json::array()}, {"faults", json::array()}, {"deliveries", json::array()}};
+  for (auto& [phase, p] : awards) r["points"].push_back({{"team", "CYAN"}, {"phase", phase}, {"points", p}});
+  return r;
+}
+
+bool mentions(const Audit& a, const std::string& what) {
+  for (const auto& b : a.broken)
+    if (b.find(what) != std::string::npos) return true;
+  return false;
+}
+}  // namespace
+
+// Tests that a consistent little game passes every check and reports where the pieces are.
+TEST(Audit, ConsistentGamePasses) {
+  LogWriter w("ok");
+  w.add("WORLD_STATE", 0.2, world({wp(1001, rcll::workpiece_t::AT_MACHINE, "C-BS", 2)}));
+  w.add("WORLD_STATE", 0.4, world({wp(1001, rcll::workpiece_t::AT_GRIPPER, "C-R1"), wp(2001, rcll::workpiece_t::AT_DELIVERED, "C-DS")}, 1001));
+  w.add("GAME_STATE", 0.4, game(25));
+  Audit a = audit_game(scenario(), w.close(), points({{"PRODUCTION", 20}, {"PRODUCTION", 5}}));
+  EXPECT_TRUE(a.ok()) << a.summary();
+  EXPECT_EQ(a.details["workpieces"]["made"], 2);
+  EXPECT_EQ(a.details["workpieces"]["places"]["gripper"], 1);
+  EXPECT_EQ(a.details["score"]["CYAN"]["final"], 25);
+}
+
+// Tests that a vanished piece, a piece on the floor without a cause and a gripper mismatch break the audit.
+TEST(Audit, WorkpieceInvariants) {
+  LogWriter w("wp");
+  w.add("WORLD_STATE", 0.2, world({wp(1001, rcll::workpiece_t::AT_MACHINE, "C-BS", 2), wp(1002, rcll::workpiece_t::AT_SHELF, "C-CS1", 0)}));
+  w.add("WORLD_STATE", 0.4, world({wp(1002, rcll::workpiece_t::AT_FLOOR, ""), wp(1003, rcll::workpiece_t::AT_GRIPPER, "C-R1")}, 0));
+  w.add("GAME_STATE", 0.4, game(0));
+  Audit a = audit_game(scenario(), w.close(), points({}));
+  EXPECT_TRUE(mentions(a, "workpiece 1001 vanished")) << a.summary();
+  EXPECT_TRUE(mentions(a, "workpiece 1002 lies on the floor without a fault")) << a.summary();
+  EXPECT_TRUE(mentions(a, "workpiece 1003 is in the gripper of C-R1, which holds nothing")) << a.summary();
+}
+
+// Tests that a drop fault accounts for a piece on the floor (lost, with its cause).
+TEST(Audit, DroppedPieceIsLostWithItsCause) {
+  LogWriter w("drop");
+  w.add("WORLD_STATE", 0.4, world({wp(1002, rcll::workpiece_t::AT_FLOOR, "")}));
+  w.add("GAME_STATE", 0.4, game(0));
+  json r = points({});
+  r["faults"].push_back({{"effect", "drop"}, {"workpiece", 1002}, {"kind", "move"}});
+  Audit a = audit_game(scenario(), w.close(), r);
+  EXPECT_TRUE(a.ok()) << a.summary();
+  EXPECT_EQ(a.details["workpieces"]["lost"][0]["cause"]["kind"], "move");
+}
+
+// Tests that the score must equal the awards summed per phase, each phase floored at 0.
+TEST(Audit, ScoreEqualsAwardsPerPhase) {
+  LogWriter w("score");
+  w.add("WORLD_STATE", 0.4, world({}));
+  w.add("GAME_STATE", 0.4, game(30));
+  const std::string log = w.close();
+  EXPECT_TRUE(audit_game(scenario(), log, points({{"EXPLORATION", -5}, {"PRODUCTION", 30}})).ok());
+  Audit a = audit_game(scenario(), log, points({{"PRODUCTION", 20}, {"PRODUCTION", 5}}));
+  EXPECT_TRUE(mentions(a, "score of CYAN: the awards add up to 25 but the final score is 30")) << a.summary();
+}
+
+// Tests that a voter promising a mutex to two owners at once is a broken invariant, and that a
+// release or 30 s of silence frees the vote.
+TEST(Audit, MutexVotesHaveOneOwnerAtATime) {
+  using M = rcll::mutex_t;
+  {
+    LogWriter w("mx-ok");
+    w.add("WORLD_STATE", 0.2, world({}));
+    w.add("GAME_STATE", 0.2, game(0));
+    w.add("CYAN/MUTEX", 1.0, mutex(1, M::REQUEST, 1, 10));
+    w.add("CYAN/MUTEX", 1.2, mutex(2, M::GRANT, 1, 10));
+    w.add("CYAN/MUTEX", 5.0, mutex(1, M::RELEASE, 1, 11));
+    w.add("CYAN/MUTEX", 6.0, mutex(3, M::REQUEST, 3, 20));
+    w.add("CYAN/MUTEX", 6.2, mutex(2, M::GRANT, 3, 20));
+    w.add("CYAN/MUTEX", 40.0, mutex(1, M::REQUEST, 1, 12, "C-CS1"));  // vote of 2 for 3 lapsed at 36.2
+    w.add("CYAN/MUTEX", 40.0, mutex(2, M::GRANT, 1, 12, "C-CS1"));
+    w.add("CYAN/MUTEX", 70.0, mutex(2, M::GRANT, 1, 12, "C-BS"));
+    Audit a = audit_game(scenario(), w.close(), points({}));
+    EXPECT_TRUE(a.ok()) << a.summary();
+    EXPECT_EQ(a.details["mutexes"]["grants"], 4);
+  }
+  {
+    LogWriter w("mx-bad");
+    w.add("WORLD_STATE", 0.2, world({}));
+    w.add("GAME_STATE", 0.2, game(0));
+    w.add("CYAN/MUTEX", 1.0, mutex(1, M::REQUEST, 1, 10));
+    w.add("CYAN/MUTEX", 1.2, mutex(2, M::GRANT, 1, 10));
+    w.add("CYAN/MUTEX", 2.0, mutex(3, M::REQUEST, 3, 20));
+    w.add("CYAN/MUTEX", 2.2, mutex(2, M::GRANT, 3, 20));  // 2's vote is still promised to 1
+    Audit a = audit_game(scenario(), w.close(), points({}));
+    EXPECT_TRUE(mentions(a, "mutex C-BS: C-R2 gave its vote to C-R3 at 2.2 s while it was promised to C-R1")) << a.summary();
+  }
+}
+
+// Tests that a damaged log is itself a broken invariant naming the byte offset.
+TEST(Audit, DamagedLogIsReported) {
+  LogWriter w("damaged");
+  w.add("WORLD_STATE", 0.2, world({}));
+  const std::string p = w.close();
+  std::filesystem::resize_file(p, std::filesystem::file_size(p) - 3);
+  Audit a = audit_game(scenario(), p, points({}));
+  EXPECT_TRUE(mentions(a, "game log: truncated at byte")) << a.summary();
+}
+
+// Tests that expectations compare the report with the scenario's bounds.
+TEST(Audit, Expectations) {
+  rcll::domain::Expectations e;
+  e.min_score[0] = 50;
+  e.min_deliveries[0] = 1;
+  json r = {{"score", {{"cyan", 40}, {"magenta", 0}}}, {"deliveries", json::array()}};
+  auto unmet = check_expectations(e, r);
+  ASSERT_EQ(unmet.size(), 2u);
+  EXPECT_EQ(unmet[0], "expect.min_score.cyan: 40 < 50");
+  r["score"]["cyan"] = 60;
+  r["deliveries"].push_back({{"team", "CYAN"}});
+  EXPECT_TRUE(check_expectations(e, r).empty());
+}
