@@ -16,6 +16,18 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+# Sanitized builds (scripts/check-sanitizers, the sanitized CI subset): -DRCLL_SANITIZE=ON.
+# Fuzzing (scripts/fuzz, clang only): -DRCLL_FUZZ=ON instruments everything for libFuzzer.
+option(RCLL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RCLL_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(RCLL_SANITIZE OR RCLL_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RCLL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
@@ -49,6 +61,9 @@ add_subdirectory(refbox)
 add_subdirectory(agent)
 add_subdirectory(render)
 add_subdirectory(bench)
+if(RCLL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 option(RCLL_BUILD_TESTS "Build the GoogleTest suites" ON)
 if(RCLL_BUILD_TESTS)

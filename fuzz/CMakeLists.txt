@@ -1,0 +1,13 @@
+# libFuzzer targets (scripts/fuzz). Only with -DRCLL_FUZZ=ON and clang; each links the reader
+# it fuzzes and nothing else.
+add_library(rcll_fuzz_pddl STATIC ${CMAKE_SOURCE_DIR}/agent/pddl/pddl_domain.cpp)
+target_link_libraries(rcll_fuzz_pddl PUBLIC rcll::domain)
+foreach(t scenario layout refbox_report pddl game_log)
+  add_executable(fuzz_${t} ${t}_fuzz.cpp)
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(fuzz_scenario PRIVATE rcll::domain)
+target_link_libraries(fuzz_layout PRIVATE rcll::domain)
+target_link_libraries(fuzz_refbox_report PRIVATE rcll::domain)
+target_link_libraries(fuzz_pddl PRIVATE rcll_fuzz_pddl)
+target_link_libraries(fuzz_game_log PRIVATE rcll::bus)
