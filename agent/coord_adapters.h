@@ -3,7 +3,7 @@
 // coord::MutexManager behind LockService.
 #include <memory>
 
-#include "agent/executive.h"
+#include "agent/exec_config.h"
 #include "agent/locks.h"
 
 namespace rcll::agent {

@@ -5,21 +5,6 @@
 // It formulates the 2019 Carologistics goal trees (goal_classes.h), expands leaves with the
 // plan library (plan_library.h), runs and monitors the actions (skills on the sim, prepare /
 // reset messages to the refbox, locks with the peers) and keeps the shared world model.
-#include <rcll/beacon_t.hpp>
-#include <rcll/game_state_t.hpp>
-#include <rcll/machine_info_t.hpp>
-#include <rcll/machine_report_info_t.hpp>
-#include <rcll/machine_report_t.hpp>
-#include <rcll/mutex_t.hpp>
-#include <rcll/order_info_t.hpp>
-#include <rcll/prepare_machine_t.hpp>
-#include <rcll/report_event_t.hpp>
-#include <rcll/reset_machine_t.hpp>
-#include <rcll/ring_info_t.hpp>
-#include <rcll/skill_command_t.hpp>
-#include <rcll/skill_status_t.hpp>
-#include <rcll/wm_update_t.hpp>
-
 #include <functional>
 #include <map>
 #include <memory>
@@ -27,6 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "agent/action.h"
+#include "agent/exec_config.h"
+#include "agent/exec_io.h"
+#include "agent/exec_state.h"
 #include "agent/goal.h"
 #include "agent/locks.h"
 #include "agent/pddl/state.h"
@@ -42,26 +31,6 @@ class ActionModel;
 }
 struct PddlView;
 
-/// Configuration of one robot's executive; const after construction.
-struct ExecConfig {
-  domain::Team team = domain::Team::Cyan;
-  int robot = 1;                          // 1..3
-  std::string team_name = "Carologistics";
-  uint64_t seed = 1;
-  int team_size = 3;                      // robots of the team; 1 = no peers (locks granted at once)
-  bool enable_bot = true;                 // false: the production selector has only NO-PROGRESS
-  std::set<int> allowed_complexities{0, 1, 2, 3};  // 2019 used {C0, C2, C3} (+C1 after 540 s)
-  bool c1_after_cutoff = false;           // 2019 gating: allow C1 only after 540 s
-  std::string competitive_priority = "DEFAULT";  // DEFAULT, HIGH or LOW
-  std::map<std::string, int> cs_cap_color;        // CS name -> cap colour on its shelf (1 BLACK, 2 GREY)
-  std::vector<domain::MachinePlacement> layout;  // known layout (scenario), used until MACHINE_INFO has zones
-  double enter_field_delay_s = 10;        // robot n waits (n-1) * this before entering the field
-  bool report_bookkeeping = false;        // also record SEND-BEACON / EXPIRE-LOCKS goals
-  bool refill_shelves = false;            // someone refills empty CS shelves (REFILL-SHELF); the bench's sim does not
-  int special_role_robot = 0;             // 1..3: that robot formulates only production-critical leaves; 0 off
-  std::string domain_file;                // PDDL domain to run with; "" = the shipped agent/pddl/rcll-domain.pddl
-};
-
 /// Production-tree leaf classes the special-role robot takes (the paper: starting an order,
 /// continuing an order, preparing an empty CS; plus the final steps and idling): DELIVER,
 /// PRODUCE-C0, MOUNT-FIRST-RING, MOUNT-NEXT-RING, PRODUCE-CX, FILL-CAP, DISCARD-UNKNOWN, WAIT,
@@ -73,98 +42,6 @@ bool is_production_critical_class(const std::string& cls);
 /// shared. Throws domain::InputError (file:line:col) for a broken file, and for a domain that
 /// lacks an operator the plan library uses.
 std::shared_ptr<const pddl::ActionModel> action_model_for(const std::string& domain_file);
-
-/// Decoded messages of one step (only those the robot needs).
-struct Inputs {
-  std::vector<game_state_t> game_states;
-  std::vector<order_info_t> order_infos;
-  std::vector<machine_info_t> machine_infos;
-  std::vector<ring_info_t> ring_infos;
-  std::vector<skill_status_t> skill_status;   // any robot of the team; filtered by number
-  std::vector<mutex_t> mutexes;
-  std::vector<wm_update_t> wm_updates;
-  std::vector<machine_report_info_t> report_infos;  // EXPLORATION: what the refbox has on record
-};
-
-struct Outputs {
-  std::vector<beacon_t> beacons;
-  std::vector<skill_command_t> skills;
-  std::vector<prepare_machine_t> prepares;
-  std::vector<reset_machine_t> resets;
-  std::vector<mutex_t> mutexes;
-  std::vector<wm_update_t> wm_updates;
-  std::vector<report_event_t> reports;
-  std::vector<machine_report_t> machine_reports;  // EXPLORATION: own machines found so far
-};
-
-/// Action states (cx-agent-2019.md section 6).
-enum class ActionState {
-  Formulated, Pending, Waiting, Running, ExecSucceeded, ExecFailed,
-  SensedEffectsWait, SensedEffectsHold, EffectsApplied, Final, Failed
-};
-const char* to_string(ActionState s);
-
-/// One step of a plan.
-struct Action {
-  int id = 0;                  // order in the plan, from 1
-  std::string name;            // e.g. "wp-get"
-  Params params;               // e.g. m=C-BS side=OUTPUT wp=WP-3
-  ActionState state = ActionState::Formulated;
-  double state_since = 0;      // simulated seconds
-  double start = -1, end = -1; // pending .. final/failed
-  int skill_id = 0;            // skill command id while a skill runs
-  int retries = 0;             // wp-get re-tries so far
-  double last_send = -1;       // prepare/reset/lock: last (re)send
-  int64_t infos_at_send = 0;   // prepare: MACHINE_INFO count when it was last sent
-  int baseline = 0;            // fulfill-order: deliveries seen when it started
-  bool seen_busy = false;      // exogenous: machine left its idle state once
-  std::vector<pddl::Literal> sensed;  // SENSED-EFFECTS-WAIT: the sensed effects not confirmed yet
-  std::string error;
-};
-
-/// Everything mutable of the executive, in one struct.
-struct ExecState {
-  GoalTree goals;
-  std::map<int, std::vector<Action>> plans;     // goal id -> plan
-  FactStore wm;                                  // shared facts
-  RefboxView refbox;
-  Geometry geometry;
-  // self
-  domain::Pose2 pose;
-  bool pose_known = false;
-  bool holding_sensed = false;                   // gripper sensor
-  double gripper_mismatch_since = -1;            // sensor and world model disagree since (s)
-  bool robot_active = true;
-  bool entered_field = false;
-  int last_skill_status_id = 0;
-  int skill_status = 0;                          // skill_status_t::IDLE..FAILED of last_skill_status_id
-  std::string skill_reason;
-  struct Seen {
-    std::string machine;
-    int zone = 0, rotation = 0;
-  };
-  std::vector<Seen> skill_seen;                  // EXPLORE of last_skill_status_id: machines in sight
-  bool exploration_done = false;                 // EXPLORATION goal finished (or every own machine found)
-  double last_machine_report = -1;
-  int next_skill_id = 1;
-  std::string at_place;                          // last place reached ("" unknown)
-  std::string held_seen;                         // wp held at held_since ("" none)
-  double held_since = 0;                         // simulated seconds since we hold held_seen
-  // beacons
-  int64_t beacon_seq = 0;
-  bool started = false;                          // first step done
-  bool rejoining = false;                        // first step came mid-game (restart)
-  // deferred location unlocks: lock name -> side pose
-  std::map<std::string, domain::Pose2> deferred_unlocks;
-  // per-goal plan-level locks taken by its actions (released if the goal fails)
-  std::map<int, std::set<std::string>> goal_locks;
-  // per-goal private PDDL atoms (bs-prepared-color, ds-prepared-order, ...; see pddl_bridge.h)
-  std::map<int, std::set<pddl::Atom>> goal_atoms;
-  int64_t machine_infos = 0;                     // MACHINE_INFO messages of our team received so far
-  int last_phase = -1;
-  double last_expire = -1;
-  int64_t spawn_counter = 0;
-};
 
 class Executive {
  public:

@@ -4,7 +4,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "agent/executive.h"
+#include "agent/action.h"
+#include "agent/exec_config.h"
+#include "agent/exec_state.h"
 #include "agent/plan_library.h"
 
 namespace rcll::agent {

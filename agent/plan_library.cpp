@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
-#include "agent/executive.h"
+#include "agent/action.h"
+#include "agent/exec_config.h"
+#include "agent/exec_state.h"
 
 namespace rcll::agent {
 
