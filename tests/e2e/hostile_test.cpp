@@ -115,6 +115,10 @@ TEST(Hostile, BrokenScenarioInputs) {
   expect_bad_input(run({"run", "scenarios/default.yaml", "--bin-dir", "/nonexistent", "--quiet", "--out", e2e::temp_dir("bindir")}),
                    "--bin-dir /nonexistent: no executable rcll-sim", "bin-dir");
   expect_bad_input(run({"bench", "/dev/zero", "-n", "1", "--out", e2e::temp_dir("bench-bad")}), "not a regular file", "bench");
+  expect_bad_input(run({"layout", "check", "/dev/zero"}), "not a regular file", "layout check /dev/zero");
+  expect_bad_input(run({"layout", "generate", "--seed", "3", "--out", "/nonexistent/dir/l.yaml"}), "cannot write", "layout generate");
+  expect_bad_input(run({"report", "/nonexistent"}), "report.json", "report of nothing");
+  expect_bad_input(run({"render", "/nonexistent", "--at", "1"}), "no game.lcmlog", "render of nothing");
 }
 
 // Tests that refbox reports with wrongly typed keys are exit 2 naming the key, in check and layout check.
@@ -219,6 +223,9 @@ TEST(Hostile, ReplaysVerifyTheirLog) {
   EXPECT_TRUE(fs::exists(fs::path(d) / "f" / "frame_0010.0.png")) << r.output;
   r = run({"report", d, "--force"});
   EXPECT_EQ(r.code, 0) << r.output;
+  // a broken resolved scenario in the run directory
+  std::ofstream(fs::path(d) / "scenario.yaml", std::ios::app) << "seed: 5\n";
+  expect_bad_input(run({"render", d, "--at", "10", "--force"}), "key 'seed': key given twice", "render broken scenario");
   // random bytes instead of a log
   std::ofstream(log, std::ios::trunc) << std::string(4096, 'z');
   r = run({"render", d, "--at", "10", "--force"});
