@@ -158,7 +158,11 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
   rcll::game_state_t last_gs;
   bool have_gs = false;
   VoteAudit votes;
-  const bool coord_locks = !(s.agent.IsMap() && s.agent["peer_locks"].IsScalar() && s.agent["peer_locks"].as<std::string>() == "true");
+  bool coord_locks = true;
+  try {
+    coord_locks = !s.section(s.agent, "agent").get<bool>("peer_locks", false);
+  } catch (const domain::InputError&) {  // validated before the game; keep the default
+  }
   struct Outage {
     int team, robot;
     double kill_s, restart_s;

@@ -190,6 +190,19 @@ TEST(Audit, MutexVotesHaveOneOwnerAtATime) {
   }
 }
 
+// Tests that an agent section (with or without peer_locks) is read for the mutex check.
+TEST(Audit, PeerLocksAreNotVoteAudited) {
+  LogWriter w("peer");
+  w.add("WORLD_STATE", 0.2, world({}));
+  w.add("GAME_STATE", 0.2, game(0));
+  const std::string log = w.close();
+  const std::string base = "teams: {cyan: {name: A, robots: 3}}\nfield: {machines: {C-BS: {zone: C_Z44, rotation: 90}}}\n";
+  auto peer = rcll::domain::load_scenario_string(base + "agent: {peer_locks: true}\n", "t.yaml", "");
+  EXPECT_FALSE(audit_game(peer, log, points({})).details["mutexes"]["checked"].get<bool>());
+  auto special = rcll::domain::load_scenario_string(base + "agent: {special_role_robot: 1}\n", "t.yaml", "");
+  EXPECT_TRUE(audit_game(special, log, points({})).details["mutexes"]["checked"].get<bool>());
+}
+
 // Tests that a damaged log is itself a broken invariant naming the byte offset.
 TEST(Audit, DamagedLogIsReported) {
   LogWriter w("damaged");
