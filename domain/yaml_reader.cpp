@@ -95,14 +95,16 @@ void check_tree(const YAML::Node& n, const std::string& name, const std::string&
   if (n.IsMap()) {
     std::set<std::string> seen;
     for (auto it = n.begin(); it != n.end(); ++it) {
-      const YAML::Node& k = it->first;
+      // copies: the iterator hands out a temporary pair (a reference to it would dangle)
+      const YAML::Node k = it->first;
+      const YAML::Node v = it->second;
       if (!k.IsScalar())
         throw InputError(format_location(name, k.Mark().line + 1, k.Mark().column + 1, path,
                                          "expected a plain key, found a " + std::string(k.IsMap() ? "mapping" : "sequence")));
       const std::string kp = path.empty() ? k.Scalar() : path + "." + k.Scalar();
       if (!seen.insert(k.Scalar()).second)
         throw InputError(format_location(name, k.Mark().line + 1, k.Mark().column + 1, kp, "key given twice"));
-      check_tree(it->second, name, kp, budget, depth + 1);
+      check_tree(v, name, kp, budget, depth + 1);
     }
   } else if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i)
