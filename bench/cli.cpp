@@ -14,6 +14,7 @@
 
 #include "bench/game.h"
 #include "bench/report.h"
+#include "bench/workflows.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
 #include "domain/game_setup.h"
@@ -215,12 +216,16 @@ int main_cli(int argc, char** argv) {
   run->add_flag("--inproc", ro.inproc, "run every component in this process over memq:// instead of processes");
   run->add_flag("--quiet", ro.quiet, "no progress output");
   run->add_option("--bin-dir", ro.bin_dir, "folder of rcll-sim, rcll-refbox, rcll-agent (default: next to rcll-bench)");
+  run->add_option("--set", ro.overrides, "override a scenario key, e.g. --set sim.failures.shelf_get.p=0.35 (repeatable)");
+  run->add_flag("!--no-frames", ro.frames, "skip the end-of-game PNG");
 
   std::string check_file;
   long long check_seed = -1;
   auto* check = app.add_subcommand("check", "validate a scenario (and every component section) without running it");
   check->add_option("scenario", check_file, "scenario YAML")->required();
   check->add_option("--seed", check_seed, "seed to resolve a generated layout with");
+  std::vector<std::string> check_set;
+  check->add_option("--set", check_set, "override a scenario key (repeatable), checked like the file");
 
   auto* layout = app.add_subcommand("layout", "field layouts: check or generate");
   layout->require_subcommand(1);
@@ -257,16 +262,20 @@ int main_cli(int argc, char** argv) {
   bench->add_option("-n,--runs", bench_n, "runs per mode (default 3)")->check(CLI::PositiveNumber);
   bench->add_option("--out", bench_out, "folder for the run directories (default runs/bench)");
 
+  std::function<int()> workflow;
+  add_workflow_commands(app, workflow);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);
     return rc == 0 ? kExitOk : kExitBadInput;
   }
+  if (workflow) return workflow();
   if (*run) return cmd_run(ro);
   if (*check) {
     try {
-      domain::Scenario s = load_and_validate(check_file, check_seed);
+      domain::Scenario s = load_and_validate(check_file, check_seed, check_set);
       std::printf("%s: valid (%s, seed %llu, %d+%d robots)\n", check_file.c_str(), s.name.c_str(),
                   static_cast<unsigned long long>(s.seed), s.cyan.robots, s.magenta.robots);
       return kExitOk;

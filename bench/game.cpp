@@ -100,17 +100,24 @@ std::string self_dir() {
 
 }  // namespace
 
-domain::Scenario load_and_validate(const std::string& file, long long seed) {
-  domain::Scenario s = domain::load_scenario(file);
+domain::Scenario load_and_validate(const std::string& file, long long seed, const std::vector<std::string>& overrides) {
+  const std::vector<domain::Override> ov = domain::parse_overrides(overrides);
+  domain::Scenario s = domain::load_scenario(file, ov);
   if (seed >= 0) s.seed = static_cast<uint64_t>(seed);
   if (s.layout_generate) {
     s.setup.layout = domain::generate_layout(s.seed);
     s.layout_generate = false;  // the resolved scenario names the machines
   }
-  sim::validate_config(s);
-  refbox::validate_config(s);
-  agent::validate_config(s);
-  bus::parse_faults(s);
+  try {
+    sim::validate_config(s);
+    refbox::validate_config(s);
+    agent::validate_config(s);
+    bus::parse_faults(s);
+  } catch (const domain::InputError& e) {
+    std::string m = domain::attribute_to_override(e.what(), ov);
+    if (m == e.what()) throw;
+    throw domain::InputError(m + " (scenario " + file + ")");
+  }
   return s;
 }
 
@@ -119,7 +126,7 @@ RunResult run_game(const RunOptions& opts) {
   auto t0 = std::chrono::steady_clock::now();
   domain::Scenario s;
   try {
-    s = load_and_validate(opts.scenario_file, opts.seed);
+    s = load_and_validate(opts.scenario_file, opts.seed, opts.overrides);
   } catch (const domain::InputError& e) {
     res.exit_code = kExitBadInput;
     res.message = e.what();
@@ -283,7 +290,7 @@ RunResult run_game(const RunOptions& opts) {
   nlohmann::json report = build_report(rs, log_path, res, mr.ticks, mr.stop_reason, mode);
   std::ofstream(fs::path(res.out_dir) / "report.json") << report.dump(2) << "\n";
   // A snapshot of the final moment, drawn from the log alone.
-  try {
+  if (opts.frames) try {
     render::render_log(log_path, rs.setup.layout, {static_cast<double>(mr.ticks - 1) * rs.tick_ms / 1000.0}, res.out_dir, {});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rcll-bench: warning: no final snapshot: %s\n", e.what());

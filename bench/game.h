@@ -17,6 +17,8 @@ struct RunOptions {
   bool inproc = false;
   bool quiet = false;           // no progress output
   std::string bin_dir;          // where rcll-sim, rcll-refbox, rcll-agent live ("" = next to rcll-bench)
+  std::vector<std::string> overrides;  // `--set key.path=value`, applied to the scenario in order
+  bool frames = true;           // write the end-of-game PNG snapshot
 };
 
 struct ProcessRecord {
@@ -38,7 +40,9 @@ struct RunResult {
 /// Loads and validates everything first (no process starts on bad input), then plays.
 RunResult run_game(const RunOptions& opts);
 
-/// Checks a scenario and every component section without running anything (throws InputError).
-domain::Scenario load_and_validate(const std::string& file, long long seed);
+/// Checks a scenario (with `--set` overrides) and every component section without running
+/// anything (throws InputError; errors about an overridden key name the `--set` argument).
+domain::Scenario load_and_validate(const std::string& file, long long seed,
+                                   const std::vector<std::string>& overrides = {});
 
 }  // namespace rcll::bench

@@ -1,5 +1,7 @@
 #include "domain/scenario.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -28,6 +30,9 @@ YamlMap Scenario::section(const YAML::Node& n, const std::string& key) const {
 }
 
 namespace {
+Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::string& base_dir,
+                            const std::vector<Override>& overrides);
+
 TeamSpec read_team(YamlMap m) {
   TeamSpec t;
   t.name = m.get<std::string>("name", "");
@@ -54,9 +59,112 @@ void positive(YamlMap& m, const std::string& key, double v, bool allow_zero) {
 }
 }  // namespace
 
-Scenario load_scenario_string(const std::string& text, const std::string& name, const std::string& base_dir) {
+Override parse_override(const std::string& arg) {
+  auto eq = arg.find('=');
+  Override o{arg, arg.substr(0, eq == std::string::npos ? arg.size() : eq), eq == std::string::npos ? "" : arg.substr(eq + 1)};
+  auto bad = [&](const std::string& why) { throw InputError("--set " + arg + ": " + why); };
+  if (eq == std::string::npos) bad("expected key.path=value");
+  if (o.path.empty() || o.path.front() == '.' || o.path.back() == '.' || o.path.find("..") != std::string::npos)
+    bad("expected a dotted key path before '=' such as sim.failures.shelf_get.p");
+  for (char c : o.path)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      bad(std::string("unexpected character '") + c + "' in the key path");
+  return o;
+}
+
+std::vector<Override> parse_overrides(const std::vector<std::string>& args) {
+  std::vector<Override> out;
+  for (const auto& a : args) out.push_back(parse_override(a));
+  return out;
+}
+
+std::string attribute_to_override(const std::string& message, const std::vector<Override>& overrides) {
+  auto k = message.find("key '");
+  if (k == std::string::npos) return message;
+  auto e = message.find('\'', k + 5);
+  if (e == std::string::npos) return message;
+  const std::string key = message.substr(k + 5, e - k - 5);
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+    const std::string& p = it->path;
+    bool inside = key == p || (key.size() > p.size() && key.compare(0, p.size(), p) == 0 &&
+                               (key[p.size()] == '.' || key[p.size()] == '['));
+    // an unknown key on the override's way (a mistyped segment) is the override's too
+    bool on_way = message.find("unknown key", e) != std::string::npos && p.size() > key.size() &&
+                  p.compare(0, key.size(), key) == 0 && p[key.size()] == '.';
+    if (inside || on_way) return "--set " + it->arg + ": " + message.substr(k);
+  }
+  return message;
+}
+
+namespace {
+void apply_override(YAML::Node root, const Override& o) {
+  auto bad = [&](const std::string& why) { throw InputError("--set " + o.arg + ": " + why); };
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    bad("the value is not valid YAML: " + e.msg);
+  }
+  if (!value || value.IsNull()) bad("expected a value after '='");
+  std::vector<std::string> seg;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= o.path.size(); ++i)
+    if (i == o.path.size() || o.path[i] == '.') {
+      seg.push_back(o.path.substr(start, i - start));
+      start = i + 1;
+    }
+  YAML::Node cur = root;
+  std::string walked;
+  for (std::size_t i = 0; i < seg.size(); ++i) {
+    const bool last = i + 1 == seg.size();
+    const std::string& k = seg[i];
+    if (cur.IsSequence()) {
+      bool digits = !k.empty() && std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; });
+      if (!digits) bad("key '" + walked + "' is a sequence: expected an index 0.." + std::to_string(cur.size() - 1));
+      std::size_t idx = std::stoul(k);
+      if (idx >= cur.size()) bad("key '" + walked + "' has " + std::to_string(cur.size()) + " elements, no index " + k);
+      if (last) {
+        cur[idx] = value;
+        return;
+      }
+      YAML::Node next = cur[idx];
+      cur.reset(next);
+    } else {
+      if (!cur.IsMap()) bad("key '" + walked + "' holds a value, not a mapping");
+      if (last) {
+        cur[k] = value;
+        return;
+      }
+      YAML::Node next = cur[k];
+      if (!next.IsDefined() || next.IsNull()) {
+        cur[k] = YAML::Node(YAML::NodeType::Map);
+        next.reset(cur[k]);
+      }
+      cur.reset(next);
+    }
+    walked += (walked.empty() ? "" : ".") + k;
+  }
+}
+}  // namespace
+
+Scenario load_scenario_string(const std::string& text, const std::string& name, const std::string& base_dir,
+                              const std::vector<Override>& overrides) {
   YamlMap root = YamlMap::load_string(text, name);
+  for (const auto& o : overrides) apply_override(root.node(), o);
+  try {
+    return load_scenario_root(root, name, base_dir, overrides);
+  } catch (const InputError& e) {
+    std::string m = attribute_to_override(e.what(), overrides);
+    if (m == e.what()) throw;
+    throw InputError(m + " (scenario " + name + ")");
+  }
+}
+
+namespace {
+Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::string& base_dir,
+                            const std::vector<Override>& overrides) {
   Scenario s;
+  for (const auto& o : overrides) s.overrides.push_back(o.arg);
   s.file = name;
   s.name = root.get<std::string>("name", fs::path(name).stem().string());
   long long seed = root.get<long long>("seed", 1);
@@ -143,16 +251,19 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   root.finish();
   return s;
 }
+}  // namespace
 
-Scenario load_scenario(const std::string& file) {
+Scenario load_scenario(const std::string& file, const std::vector<Override>& overrides) {
   std::ifstream in(file);
   if (!in) throw InputError(format_location(file, 0, 0, "", "cannot open scenario file"));
   std::stringstream ss;
   ss << in.rdbuf();
-  return load_scenario_string(ss.str(), file, fs::path(file).parent_path().string());
+  return load_scenario_string(ss.str(), file, fs::path(file).parent_path().string(), overrides);
 }
 
 std::string Scenario::resolved_yaml() const {
+  std::string head;
+  for (const auto& o : overrides) head += "# resolved with --set " + o + "\n";
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << name;
@@ -191,7 +302,7 @@ std::string Scenario::resolved_yaml() const {
                       {"network", &network}, {"expect", &expect}})
     if (n->IsDefined() && !n->IsNull()) e << YAML::Key << k << YAML::Value << *n;
   e << YAML::EndMap;
-  return std::string(e.c_str()) + "\n";
+  return head + std::string(e.c_str()) + "\n";
 }
 
 }  // namespace rcll::domain

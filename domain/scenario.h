@@ -44,6 +44,7 @@ struct Scenario {
   GameSetup setup;             // loaded setup (layout empty if generated: the refbox makes it)
 
   std::vector<RestartSpec> restarts;
+  std::vector<std::string> overrides;  // the `--set` arguments applied, in order (resolved_yaml notes them)
 
   YAML::Node sim, refbox, agent, network, expect;  // component sections (may be null)
 
@@ -55,10 +56,27 @@ struct Scenario {
   YamlMap section(const YAML::Node& n, const std::string& key) const;
 };
 
+/// A command-line override `--set key.path=value`: `value` is parsed as YAML (so `0.35` is a
+/// number, `[a, b]` a sequence) and put at `key.path` of the scenario before any reader runs,
+/// so it is typed and checked exactly like the file. Numeric segments index sequences
+/// (`restarts.0.kill_at_s=120`). Missing mappings on the way are created.
+struct Override {
+  std::string arg;    // the argument as given, "sim.failures.shelf_get.p=0.35"
+  std::string path;   // "sim.failures.shelf_get.p"
+  std::string value;  // "0.35"
+};
+/// Splits `key.path=value`; throws InputError naming the argument when it is malformed.
+Override parse_override(const std::string& arg);
+std::vector<Override> parse_overrides(const std::vector<std::string>& args);
+/// An InputError message about an overridden key (or a key below it) rewritten to name the
+/// `--set` argument first; other messages unchanged.
+std::string attribute_to_override(const std::string& message, const std::vector<Override>& overrides);
+
 /// Loads and checks a scenario file. Relative paths inside it (field.layout) are resolved
 /// against the scenario's folder first, then the working directory.
-Scenario load_scenario(const std::string& file);
-Scenario load_scenario_string(const std::string& text, const std::string& name, const std::string& base_dir);
+Scenario load_scenario(const std::string& file, const std::vector<Override>& overrides = {});
+Scenario load_scenario_string(const std::string& text, const std::string& name, const std::string& base_dir,
+                              const std::vector<Override>& overrides = {});
 
 /// Node ids on the bus (architecture.md section 3).
 constexpr int kNodeSim = 0;
