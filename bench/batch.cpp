@@ -1,0 +1,570 @@
+#include "bench/batch.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "bench/emit.h"
+#include "bench/game.h"
+#include "bench/report.h"
+#include "bench/stats.h"
+#include "bus/exit_codes.h"
+#include "domain/error.h"
+#include "domain/layout_rules.h"
+#include "domain/scenario.h"
+
+namespace rcll::bench {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+std::atomic<int> g_stop{0};
+void on_stop(int sig) { g_stop = sig; }
+
+std::string sanitize(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '=') ? c : '_';
+  return o.empty() ? "_" : o;
+}
+
+std::string seed_dir(long long seed) {
+  char b[32];
+  std::snprintf(b, sizeof b, "seed%04lld", seed);
+  return b;
+}
+
+std::string yaml_quote(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string fmt_duration(double s) {
+  if (!(s >= 0) || std::isinf(s)) return "?";
+  long t = std::lround(s);
+  char b[32];
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else
+    std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
+  return b;
+}
+
+// The executable's identity: a finished game of another build is played again on resume.
+const std::string& build_id() {
+  static const std::string id = sha256_file("/proc/self/exe").substr(0, 16);
+  return id;
+}
+
+bool finished_ok(const fs::path& dir, const std::string& resolved) {
+  std::ifstream st(dir / "status.json");
+  if (!st) return false;
+  json j = json::parse(st, nullptr, false);
+  if (j.is_discarded() || j.value("exit_code", -1) != 0 || !fs::exists(dir / "report.json")) return false;
+  if (j.value("build", "") != build_id()) return false;
+  std::ifstream sc(dir / "scenario.yaml");
+  std::stringstream ss;
+  ss << sc.rdbuf();
+  return ss.str() == resolved;  // a changed scenario (or override) is played again
+}
+
+struct Running {
+  const Job* job;
+  std::chrono::steady_clock::time_point t0;
+};
+
+// The child: one game, its stderr in bench.log, its result in .result.json.
+[[noreturn]] void child_game(const BatchSpec& spec, const Job& job, const fs::path& dir) {
+  int fd = ::open((dir / "bench.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    dup2(fd, 2);
+    close(fd);
+  }
+  int nul = ::open("/dev/null", O_WRONLY);
+  if (nul >= 0) {
+    dup2(nul, 1);
+    close(nul);
+  }
+  int code = kExitInternal;
+  std::string msg;
+  try {
+    RunOptions o;
+    o.scenario_file = job.scenario_file;
+    o.seed = job.seed;
+    o.out_dir = dir.string();
+    o.inproc = !spec.multi_process;
+    o.quiet = true;
+    o.bin_dir = spec.bin_dir;
+    o.overrides = job.overrides;
+    o.frames = spec.frames;
+    RunResult r = run_game(o);
+    code = r.exit_code;
+    msg = r.message;
+  } catch (const std::exception& e) {
+    msg = std::string("internal error: ") + e.what();
+  }
+  std::ofstream(dir / ".result.json") << json{{"exit_code", code}, {"message", msg}}.dump();
+  std::fflush(stderr);
+  _exit(code);
+}
+
+std::string last_line(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+// After the child is reaped: status.json, the record `merge` reads.
+void write_status(const BatchSpec& spec, const Job& job, const fs::path& dir, int st, const struct rusage& ru,
+                  double wall) {
+  json j;
+  j["label"] = job.label;
+  j["scenario_file"] = job.scenario_file;
+  j["layout"] = job.layout;
+  j["seed"] = job.seed;
+  j["overrides"] = job.overrides;
+  j["mode"] = spec.multi_process ? "multi-process" : "inproc";
+  j["build"] = build_id();
+  int code;
+  std::string status, message;
+  json res;
+  {
+    std::ifstream rf(dir / ".result.json");
+    if (rf) res = json::parse(rf, nullptr, false);
+  }
+  if (WIFEXITED(st)) {
+    code = WEXITSTATUS(st);
+    status = code == 0 ? "ok" : "exit " + std::to_string(code);
+    if (res.is_object()) message = res.value("message", "");
+  } else {
+    int sig = WIFSIGNALED(st) ? WTERMSIG(st) : 0;
+    code = sig == SIGINT || sig == SIGTERM ? kExitInterrupted : kExitComponentDied;
+    const char* name = sig ? sigabbrev_np(sig) : nullptr;
+    status = std::string("killed by SIG") + (name ? name : std::to_string(sig).c_str());
+    message = "the game process died (" + status + ")";
+    std::string l = last_line(dir / "bench.log");
+    if (!l.empty()) message += ": " + l;
+  }
+  if (code != 0 && message.empty()) message = last_line(dir / "bench.log");
+  std::error_code ec;
+  fs::remove(dir / ".result.json", ec);
+  long rss = ru.ru_maxrss;
+  if (spec.multi_process && code == 0) {
+    std::ifstream rf(dir / "report.json");
+    json rep = json::parse(rf, nullptr, false);
+    if (rep.is_object()) {
+      rss = 0;
+      for (const auto& p : rep.value("processes", json::array())) rss += p.value("max_rss_kb", 0L);
+    }
+  }
+  j["exit_code"] = code;
+  j["status"] = status;
+  j["message"] = message;
+  j["wall_s"] = wall;
+  j["peak_rss_kb"] = rss;
+  std::ofstream(dir / "status.json") << j.dump(2) << "\n";
+}
+
+struct Progress {
+  bool tty = isatty(2);
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now(), last{};
+  std::map<std::string, std::vector<double>> scores;  // first team's score per label
+  void line(int done, int total, int failed, int running, int played_now, bool force) {
+    auto now = std::chrono::steady_clock::now();
+    if (!tty && !force && now - last < std::chrono::seconds(10) && done != total) return;
+    last = now;
+    double el = std::chrono::duration<double>(now - t0).count();
+    double eta = played_now > 0 ? el / played_now * (total - done) : -1;
+    std::string s = "batch " + std::to_string(done) + "/" + std::to_string(total) + "  failed " +
+                    std::to_string(failed) + "  running " + std::to_string(running) + "  ETA " + fmt_duration(eta);
+    int shown = 0;
+    for (const auto& [label, v] : scores) {
+      if (shown++ == 3) {
+        s += "  ...";
+        break;
+      }
+      char b[160];
+      std::snprintf(b, sizeof b, "  | %s %.1f", label.c_str(), stats::summarize(v).mean);
+      s += b;
+    }
+    if (tty)
+      std::fprintf(stderr, "\r%-100s", s.c_str());
+    else
+      std::fprintf(stderr, "%s\n", s.c_str());
+    std::fflush(stderr);
+  }
+  void end() {
+    if (tty) std::fprintf(stderr, "\n");
+  }
+};
+
+double first_score(const GameRow& r) {
+  for (const auto& [k, v] : r.metrics)
+    if (k.rfind("score_", 0) == 0) return v;
+  return 0;
+}
+
+// Plays `todo` with at most `jobs` children at a time. Returns (played, interrupted).
+std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& todo, int jobs, Progress* prog,
+                          int total, int* done, int* failed, std::vector<long>* rss, std::vector<double>* walls,
+                          bool echo) {
+  struct sigaction sa {}, oi {}, ot {};
+  sa.sa_handler = on_stop;  // no SA_RESTART: wait4 returns on a signal
+  sigaction(SIGINT, &sa, &oi);
+  sigaction(SIGTERM, &sa, &ot);
+  g_stop = 0;
+  std::map<pid_t, Running> running;
+  std::size_t next = 0;
+  int played = 0;
+  bool interrupted = false;
+  fs::path root(spec.out);
+  while (next < todo.size() || !running.empty()) {
+    while (!g_stop && next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      const Job* j = todo[next++];
+      fs::path dir = root / j->dir;
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      fs::remove(dir / "status.json", ec);
+      std::fflush(stdout);
+      std::fflush(stderr);
+      pid_t pid = fork();
+      if (pid < 0) {
+        std::fprintf(stderr, "rcll-bench batch: fork failed: %s\n", std::strerror(errno));
+        g_stop = SIGTERM;
+        break;
+      }
+      if (pid == 0) {
+        sigaction(SIGINT, &oi, nullptr);
+        sigaction(SIGTERM, &ot, nullptr);
+        child_game(spec, *j, dir);
+      }
+      running[pid] = {j, std::chrono::steady_clock::now()};
+    }
+    if (running.empty()) break;
+    int st = 0;
+    struct rusage ru {};
+    pid_t pid = wait4(-1, &st, 0, &ru);
+    if (pid < 0) {
+      if (errno == EINTR) {
+        if (g_stop && !interrupted) {
+          interrupted = true;
+          std::fprintf(stderr, "\nrcll-bench batch: interrupted; stopping %zu running game%s (finished games are kept)\n",
+                       running.size(), running.size() == 1 ? "" : "s");
+          for (const auto& [p, r] : running) ::kill(p, SIGTERM);
+        }
+        continue;
+      }
+      break;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Job& j = *it->second.job;
+    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.t0).count();
+    running.erase(it);
+    fs::path dir = root / j.dir;
+    write_status(spec, j, dir, st, ru, wall);
+    GameRow row;
+    try {
+      row = read_run_dir(dir.string());
+    } catch (const std::exception& e) {
+      row.exit_code = kExitInternal;
+      row.message = e.what();
+    }
+    if (row.exit_code == kExitInterrupted) {
+      interrupted = true;
+      continue;
+    }
+    ++played;
+    ++*done;
+    if (!row.ok()) ++*failed;
+    if (row.ok()) {
+      rss->push_back(row.peak_rss_kb);
+      walls->push_back(wall);
+      if (prog) prog->scores[j.label].push_back(first_score(row));
+    }
+    if (echo)
+      std::printf("%s: %s%s%s\n", j.dir.c_str(), row.status.c_str(), row.message.empty() ? "" : ": ",
+                  row.message.c_str());
+    if (prog) prog->line(*done, total, *failed, static_cast<int>(running.size()), played, !row.ok());
+  }
+  sigaction(SIGINT, &oi, nullptr);
+  sigaction(SIGTERM, &ot, nullptr);
+  return {played, interrupted || g_stop != 0};
+}
+
+}  // namespace
+
+int default_jobs() {
+  long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? static_cast<int>(n) : 1;
+}
+
+std::vector<long long> parse_seeds(const std::string& spec, const std::string& what) {
+  std::vector<long long> out;
+  std::set<long long> seen;
+  auto bad = [&](const std::string& why) -> void { throw domain::InputError(what + ": " + why); };
+  std::stringstream ss(spec);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    auto dash = part.find('-', 1);
+    try {
+      std::size_t used = 0;
+      long long a = std::stoll(part, &used);
+      long long b = a;
+      if (dash != std::string::npos) {
+        if (used != dash) bad("expected N or N-M, got '" + part + "'");
+        std::size_t u2 = 0;
+        b = std::stoll(part.substr(dash + 1), &u2);
+        if (u2 != part.size() - dash - 1) bad("expected N or N-M, got '" + part + "'");
+      } else if (used != part.size()) {
+        bad("expected N or N-M, got '" + part + "'");
+      }
+      if (a < 0 || b < a) bad("expected 0 <= N <= M in '" + part + "'");
+      if (b - a > 1000000) bad("more than a million seeds in '" + part + "'");
+      for (long long s = a; s <= b; ++s)
+        if (seen.insert(s).second) out.push_back(s);
+    } catch (const std::logic_error&) {
+      bad("expected seeds such as 1-100 or 1,5,9, got '" + part + "'");
+    }
+  }
+  if (out.empty()) bad("no seeds");
+  return out;
+}
+
+std::vector<Job> plan_batch(const BatchSpec& spec) {
+  if (spec.scenarios.empty()) throw domain::InputError("batch: no scenario given");
+  std::vector<long long> seeds;
+  if (!spec.seeds.empty()) seeds = parse_seeds(spec.seeds, "--seeds " + spec.seeds);
+  std::vector<std::string> layouts;  // absolute paths
+  if (!spec.layouts_dir.empty()) {
+    if (!fs::is_directory(spec.layouts_dir))
+      throw domain::InputError("--layouts " + spec.layouts_dir + ": not a directory");
+    for (const auto& e : fs::directory_iterator(spec.layouts_dir)) {
+      std::string ext = e.path().extension().string();
+      if (e.is_regular_file() && (ext == ".json" || ext == ".yaml" || ext == ".yml"))
+        layouts.push_back(fs::absolute(e.path()).lexically_normal().string());
+    }
+    std::sort(layouts.begin(), layouts.end());
+    if (layouts.empty())
+      throw domain::InputError("--layouts " + spec.layouts_dir + ": no layout files (*.json refbox reports, *.yaml)");
+  }
+  std::vector<Job> jobs;
+  std::set<std::string> labels;
+  for (const auto& sc : spec.scenarios) {
+    std::vector<std::string> lays = layouts.empty() ? std::vector<std::string>{""} : layouts;
+    std::string label;
+    for (const auto& lay : lays) {
+      std::vector<std::string> ov = sc.overrides;
+      if (!lay.empty()) ov.push_back("field={layout: " + yaml_quote(lay) + "}");
+      // Everything is checked here (scenario, overrides, layout, every component section).
+      domain::Scenario base;
+      {
+        domain::Scenario full = load_and_validate(sc.file, -1, ov);
+        base = domain::load_scenario(sc.file, domain::parse_overrides(ov));
+        if (label.empty()) {
+          label = sc.label.empty() ? full.name : sc.label;
+          std::string l = label;
+          for (int k = 2; labels.count(l); ++k) l = label + "-" + std::to_string(k);
+          label = l;
+          labels.insert(label);
+        }
+      }
+      std::string lay_name = !lay.empty() ? fs::path(lay).stem().string()
+                             : base.layout_generate ? "generated"
+                             : !base.layout_file.empty() ? fs::path(base.layout_file).stem().string()
+                                                         : "inline";
+      std::vector<long long> ss = seeds.empty() ? std::vector<long long>{static_cast<long long>(base.seed)} : seeds;
+      for (long long seed : ss) {
+        Job j;
+        j.label = label;
+        j.scenario_file = fs::absolute(sc.file).lexically_normal().string();
+        j.layout = lay_name;
+        j.overrides = ov;
+        j.seed = seed;
+        j.dir = sanitize(label) + "/" + (lay.empty() ? "" : sanitize(lay_name) + "/") + seed_dir(seed);
+        domain::Scenario s = base;
+        s.seed = static_cast<uint64_t>(seed);
+        if (s.layout_generate) {
+          s.setup.layout = domain::generate_layout(s.seed);
+          s.layout_generate = false;
+        }
+        j.resolved = s.resolved_yaml();
+        jobs.push_back(std::move(j));
+      }
+    }
+  }
+  return jobs;
+}
+
+static json plan_json(const BatchSpec& spec, const std::vector<Job>& jobs) {
+  json p;
+  p["version"] = 1;
+  p["mode"] = spec.multi_process ? "multi-process" : "inproc";
+  p["seeds"] = spec.seeds;
+  p["layouts"] = spec.layouts_dir;
+  json js = json::array();
+  for (const auto& j : jobs)
+    js.push_back({{"dir", j.dir}, {"label", j.label}, {"scenario_file", j.scenario_file}, {"layout", j.layout},
+                  {"seed", j.seed}, {"overrides", j.overrides}});
+  p["jobs"] = js;
+  return p;
+}
+
+BatchOutcome run_batch(const BatchSpec& spec, const std::vector<Job>& jobs) {
+  BatchOutcome out;
+  auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(spec.out);
+  std::ofstream(fs::path(spec.out) / "batch.json") << plan_json(spec, jobs).dump(1) << "\n";
+  std::vector<const Job*> todo;
+  Progress prog;
+  for (const auto& j : jobs) {
+    if (finished_ok(fs::path(spec.out) / j.dir, j.resolved)) {
+      ++out.skipped;
+      try {
+        prog.scores[j.label].push_back(first_score(read_run_dir((fs::path(spec.out) / j.dir).string())));
+      } catch (const std::exception&) {
+      }
+    } else {
+      todo.push_back(&j);
+    }
+  }
+  int jn = spec.jobs > 0 ? spec.jobs : default_jobs();
+  if (spec.progress)
+    std::fprintf(stderr, "rcll-bench batch: %zu games (%d already finished), %d at a time, %s -> %s\n", jobs.size(),
+                 out.skipped, jn, spec.multi_process ? "multi-process" : "in-process", spec.out.c_str());
+  int done = out.skipped, failed = 0;
+  std::vector<long> rss;
+  std::vector<double> walls;
+  auto [played, interrupted] = play(spec, todo, jn, spec.progress ? &prog : nullptr, static_cast<int>(jobs.size()),
+                                    &done, &failed, &rss, &walls, false);
+  if (spec.progress) prog.end();
+  out.played = played;
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& j : jobs) {
+    fs::path d = fs::path(spec.out) / j.dir;
+    if (!fs::exists(d / "status.json")) {
+      ++out.unplayed;
+      continue;
+    }
+    try {
+      GameRow r = read_run_dir(d.string());
+      if (r.exit_code == kExitInterrupted) {
+        ++out.unplayed;
+        continue;
+      }
+      r.dir = j.dir;
+      out.rows.push_back(std::move(r));
+    } catch (const std::exception& e) {
+      out.gaps.push_back({d.string(), e.what()});
+    }
+  }
+  for (const auto& r : out.rows) out.failed += !r.ok();
+  write_merged(spec.out, out.rows, out.gaps);
+  out.exit_code = interrupted ? kExitInterrupted : (out.failed || !out.gaps.empty()) ? kExitFailure : kExitOk;
+  if (spec.summary_line) {
+    std::map<std::string, std::vector<double>> sc;
+    std::map<std::string, std::string> metric;
+    for (const auto& r : out.rows)
+      if (r.ok())
+        for (const auto& [k, v] : r.metrics)
+          if (k.rfind("score_", 0) == 0) {
+            sc[r.label + " " + k].push_back(v);
+          }
+    for (const auto& [k, v] : sc) {
+      stats::Summary s = stats::summarize(v);
+      std::printf("%-40s n %4d  mean %7.1f  95%% CI [%.1f, %.1f]  median %.1f  sd %.1f  min %.0f  max %.0f\n",
+                  k.c_str(), s.n, s.mean, s.ci_lo, s.ci_hi, s.median, s.stdev, s.min, s.max);
+    }
+    if (played > 0) {
+      stats::Summary w = stats::summarize(walls);
+      long peak = rss.empty() ? 0 : *std::max_element(rss.begin(), rss.end());
+      std::vector<double> rd(rss.begin(), rss.end());
+      std::printf("played %d games in %.1f s with %d at a time: %.0f games/hour, mean wall %.2f s per game, "
+                  "peak RSS per game %.1f MB (median %.1f MB)\n",
+                  played, out.wall_s, jn, played / out.wall_s * 3600.0, w.mean, peak / 1024.0,
+                  stats::summarize(rd).median / 1024.0);
+    }
+    if (out.skipped) std::printf("resumed: %d finished games were not played again\n", out.skipped);
+    if (out.failed) std::printf("%d game%s failed (rows with their exit status in results.csv)\n", out.failed, out.failed == 1 ? "" : "s");
+    if (interrupted)
+      std::printf("interrupted: %d of %zu games not played; run the same command again to resume\n", out.unplayed,
+                  jobs.size());
+    std::printf("results: %s/results.csv, %s/summary.json\n", spec.out.c_str(), spec.out.c_str());
+  }
+  return out;
+}
+
+int run_batch_jobs(const BatchSpec& spec, const std::vector<Job>& jobs, std::size_t first, std::size_t last) {
+  std::vector<const Job*> todo;
+  int skipped = 0;
+  for (std::size_t i = first; i <= last && i < jobs.size(); ++i) {
+    if (finished_ok(fs::path(spec.out) / jobs[i].dir, jobs[i].resolved)) {
+      std::printf("%s: finished earlier, not played again\n", jobs[i].dir.c_str());
+      ++skipped;
+    } else {
+      todo.push_back(&jobs[i]);
+    }
+  }
+  int done = 0, failed = 0;
+  std::vector<long> rss;
+  std::vector<double> walls;
+  auto [played, interrupted] = play(spec, todo, 1, nullptr, static_cast<int>(todo.size()), &done, &failed, &rss, &walls, true);
+  if (interrupted) return kExitInterrupted;
+  return failed ? kExitFailure : kExitOk;
+}
+
+int cmd_batch(BatchCli& cli) {
+  BatchSpec& spec = cli.spec;
+  for (const auto& f : cli.files) spec.scenarios.push_back({f, cli.overrides, ""});
+  std::vector<Job> jobs;
+  try {
+    if (!cli.emit.empty() && cli.emit != "parallel" && cli.emit != "slurm")
+      throw domain::InputError("--emit " + cli.emit + ": expected parallel or slurm");
+    jobs = plan_batch(spec);
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench batch: %s\n", e.what());
+    return kExitBadInput;
+  }
+  if (!cli.emit.empty()) {
+    fs::create_directories(spec.out);
+    std::ofstream(fs::path(spec.out) / "batch.json") << plan_json(spec, jobs).dump(1) << "\n";
+    std::fputs(emit_script(cli, jobs.size()).c_str(), stdout);
+    return kExitOk;
+  }
+  if (!cli.job.empty()) {
+    std::vector<long long> r;
+    try {
+      r = parse_seeds(cli.job, "--job " + cli.job);
+    } catch (const domain::InputError& e) {
+      std::fprintf(stderr, "rcll-bench batch: %s\n", e.what());
+      return kExitBadInput;
+    }
+    if (static_cast<std::size_t>(r.front()) >= jobs.size()) {
+      std::fprintf(stderr, "rcll-bench batch: --job %s: the batch has games 0..%zu\n", cli.job.c_str(), jobs.size() - 1);
+      return kExitBadInput;
+    }
+    return run_batch_jobs(spec, jobs, static_cast<std::size_t>(r.front()), static_cast<std::size_t>(r.back()));
+  }
+  return run_batch(spec, jobs).exit_code;
+}
+
+}  // namespace rcll::bench

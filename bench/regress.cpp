@@ -1,0 +1,363 @@
+#include "bench/regress.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "bench/compare.h"
+#include "bus/exit_codes.h"
+#include "domain/error.h"
+#include "domain/yaml_reader.h"
+
+namespace rcll::bench {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+bool known_metric(const std::string& m) {
+  for (const char* team : {"cyan", "magenta"}) {
+    std::string t = team;
+    if (m == "score_" + t || m == "deliveries_" + t) return true;
+    for (const char* c : {"C0", "C1", "C2", "C3"})
+      if (m == "deliveries_" + t + "_" + c) return true;
+    if (m.rfind("points_" + t + ".", 0) == 0 && m.size() > t.size() + 8) return true;
+  }
+  if (m == "goal_failures" || m == "action_failures") return true;
+  return m.rfind("faults.", 0) == 0 && m.size() > 7;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') ? ' ' : c;
+    }
+  }
+  return o;
+}
+
+std::string seeds_of(domain::YamlMap& m, const std::string& key, const std::string& def) {
+  if (!m.has(key)) return def;
+  std::string s = m.get<std::string>(key);
+  try {
+    parse_seeds(s, "seeds");
+  } catch (const domain::InputError& e) {
+    m.fail(key, std::string(e.what()).substr(7));
+  }
+  return s;
+}
+
+struct Case {
+  std::string classname, name, failure, detail;
+};
+
+}  // namespace
+
+Suite load_suite(const std::string& file) {
+  Suite s;
+  s.file = file;
+  domain::YamlMap root = domain::YamlMap::load_file(file);
+  const fs::path base = fs::path(file).parent_path();
+  auto rel = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (base / p).lexically_normal().string(); };
+  s.name = root.get<std::string>("name", fs::path(file).stem().string());
+  const std::string seeds = seeds_of(root, "seeds", "");
+  const std::string layouts = root.has("layouts") ? rel(root.get<std::string>("layouts")) : "";
+  if (!layouts.empty() && !fs::is_directory(layouts)) root.fail("layouts", "folder '" + layouts + "' not found");
+  auto entries = root.maps("scenarios");
+  if (entries.empty()) root.fail("scenarios", "expected a sequence of {file: SCENARIO} entries");
+  std::set<std::string> labels;
+  for (auto& e : entries) {
+    BatchSpec part;
+    BatchScenario sc;
+    sc.file = rel(e.get<std::string>("file"));
+    if (!fs::exists(sc.file)) e.fail("file", "scenario file '" + sc.file + "' not found");
+    sc.overrides = e.list<std::string>("set");
+    sc.label = e.get<std::string>("label", "");
+    part.seeds = seeds_of(e, "seeds", seeds);
+    part.layouts_dir = e.has("layouts") ? rel(e.get<std::string>("layouts")) : layouts;
+    if (!part.layouts_dir.empty() && !fs::is_directory(part.layouts_dir))
+      e.fail("layouts", "folder '" + part.layouts_dir + "' not found");
+    e.finish();
+    part.scenarios.push_back(sc);
+    s.parts.push_back(part);
+  }
+  domain::YamlMap metrics = root.map("metrics");
+  for (const auto& k : metrics.keys()) {
+    domain::YamlMap m = metrics.map(k);
+    SuiteMetric sm;
+    sm.name = k;
+    if (!known_metric(k))
+      metrics.fail(k, "unknown metric (expected score_<team>, deliveries_<team>[_C0..C3], goal_failures, "
+                      "action_failures, points_<team>.<kind> or faults.<kind>)");
+    sm.tolerance = m.get<double>("tolerance", -1.0);
+    sm.tolerance_pct = m.get<double>("tolerance_pct", -1.0);
+    sm.alpha = m.get<double>("alpha", -1.0);
+    if (m.has("tolerance") && sm.tolerance < 0) m.fail("tolerance", "expected a number >= 0");
+    if (m.has("tolerance_pct") && sm.tolerance_pct < 0) m.fail("tolerance_pct", "expected a percentage >= 0");
+    if (m.has("alpha") && !(sm.alpha > 0 && sm.alpha < 1)) m.fail("alpha", "expected 0 < alpha < 1");
+    std::string dir = m.get<std::string>("direction", "");
+    if (dir == "higher") sm.direction = 1;
+    else if (dir == "lower") sm.direction = -1;
+    else if (!dir.empty()) m.fail("direction", "expected higher or lower (which way is better)");
+    else sm.direction = metric_direction(k);
+    if (sm.direction == 0) m.fail("direction", "this metric is neutral: say which way is better (higher or lower)");
+    if (sm.tolerance < 0 && sm.tolerance_pct < 0 && sm.alpha < 0)
+      metrics.fail(k, "expected at least one of tolerance, tolerance_pct, alpha");
+    m.finish();
+    s.metrics.push_back(sm);
+  }
+  metrics.finish();
+  root.finish();
+  if (s.metrics.empty()) root.fail("metrics", "expected at least one metric");
+  return s;
+}
+
+int cmd_regress(const RegressOptions& o) {
+  Suite suite;
+  std::vector<Job> jobs;
+  try {
+    suite = load_suite(o.suite);
+    std::set<std::string> labels;
+    for (std::size_t i = 0; i < suite.parts.size(); ++i) {
+      std::vector<Job> js;
+      try {
+        js = plan_batch(suite.parts[i]);
+      } catch (const domain::InputError& e) {
+        throw domain::InputError(o.suite + ": scenarios[" + std::to_string(i) + "]: " + e.what());
+      }
+      if (!js.empty() && !labels.insert(js.front().label).second)
+        throw domain::InputError(o.suite + ": scenarios[" + std::to_string(i) + "]: label '" + js.front().label +
+                                 "' is used twice (give the entry a label:)");
+      jobs.insert(jobs.end(), js.begin(), js.end());
+    }
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench regress: %s\n", e.what());
+    return kExitBadInput;
+  }
+  json base;
+  if (!o.update) {
+    std::ifstream in(o.baseline);
+    if (!in) {
+      std::fprintf(stderr, "rcll-bench regress: %s: cannot read the baseline (make one with --update-baseline)\n",
+                   o.baseline.c_str());
+      return kExitBadInput;
+    }
+    base = json::parse(in, nullptr, false);
+    if (base.is_discarded() || !base.is_object() || !base.contains("games") || !base["games"].is_array()) {
+      std::fprintf(stderr, "rcll-bench regress: %s: not a baseline of rcll-bench regress (no 'games' list)\n",
+                   o.baseline.c_str());
+      return kExitBadInput;
+    }
+  }
+  // Always fresh games: a batch directory left from an older build would otherwise be resumed.
+  BatchSpec run;
+  run.out = o.out.empty() ? "runs/regress/" + suite.name : o.out;
+  if (fs::exists(run.out)) {
+    if (!fs::exists(fs::path(run.out) / "batch.json") && !fs::is_empty(run.out)) {
+      std::fprintf(stderr, "rcll-bench regress: %s exists and is not a batch directory; give another --out\n",
+                   run.out.c_str());
+      return kExitBadInput;
+    }
+    fs::remove_all(run.out);
+  }
+  run.jobs = o.jobs;
+  auto t0 = std::chrono::steady_clock::now();
+  std::printf("regress %s: %zu games\n", suite.name.c_str(), jobs.size());
+  std::fflush(stdout);
+  BatchOutcome bo = run_batch(run, jobs);
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (bo.exit_code == kExitInterrupted) return kExitInterrupted;
+
+  if (o.update) {
+    json b;
+    b["suite"] = suite.name;
+    b["note"] = "baseline of rcll-bench regress " + o.suite + "; regenerate with --update-baseline";
+    json games = json::array();
+    for (const auto& r : bo.rows)
+      if (r.ok())
+        games.push_back({{"scenario", r.label}, {"layout", r.layout}, {"seed", r.seed}, {"log_sha256", r.log_sha256},
+                         {"metrics", r.metrics}});
+    b["games"] = games;
+    std::ofstream f(o.baseline);
+    if (!f) {
+      std::fprintf(stderr, "rcll-bench regress: %s: cannot write\n", o.baseline.c_str());
+      return kExitBadInput;
+    }
+    f << b.dump(1) << "\n";
+    std::printf("baseline %s: %zu games written\n", o.baseline.c_str(), games.size());
+    return bo.failed ? kExitFailure : kExitOk;
+  }
+
+  std::vector<GameRow> brows;
+  for (const auto& g : base["games"]) {
+    GameRow r;
+    r.label = g.value("scenario", "");
+    r.layout = g.value("layout", "-");
+    r.seed = g.value("seed", -1LL);
+    r.log_sha256 = g.value("log_sha256", "");
+    if (g.contains("metrics") && g["metrics"].is_object())
+      for (auto& [k, v] : g["metrics"].items())
+        if (v.is_number()) r.metrics[k] = v.get<double>();
+    brows.push_back(r);
+  }
+  std::vector<std::string> labels;
+  for (const auto& j : jobs)
+    if (std::find(labels.begin(), labels.end(), j.label) == labels.end()) labels.push_back(j.label);
+
+  std::vector<Case> cases;
+  std::vector<std::string> worse_lines;
+  char line[512];
+  std::string table;
+  std::snprintf(line, sizeof line, "%-22s %-22s %10s %10s %9s %9s %8s  %s\n", "scenario", "metric", "baseline", "now",
+                "change", "allowed", "p", "result");
+  table += line;
+  for (const auto& label : labels) {
+    std::vector<const GameRow*> a, b;
+    for (const auto& r : brows)
+      if (r.label == label) a.push_back(&r);
+    std::vector<std::string> failed_games;
+    for (const auto& r : bo.rows)
+      if (r.label == label) {
+        if (r.ok())
+          b.push_back(&r);
+        else
+          failed_games.push_back(r.dir + ": " + r.status + (r.message.empty() ? "" : ": " + r.message));
+      }
+    const std::string cls = suite.name + "." + label;
+    {
+      Case c{cls, "games", "", ""};
+      if (!failed_games.empty()) {
+        c.failure = std::to_string(failed_games.size()) + " game(s) did not end normally";
+        for (const auto& f : failed_games) c.detail += f + "\n";
+        worse_lines.push_back(label + ": " + c.failure);
+      }
+      cases.push_back(c);
+    }
+    if (a.empty()) {
+      Case c{cls, "baseline", "no baseline games for scenario '" + label + "' (run with --update-baseline)", ""};
+      cases.push_back(c);
+      worse_lines.push_back(label + ": " + c.failure);
+      continue;
+    }
+    for (const auto& m : suite.metrics) {
+      MetricComparison mc = compare_metric(a, b, m.name, m.alpha > 0 ? m.alpha : 0.05);
+      const double worsening = (mc.mean_b - mc.mean_a) * -m.direction;
+      double allowed = -1;
+      if (m.tolerance >= 0) allowed = std::max(allowed, m.tolerance);
+      if (m.tolerance_pct >= 0) allowed = std::max(allowed, m.tolerance_pct / 100.0 * std::fabs(mc.mean_a));
+      bool tol_bad = allowed < 0 || worsening > allowed + 1e-9;
+      bool stat_bad = m.alpha < 0 || (mc.test.p < m.alpha && worsening > 0);
+      bool bad = tol_bad && stat_bad && worsening > 0;
+      char al[32], pv[32];
+      if (allowed >= 0) std::snprintf(al, sizeof al, "%.2f", allowed); else std::snprintf(al, sizeof al, "-");
+      std::snprintf(pv, sizeof pv, "%.4f", mc.test.p);
+      std::snprintf(line, sizeof line, "%-22s %-22s %10.2f %10.2f %+9.2f %9s %8s  %s\n", label.c_str(), m.name.c_str(),
+                    mc.mean_a, mc.mean_b, mc.mean_b - mc.mean_a, al, pv, bad ? "WORSE" : "ok");
+      table += line;
+      Case c{cls, m.name, "", ""};
+      char d[400];
+      std::snprintf(d, sizeof d, "baseline mean %.3f (n %d), now %.3f (n %d), change %+.3f, allowed worsening %s, %s p %.4g%s",
+                    mc.mean_a, mc.na, mc.mean_b, mc.nb, mc.mean_b - mc.mean_a, al, mc.test.name.c_str(), mc.test.p,
+                    mc.paired ? " (paired by layout and seed)" : "");
+      c.detail = d;
+      if (bad) {
+        c.failure = m.name + " got worse: " + d;
+        worse_lines.push_back(label + " " + m.name);
+      }
+      cases.push_back(c);
+    }
+    if (o.exact) {
+      Case c{cls, "log_hashes", "", ""};
+      std::map<std::string, const GameRow*> now;
+      for (const auto& r : bo.rows)
+        if (r.label == label) now[r.key()] = &r;
+      std::map<std::string, const GameRow*> was;
+      for (const auto* r : a) was[r->key()] = r;
+      int differ = 0;
+      for (const auto& [k, r] : was) {
+        auto it = now.find(k);
+        std::string why;
+        if (it == now.end())
+          why = "not played now";
+        else if (it->second->log_sha256 != r->log_sha256)
+          why = "log " + it->second->log_sha256.substr(0, 16) + " instead of " + r->log_sha256.substr(0, 16) + " (" +
+                (fs::path(run.out) / it->second->dir).string() + ")";
+        if (!why.empty()) {
+          if (!differ) c.failure = "first differing game: " + label + " layout " + r->layout + " seed " +
+                                   std::to_string(r->seed) + ": " + why;
+          ++differ;
+        }
+      }
+      for (const auto& [k, r] : now)
+        if (!was.count(k)) {
+          if (!differ) c.failure = "first differing game: " + label + " " + k + ": not in the baseline";
+          ++differ;
+        }
+      if (differ) {
+        c.detail = std::to_string(differ) + " of " + std::to_string(was.size()) + " games differ";
+        worse_lines.push_back(label + ": " + c.failure + " (" + c.detail + ")");
+      }
+      cases.push_back(c);
+    }
+  }
+  std::printf("\n%s", table.c_str());
+  int failures = 0;
+  for (const auto& c : cases) failures += !c.failure.empty();
+  if (!o.junit.empty()) {
+    std::ofstream x(o.junit);
+    if (!x) {
+      std::fprintf(stderr, "rcll-bench regress: %s: cannot write\n", o.junit.c_str());
+      return kExitBadInput;
+    }
+    x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    x << "<testsuites name=\"rcll-bench regress\" tests=\"" << cases.size() << "\" failures=\"" << failures
+      << "\" time=\"" << secs << "\">\n";
+    x << "  <testsuite name=\"" << xml_escape(suite.name) << "\" tests=\"" << cases.size() << "\" failures=\""
+      << failures << "\" errors=\"0\" skipped=\"0\" time=\"" << secs << "\">\n";
+    for (const auto& c : cases) {
+      x << "    <testcase classname=\"" << xml_escape(c.classname) << "\" name=\"" << xml_escape(c.name)
+        << "\" time=\"0\">";
+      if (!c.failure.empty())
+        x << "\n      <failure type=\"regression\" message=\"" << xml_escape(c.failure) << "\">" << xml_escape(c.detail)
+          << "</failure>\n    ";
+      else if (!c.detail.empty())
+        x << "<system-out>" << xml_escape(c.detail) << "</system-out>";
+      x << "</testcase>\n";
+    }
+    x << "  </testsuite>\n</testsuites>\n";
+  }
+  if (failures) {
+    std::printf("\nREGRESSION: %d of %zu checks failed against %s:\n", failures, cases.size(), o.baseline.c_str());
+    for (const auto& w : worse_lines) std::printf("  %s\n", w.c_str());
+    return kExitFailure;
+  }
+  std::printf("\nregress %s: all %zu checks passed against %s (%.0f s)\n", suite.name.c_str(), cases.size(),
+              o.baseline.c_str(), secs);
+  return kExitOk;
+}
+
+void add_regress_command(CLI::App& app, std::function<int()>& selected) {
+  auto ro = std::make_shared<RegressOptions>();
+  auto* r = app.add_subcommand("regress", "play a suite and hold its metrics against a baseline: exit 1 with a table "
+                                          "of what got worse; JUnit XML; --exact compares every log hash");
+  r->add_option("suite", ro->suite, "suite YAML, e.g. scenarios/suites/ci.yaml")->required();
+  r->add_option("--baseline", ro->baseline, "baseline JSON (committed next to the suite)")->required();
+  r->add_flag("--update-baseline", ro->update, "play the suite and write the baseline instead of checking");
+  r->add_option("--junit", ro->junit, "write JUnit XML (one test case per scenario and metric) to FILE");
+  r->add_flag("--exact", ro->exact, "also fail on any changed game log hash (names the first differing game)");
+  r->add_option("--out", ro->out, "batch directory (default runs/regress/<suite name>; replaced on every run)");
+  r->add_option("-j,--jobs", ro->jobs, "games at a time (default: the number of cores)")->check(CLI::PositiveNumber);
+  r->callback([&selected, ro] { selected = [ro] { return cmd_regress(*ro); }; });
+}
+
+}  // namespace rcll::bench

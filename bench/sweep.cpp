@@ -1,0 +1,186 @@
+#include "bench/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "bench/batch.h"
+#include "bench/stats.h"
+#include "bus/exit_codes.h"
+#include "domain/error.h"
+#include "render/chart.h"
+
+namespace rcll::bench {
+namespace fs = std::filesystem;
+
+SweepParam parse_sweep_param(const std::string& arg) {
+  SweepParam p;
+  auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+    throw domain::InputError("--param " + arg + ": expected key.path=v1,v2,...");
+  p.key = arg.substr(0, eq);
+  std::string v = arg.substr(eq + 1);
+  for (std::size_t s = 0, e; s <= v.size(); s = e + 1) {
+    e = v.find(',', s);
+    if (e == std::string::npos) e = v.size();
+    std::string x = v.substr(s, e - s);
+    if (x.empty()) throw domain::InputError("--param " + arg + ": an empty value in the list");
+    p.values.push_back(x);
+  }
+  return p;
+}
+
+namespace {
+bool all_numeric(const std::vector<std::string>& v) {
+  for (const auto& s : v) {
+    char* end = nullptr;
+    std::strtod(s.c_str(), &end);
+    if (!end || *end != '\0') return false;
+  }
+  return true;
+}
+std::string short_key(const std::string& k) {
+  // "sim.failures.shelf_get.p" -> "shelf_get.p": the last two segments name it well enough
+  auto last = k.rfind('.');
+  if (last == std::string::npos) return k;
+  auto prev = k.rfind('.', last - 1);
+  return prev == std::string::npos ? k : k.substr(prev + 1);
+}
+}  // namespace
+
+int cmd_sweep(const SweepOptions& o) {
+  std::vector<SweepParam> ps;
+  BatchSpec spec;
+  std::vector<Job> jobs;
+  std::vector<std::vector<std::string>> grid;  // values per grid point
+  try {
+    if (o.params.empty() || o.params.size() > 2) throw domain::InputError("sweep: give one or two --param k=v1,v2,...");
+    for (const auto& a : o.params) ps.push_back(parse_sweep_param(a));
+    if (ps.size() == 2 && ps[0].key == ps[1].key) throw domain::InputError("sweep: the two --param name the same key");
+    std::vector<std::string> second = ps.size() == 2 ? ps[1].values : std::vector<std::string>{""};
+    for (const auto& v1 : ps[0].values)
+      for (const auto& v2 : second) {
+        BatchScenario sc;
+        sc.file = o.scenario;
+        sc.overrides = o.overrides;
+        sc.overrides.push_back(ps[0].key + "=" + v1);
+        sc.label = ps[0].key + "=" + v1;
+        if (ps.size() == 2) {
+          sc.overrides.push_back(ps[1].key + "=" + v2);
+          sc.label += "," + ps[1].key + "=" + v2;
+        }
+        spec.scenarios.push_back(sc);
+        grid.push_back(ps.size() == 2 ? std::vector<std::string>{v1, v2} : std::vector<std::string>{v1});
+      }
+    spec.seeds = o.seeds;
+    spec.layouts_dir = o.layouts;
+    spec.jobs = o.jobs;
+    spec.frames = o.frames;
+    spec.multi_process = o.multi_process;
+    spec.out = o.out;
+    try {
+      jobs = plan_batch(spec);
+    } catch (const domain::InputError& e) {
+      std::string m = e.what();
+      // name the --param the value came from
+      for (const auto& p : ps)
+        if (m.rfind("--set " + p.key + "=", 0) == 0) m = "--param " + p.key + "=...: value " + m.substr(6 + p.key.size() + 1);
+      throw domain::InputError(m);
+    }
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench sweep: %s\n", e.what());
+    return kExitBadInput;
+  }
+  BatchOutcome bo = run_batch(spec, jobs);
+  if (bo.exit_code == kExitInterrupted) return bo.exit_code;
+
+  std::string metric = o.metric;
+  if (metric.empty()) {
+    metric = "score_cyan";
+    for (const auto& r : bo.rows)
+      if (r.ok() && !r.metrics.count("score_cyan") && r.metrics.count("score_magenta")) metric = "score_magenta";
+  }
+  std::map<std::string, std::vector<double>> vals;
+  std::map<std::string, int> failed;
+  for (const auto& r : bo.rows) {
+    if (!r.ok()) {
+      ++failed[r.label];
+      continue;
+    }
+    auto it = r.metrics.find(metric);
+    if (it != r.metrics.end()) vals[r.label].push_back(it->second);
+  }
+  fs::path csv = fs::path(o.out) / "sweep.csv";
+  std::ofstream f(csv);
+  f << ps[0].key;
+  if (ps.size() == 2) f << "," << ps[1].key;
+  f << ",metric,n,failed,mean,stdev,ci95_lo,ci95_hi,median,min,max\n";
+  std::map<std::string, render::ChartSeries> series;  // by second value
+  std::vector<std::string> order2;
+  const bool numeric = all_numeric(ps[0].values);
+  std::printf("\n%-28s %-14s %5s %9s %9s %21s\n", ps[0].key.c_str(), ps.size() == 2 ? short_key(ps[1].key).c_str() : "",
+              "n", "mean", "stdev", "95% CI");
+  for (std::size_t i = 0; i < spec.scenarios.size(); ++i) {
+    const std::string& label = spec.scenarios[i].label;
+    stats::Summary s = stats::summarize(vals[label]);
+    f << grid[i][0];
+    if (ps.size() == 2) f << "," << grid[i][1];
+    f << "," << metric << "," << s.n << "," << failed[label] << "," << s.mean << "," << s.stdev << "," << s.ci_lo << ","
+      << s.ci_hi << "," << s.median << "," << s.min << "," << s.max << "\n";
+    std::printf("%-28s %-14s %5d %9.1f %9.1f   [%8.1f, %8.1f]%s\n", grid[i][0].c_str(),
+                ps.size() == 2 ? grid[i][1].c_str() : "", s.n, s.mean, s.stdev, s.ci_lo, s.ci_hi,
+                failed[label] ? (" (" + std::to_string(failed[label]) + " failed)").c_str() : "");
+    const std::string k2 = ps.size() == 2 ? grid[i][1] : "";
+    if (!series.count(k2)) order2.push_back(k2);
+    auto& se = series[k2];
+    se.name = ps.size() == 2 ? short_key(ps[1].key) + " = " + k2 : "";
+    if (s.n == 0) continue;
+    std::size_t xi = static_cast<std::size_t>(std::find(ps[0].values.begin(), ps[0].values.end(), grid[i][0]) - ps[0].values.begin());
+    se.x.push_back(numeric ? std::strtod(grid[i][0].c_str(), nullptr) : static_cast<double>(xi));
+    se.y.push_back(s.mean);
+    se.lo.push_back(s.ci_lo);
+    se.hi.push_back(s.ci_hi);
+  }
+  f.close();
+  render::ChartSpec chart;
+  std::string scen_name = jobs.empty() ? o.scenario : fs::path(o.scenario).stem().string();
+  chart.title = scen_name + ": " + metric + " against " + ps[0].key;
+  chart.subtitle = "mean and 95 % interval over " + std::to_string(parse_seeds(o.seeds, "--seeds").size()) +
+                   " seeds per point" + (o.layouts.empty() ? "" : " and layout");
+  chart.x_label = ps[0].key;
+  chart.y_label = metric;
+  if (!numeric) chart.x_categories = ps[0].values;
+  for (const auto& k : order2) chart.series.push_back(series[k]);
+  if (ps.size() == 2) chart.legend_title = ps[1].key;
+  fs::path png = fs::path(o.out) / "sweep.png";
+  try {
+    render::write_chart_png(png.string(), chart);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcll-bench sweep: no plot: %s\n", e.what());
+    return kExitInternal;
+  }
+  std::printf("sweep: %s, %s\n", csv.string().c_str(), png.string().c_str());
+  return bo.exit_code;
+}
+
+void add_sweep_command(CLI::App& app, std::function<int()>& selected) {
+  auto so = std::make_shared<SweepOptions>();
+  auto* s = app.add_subcommand("sweep", "failure-injection experiment over a grid of one or two scenario keys: "
+                                        "sweep.csv and sweep.png (mean with 95 % interval)");
+  s->add_option("scenario", so->scenario, "scenario YAML")->required();
+  s->add_option("--param", so->params, "key.path=v1,v2,... (once or twice; the second draws one line per value)")->required();
+  s->add_option("--seeds", so->seeds, "seeds per grid point (default 1-20)");
+  s->add_option("--layouts", so->layouts, "also over every layout in DIR");
+  s->add_option("--set", so->overrides, "fixed overrides for every grid point (repeatable)");
+  s->add_option("--metric", so->metric, "the metric to plot (default score_cyan)");
+  s->add_option("-j,--jobs", so->jobs, "games at a time (default: the number of cores)")->check(CLI::PositiveNumber);
+  s->add_option("--out", so->out, "output directory (the batch, sweep.csv, sweep.png)")->required();
+  s->add_flag("--frames", so->frames, "write each game's end-of-game PNG");
+  s->add_flag("--multi-process", so->multi_process, "one process per component per game");
+  s->callback([&selected, so] { selected = [so] { return cmd_sweep(*so); }; });
+}
+
+}  // namespace rcll::bench

@@ -1,0 +1,5 @@
+# Unit tests of rcll::bench's workflow pieces: statistics, overrides, merge, charts.
+add_executable(bench_test stats_test.cpp overrides_test.cpp results_test.cpp chart_test.cpp)
+target_link_libraries(bench_test rcll::bench GTest::gtest_main)
+target_compile_definitions(bench_test PRIVATE RCLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(bench_test PROPERTIES TIMEOUT 120 DISCOVERY_TIMEOUT 30)
