@@ -174,7 +174,7 @@ void text(Canvas& cv, const std::string& s, int px, double x, double y, Align al
     }
 }
 
-int text_width(const std::string& s, int px) { return Font::get().render(s, px, false).w; }
+int text_width(const std::string& s, int px, bool bold = false) { return Font::get().render(s, px, bold).w; }
 
 }  // namespace
 
@@ -232,9 +232,11 @@ std::vector<uint8_t> draw_chart(const ChartSpec& s) {
   if (cat) xmin = -0.5, xmax = static_cast<double>(s.x_categories.size()) - 0.5;
   std::vector<double> yt = nice_ticks(ymin, ymax, 6);
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
-  double y0 = std::min(ymin, yt.front()), y1 = std::max(ymax, yt.back());
-  if (y0 > ymin - 0.02 * (y1 - y0)) y0 -= 0.02 * (y1 - y0);
-  if (y1 < ymax + 0.02 * (y1 - y0)) y1 += 0.02 * (y1 - y0);
+  // the axis runs from a tick at or below the data to a tick at or above it
+  double y0 = std::floor(ymin / ystep + 1e-9) * ystep, y1 = std::ceil(ymax / ystep - 1e-9) * ystep;
+  if (y1 <= y0) y1 = y0 + ystep;
+  yt.clear();
+  for (int i = 0; y0 + i * ystep <= y1 + ystep * 1e-9; ++i) yt.push_back(std::fabs(y0 + i * ystep) < ystep * 1e-9 ? 0.0 : y0 + i * ystep);
   std::vector<double> xt;
   double xstep = 1.0;
   if (cat) {
@@ -306,7 +308,7 @@ std::vector<uint8_t> draw_chart(const ChartSpec& s) {
   for (std::size_t k = 0; k < ns; ++k)
     if (!s.series[k].name.empty()) named.push_back(k);
   if (!named.empty()) {
-    int lw = s.legend_title.empty() ? 0 : text_width(s.legend_title, fs);
+    int lw = s.legend_title.empty() ? 0 : text_width(s.legend_title, fs, true);
     for (auto k : named) lw = std::max(lw, text_width(s.series[k].name, fs) + 34);
     const int lh = static_cast<int>((named.size() + (s.legend_title.empty() ? 0 : 1)) * (fs + 8)) + 10;
     const int lx = static_cast<int>(left + pw - lw - 22), ly = top + 10;
