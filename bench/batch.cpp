@@ -117,6 +117,8 @@ struct Running {
     RunResult r = run_game(o);
     code = r.exit_code;
     msg = r.message;
+    std::error_code ec;
+    if (!spec.keep_logs && code == 0) fs::remove(dir / "game.lcmlog", ec);
   } catch (const std::exception& e) {
     msg = std::string("internal error: ") + e.what();
   }

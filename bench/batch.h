@@ -29,6 +29,7 @@ struct BatchSpec {
   int jobs = 0;                        // games at a time; 0 = number of cores
   bool multi_process = false;          // one process per component (private network namespace per game)
   bool frames = false;                 // end-of-game PNG per game
+  bool keep_logs = true;               // keep game.lcmlog (~15 MB per 17-minute game); report.json keeps its hash
   std::string out;                     // batch directory
   std::string bin_dir;                 // component executables for --multi-process ("" = next to rcll-bench)
   bool progress = true;                // live progress line on stderr

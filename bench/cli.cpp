@@ -216,7 +216,7 @@ int main_cli(int argc, char** argv) {
   run->add_flag("--inproc", ro.inproc, "run every component in this process over memq:// instead of processes");
   run->add_flag("--quiet", ro.quiet, "no progress output");
   run->add_option("--bin-dir", ro.bin_dir, "folder of rcll-sim, rcll-refbox, rcll-agent (default: next to rcll-bench)");
-  run->add_option("--set", ro.overrides, "override a scenario key, e.g. --set sim.failures.shelf_get.p=0.35 (repeatable)");
+  run->add_option("--set", ro.overrides, "override a scenario key, e.g. --set sim.failures.shelf_get.p=0.35 (repeatable)")->allow_extra_args(false);
   run->add_flag("!--no-frames", ro.frames, "skip the end-of-game PNG");
 
   std::string check_file;
@@ -225,7 +225,7 @@ int main_cli(int argc, char** argv) {
   check->add_option("scenario", check_file, "scenario YAML")->required();
   check->add_option("--seed", check_seed, "seed to resolve a generated layout with");
   std::vector<std::string> check_set;
-  check->add_option("--set", check_set, "override a scenario key (repeatable), checked like the file");
+  check->add_option("--set", check_set, "override a scenario key (repeatable), checked like the file")->allow_extra_args(false);
 
   auto* layout = app.add_subcommand("layout", "field layouts: check or generate");
   layout->require_subcommand(1);

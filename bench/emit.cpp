@@ -38,6 +38,7 @@ std::string batch_words(const BatchCli& cli) {
   for (const auto& o : cli.overrides) w += " --set " + shell_quote(o);
   if (s.multi_process) w += " --multi-process";
   if (s.frames) w += " --frames";
+  if (!s.keep_logs) w += " --no-logs";
   if (!s.bin_dir.empty()) w += " --bin-dir " + shell_quote(abs(s.bin_dir));
   w += " --out " + shell_quote(abs(s.out));
   return w;

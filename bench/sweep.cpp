@@ -171,10 +171,10 @@ void add_sweep_command(CLI::App& app, std::function<int()>& selected) {
   auto* s = app.add_subcommand("sweep", "failure-injection experiment over a grid of one or two scenario keys: "
                                         "sweep.csv and sweep.png (mean with 95 % interval)");
   s->add_option("scenario", so->scenario, "scenario YAML")->required();
-  s->add_option("--param", so->params, "key.path=v1,v2,... (once or twice; the second draws one line per value)")->required();
+  s->add_option("--param", so->params, "key.path=v1,v2,... (once or twice; the second draws one line per value)")->required()->allow_extra_args(false);
   s->add_option("--seeds", so->seeds, "seeds per grid point (default 1-20)");
   s->add_option("--layouts", so->layouts, "also over every layout in DIR");
-  s->add_option("--set", so->overrides, "fixed overrides for every grid point (repeatable)");
+  s->add_option("--set", so->overrides, "fixed overrides for every grid point (repeatable)")->allow_extra_args(false);
   s->add_option("--metric", so->metric, "the metric to plot (default score_cyan)");
   s->add_option("-j,--jobs", so->jobs, "games at a time (default: the number of cores)")->check(CLI::PositiveNumber);
   s->add_option("--out", so->out, "output directory (the batch, sweep.csv, sweep.png)")->required();

@@ -21,11 +21,13 @@ void add_workflow_commands(CLI::App& app, std::function<int()>& selected) {
   batch->add_option("--layouts", bc->spec.layouts_dir,
                     "play every layout in DIR (*.json refbox game reports, *.yaml layouts) instead of the scenario's field");
   batch->add_option("-j,--jobs", bc->spec.jobs, "games at a time (default: the number of cores)")->check(CLI::PositiveNumber);
-  batch->add_option("--set", bc->overrides, "override a scenario key, e.g. --set sim.failures.shelf_get.p=0.35 (repeatable)");
+  batch->add_option("--set", bc->overrides, "override a scenario key, e.g. --set sim.failures.shelf_get.p=0.35 (repeatable)")->allow_extra_args(false);
   batch->add_option("--out", bc->spec.out, "batch directory")->required();
   batch->add_flag("--multi-process", bc->spec.multi_process,
                   "one process per component in a private network namespace (default: in-process, a forked child per game)");
   batch->add_flag("--frames,!--no-frames", bc->spec.frames, "write the end-of-game PNG of each game (default: no)");
+  batch->add_flag_callback("--no-logs", [bc] { bc->spec.keep_logs = false; },
+                           "delete each game.lcmlog (~15 MB per full game) once its report is written (the hash stays)");
   batch->add_option("--bin-dir", bc->spec.bin_dir, "folder of rcll-sim, rcll-refbox, rcll-agent (--multi-process)");
   batch->add_option("--emit", bc->emit,
                     "print instead of playing: 'parallel' (a GNU parallel command line; add --sshlogin for many machines) "
