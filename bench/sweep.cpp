@@ -80,6 +80,7 @@ int cmd_sweep(const SweepOptions& o) {
     spec.jobs = o.jobs;
     spec.frames = o.frames;
     spec.multi_process = o.multi_process;
+    spec.keep_logs = o.keep_logs;
     spec.out = o.out;
     try {
       jobs = plan_batch(spec);
@@ -180,6 +181,7 @@ void add_sweep_command(CLI::App& app, std::function<int()>& selected) {
   s->add_option("--out", so->out, "output directory (the batch, sweep.csv, sweep.png)")->required();
   s->add_flag("--frames", so->frames, "write each game's end-of-game PNG");
   s->add_flag("--multi-process", so->multi_process, "one process per component per game");
+  s->add_flag_callback("--no-logs", [so] { so->keep_logs = false; }, "delete each game.lcmlog once its report is written");
   s->callback([&selected, so] { selected = [so] { return cmd_sweep(*so); }; });
 }
 

@@ -23,7 +23,7 @@ struct SweepOptions {
   std::string scenario, seeds = "1-20", out, metric, layouts;
   std::vector<std::string> params, overrides;
   int jobs = 0;
-  bool frames = false, multi_process = false;
+  bool frames = false, multi_process = false, keep_logs = true;
 };
 int cmd_sweep(const SweepOptions& o);
 void add_sweep_command(CLI::App& app, std::function<int()>& selected);
