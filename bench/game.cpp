@@ -102,8 +102,9 @@ std::string self_dir() {
 
 }  // namespace
 
-domain::Scenario load_and_validate(const std::string& file, long long seed) {
-  domain::Scenario s = domain::load_scenario(file);
+domain::Scenario load_and_validate(const std::string& file, long long seed, const std::vector<std::string>& overrides) {
+  const std::vector<domain::Override> ov = domain::parse_overrides(overrides);
+  domain::Scenario s = domain::load_scenario(file, ov);
   if (seed >= 0) s.seed = static_cast<uint64_t>(seed);
   if (s.layout_generate) {
     s.setup.layout = domain::generate_layout(s.seed);
@@ -119,10 +120,16 @@ domain::Scenario load_and_validate(const std::string& file, long long seed) {
   if (!missing.empty())
     throw domain::InputError(domain::format_location(s.layout_file.empty() ? s.file : s.layout_file, 0, 0, "field",
                                                      "the layout lacks machines of a team that plays: " + missing));
-  sim::validate_config(s);
-  refbox::validate_config(s);
-  agent::validate_config(s);
-  bus::parse_faults(s);
+  try {
+    sim::validate_config(s);
+    refbox::validate_config(s);
+    agent::validate_config(s);
+    bus::parse_faults(s);
+  } catch (const domain::InputError& e) {
+    std::string m = domain::attribute_to_override(e.what(), ov);
+    if (m == e.what()) throw;
+    throw domain::InputError(m + " (scenario " + file + ")");
+  }
   return s;
 }
 
@@ -158,7 +165,7 @@ RunResult run_game(const RunOptions& opts) {
   auto t0 = std::chrono::steady_clock::now();
   domain::Scenario s;
   try {
-    s = load_and_validate(opts.scenario_file, opts.seed);
+    s = load_and_validate(opts.scenario_file, opts.seed, opts.overrides);
   } catch (const domain::InputError& e) {
     res.exit_code = kExitBadInput;
     res.message = e.what();
@@ -378,7 +385,7 @@ RunResult run_game(const RunOptions& opts) {
     res.message = "expectation unmet: " + unmet.front() + (unmet.size() > 1 ? " (and " + std::to_string(unmet.size() - 1) + " more)" : "");
   }
   // A snapshot of the final moment, drawn from the log alone.
-  try {
+  if (opts.frames) try {
     render::render_log(log_path, rs.setup.layout, {static_cast<double>(mr.ticks - 1) * rs.tick_ms / 1000.0}, res.out_dir, {});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rcll-bench: warning: no final snapshot: %s\n", e.what());

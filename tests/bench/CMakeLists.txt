@@ -1,4 +1,6 @@
-# Unit tests of rcll::bench pieces that need no game: the game audit, run directories.
-add_executable(bench_test audit_test.cpp run_dir_test.cpp)
+# Unit tests of rcll::bench pieces that need no game: the game audit, run directories, and the
+# workflow pieces (statistics, overrides, merge, charts).
+add_executable(bench_test audit_test.cpp run_dir_test.cpp stats_test.cpp overrides_test.cpp results_test.cpp chart_test.cpp)
 target_link_libraries(bench_test rcll::bench GTest::gtest_main)
-gtest_discover_tests(bench_test)
+target_compile_definitions(bench_test PRIVATE RCLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(bench_test PROPERTIES TIMEOUT 120 DISCOVERY_TIMEOUT 30)
