@@ -48,6 +48,7 @@ add_subdirectory(sim)
 add_subdirectory(refbox)
 add_subdirectory(agent)
 add_subdirectory(render)
+add_subdirectory(gateway)
 add_subdirectory(bench)
 
 option(RCLL_BUILD_TESTS "Build the GoogleTest suites" ON)

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/game.h"
+#include "bench/proto_cmd.h"
 #include "bench/report.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
@@ -257,6 +258,8 @@ int main_cli(int argc, char** argv) {
   bench->add_option("-n,--runs", bench_n, "runs per mode (default 3)")->check(CLI::PositiveNumber);
   bench->add_option("--out", bench_out, "folder for the run directories (default runs/bench)");
 
+  CLI::App* proto = add_proto_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -280,6 +283,7 @@ int main_cli(int argc, char** argv) {
   if (*report) return cmd_report(report_dir);
   if (*rend) return cmd_render(render_dir, render_at, render_every, render_out, render_w, render_h);
   if (*bench) return cmd_bench(bench_scen, bench_n, bench_out);
+  if (*proto) return run_proto_command();
   return kExitInternal;
 }
 

@@ -18,6 +18,7 @@
 #include <map>
 
 #include "agent/agent_node.h"
+#include "bench/gateway_launch.h"
 #include "bench/netns.h"
 #include "bench/report.h"
 #include "bench/supervisor.h"
@@ -28,6 +29,7 @@
 #include "bus/participant.h"
 #include "domain/error.h"
 #include "domain/layout_rules.h"
+#include "gateway/gateway_node.h"
 #include "refbox/refbox_node.h"
 #include "render/render.h"
 #include "sim/sim_node.h"
@@ -49,6 +51,7 @@ std::vector<int> game_nodes(const domain::Scenario& s) {
   std::vector<int> nodes = {domain::kNodeSim, domain::kNodeRefbox};
   for (int r = 1; r <= s.cyan.robots; ++r) nodes.push_back(domain::agent_node_id(domain::Team::Cyan, r));
   for (int r = 1; r <= s.magenta.robots; ++r) nodes.push_back(domain::agent_node_id(domain::Team::Magenta, r));
+  if (s.has_gateway()) nodes.push_back(domain::kNodeGateway);
   return nodes;
 }
 
@@ -56,11 +59,14 @@ bus::MasterOptions master_options(const domain::Scenario& s, const std::string& 
   bus::MasterOptions o;
   o.nodes = game_nodes(s);
   o.critical = {domain::kNodeSim, domain::kNodeRefbox};
+  if (s.has_gateway()) o.critical.insert(domain::kNodeGateway);  // the refbox of the outside world
   o.tick_us = s.tick_ms * 1000;
   // The refbox ends the game; this is only a safety net (every phase plus overtime plus 10 s).
   o.max_ticks = static_cast<int64_t>(std::ceil((s.max_game_seconds() + 10.0) * 1000.0 / s.tick_ms));
   o.dead_timeout_s = s.dead_timeout_s;
   o.realtime = realtime;
+  // An outside referee starts the game when it likes: no tick limit (the refbox still ends it).
+  if (s.external_referee()) o.max_ticks = 0;
   o.log_path = log_path;
   for (const auto& r : s.restarts) {
     bus::ScheduledOutage out;
@@ -76,6 +82,7 @@ bus::MasterOptions master_options(const domain::Scenario& s, const std::string& 
 std::unique_ptr<bus::Node> make_component(const domain::Scenario& s, int id) {
   if (id == domain::kNodeSim) return sim::make_node(s, id);
   if (id == domain::kNodeRefbox) return refbox::make_node(s, id);
+  if (id == domain::kNodeGateway) return gateway::make_node(s);
   return agent::make_node(s, id);
 }
 
@@ -110,6 +117,7 @@ domain::Scenario load_and_validate(const std::string& file, long long seed) {
   sim::validate_config(s);
   refbox::validate_config(s);
   agent::validate_config(s);
+  gateway::validate_config(s);
   bus::parse_faults(s);
   return s;
 }
@@ -141,7 +149,16 @@ RunResult run_game(const RunOptions& opts) {
   // Every process reads the resolved scenario, so they all see the same game.
   domain::Scenario rs = domain::load_scenario(scen_path);
   std::string log_path = (fs::path(res.out_dir) / "game.lcmlog").string();
-  bus::MasterOptions mo = master_options(rs, log_path, opts.realtime);
+  GatewayPlan gw;
+  try {
+    gw = gateway_plan(rs);
+    gateway_preflight(rs, opts.inproc);
+  } catch (const domain::InputError& e) {
+    res.exit_code = kExitBadInput;
+    res.message = e.what();
+    return res;
+  }
+  bus::MasterOptions mo = master_options(rs, log_path, opts.realtime || gw.realtime);
   const double total_s = rs.setup_s + rs.exploration_s + rs.production_s;
   if (!opts.quiet)
     std::fprintf(stderr, "rcll-bench: %s, seed %llu, %s, %zu nodes -> %s\n", rs.name.c_str(),
@@ -179,8 +196,14 @@ RunResult run_game(const RunOptions& opts) {
         prctl(PR_SET_PDEATHSIG, SIGKILL);
         int code = kExitInternal;
         try {
+          // bind: host-loopback: the gateway's sockets are opened here, in the host's namespace,
+          // and handed to rcll-gateway; the bus itself stays inside the private namespace.
+          gateway::Sockets host_sockets;
+          if (gw.enabled && gw.host_loopback) host_sockets = open_host_sockets(rs);
           enter_private_netns();
           Supervisor sup(opts.bin_dir.empty() ? self_dir() : opts.bin_dir, res.out_dir, scen_path);
+          if (host_sockets.tcp >= 0)
+            sup.set_extra(domain::kNodeGateway, {"--fds", gateway::to_arg(host_sockets)}, host_sockets.all());
           lcm::LCM tx(kUdpmUrl);
           lcm::LCM rx(bus::master_url(kUdpmUrl));
           if (!tx.good() || !rx.good()) throw bus::BusError(kExitBusError, "cannot open the bus " + std::string(kUdpmUrl));
@@ -221,6 +244,9 @@ RunResult run_game(const RunOptions& opts) {
         } catch (const bus::BusError& e) {
           std::fprintf(stderr, "rcll-bench: %s\n", e.what());
           code = e.code();
+        } catch (const domain::InputError& e) {
+          std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+          code = kExitBadInput;
         } catch (const std::exception& e) {
           std::fprintf(stderr, "rcll-bench: internal error: %s\n", e.what());
         }

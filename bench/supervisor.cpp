@@ -26,6 +26,7 @@ namespace fs = std::filesystem;
 std::string program_of(int id) {
   if (id == domain::kNodeSim) return "rcll-sim";
   if (id == domain::kNodeRefbox) return "rcll-refbox";
+  if (id == domain::kNodeGateway) return "rcll-gateway";
   return "rcll-agent";
 }
 
@@ -44,6 +45,10 @@ std::string describe_status(int status) {
 Supervisor::Supervisor(std::string bin_dir, std::string out_dir, std::string scenario_file)
     : bin_dir_(std::move(bin_dir)), out_dir_(std::move(out_dir)), scenario_(std::move(scenario_file)) {}
 Supervisor::~Supervisor() { kill_all(); }
+
+void Supervisor::set_extra(int node, std::vector<std::string> args, std::vector<int> keep_fds) {
+  extra_[node] = {std::move(args), std::move(keep_fds)};
+}
 
 void Supervisor::start(int node) {
   Child& c = children_[node];
@@ -69,6 +74,11 @@ void Supervisor::start(int node) {
     if (devnull >= 0) dup2(devnull, 0);
     std::vector<std::string> args = {prog,    "--scenario",       scenario_, "--node", std::to_string(node),
                                      "--bus", bus::kDefaultBusUrl};
+    auto ex = extra_.find(node);
+    if (ex != extra_.end()) {
+      args.insert(args.end(), ex->second.first.begin(), ex->second.first.end());
+      for (int fd : ex->second.second) fcntl(fd, F_SETFD, 0);  // inherited across exec
+    }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

@@ -24,6 +24,8 @@ class Supervisor {
   Supervisor(std::string bin_dir, std::string out_dir, std::string scenario_file);
   ~Supervisor();
 
+  /// Extra arguments and inherited descriptors for a node's program (rcll-gateway --fds).
+  void set_extra(int node, std::vector<std::string> args, std::vector<int> keep_fds);
   /// Starts (or restarts) the node's program on the bus of the game.
   void start(int node);
   /// Kills a node on purpose (a scheduled outage) and reaps it.
@@ -51,6 +53,7 @@ class Supervisor {
 
   std::string bin_dir_, out_dir_, scenario_;
   std::map<int, Child> children_;
+  std::map<int, std::pair<std::vector<std::string>, std::vector<int>>> extra_;
 };
 
 }  // namespace rcll::bench

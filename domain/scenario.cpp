@@ -15,10 +15,11 @@ std::string node_name(int id) {
   if (id == kNodeRefbox) return "refbox";
   if (id >= 2 && id <= 4) return "agent-cyan-" + std::to_string(id - 1);
   if (id >= 5 && id <= 7) return "agent-magenta-" + std::to_string(id - 4);
+  if (id == kNodeGateway) return "gateway";
   return "node-" + std::to_string(id);
 }
 int node_id_from_name(const std::string& name) {
-  for (int i = 0; i <= 7; ++i)
+  for (int i = 0; i <= kNodeGateway; ++i)
     if (node_name(i) == name) return i;
   return -1;
 }
@@ -31,8 +32,12 @@ namespace {
 TeamSpec read_team(YamlMap m) {
   TeamSpec t;
   t.name = m.get<std::string>("name", "");
-  t.robots = m.get<int>("robots", t.name.empty() ? 0 : 3);
+  t.external = m.get<bool>("external", false);
+  t.robots = m.get<int>("robots", t.name.empty() || t.external ? 0 : 3);
   if (t.robots < 0 || t.robots > 3) m.fail("robots", "expected 0..3 robots");
+  if (t.external && t.robots != 0)
+    m.fail("robots", "an external team has no agents of ours (its robots are those that send beacons): expected 0 or no key");
+  if (t.external && t.name.empty()) m.fail("name", "an external team needs a name");
   if (t.name.empty() && t.robots > 0) m.fail("name", "a team with robots needs a name");
   m.finish();
   return t;
@@ -87,7 +92,8 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   teams.touch("cyan");
   teams.touch("magenta");
   teams.finish();
-  if (s.cyan.robots + s.magenta.robots == 0) root.fail("teams", "no team has robots");
+  if (s.cyan.robots + s.magenta.robots == 0 && !s.cyan.external && !s.magenta.external)
+    root.fail("teams", "no team has robots");
 
   YamlMap field = root.map_or_empty("field");
   int given = field.has("layout") + field.has("machines") + field.has("generate");
@@ -118,7 +124,7 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
     s.restarts.push_back(rs);
   }
 
-  for (const char* k : {"sim", "refbox", "agent", "network", "expect"}) root.touch(k);
+  for (const char* k : {"sim", "refbox", "agent", "network", "expect", "gateway"}) root.touch(k);
   // Copy-construct (never assign) from the lookup: yaml-cpp throws when assigning a missing node.
   auto child = [&](const char* k) { return root.has(k) ? YAML::Node(root.node()[k]) : YAML::Node(); };
   s.sim = child("sim");
@@ -126,7 +132,8 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   s.agent = child("agent");
   s.network = child("network");
   s.expect = child("expect");
-  for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect})
+  s.gateway = child("gateway");
+  for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect, &s.gateway})
     if (n->IsDefined() && !n->IsNull() && !n->IsMap())
       throw InputError(format_location(name, n->Mark().line + 1, n->Mark().column + 1, "", "expected a mapping"));
   // agent.domain (a PDDL file) is a path like field.layout: resolved here, written back absolute
@@ -142,6 +149,10 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   }
   root.finish();
   return s;
+}
+
+bool Scenario::external_referee() const {
+  return has_gateway() && gateway.IsMap() && gateway["referee"].IsScalar() && gateway["referee"].Scalar() == "external";
 }
 
 Scenario load_scenario(const std::string& file) {
@@ -164,8 +175,12 @@ std::string Scenario::resolved_yaml() const {
     << production_s << YAML::Key << "overtime_s" << YAML::Value << overtime_s << YAML::EndMap;
   e << YAML::Key << "teams" << YAML::Value << YAML::BeginMap;
   for (auto [k, t] : {std::pair<const char*, const TeamSpec*>{"cyan", &cyan}, {"magenta", &magenta}})
+  {
     e << YAML::Key << k << YAML::Value << YAML::BeginMap << YAML::Key << "name" << YAML::Value << t->name
-      << YAML::Key << "robots" << YAML::Value << t->robots << YAML::EndMap;
+      << YAML::Key << "robots" << YAML::Value << t->robots;
+    if (t->external) e << YAML::Key << "external" << YAML::Value << true;
+    e << YAML::EndMap;
+  }
   e << YAML::EndMap;
   e << YAML::Key << "field" << YAML::Value << YAML::BeginMap;
   if (!layout_file.empty() && layout_file.size() > 5 && layout_file.substr(layout_file.size() - 5) == ".json") {
@@ -188,7 +203,7 @@ std::string Scenario::resolved_yaml() const {
     e << YAML::EndSeq;
   }
   for (auto [k, n] : {std::pair<const char*, const YAML::Node*>{"sim", &sim}, {"refbox", &refbox}, {"agent", &agent},
-                      {"network", &network}, {"expect", &expect}})
+                      {"network", &network}, {"expect", &expect}, {"gateway", &gateway}})
     if (n->IsDefined() && !n->IsNull()) e << YAML::Key << k << YAML::Value << *n;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

@@ -15,7 +15,8 @@ namespace rcll::domain {
 
 struct TeamSpec {
   std::string name;   // team name, "" = the team does not play
-  int robots = 0;     // 0..3
+  int robots = 0;     // 0..3 agents of ours
+  bool external = false;  // played by outside software through rcll-gateway (no agents of ours)
 };
 
 /// A scheduled agent outage: the process is killed at kill_at_s (simulated seconds since the
@@ -46,6 +47,11 @@ struct Scenario {
   std::vector<RestartSpec> restarts;
 
   YAML::Node sim, refbox, agent, network, expect;  // component sections (may be null)
+  YAML::Node gateway;          // `gateway:` (rcll-gateway, read strictly by gateway/); null = no gateway
+
+  bool has_gateway() const { return gateway.IsDefined() && !gateway.IsNull(); }
+  /// `gateway.referee: external`: an outside controller drives teams, phases and states.
+  bool external_referee() const;
 
   /// Game seconds of the whole run (phases plus possible overtime), for progress output.
   double max_game_seconds() const { return setup_s + exploration_s + production_s + overtime_s; }
@@ -63,8 +69,9 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
 /// Node ids on the bus (architecture.md section 3).
 constexpr int kNodeSim = 0;
 constexpr int kNodeRefbox = 1;
+constexpr int kNodeGateway = 8;               // rcll-gateway (scenarios with `gateway:`)
 int agent_node_id(Team t, int robot);          // cyan 2..4, magenta 5..7
-std::string node_name(int node_id);            // "sim", "refbox", "agent-cyan-1", ...
+std::string node_name(int node_id);            // "sim", "refbox", "agent-cyan-1", ..., "gateway"
 int node_id_from_name(const std::string& name);  // -1 if unknown
 
 }  // namespace rcll::domain

@@ -21,6 +21,8 @@ Config read_config(const domain::Scenario& s) {
   c.team_magenta = s.magenta.name;
   c.setup = s.setup;
   c.layout = domain::game_layout(s);
+  c.gateway = s.has_gateway();
+  c.external_referee = s.external_referee();
 
   domain::YamlMap m = s.section(s.refbox, "refbox");
   std::string rules = m.get<std::string>("rules", "code");

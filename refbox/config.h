@@ -58,6 +58,8 @@ struct Config {
   bool auto_confirm = true;
   std::vector<MaintenanceSpec> maintenance;
   std::vector<BreakSpec> breaks;
+  bool gateway = false;             // the scenario has `gateway:`: MACHINE_INFO_ALL is published
+  bool external_referee = false;    // `gateway.referee: external`: PRE_GAME until a controller starts the game
 
   bool plays(domain::Team t) const;  // team has a name (or nobody has: training, both listed)
 };

@@ -34,6 +34,12 @@ Game::Game(Config config) : cfg_(std::move(config)) {
   st_.orders = g.orders;
   st_.tracking = cfg_.tracking;
   for (const auto& o : st_.orders) st_.order_active[o.id] = false;
+  if (cfg_.external_referee) {
+    st_.state = rcll::game_state_t::STATE_WAIT_START;  // the controller names the teams and starts the game
+  } else {
+    st_.team_cyan = cfg_.team_cyan;
+    st_.team_magenta = cfg_.team_magenta;
+  }
   init_machines();
 }
 
@@ -63,13 +69,17 @@ Outputs Game::step(const Inputs& in, double now_s) {
     st_.gs_sent = true;
     st_.next_game_state = now_s + cfg_.periods.game_state;
     report_setup();
+  } else if (cfg_.external_referee && st_.state != rcll::game_state_t::STATE_RUNNING) {
+    st_.phase_start += now_s - st_.last_step;  // game time stands still unless RUNNING
   }
+  st_.last_step = now_s;
   // microsecond grid: keeps reported times free of floating noise (949.2, not 949.1999999999999)
   st_.game_time = std::round((now_s - st_.phase_start) * 1e6) / 1e6;
   advance_phase();
 
   for (const auto& [team, what] : in.garbled) attention(team, "Undecodable message refused: " + what);
   for (const auto& s : in.sensors) on_sensor(s);
+  for (const auto& c : in.referee) on_referee(c);
   for (const auto& b : in.beacons) on_beacon(b);
   for (const auto& r : in.reports) on_report(r);
   if (st_.phase != Phase::PostGame) {
@@ -122,6 +132,16 @@ Phase next_phase(Phase p) {
 
 void Game::advance_phase() {
   for (int guard = 0; guard < 8 && st_.phase != Phase::PostGame; ++guard) {
+    if (cfg_.external_referee) {
+      // The controller moves the game out of PRE_GAME and through phases of 0 s; phases with a
+      // length end by themselves, as on the real refbox.
+      if (st_.phase == Phase::PreGame || duration_of(cfg_, st_.phase) <= 0) return;
+      if (st_.phase != Phase::Production) {
+        if (st_.game_time < duration_of(cfg_, st_.phase)) return;
+        enter_phase_exact(next_phase(st_.phase));
+        continue;
+      }
+    }
     if (st_.phase == Phase::PreGame) {
       enter_phase(Phase::Setup);
       continue;
@@ -179,8 +199,8 @@ rcll::game_state_t Game::game_state_msg() const {
   g.overtime = st_.overtime;
   g.points_cyan = points(Team::Cyan);
   g.points_magenta = points(Team::Magenta);
-  g.team_cyan = cfg_.team_cyan;
-  g.team_magenta = cfg_.team_magenta;
+  g.team_cyan = st_.team_cyan;
+  g.team_magenta = st_.team_magenta;
   return g;
 }
 
@@ -226,6 +246,7 @@ void Game::publish_periodic() {
     }
     st_.next_report_info = now + cfg_.periods.machine_report_info;
   }
+  if (cfg_.gateway) publish_machines_all();
   if (now >= st_.next_robot_info) {
     out_->pubs.push_back({"ROBOT_INFO", robot_info_msg()});
     st_.next_robot_info = now + cfg_.periods.robot_info;

@@ -28,6 +28,7 @@
 #include "rcll/mps_sensor_t.hpp"
 #include "rcll/order_info_t.hpp"
 #include "rcll/prepare_machine_t.hpp"
+#include "rcll/referee_command_t.hpp"
 #include "rcll/report_event_t.hpp"
 #include "rcll/reset_machine_t.hpp"
 #include "rcll/ring_info_t.hpp"
@@ -50,6 +51,7 @@ struct Inputs {
   std::vector<FromTeam<rcll::reset_machine_t>> resets;
   std::vector<FromTeam<rcll::machine_report_t>> reports;
   std::vector<rcll::mps_sensor_t> sensors;  // MPS_SENSOR
+  std::vector<rcll::referee_command_t> referee;  // REFEREE (an outside controller, via rcll-gateway)
   /// Messages that could not be decoded: (team of the channel or -1, description).
   std::vector<std::pair<int, std::string>> garbled;
 };
@@ -138,6 +140,10 @@ struct Machine {
   bool step_untracked = false;         // a BS/RS step had no piece (fail-safe)
   std::array<int8_t, 3> lights{0, 0, 0};  // last lights sent (red, yellow, green)
   bool lights_sent = false;
+  // SetMachineLights from the controller: held until the machine's state or the phase changes
+  bool lights_override = false;
+  MState override_state = MState::Idle;
+  domain::Phase override_phase = domain::Phase::PreGame;
 };
 
 struct Robot {
@@ -167,6 +173,8 @@ struct Delivery {
 struct GameState {
   bool started = false;
   int8_t state = rcll::game_state_t::STATE_RUNNING;
+  std::string team_cyan, team_magenta;   // playing teams (the scenario's, or set by SetTeamName)
+  double last_step = 0;                 // run seconds of the previous step (pauses, external referee)
   domain::Phase phase = domain::Phase::PreGame;
   double phase_start = 0;              // run seconds when the current phase began
   double now = 0;                      // run seconds of the current step
@@ -192,6 +200,8 @@ struct GameState {
   // publication schedule (run seconds of the next due publication)
   double next_game_state = 0, next_order_info = 0, next_machine_info = 0, next_ring_info = 0, next_robot_info = 0;
   double next_report_info = 0;
+  double next_machines_all = 0;        // MACHINE_INFO_ALL (gateway games only)
+  std::vector<uint8_t> last_machines_all;
   int order_burst_left = 0, machine_burst_left = 0;
   rcll::game_state_t last_gs{};
   bool gs_sent = false;
@@ -236,6 +246,12 @@ class Game {
   void report(const std::string& section, const nlohmann::json& j);
   void award(Team t, int points, const std::string& kind, nlohmann::json extra = nlohmann::json::object());
   int send(const std::string& machine, int8_t command, int a1 = 0, int a2 = 0, int a3 = 0);
+  // referee / controller (referee.cpp)
+  void on_referee(const rcll::referee_command_t& c);
+  void referee_machine(const rcll::referee_command_t& c);
+  void enter_phase_exact(domain::Phase p);
+  rcll::machine_info_t machine_info_all() const;
+  void publish_machines_all();
   // robots
   void on_beacon(const Inputs::FromTeam<rcll::beacon_t>& b);
   void update_robots();

@@ -432,6 +432,10 @@ void Game::update_lights(Machine& m) {
       l = {BLINK, OFF, OFF};
       break;
   }
+  if (m.lights_override) {
+    if (m.state == m.override_state && st_.phase == m.override_phase) return;
+    m.lights_override = false;
+  }
   if (m.lights_sent && l == m.lights) return;
   m.lights = l;
   m.lights_sent = true;
