@@ -219,6 +219,7 @@ RunResult run_game(const RunOptions& opts) {
             return sup.gone(n);
           };
           for (int n : mo.nodes) sup.start(n);
+          host_sockets.close_all();  // rcll-gateway holds them now
           bus::MasterResult r = master.run();
           sup.wait_all(5.0);
           // Hand the result to the parent through a small file in the run directory.

@@ -25,7 +25,7 @@ int run_node_main(int argc, char** argv, const NodeProgram& program) {
       ->required();
   app.add_option("--seed", seed, "override the scenario seed");
   app.add_option("--bus", url, "LCM URL of the bus (udpm://... only inside rcll-bench's private network namespace)");
-  app.add_option("--node", node, "bus node id (0 sim, 1 refbox, 2-4 cyan agents, 5-7 magenta agents)");
+  app.add_option("--node", node, "bus node id (0 sim, 1 refbox, 2-4 cyan agents, 5-7 magenta agents, 8 gateway)");
   app.add_option("--team", team, "agents: cyan or magenta (with --robot, instead of --node)");
   app.add_option("--robot", robot, "agents: robot number 1..3");
   app.add_option("--loss-timeout", loss_timeout, "wall seconds to wait for a missing bus packet before failing");
@@ -45,8 +45,8 @@ int run_node_main(int argc, char** argv, const NodeProgram& program) {
     }
     node = domain::agent_node_id(*t, robot);
   }
-  if (node < 0 || node > 7) {
-    std::cerr << program.name << ": give --node 0..7 (or --team and --robot)\n";
+  if (node < 0 || node > domain::kNodeGateway) {
+    std::cerr << program.name << ": give --node 0..8 (or --team and --robot)\n";
     return kExitBadInput;
   }
   if (url.rfind("udpm://", 0) == 0 && !host_network && !std::getenv("RCLL_BENCH_NETNS")) {

@@ -33,7 +33,7 @@ void decode_message(Received& r) {
     r.error = "unknown (comp " + std::to_string(r.frame.comp_id) + ", type " + std::to_string(r.frame.msg_type) + ")";
     return;
   }
-  if (!r.msg->ParseFromString(r.frame.protobuf)) {
+  if (!r.msg->ParsePartialFromString(r.frame.protobuf) || !r.msg->IsInitialized()) {
     r.error = "bad protobuf for " + r.msg->GetDescriptor()->name();
     r.msg.reset();
   }

@@ -427,7 +427,11 @@ class GatewayNode : public bus::Node {
     std::size_t total = 0;
     while (total < kReadPerStep) {
       ssize_t n = ::recv(c.fd, buf, sizeof buf, MSG_DONTWAIT);
-      if (n == 0) return false;
+      if (n == 0) {
+        if (c.reader.buffered() > 0 && c.reader.error() == FrameError::None)
+          rejected(via, "truncated frame", std::to_string(c.reader.buffered()) + " bytes of an unfinished frame at close");
+        return false;
+      }
       if (n < 0) {
         if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) break;
         return false;
@@ -436,8 +440,8 @@ class GatewayNode : public bus::Node {
       c.reader.feed(buf, static_cast<std::size_t>(n));
       Frame f;
       while (c.reader.next(f)) {
-        double w = std::floor(mono_now());
-        if (w != c.window) {
+        double w = mono_now();
+        if (w - c.window >= 1.0) {
           c.window = w;
           c.frames = 0;
         }
@@ -482,9 +486,7 @@ class GatewayNode : public bus::Node {
   void read_peer(Channel ch) {
     const PeerSpec& p = peer_of(ch);
     uint8_t buf[2048];
-    double w = std::floor(mono_now());
     auto& win = peer_window_[static_cast<int>(ch)];
-    if (w != win.first) win = {w, 0};
     for (int k = 0; k < kDatagramsPerStep; ++k) {
       sockaddr_in from{};
       socklen_t len = sizeof from;
@@ -499,6 +501,8 @@ class GatewayNode : public bus::Node {
         count("ignored.self");
         continue;
       }
+      const double w = mono_now();
+      if (w - win.first >= 1.0) win = {w, 0};
       if (++win.second > cfg_.limits.max_datagrams_per_s) {
         rejected(via, "flood", "more than " + std::to_string(cfg_.limits.max_datagrams_per_s) + " datagrams/s on the " +
                                    to_string(ch) + " peer");
@@ -530,7 +534,7 @@ class GatewayNode : public bus::Node {
                "(comp " + std::to_string(f.comp_id) + ", type " + std::to_string(f.msg_type) + ") is not a 2019 message");
       return;
     }
-    if (!msg->ParseFromString(f.protobuf)) {
+    if (!msg->ParsePartialFromString(f.protobuf) || !msg->IsInitialized()) {
       rejected(via, "bad protobuf",
                short_type(*msg) + ": " + std::to_string(f.protobuf.size()) + " bytes do not parse (missing required: " +
                    msg->InitializationErrorString() + ")");

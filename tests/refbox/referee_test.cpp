@@ -34,6 +34,7 @@ bool refused(const Outputs& o, const std::string& what) {
 
 Config external() {
   Config c = base_config(0, 0, 60);
+  c.overtime_s = 0;
   c.external_referee = true;
   c.gateway = true;
   return c;
@@ -45,7 +46,6 @@ TEST(Referee, ExternalRefereeWaitsInPreGame) {
   Driver d(external());
   d.run_until(100);
   EXPECT_EQ(d.game.state().phase, domain::Phase::PreGame);
-  auto gs = d.log.back().all<GS>("GAME_STATE");
   d.step();
   const auto& g = d.game.state();
   EXPECT_EQ(g.state, GS::STATE_WAIT_START);
@@ -80,8 +80,6 @@ TEST(Referee, UpstreamFlowDrivesTheGame) {
   d.run_until(120);
   EXPECT_EQ(d.game.state().phase, domain::Phase::PostGame);
   EXPECT_TRUE(d.log.back().stop || d.log[d.log.size() - 2].stop);
-  auto gs = d.log.back().all<GS>("GAME_STATE");
-  (void)gs;
   EXPECT_EQ(d.game.state().team_cyan, "Carologistics");
 }
 
