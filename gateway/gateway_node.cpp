@@ -61,7 +61,7 @@ class GatewayNode : public bus::Node {
  public:
   GatewayNode(Config c, Sockets s) : cfg_(std::move(c)), sock_(s) {
     if (sock_.tcp < 0) sock_ = open_sockets(cfg_);
-    start_wall_ = wall_now();
+    wall_offset_ = wall_now();
     gs_.phase = rcll::game_state_t::PHASE_PRE_GAME;
     gs_.state = rcll::game_state_t::STATE_WAIT_START;
     std::fprintf(stderr, "gateway: TCP %s:%d, public peer %d->%d, cyan %d->%d, magenta %d->%d (%s)\n",
@@ -89,6 +89,10 @@ class GatewayNode : public bus::Node {
   void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
     ctx_ = ctx;
     out_ = &out;
+    // Realtime: simulated time runs with the wall clock; its offset is measured each step, so
+    // epoch times stay true even after a wait before the start. Lockstep: the start time plus
+    // simulated seconds.
+    if (cfg_.realtime) wall_offset_ = wall_now() - sim();
     for (const auto& m : inbox) on_bus(m);
     poll_io();
     periodic();
@@ -99,7 +103,7 @@ class GatewayNode : public bus::Node {
  private:
   // ---- time ----
   double sim() const { return ctx_.t(); }
-  double wall_of(double sim_s) const { return start_wall_ + sim_s; }
+  double wall_of(double sim_s) const { return wall_offset_ + sim_s; }
   double now_wall() const { return cfg_.realtime ? wall_now() : wall_of(sim()); }
 
   // ---- log and counters ----
@@ -598,7 +602,7 @@ class GatewayNode : public bus::Node {
   Sockets sock_;
   bus::StepContext ctx_;
   bus::Outbox* out_ = nullptr;
-  double start_wall_ = 0;
+  double wall_offset_ = 0;  // epoch seconds at simulated time 0
   rcll::game_state_t gs_{};
   bool have_gs_ = false;
   rcll::robot_info_t robots_{};
