@@ -16,6 +16,7 @@
 
 #include "bench/game.h"
 #include "bench/process.h"
+#include "bench/proto_cmd.h"
 #include "bench/report.h"
 #include "bench/supervisor.h"
 #include "bus/log_reader.h"
@@ -396,6 +397,7 @@ int dispatch(int argc, char** argv) {
 
   std::function<int()> workflow;
   add_workflow_commands(app, workflow);
+  CLI::App* proto = add_proto_command(app);
 
   try {
     app.parse(argc, argv);
@@ -428,6 +430,7 @@ int dispatch(int argc, char** argv) {
   if (*report) return cmd_report(report_dir, report_force);
   if (*rend) return cmd_render(render_dir, render_at, render_every, render_out, render_w, render_h, render_force);
   if (*bench) return cmd_bench(bench_scen, bench_n, bench_out);
+  if (*proto) return run_proto_command();
   return kExitInternal;
 }
 }  // namespace
