@@ -67,6 +67,11 @@ SimConfig read_config(const domain::Scenario& s) {
   }
 
   YamlMap m = s.section(s.sim, "sim");
+  c.profile = read_profile(m);
+  if (c.profile.active()) {  // the platform's kinematics are the defaults of sim.robot
+    c.robot.max_speed = c.profile.cruise_speed;
+    c.robot.max_accel = c.profile.max_accel;
+  }
   c.physics_hz = m.get<int>("physics_hz", c.physics_hz);
   if (c.physics_hz < 5 || c.physics_hz > 1000) m.fail("physics_hz", "expected 5..1000");
 
@@ -155,6 +160,9 @@ SimConfig read_config(const domain::Scenario& s) {
     p.finish();
   }
   {
+    if (c.profile.active() && m.has("failures"))
+      m.fail("failures", "not used with profile " + c.profile.name +
+                             ": its handling failures are set in sim.profile.handling.<class>.p (sim/profile.h)");
     YamlMap f = m.map_or_empty("failures");
     for (int i = 0; i < kActionClasses; ++i) {
       const char* key = to_string(static_cast<ActionClass>(i));

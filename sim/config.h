@@ -17,6 +17,7 @@
 //     shelf_refill_s: 0           # the field crew refills an empty CS shelf after this long; 0 never
 //     machine_faults: [{machine: C-RS1, at_s: 300}]   # the first move at/after at_s sticks
 //     outages: [{robot: C-R2, at_s: 200, for_s: 60}]  # for_s absent or < 0: for good
+//     profile: robotino-2019      # the robot and machine model (sim/profile.h); default ideal
 #include <array>
 #include <cstdint>
 #include <map>
@@ -25,6 +26,7 @@
 
 #include "domain/scenario.h"
 #include "domain/types.h"
+#include "sim/profile.h"
 
 namespace rcll::sim {
 
@@ -101,6 +103,7 @@ struct SimConfig {
   double shelf_refill_s = 0;  // > 0: an empty CS shelf gets three new carriers after this long
   std::vector<MachineFaultSpec> machine_faults;
   std::vector<OutageSpec> outages;
+  Profile profile;  // sim.profile: ideal (default) or robotino-2019 (sim/profile.h)
   int cyan_robots = 3, magenta_robots = 0;
 
   const FailureSpec& failure(ActionClass c) const { return failures[static_cast<int>(c)]; }

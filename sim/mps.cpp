@@ -45,6 +45,10 @@ void World::on_mps_command(const MpsCommand& c) {
           lose(m.wp[k]);
           m.wp[k] = 0;
         }
+      if (m.askew) {  // the crew takes the askew piece away with the reset
+        lose(m.askew);
+        m.askew = 0;
+      }
       if (c.arg1 == 1) {  // full reset: the slide and the cap buffer are emptied too
         for (int id : m.slide) lose(id);
         m.slide.clear();
@@ -135,6 +139,7 @@ bool World::start_op(MachineState& m) {
     fault("machine", m.name, "jam", "machine jammed by a misplaced workpiece", id);
     return true;
   }
+  if (cfg_.profile.active() && profile_stuck(m, c.command)) return true;
   if (is_move(c.command)) {
     bool stuck = stuck_rng_.at(m.name).chance(cfg_.stuck_p);
     if (!m.stuck_at.empty() && m.stuck_at.front() <= now_) {

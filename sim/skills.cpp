@@ -41,6 +41,8 @@ void World::finish_skill(std::size_t i, bool ok, const std::string& reason) {
   r.path.clear();
   r.fail_at = -1;
   r.detour = false;
+  r.unreachable_fail = -1;
+  r.fail_unreachable = false;
 }
 
 void World::on_skill_command(const SkillCommand& c) {
@@ -182,7 +184,9 @@ void World::start_drive(std::size_t i, domain::Pose2 goal) {
     finish_skill(i, false, "unreachable target (" + fmt(goal.x) + ", " + fmt(goal.y) + ")");
     return;
   }
-  if (is_move(r.cmd.skill)) {
+  if (is_move(r.cmd.skill) && cfg_.profile.active()) {
+    profile_start_drive(i);
+  } else if (is_move(r.cmd.skill)) {
     auto& rng = rng_[i][static_cast<int>(ActionClass::Move)];
     bool f = rng.chance(cfg_.failure(ActionClass::Move).p);
     double frac = rng.uniform();
@@ -241,14 +245,15 @@ void World::begin_act(std::size_t i) {
     } else if (c.skill == skill::kGetFromShelf) {
       if (!m.shelf[c.slot]) return finish_skill(i, false, c.machine + " shelf slot " + std::to_string(c.slot) + " is empty");
     } else if (c.skill == skill::kPutOnConveyor) {
-      if (m.wp[kSlotInput]) return finish_skill(i, false, c.machine + " input conveyor is occupied");
+      if (m.wp[kSlotInput] || m.askew) return finish_skill(i, false, c.machine + " input conveyor is occupied");
     }
   }
   r.phase = RobotState::Phase::Act;
-  r.act_end = now_ + act_duration(c.skill);
+  r.act_end = now_ + (cfg_.profile.active() ? profile_act_duration(i, c.skill) : act_duration(c.skill));
 }
 
 void World::end_act(std::size_t i) {
+  if (cfg_.profile.active()) return profile_end_act(i);
   RobotState& r = robots_[i];
   const SkillCommand c = r.cmd;
   r.phase = RobotState::Phase::None;

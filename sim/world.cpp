@@ -128,6 +128,7 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
     }
   }
   outages_pending_ = cfg_.outages;
+  if (cfg_.profile.active()) init_profile();
   update_piece_positions();
 }
 
@@ -245,6 +246,7 @@ World::StepResult World::step(double dt, const std::vector<SkillCommand>& skills
   out_ = &res;
   now_ = time();
   update_outages();
+  if (cfg_.profile.active()) profile_robot_health(dt);
   for (const auto& c : mcmds) on_mps_command(c);
   for (const auto& c : skills) on_skill_command(c);
 
@@ -307,6 +309,10 @@ void World::control_robot(std::size_t i, double h) {
     domain::Pose2 p = robot_pose(i);
     if (now_ - r.drive_start > cfg_.nav.move_timeout_s) {
       finish_skill(i, false, "move timed out after " + nlohmann::json(cfg_.nav.move_timeout_s).dump() + " s");
+    } else if (r.unreachable_fail >= 0 && now_ >= r.unreachable_fail) {
+      fault("robot", r.name, "move", "unreachable", r.holding, "known unreachable position");
+      finish_skill(i, false, "target (" + nlohmann::json(r.goal.x).dump() + ", " + nlohmann::json(r.goal.y).dump() +
+                                 ") is unreachable for now (injected)");
     } else {
       while (r.wp + 1 < r.path.size() && std::hypot(r.path[r.wp].x - p.x, r.path[r.wp].y - p.y) < 0.15) ++r.wp;
       Vec2 tgt = r.path[r.wp];
@@ -368,6 +374,7 @@ void World::control_robot(std::size_t i, double h) {
         } else {
           r.blocked_since = -1;
           double vmax = P.max_speed;
+          const bool go = !cfg_.profile.active() || profile_drive_limits(i, p, vmax);
           double vstop;
           if (last) {
             vstop = std::min(std::sqrt(2 * P.max_accel * 0.8 * d), 0.5 * d / h);
@@ -383,8 +390,17 @@ void World::control_robot(std::size_t i, double h) {
           tvy = uy * sp;
           double wstop = std::min(std::sqrt(2 * P.max_alpha * 0.8 * std::fabs(dth)), 0.5 * std::fabs(dth) / h);
           tw = std::copysign(std::min(P.max_omega, wstop), dth);
+          if (!go) tvx = tvy = tw = 0;
           r.travelled += std::hypot(v.x, v.y) * h;
-          if (r.fail_at >= 0 && r.travelled >= r.fail_at) {
+          r.odo += std::hypot(v.x, v.y) * h;
+          if (r.fail_at >= 0 && r.travelled >= r.fail_at && r.fail_unreachable) {
+            const Profile& pf = cfg_.profile;
+            r.unreachable.push_back({r.goal.x, r.goal.y, now_ + pf.unreachable_for.sample(prng_[i][kUnreachable])});
+            fault("robot", r.name, "move", "unreachable", r.holding, "position unreachable for now");
+            finish_skill(i, false, "target (" + nlohmann::json(r.goal.x).dump() + ", " +
+                                       nlohmann::json(r.goal.y).dump() + ") is unreachable (injected)");
+            tvx = tvy = tw = 0;
+          } else if (r.fail_at >= 0 && r.travelled >= r.fail_at) {
             const FailureSpec& fs = cfg_.failure(ActionClass::Move);
             std::string eff = fs.effect == FailEffect::Drop && r.holding ? "drop" : "retry";
             fault("robot", r.name, "move", eff, eff == "drop" ? r.holding : 0);

@@ -124,6 +124,7 @@ struct MachineState {
   MpsCommand op;
   double op_end = 0;
   bool jam_next = false;    // a misplaced workpiece: the next operation jams
+  int askew = 0;            // profile: a piece put askew on the input; the input sensor misses it
   std::vector<double> stuck_at;  // scheduled stuck faults not yet fired
   int last_command_id = 0;
   int deferred_id = 0;  // highest id of an immediate command (lights, slide) done while busy
@@ -151,6 +152,21 @@ struct RobotState {
   double fail_at = -1;     // injected move failure after this distance travelled (< 0 none)
   bool detour = false;     // the path leads out of another robot's way, not to the goal
   std::vector<SkillStatus::Seen> seen;  // EXPLORE: machines in sight on arrival
+  // profile processes (sim/profile.h); unused by the ideal robot
+  double odo = 0;              // metres driven in the game
+  double hiccup_at = 0;        // odometer reading of the next localisation hiccup
+  double hold_until = -1;      // standing still (relocalising / finding no way) until then
+  double unreachable_fail = -1;  // the move fails as unreachable at this time (< 0 none)
+  bool fail_unreachable = false;  // the distance-drawn move failure is an unreachable target
+  struct Blocked {
+    double x = 0, y = 0, until = 0;
+  };
+  std::vector<Blocked> unreachable;  // positions this robot cannot reach for now
+  double decal_until = -1;     // the gripper is decalibrated until then
+  double run_s = 0, inop_at = 0;  // seconds of running skills; the next inoperability at that count
+  enum class Health : int8_t { Ok, Inoperable, Maintenance, Out } health = Health::Ok;
+  double health_until = 0;     // Inoperable: taken out then; Maintenance: reinserted then
+  int maintenances = 0;
 };
 
 class World {
@@ -209,6 +225,10 @@ class World {
   std::map<int, int> next_barcode_;  // base colour -> next id
   std::vector<std::vector<domain::Rng>> rng_;  // per robot, per ActionClass
   std::map<std::string, domain::Rng> stuck_rng_;
+  // profile streams "sim/profile/<process>/<team>/<robot>" and "sim/profile/stuck/<machine>"
+  enum PStream { kDrive, kUnreachable, kRobotHealth, kGripper, kHandling0 };
+  std::vector<std::vector<domain::Rng>> prng_;
+  std::map<std::string, domain::Rng> pstuck_rng_;
   std::vector<OutageSpec> outages_pending_;
   StepResult* out_ = nullptr;
 
@@ -230,6 +250,15 @@ class World {
   void update_outages();
   double act_duration(int8_t sk) const;
   void drop_to_floor(int wp, double x, double y);
+  // the robotino-2019 profile (handling_model.cpp)
+  void init_profile();
+  void profile_start_drive(std::size_t i);
+  bool profile_drive_limits(std::size_t i, domain::Pose2 p, double& vmax);  // false: stand still
+  void profile_end_act(std::size_t i);
+  double profile_act_duration(std::size_t i, int8_t sk);
+  void profile_robot_health(double dt);
+  bool profile_stuck(MachineState& m, int8_t cmd);
+  double machine_distance(double x, double y) const;
 
   // machines (mps.cpp)
   void on_mps_command(const MpsCommand& c);

@@ -1,0 +1,23 @@
+# A RoboCup 2019 game as it looked on the real robots: setup 300 s, exploration 180 s,
+# production 1020 s, both teams on the field running our agents, on a real 2019 game setup
+# (field, orders and ring colours of refbox report benchmark_007), with the robotino-2019
+# platform model (sim/profile.h: slower driving, alignment, localisation hiccups, unreachable
+# positions, handling durations and failures with their consequences, stuck machine steps,
+# inoperable robots and human maintenance) and the CX agent's own coordination latency
+# (agent.action_latency_s; the paper: ~23 % of goal time was not spent in actions).
+# Calibrated at the action level, validated against the paper's Figure 6: README "How real is it?".
+name: robocup-2019
+seed: 1
+bus:
+  tick_ms: 200
+game:
+  setup_s: 300
+  exploration_s: 180
+  production_s: 1020
+teams:
+  cyan: {name: Carologistics, robots: 3}
+  magenta: {name: GRIPS, robots: 3}
+field:
+  layout: field-layouts/refbox-2019/benchmark_007.json
+sim:
+  profile: robotino-2019

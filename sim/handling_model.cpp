@@ -1,0 +1,301 @@
+// The robotino-2019 profile in the world (sim/profile.h): driving limits, localisation hiccups,
+// temporarily unreachable positions, handling durations and failure consequences, gripper
+// decalibration, stuck machine steps, inoperable robots and their human maintenance.
+// Only called when cfg_.profile.active(); the ideal robot never reaches this file.
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "sim/world.h"
+
+namespace rcll::sim {
+
+namespace {
+double exponential(domain::Rng& rng, double rate) {
+  if (!(rate > 0)) return std::numeric_limits<double>::infinity();
+  return -std::log(1.0 - rng.uniform()) / rate;
+}
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", v);
+  return b;
+}
+Handling handling_of(int8_t sk) {
+  switch (sk) {
+    case skill::kGetFromConveyor: return Handling::ConveyorGet;
+    case skill::kGetFromShelf: return Handling::ShelfGet;
+    case skill::kPutOnConveyor: return Handling::ConveyorPut;
+    case skill::kPutOnSlide: return Handling::SlidePut;
+    default: return Handling::Discard;
+  }
+}
+}  // namespace
+
+void World::init_profile() {
+  const Profile& pf = cfg_.profile;
+  for (auto& r : robots_) {
+    const std::string who = std::string(domain::to_lower(r.team)) + "/" + std::to_string(r.number);
+    std::vector<domain::Rng> s;
+    for (const char* k : {"drive", "unreachable", "health", "gripper"})
+      s.emplace_back(cfg_.seed, std::string("sim/profile/") + k + "/" + who);
+    for (int h = 0; h < kHandlings; ++h)
+      s.emplace_back(cfg_.seed, std::string("sim/profile/") + to_string(static_cast<Handling>(h)) + "/" + who);
+    r.hiccup_at = exponential(s[kDrive], pf.hiccup_per_m);
+    r.inop_at = exponential(s[kRobotHealth], pf.inoperable_per_h / 3600.0);
+    prng_.push_back(std::move(s));
+  }
+  for (const auto& [name, m] : machines_) pstuck_rng_.emplace(name, domain::Rng(cfg_.seed, "sim/profile/stuck/" + name));
+}
+
+double World::machine_distance(double x, double y) const {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& b : machine_boxes_) d = std::min(d, b.distance(x, y));
+  return d;
+}
+
+void World::profile_start_drive(std::size_t i) {
+  RobotState& r = robots_[i];
+  const Profile& pf = cfg_.profile;
+  r.unreachable.erase(std::remove_if(r.unreachable.begin(), r.unreachable.end(),
+                                     [&](const RobotState::Blocked& b) { return b.until <= now_; }),
+                      r.unreachable.end());
+  for (const auto& b : r.unreachable)
+    if (std::hypot(b.x - r.goal.x, b.y - r.goal.y) < 0.3) {  // still unreachable: the planner gives up
+      r.unreachable_fail = now_ + pf.unreachable_detect_s;
+      r.hold_until = std::max(r.hold_until, r.unreachable_fail);
+      return;
+    }
+  auto& rng = prng_[i][kUnreachable];
+  const bool f = rng.chance(pf.unreachable_p);
+  const double frac = rng.uniform();
+  if (f) {
+    r.fail_at = frac * r.path_len;
+    r.fail_unreachable = true;
+  }
+}
+
+bool World::profile_drive_limits(std::size_t i, domain::Pose2 p, double& vmax) {
+  RobotState& r = robots_[i];
+  const Profile& pf = cfg_.profile;
+  if (now_ < r.hold_until) return false;
+  if (r.odo >= r.hiccup_at) {  // the localisation lost track: stop and relocalise
+    auto& rng = prng_[i][kDrive];
+    const double d = pf.hiccup.sample(rng);
+    r.hold_until = now_ + d;
+    r.hiccup_at = r.odo + exponential(rng, pf.hiccup_per_m);
+    fault("robot", r.name, "hiccup", "relocalising for " + num(d) + " s");
+    return false;
+  }
+  if (pf.near_machine_m > 0 && machine_distance(p.x, p.y) < pf.near_machine_m)
+    vmax = std::min(vmax, pf.near_machine_speed);
+  return true;
+}
+
+double World::profile_act_duration(std::size_t i, int8_t sk) {
+  const Profile& pf = cfg_.profile;
+  const Handling h = handling_of(sk);
+  double d = pf.of(h).duration.sample(prng_[i][kHandling0 + static_cast<int>(h)]);
+  if (sk != skill::kDiscard) d += pf.align.sample(prng_[i][kDrive]);  // fine alignment at the machine side
+  return d;
+}
+
+void World::profile_end_act(std::size_t i) {
+  RobotState& r = robots_[i];
+  const SkillCommand c = r.cmd;
+  const Profile& pf = cfg_.profile;
+  r.phase = RobotState::Phase::None;
+  const domain::Pose2 p = robot_pose(i);
+  const double fx = p.x + 0.35 * std::cos(p.ori), fy = p.y + 0.35 * std::sin(p.ori);
+  const Handling h = handling_of(c.skill);
+  const HandlingModel& hm = pf.of(h);
+  const char* kind = to_string(h);
+
+  double pfail = hm.p;
+  if (now_ < r.decal_until) pfail = std::min(1.0, pfail * pf.decalibrated_factor);
+  auto& rng = prng_[i][kHandling0 + static_cast<int>(h)];
+  const bool failed = rng.chance(pfail);
+  Consequence cq = Consequence::Retry;
+  if (failed) {
+    double u = rng.uniform() * (hm.w[0] + hm.w[1] + hm.w[2] + hm.w[3]), acc = 0;
+    for (int k = 0; k < 4; ++k) {
+      acc += hm.w[static_cast<std::size_t>(k)];
+      if (u < acc) {
+        cq = static_cast<Consequence>(k);
+        break;
+      }
+    }
+    if (now_ >= r.decal_until && prng_[i][kGripper].chance(hm.decalibrate_p)) {
+      const double d = pf.decalibrated_for.sample(prng_[i][kGripper]);
+      r.decal_until = now_ + d;
+      fault("robot", r.name, "decalibrated", "gripper decalibrated for " + num(d) + " s", 0, c.machine);
+    }
+  }
+  const std::string eff = to_string(cq);
+
+  if (c.skill == skill::kDiscard) {
+    const int id = r.holding;
+    if (failed && cq == Consequence::Retry) {
+      fault("robot", r.name, kind, eff, id);
+      return finish_skill(i, false, "discard failed (injected)");
+    }
+    r.holding = 0;
+    if (failed) {
+      fault("robot", r.name, kind, "drop", id);
+      drop_to_floor(id, fx, fy);
+      return finish_skill(i, false, "workpiece fell to the floor (injected)");
+    }
+    auto& w = wps_[id];
+    w.at = at::kDiscarded;
+    w.holder.clear();
+    return finish_skill(i, true);
+  }
+
+  MachineState& m = machines_.at(c.machine);
+  if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
+    int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
+    const int id = *src;
+    if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
+    if (failed && cq == Consequence::Retry) {
+      fault("robot", r.name, kind, eff, id, c.machine);
+      return finish_skill(i, false, std::string(kind) + " failed (injected)");
+    }
+    *src = 0;
+    if (c.skill == skill::kGetFromConveyor) m.ready = false;
+    if (failed && cq == Consequence::Drop) {
+      fault("robot", r.name, kind, eff, id, c.machine);
+      drop_to_floor(id, fx, fy);
+      return finish_skill(i, false, "workpiece dropped (injected)");
+    }
+    r.holding = id;
+    auto& w = wps_[id];
+    w.at = at::kGripper;
+    w.holder = r.name;
+    w.slot = 0;
+    if (failed) {  // Undetected: it is in the gripper, but the skill did not see it arrive
+      fault("robot", r.name, kind, eff, id, c.machine);
+      return finish_skill(i, false, "object not detected in the gripper (injected)");
+    }
+    return finish_skill(i, true);
+  }
+
+  // puts
+  const int id = r.holding;
+  if (!id) return finish_skill(i, false, "gripper is empty");
+  if (c.skill == skill::kPutOnConveyor && (m.wp[kSlotInput] || m.askew))
+    return finish_skill(i, false, c.machine + " input conveyor is occupied");
+  if (failed && cq == Consequence::Retry) {
+    fault("robot", r.name, kind, eff, id, c.machine);
+    return finish_skill(i, false, std::string(kind) + " failed (injected)");
+  }
+  r.holding = 0;
+  if (failed && cq == Consequence::Drop) {
+    fault("robot", r.name, kind, eff, id, c.machine);
+    drop_to_floor(id, fx, fy);
+    return finish_skill(i, false, "workpiece dropped (injected)");
+  }
+  if (failed && cq == Consequence::Misalign && c.skill == skill::kPutOnConveyor) {
+    // the skill believes it worked; the piece sits askew where the input sensor cannot see it
+    fault("robot", r.name, kind, eff, id, c.machine);
+    m.askew = id;
+    auto& w = wps_[id];
+    w.at = at::kMachine;
+    w.holder = m.name;
+    w.slot = kSlotInput;
+    return finish_skill(i, true);
+  }
+  if (c.skill == skill::kPutOnConveyor) {
+    place_at_machine(m, id, kSlotInput);
+  } else {
+    auto& w = wps_[id];
+    w.at = at::kSlide;
+    w.holder = m.name;
+    w.slot = static_cast<int>(m.slide.size());
+    m.slide.push_back(id);
+    m.slide_count += 1;
+  }
+  finish_skill(i, true);
+}
+
+bool World::profile_stuck(MachineState& m, int8_t cmd) {
+  const Profile& pf = cfg_.profile;
+  const bool assembly = cmd == mps::kMountRing || cmd == mps::kRetrieveCap || cmd == mps::kMountCap;
+  const bool conveyor = cmd == mps::kConveyorToMiddle || cmd == mps::kConveyorToOutput || cmd == mps::kDeliver ||
+                        cmd == mps::kDispenseBase || cmd == mps::kSsRetrieve;
+  const double p = assembly ? pf.stuck_assembly_p : conveyor ? pf.stuck_conveyor_p : 0.0;
+  if (!(p > 0) || !pstuck_rng_.at(m.name).chance(p)) return false;
+  m.op_jammed = true;
+  const int id = m.wp[kSlotInput] ? m.wp[kSlotInput] : m.wp[kSlotMiddle] ? m.wp[kSlotMiddle] : m.wp[kSlotOutput];
+  fault("machine", m.name, "stuck", assembly ? "assembly step stuck" : "workpiece stuck inside the machine", id);
+  return true;
+}
+
+void World::profile_robot_health(double dt) {
+  const Profile& pf = cfg_.profile;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    RobotState& r = robots_[i];
+    switch (r.health) {
+      case RobotState::Health::Ok:
+        if (!r.active || r.status != skill::kRunning) break;
+        r.run_s += dt;
+        if (r.run_s < r.inop_at) break;
+        finish_skill(i, false, "robot inoperable");
+        r.active = false;
+        r.back_at = std::numeric_limits<double>::infinity();  // not an outage: maintenance brings it back
+        r.health = RobotState::Health::Inoperable;
+        r.health_until = now_ + pf.maintenance_react.sample(prng_[i][kRobotHealth]);
+        fault("robot", r.name, "inoperable", "stopped; the team calls for maintenance");
+        break;
+      case RobotState::Health::Inoperable: {
+        if (now_ < r.health_until) break;
+        if (r.holding) {  // the team member takes the piece off the gripper: out of the game
+          const int id = r.holding;
+          r.holding = 0;
+          auto& w = wps_[id];
+          w.at = at::kDiscarded;
+          w.holder.clear();
+          fault("robot", r.name, "maintenance", "workpiece taken off the robot", id);
+        }
+        b2Body* b = bodies_[i];
+        b->SetTransform(b2Vec2(static_cast<float>(r.start.x), -1.5f), static_cast<float>(r.start.ori));
+        b->SetLinearVelocity(b2Vec2(0, 0));
+        b->SetAngularVelocity(0);
+        b->SetEnabled(false);
+        if (r.maintenances < pf.max_maintenance) {
+          ++r.maintenances;
+          r.health = RobotState::Health::Maintenance;
+          const double d = pf.maintenance.sample(prng_[i][kRobotHealth]);
+          r.health_until = now_ + d;
+          fault("robot", r.name, "maintenance",
+                "taken out for maintenance " + std::to_string(r.maintenances) + " (" + num(d) + " s)");
+        } else {
+          r.health = RobotState::Health::Out;
+          fault("robot", r.name, "maintenance", "taken out for good");
+        }
+        break;
+      }
+      case RobotState::Health::Maintenance: {
+        if (now_ < r.health_until) break;
+        b2Body* b = bodies_[i];
+        b->SetEnabled(true);
+        b->SetTransform(b2Vec2(static_cast<float>(r.start.x), static_cast<float>(r.start.y)),
+                        static_cast<float>(r.start.ori));
+        b->SetAwake(true);
+        r.active = true;
+        r.back_at = -1;
+        r.health = RobotState::Health::Ok;
+        r.hold_until = -1;
+        r.unreachable.clear();
+        r.decal_until = -1;  // calibrated during maintenance
+        r.inop_at = r.run_s + exponential(prng_[i][kRobotHealth], pf.inoperable_per_h / 3600.0);
+        fault("robot", r.name, "reinserted", "back in the insertion area after maintenance");
+        break;
+      }
+      case RobotState::Health::Out: break;
+    }
+  }
+}
+
+}  // namespace rcll::sim

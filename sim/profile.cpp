@@ -1,0 +1,281 @@
+#include "sim/profile.h"
+
+#include <cmath>
+
+#include "domain/yaml_reader.h"
+
+namespace rcll::sim {
+
+using domain::YamlMap;
+
+double Dist::sample(domain::Rng& rng) const {
+  auto normal = [&] {  // Box-Muller on our own generator: the same bits everywhere
+    double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  };
+  switch (kind) {
+    case Kind::Fixed: return mean;
+    case Kind::Uniform: return min + (max - min) * rng.uniform();
+    case Kind::LogNormal: {
+      const double m = mean - min;
+      if (m <= 0 || sd <= 0) return mean;
+      const double s2 = std::log(1.0 + (sd * sd) / (m * m));
+      return min + std::exp(std::log(m) - s2 / 2 + std::sqrt(s2) * normal());
+    }
+    case Kind::Normal:
+      for (int k = 0; k < 64; ++k) {
+        double v = mean + sd * normal();
+        if (v >= min) return v;
+      }
+      return std::max(min, mean);
+  }
+  return mean;
+}
+
+Dist read_dist(YamlMap& m, const std::string& key, const Dist& def) {
+  if (!m.has(key)) {
+    m.touch(key);
+    return def;
+  }
+  if (m.node()[key].IsScalar()) {
+    double v = m.get<double>(key);
+    if (!(v >= 0) || !std::isfinite(v)) m.fail(key, "expected a duration >= 0 s, got " + std::to_string(v));
+    return Dist::fixed(v);
+  }
+  YamlMap d = m.map(key);
+  const std::string kind = d.get<std::string>("dist");
+  Dist r;
+  if (kind == "fixed") {
+    r = Dist::fixed(d.get<double>("value"));
+    if (!(r.mean >= 0)) d.fail("value", "expected a duration >= 0 s");
+  } else if (kind == "uniform") {
+    double a = d.get<double>("min"), b = d.get<double>("max");
+    if (!(a >= 0)) d.fail("min", "expected a duration >= 0 s (a uniform distribution must not produce negative times)");
+    if (!(b >= a)) d.fail("max", "expected max >= min");
+    r = Dist::uniform(a, b);
+  } else if (kind == "lognormal") {
+    double mean = d.get<double>("mean"), sd = d.get<double>("sd"), off = d.get<double>("min", 0.0);
+    if (!(off >= 0)) d.fail("min", "expected an offset >= 0 s (a lognormal shifted below 0 produces negative times)");
+    if (!(mean > off)) d.fail("mean", "expected a mean above min (" + std::to_string(off) + " s)");
+    if (!(sd >= 0)) d.fail("sd", "expected a standard deviation >= 0");
+    r = Dist::lognormal(mean, sd, off);
+  } else if (kind == "normal") {
+    double mean = d.get<double>("mean"), sd = d.get<double>("sd");
+    if (!(sd >= 0)) d.fail("sd", "expected a standard deviation >= 0");
+    if (!d.has("min"))
+      d.fail("min", "a normal distribution can produce negative times: give a truncation min >= 0 (or use lognormal)");
+    double lo = d.get<double>("min");
+    if (!(lo >= 0)) d.fail("min", "a normal distribution truncated below 0 can produce negative times: expected min >= 0");
+    if (!(mean >= lo)) d.fail("mean", "expected a mean >= min");
+    r = Dist{Dist::Kind::Normal, mean, sd, lo, 0};
+  } else {
+    d.fail("dist", "expected fixed, uniform, lognormal or normal, got '" + kind + "'");
+  }
+  d.finish();
+  return r;
+}
+
+const char* to_string(Handling h) {
+  switch (h) {
+    case Handling::ConveyorGet: return "conveyor_get";
+    case Handling::ConveyorPut: return "conveyor_put";
+    case Handling::ShelfGet: return "shelf_get";
+    case Handling::SlidePut: return "slide_put";
+    case Handling::Discard: return "discard";
+  }
+  return "?";
+}
+
+const char* to_string(Consequence c) {
+  switch (c) {
+    case Consequence::Retry: return "retry";
+    case Consequence::Drop: return "drop";
+    case Consequence::Misalign: return "misalign";
+    case Consequence::Undetected: return "undetected";
+  }
+  return "?";
+}
+
+// The 2019 Robotino 3 platform of the Carologistics team and the 2019 MPS. Sources:
+//  [P7]  paper section 7 "Action Level": moves well below 10 % failures, mainly temporarily
+//        unreachable positions; conveyor and discard ~15 %; CS shelf and RS slide > 35 %;
+//        causes: alignment, decalibrated gripper axes, object not detected in the gripper.
+//  [P6]  paper Figure 6 (goal times), [P7r] 22 % of retried plans succeeded, [P7s] 83 % of the
+//        422 stuck actions were machine assembly steps, [P7m] Figure 7: in one game one robot
+//        was reinserted after a major failure and two more became inoperable.
+//  [R]   rules digest: maintenance at most 120 s (+15 s grace), the 3rd maintenance disqualifies.
+//  [F]   fitted: chosen so that the ACTION-level times and rates match [P7] and the goal times
+//        land near [P6] on the twenty 2019 setups (scripts/fidelity-check); see README "How real is it?".
+Profile robotino_2019() {
+  Profile p;
+  p.name = "robotino-2019";
+  // Robotino 3 with the 2019 navigation: cruise well under its 1 m/s hardware limit [F: GO-WAIT
+  // goals of [P6] finish in 9.7 s mean over ~3-4 m], gentle acceleration [F].
+  p.cruise_speed = 0.6;
+  p.max_accel = 0.5;
+  // the collision avoidance slows down close to machines [F]
+  p.near_machine_m = 0.8;
+  p.near_machine_speed = 0.3;
+  // laser-line + conveyor-vision fine alignment before every handling action [F, P7 "alignment"]
+  p.align = Dist::lognormal(6.0, 2.5, 2.0);
+  // AMCL relocalisation stops [F]: one per ~40 m driven, a few seconds each
+  p.hiccup_per_m = 0.025;
+  p.hiccup = Dist::uniform(2.0, 8.0);
+  // [P7] moves fail "well below 10 %", mainly at temporarily unreachable positions
+  p.unreachable_p = 0.04;
+  p.unreachable_for = Dist::uniform(10.0, 40.0);
+  p.unreachable_detect_s = 5.0;
+
+  auto H = [&](Handling h, Dist d, double fail, std::array<double, 4> w, double decal) {
+    p.handling[static_cast<std::size_t>(h)] = HandlingModel{d, fail, w, decal};
+  };
+  // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
+  // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
+  // knocks the piece over, a failed put leaves it askew
+  H(Handling::ConveyorGet, Dist::lognormal(14.0, 4.0, 7.0), 0.15, {0.50, 0.25, 0.0, 0.25}, 0.10);
+  H(Handling::ConveyorPut, Dist::lognormal(12.0, 3.5, 6.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.10);
+  H(Handling::ShelfGet, Dist::lognormal(15.0, 4.0, 8.0), 0.38, {0.65, 0.20, 0.0, 0.15}, 0.08);
+  H(Handling::SlidePut, Dist::lognormal(12.0, 3.5, 6.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
+  H(Handling::Discard, Dist::lognormal(5.0, 1.5, 2.5), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
+  // [P7 "decalibrated gripper axes"]: until the next calibration run [F]
+  p.decalibrated_for = Dist::uniform(60.0, 240.0);
+  p.decalibrated_factor = 2.0;
+  // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level]
+  p.stuck_assembly_p = 0.04;
+  p.stuck_conveyor_p = 0.004;
+  // [P7m] about one inoperable robot per team-game [F]; the team reacts within a minute and
+  // maintenance takes at most the rules' 120 s [R]
+  p.inoperable_per_h = 1.0;
+  p.maintenance_react = Dist::uniform(15.0, 60.0);
+  p.maintenance = Dist::uniform(60.0, 120.0);
+  p.max_maintenance = 2;  // [R] the third maintenance disqualifies: the team keeps it out instead
+  return p;
+}
+
+Profile profile_by_name(const std::string& name, bool* known) {
+  if (known) *known = true;
+  if (name == "robotino-2019") return robotino_2019();
+  if (known) *known = name == "ideal";
+  return Profile{};
+}
+
+namespace {
+double prob(YamlMap& m, const std::string& key, double def) {
+  double v = m.get<double>(key, def);
+  if (!(v >= 0 && v <= 1)) m.fail(key, "expected a probability 0..1");
+  return v;
+}
+double nonneg(YamlMap& m, const std::string& key, double def) {
+  double v = m.get<double>(key, def);
+  if (!(v >= 0) || !std::isfinite(v)) m.fail(key, "expected a number >= 0");
+  return v;
+}
+double pos(YamlMap& m, const std::string& key, double def) {
+  double v = m.get<double>(key, def);
+  if (!(v > 0) || !std::isfinite(v)) m.fail(key, "expected a positive number");
+  return v;
+}
+}  // namespace
+
+Profile read_profile(YamlMap& sim) {
+  if (!sim.has("profile")) {
+    sim.touch("profile");
+    return Profile{};
+  }
+  bool known = false;
+  if (sim.node()["profile"].IsScalar()) {
+    std::string n = sim.get<std::string>("profile");
+    Profile p = profile_by_name(n, &known);
+    if (!known) sim.fail("profile", "expected ideal or robotino-2019, got '" + n + "'");
+    return p;
+  }
+  YamlMap m = sim.map("profile");
+  std::string n = m.get<std::string>("name");
+  Profile p = profile_by_name(n, &known);
+  if (!known) m.fail("name", "expected ideal or robotino-2019, got '" + n + "'");
+  if (!p.active()) {  // the ideal robot has nothing to tune
+    m.finish();
+    return p;
+  }
+  {
+    YamlMap d = m.map_or_empty("drive");
+    p.cruise_speed = pos(d, "cruise_speed", p.cruise_speed);
+    p.max_accel = pos(d, "max_accel", p.max_accel);
+    p.near_machine_m = nonneg(d, "near_machine_m", p.near_machine_m);
+    p.near_machine_speed = pos(d, "near_machine_speed", p.near_machine_speed);
+    p.align = read_dist(d, "align", p.align);
+    p.hiccup_per_m = nonneg(d, "hiccup_per_m", p.hiccup_per_m);
+    p.hiccup = read_dist(d, "hiccup", p.hiccup);
+    p.unreachable_p = prob(d, "unreachable_p", p.unreachable_p);
+    p.unreachable_for = read_dist(d, "unreachable_for", p.unreachable_for);
+    p.unreachable_detect_s = nonneg(d, "unreachable_detect_s", p.unreachable_detect_s);
+    d.finish();
+  }
+  {
+    YamlMap h = m.map_or_empty("handling");
+    for (int i = 0; i < kHandlings; ++i) {
+      const char* key = to_string(static_cast<Handling>(i));
+      if (!h.has(key)) {
+        h.touch(key);
+        continue;
+      }
+      YamlMap e = h.map(key);
+      HandlingModel& hm = p.handling[static_cast<std::size_t>(i)];
+      hm.duration = read_dist(e, "duration", hm.duration);
+      hm.p = prob(e, "p", hm.p);
+      hm.decalibrate_p = prob(e, "decalibrate_p", hm.decalibrate_p);
+      if (e.has("consequences")) {
+        YamlMap c = e.map("consequences");
+        double sum = 0;
+        for (int k = 0; k < 4; ++k) {
+          const char* ck = to_string(static_cast<Consequence>(k));
+          hm.w[static_cast<std::size_t>(k)] = c.get<double>(ck, 0.0);
+          if (!(hm.w[static_cast<std::size_t>(k)] >= 0 && hm.w[static_cast<std::size_t>(k)] <= 1))
+            c.fail(ck, "expected a share 0..1");
+          sum += hm.w[static_cast<std::size_t>(k)];
+        }
+        if (std::fabs(sum - 1.0) > 1e-6)
+          c.fail("retry", "expected shares retry + drop + misalign + undetected = 1, got " + std::to_string(sum));
+        if (i == static_cast<int>(Handling::Discard) && (hm.w[2] > 0 || hm.w[3] > 0))
+          c.fail("misalign", "a discard can only be retried or dropped");
+        const bool get = i == static_cast<int>(Handling::ConveyorGet) || i == static_cast<int>(Handling::ShelfGet);
+        if (i == static_cast<int>(Handling::SlidePut) && hm.w[2] > 0)
+          c.fail("misalign", "a base put askew on the slide falls off: use drop");
+        if (get && hm.w[2] > 0) c.fail("misalign", "misalign applies to puts; a get can retry, drop or be undetected");
+        if (!get && hm.w[3] > 0) c.fail("undetected", "undetected applies to gets (the gripper's object sensor)");
+        c.finish();
+      }
+      e.finish();
+    }
+    h.finish();
+  }
+  {
+    YamlMap g = m.map_or_empty("gripper");
+    p.decalibrated_for = read_dist(g, "decalibrated_for", p.decalibrated_for);
+    p.decalibrated_factor = g.get<double>("decalibrated_factor", p.decalibrated_factor);
+    if (!(p.decalibrated_factor >= 1 && p.decalibrated_factor <= 100))
+      g.fail("decalibrated_factor", "expected a failure multiplier 1..100");
+    g.finish();
+  }
+  {
+    YamlMap mc = m.map_or_empty("machines");
+    p.stuck_assembly_p = prob(mc, "stuck_assembly_p", p.stuck_assembly_p);
+    p.stuck_conveyor_p = prob(mc, "stuck_conveyor_p", p.stuck_conveyor_p);
+    mc.finish();
+  }
+  {
+    YamlMap r = m.map_or_empty("robots");
+    p.inoperable_per_h = nonneg(r, "inoperable_per_h", p.inoperable_per_h);
+    if (p.inoperable_per_h > 3600) r.fail("inoperable_per_h", "expected at most 3600 per hour");
+    p.maintenance_react = read_dist(r, "maintenance_react", p.maintenance_react);
+    p.maintenance = read_dist(r, "maintenance", p.maintenance);
+    p.max_maintenance = r.get<int>("max_maintenance", p.max_maintenance);
+    if (p.max_maintenance < 0 || p.max_maintenance > 2)
+      r.fail("max_maintenance", "expected 0..2 (the rules disqualify a robot at its third maintenance)");
+    r.finish();
+  }
+  m.finish();
+  return p;
+}
+
+}  // namespace rcll::sim
