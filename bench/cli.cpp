@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/game.h"
+#include "bench/paper_compare.h"
 #include "bench/report.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
@@ -233,9 +234,15 @@ int main_cli(int argc, char** argv) {
   lgen->add_option("--seed", gen_seed, "seed")->required()->check(CLI::NonNegativeNumber);
   lgen->add_option("--out", gen_out, "output YAML file (default: standard output)");
 
-  std::string report_dir;
+  std::vector<std::string> report_dirs;
+  std::string against_ref;
+  bool print_reference = false;
   auto* report = app.add_subcommand("report", "print a run's summary and the per-goal-class table (paper Figure 6)");
-  report->add_option("run_dir", report_dir, "run directory")->required();
+  report->add_option("run_dir", report_dirs, "run directory (several, or folders of run directories, with --against)");
+  report->add_option("--against", against_ref,
+                     "'paper' (Figure 6 and section 7 of the 2019 CX paper) or a reference YAML of a team's own "
+                     "numbers: goal classes and game figures side by side with deltas");
+  report->add_flag("--print-reference", print_reference, "print the paper's numbers in the reference-file format");
 
   std::string render_dir, render_out;
   std::vector<double> render_at;
@@ -277,7 +284,15 @@ int main_cli(int argc, char** argv) {
   }
   if (*lcheck) return cmd_layout_check(layout_files);
   if (*lgen) return cmd_layout_generate(gen_seed, gen_out);
-  if (*report) return cmd_report(report_dir);
+  if (*report) {
+    if (print_reference) return std::fputs(reference_yaml(paper_reference()).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
+    if (!against_ref.empty()) return report_against(report_dirs, against_ref);
+    if (report_dirs.size() != 1) {
+      std::fprintf(stderr, "rcll-bench report: expected one run directory (several only with --against)\n");
+      return kExitBadInput;
+    }
+    return cmd_report(report_dirs[0]);
+  }
   if (*rend) return cmd_render(render_dir, render_at, render_every, render_out, render_w, render_h);
   if (*bench) return cmd_bench(bench_scen, bench_n, bench_out);
   return kExitInternal;

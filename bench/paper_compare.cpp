@@ -1,0 +1,330 @@
+#include "bench/paper_compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "bus/exit_codes.h"
+#include "domain/error.h"
+#include "domain/yaml_reader.h"
+
+namespace rcll::bench {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+Reference paper_reference() {
+  Reference r;
+  r.name = "paper";
+  // Figure 6 of "Multi-Agent Goal Reasoning with the CLIPS Executive in the RCLL" (2019):
+  // class, FIN, FAIL, TIME(FIN), TIME(FAIL) in seconds
+  const struct {
+    const char* cls;
+    int fin, fail;
+    double tf, tl;
+  } rows[] = {
+      {"FILL-CAP", 108, 113, 7152.17, 3474.16},      {"WAIT-FOR-MPS", 1700, 309, 4720.39, 317.3},
+      {"CLEAR-MPS", 77, 69, 3119.99, 1779.71},       {"RESET-MPS", 63, 3, 155.81, 60.05},
+      {"MOUNT-FIRST-RING", 61, 133, 5741.08, 3152.51}, {"MOUNT-NEXT-RING", 24, 13, 1944.87, 606.05},
+      {"MOUNT-CAP", 17, 12, 1364.07, 533.24},        {"PRODUCE-C0", 43, 32, 3633.44, 1832.41},
+      {"DELIVER", 38, 14, 3009.83, 960.09},          {"WAIT", 337, 0, 817.69, 0},
+      {"GO-WAIT", 47, 371, 454.33, 200.48},          {"DISCARD", 39, 6, 324.61, 92.03},
+      {"FILL-RS", 179, 88, 8576.59, 3326.4},
+  };
+  for (const auto& x : rows) {
+    r.order.push_back(x.cls);
+    r.goals[x.cls] = GoalStats{x.fin, x.fail, x.tf, x.tl};
+  }
+  r.targets = {"FILL-CAP", "CLEAR-MPS", "MOUNT-FIRST-RING", "MOUNT-NEXT-RING", "MOUNT-CAP",
+               "PRODUCE-C0", "DELIVER", "FILL-RS", "DISCARD"};
+  // section 7: 123 points per game on average, median 135, relative deviation 43 %;
+  // Figure 5: 33 C0, 3 C1, 6 C2 deliveries; C0 deliveries took mostly 2.5 to 4 min
+  r.score_mean = 123;
+  r.score_median = 135;
+  r.score_reldev = 0.43;
+  r.deliveries = {{"C0", 33}, {"C1", 3}, {"C2", 6}, {"C3", 0}};
+  r.c0_lo = 150;
+  r.c0_hi = 240;
+  return r;
+}
+
+std::string bench_class(const std::string& c) {
+  if (c == "MOUNT-CAP") return "PRODUCE-CX";
+  if (c == "DISCARD") return "DISCARD-UNKNOWN";
+  if (c == "WAIT-FOR-MPS") return "WAIT-FOR-MPS-PROCESS";
+  return c;
+}
+
+Reference load_reference(const std::string& file) {
+  using domain::YamlMap;
+  YamlMap root = YamlMap::load_file(file);
+  Reference r;
+  r.name = file;
+  const Reference paper = paper_reference();
+  YamlMap goals = root.map("goals");
+  for (const auto& k : goals.keys()) {
+    YamlMap g = goals.map(k);
+    GoalStats s;
+    s.finished = g.get<int>("finished");
+    s.failed = g.get<int>("failed", 0);
+    s.time_finished = g.get<double>("time_finished");
+    s.time_failed = g.get<double>("time_failed", 0.0);
+    if (s.finished < 0) g.fail("finished", "expected a count >= 0");
+    if (s.failed < 0) g.fail("failed", "expected a count >= 0");
+    if (!(s.time_finished >= 0)) g.fail("time_finished", "expected summed seconds >= 0");
+    if (!(s.time_failed >= 0)) g.fail("time_failed", "expected summed seconds >= 0");
+    g.finish();
+    r.order.push_back(k);
+    r.goals[k] = s;
+    if (std::find(paper.targets.begin(), paper.targets.end(), k) != paper.targets.end()) r.targets.push_back(k);
+  }
+  YamlMap game = root.map_or_empty("game");
+  r.score_mean = game.get<double>("score_mean", 0.0);
+  r.score_median = game.get<double>("score_median", 0.0);
+  r.score_reldev = game.get<double>("score_reldev", 0.0);
+  if (!(r.score_reldev >= 0)) game.fail("score_reldev", "expected a fraction >= 0 (0.43 for 43 %)");
+  if (game.has("deliveries")) {
+    YamlMap d = game.map("deliveries");
+    for (const char* c : {"C0", "C1", "C2", "C3"}) {
+      r.deliveries[c] = d.get<int>(c, 0);
+      if (r.deliveries[c] < 0) d.fail(c, "expected a count >= 0");
+    }
+    d.finish();
+  } else {
+    game.touch("deliveries");
+  }
+  if (game.has("c0_production_s")) {
+    auto v = game.list<double>("c0_production_s");
+    if (v.size() != 2 || !(v[0] >= 0) || !(v[1] >= v[0])) game.fail("c0_production_s", "expected [lo, hi] seconds, 0 <= lo <= hi");
+    r.c0_lo = v[0];
+    r.c0_hi = v[1];
+  }
+  game.finish();
+  root.finish();
+  return r;
+}
+
+std::string reference_yaml(const Reference& r) {
+  std::ostringstream os;
+  char b[256];
+  os << "# reference numbers for rcll-bench report --against FILE (" << r.name << ")\n# times: summed seconds per class\ngoals:\n";
+  for (const auto& c : r.order) {
+    const GoalStats& g = r.goals.at(c);
+    std::snprintf(b, sizeof b, "  %s: {finished: %d, failed: %d, time_finished: %.2f, time_failed: %.2f}\n", c.c_str(),
+                  g.finished, g.failed, g.time_finished, g.time_failed);
+    os << b;
+  }
+  os << "game:\n";
+  std::snprintf(b, sizeof b, "  score_mean: %g\n  score_median: %g\n  score_reldev: %g\n", r.score_mean, r.score_median,
+                r.score_reldev);
+  os << b;
+  os << "  deliveries: {";
+  bool first = true;
+  for (const auto& [c, n] : r.deliveries) {
+    os << (first ? "" : ", ") << c << ": " << n;
+    first = false;
+  }
+  os << "}\n";
+  std::snprintf(b, sizeof b, "  c0_production_s: [%g, %g]\n", r.c0_lo, r.c0_hi);
+  os << b;
+  return os.str();
+}
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+std::string team_of_robot(const std::string& robot) {
+  if (robot.rfind("C-", 0) == 0) return "cyan";
+  if (robot.rfind("M-", 0) == 0) return "magenta";
+  return "";
+}
+bool is_completed(const std::string& o) { return o == "COMPLETED" || o == "completed"; }
+bool is_failed(const std::string& o) { return o == "FAILED" || o == "failed"; }
+}  // namespace
+
+Comparison compare(const std::vector<json>& reports, const Reference& ref) {
+  Comparison c;
+  std::map<std::string, GoalStats> bench;
+  for (const auto& rep : reports) {
+    ++c.runs;
+    std::set<std::string> teams;
+    const json goals = rep.value("goals", json::array());
+    for (const auto& g : goals) {
+      const std::string t = team_of_robot(g.value("robot", ""));
+      if (!t.empty()) teams.insert(t);
+      const std::string o = g.value("outcome", "");
+      const double d = g.value("end", 0.0) - g.value("start", 0.0);
+      GoalStats& s = bench[g.value("class", "?")];
+      if (is_completed(o)) {
+        ++s.finished;
+        s.time_finished += d;
+      } else if (is_failed(o)) {
+        ++s.failed;
+        s.time_failed += d;
+      }
+    }
+    for (const auto& p : rep.value("points", json::array()))
+      if (p.value("kind", "") == "delivery") {
+        std::string t = p.value("team", "");
+        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return std::tolower(ch); });
+        teams.insert(t);
+        ++c.deliveries[p.value("complexity", "?")];
+      }
+    for (const auto& t : teams) {
+      ++c.team_games;
+      c.scores.push_back(rep.contains("score") ? rep["score"].value(t, 0) : 0);
+      // C0 production: the PRODUCE-C0 that made the piece (the last completed one of that order
+      // by the team before the delivery) to the completed DELIVER of the order
+      for (const auto& d : goals) {
+        if (d.value("class", "") != "DELIVER" || !is_completed(d.value("outcome", "")) ||
+            team_of_robot(d.value("robot", "")) != t)
+          continue;
+        const std::string order = d.contains("params") ? d["params"].value("order", "") : "";
+        const double end = d.value("end", 0.0);
+        double start = -1;
+        for (const auto& p : goals)
+          if (p.value("class", "") == "PRODUCE-C0" && is_completed(p.value("outcome", "")) &&
+              team_of_robot(p.value("robot", "")) == t && p.contains("params") && p["params"].value("order", "") == order &&
+              p.value("start", 0.0) < end)
+            start = std::max(start, p.value("start", 0.0));
+        if (start >= 0) c.c0_times.push_back(end - start);
+      }
+    }
+  }
+  for (const auto& cls : ref.order) {
+    Comparison::Row row;
+    row.cls = cls;
+    row.ref = ref.goals.at(cls);
+    auto it = bench.find(bench_class(cls));
+    if (it != bench.end()) row.bench = it->second;
+    row.target = std::find(ref.targets.begin(), ref.targets.end(), cls) != ref.targets.end();
+    row.time_ratio = row.ref.mean_finished() > 0 && row.bench.finished ? row.bench.mean_finished() / row.ref.mean_finished() : 0;
+    row.rate_delta = row.bench.failure_rate() - row.ref.failure_rate();
+    row.ok = row.time_ratio >= 0.75 && row.time_ratio <= 1.33 && std::fabs(row.rate_delta) <= 0.12 + 1e-12;
+    c.rows.push_back(row);
+  }
+  if (!c.scores.empty()) {
+    double sum = 0;
+    for (double s : c.scores) sum += s;
+    c.score_mean = sum / static_cast<double>(c.scores.size());
+    c.score_median = median(c.scores);
+    double var = 0;
+    for (double s : c.scores) var += (s - c.score_mean) * (s - c.score_mean);
+    const double sd = c.scores.size() > 1 ? std::sqrt(var / static_cast<double>(c.scores.size() - 1)) : 0.0;
+    c.score_reldev = c.score_mean != 0 ? sd / std::fabs(c.score_mean) : 0.0;
+  }
+  if (!c.c0_times.empty()) {
+    int in = 0;
+    for (double t : c.c0_times) in += t >= ref.c0_lo && t <= ref.c0_hi;
+    c.c0_in_range = static_cast<double>(in) / static_cast<double>(c.c0_times.size());
+  }
+  return c;
+}
+
+std::string format_comparison(const Comparison& c, const Reference& ref) {
+  std::ostringstream os;
+  char b[512];
+  std::snprintf(b, sizeof b, "bench: %d run(s), %d team-games   reference: %s\n\n", c.runs, c.team_games, ref.name.c_str());
+  os << b;
+  std::snprintf(b, sizeof b, "%-17s | %5s %5s %5s %7s %7s | %5s %5s %5s %7s %7s | %6s %6s %s\n", "goal class", "fin",
+                "fail", "rate", "t(fin)", "t(all)", "fin", "fail", "rate", "t(fin)", "t(all)", "t-ratio", "d-rate",
+                "target");
+  os << b;
+  std::snprintf(b, sizeof b, "%-17s | %-33s | %-33s |\n", "", "bench", ref.name.c_str());
+  os << b;
+  int ok = 0, targets = 0;
+  for (const auto& r : c.rows) {
+    std::string mark = "";
+    if (r.target) {
+      ++targets;
+      ok += r.ok;
+      mark = r.ok ? "ok" : "MISS";
+    }
+    std::string name = r.cls;
+    if (bench_class(r.cls) != r.cls) name += "*";
+    std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %s\n",
+                  name.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
+                  r.bench.mean_all(), r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(),
+                  r.ref.mean_all(), r.time_ratio, r.rate_delta, mark.c_str());
+    os << b;
+  }
+  os << "(* bench class: MOUNT-CAP = PRODUCE-CX, DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS;\n"
+        " target: t-ratio of finished goals in 0.75..1.33 and |d-rate| <= 0.12)\n";
+  std::snprintf(b, sizeof b, "goal classes on target: %d of %d\n\n", ok, targets);
+  os << b;
+
+  os << "game figures        bench        " << ref.name << "\n";
+  std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s\n", c.score_mean, ref.score_mean,
+                std::fabs(c.score_mean - ref.score_mean) <= 30 ? "ok (within 30)" : "MISS (target within 30)");
+  os << b;
+  std::snprintf(b, sizeof b, "score median        %7.1f      %7.1f\n", c.score_median, ref.score_median);
+  os << b;
+  std::snprintf(b, sizeof b, "relative deviation  %6.0f %%     %6.0f %%   %s\n", 100 * c.score_reldev, 100 * ref.score_reldev,
+                c.score_reldev >= 0.30 && c.score_reldev <= 0.60 ? "ok (30..60 %)" : "MISS (target 30..60 %)");
+  os << b;
+  int bench_total = 0, ref_total = 0;
+  for (const auto& [k, n] : c.deliveries) bench_total += n;
+  for (const auto& [k, n] : ref.deliveries) ref_total += n;
+  for (const char* k : {"C0", "C1", "C2", "C3"}) {
+    const int bn = c.deliveries.count(k) ? c.deliveries.at(k) : 0;
+    const int rn = ref.deliveries.count(k) ? ref.deliveries.at(k) : 0;
+    std::snprintf(b, sizeof b, "deliveries %s       %5.2f/game %3.0f %%   %3d total %3.0f %%\n", k,
+                  c.team_games ? static_cast<double>(bn) / c.team_games : 0.0, bench_total ? 100.0 * bn / bench_total : 0.0,
+                  rn, ref_total ? 100.0 * rn / ref_total : 0.0);
+    os << b;
+  }
+  std::snprintf(b, sizeof b, "C0 production       median %.0f s (%zu), %.0f %% in %.0f..%.0f s   mostly %.0f..%.0f s   %s\n",
+                median(c.c0_times), c.c0_times.size(), 100 * c.c0_in_range, ref.c0_lo, ref.c0_hi, ref.c0_lo, ref.c0_hi,
+                c.c0_in_range > 0.5 ? "ok" : "MISS (target: most in range)");
+  os << b;
+  return os.str();
+}
+
+int report_against(const std::vector<std::string>& dirs, const std::string& against) {
+  Reference ref;
+  try {
+    ref = against == "paper" ? paper_reference() : load_reference(against);
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+    return kExitBadInput;
+  }
+  std::vector<std::string> runs;
+  for (const auto& d : dirs) {
+    if (fs::exists(fs::path(d) / "report.json")) {
+      runs.push_back(d);
+      continue;
+    }
+    std::vector<std::string> inside;
+    std::error_code ec;
+    if (fs::is_directory(d, ec))
+      for (const auto& e : fs::directory_iterator(d, ec))
+        if (fs::exists(e.path() / "report.json")) inside.push_back(e.path().string());
+    if (inside.empty()) {
+      std::fprintf(stderr, "rcll-bench: %s: no report.json (is this a run directory?)\n", d.c_str());
+      return kExitBadInput;
+    }
+    std::sort(inside.begin(), inside.end());
+    runs.insert(runs.end(), inside.begin(), inside.end());
+  }
+  std::vector<json> reports;
+  for (const auto& d : runs) {
+    const fs::path p = fs::path(d) / "report.json";
+    std::ifstream in(p);
+    json rep = json::parse(in, nullptr, false);
+    if (rep.is_discarded() || !rep.is_object()) {
+      std::fprintf(stderr, "rcll-bench: %s: not valid JSON\n", p.string().c_str());
+      return kExitBadInput;
+    }
+    reports.push_back(std::move(rep));
+  }
+  std::fputs(format_comparison(compare(reports, ref), ref).c_str(), stdout);
+  return kExitOk;
+}
+
+}  // namespace rcll::bench

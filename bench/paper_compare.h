@@ -1,0 +1,79 @@
+#pragma once
+// `rcll-bench report RUN_DIR... --against paper|FILE`: the goal classes and game figures of
+// one or many runs beside reference numbers from real games — the paper's Figure 6 and
+// section 7 (built in), or a team's own numbers in the same format (a YAML file):
+//
+//   goals:                     # per goal class (paper names; MOUNT-CAP = PRODUCE-CX,
+//     FILL-CAP: {finished: 108, failed: 113, time_finished: 7152.17, time_failed: 3474.16}
+//     ...                      # DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS)
+//   game:
+//     score_mean: 123          # points per game of the team
+//     score_median: 135
+//     score_reldev: 0.43       # standard deviation / mean of the score per game
+//     deliveries: {C0: 33, C1: 3, C2: 6, C3: 0}   # over all games (shares are compared)
+//     c0_production_s: [150, 240]                 # where most C0 productions lie, s
+//
+// `rcll-bench report --print-reference` writes the paper's numbers in that format.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace rcll::bench {
+
+struct GoalStats {
+  int finished = 0, failed = 0;
+  double time_finished = 0, time_failed = 0;  // summed seconds
+  int n() const { return finished + failed; }
+  double failure_rate() const { return n() ? static_cast<double>(failed) / n() : 0.0; }
+  double mean_finished() const { return finished ? time_finished / finished : 0.0; }
+  double mean_all() const { return n() ? (time_finished + time_failed) / n() : 0.0; }
+};
+
+struct Reference {
+  std::string name;                            // "paper" or the file
+  std::vector<std::string> order;              // goal classes in table order
+  std::map<std::string, GoalStats> goals;      // by reference class name
+  std::vector<std::string> targets;            // classes with the fidelity targets
+  double score_mean = 0, score_median = 0, score_reldev = 0;
+  std::map<std::string, int> deliveries;       // C0..C3 over all games
+  double c0_lo = 0, c0_hi = 0;                 // most C0 productions lie in [lo, hi] s
+};
+
+/// The paper's Figure 6 and section 7 (Carologistics, RoboCup 2019).
+Reference paper_reference();
+/// A reference file in the format above; throws domain::InputError (file:line:col: key ...).
+Reference load_reference(const std::string& file);
+/// The paper's reference in the file format.
+std::string reference_yaml(const Reference& r);
+
+/// The bench class a reference class is measured on (MOUNT-CAP -> PRODUCE-CX, ...).
+std::string bench_class(const std::string& reference_class);
+
+struct Comparison {
+  struct Row {
+    std::string cls;
+    GoalStats bench, ref;
+    bool target = false;
+    double time_ratio = 0;  // bench / reference mean time of finished goals (0: no data)
+    double rate_delta = 0;  // bench - reference failure rate
+    bool ok = false;        // target class: ratio in [0.75, 1.33] and |delta| <= 0.12
+  };
+  std::vector<Row> rows;
+  int runs = 0, team_games = 0;
+  std::vector<double> scores;                  // per team and game
+  double score_mean = 0, score_median = 0, score_reldev = 0;
+  std::map<std::string, int> deliveries;       // C0..C3, summed over the team-games
+  std::vector<double> c0_times;                // production time of each delivered C0, s
+  double c0_in_range = 0;                      // share of c0_times within the reference range
+};
+
+/// Aggregates report.json objects (teams that scored or acted count as team-games).
+Comparison compare(const std::vector<nlohmann::json>& reports, const Reference& ref);
+std::string format_comparison(const Comparison& c, const Reference& ref);
+
+/// CLI: `report RUN_DIR... --against WHAT` (WHAT = paper or a reference file). RUN_DIRs
+/// without a report.json but with run directories inside are expanded. Exit code.
+int report_against(const std::vector<std::string>& dirs, const std::string& against);
+
+}  // namespace rcll::bench
