@@ -44,6 +44,7 @@ Identity identity_of(int node_id) {
 //     peer_locks: false                  # use the simple built-in locks instead of agent/coord
 //     special_role_robot: 0              # 1..3: that robot takes only production-critical goals; 0 off
 //     domain: my-domain.pddl             # PDDL domain instead of the shipped agent/pddl/rcll-domain.pddl
+//     action_latency_s: 0                # the 2019 CX agent's latency before every action (0 off)
 ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   ExecConfig c;
   domain::YamlMap m = s.section(s.agent, "agent");
@@ -74,6 +75,9 @@ ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   m.get<bool>("peer_locks", false);
   c.special_role_robot = m.get<int>("special_role_robot", 0);
   if (c.special_role_robot < 0 || c.special_role_robot > 3) m.fail("special_role_robot", "expected 0 (off) or a robot 1..3");
+  c.action_latency_s = m.get<double>("action_latency_s", 0.0);
+  if (!(c.action_latency_s >= 0 && c.action_latency_s <= 30))
+    m.fail("action_latency_s", "expected seconds 0..30 (0: off)");
   if (m.has("domain")) {
     c.domain_file = m.get<std::string>("domain");  // resolved by the scenario loader
     if (c.domain_file.empty()) m.fail("domain", "expected the path of a PDDL domain file");

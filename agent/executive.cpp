@@ -935,6 +935,9 @@ void Executive::run_actions(double now, Outputs& out) {
         set_state(*cur, ActionState::Pending, now);
         cur->start = now;
       }
+      // the 2019 agent's coordination latency between actions (off by default)
+      if (cfg_.action_latency_s > 0 && cur->state == ActionState::Pending && now - cur->start < cfg_.action_latency_s - 1e-9)
+        break;
       const ActionState before = cur->state;
       const int skill_sent = static_cast<int>(out.skills.size());
       execute(g, plan, *cur, now, out);

@@ -60,6 +60,10 @@ struct ExecConfig {
   bool refill_shelves = false;            // someone refills empty CS shelves (REFILL-SHELF); the bench's sim does not
   int special_role_robot = 0;             // 1..3: that robot formulates only production-critical leaves; 0 off
   std::string domain_file;                // PDDL domain to run with; "" = the shipped agent/pddl/rcll-domain.pddl
+  /// Seconds every action of a plan waits after it is selected before it executes: the 2019 CX
+  /// agent's own latency (world-model synchronisation, lock handling, execution monitoring between
+  /// actions; the paper, section 7: about 23 % of goal time was not spent in actions). 0 = off.
+  double action_latency_s = 0;
 };
 
 /// Production-tree leaf classes the special-role robot takes (the paper: starting an order,

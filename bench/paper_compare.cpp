@@ -151,8 +151,27 @@ bool is_failed(const std::string& o) { return o == "FAILED" || o == "failed"; }
 Comparison compare(const std::vector<json>& reports, const Reference& ref) {
   Comparison c;
   std::map<std::string, GoalStats> bench;
+  // section 7: moves well below 10 %, conveyor and discard about 15 %, shelf and slide above 35 %
+  c.actions = {{"move", 0, 0, 0, 0.0, 0.10}, {"conveyor", 0, 0, 0, 0.10, 0.20}, {"discard", 0, 0, 0, 0.10, 0.20},
+               {"shelf", 0, 0, 0, 0.35, 1.0}, {"slide", 0, 0, 0, 0.35, 1.0}};
+  auto group_of = [](const std::string& a) -> int {
+    if (a == "move" || a == "go-wait") return 0;
+    if (a == "wp-get" || a == "wp-put") return 1;
+    if (a == "wp-discard") return 2;
+    if (a == "wp-get-shelf") return 3;
+    if (a == "wp-put-slide-cc") return 4;
+    return -1;
+  };
   for (const auto& rep : reports) {
     ++c.runs;
+    for (const auto& a : rep.value("actions", json::array())) {
+      const int k = group_of(a.value("name", ""));
+      if (k < 0) continue;
+      auto& row = c.actions[static_cast<std::size_t>(k)];
+      ++row.n;
+      row.failed += a.value("outcome", "") == "FAILED";
+      row.time += a.value("end", 0.0) - a.value("start", 0.0);
+    }
     std::set<std::string> teams;
     const json goals = rep.value("goals", json::array());
     for (const auto& g : goals) {
@@ -259,6 +278,15 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   std::snprintf(b, sizeof b, "goal classes on target: %d of %d\n\n", ok, targets);
   os << b;
 
+  os << "action level (skills: move = move + go-wait, conveyor = wp-get + wp-put)\n";
+  for (const auto& a : c.actions) {
+    std::snprintf(b, sizeof b, "  %-9s %5d actions, failure rate %.2f (paper: %s), mean %.1f s  %s\n", a.group.c_str(), a.n,
+                  a.rate(),
+                  a.lo <= 0 ? "well below 0.10" : a.hi >= 1 ? "above 0.35" : "about 0.15",
+                  a.n ? a.time / a.n : 0.0, a.ok() ? "ok" : "MISS");
+    os << b;
+  }
+  os << "\n";
   os << "game figures        bench        " << ref.name << "\n";
   std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s\n", c.score_mean, ref.score_mean,
                 std::fabs(c.score_mean - ref.score_mean) <= 30 ? "ok (within 30)" : "MISS (target within 30)");

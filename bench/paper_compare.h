@@ -64,6 +64,15 @@ struct Comparison {
   std::vector<double> scores;                  // per team and game
   double score_mean = 0, score_median = 0, score_reldev = 0;
   std::map<std::string, int> deliveries;       // C0..C3, summed over the team-games
+  struct ActionRow {
+    std::string group;      // move, conveyor, discard, shelf, slide
+    int n = 0, failed = 0;
+    double time = 0;        // summed seconds
+    double lo = 0, hi = 1;  // the paper's section 7 range for the failure rate
+    double rate() const { return n ? static_cast<double>(failed) / n : 0.0; }
+    bool ok() const { return n && rate() >= lo && rate() <= hi; }
+  };
+  std::vector<ActionRow> actions;              // the paper's action groups (section 7)
   std::vector<double> c0_times;                // production time of each delivered C0, s
   double c0_in_range = 0;                      // share of c0_times within the reference range
 };

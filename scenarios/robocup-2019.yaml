@@ -21,3 +21,5 @@ field:
   layout: field-layouts/refbox-2019/benchmark_007.json
 sim:
   profile: robotino-2019
+agent:
+  action_latency_s: 1.0

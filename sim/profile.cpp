@@ -111,19 +111,19 @@ Profile robotino_2019() {
   p.name = "robotino-2019";
   // Robotino 3 with the 2019 navigation: cruise well under its 1 m/s hardware limit [F: GO-WAIT
   // goals of [P6] finish in 9.7 s mean over ~3-4 m], gentle acceleration [F].
-  p.cruise_speed = 0.6;
+  p.cruise_speed = 0.65;
   p.max_accel = 0.5;
   // the collision avoidance slows down close to machines [F]
   p.near_machine_m = 0.8;
   p.near_machine_speed = 0.3;
   // laser-line + conveyor-vision fine alignment before every handling action [F, P7 "alignment"]
-  p.align = Dist::lognormal(6.0, 2.5, 2.0);
+  p.align = Dist::lognormal(5.0, 2.0, 2.0);
   // AMCL relocalisation stops [F]: one per ~40 m driven, a few seconds each
   p.hiccup_per_m = 0.025;
   p.hiccup = Dist::uniform(2.0, 8.0);
   // [P7] moves fail "well below 10 %", mainly at temporarily unreachable positions
-  p.unreachable_p = 0.04;
-  p.unreachable_for = Dist::uniform(10.0, 40.0);
+  p.unreachable_p = 0.035;
+  p.unreachable_for = Dist::uniform(5.0, 20.0);
   p.unreachable_detect_s = 5.0;
 
   auto H = [&](Handling h, Dist d, double fail, std::array<double, 4> w, double decal) {
@@ -132,20 +132,20 @@ Profile robotino_2019() {
   // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
   // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
   // knocks the piece over, a failed put leaves it askew
-  H(Handling::ConveyorGet, Dist::lognormal(14.0, 4.0, 7.0), 0.15, {0.50, 0.25, 0.0, 0.25}, 0.10);
-  H(Handling::ConveyorPut, Dist::lognormal(12.0, 3.5, 6.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.10);
-  H(Handling::ShelfGet, Dist::lognormal(15.0, 4.0, 8.0), 0.38, {0.65, 0.20, 0.0, 0.15}, 0.08);
-  H(Handling::SlidePut, Dist::lognormal(12.0, 3.5, 6.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
+  H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.15, {0.50, 0.25, 0.0, 0.25}, 0.30);
+  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.17, {0.55, 0.15, 0.30, 0.0}, 0.30);
+  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.38, {0.65, 0.20, 0.0, 0.15}, 0.08);
+  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
   H(Handling::Discard, Dist::lognormal(5.0, 1.5, 2.5), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
   // [P7 "decalibrated gripper axes"]: until the next calibration run [F]
-  p.decalibrated_for = Dist::uniform(60.0, 240.0);
-  p.decalibrated_factor = 2.0;
+  p.decalibrated_for = Dist::uniform(30.0, 150.0);
+  p.decalibrated_factor = 2.5;
   // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level]
   p.stuck_assembly_p = 0.04;
   p.stuck_conveyor_p = 0.004;
   // [P7m] about one inoperable robot per team-game [F]; the team reacts within a minute and
   // maintenance takes at most the rules' 120 s [R]
-  p.inoperable_per_h = 1.0;
+  p.inoperable_per_h = 1.5;
   p.maintenance_react = Dist::uniform(15.0, 60.0);
   p.maintenance = Dist::uniform(60.0, 120.0);
   p.max_maintenance = 2;  // [R] the third maintenance disqualifies: the team keeps it out instead
