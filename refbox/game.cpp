@@ -71,6 +71,7 @@ Outputs Game::step(const Inputs& in, double now_s) {
   for (const auto& [team, what] : in.garbled) attention(team, "Undecodable message refused: " + what);
   for (const auto& s : in.sensors) on_sensor(s);
   for (const auto& b : in.beacons) on_beacon(b);
+  for (const auto& m : in.maintenance) on_maintenance(m);
   for (const auto& r : in.reports) on_report(r);
   if (st_.phase != Phase::PostGame) {
     for (const auto& p : in.prepares) on_prepare(p);
@@ -384,6 +385,37 @@ void Game::on_beacon(const Inputs::FromTeam<rcll::beacon_t>& b) {
   r.x = b.msg.x;
   r.y = b.msg.y;
   r.ori = b.msg.ori;
+}
+
+// The field crew's SetRobotMaintenance: the same rules as a scheduled maintenance.
+void Game::on_maintenance(const rcll::robot_maintenance_t& m) {
+  if (m.team != 0 && m.team != 1) return attention(-1, "ROBOT_MAINTENANCE for an unknown team ignored");
+  auto it = st_.robots.find({static_cast<int>(m.team), m.robot});
+  if (it == st_.robots.end())
+    return attention(m.team, "ROBOT_MAINTENANCE for unregistered robot " + std::to_string(m.robot) + " ignored");
+  Robot& r = it->second;
+  if (r.state == rcll::robot_t::DISQUALIFIED) return;
+  if (!m.maintenance) {
+    if (r.state != rcll::robot_t::MAINTENANCE) return;
+    r.state = rcll::robot_t::ACTIVE;
+    report("robots", json{{"t", st_.game_time}, {"event", "maintenance-end"}, {"team", domain::to_string(r.team)},
+                          {"number", r.number}});
+    return;
+  }
+  if (r.state == rcll::robot_t::MAINTENANCE) return;
+  ++r.maint_cycles;
+  report("robots", json{{"t", st_.game_time}, {"event", "maintenance"}, {"team", domain::to_string(r.team)},
+                        {"number", r.number}, {"cycle", r.maint_cycles}});
+  if (r.maint_cycles > cfg_.robot.maintenance_max_cycles) {
+    r.state = rcll::robot_t::DISQUALIFIED;
+    attention(static_cast<int>(r.team), "Robot " + r.name + " disqualified: third maintenance");
+    return;
+  }
+  r.state = rcll::robot_t::MAINTENANCE;
+  r.maint_start = st_.now;
+  r.maint_warned = false;
+  award(r.team, cfg_.scoring.maintenance[static_cast<std::size_t>(std::min(r.maint_cycles, 2) - 1)], "maintenance",
+        json{{"robot", r.number}, {"cycle", r.maint_cycles}});
 }
 
 void Game::update_robots() {

@@ -32,6 +32,7 @@
 #include "rcll/reset_machine_t.hpp"
 #include "rcll/ring_info_t.hpp"
 #include "rcll/robot_info_t.hpp"
+#include "rcll/robot_maintenance_t.hpp"
 
 namespace rcll::refbox {
 
@@ -50,6 +51,7 @@ struct Inputs {
   std::vector<FromTeam<rcll::reset_machine_t>> resets;
   std::vector<FromTeam<rcll::machine_report_t>> reports;
   std::vector<rcll::mps_sensor_t> sensors;  // MPS_SENSOR
+  std::vector<rcll::robot_maintenance_t> maintenance;  // ROBOT_MAINTENANCE (the field crew's SetRobotMaintenance)
   /// Messages that could not be decoded: (team of the channel or -1, description).
   std::vector<std::pair<int, std::string>> garbled;
 };
@@ -239,6 +241,7 @@ class Game {
   // robots
   void on_beacon(const Inputs::FromTeam<rcll::beacon_t>& b);
   void update_robots();
+  void on_maintenance(const rcll::robot_maintenance_t& m);
   // exploration
   void on_report(const Inputs::FromTeam<rcll::machine_report_t>& r);
   // orders

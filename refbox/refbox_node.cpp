@@ -22,7 +22,7 @@ class RefboxNode : public bus::Node {
   explicit RefboxNode(Config c) : game_(std::move(c)) {}
 
   bool wants(const std::string& ch) const override {
-    if (ch == "MPS_SENSOR") return true;
+    if (ch == "MPS_SENSOR" || ch == "ROBOT_MAINTENANCE") return true;
     std::string rest;
     if (!channel_team(ch, rest)) return false;
     return rest == "BEACON" || rest == "PREPARE_MACHINE" || rest == "RESET_MACHINE" || rest == "MACHINE_REPORT";
@@ -35,6 +35,12 @@ class RefboxNode : public bus::Node {
         rcll::mps_sensor_t s;
         if (m.decode(s)) in.sensors.push_back(s);
         else in.garbled.emplace_back(-1, "MPS_SENSOR from node " + std::to_string(m.sender));
+        continue;
+      }
+      if (m.channel == "ROBOT_MAINTENANCE") {
+        rcll::robot_maintenance_t s;
+        if (m.decode(s)) in.maintenance.push_back(s);
+        else in.garbled.emplace_back(-1, "ROBOT_MAINTENANCE from node " + std::to_string(m.sender));
         continue;
       }
       std::string rest;

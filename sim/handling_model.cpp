@@ -263,6 +263,7 @@ void World::profile_robot_health(double dt) {
         b->SetLinearVelocity(b2Vec2(0, 0));
         b->SetAngularVelocity(0);
         b->SetEnabled(false);
+        if (out_) out_->maintenance.push_back({r.team, r.number, true});
         if (r.maintenances < pf.max_maintenance) {
           ++r.maintenances;
           r.health = RobotState::Health::Maintenance;
@@ -285,6 +286,7 @@ void World::profile_robot_health(double dt) {
         b->SetAwake(true);
         r.active = true;
         r.back_at = -1;
+        if (out_) out_->maintenance.push_back({r.team, r.number, false});
         r.health = RobotState::Health::Ok;
         r.hold_until = -1;
         r.unreachable.clear();

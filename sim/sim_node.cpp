@@ -5,6 +5,7 @@
 #include <rcll/mps_command_t.hpp>
 #include <rcll/mps_sensor_t.hpp>
 #include <rcll/report_event_t.hpp>
+#include <rcll/robot_maintenance_t.hpp>
 #include <rcll/skill_command_t.hpp>
 #include <rcll/skill_status_t.hpp>
 #include <rcll/world_state_t.hpp>
@@ -131,6 +132,13 @@ class SimNode : public bus::Node {
       e.t = f.t;
       e.json = f.json;
       out.publish("REPORT", e);
+    }
+    for (const auto& mr : res.maintenance) {
+      rcll::robot_maintenance_t m;
+      m.team = static_cast<int8_t>(mr.team);
+      m.robot = mr.robot;
+      m.maintenance = mr.out;
+      out.publish("ROBOT_MAINTENANCE", m);
     }
     out.publish("WORLD_STATE", world_state());
   }

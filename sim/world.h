@@ -179,6 +179,12 @@ class World {
   struct StepResult {
     std::vector<SkillStatus> extra_statuses;  // answers to rejected / aborted commands
     std::vector<FaultEvent> faults;
+    struct Maintenance {
+      domain::Team team = domain::Team::Cyan;
+      int robot = 1;
+      bool out = true;  // taken out (true) or reinserted (false)
+    };
+    std::vector<Maintenance> maintenance;  // the field crew's requests to the referee (profile only)
   };
   /// Applies the commands at the current time, then advances the physics by dt seconds.
   StepResult step(double dt, const std::vector<SkillCommand>& skills, const std::vector<MpsCommand>& machines);
