@@ -1,0 +1,126 @@
+// report --against paper on a fixed recorded report: fixtures/robocup-2019-seed1.json is the
+// report.json of `rcll-bench run scenarios/robocup-2019.yaml --seed 1` (benchmark_001 setup),
+// trimmed to the goals, deliveries, skill actions and scores the comparison reads. The expected
+// numbers were counted from the file independently (python, see the commit message).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "bench/paper_compare.h"
+#include "domain/error.h"
+
+namespace rcll::bench {
+namespace {
+
+nlohmann::json fixture() {
+  std::ifstream in(std::string(RCLL_FIXTURES) + "/robocup-2019-seed1.json");
+  return nlohmann::json::parse(in);
+}
+
+const Comparison::Row& row(const Comparison& c, const std::string& cls) {
+  for (const auto& r : c.rows)
+    if (r.cls == cls) return r;
+  throw std::runtime_error("no row " + cls);
+}
+
+// Tests that the paper's Figure 6 is reproduced as printed (counts, rates, mean times).
+TEST(PaperCompare, PaperReferenceIsFigure6) {
+  Reference p = paper_reference();
+  EXPECT_EQ(p.order.size(), 13u);
+  EXPECT_EQ(p.goals.at("FILL-CAP").finished, 108);
+  EXPECT_NEAR(p.goals.at("FILL-CAP").failure_rate(), 0.51, 0.005);
+  EXPECT_NEAR(p.goals.at("MOUNT-FIRST-RING").failure_rate(), 0.69, 0.005);
+  EXPECT_NEAR(p.goals.at("GO-WAIT").failure_rate(), 0.89, 0.005);
+  EXPECT_NEAR(p.goals.at("DISCARD").mean_all(), 9.26, 0.01);  // sums / count (Figure 6 prints avg 11.83)
+  EXPECT_NEAR(p.goals.at("DELIVER").mean_finished(), 79.21, 0.01);
+  EXPECT_EQ(p.targets.size(), 9u);
+  EXPECT_EQ(bench_class("MOUNT-CAP"), "PRODUCE-CX");
+  EXPECT_EQ(bench_class("DISCARD"), "DISCARD-UNKNOWN");
+  EXPECT_EQ(bench_class("FILL-CAP"), "FILL-CAP");
+}
+
+// Tests the goal-class rows, the game figures and the action groups of one recorded run.
+TEST(PaperCompare, OneRecordedRun) {
+  Reference p = paper_reference();
+  Comparison c = compare({fixture()}, p);
+  EXPECT_EQ(c.runs, 1);
+  EXPECT_EQ(c.team_games, 2);
+  const auto& fc = row(c, "FILL-CAP");
+  EXPECT_EQ(fc.bench.finished, 9);
+  EXPECT_EQ(fc.bench.failed, 7);
+  EXPECT_NEAR(fc.bench.mean_finished(), 568.4 / 9, 1e-6);
+  EXPECT_NEAR(fc.rate_delta, 7.0 / 16 - 113.0 / 221, 1e-9);
+  EXPECT_NEAR(fc.time_ratio, (568.4 / 9) / (7152.17 / 108), 1e-6);
+  EXPECT_TRUE(fc.target);
+  EXPECT_TRUE(fc.ok);  // ratio 0.95, delta -0.07
+  const auto& cap = row(c, "MOUNT-CAP");  // measured on PRODUCE-CX
+  EXPECT_EQ(cap.bench.finished, 1);
+  EXPECT_EQ(cap.bench.failed, 2);
+  EXPECT_FALSE(cap.ok);  // failure rate 0.67 vs 0.41
+  const auto& dis = row(c, "DISCARD");
+  EXPECT_EQ(dis.bench.finished, 8);
+  EXPECT_EQ(dis.bench.failed, 1);
+  EXPECT_FALSE(row(c, "WAIT").target);
+  EXPECT_EQ(row(c, "PRODUCE-C0").bench.finished, 6);
+  EXPECT_EQ(row(c, "PRODUCE-C0").bench.failed, 0);
+  // game figures: cyan 127, magenta 175
+  ASSERT_EQ(c.scores.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.score_mean, 151);
+  EXPECT_DOUBLE_EQ(c.score_median, 151);
+  EXPECT_NEAR(c.score_reldev, 33.941125 / 151, 1e-6);
+  EXPECT_EQ(c.deliveries["C0"], 5);
+  EXPECT_EQ(c.deliveries["C1"], 1);
+  ASSERT_EQ(c.c0_times.size(), 5u);
+  EXPECT_NEAR(c.c0_in_range, 0.2, 1e-9);  // only 226.8 s of 241.2, 226.8, 277.2, 241.6, 243.8
+  EXPECT_EQ(c.actions[0].group, "move");
+  EXPECT_EQ(c.actions[0].n, 272);
+  EXPECT_EQ(c.actions[0].failed, 8);
+  std::string text = format_comparison(c, p);
+  EXPECT_NE(text.find("MOUNT-CAP*"), std::string::npos);
+  EXPECT_NE(text.find("score mean            151.0        123.0"), std::string::npos) << text;
+  EXPECT_NE(text.find("goal classes on target:"), std::string::npos);
+}
+
+// Tests that many runs pool their goals and count one team-game per team and run.
+TEST(PaperCompare, ManyRunsPool) {
+  Comparison one = compare({fixture()}, paper_reference());
+  Comparison two = compare({fixture(), fixture()}, paper_reference());
+  EXPECT_EQ(two.runs, 2);
+  EXPECT_EQ(two.team_games, 4);
+  EXPECT_EQ(row(two, "FILL-CAP").bench.finished, 18);
+  EXPECT_NEAR(row(two, "FILL-CAP").bench.mean_finished(), row(one, "FILL-CAP").bench.mean_finished(), 1e-9);
+  EXPECT_EQ(two.deliveries["C0"], 10);
+  EXPECT_DOUBLE_EQ(two.score_mean, 151);
+}
+
+// Tests that a team's own numbers in the reference format load back as written, and that a
+// bad file names file, line and key.
+TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string f = (dir / "rcll-paper-ref-test.yaml").string();
+  std::ofstream(f) << reference_yaml(paper_reference());
+  Reference r = load_reference(f);
+  EXPECT_EQ(r.order, paper_reference().order);
+  EXPECT_EQ(r.goals.at("FILL-RS").failed, 88);
+  EXPECT_NEAR(r.goals.at("FILL-RS").time_finished, 8576.59, 1e-9);
+  EXPECT_DOUBLE_EQ(r.score_median, 135);
+  EXPECT_DOUBLE_EQ(r.c0_hi, 240);
+  EXPECT_EQ(r.targets.size(), 9u);
+  const std::string bad = (dir / "rcll-paper-ref-bad.yaml").string();
+  std::ofstream(bad) << "goals:\n  FILL-CAP: {finished: -3, time_finished: 10}\n";
+  try {
+    load_reference(bad);
+    FAIL() << "accepted a negative count";
+  } catch (const domain::InputError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:2:"), std::string::npos) << m;
+    EXPECT_NE(m.find("goals.FILL-CAP.finished"), std::string::npos) << m;
+  }
+  std::remove(f.c_str());
+  std::remove(bad.c_str());
+}
+
+}  // namespace
+}  // namespace rcll::bench
