@@ -122,8 +122,8 @@ Profile robotino_2019() {
   p.hiccup_per_m = 0.025;
   p.hiccup = Dist::uniform(2.0, 8.0);
   // [P7] moves fail "well below 10 %", mainly at temporarily unreachable positions
-  p.unreachable_p = 0.035;
-  p.unreachable_for = Dist::uniform(5.0, 20.0);
+  p.unreachable_p = 0.03;
+  p.unreachable_for = Dist::uniform(3.0, 12.0);
   p.unreachable_detect_s = 5.0;
 
   auto H = [&](Handling h, Dist d, double fail, std::array<double, 4> w, double decal) {
@@ -132,9 +132,9 @@ Profile robotino_2019() {
   // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
   // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
   // knocks the piece over, a failed put leaves it askew
-  H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.15, {0.50, 0.25, 0.0, 0.25}, 0.30);
-  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.17, {0.55, 0.15, 0.30, 0.0}, 0.30);
-  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.38, {0.65, 0.20, 0.0, 0.15}, 0.08);
+  H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
+  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.30);
+  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.36, {0.65, 0.20, 0.0, 0.15}, 0.03);
   H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
   H(Handling::Discard, Dist::lognormal(5.0, 1.5, 2.5), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
   // [P7 "decalibrated gripper axes"]: until the next calibration run [F]
