@@ -22,4 +22,4 @@ field:
 sim:
   profile: robotino-2019
 agent:
-  action_latency_s: 0.8
+  action_latency_s: 0.6

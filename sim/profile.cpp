@@ -117,7 +117,7 @@ Profile robotino_2019() {
   p.near_machine_m = 0.8;
   p.near_machine_speed = 0.3;
   // laser-line + conveyor-vision fine alignment before every handling action [F, P7 "alignment"]
-  p.align = Dist::lognormal(5.0, 2.0, 2.0);
+  p.align = Dist::lognormal(4.5, 2.0, 2.0);
   // AMCL relocalisation stops [F]: one per ~40 m driven, a few seconds each
   p.hiccup_per_m = 0.025;
   p.hiccup = Dist::uniform(2.0, 8.0);
@@ -134,9 +134,9 @@ Profile robotino_2019() {
   // knocks the piece over, a failed put leaves it askew
   H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
   H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.30);
-  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.36, {0.65, 0.20, 0.0, 0.15}, 0.03);
+  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.30, {0.65, 0.20, 0.0, 0.15}, 0.03);
   H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
-  H(Handling::Discard, Dist::lognormal(5.0, 1.5, 2.5), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
+  H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
   // [P7 "decalibrated gripper axes"]: until the next calibration run [F]
   p.decalibrated_for = Dist::uniform(30.0, 150.0);
   p.decalibrated_factor = 2.5;
