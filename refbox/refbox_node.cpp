@@ -22,7 +22,7 @@ class RefboxNode : public bus::Node {
   explicit RefboxNode(Config c) : game_(std::move(c)) {}
 
   bool wants(const std::string& ch) const override {
-    if (ch == "MPS_SENSOR" || ch == "REFEREE") return true;
+    if (ch == "MPS_SENSOR" || ch == "REFEREE" || ch == "ROBOT_MAINTENANCE") return true;
     std::string rest;
     if (!channel_team(ch, rest)) return false;
     return rest == "BEACON" || rest == "PREPARE_MACHINE" || rest == "RESET_MACHINE" || rest == "MACHINE_REPORT";
@@ -41,6 +41,12 @@ class RefboxNode : public bus::Node {
         rcll::referee_command_t c;
         if (m.decode(c)) in.referee.push_back(c);
         else in.garbled.emplace_back(-1, "REFEREE from node " + std::to_string(m.sender));
+        continue;
+      }
+      if (m.channel == "ROBOT_MAINTENANCE") {
+        rcll::robot_maintenance_t s;
+        if (m.decode(s)) in.maintenance.push_back(s);
+        else in.garbled.emplace_back(-1, "ROBOT_MAINTENANCE from node " + std::to_string(m.sender));
         continue;
       }
       std::string rest;
