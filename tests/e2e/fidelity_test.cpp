@@ -93,3 +93,32 @@ TEST(Fidelity, InoperableRobotsGoToMaintenance) {
   fs::remove_all(out);
   fs::remove(f);
 }
+
+// Tests that a bad agent latency and a bad profile number stop the check with file:line:col and
+// the key, and that report --against refuses a bad reference file and a non-run directory.
+TEST(Fidelity, BadInputIsRefused) {
+  std::string f = e2e::write_temp("latency.yaml", "name: x\nteams:\n  cyan: {name: A, robots: 3}\nfield: {layout: " +
+                                                      std::string(RCLL_SOURCE_DIR) +
+                                                      "/field-layouts/default.yaml}\nagent: {action_latency_s: -1}\n");
+  auto r = e2e::bench("check " + f);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(":5:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("key 'agent.action_latency_s'"), std::string::npos) << r.output;
+  std::string g = e2e::write_temp("profile.yaml", scenario("p", "      discard: {p: 0, duration: {dist: normal, mean: 3, sd: 2}}\n",
+                                                           "{inoperable_per_h: 0}"));
+  r = e2e::bench("check " + g);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("key 'sim.profile.handling.discard.duration.min'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("negative times"), std::string::npos) << r.output;
+  std::string ref = e2e::write_temp("ref.yaml", "goals:\n  DELIVER: {finished: 3}\n");
+  std::string run = e2e::temp_dir("fidelity-none");
+  fs::create_directories(run);
+  r = e2e::bench("report " + run + " --against " + ref);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("goals.DELIVER.time_finished"), std::string::npos) << r.output;
+  r = e2e::bench("report " + run + " --against paper");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("no report.json"), std::string::npos) << r.output;
+  fs::remove_all(run);
+  for (const auto& x : {f, g, ref}) fs::remove(x);
+}
