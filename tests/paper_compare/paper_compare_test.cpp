@@ -1,5 +1,5 @@
 // report --against paper on a fixed recorded report: fixtures/robocup-2019-seed1.json is the
-// report.json of `rcll-bench run scenarios/robocup-2019.yaml --seed 1` (benchmark_001 setup),
+// report.json of a robocup-2019 game (seed 1, benchmark_001 setup, an earlier calibration round),
 // trimmed to the goals, deliveries, skill actions and scores the comparison reads. The expected
 // numbers were counted from the file independently (python, see the commit message).
 #include <gtest/gtest.h>
