@@ -1,7 +1,7 @@
 // report --against paper on a fixed recorded report: fixtures/robocup-2019-seed1.json is the
 // report.json of a robocup-2019 game (seed 1, benchmark_001 setup, an earlier calibration round),
 // trimmed to the goals, deliveries, skill actions and scores the comparison reads. The expected
-// numbers were counted from the file independently (python, see the commit message).
+// numbers were counted from the file independently, with a short python script, when it was made.
 #include <gtest/gtest.h>
 
 #include <cstdio>
