@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -257,6 +258,8 @@ std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& 
       if (pid == 0) {
         sigaction(SIGINT, &oi, nullptr);
         sigaction(SIGTERM, &ot, nullptr);
+        prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch stops its games too
+        if (getppid() == 1) _exit(kExitInterrupted);
         child_game(spec, *j, dir);
       }
       running[pid] = {j, std::chrono::steady_clock::now()};

@@ -136,6 +136,11 @@ void apply_override(YAML::Node root, const Override& o) {
         return;
       }
       YAML::Node next = cur[k];
+      const std::string& nk = seg[i + 1];
+      const bool index_next = std::all_of(nk.begin(), nk.end(), [](char c) { return c >= '0' && c <= '9'; });
+      if (index_next && (!next.IsDefined() || next.IsNull()))
+        bad("key '" + (walked.empty() ? k : walked + "." + k) + "' is not in the scenario: index " + nk +
+            " needs an existing sequence (give the whole list instead, e.g. " + k + "=[...])");
       if (!next.IsDefined() || next.IsNull()) {
         cur[k] = YAML::Node(YAML::NodeType::Map);
         next.reset(cur[k]);

@@ -57,6 +57,8 @@ TEST(Overrides, ErrorsNameTheArgument) {
   EXPECT_NE(e.find("--set seed.x=1: key 'seed' holds a value"), std::string::npos) << e;
   e = error_of({"restarts.5.kill_at_s=1"});
   EXPECT_NE(e.find("--set restarts.5.kill_at_s=1: key 'restarts' has 1 elements"), std::string::npos) << e;
+  e = error_of({"network.partitions.0.from_s=1"});
+  EXPECT_NE(e.find("--set network.partitions.0.from_s=1: key 'network.partitions' is not in the scenario"), std::string::npos) << e;
   e = error_of({"nokey"});
   EXPECT_NE(e.find("--set nokey: expected key.path=value"), std::string::npos) << e;
   e = error_of({"seed="});

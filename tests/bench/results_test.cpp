@@ -2,6 +2,9 @@
 // corrupt run directories are named as gaps while the rest is merged.
 #include "bench/results.h"
 
+#include "bench/batch.h"
+#include "domain/error.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -108,4 +111,19 @@ TEST(Results, MergeWithGaps) {
   EXPECT_DOUBLE_EQ(def["goal_classes"]["DELIVER"]["fail_rate"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(def["action_failure_rates"]["move"]["fail_rate"].get<double>(), 0.5);
   EXPECT_EQ(s["gaps"].size(), 2u);
+}
+
+// Tests the seed lists of --seeds (ranges, lists, duplicates once) and that bad ones are named.
+TEST(Results, SeedLists) {
+  using rcll::bench::parse_seeds;
+  EXPECT_EQ(parse_seeds("1-3,5,2", "--seeds"), (std::vector<long long>{1, 2, 3, 5}));
+  EXPECT_EQ(parse_seeds("7", "--seeds").size(), 1u);
+  for (const char* bad : {"1-x", "3-1", "", "-2", "1,,2x"}) {
+    try {
+      parse_seeds(bad, std::string("--seeds ") + bad);
+      ADD_FAILURE() << bad;
+    } catch (const rcll::domain::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("--seeds ") + bad + ":"), std::string::npos) << e.what();
+    }
+  }
 }
