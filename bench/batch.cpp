@@ -206,7 +206,9 @@ struct Progress {
         break;
       }
       char b[160];
-      std::snprintf(b, sizeof b, "  | %s %.1f", label.c_str(), stats::summarize(v).mean);
+      // long labels (sweeps: "sim.failures.shelf_get.p=0.35,...") keep their informative end
+      std::string l = label.size() > 32 ? "..." + label.substr(label.size() - 29) : label;
+      std::snprintf(b, sizeof b, "  | %s %.1f", l.c_str(), stats::summarize(v).mean);
       s += b;
     }
     if (tty)

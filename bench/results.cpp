@@ -55,6 +55,7 @@ std::string layout_of(const fs::path& dir) {
     YAML::Node s = YAML::LoadFile((dir / "scenario.yaml").string());
     if (s["field"] && s["field"]["layout"]) return fs::path(s["field"]["layout"].as<std::string>()).stem().string();
     if (s["field"] && s["field"]["generate"]) return "generated";
+    if (s["field"] && s["field"]["machines"]) return "inline";
   } catch (const std::exception&) {
   }
   return "-";
