@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -205,7 +206,9 @@ struct Progress {
         break;
       }
       char b[160];
-      std::snprintf(b, sizeof b, "  | %s %.1f", label.c_str(), stats::summarize(v).mean);
+      // long labels (sweeps: "sim.failures.shelf_get.p=0.35,...") keep their informative end
+      std::string l = label.size() > 32 ? "..." + label.substr(label.size() - 29) : label;
+      std::snprintf(b, sizeof b, "  | %s %.1f", l.c_str(), stats::summarize(v).mean);
       s += b;
     }
     if (tty)
@@ -257,6 +260,8 @@ std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& 
       if (pid == 0) {
         sigaction(SIGINT, &oi, nullptr);
         sigaction(SIGTERM, &ot, nullptr);
+        prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch stops its games too
+        if (getppid() == 1) _exit(kExitInterrupted);
         child_game(spec, *j, dir);
       }
       running[pid] = {j, std::chrono::steady_clock::now()};
