@@ -1,6 +1,7 @@
 #include "agent/agent_node.h"
 
 #include <rcll/beacon_t.hpp>
+#include <rcll/robot_view_t.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 
 #include "agent/coord_adapters.h"
 #include "agent/executive.h"
+#include "agent/goal_classes.h"
 #include "domain/error.h"
 #include "domain/field.h"
 #include "domain/types.h"
@@ -136,6 +138,7 @@ class AgentNode : public bus::Node {
     for (const auto& x : o.wm_updates) out.publish(ch_wm_, x);
     for (const auto& x : o.reports) out.publish("REPORT", x);
     for (const auto& x : o.machine_reports) out.publish(ch_report_, x);
+    publish_view(out);
   }
 
   void finish(const bus::StepContext&) override {
@@ -145,6 +148,51 @@ class AgentNode : public bus::Node {
   }
 
  private:
+  static std::string join_params(const Params& p) {
+    std::string s;
+    for (const auto& [k, v] : p) s += (s.empty() ? "" : " ") + k + "=" + v;
+    return s;
+  }
+  // VIEW/ROBOT (log only, for replays): what the robot works on, i.e. the dispatched simple
+  // goal that is not bookkeeping, lowest id first, PROCESS-MPS (machine instructions beside the
+  // robot's own work) only when there is nothing else; and the first unfinished action of its
+  // plan. Sent whenever one of them changes.
+  void publish_view(bus::Outbox& out) {
+    rcll::robot_view_t v;
+    v.team = static_cast<int8_t>(id_.team);
+    v.robot = id_.robot;
+    v.goal_id = 0;
+    const ExecState& st = exec_->state();
+    const Goal* pick = nullptr;
+    for (const auto& [gid, g] : st.goals.goals()) {
+      if (g.sub != SubType::Simple || g.mode != GoalMode::Dispatched) continue;
+      const GoalClass* gc = find_goal_class(g.cls);
+      if (gc && gc->bookkeeping) continue;
+      if (!pick || (pick->cls == "PROCESS-MPS" && g.cls != "PROCESS-MPS")) pick = &g;
+      if (pick->cls != "PROCESS-MPS") break;
+    }
+    if (pick) {
+      v.goal_id = pick->id;
+      v.goal_class = pick->cls;
+      v.goal_params = join_params(pick->params);
+      auto pit = st.plans.find(pick->id);
+      if (pit != st.plans.end())
+        for (const Action& a : pit->second)
+          if (a.state != ActionState::Final && a.state != ActionState::Failed) {
+            v.action = a.name;
+            v.action_params = join_params(a.params);
+            break;
+          }
+    }
+    if (view_sent_ && v.goal_id == last_view_.goal_id && v.goal_class == last_view_.goal_class &&
+        v.goal_params == last_view_.goal_params && v.action == last_view_.action &&
+        v.action_params == last_view_.action_params)
+      return;
+    view_sent_ = true;
+    last_view_ = v;
+    out.publish("VIEW/ROBOT", v);
+  }
+
   template <class T>
   static void decode_into(const bus::Message& m, std::vector<T>& v) {
     T x;
@@ -161,6 +209,8 @@ class AgentNode : public bus::Node {
 
   Identity id_;
   std::unique_ptr<Executive> exec_;
+  rcll::robot_view_t last_view_;
+  bool view_sent_ = false;
   std::string ch_beacon_, ch_cmd_, ch_status_, ch_minfo_, ch_rinfo_, ch_prepare_, ch_reset_, ch_mutex_, ch_wm_, ch_report_, ch_report_info_;
 };
 

@@ -24,6 +24,12 @@ struct Message {
   }
 };
 
+/// Log-only channels ("VIEW/..."): pictures for replays (what a robot does, where it drives).
+/// No node subscribes to them; they are numbered apart (negative sequence numbers), so adding
+/// them leaves the sequence numbers, and hence the seeded network faults, of the game's own
+/// messages unchanged.
+inline bool log_only_channel(const std::string& channel) { return channel.rfind("VIEW/", 0) == 0; }
+
 /// Collects what a node publishes during one step.
 class Outbox {
  public:

@@ -172,7 +172,7 @@ void Participant::publish_outputs(int64_t tick) {
     }
     rcll::bus_msg_t m;
     m.channel = chan;
-    m.seq = seq_++;
+    m.seq = log_only_channel(chan) ? -1 - view_seq_++ : seq_++;
     m.datalen = static_cast<int32_t>(data.size());
     m.data = std::move(data);
     pkts.back().msgs.push_back(std::move(m));

@@ -90,6 +90,7 @@ class Participant {
   bool finished_ = false;
   bool removed_ = false;        // master declared us not alive after we were
   int32_t seq_ = 0;
+  int32_t view_seq_ = 0;        // log-only channels count apart: -1, -2, ...
   Outbox outbox_;
   StepContext last_ctx_;
 };

@@ -5,6 +5,7 @@
 #include <rcll/mps_command_t.hpp>
 #include <rcll/mps_sensor_t.hpp>
 #include <rcll/report_event_t.hpp>
+#include <rcll/robot_path_t.hpp>
 #include <rcll/skill_command_t.hpp>
 #include <rcll/skill_status_t.hpp>
 #include <rcll/world_state_t.hpp>
@@ -133,9 +134,36 @@ class SimNode : public bus::Node {
       out.publish("REPORT", e);
     }
     out.publish("WORLD_STATE", world_state());
+    publish_paths(out);
   }
 
  private:
+  // VIEW/PATH (log only, for replays): a robot's planned path whenever it changes; an empty
+  // path once it stops driving. Points as float: centimetres are plenty for a picture.
+  void publish_paths(bus::Outbox& out) {
+    last_path_.resize(world_.robots().size());
+    for (std::size_t i = 0; i < world_.robots().size(); ++i) {
+      const RobotState& r = world_.robots()[i];
+      std::vector<float> xy;
+      if (r.phase == RobotState::Phase::Drive && r.active)
+        for (const Vec2& p : r.path) {
+          xy.push_back(static_cast<float>(p.x));
+          xy.push_back(static_cast<float>(p.y));
+        }
+      if (xy == last_path_[i]) continue;
+      last_path_[i] = xy;
+      rcll::robot_path_t m;
+      m.team = static_cast<int8_t>(r.team);
+      m.robot = r.number;
+      m.npoints = static_cast<int32_t>(xy.size() / 2);
+      for (std::size_t k = 0; k + 1 < xy.size(); k += 2) {
+        m.x.push_back(xy[k]);
+        m.y.push_back(xy[k + 1]);
+      }
+      out.publish("VIEW/PATH", m);
+    }
+  }
+
   rcll::world_state_t world_state() const {
     rcll::world_state_t w;
     w.time_us = world_.time_us();
@@ -181,6 +209,7 @@ class SimNode : public bus::Node {
 
   World world_;
   std::map<std::string, std::vector<uint8_t>> last_sensor_;
+  std::vector<std::vector<float>> last_path_;  // per robot: the last VIEW/PATH sent (x, y pairs)
   int64_t next_refresh_us_ = 0;
 };
 
