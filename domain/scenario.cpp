@@ -118,7 +118,7 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
     s.restarts.push_back(rs);
   }
 
-  for (const char* k : {"sim", "refbox", "agent", "network", "expect"}) root.touch(k);
+  for (const char* k : {"sim", "refbox", "agent", "network", "expect", "render"}) root.touch(k);
   // Copy-construct (never assign) from the lookup: yaml-cpp throws when assigning a missing node.
   auto child = [&](const char* k) { return root.has(k) ? YAML::Node(root.node()[k]) : YAML::Node(); };
   s.sim = child("sim");
@@ -126,7 +126,8 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
   s.agent = child("agent");
   s.network = child("network");
   s.expect = child("expect");
-  for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect})
+  s.render = child("render");
+  for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect, &s.render})
     if (n->IsDefined() && !n->IsNull() && !n->IsMap())
       throw InputError(format_location(name, n->Mark().line + 1, n->Mark().column + 1, "", "expected a mapping"));
   // agent.domain (a PDDL file) is a path like field.layout: resolved here, written back absolute
@@ -188,7 +189,7 @@ std::string Scenario::resolved_yaml() const {
     e << YAML::EndSeq;
   }
   for (auto [k, n] : {std::pair<const char*, const YAML::Node*>{"sim", &sim}, {"refbox", &refbox}, {"agent", &agent},
-                      {"network", &network}, {"expect", &expect}})
+                      {"network", &network}, {"expect", &expect}, {"render", &render}})
     if (n->IsDefined() && !n->IsNull()) e << YAML::Key << k << YAML::Value << *n;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

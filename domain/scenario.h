@@ -45,7 +45,7 @@ struct Scenario {
 
   std::vector<RestartSpec> restarts;
 
-  YAML::Node sim, refbox, agent, network, expect;  // component sections (may be null)
+  YAML::Node sim, refbox, agent, network, expect, render;  // component sections (may be null)
 
   /// Game seconds of the whole run (phases plus possible overtime), for progress output.
   double max_game_seconds() const { return setup_s + exploration_s + production_s + overtime_s; }

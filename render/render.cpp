@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,28 +14,25 @@
 #include <memory>
 #include <stdexcept>
 
-#include <lcm/lcm-cpp.hpp>
-
-#ifdef RCLL_RENDER_FREETYPE
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#endif
-
 #include "domain/field.h"
+#include "render/canvas.h"
+#include "render/log_reader.h"
+#include "render/scene.h"
+#include "render/text.h"
 
 namespace rcll::render {
-const char* version() { return "1.0"; }
+const char* version() { return "2.0"; }
+
+using namespace detail;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRobotRadius = 0.23;    // metres
 constexpr double kPieceRadius = 0.085;   // metres (drawn larger than life to stay visible)
 constexpr int kCircleSegments = 48;
-constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-constexpr const char* kBoldFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
 
 constexpr Rgb kGrid{196, 202, 208};
+constexpr Rgb kZoneText{150, 156, 166};
 constexpr Rgb kWall{20, 20, 24};
 constexpr Rgb kInsertion{236, 234, 212};
 constexpr Rgb kOutline{20, 20, 24};
@@ -42,36 +40,20 @@ constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kInactive{150, 150, 150};
 constexpr Rgb kHeaderText{240, 240, 240};
 constexpr Rgb kLabelText{30, 30, 34};
-
-Rgb darker(Rgb c, double f = 0.55) {
-  return Rgb{uint8_t(c.r * f), uint8_t(c.g * f), uint8_t(c.b * f)};
-}
-Rgb team_color(int team) { return team == 1 ? kMagenta : kCyan; }
-
-Rgb base_rgb(int c) {
-  switch (c) {
-    case 1: return {215, 30, 30};     // RED
-    case 2: return {35, 35, 35};      // BLACK
-    case 3: return {185, 190, 196};   // SILVER
-    case 4: return {235, 245, 250};   // CLEAR
-    default: return {128, 128, 128};
-  }
-}
-Rgb ring_rgb(int c) {
-  switch (c) {
-    case 1: return {30, 90, 230};     // BLUE
-    case 2: return {30, 170, 60};     // GREEN
-    case 3: return {250, 140, 0};     // ORANGE
-    case 4: return {250, 225, 0};     // YELLOW
-    default: return {128, 128, 128};
-  }
-}
-Rgb cap_rgb(int c) { return c == 1 ? Rgb{10, 10, 10} : Rgb{120, 120, 120}; }
+constexpr Rgb kOutOfOrder{230, 20, 20};
 
 Rgb light_rgb(int which, int state) {  // which: 0 red, 1 yellow, 2 green
   static const Rgb on[3] = {{255, 40, 40}, {255, 215, 0}, {40, 220, 70}};
   static const Rgb off[3] = {{80, 30, 30}, {80, 75, 25}, {25, 75, 35}};
   return state == 0 ? off[which] : on[which];
+}
+
+Rgb state_rgb(const std::string& s) {
+  if (s == "BROKEN") return {210, 20, 20};
+  if (s == "DOWN") return {200, 110, 0};
+  if (s == "PREPARED" || s == "PROCESSING" || s == "PROCESSED") return {20, 110, 40};
+  if (s == "READY-AT-OUTPUT") return {20, 70, 180};
+  return {70, 70, 76};
 }
 
 const char* phase_name(int p) {
@@ -94,174 +76,129 @@ const char* state_name(int s) {
   }
 }
 
-#ifdef RCLL_RENDER_FREETYPE
-// FreeType faces for the labels, loaded once per process (read-only afterwards).
-struct Fonts {
-  FT_Library lib = nullptr;
-  FT_Face regular = nullptr;
-  FT_Face bold = nullptr;
-  Fonts() {
-    if (FT_Init_FreeType(&lib) != 0) { lib = nullptr; return; }
-    if (FT_New_Face(lib, kFontPath, 0, &regular) != 0) regular = nullptr;
-    if (FT_New_Face(lib, kBoldFontPath, 0, &bold) != 0) bold = regular;
+}  // namespace
+
+namespace detail {
+
+Rgb base_rgb(int c) {
+  switch (c) {
+    case 1: return {215, 30, 30};     // RED
+    case 2: return {35, 35, 35};      // BLACK
+    case 3: return {185, 190, 196};   // SILVER
+    case 4: return {235, 245, 250};   // CLEAR
+    default: return {128, 128, 128};
   }
-};
-Fonts& fonts() {
-  static Fonts f;
+}
+Rgb ring_rgb(int c) {
+  switch (c) {
+    case 1: return {30, 90, 230};     // BLUE
+    case 2: return {30, 170, 60};     // GREEN
+    case 3: return {250, 140, 0};     // ORANGE
+    case 4: return {250, 225, 0};     // YELLOW
+    default: return {128, 128, 128};
+  }
+}
+Rgb cap_rgb(int c) { return c == 1 ? Rgb{10, 10, 10} : Rgb{120, 120, 120}; }
+
+FrameLayout frame_layout(const FrameOptions& o) {
+  FrameLayout f;
+  f.panel_x = o.width;
+  f.ticker_y = o.height;
+  if (o.panel) {
+    f.panel_x = o.width - std::clamp(int(o.width * 0.28), 120, 420);
+    f.ticker_y = o.height - std::clamp(int((o.height - kHeaderPx) * 0.18), 40, 160);
+  }
   return f;
 }
-#endif
 
-// Text drawn onto the top-down RGBA buffer after GL has finished (alpha blended coverage).
-class TextPainter {
- public:
-  TextPainter(std::vector<uint8_t>& rgba, int w, int h) : px_(rgba), w_(w), h_(h) {}
+Canvas::Canvas(const FrameOptions& o) : opts_(o) {
+  if (o.width <= 0 || o.height <= kHeaderPx + 40)
+    throw std::runtime_error("render: frame size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                             " is too small");
+  buf_.resize(size_t(o.width) * o.height * 4);
+  ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  if (!ctx_) throw std::runtime_error("render: OSMesaCreateContextExt failed");
+  if (!OSMesaMakeCurrent(ctx_, buf_.data(), GL_UNSIGNED_BYTE, o.width, o.height)) {
+    OSMesaDestroyContext(ctx_);
+    throw std::runtime_error("render: OSMesaMakeCurrent failed");
+  }
+}
 
-  enum Align { Left, Centre, Right };
-  // Draws `s` with its left edge, centre or right edge at cx and its vertical centre at cy;
-  // size in pixels.
-  void draw(const std::string& s, double cx, double cy, int size, Rgb c, bool bold,
-            Align align = Centre) {
-#ifdef RCLL_RENDER_FREETYPE
-    FT_Face face = bold ? fonts().bold : fonts().regular;
-    if (!face) return;
-    FT_Set_Pixel_Sizes(face, 0, size);
-    long width = 0;
-    for (unsigned char ch : s) {
-      if (FT_Load_Char(face, ch, FT_LOAD_DEFAULT) == 0) width += face->glyph->advance.x;
-    }
-    const double wpx = width / 64.0;
-    int pen_x = int(std::lround(align == Left ? cx : align == Centre ? cx - wpx / 2 : cx - wpx));
-    int asc = int(face->size->metrics.ascender >> 6), desc = int(-face->size->metrics.descender >> 6);
-    int baseline = int(std::lround(cy + (asc - desc) / 2.0));
-    for (unsigned char ch : s) {
-      if (FT_Load_Char(face, ch, FT_LOAD_RENDER) != 0) continue;
-      const FT_GlyphSlot g = face->glyph;
-      blit(g->bitmap, pen_x + g->bitmap_left, baseline - g->bitmap_top, c);
-      pen_x += int(g->advance.x >> 6);
-    }
-#endif
-  }
+Canvas::~Canvas() { OSMesaDestroyContext(ctx_); }
 
- private:
-#ifdef RCLL_RENDER_FREETYPE
-  void blit(const FT_Bitmap& bm, int x0, int y0, Rgb c) {
-    for (unsigned row = 0; row < bm.rows; ++row) {
-      int y = y0 + int(row);
-      if (y < 0 || y >= h_) continue;
-      for (unsigned col = 0; col < bm.width; ++col) {
-        int x = x0 + int(col);
-        if (x < 0 || x >= w_) continue;
-        unsigned a = bm.buffer[row * bm.pitch + col];
-        if (a == 0) continue;
-        uint8_t* p = &px_[(size_t(y) * w_ + x) * 4];
-        p[0] = uint8_t((c.r * a + p[0] * (255 - a) + 127) / 255);
-        p[1] = uint8_t((c.g * a + p[1] * (255 - a) + 127) / 255);
-        p[2] = uint8_t((c.b * a + p[2] * (255 - a) + 127) / 255);
-      }
-    }
+void Canvas::disc_px(double x, double y, double r, Rgb c) {
+  color(c);
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex2d(x, y);
+  const int n = r < 4 ? 12 : 24;
+  for (int i = 0; i <= n; ++i) {
+    double a = 2 * kPi * i / n;
+    glVertex2d(x + r * std::cos(a), y + r * std::sin(a));
   }
-#endif
-  std::vector<uint8_t>& px_;
-  int w_, h_;
-};
+  glEnd();
+}
 
-// One OSMesa context with its bottom-up RGBA buffer; reused for every frame of a log.
-class Canvas {
- public:
-  explicit Canvas(const FrameOptions& o) : opts_(o) {
-    if (o.width <= 0 || o.height <= kHeaderPx)
-      throw std::runtime_error("render: frame size " + std::to_string(o.width) + "x" +
-                               std::to_string(o.height) + " is too small");
-    buf_.resize(size_t(o.width) * o.height * 4);
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
-    if (!ctx_) throw std::runtime_error("render: OSMesaCreateContextExt failed");
-    if (!OSMesaMakeCurrent(ctx_, buf_.data(), GL_UNSIGNED_BYTE, o.width, o.height)) {
-      OSMesaDestroyContext(ctx_);
-      throw std::runtime_error("render: OSMesaMakeCurrent failed");
-    }
-  }
-  ~Canvas() { OSMesaDestroyContext(ctx_); }
-  Canvas(const Canvas&) = delete;
-  Canvas& operator=(const Canvas&) = delete;
+void Canvas::line_px(double xa, double ya, double xb, double yb, double width, Rgb c) {
+  double dx = xb - xa, dy = yb - ya, len = std::hypot(dx, dy);
+  if (len <= 0) return;
+  double nx = -dy / len * width / 2, ny = dx / len * width / 2;
+  color(c);
+  glBegin(GL_QUADS);
+  glVertex2d(xa + nx, ya + ny);
+  glVertex2d(xb + nx, yb + ny);
+  glVertex2d(xb - nx, yb - ny);
+  glVertex2d(xa - nx, ya - ny);
+  glEnd();
+}
 
-  std::vector<uint8_t> draw(const domain::FieldLayout& layout, const rcll::world_state_t& ws,
-                            const rcll::game_state_t* gs);
+void Canvas::quad_w(const double (&xy)[8], Rgb c) {
+  color(c);
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 4; ++i) glVertex2d(v_.px(xy[2 * i]), v_.py(xy[2 * i + 1]));
+  glEnd();
+}
+void Canvas::loop_w(const double (&xy)[8], Rgb c) {
+  color(c);
+  glBegin(GL_LINE_LOOP);
+  for (int i = 0; i < 4; ++i) glVertex2d(v_.px(xy[2 * i]), v_.py(xy[2 * i + 1]));
+  glEnd();
+}
+void Canvas::disc_w(double x, double y, double r, Rgb c) {
+  color(c);
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex2d(v_.px(x), v_.py(y));
+  for (int i = 0; i <= kCircleSegments; ++i) {
+    double a = 2 * kPi * i / kCircleSegments;
+    glVertex2d(v_.px(x + r * std::cos(a)), v_.py(y + r * std::sin(a)));
+  }
+  glEnd();
+}
+void Canvas::ring_w(double x, double y, double r0, double r1, Rgb c) {
+  color(c);
+  glBegin(GL_QUAD_STRIP);
+  for (int i = 0; i <= kCircleSegments; ++i) {
+    double a = 2 * kPi * i / kCircleSegments;
+    glVertex2d(v_.px(x + r0 * std::cos(a)), v_.py(y + r0 * std::sin(a)));
+    glVertex2d(v_.px(x + r1 * std::cos(a)), v_.py(y + r1 * std::sin(a)));
+  }
+  glEnd();
+}
+void Canvas::thick_line_w(double xa, double ya, double xb, double yb, double width_m, Rgb c) {
+  double dx = xb - xa, dy = yb - ya, len = std::hypot(dx, dy);
+  if (len <= 0) return;
+  double nx = -dy / len * width_m / 2, ny = dx / len * width_m / 2;
+  const double q[8] = {xa + nx, ya + ny, xb + nx, yb + ny, xb - nx, yb - ny, xa - nx, ya - ny};
+  quad_w(q, c);
+}
 
- private:
-  // Pixel-space primitives (top-down pixel coordinates).
-  void color(Rgb c) { glColor3ub(c.r, c.g, c.b); }
-  void rect(double x0, double y0, double x1, double y1, Rgb c) {
-    color(c);
-    glBegin(GL_QUADS);
-    glVertex2d(x0, y0);
-    glVertex2d(x1, y0);
-    glVertex2d(x1, y1);
-    glVertex2d(x0, y1);
-    glEnd();
-  }
-  // World-space primitives (metres).
-  void quad_w(const double (&xy)[8], Rgb c) {
-    color(c);
-    glBegin(GL_QUADS);
-    for (int i = 0; i < 4; ++i) glVertex2d(v_.px(xy[2 * i]), v_.py(xy[2 * i + 1]));
-    glEnd();
-  }
-  void loop_w(const double (&xy)[8], Rgb c) {
-    color(c);
-    glBegin(GL_LINE_LOOP);
-    for (int i = 0; i < 4; ++i) glVertex2d(v_.px(xy[2 * i]), v_.py(xy[2 * i + 1]));
-    glEnd();
-  }
-  void disc_w(double x, double y, double r, Rgb c) {
-    color(c);
-    glBegin(GL_TRIANGLE_FAN);
-    glVertex2d(v_.px(x), v_.py(y));
-    for (int i = 0; i <= kCircleSegments; ++i) {
-      double a = 2 * kPi * i / kCircleSegments;
-      glVertex2d(v_.px(x + r * std::cos(a)), v_.py(y + r * std::sin(a)));
-    }
-    glEnd();
-  }
-  void circle_w(double x, double y, double r, Rgb c) {
-    color(c);
-    glBegin(GL_LINE_LOOP);
-    for (int i = 0; i < kCircleSegments; ++i) {
-      double a = 2 * kPi * i / kCircleSegments;
-      glVertex2d(v_.px(x + r * std::cos(a)), v_.py(y + r * std::sin(a)));
-    }
-    glEnd();
-  }
-  void thick_line_w(double xa, double ya, double xb, double yb, double width_m, Rgb c) {
-    double dx = xb - xa, dy = yb - ya, len = std::hypot(dx, dy);
-    if (len <= 0) return;
-    double nx = -dy / len * width_m / 2, ny = dx / len * width_m / 2;
-    const double q[8] = {xa + nx, ya + ny, xb + nx, yb + ny, xb - nx, yb - ny, xa - nx, ya - ny};
-    quad_w(q, c);
-  }
-
-  // Label sizes follow the field scale (the sizes given are for the default 85 px/m).
-  int label_px(int at_default) const {
-    return std::max(7, int(std::lround(at_default * v_.scale / 85.0)));
-  }
-  void draw_field();
-  void draw_machine(const domain::MachinePlacement& m, const rcll::mps_state_t* st);
-  void draw_piece(const rcll::workpiece_t& w, double x, double y);
-  void draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* held);
-
-  FrameOptions opts_;
-  FieldView v_;
-  std::vector<uint8_t> buf_;
-  OSMesaContext ctx_ = nullptr;
-  struct Label {
-    std::string text;
-    double x, y;
-    int size;
-    Rgb color;
-    bool bold;
-  };
-  std::vector<Label> labels_;
-};
+void Canvas::boxed_label(const std::string& text, double cx, double cy, int size, Rgb fg, Rgb bg, bool bold) {
+  if (!opts_.labels || text.empty()) return;
+  const double w = text_width(text, size, bold ? Face::Bold : Face::Regular);
+  if (w <= 0) return;
+  const double x0 = std::floor(cx - w / 2 - 3), y0 = std::floor(cy - size * 0.62);
+  rect(x0, y0, x0 + std::ceil(w) + 6, y0 + std::ceil(size * 1.24), bg);
+  label(text, cx, cy, size, fg, bold);
+}
 
 void Canvas::draw_field() {
   const double H = domain::kFieldHalfWidth, Y = domain::kFieldHeight;
@@ -284,17 +221,29 @@ void Canvas::draw_field() {
   for (double sx : {1.0, -1.0}) {
     double x = std::floor(v_.px(4 * sx)), y = std::floor(v_.py(1));
     rect(x - 1, y, x + 1, v_.py(0), darker(kGrid, 0.6));
-    rect(std::min(v_.px(4 * sx), v_.px(H * sx)), y - 1, std::max(v_.px(4 * sx), v_.px(H * sx)),
-         y + 1, darker(kGrid, 0.6));
+    rect(std::min(v_.px(4 * sx), v_.px(H * sx)), y - 1, std::max(v_.px(4 * sx), v_.px(H * sx)), y + 1,
+         darker(kGrid, 0.6));
   }
   double l = v_.px(-H), r = v_.px(H), t = v_.py(Y), b = v_.py(0);
   rect(l - 3, t - 3, r + 3, t, kWall);
   rect(l - 3, b, r + 3, b + 3, kWall);
   rect(l - 3, t, l, b, kWall);
   rect(r, t, r + 3, b, kWall);
+  // Zone names in the top-left corner of each zone (C_Z11 .. M_Z78).
+  if (v_.scale >= 40) {
+    const int sz = std::max(7, int(std::lround(v_.scale / 8.5)));
+    for (int half = 0; half < 2; ++half)
+      for (int zx = 1; zx <= 7; ++zx)
+        for (int zy = 1; zy <= 8; ++zy) {
+          const double x_in = half == 0 ? zx - 1 : -zx;  // left edge of the zone, metres
+          char name[16];
+          std::snprintf(name, sizeof name, "%c_Z%d%d", half == 0 ? 'C' : 'M', zx, zy);
+          label(name, v_.px(x_in) + 3, v_.py(zy) + sz * 0.75, sz, kZoneText, false, Align::Left);
+        }
+  }
 }
 
-void Canvas::draw_machine(const domain::MachinePlacement& m, const rcll::mps_state_t* st) {
+void Canvas::draw_machine(const domain::MachinePlacement& m, const rcll::mps_state_t* st, const Scene& sc) {
   const domain::Pose2 p = domain::machine_pose(m.zone, m.rotation);
   const double ux = std::cos(p.ori), uy = std::sin(p.ori);  // towards the input face
   const double vx = -uy, vy = ux;                            // across the machine
@@ -310,6 +259,8 @@ void Canvas::draw_machine(const domain::MachinePlacement& m, const rcll::mps_sta
     pt(a0, b1, q + 6);
   };
   const Rgb tc = team_color(m.name.rfind("M-", 0) == 0 ? 1 : 0);
+  auto mi = sc.machines.find(m.name);
+  const std::string state = mi == sc.machines.end() ? "" : mi->second.state;
   double body[8], edge[8];
   box(-d, d, -w, w, body);
   quad_w(body, tc);
@@ -325,6 +276,12 @@ void Canvas::draw_machine(const domain::MachinePlacement& m, const rcll::mps_sta
   for (int i = 0; i < 3; ++i) glVertex2d(v_.px(tri[2 * i]), v_.py(tri[2 * i + 1]));
   glEnd();
   loop_w(body, kOutline);
+  if (state == "BROKEN") {  // a red cross over a broken machine
+    double a[8];
+    box(-d, d, -w, w, a);
+    thick_line_w(a[0], a[1], a[4], a[5], 0.05, kOutOfOrder);
+    thick_line_w(a[2], a[3], a[6], a[7], 0.05, kOutOfOrder);
+  }
   // Signal lights (red, yellow, green across the output half).
   if (st) {
     const int8_t states[3] = {st->light_red, st->light_yellow, st->light_green};
@@ -336,9 +293,13 @@ void Canvas::draw_machine(const domain::MachinePlacement& m, const rcll::mps_sta
       if (states[i] == 2) disc_w(c[0], c[1], 0.015, kWhite);  // blinking
     }
   }
-  if (opts_.labels) {
-    labels_.push_back({m.name, v_.px(p.x), v_.py(p.y) + 0.44 * v_.scale, label_px(13), kLabelText,
-                       true});
+  const double lx = v_.px(p.x), ly = v_.py(p.y) + 0.44 * v_.scale;
+  label(m.name, lx, ly, label_px(13), kLabelText, true);
+  if (!state.empty()) {
+    std::string text = state;
+    auto pi = sc.prepared.find(m.name);
+    if (pi != sc.prepared.end() && (state == "PREPARED" || state == "PROCESSING")) text += " " + pi->second;
+    label(text, lx, ly + label_px(13) * 1.05, label_px(11), state_rgb(state), state == "BROKEN");
   }
 }
 
@@ -350,8 +311,7 @@ void Canvas::draw_piece(const rcll::workpiece_t& wp, double x, double y) {
   const int n = std::min<int>(wp.nrings, int(wp.ring_colors.size()));
   for (int i = 0; i < n; ++i) {
     double r = R * (0.8 - 0.17 * i);
-    disc_w(x, y, r, ring_rgb(wp.ring_colors[i]));
-    disc_w(x, y, r - R * 0.11, base_rgb(wp.base_color));
+    ring_w(x, y, r - R * 0.11, r, ring_rgb(wp.ring_colors[i]));
   }
   if (wp.cap_color != 0) {
     disc_w(x, y, R * 0.34, kOutline);
@@ -359,13 +319,48 @@ void Canvas::draw_piece(const rcll::workpiece_t& wp, double x, double y) {
   }
 }
 
-void Canvas::draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* held) {
+void Canvas::draw_path(const rcll::robot_state_t& r, const rcll::robot_path_t& p) {
+  const int n = std::min<int>({p.npoints, int(p.x.size()), int(p.y.size())});
+  if (n <= 0) return;
+  // Start from the segment nearest to the robot: the part already driven is not drawn.
+  int first = 0;
+  double best = 1e18;
+  double px0 = r.x, py0 = r.y;
+  for (int i = 0; i < n; ++i) {
+    const double ax = i == 0 ? px0 : p.x[i - 1], ay = i == 0 ? py0 : p.y[i - 1];
+    const double bx = p.x[i], by = p.y[i];
+    const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+    double u = l2 > 0 ? ((r.x - ax) * dx + (r.y - ay) * dy) / l2 : 0;
+    u = std::clamp(u, 0.0, 1.0);
+    const double d = std::hypot(ax + u * dx - r.x, ay + u * dy - r.y);
+    if (d < best - 1e-9) {
+      best = d;
+      first = i;
+    }
+  }
+  const Rgb c = darker(team_color(r.team), 0.75);
+  double ax = r.x, ay = r.y;
+  for (int i = first; i < n; ++i) {
+    line_px(v_.px(ax), v_.py(ay), v_.px(p.x[i]), v_.py(p.y[i]), 2.0, c);
+    if (i + 1 < n) disc_px(v_.px(p.x[i]), v_.py(p.y[i]), 2.5, c);
+    ax = p.x[i];
+    ay = p.y[i];
+  }
+  // The goal: a small ring.
+  const double gx = v_.px(p.x[n - 1]), gy = v_.py(p.y[n - 1]);
+  disc_px(gx, gy, 5.5, c);
+  disc_px(gx, gy, 3.0, kWhite);
+}
+
+void Canvas::draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* held, const Scene& sc) {
   const Rgb tc = team_color(r.team);
   const double ux = std::cos(r.ori), uy = std::sin(r.ori);
+  auto ri = sc.robot_info.find({r.team, r.robot});
+  const bool maintenance = ri != sc.robot_info.end() && ri->second.state != rcll::robot_t::ACTIVE;
+  const bool out = !r.active || maintenance;
   disc_w(r.x, r.y, kRobotRadius + 0.02, r.active ? kOutline : tc);
   disc_w(r.x, r.y, kRobotRadius, r.active ? tc : kInactive);
-  thick_line_w(r.x + 0.09 * ux, r.y + 0.09 * uy, r.x + kRobotRadius * ux, r.y + kRobotRadius * uy,
-               0.035, kWhite);
+  thick_line_w(r.x + 0.09 * ux, r.y + 0.09 * uy, r.x + kRobotRadius * ux, r.y + kRobotRadius * uy, 0.035, kWhite);
   if (held) {
     double d = kRobotRadius + 0.03;
     draw_piece(*held, r.x + d * ux, r.y + d * uy);
@@ -378,19 +373,35 @@ void Canvas::draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* h
     double d = kRobotRadius + 0.03;
     draw_piece(unknown, r.x + d * ux, r.y + d * uy);
   }
-  if (opts_.labels) {
-    // The number sits behind the centre, so the heading line stays readable.
-    labels_.push_back({std::to_string(r.robot), v_.px(r.x - 0.07 * ux), v_.py(r.y - 0.07 * uy),
-                       label_px(15), kWhite, true});
+  if (out) {  // out of order: a red ring and a red cross
+    ring_w(r.x, r.y, kRobotRadius + 0.03, kRobotRadius + 0.08, kOutOfOrder);
+    const double k = kRobotRadius * 0.7;
+    thick_line_w(r.x - k, r.y - k, r.x + k, r.y + k, 0.05, kOutOfOrder);
+    thick_line_w(r.x - k, r.y + k, r.x + k, r.y - k, 0.05, kOutOfOrder);
+  }
+  // The number sits behind the centre, so the heading line stays readable.
+  label(std::to_string(r.robot), v_.px(r.x - 0.07 * ux), v_.py(r.y - 0.07 * uy), label_px(15), kWhite, true);
+  // Goal and action above the robot.
+  const int sz = label_px(11);
+  const double ly = v_.py(r.y + kRobotRadius + 0.08) - sz * 0.7;
+  if (out) {
+    boxed_label(maintenance ? "OUT: MAINTENANCE" : "OUT OF ORDER", v_.px(r.x), ly, sz, kWhite, kOutOfOrder, true);
+    return;
+  }
+  auto vi = sc.views.find({r.team, r.robot});
+  if (vi != sc.views.end() && !vi->second.goal_class.empty()) {
+    std::string t = vi->second.goal_class;
+    if (!vi->second.action.empty()) t += ": " + vi->second.action;
+    boxed_label(t, v_.px(r.x), ly, sz, kWhite, darker(tc, 0.6), false);
   }
 }
 
-std::vector<uint8_t> Canvas::draw(const domain::FieldLayout& layout, const rcll::world_state_t& ws,
-                                  const rcll::game_state_t* gs) {
+const std::vector<uint8_t>& Canvas::draw(const domain::FieldLayout& layout, const Scene& sc) {
   const int W = opts_.width, Hh = opts_.height;
   if (!OSMesaMakeCurrent(ctx_, buf_.data(), GL_UNSIGNED_BYTE, W, Hh))
     throw std::runtime_error("render: OSMesaMakeCurrent failed");
   v_ = field_view(opts_);
+  fl_ = frame_layout(opts_);
   labels_.clear();
   glViewport(0, 0, W, Hh);
   glMatrixMode(GL_PROJECTION);
@@ -407,119 +418,87 @@ std::vector<uint8_t> Canvas::draw(const domain::FieldLayout& layout, const rcll:
   glClearColor(kBackground.r / 255.f, kBackground.g / 255.f, kBackground.b / 255.f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT);
 
+  const rcll::world_state_t& ws = sc.ws;
   draw_field();
 
   std::map<std::string, const rcll::mps_state_t*> states;
   for (const auto& m : ws.machines) states[m.name] = &m;
   for (const auto& m : layout.machines) {
     auto it = states.find(m.name);
-    draw_machine(m, it == states.end() ? nullptr : it->second);
+    draw_machine(m, it == states.end() ? nullptr : it->second, sc);
   }
 
   std::map<int32_t, const rcll::workpiece_t*> pieces;
   for (const auto& w : ws.workpieces) pieces[w.id] = &w;
   for (const auto& w : ws.workpieces) {
     using W_ = rcll::workpiece_t;
-    if (w.at == W_::AT_NONE || w.at == W_::AT_DISCARDED || w.at == W_::AT_DELIVERED ||
-        w.at == W_::AT_GRIPPER)
+    if (w.at == W_::AT_NONE || w.at == W_::AT_DISCARDED || w.at == W_::AT_DELIVERED || w.at == W_::AT_GRIPPER)
       continue;
     draw_piece(w, w.x, w.y);
   }
   for (const auto& r : ws.robots) {
+    auto pit = sc.paths.find({r.team, r.robot});
+    if (pit != sc.paths.end() && r.active) draw_path(r, pit->second);
+  }
+  for (const auto& r : ws.robots) {
     auto it = r.holding ? pieces.find(r.holding) : pieces.end();
-    draw_robot(r, it == pieces.end() ? nullptr : it->second);
+    draw_robot(r, it == pieces.end() ? nullptr : it->second, sc);
+  }
+  if (opts_.panel) {
+    draw_panel(sc);
+    draw_ticker(sc);
   }
   glFinish();
 
   // OSMesa rows are bottom-up: flip into a top-row-first copy.
-  std::vector<uint8_t> out(buf_.size());
+  std::vector<uint8_t>& out = out_;
+  out.resize(buf_.size());
   const size_t row = size_t(W) * 4;
-  for (int y = 0; y < Hh; ++y)
-    std::copy_n(&buf_[size_t(Hh - 1 - y) * row], row, &out[size_t(y) * row]);
+  for (int y = 0; y < Hh; ++y) std::copy_n(&buf_[size_t(Hh - 1 - y) * row], row, &out[size_t(y) * row]);
   for (size_t i = 3; i < out.size(); i += 4) out[i] = 255;
 
   if (opts_.labels) {
     TextPainter text(out, W, Hh);
-    for (const auto& l : labels_) text.draw(l.text, l.x, l.y, l.size, l.color, l.bold);
-    char head[256];
-    const double hf = std::min(1.0, W / 1280.0);  // narrow frames get a smaller header
-    const int small = std::max(8, int(std::lround(18 * hf))), big = std::max(9, int(std::lround(20 * hf)));
-    const double t = ws.time_us / 1e6;
-    if (gs) {
-      int gt = int(std::floor(gs->game_time));
-      std::snprintf(head, sizeof head, "%s %s%s  %02d:%02d    sim %.1f s", phase_name(gs->phase),
-                    state_name(gs->state), gs->overtime ? " OVERTIME" : "", gt / 60, gt % 60, t);
-      text.draw(head, 16 * hf, kHeaderPx / 2.0, small, kHeaderText, false, TextPainter::Left);
-      // Score as the field is seen: magenta (x < 0) on the left, cyan on the right.
-      std::string cyan = gs->team_cyan.empty() ? "CYAN" : gs->team_cyan;
-      std::string mag = gs->team_magenta.empty() ? "MAGENTA" : gs->team_magenta;
-      const double cx = W * 0.75, cy = kHeaderPx / 2.0;
-      text.draw(mag + "  " + std::to_string(gs->points_magenta), cx - 10 * hf, cy, big,
-                Rgb{255, 110, 210}, true, TextPainter::Right);
-      text.draw(":", cx, cy, big, kHeaderText, true);
-      text.draw(std::to_string(gs->points_cyan) + "  " + cyan, cx + 10 * hf, cy, big,
-                Rgb{90, 220, 250}, true, TextPainter::Left);
-    } else {
-      std::snprintf(head, sizeof head, "sim %.1f s", t);
-      text.draw(head, 16 * hf, kHeaderPx / 2.0, small, kHeaderText, false, TextPainter::Left);
-    }
+    for (const auto& l : labels_)
+      text.draw(l.text, l.x, l.y, l.size, l.color, l.bold ? Face::Bold : Face::Regular, l.align);
+    draw_header_text(text, sc);
   }
   return out;
 }
 
-std::string fs_error(const std::string& what, const std::string& path) {
-  return "render: " + what + " '" + path + "'";
+void Canvas::draw_header_text(TextPainter& text, const Scene& sc) {
+  const int W = opts_.width;
+  char head[256];
+  const double hf = std::min(1.0, W / 1280.0);  // narrow frames get a smaller header
+  const int small = std::max(8, int(std::lround(18 * hf))), big = std::max(9, int(std::lround(20 * hf)));
+  const double t = sc.ws.time_us / 1e6;
+  if (sc.have_gs) {
+    const rcll::game_state_t* gs = &sc.gs;
+    int gt = int(std::floor(gs->game_time));
+    std::snprintf(head, sizeof head, "%s %s%s  %02d:%02d    sim %.1f s", phase_name(gs->phase), state_name(gs->state),
+                  gs->overtime ? " OVERTIME" : "", gt / 60, gt % 60, t);
+    text.draw(head, 16 * hf, kHeaderPx / 2.0, small, kHeaderText, Face::Regular, Align::Left);
+    // Score as the field is seen: magenta (x < 0) on the left, cyan on the right.
+    std::string cyan = gs->team_cyan.empty() ? "CYAN" : gs->team_cyan;
+    std::string mag = gs->team_magenta.empty() ? "MAGENTA" : gs->team_magenta;
+    const double cx = W * 0.75, cy = kHeaderPx / 2.0;
+    text.draw(mag + "  " + std::to_string(gs->points_magenta), cx - 10 * hf, cy, big, Rgb{255, 110, 210}, Face::Bold,
+              Align::Right);
+    text.draw(":", cx, cy, big, kHeaderText, Face::Bold, Align::Centre);
+    text.draw(std::to_string(gs->points_cyan) + "  " + cyan, cx + 10 * hf, cy, big, Rgb{90, 220, 250}, Face::Bold,
+              Align::Left);
+  } else {
+    std::snprintf(head, sizeof head, "sim %.1f s", t);
+    text.draw(head, 16 * hf, kHeaderPx / 2.0, small, kHeaderText, Face::Regular, Align::Left);
+  }
 }
 
-// Reads a log once, calling `frame(ws, gs, k)` whenever the k-th wanted time (given by
-// `time_of(k)`, increasing) is reached, with the last WORLD_STATE at or before it.
-// Open-ended (replay): at the end of the log only times up to the last WORLD_STATE are drawn.
-template <class TimeOf, class Frame>
-int walk_log(const std::string& log_path, TimeOf time_of, size_t nwanted, bool open_ended,
-             Frame frame) {
-  if (!std::filesystem::exists(log_path)) throw std::runtime_error(fs_error("no such log", log_path));
-  lcm::LogFile log(log_path, "r");
-  if (!log.good()) throw std::runtime_error(fs_error("cannot read log", log_path));
-  rcll::world_state_t ws;
-  rcll::game_state_t gs;
-  bool have_ws = false, have_gs = false;
-  size_t k = 0;
-  int written = 0;
-  int64_t last_ws_us = 0;
-  auto flush_until = [&](int64_t limit_us) {
-    while (k < nwanted) {
-      const int64_t t_us = int64_t(std::llround(time_of(k) * 1e6));
-      if (t_us >= limit_us) break;
-      if (have_ws) {
-        frame(ws, have_gs ? &gs : nullptr, k);
-        ++written;
-      }
-      ++k;
-    }
-  };
-  while (k < nwanted) {
-    const lcm::LogEvent* ev = log.readNextEvent();
-    if (!ev) break;
-    const bool is_ws = ev->channel == "WORLD_STATE", is_gs = ev->channel == "GAME_STATE";
-    if (!is_ws && !is_gs) continue;
-    flush_until(ev->timestamp);  // wanted times strictly before this event
-    if (k >= nwanted) break;
-    if (is_ws) {
-      if (ws.decode(ev->data, 0, ev->datalen) < 0)
-        throw std::runtime_error(fs_error("bad WORLD_STATE message at " +
-                                          std::to_string(ev->timestamp) + " us in", log_path));
-      have_ws = true;
-      last_ws_us = ev->timestamp;
-    } else {
-      if (gs.decode(ev->data, 0, ev->datalen) < 0)
-        throw std::runtime_error(fs_error("bad GAME_STATE message at " +
-                                          std::to_string(ev->timestamp) + " us in", log_path));
-      have_gs = true;
-    }
-  }
-  // End of the log: every remaining time sees the last state (replays stop at it).
-  if (have_ws) flush_until(open_ended ? last_ws_us + 1 : INT64_MAX);
-  return written;
+}  // namespace detail
+
+namespace {
+
+std::string fs_error(const std::string& what, const std::string& path) {
+  return "render: " + what + " '" + path + "'";
 }
 
 void ensure_dir(const std::string& dir) {
@@ -528,38 +507,82 @@ void ensure_dir(const std::string& dir) {
   if (ec) throw std::runtime_error(fs_error("cannot create directory", dir) + ": " + ec.message());
 }
 
-}  // namespace
-
-bool text_available() {
-#ifdef RCLL_RENDER_FREETYPE
-  return fonts().regular != nullptr;
-#else
-  return false;
-#endif
+// Reads a log once, calling `frame(scene, k)` whenever the k-th wanted time (time_of(k),
+// increasing) is reached, with the scene as of the last WORLD_STATE at or before it.
+// Open-ended (replay): at the end of the log only times up to the last WORLD_STATE are drawn.
+// A damaged log: the frames before the damage are drawn, then the LogError is rethrown.
+template <class TimeOf, class Frame>
+int walk_log(const std::string& log_path, TimeOf time_of, size_t nwanted, bool open_ended, Frame frame) {
+  Scene sc;
+  size_t k = 0;
+  int written = 0;
+  int64_t last_ws_us = 0;
+  auto flush_until = [&](int64_t limit_us) {
+    while (k < nwanted) {
+      const double tk = time_of(k);
+      if (!(tk < 1e15)) { k = nwanted; break; }
+      const int64_t t_us = int64_t(std::llround(tk * 1e6));
+      if (t_us >= limit_us) break;
+      if (sc.have_ws) {
+        frame(sc, k);
+        ++written;
+      }
+      ++k;
+    }
+  };
+  // Messages of one tick share a timestamp: a frame at t sees every message of the ticks <= t.
+  read_game_log(log_path, [&](const LogRecord& r) {
+    flush_until(r.timestamp_us);  // wanted times strictly before this event
+    if (k >= nwanted) return false;
+    sc.apply(r, log_path);
+    if (r.channel == "WORLD_STATE") last_ws_us = r.timestamp_us;
+    return true;
+  });
+  if (sc.have_ws) flush_until(open_ended ? last_ws_us + 1 : INT64_MAX);
+  return written;
 }
 
+}  // namespace
+
 FieldView field_view(const FrameOptions& o) {
-  const double margin = 20;
-  const double avail_w = o.width - 2 * margin, avail_h = o.height - kHeaderPx - 2 * margin;
+  const FrameLayout fl = frame_layout(o);
+  const double margin = o.panel ? 16 : 20;
+  const double area_w = fl.panel_x, area_h = fl.ticker_y - kHeaderPx;
+  const double avail_w = area_w - 2 * margin, avail_h = area_h - 2 * margin;
   FieldView v;
-  v.scale = std::max(1.0, std::floor(std::min(avail_w / (2 * domain::kFieldHalfWidth),
-                                              avail_h / domain::kFieldHeight)));
-  v.x0 = std::floor(o.width / 2.0);
-  v.y0 = std::floor(kHeaderPx + (o.height - kHeaderPx) / 2.0 + domain::kFieldHeight * v.scale / 2);
+  v.scale = std::max(1.0, std::floor(std::min(avail_w / (2 * domain::kFieldHalfWidth), avail_h / domain::kFieldHeight)));
+  v.x0 = std::floor(area_w / 2.0);
+  v.y0 = std::floor(kHeaderPx + area_h / 2.0 + domain::kFieldHeight * v.scale / 2);
   return v;
+}
+
+std::vector<uint8_t> draw_scene(const domain::FieldLayout& layout, const Scene& scene, const FrameOptions& opts) {
+  Canvas c(opts);
+  return c.draw(layout, scene);
+}
+
+FrameRenderer::FrameRenderer(const FrameOptions& opts) : opts_(opts), canvas_(new Canvas(opts)) {}
+FrameRenderer::~FrameRenderer() { delete static_cast<Canvas*>(canvas_); }
+const std::vector<uint8_t>& FrameRenderer::draw(const domain::FieldLayout& layout, const Scene& scene) {
+  return static_cast<Canvas*>(canvas_)->draw(layout, scene);
 }
 
 std::vector<uint8_t> draw_frame(const domain::FieldLayout& layout, const rcll::world_state_t& ws,
                                 const rcll::game_state_t* gs, const FrameOptions& opts) {
-  Canvas c(opts);
-  return c.draw(layout, ws, gs);
+  Scene sc;
+  sc.ws = ws;
+  sc.have_ws = true;
+  if (gs) {
+    sc.gs = *gs;
+    sc.have_gs = true;
+  }
+  return draw_scene(layout, sc, opts);
 }
 
 void write_png(const std::string& path, const std::vector<uint8_t>& rgba, int w, int h) {
   if (w <= 0 || h <= 0 || rgba.size() != size_t(w) * h * 4)
-    throw std::runtime_error(fs_error("pixel buffer does not match " + std::to_string(w) + "x" +
-                                          std::to_string(h) + " for",
-                                      path));
+    throw std::runtime_error(
+        fs_error("pixel buffer does not match " + std::to_string(w) + "x" + std::to_string(h) + " for", path));
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
   if (!f) throw std::runtime_error(fs_error("cannot open for writing", path));
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -568,6 +591,7 @@ void write_png(const std::string& path, const std::vector<uint8_t>& rgba, int w,
     png_destroy_write_struct(&png, nullptr);
     throw std::runtime_error(fs_error("libpng init failed for", path));
   }
+  // Frames are opaque: written as RGB (a quarter less to compress), zlib level 1, no filter.
   std::vector<png_bytep> rows(h);
   for (int y = 0; y < h; ++y) rows[y] = const_cast<png_bytep>(&rgba[size_t(y) * w * 4]);
   if (setjmp(png_jmpbuf(png))) {
@@ -577,14 +601,14 @@ void write_png(const std::string& path, const std::vector<uint8_t>& rgba, int w,
   png_init_io(png, f.get());
   png_set_compression_level(png, 1);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  png_set_filler(png, 0, PNG_FILLER_AFTER);  // the input rows are RGBA: libpng drops the A
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(f.get()) != 0 || std::ferror(f.get()))
-    throw std::runtime_error(fs_error("write error on", path));
+  if (std::fflush(f.get()) != 0 || std::ferror(f.get())) throw std::runtime_error(fs_error("write error on", path));
 }
 
 std::string frame_name(double t_s) {
@@ -593,9 +617,8 @@ std::string frame_name(double t_s) {
   return b;
 }
 
-int render_log(const std::string& log_path, const domain::FieldLayout& layout,
-               const std::vector<double>& times_s, const std::string& out_dir,
-               const FrameOptions& opts) {
+int render_log(const std::string& log_path, const domain::FieldLayout& layout, const std::vector<double>& times_s,
+               const std::string& out_dir, const FrameOptions& opts) {
   std::vector<double> times = times_s;
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end(),
@@ -604,28 +627,36 @@ int render_log(const std::string& log_path, const domain::FieldLayout& layout,
   ensure_dir(out_dir);
   Canvas canvas(opts);
   return walk_log(
-      log_path, [&](size_t k) { return times[k]; }, times.size(), false,
-      [&](const rcll::world_state_t& ws, const rcll::game_state_t* gs, size_t k) {
-        auto px = canvas.draw(layout, ws, gs);
-        write_png((std::filesystem::path(out_dir) / frame_name(times[k])).string(), px,
-                  opts.width, opts.height);
+      log_path, [&](size_t k) { return times[k]; }, times.size(), false, [&](const Scene& sc, size_t k) {
+        const auto& px = canvas.draw(layout, sc);
+        write_png((std::filesystem::path(out_dir) / frame_name(times[k])).string(), px, opts.width, opts.height);
+      });
+}
+
+int render_replay(const std::string& log_path, const domain::FieldLayout& layout, const ReplayWindow& w,
+                  const std::string& out_dir, const FrameOptions& opts) {
+  if (!(w.every_s > 0)) throw std::runtime_error("render: replay interval must be > 0 s");
+  if (!(w.from_s >= 0) || !(w.to_s >= w.from_s))
+    throw std::runtime_error("render: replay window must have 0 <= from <= to");
+  ensure_dir(out_dir);
+  Canvas canvas(opts);
+  int index = 0;
+  const size_t n = w.to_s >= 1e15 ? size_t(-1) : size_t(std::floor((w.to_s - w.from_s) / w.every_s + 1e-9)) + 1;
+  return walk_log(
+      log_path, [&](size_t k) { return w.from_s + double(k) * w.every_s; }, n, true, [&](const Scene& sc, size_t) {
+        char name[64];
+        std::snprintf(name, sizeof name, "replay_%05d.png", index++);
+        const std::vector<uint8_t>& px = canvas.draw(layout, sc);
+        write_png((std::filesystem::path(out_dir) / name).string(), px, opts.width, opts.height);
+        if (w.on_frame) w.on_frame(px);
       });
 }
 
 int render_replay(const std::string& log_path, const domain::FieldLayout& layout, double every_s,
                   const std::string& out_dir, const FrameOptions& opts) {
-  if (!(every_s > 0)) throw std::runtime_error("render: replay interval must be > 0 s");
-  ensure_dir(out_dir);
-  Canvas canvas(opts);
-  int index = 0;
-  return walk_log(
-      log_path, [&](size_t k) { return double(k) * every_s; }, size_t(-1), true,
-      [&](const rcll::world_state_t& ws, const rcll::game_state_t* gs, size_t) {
-        char name[64];
-        std::snprintf(name, sizeof name, "replay_%05d.png", index++);
-        write_png((std::filesystem::path(out_dir) / name).string(), canvas.draw(layout, ws, gs),
-                  opts.width, opts.height);
-      });
+  ReplayWindow w;
+  w.every_s = every_s;
+  return render_replay(log_path, layout, w, out_dir, opts);
 }
 
 std::string video_command(const std::string& out_dir, double fps) {
@@ -633,8 +664,7 @@ std::string video_command(const std::string& out_dir, double fps) {
   std::snprintf(b, sizeof b, "%g", fps > 0 ? fps : 10.0);
   const std::string d = "'" + out_dir + "'";
   return std::string("ffmpeg -y -loglevel error -framerate ") + b + " -i " + d +
-         "/replay_%05d.png -c:v libx264 -pix_fmt yuv420p -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 " + d +
-         "/replay.mp4";
+         "/replay_%05d.png -c:v libx264 -pix_fmt yuv420p -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 " + d + "/replay.mp4";
 }
 
 }  // namespace rcll::render

@@ -1,8 +1,10 @@
 #pragma once
 // Off-screen pictures of the field (OSMesa, llvmpipe, legacy GL) written as PNG (libpng).
-// Everything is drawn from a game log alone: the sim's rcll::world_state_t on WORLD_STATE
-// (robots, workpieces, machine lights) plus the refbox's rcll::game_state_t on GAME_STATE
-// (header line) and the field layout (where the machines stand).
+// Everything is drawn from a game log alone (see scene.h for what is read from which channel):
+// the sim's WORLD_STATE (robots, workpieces, machine lights) and VIEW/PATH (planned paths), the
+// refbox's GAME_STATE (header), ORDER_INFO (order panel), <TEAM>/MACHINE_INFO (machine states),
+// ROBOT_INFO (maintenance), REPORT (event ticker), the agents' <TEAM>/PREPARE_MACHINE (prepared
+// operations) and VIEW/ROBOT (goal and action per robot), plus the field layout.
 //
 // Output is deterministic: the same inputs give byte-identical RGBA buffers and PNG files
 // (no clock, no randomness, no anti-aliasing). Not thread-safe: call from one thread at a
@@ -17,6 +19,7 @@
 // Both throw std::runtime_error naming the file on a missing/unreadable log, a message that
 // does not decode, or an output file that cannot be written.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,14 +39,16 @@ bool text_available();
 
 struct FrameOptions {
   int width = 1280;     // pixels
-  int height = 760;     // pixels; the top header_px rows hold the header line
-  bool labels = true;   // machine names, robot numbers and the header text (needs FreeType)
+  int height = 720;     // pixels; the top header_px rows hold the header line
+  bool labels = true;   // all text: names, states, goals, header, panel (needs FreeType)
+  bool panel = true;    // side panel (orders, robots) and event ticker; off: the field alone
 };
 
 /// Height of the header band at the top of every frame, pixels.
 constexpr int kHeaderPx = 40;
 
-/// Maps field metres to frame pixels (top row 0, x to the right), as draw_frame uses it.
+/// Maps field metres to frame pixels (top row 0, x to the right), as draw_frame uses it
+/// (with the panel on, the field takes the left part of the frame above the ticker).
 struct FieldView {
   double scale = 0;    // pixels per metre
   double x0 = 0;       // pixel column of field x = 0 (the centre line)
@@ -71,8 +76,31 @@ constexpr Rgb kBackground{48, 48, 52};     // around the field and the header ba
 std::vector<uint8_t> draw_frame(const domain::FieldLayout& layout, const rcll::world_state_t& ws,
                                 const rcll::game_state_t* gs, const FrameOptions& opts);
 
-/// Writes RGBA pixels (top row first, w*h*4 bytes) as an 8-bit RGBA PNG, compression level 1,
-/// PNG_FILTER_NONE. Throws std::runtime_error naming `path` on any failure.
+struct Scene;  // scene.h: everything a frame shows, accumulated from a log
+
+/// Draws one frame of everything in `scene` (field, machines with state and prepared
+/// operation, robots with goal, action, path and held workpiece, side panel, ticker).
+std::vector<uint8_t> draw_scene(const domain::FieldLayout& layout, const Scene& scene, const FrameOptions& opts);
+
+/// Draws many frames with one off-screen context (a frame costs milliseconds; making the
+/// context costs about 50 ms). Not thread-safe.
+class FrameRenderer {
+ public:
+  explicit FrameRenderer(const FrameOptions& opts);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+  /// The frame, RGBA top row first; valid until the next draw.
+  const std::vector<uint8_t>& draw(const domain::FieldLayout& layout, const Scene& scene);
+  const FrameOptions& options() const { return opts_; }
+
+ private:
+  FrameOptions opts_;
+  void* canvas_;
+};
+
+/// Writes RGBA pixels (top row first, w*h*4 bytes) as an 8-bit RGB PNG (frames are opaque; the
+/// alpha bytes are dropped), zlib level 1, PNG_FILTER_NONE. Throws std::runtime_error naming `path` on any failure.
 void write_png(const std::string& path, const std::vector<uint8_t>& rgba, int w, int h);
 
 /// File name of the snapshot at simulated time t seconds: "frame_0120.0.png" (tenths,
@@ -93,6 +121,21 @@ int render_log(const std::string& log_path, const domain::FieldLayout& layout,
 /// (consecutive numbers, as ffmpeg's image2 demuxer wants). Returns the number of frames.
 /// Throws std::runtime_error if every_s <= 0.
 int render_replay(const std::string& log_path, const domain::FieldLayout& layout, double every_s,
+                  const std::string& out_dir, const FrameOptions& opts);
+
+/// A window of a game for a replay: frames at from_s, from_s + every_s, ... while <= to_s
+/// (and not after the log's last WORLD_STATE).
+struct ReplayWindow {
+  double every_s = 1;
+  double from_s = 0;
+  double to_s = 1e18;
+  /// Called with each frame's RGBA pixels after its PNG is written (e.g. to feed a video encoder).
+  std::function<void(const std::vector<uint8_t>& rgba)> on_frame;
+};
+/// Replay of a window (numbering from replay_00000.png as above). Throws LogError (file, byte
+/// offset) on an empty, foreign, truncated or corrupt log, after writing the frames before the
+/// damage; std::runtime_error on a bad window or an unwritable output.
+int render_replay(const std::string& log_path, const domain::FieldLayout& layout, const ReplayWindow& w,
                   const std::string& out_dir, const FrameOptions& opts);
 
 /// The ffmpeg command that turns a replay directory into out_dir/replay.mp4 at `fps` frames

@@ -148,9 +148,9 @@ std::string write_tiny_log(const fs::path& dir) {
     rcll::world_state_t ws = test_world(int64_t(i) * 1000000);
     ws.robots[0].x = 1.5 + i;
     write_msg(log, "WORLD_STATE", int64_t(i) * 1000000, ws);
-    if (i == 0) write_msg(log, "GAME_STATE", 500000, test_game());
     uint8_t junk[3] = {1, 2, 3};
     write_event(log, "CYAN/BEACON", int64_t(i) * 1000000 + 1, junk, 3);
+    if (i == 0) write_msg(log, "GAME_STATE", 500000, test_game());  // timestamps never go back
   }
   return path;
 }
@@ -201,7 +201,8 @@ TEST(Render, LightsAndHeldWorkpiece) {
   const double d = 0.26;
   EXPECT_TRUE(same(pixel(px, o, 1.5 + d * std::cos(0.3), 1.5 + d * std::sin(0.3)),
                    render::Rgb{35, 35, 35}));  // C-R1 holds black base 2001
-  EXPECT_TRUE(same(pixel(px, o, 5.5, 0.5), render::Rgb{150, 150, 150}));  // inactive C-R2 is grey
+  EXPECT_TRUE(same(pixel(px, o, 5.62, 0.5), render::Rgb{150, 150, 150}));  // inactive C-R2 is grey
+  EXPECT_TRUE(same(pixel(px, o, 5.5 + 0.28, 0.5), render::Rgb{230, 20, 20}));  // and ringed red (out of order)
 }
 
 // Tests that two renders of the same world are byte-identical and match the golden hash.
@@ -214,7 +215,7 @@ TEST(Render, DeterministicGoldenHash) {
   EXPECT_EQ(a, b);
   if (!render::text_available()) GTEST_SKIP() << "golden hash needs FreeType and DejaVuSans";
   // Golden value for Mesa 22.3.6 llvmpipe + DejaVuSans (Debian 12); update deliberately.
-  EXPECT_EQ(fnv1a(a), 0x72102f958620b1edull) << std::hex << fnv1a(a);
+  EXPECT_EQ(fnv1a(a), 0x89d7ad8f8c770bcaull) << std::hex << fnv1a(a);
 }
 
 // Tests that labels change the frame and the header band is drawn.

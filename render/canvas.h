@@ -1,0 +1,107 @@
+#pragma once
+// Internal to render/: the OSMesa canvas that draws a frame (render.cpp: field, machines,
+// workpieces, robots; frame_panel.cpp: side panel, ticker, robot labels, paths).
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "render/render.h"
+#include "render/scene.h"
+#include "render/text.h"
+
+namespace rcll::render::detail {
+
+constexpr double kPi = 3.14159265358979323846;
+
+inline Rgb darker(Rgb c, double f = 0.55) { return Rgb{uint8_t(c.r * f), uint8_t(c.g * f), uint8_t(c.b * f)}; }
+inline Rgb lighter(Rgb c, double f = 0.5) {
+  return Rgb{uint8_t(c.r + (255 - c.r) * f), uint8_t(c.g + (255 - c.g) * f), uint8_t(c.b + (255 - c.b) * f)};
+}
+inline Rgb team_color(int team) { return team == 1 ? kMagenta : kCyan; }
+Rgb base_rgb(int c);
+Rgb ring_rgb(int c);
+Rgb cap_rgb(int c);
+
+/// Where the parts of a frame go (pixels).
+struct FrameLayout {
+  int panel_x = 0;     // left edge of the side panel (== width: no panel)
+  int ticker_y = 0;    // top of the event ticker below the field (== height: none)
+};
+FrameLayout frame_layout(const FrameOptions& o);
+
+class Canvas {
+ public:
+  explicit Canvas(const FrameOptions& o);
+  ~Canvas();
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+
+  /// The frame, RGBA top row first (valid until the next draw).
+  const std::vector<uint8_t>& draw(const domain::FieldLayout& layout, const Scene& scene);
+
+ private:
+  // Pixel-space primitives (top-down pixel coordinates).
+  void color(Rgb c) { glColor3ub(c.r, c.g, c.b); }
+  void rect(double x0, double y0, double x1, double y1, Rgb c) {
+    color(c);
+    glBegin(GL_QUADS);
+    glVertex2d(x0, y0);
+    glVertex2d(x1, y0);
+    glVertex2d(x1, y1);
+    glVertex2d(x0, y1);
+    glEnd();
+  }
+  void frame_rect(double x0, double y0, double x1, double y1, Rgb c) {
+    rect(x0, y0, x1, y0 + 1, c);
+    rect(x0, y1 - 1, x1, y1, c);
+    rect(x0, y0, x0 + 1, y1, c);
+    rect(x1 - 1, y0, x1, y1, c);
+  }
+  void disc_px(double x, double y, double r, Rgb c);
+  void line_px(double xa, double ya, double xb, double yb, double width, Rgb c);
+  // World-space primitives (metres).
+  void quad_w(const double (&xy)[8], Rgb c);
+  void loop_w(const double (&xy)[8], Rgb c);
+  void disc_w(double x, double y, double r, Rgb c);
+  void ring_w(double x, double y, double r0, double r1, Rgb c);
+  void thick_line_w(double xa, double ya, double xb, double yb, double width_m, Rgb c);
+
+  int label_px(int at_default) const {  // label sizes follow the field scale (given for 85 px/m)
+    return std::max(7, int(std::lround(at_default * v_.scale / 85.0)));
+  }
+  struct Label {
+    std::string text;
+    double x, y;
+    int size;
+    Rgb color;
+    bool bold;
+    Align align = Align::Centre;
+  };
+  void label(const std::string& text, double x, double y, int size, Rgb c, bool bold, Align a = Align::Centre) {
+    if (opts_.labels) labels_.push_back({text, x, y, size, c, bold, a});
+  }
+  // A label on a filled box (box drawn with GL now, text after read-back).
+  void boxed_label(const std::string& text, double cx, double cy, int size, Rgb fg, Rgb bg, bool bold);
+
+  void draw_field();
+  void draw_machine(const domain::MachinePlacement& m, const rcll::mps_state_t* st, const Scene& sc);
+  void draw_piece(const rcll::workpiece_t& w, double x, double y);
+  void draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* held, const Scene& sc);
+  void draw_path(const rcll::robot_state_t& r, const rcll::robot_path_t& p);
+  void draw_product_px(double x, double y_bottom, double w, int base, const std::vector<int8_t>& rings, int cap);
+  void draw_panel(const Scene& sc);    // frame_panel.cpp
+  void draw_ticker(const Scene& sc);   // frame_panel.cpp
+  void draw_header_text(TextPainter& t, const Scene& sc);
+
+  FrameOptions opts_;
+  FieldView v_;
+  FrameLayout fl_;
+  std::vector<uint8_t> buf_, out_;
+  OSMesaContext ctx_ = nullptr;
+  std::vector<Label> labels_;
+};
+
+}  // namespace rcll::render::detail

@@ -1,0 +1,169 @@
+#include "render/snapshots.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include <rcll/report_event_t.hpp>
+
+#include "domain/error.h"
+#include "render/log_reader.h"
+#include "render/scene.h"
+
+namespace rcll::render {
+namespace fs = std::filesystem;
+
+const std::set<std::string>& snapshot_event_kinds() {
+  static const std::set<std::string> k = {"delivery", "fault", "broken", "phase", "goal-failed"};
+  return k;
+}
+
+SnapshotConfig read_snapshot_config(const domain::Scenario& s) {
+  SnapshotConfig c;
+  if (!s.render.IsDefined() || s.render.IsNull()) return c;
+  domain::YamlMap m = s.section(s.render, "render");
+  c.every_s = m.get<double>("every_s", 0.0);
+  if (!(c.every_s >= 0) || !std::isfinite(c.every_s)) m.fail("every_s", "expected seconds >= 0 (0: no periodic snapshots)");
+  c.width = m.get<int>("width", 1280);
+  if (c.width < 320 || c.width > 7680) m.fail("width", "expected pixels 320..7680");
+  c.height = m.get<int>("height", 720);
+  if (c.height < 200 || c.height > 4320) m.fail("height", "expected pixels 200..4320");
+  if (m.has("on")) {
+    const YAML::Node on = m.node()["on"];
+    if (!on.IsSequence()) m.fail("on", "expected a list of event kinds, e.g. [delivery, fault, broken]");
+    std::string kinds;
+    for (const auto& k : snapshot_event_kinds()) kinds += (kinds.empty() ? "" : ", ") + k;
+    for (std::size_t i = 0; i < on.size(); ++i) {
+      const YAML::Node e = on[i];
+      const std::string v = e.IsScalar() ? e.Scalar() : "";
+      if (!snapshot_event_kinds().count(v))
+        throw domain::InputError(domain::format_location(m.file(), e.Mark().line + 1, e.Mark().column + 1,
+                                                         m.path_of("on") + "[" + std::to_string(i) + "]",
+                                                         "unknown event kind '" + (e.IsScalar() ? v : "<not a name>") +
+                                                             "', expected one of: " + kinds));
+      c.on.insert(v);
+    }
+  }
+  m.touch("on");
+  m.finish();
+  return c;
+}
+
+std::string snapshot_name(double t_s, const std::string& why) {
+  char b[96];
+  std::snprintf(b, sizeof b, "snap_%06.1f_%s.png", t_s, why.c_str());
+  return b;
+}
+
+LiveSnapshots::LiveSnapshots(std::string log_path, domain::FieldLayout layout, SnapshotConfig cfg, std::string out_dir)
+    : log_(std::move(log_path)), out_(std::move(out_dir)), layout_(std::move(layout)), cfg_(std::move(cfg)) {
+  th_ = std::thread([this] { run(); });
+}
+
+LiveSnapshots::~LiveSnapshots() {
+  done_ = true;
+  if (th_.joinable()) th_.join();
+}
+
+int LiveSnapshots::finish() {
+  done_ = true;
+  if (th_.joinable()) th_.join();
+  if (!error_.empty()) throw std::runtime_error(error_);
+  return written_;
+}
+
+namespace {
+
+// The snapshot kind a REPORT entry triggers, "" if none.
+std::string kind_of(const LogRecord& r) {
+  rcll::report_event_t e;
+  if (e.decode(r.data.data(), 0, int(r.data.size())) != int(r.data.size())) return "";
+  if (e.section == "deliveries") return "delivery";
+  if (e.section == "faults") return "fault";
+  if (e.section != "machines" && e.section != "game" && e.section != "goals") return "";
+  nlohmann::json j = nlohmann::json::parse(e.json, nullptr, false);
+  if (!j.is_object()) return "";
+  auto str = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string(); };
+  if (e.section == "machines" && str("event") == "broken") return "broken";
+  if (e.section == "game" && str("event") == "phase") return "phase";
+  if (e.section == "goals" && str("outcome") == "FAILED") return "goal-failed";
+  return "";
+}
+
+}  // namespace
+
+void LiveSnapshots::run() {
+  try {
+    using namespace std::chrono_literals;
+    // Wall-clock polling only decides when to look at the file again; what is drawn depends
+    // on the log alone.
+    while (!fs::exists(log_)) {
+      if (done_) return;
+      std::this_thread::sleep_for(50ms);
+    }
+    std::error_code ec;
+    fs::create_directories(out_, ec);
+    if (ec) throw std::runtime_error("render: cannot create directory '" + out_ + "': " + ec.message());
+    FrameOptions fo;
+    fo.width = cfg_.width;
+    fo.height = cfg_.height;
+    FrameRenderer fr(fo);
+    Scene sc;
+    LogReader rd(log_);
+    LogRecord rec;
+    std::map<int64_t, std::set<std::string>> wanted;  // time (us) -> reasons
+    int64_t next_every_us = cfg_.every_s > 0 ? 0 : INT64_MAX;
+    const int64_t every_us = int64_t(std::llround(cfg_.every_s * 1e6));
+    int64_t last_ws_us = -1;
+    auto draw_before = [&](int64_t limit_us) {
+      while (next_every_us < limit_us) {
+        wanted[next_every_us].insert("every");
+        next_every_us += every_us;
+      }
+      while (!wanted.empty() && wanted.begin()->first < limit_us) {
+        const auto [t_us, why] = *wanted.begin();
+        wanted.erase(wanted.begin());
+        if (!sc.have_ws) continue;
+        std::string name;
+        for (const auto& w : why) name += (name.empty() ? "" : "+") + w;
+        const auto& px = fr.draw(layout_, sc);
+        write_png((fs::path(out_) / snapshot_name(t_us / 1e6, name)).string(), px, fo.width, fo.height);
+        ++written_;
+      }
+    };
+    for (;;) {
+      const bool was_done = done_;
+      const LogReader::Status st = rd.next(rec);
+      if (st == LogReader::Status::Event) {
+        draw_before(rec.timestamp_us);
+        sc.apply(rec, log_);
+        if (rec.channel == "WORLD_STATE") last_ws_us = rec.timestamp_us;
+        if (rec.channel == "REPORT" && !cfg_.on.empty()) {
+          const std::string k = kind_of(rec);
+          if (!k.empty() && cfg_.on.count(k)) wanted[rec.timestamp_us].insert(k);
+        }
+        continue;
+      }
+      if (!was_done) {  // the game goes on: look again soon
+        std::this_thread::sleep_for(100ms);
+        continue;
+      }
+      if (st == LogReader::Status::Partial) rd.fail_incomplete();
+      // The end: the pending snapshots up to the last world state (periodic ones no further).
+      if (last_ws_us >= 0) {
+        if (next_every_us <= last_ws_us) draw_before(last_ws_us + 1);
+        next_every_us = INT64_MAX;
+        draw_before(INT64_MAX);
+      }
+      return;
+    }
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+}  // namespace rcll::render
