@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/game.h"
+#include "bench/render_cmd.h"
 #include "bench/report.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
@@ -117,43 +118,6 @@ int cmd_report(const std::string& dir) {
   return kExitOk;
 }
 
-int cmd_render(const std::string& dir, const std::vector<double>& at, double every, std::string out, int width,
-               int height) {
-  fs::path scen = fs::path(dir) / "scenario.yaml", log = fs::path(dir) / "game.lcmlog";
-  if (!fs::exists(log)) {
-    std::fprintf(stderr, "rcll-bench: %s: no game.lcmlog (is this a run directory?)\n", dir.c_str());
-    return kExitBadInput;
-  }
-  if (at.empty() && every <= 0) {
-    std::fprintf(stderr, "rcll-bench: render needs --at T... or --every S\n");
-    return kExitBadInput;
-  }
-  try {
-    domain::Scenario s = domain::load_scenario(scen.string());
-    domain::FieldLayout layout = s.setup.layout;
-    if (s.layout_generate) layout = domain::generate_layout(s.seed);
-    if (out.empty()) out = (fs::path(dir) / "frames").string();
-    render::FrameOptions fo;
-    fo.width = width;
-    fo.height = height;
-    int n = 0;
-    if (!at.empty()) n += render::render_log(log.string(), layout, at, out, fo);
-    if (every > 0) {
-      std::fprintf(stderr, "rendering a frame every %.1f s ...\n", every);
-      n += render::render_replay(log.string(), layout, every, out, fo);
-    }
-    std::printf("%d frames in %s\n", n, out.c_str());
-    if (every > 0) std::printf("video (optional, needs ffmpeg): %s\n", render::video_command(out, 10.0).c_str());
-    return n > 0 ? kExitOk : kExitFailure;
-  } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rcll-bench: render: %s\n", e.what());
-    return kExitFailure;
-  }
-}
-
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -237,17 +201,10 @@ int main_cli(int argc, char** argv) {
   auto* report = app.add_subcommand("report", "print a run's summary and the per-goal-class table (paper Figure 6)");
   report->add_option("run_dir", report_dir, "run directory")->required();
 
-  std::string render_dir, render_out;
-  std::vector<double> render_at;
-  double render_every = 0;
-  int render_w = 1280, render_h = 760;
-  auto* rend = app.add_subcommand("render", "draw PNG frames of a run from its game log (OSMesa, off-screen)");
-  rend->add_option("run_dir", render_dir, "run directory")->required();
-  rend->add_option("--at", render_at, "simulated seconds to draw (several allowed)");
-  rend->add_option("--every", render_every, "a replay: one frame every S simulated seconds")->check(CLI::PositiveNumber);
-  rend->add_option("--out", render_out, "output folder (default RUN_DIR/frames)");
-  rend->add_option("--width", render_w, "pixels (default 1280)")->check(CLI::Range(160, 7680));
-  rend->add_option("--height", render_h, "pixels (default 760)")->check(CLI::Range(120, 4320));
+  RenderArgs render_args;
+  auto* rend = add_render_command(app, render_args);
+  FiguresArgs figures_args;
+  auto* figures = add_figures_command(app, figures_args);
 
   std::string bench_scen = "scenarios/default.yaml", bench_out = "runs/bench";
   int bench_n = 3;
@@ -278,7 +235,8 @@ int main_cli(int argc, char** argv) {
   if (*lcheck) return cmd_layout_check(layout_files);
   if (*lgen) return cmd_layout_generate(gen_seed, gen_out);
   if (*report) return cmd_report(report_dir);
-  if (*rend) return cmd_render(render_dir, render_at, render_every, render_out, render_w, render_h);
+  if (*rend) return cmd_render(render_args);
+  if (*figures) return cmd_figures(figures_args);
   if (*bench) return cmd_bench(bench_scen, bench_n, bench_out);
   return kExitInternal;
 }

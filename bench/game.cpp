@@ -30,6 +30,7 @@
 #include "domain/layout_rules.h"
 #include "refbox/refbox_node.h"
 #include "render/render.h"
+#include "render/snapshots.h"
 #include "sim/sim_node.h"
 
 namespace rcll::bench {
@@ -111,6 +112,7 @@ domain::Scenario load_and_validate(const std::string& file, long long seed) {
   refbox::validate_config(s);
   agent::validate_config(s);
   bus::parse_faults(s);
+  render::read_snapshot_config(s);
   return s;
 }
 
@@ -154,8 +156,17 @@ RunResult run_game(const RunOptions& opts) {
   sigaction(SIGINT, &sa, &old_int);
   sigaction(SIGTERM, &sa, &old_term);
   g_signal = 0;
+  // Snapshots while the game is played (scenario `render:` section), drawn from the growing log.
+  std::unique_ptr<render::LiveSnapshots> snaps;
+  const render::SnapshotConfig snap_cfg = render::read_snapshot_config(rs);
+  auto start_snapshots = [&] {
+    if (snap_cfg.enabled())
+      snaps = std::make_unique<render::LiveSnapshots>(log_path, rs.setup.layout, snap_cfg,
+                                                      (fs::path(res.out_dir) / "snapshots").string());
+  };
   try {
     if (opts.inproc) {
+      start_snapshots();
       std::vector<bus::InprocNode> nodes;
       for (int id : mo.nodes) nodes.push_back({id, domain::node_name(id), [&rs, id] { return make_component(rs, id); }});
       mr = bus::run_inproc(mo, nodes, bus::parse_faults(rs), [&](bus::Master& m) {
@@ -174,6 +185,7 @@ RunResult run_game(const RunOptions& opts) {
     } else {
       pid_t game = fork();
       if (game < 0) throw bus::BusError(kExitInternal, "fork failed");
+      if (game > 0) start_snapshots();  // in the parent only: no thread crosses the fork
       if (game == 0) {
         // The game supervisor: alone in a private network namespace with its children.
         prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -274,6 +286,14 @@ RunResult run_game(const RunOptions& opts) {
   }
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
+  if (snaps) {
+    try {
+      const int n = snaps->finish();
+      if (!opts.quiet) std::fprintf(stderr, "rcll-bench: %d snapshots in %s\n", n, snaps->out_dir().c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rcll-bench: warning: snapshots: %s\n", e.what());
+    }
+  }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (res.exit_code != kExitOk) return res;
   res.exit_code = mr.exit_code;

@@ -161,6 +161,7 @@ void Scene::apply(const LogRecord& r, const std::string& file) {
 
 domain::FieldLayout layout_from_log(const std::string& log_path) {
   std::map<std::string, domain::MachinePlacement> found;
+  try {
   read_game_log(log_path, [&](const LogRecord& r) {
     const std::string& c = r.channel;
     if (c.size() > 13 && c.compare(c.size() - 13, 13, "/MACHINE_INFO") == 0) {
@@ -177,6 +178,10 @@ domain::FieldLayout layout_from_log(const std::string& log_path) {
     }
     return true;
   });
+  } catch (const LogError&) {
+    // A damaged log: the placements before the damage will do (drawing stops at the damage).
+    if (found.empty()) throw;
+  }
   domain::FieldLayout l;
   l.source = log_path;
   for (auto& [n, m] : found) l.machines.push_back(m);

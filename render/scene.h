@@ -56,6 +56,7 @@ std::string prepared_text(const std::string& type, int8_t bs_side, int8_t bs_col
 
 /// Machine placements from a log's MACHINE_INFO messages (for a bare game.lcmlog without its
 /// scenario): each machine at its first known zone. Empty if the log never names a zone.
+/// A damaged log throws LogError only if no placement was found before the damage.
 domain::FieldLayout layout_from_log(const std::string& log_path);
 
 }  // namespace rcll::render

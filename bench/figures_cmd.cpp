@@ -1,0 +1,91 @@
+// rcll-bench figures: the paper's Figures 5-7 from one run or a batch of runs.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "bench/render_cmd.h"
+#include "bus/exit_codes.h"
+#include "render/figures.h"
+#include "render/render.h"
+
+namespace rcll::bench {
+namespace fs = std::filesystem;
+
+CLI::App* add_figures_command(CLI::App& app, FiguresArgs& a) {
+  auto* f = app.add_subcommand("figures",
+                               "draw the paper's figures as PNG from a run directory or a batch directory (a folder "
+                               "of run directories): goal schedule (Fig. 7), production times (Fig. 5), goal-class "
+                               "statistics (Fig. 6)");
+  f->add_option("input", a.input, "run directory (with report.json) or batch directory")->required();
+  f->add_option("--out", a.out, "output folder (default INPUT/figures)");
+  f->add_option("--width", a.width, "width of the figures, pixels (default 1200)")->check(CLI::Range(640, 4000));
+  return f;
+}
+
+int cmd_figures(const FiguresArgs& a) {
+  if (!fs::is_directory(a.input)) {
+    std::fprintf(stderr, "rcll-bench: figures: %s: no such directory\n", a.input.c_str());
+    return kExitBadInput;
+  }
+  // The runs: the input itself, or its subfolders that hold a report.json (sorted by name).
+  std::vector<fs::path> runs;
+  if (fs::exists(fs::path(a.input) / "report.json")) {
+    runs.push_back(a.input);
+  } else {
+    for (const auto& e : fs::directory_iterator(a.input))
+      if (e.is_directory() && fs::exists(e.path() / "report.json")) runs.push_back(e.path());
+    std::sort(runs.begin(), runs.end());
+  }
+  if (runs.empty()) {
+    std::fprintf(stderr, "rcll-bench: figures: %s: no report.json in it or in its subfolders (a run or batch directory?)\n",
+                 a.input.c_str());
+    return kExitBadInput;
+  }
+  std::vector<std::unique_ptr<nlohmann::json>> reports;
+  for (const auto& r : runs) {
+    const fs::path p = r / "report.json";
+    std::ifstream in(p);
+    auto j = std::make_unique<nlohmann::json>(nlohmann::json::parse(in, nullptr, false));
+    if (j->is_discarded() || !j->is_object()) {
+      std::fprintf(stderr, "rcll-bench: figures: %s: not a valid report (expected a JSON object)\n", p.string().c_str());
+      return kExitBadInput;
+    }
+    if (j->contains("goals") && !(*j)["goals"].is_array()) {
+      std::fprintf(stderr, "rcll-bench: figures: %s: key 'goals': expected an array\n", p.string().c_str());
+      return kExitBadInput;
+    }
+    reports.push_back(std::move(j));
+  }
+  std::vector<const nlohmann::json*> all;
+  for (const auto& r : reports) all.push_back(r.get());
+  const fs::path out = a.out.empty() ? fs::path(a.input) / "figures" : fs::path(a.out);
+  try {
+    fs::create_directories(out);
+    int n = 0;
+    auto write = [&](const render::Image& im, const std::string& name) {
+      render::write_png((out / name).string(), im.rgba, im.w, im.h);
+      std::printf("%s\n", (out / name).string().c_str());
+      ++n;
+    };
+    write(render::figure_production_times(all, a.width * 3 / 4), "figure5_production_times.png");
+    write(render::figure_goal_stats(all, a.width), "figure6_goal_stats.png");
+    if (runs.size() == 1) {
+      write(render::figure_goal_schedule(*all[0], a.width), "figure7_goal_schedule.png");
+    } else {
+      for (size_t i = 0; i < runs.size(); ++i)
+        write(render::figure_goal_schedule(*all[i], a.width),
+              "figure7_goal_schedule_" + runs[i].filename().string() + ".png");
+    }
+    std::fprintf(stderr, "%d figures from %zu run%s in %s\n", n, runs.size(), runs.size() == 1 ? "" : "s",
+                 out.string().c_str());
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcll-bench: figures: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace rcll::bench
