@@ -1,0 +1,102 @@
+// End-to-end: a short logged game replayed as a user does (render, video, figures, snapshots,
+// damaged logs).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "e2e_util.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A 40 s production game with snapshots every 10 s and at deliveries, played once.
+const std::string& short_run() {
+  static const std::string dir = [] {
+    const std::string scen = e2e::write_temp("render-short.yaml",
+                                             "name: render-short\nseed: 3\nbus: {tick_ms: 200}\n"
+                                             "game: {setup_s: 0, exploration_s: 0, production_s: 40, overtime_s: 0}\n"
+                                             "teams: {cyan: {name: Carologistics, robots: 3}}\n"
+                                             "field: {layout: field-layouts/default.yaml}\n"
+                                             "render: {every_s: 10, on: [delivery, broken]}\n");
+    const std::string d = e2e::temp_dir("render-short");
+    auto r = e2e::bench("run " + scen + " --inproc --quiet --out " + d);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return d;
+  }();
+  return dir;
+}
+
+int count_png(const fs::path& d, const std::string& prefix) {
+  int n = 0;
+  if (!fs::exists(d)) return 0;
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.path().filename().string().rfind(prefix, 0) == 0 && e.path().extension() == ".png") ++n;
+  return n;
+}
+
+}  // namespace
+
+// Tests that the game wrote its periodic snapshots while it was played.
+TEST(RenderCli, SnapshotsDuringTheGame) {
+  const fs::path s = fs::path(short_run()) / "snapshots";
+  for (const char* f : {"snap_0000.0_every.png", "snap_0010.0_every.png", "snap_0020.0_every.png",
+                        "snap_0030.0_every.png", "snap_0040.0_every.png"})
+    EXPECT_TRUE(fs::exists(s / f)) << f;
+}
+
+// Tests a replay window from the run directory and from the bare log, frames that change as
+// the robots move, and the video (or the clear message without ffmpeg).
+TEST(RenderCli, ReplayWindowBareLogAndVideo) {
+  const std::string d = short_run();
+  const std::string out = e2e::temp_dir("render-frames");
+  auto r = e2e::bench("render " + d + " --every 1 --from 5 --to 15 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(count_png(out, "replay_"), 11);
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_NE(bytes(fs::path(out) / "replay_00000.png"), bytes(fs::path(out) / "replay_00010.png"));
+  const std::string bare = e2e::temp_dir("render-bare");
+  fs::create_directories(bare);
+  fs::copy_file(fs::path(d) / "game.lcmlog", fs::path(bare) / "game.lcmlog");
+  r = e2e::bench("render " + bare + "/game.lcmlog --every 10");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(count_png(fs::path(bare) / "frames", "replay_"), 5);  // 0, 10, 20, 30, 40
+  const std::string vid = e2e::temp_dir("render-video");
+  r = e2e::bench("render " + d + " --to 4 --out " + vid + " --video " + vid + "/replay.mp4");
+  if (r.output.find("ffmpeg, which is not on PATH") != std::string::npos) {
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_EQ(count_png(vid, "replay_"), 5);
+  } else {
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_GT(fs::file_size(fs::path(vid) / "replay.mp4"), 1000u);
+  }
+}
+
+// Tests that a truncated log is refused with file and byte offset after the frames before it.
+TEST(RenderCli, TruncatedLogNamesOffset) {
+  const std::string d = e2e::temp_dir("render-cut");
+  fs::create_directories(d);
+  const fs::path log = fs::path(d) / "game.lcmlog";
+  fs::copy_file(fs::path(short_run()) / "game.lcmlog", log);
+  fs::resize_file(log, fs::file_size(log) / 2 + 7);
+  auto r = e2e::bench("render " + log.string() + " --every 5");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(log.string() + ": byte "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+  EXPECT_GT(count_png(fs::path(d) / "frames", "replay_"), 0) << "frames before the damage";
+}
+
+// Tests that figures are drawn from the run directory.
+TEST(RenderCli, FiguresFromRun) {
+  const std::string out = e2e::temp_dir("render-figures");
+  auto r = e2e::bench("figures " + short_run() + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"figure5_production_times.png", "figure6_goal_stats.png", "figure7_goal_schedule.png"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  r = e2e::bench("figures " + out);
+  EXPECT_EQ(r.code, 2) << "a folder without report.json: " << r.output;
+}
