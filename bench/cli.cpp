@@ -18,6 +18,7 @@
 #include "bench/process.h"
 #include "bench/proto_cmd.h"
 #include "bench/paper_compare.h"
+#include "bench/render_cmd.h"
 #include "bench/report.h"
 #include "bench/supervisor.h"
 #include "bus/log_reader.h"
@@ -114,6 +115,8 @@ int cmd_layout_generate(long long seed, const std::string& out) {
   }
 }
 
+}  // namespace
+
 // Reads RUN_DIR/report.json (bounded, checked shape) and verifies RUN_DIR/game.lcmlog against
 // its log_sha256. Returns kExitOk or prints why not and returns the exit code.
 int load_run_report(const std::string& dir, bool force, nlohmann::json& rep) {
@@ -154,6 +157,7 @@ int load_run_report(const std::string& dir, bool force, nlohmann::json& rep) {
   return kExitOk;
 }
 
+namespace {
 int cmd_report(const std::string& dir, bool force) {
   nlohmann::json rep;
   if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
@@ -172,76 +176,6 @@ int cmd_report(const std::string& dir, bool force) {
   std::printf("\n");
   std::fputs(goal_table(rep).c_str(), stdout);
   return kExitOk;
-}
-
-int cmd_render(const std::string& dir, const std::vector<double>& at, double every, std::string out, int width,
-               int height, bool force) {
-  fs::path scen = fs::path(dir) / "scenario.yaml", log = fs::path(dir) / "game.lcmlog";
-  if (!fs::exists(log)) {
-    std::fprintf(stderr, "rcll-bench: %s: no game.lcmlog (is this a run directory?)\n", dir.c_str());
-    return kExitBadInput;
-  }
-  if (at.empty() && every <= 0) {
-    std::fprintf(stderr, "rcll-bench: render needs --at T... or --every S\n");
-    return kExitBadInput;
-  }
-  for (double t : at)
-    if (!std::isfinite(t) || t < 0 || t > domain::kMaxGameSeconds) {
-      std::fprintf(stderr, "rcll-bench: --at %g: expected simulated seconds 0..86400\n", t);
-      return kExitBadInput;
-    }
-  {
-    nlohmann::json rep;
-    if (fs::exists(fs::path(dir) / "report.json") || !force)
-      if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
-  }
-  try {
-    // What the log can show: refuse times it does not reach, name a truncation or corruption.
-    bus::LogSummary sum = bus::summarize_log(log.string());
-    if (sum.last_world_us < 0) {
-      std::fprintf(stderr, "rcll-bench: %s: nothing to draw: %s\n", log.string().c_str(),
-                   sum.problem.empty() ? "the log holds no WORLD_STATE" : sum.problem.c_str());
-      return kExitBadInput;
-    }
-    const double first = sum.first_world_us / 1e6, last = sum.last_world_us / 1e6;
-    if (!sum.problem.empty())
-      std::fprintf(stderr, "rcll-bench: %s: %s; the game can be drawn from %.1f s to %.1f s\n", log.string().c_str(),
-                   sum.problem.c_str(), first, last);
-    std::vector<double> beyond;
-    for (double t : at)
-      if (t > last + 1e-9) beyond.push_back(t);
-    if (!beyond.empty()) {
-      std::fprintf(stderr, "rcll-bench: --at %g: beyond the end of what the log shows (%.1f s .. %.1f s)%s\n", beyond.front(),
-                   first, last, sum.problem.empty() ? "" : " (the log is damaged, see above)");
-      return kExitFailure;
-    }
-    std::vector<double> at_ok = at;
-    domain::Scenario s = domain::load_scenario(scen.string());
-    domain::FieldLayout layout = s.setup.layout;
-    if (s.layout_generate) layout = domain::generate_layout(s.seed);
-    if (out.empty()) out = (fs::path(dir) / "frames").string();
-    render::FrameOptions fo;
-    fo.width = width;
-    fo.height = height;
-    int n = 0;
-    if (!at_ok.empty()) n += render::render_log(log.string(), layout, at_ok, out, fo);
-    if (every > 0) {
-      std::fprintf(stderr, "rendering a frame every %.1f s ...\n", every);
-      n += render::render_replay(log.string(), layout, every, out, fo);
-    }
-    std::printf("%d frames in %s\n", n, out.c_str());
-    if (every > 0) std::printf("video (optional, needs ffmpeg): %s\n", render::video_command(out, 10.0).c_str());
-    return n > 0 ? kExitOk : kExitFailure;
-  } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const bus::LogReadError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rcll-bench: render: %s\n", e.what());
-    return kExitFailure;
-  }
 }
 
 double median(std::vector<double> v) {
@@ -381,18 +315,10 @@ int dispatch(int argc, char** argv) {
   bool report_force = false, render_force = false;
   report->add_flag("--force", report_force, "go on when game.lcmlog does not match the report's log_sha256");
 
-  std::string render_dir, render_out;
-  std::vector<double> render_at;
-  double render_every = 0;
-  int render_w = 1280, render_h = 760;
-  auto* rend = app.add_subcommand("render", "draw PNG frames of a run from its game log (OSMesa, off-screen)");
-  rend->add_option("run_dir", render_dir, "run directory")->required();
-  rend->add_option("--at", render_at, "simulated seconds to draw (several allowed)");
-  rend->add_option("--every", render_every, "a replay: one frame every S simulated seconds")->check(CLI::PositiveNumber);
-  rend->add_option("--out", render_out, "output folder (default RUN_DIR/frames)");
-  rend->add_option("--width", render_w, "pixels (default 1280)")->check(CLI::Range(160, 7680));
-  rend->add_option("--height", render_h, "pixels (default 760)")->check(CLI::Range(120, 4320));
-  rend->add_flag("--force", render_force, "draw even when game.lcmlog does not match the report's log_sha256");
+  RenderArgs render_args;
+  auto* rend = add_render_command(app, render_args);
+  FiguresArgs figures_args;
+  auto* figures = add_figures_command(app, figures_args);
 
   std::string bench_scen = "scenarios/default.yaml", bench_out = "runs/bench";
   int bench_n = 3;
@@ -443,7 +369,8 @@ int dispatch(int argc, char** argv) {
     }
     return cmd_report(report_dirs[0], report_force);
   }
-  if (*rend) return cmd_render(render_dir, render_at, render_every, render_out, render_w, render_h, render_force);
+  if (*rend) return cmd_render(render_args);
+  if (*figures) return cmd_figures(figures_args);
   if (*bench) return cmd_bench(bench_scen, bench_n, bench_out);
   if (*proto) return run_proto_command();
   return kExitInternal;

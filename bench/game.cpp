@@ -34,6 +34,7 @@
 #include "gateway/gateway_node.h"
 #include "refbox/refbox_node.h"
 #include "render/render.h"
+#include "render/snapshots.h"
 #include "sim/sim_node.h"
 
 namespace rcll::bench {
@@ -133,6 +134,7 @@ domain::Scenario load_and_validate(const std::string& file, long long seed, cons
     agent::validate_config(s);
     gateway::validate_config(s);
     bus::parse_faults(s);
+    render::read_snapshot_config(s);
   } catch (const domain::InputError& e) {
     std::string m = domain::attribute_to_override(e.what(), ov);
     if (m == e.what()) throw;
@@ -239,8 +241,17 @@ RunResult run_game(const RunOptions& opts) {
                  mo.nodes.size(), res.out_dir.c_str());
   bus::MasterResult mr;
   std::string mode = opts.inproc ? "inproc" : "multi-process";
+  // Snapshots while the game is played (scenario `render:` section), drawn from the growing log.
+  std::unique_ptr<render::LiveSnapshots> snaps;
+  const render::SnapshotConfig snap_cfg = render::read_snapshot_config(rs);
+  auto start_snapshots = [&] {
+    if (snap_cfg.enabled())
+      snaps = std::make_unique<render::LiveSnapshots>(log_path, rs.setup.layout, snap_cfg,
+                                                      (fs::path(res.out_dir) / "snapshots").string());
+  };
   try {
     if (opts.inproc) {
+      start_snapshots();
       std::vector<bus::InprocNode> nodes;
       for (int id : mo.nodes) nodes.push_back({id, domain::node_name(id), [&rs, id] { return make_component(rs, id); }});
       mr = bus::run_inproc(mo, nodes, bus::parse_faults(rs), [&](bus::Master& m) {
@@ -259,6 +270,7 @@ RunResult run_game(const RunOptions& opts) {
     } else {
       pid_t game = fork();
       if (game < 0) throw bus::BusError(kExitInternal, "fork failed");
+      if (game > 0) start_snapshots();  // in the parent only: no thread crosses the fork
       if (game == 0) {
         // The game supervisor: alone in a private network namespace with its children.
         prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -380,6 +392,14 @@ RunResult run_game(const RunOptions& opts) {
     res.message = std::string("the game supervisor's result is malformed: ") + e.what();
   }
   if (g_signal && res.exit_code != kExitInterrupted) return interrupted(res);
+  if (snaps) {
+    try {
+      const int n = snaps->finish();
+      if (!opts.quiet) std::fprintf(stderr, "rcll-bench: %d snapshots in %s\n", n, snaps->out_dir().c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rcll-bench: warning: snapshots: %s\n", e.what());
+    }
+  }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (res.exit_code != kExitOk) return res;
   res.exit_code = mr.exit_code;

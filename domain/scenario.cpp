@@ -300,7 +300,7 @@ Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::s
     s.restarts.push_back(rs);
   }
 
-  for (const char* k : {"sim", "refbox", "agent", "network", "gateway"}) root.touch(k);
+  for (const char* k : {"sim", "refbox", "agent", "network", "gateway", "render"}) root.touch(k);
   // Copy-construct (never assign) from the lookup: yaml-cpp throws when assigning a missing node.
   auto child = [&](const char* k) { return root.has(k) ? YAML::Node(root.node()[k]) : YAML::Node(); };
   s.sim = child("sim");
@@ -309,7 +309,8 @@ Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::s
   s.network = child("network");
   s.expect = child("expect");
   s.gateway = child("gateway");
-  for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect, &s.gateway})
+  s.render = child("render");
+  for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect, &s.gateway, &s.render})
     if (n->IsDefined() && !n->IsNull() && !n->IsMap())
       throw InputError(format_location(name, n->Mark().line + 1, n->Mark().column + 1, "", "expected a mapping"));
   // agent.domain (a PDDL file) is a path like field.layout: resolved here, written back absolute
@@ -379,7 +380,7 @@ std::string Scenario::resolved_yaml() const {
     e << YAML::EndSeq;
   }
   for (auto [k, n] : {std::pair<const char*, const YAML::Node*>{"sim", &sim}, {"refbox", &refbox}, {"agent", &agent},
-                      {"network", &network}, {"expect", &expect}, {"gateway", &gateway}})
+                      {"network", &network}, {"expect", &expect}, {"gateway", &gateway}, {"render", &render}})
     if (n->IsDefined() && !n->IsNull()) e << YAML::Key << k << YAML::Value << *n;
   e << YAML::EndMap;
   return head + std::string(e.c_str()) + "\n";

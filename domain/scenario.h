@@ -60,7 +60,7 @@ struct Scenario {
   std::vector<RestartSpec> restarts;
   std::vector<std::string> overrides;  // the `--set` arguments applied, in order (resolved_yaml notes them)
 
-  YAML::Node sim, refbox, agent, network, expect;  // component sections (may be null)
+  YAML::Node sim, refbox, agent, network, expect, render;  // component sections (may be null)
   Expectations expectations;   // the `expect:` section, read and checked at load
   YAML::Node gateway;          // `gateway:` (rcll-gateway, read strictly by gateway/); null = no gateway
 
