@@ -191,6 +191,7 @@ int cmd_observe() {
   auto handle = [&](const std::string& via, std::vector<Received>& rs) {
     for (auto& r : rs) {
       if (!wanted(r)) continue;
+      if (g_opt.count > 0 && n >= g_opt.count) break;
       ++n;
       ++seen[r.msg ? r.msg->GetDescriptor()->name() : "undecodable"];
       if (!g_opt.summary) print(via, r, t0);

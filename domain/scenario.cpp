@@ -152,7 +152,9 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
 }
 
 bool Scenario::external_referee() const {
-  return has_gateway() && gateway.IsMap() && gateway["referee"].IsScalar() && gateway["referee"].Scalar() == "external";
+  if (!has_gateway() || !gateway.IsMap()) return false;
+  const YAML::Node r = gateway["referee"];  // a missing key is an invalid node: test before use
+  return r.IsDefined() && r.IsScalar() && r.Scalar() == "external";
 }
 
 Scenario load_scenario(const std::string& file) {

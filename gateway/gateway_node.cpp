@@ -33,6 +33,8 @@ constexpr double kStreamRobotPeriod = 0.25;    // RobotInfo (with pose) to contr
 constexpr std::size_t kMaxClientOutBytes = 4 << 20;  // a client that reads slower than this is dropped
 constexpr std::size_t kReadPerStep = 64 * 1024;
 constexpr int kDatagramsPerStep = 256;
+constexpr double kIoPeriodWall = 0.002;       // lockstep: socket work at most every 2 ms of wall time
+constexpr std::size_t kMaxQueuedDatagrams = 512;  // per peer between two I/O turns
 
 double wall_now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -94,8 +96,20 @@ class GatewayNode : public bus::Node {
     // simulated seconds.
     if (cfg_.realtime) wall_offset_ = wall_now() - sim();
     for (const auto& m : inbox) on_bus(m);
-    poll_io();
+    // Socket work (poll, TCP flush, UDP sends) at most every kIoPeriodWall of wall time: a lockstep
+    // run makes thousands of ticks per second, and outside software only needs the data, not a
+    // syscall per tick. In realtime runs every tick does it.
+    const double now = mono_now();
+    const bool io = cfg_.realtime || now - last_io_ >= kIoPeriodWall || waiting_for_referee();
+    if (io) {
+      last_io_ = now;
+      poll_io();
+    }
     periodic();
+    if (io) {
+      flush_clients();
+      flush_udp();
+    }
     publish_stats(false);
     out_ = nullptr;
   }
@@ -134,7 +148,8 @@ class GatewayNode : public bus::Node {
       ++rl.suppressed;
       return;
     }
-    json j{{"t", sim()}, {"dir", "in"}, {"via", via}, {"result", "rejected"}, {"reason", kind}, {"detail", detail}};
+    json j{{"t", sim()}, {"dir", "in"}, {"via", via}, {"result", "rejected"}, {"reason", kind}, {"detail", detail},
+           {"count", counts_["rejected." + kind]}};
     if (rl.suppressed) j["suppressed"] = rl.suppressed;
     report("gateway", j);
     std::fprintf(stderr, "gateway: rejected (%s) from %s: %s%s\n", kind.c_str(), via.c_str(), detail.c_str(),
@@ -194,7 +209,9 @@ class GatewayNode : public bus::Node {
 
   void send_tcp(const pb::Message& m) {
     if (clients_.empty()) return;
-    std::vector<uint8_t> f = frame_of(m);
+    send_tcp_frame(frame_of(m));
+  }
+  void send_tcp_frame(const std::vector<uint8_t>& f) {
     for (auto& [id, c] : clients_) {
       c.out.insert(c.out.end(), f.begin(), f.end());
       ++sent_tcp_;
@@ -206,13 +223,40 @@ class GatewayNode : public bus::Node {
     ++sent_tcp_;
   }
 
+  // Datagrams wait in a per-peer queue until the next I/O turn, then go out with one sendmmsg.
   void send_udp_frame(Channel ch, const std::vector<uint8_t>& f) {
-    const PeerSpec& p = peer_of(ch);
-    sockaddr_in to{};
-    to.sin_family = AF_INET;
-    to.sin_port = htons(static_cast<uint16_t>(p.send_port));
-    inet_pton(AF_INET, cfg_.address == "localhost" ? "127.0.0.1" : cfg_.address.c_str(), &to.sin_addr);
-    if (::sendto(fd_of(ch), f.data(), f.size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&to), sizeof to) >= 0) ++sent_udp_;
+    auto& q = udp_queue_[static_cast<int>(ch)];
+    if (q.size() >= kMaxQueuedDatagrams) {
+      count("sent_dropped.queue_full");
+      return;
+    }
+    q.push_back(f);
+  }
+  void flush_udp() {
+    for (auto& [chi, q] : udp_queue_) {
+      if (q.empty()) continue;
+      const Channel ch = static_cast<Channel>(chi);
+      sockaddr_in to{};
+      to.sin_family = AF_INET;
+      to.sin_port = htons(static_cast<uint16_t>(peer_of(ch).send_port));
+      inet_pton(AF_INET, cfg_.address == "localhost" ? "127.0.0.1" : cfg_.address.c_str(), &to.sin_addr);
+      std::vector<mmsghdr> hdr(q.size());
+      std::vector<iovec> iov(q.size());
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        iov[i] = {q[i].data(), q[i].size()};
+        hdr[i] = {};
+        hdr[i].msg_hdr.msg_name = &to;
+        hdr[i].msg_hdr.msg_namelen = sizeof to;
+        hdr[i].msg_hdr.msg_iov = &iov[i];
+        hdr[i].msg_hdr.msg_iovlen = 1;
+      }
+      int n = ::sendmmsg(fd_of(ch), hdr.data(), static_cast<unsigned>(hdr.size()), MSG_DONTWAIT);
+      if (n > 0) sent_udp_ += n;
+      q.clear();
+    }
+  }
+  bool waiting_for_referee() const {
+    return !cfg_.realtime && cfg_.referee_external && gs_.phase == rcll::game_state_t::PHASE_PRE_GAME;
   }
 
   // Sends `m` on a peer, cut into several messages along its repeated field `field` when one
@@ -264,6 +308,7 @@ class GatewayNode : public bus::Node {
       rcll::game_state_t g;
       if (!m.decode(g)) return;
       bool names = g.team_cyan != gs_.team_cyan || g.team_magenta != gs_.team_magenta || !have_gs_;
+      if (names || g.phase != gs_.phase) machines_frame_.clear(), robots_frame_.clear();
       gs_ = g;
       have_gs_ = true;
       if (names) update_crypto();
@@ -282,6 +327,7 @@ class GatewayNode : public bus::Node {
       send_tcp(p);
     } else if (m.channel == "ROBOT_INFO") {
       if (!m.decode(robots_)) return;
+      robots_frame_.clear();
       for (auto& r : robots_.robots) {
         auto it = poses_.find({r.team, r.number});
         if (it != poses_.end()) {
@@ -296,6 +342,7 @@ class GatewayNode : public bus::Node {
       if (m.decode(a)) send_tcp(to_pb(a));
     } else if (m.channel == "MACHINE_INFO_ALL") {
       if (m.decode(all_machines_)) have_machines_ = true;
+      machines_frame_.clear();
     } else {
       bool magenta = m.channel.rfind("MAGENTA/", 0) == 0;
       Channel ch = magenta ? Channel::TeamMagenta : Channel::TeamCyan;
@@ -313,6 +360,7 @@ class GatewayNode : public bus::Node {
         rcll::beacon_t b;
         if (m.decode(b)) {
           poses_[{b.team, b.number}] = {b.x, b.y, b.ori};
+          robots_frame_.clear();
           for (auto& r : robots_.robots)
             if (r.team == b.team && r.number == b.number) {
               r.x = b.x;
@@ -346,12 +394,18 @@ class GatewayNode : public bus::Node {
       send_udp(Channel::Public, version());
     }
     if (!clients_.empty()) {
-      if (have_machines_ && due(next_stream_machines_, kStreamMachinePeriod))
-        send_tcp(to_pb(all_machines_, true, gs_.phase));
-      if (due(next_stream_robots_, kStreamRobotPeriod))
-        send_tcp(to_pb(robots_, true, gs_, [this](double s) { return wall_of(s); }));
+      // The frames are encoded again only when their content changed (4 Hz each, thousands of
+      // times per wall second in a lockstep run).
+      if (have_machines_ && due(next_stream_machines_, kStreamMachinePeriod)) {
+        if (machines_frame_.empty()) machines_frame_ = frame_of(to_pb(all_machines_, true, gs_.phase));
+        send_tcp_frame(machines_frame_);
+      }
+      if (due(next_stream_robots_, kStreamRobotPeriod)) {
+        if (robots_frame_.empty() || cfg_.realtime)  // realtime: last_seen and pose times move with the clock
+          robots_frame_ = frame_of(to_pb(robots_, true, gs_, [this](double s) { return wall_of(s); }));
+        send_tcp_frame(robots_frame_);
+      }
     }
-    flush_clients();
   }
 
   static llsf_msgs::VersionInfo version() {
@@ -367,7 +421,7 @@ class GatewayNode : public bus::Node {
   void poll_io() {
     // Waiting for an outside referee in a lockstep run: give the controller time instead of
     // spinning through PRE_GAME ticks (the game time does not move before it starts anyway).
-    int timeout_ms = (!cfg_.realtime && cfg_.referee_external && gs_.phase == rcll::game_state_t::PHASE_PRE_GAME) ? 20 : 0;
+    int timeout_ms = waiting_for_referee() ? 20 : 0;
     std::vector<pollfd> fds = {{sock_.tcp, POLLIN, 0}, {sock_.pub, POLLIN, 0}, {sock_.cyan, POLLIN, 0}, {sock_.magenta, POLLIN, 0}};
     for (auto& [id, c] : clients_) fds.push_back({c.fd, POLLIN, 0});
     if (::poll(fds.data(), fds.size(), timeout_ms) <= 0) return;
@@ -595,6 +649,7 @@ class GatewayNode : public bus::Node {
       c.source = via;
       out_->publish("REFEREE", c);
       accepted(via, *msg);
+      if (c.command == rcll::referee_command_t::SET_GAME_PHASE) next_stats_ = 0;  // it may end the game: totals now
     }
   }
 
@@ -608,6 +663,7 @@ class GatewayNode : public bus::Node {
   rcll::robot_info_t robots_{};
   rcll::machine_info_t all_machines_{};
   bool have_machines_ = false;
+  std::vector<uint8_t> machines_frame_, robots_frame_;  // cached TCP frames ("" = encode again)
   std::map<std::pair<int, int>, std::array<double, 3>> poses_;
   std::set<std::pair<int, int>> known_robots_;
   bool crypto_on_[2] = {false, false};
@@ -615,6 +671,8 @@ class GatewayNode : public bus::Node {
   std::vector<uint8_t> key_bytes_[2];
   uint64_t iv_counter_ = 0x5eedULL;
   std::map<int, Client> clients_;
+  std::map<int, std::vector<std::vector<uint8_t>>> udp_queue_;
+  double last_io_ = -1e9;
   int client_ids_ = 0;
   long connections_ = 0;
   std::map<int, std::pair<double, int>> peer_window_;

@@ -200,7 +200,8 @@ struct GameState {
   // publication schedule (run seconds of the next due publication)
   double next_game_state = 0, next_order_info = 0, next_machine_info = 0, next_ring_info = 0, next_robot_info = 0;
   double next_report_info = 0;
-  double next_machines_all = 0;        // MACHINE_INFO_ALL (gateway games only)
+  double next_machines_all = 0;        // MACHINE_INFO_ALL (gateway games only): next forced publication
+  double next_machines_check = 0;      // next look for a change
   std::vector<uint8_t> last_machines_all;
   int order_burst_left = 0, machine_burst_left = 0;
   rcll::game_state_t last_gs{};

@@ -227,8 +227,11 @@ rcll::machine_info_t Game::machine_info_all() const {
 }
 
 // All 14 machines with the controllers' fields (state in every phase, lights, loaded_with) on
-// MACHINE_INFO_ALL: on every change and every 2 s, for rcll-gateway's TCP MachineInfo.
+// MACHINE_INFO_ALL, for rcll-gateway's TCP MachineInfo: looked at every 0.25 s (the rate the
+// gateway sends it at, net.clp), published when it changed and at least every 2 s.
 void Game::publish_machines_all() {
+  if (st_.now < st_.next_machines_check) return;
+  st_.next_machines_check = st_.now + 0.25;
   rcll::machine_info_t all = machine_info_all();
   std::vector<uint8_t> buf(static_cast<std::size_t>(all.getEncodedSize()));
   all.encode(buf.data(), 0, static_cast<int>(buf.size()));

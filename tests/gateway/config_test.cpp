@@ -29,7 +29,11 @@ std::string error_of(const domain::Scenario& s, bool ports = false) {
 
 // Tests the defaults: the 2019 refbox ports, aes-128-cbc, internal referee, inside the namespace.
 TEST(GatewayConfig, Defaults) {
-  Config c = read_config(scenario("  crypto_keys: {Carologistics: randomkey}\n"));
+  domain::Scenario s = scenario("  crypto_keys: {Carologistics: randomkey}\n");
+  EXPECT_TRUE(s.has_gateway());
+  EXPECT_FALSE(s.external_referee());
+  EXPECT_TRUE(scenario("  referee: external\n").external_referee());
+  Config c = read_config(s);
   EXPECT_EQ(c.server_port, 4444);
   EXPECT_EQ(c.public_peer.send_port, 4444);
   EXPECT_EQ(c.public_peer.recv_port, 4445);

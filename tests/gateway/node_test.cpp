@@ -335,8 +335,9 @@ TEST(GatewayNode, RobustToBadInput) {
     auto f = encode_frame(2000, 22, "\x08\x1e");
     f.resize(f.size() - 1);
     trunc.send_raw(f);  // a truncated frame, then the client goes away
-    h.step(3);
+    ASSERT_TRUE(h.step_until([&] { return true; }));
   }
+  ASSERT_TRUE(h.step_until([&] { return h.rejected("truncated frame") == 1; }));
   // a flood of connections: two are served, the rest closed at once
   std::vector<std::unique_ptr<TcpClient>> many;
   for (int i = 0; i < 6; ++i) many.push_back(std::make_unique<TcpClient>("127.0.0.1", h.p.tcp()));
@@ -346,7 +347,7 @@ TEST(GatewayNode, RobustToBadInput) {
   PeerClient pub("127.0.0.1", h.p.pub_send(), h.p.pub_recv());
   pub.send_raw(std::vector<uint8_t>(1500, 2));
   pub.send_raw({1, 2, 3});
-  ASSERT_TRUE(h.step_until([&] { return h.rejected("oversize") == 2 && h.rejected("truncated frame") == 1; }));
+  ASSERT_TRUE(h.step_until([&] { return h.rejected("oversize") == 2 && h.rejected("truncated frame") == 2; }));
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a fresh rate window
   for (int i = 0; i < 60; ++i) pub.send_raw({1, 2, 3});
   ASSERT_TRUE(h.step_until([&] { return h.rejected("flood") >= 30; }));
