@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -67,9 +68,9 @@ bool LogReader::next(LogEvent& ev) {
   if (dlen > kMaxLogEventBytes)
     return fail(start, "corrupt at byte " + std::to_string(start + 24) + ": event of " + std::to_string(dlen) +
                            " bytes (limit " + std::to_string(kMaxLogEventBytes) + ")");
-  if (ts < 0 || ts < last_ts_)
-    return fail(start, "corrupt at byte " + std::to_string(start + 12) + ": timestamp " + std::to_string(ts) +
-                           " us goes backwards (previous " + std::to_string(last_ts_) + " us)");
+  // (timestamps may go backwards in logs written by other tools; only a negative one is corrupt)
+  if (ts < 0)
+    return fail(start, "corrupt at byte " + std::to_string(start + 12) + ": negative timestamp " + std::to_string(ts));
   ev.channel.resize(clen);
   ev.data.resize(dlen);
   std::size_t c = std::fread(ev.channel.data(), 1, clen, f_);
@@ -85,7 +86,7 @@ bool LogReader::next(LogEvent& ev) {
   ev.timestamp_us = ts;
   ev.offset = start;
   offset_ = start + 28 + clen + dlen;
-  last_ts_ = ts;
+  last_ts_ = std::max(last_ts_, ts);
   ++events_;
   return true;
 }

@@ -49,12 +49,12 @@ class LogReader {
   LogReader& operator=(const LogReader&) = delete;
 
   /// The next event; false at the end of the file or at the first problem (then problem()
-  /// says what and where). Timestamps must not go backwards (the master writes in tick order).
+  /// says what and where). A negative timestamp is corruption.
   bool next(LogEvent& ev);
   /// "" after a clean end; else e.g. "truncated at byte 5120 (inside an event of 900 bytes)".
   const std::string& problem() const { return problem_; }
   uint64_t problem_offset() const { return problem_offset_; }
-  /// Events read so far, bytes consumed, last timestamp (-1 before the first event).
+  /// Events read so far, bytes consumed, latest timestamp (-1 before the first event).
   uint64_t events() const { return events_; }
   uint64_t bytes_read() const { return offset_; }
   int64_t last_timestamp_us() const { return last_ts_; }

@@ -118,7 +118,7 @@ TEST(LogReader, TruncationNamesTheByteOffset) {
   std::filesystem::remove(p);
 }
 
-// Tests that corrupted headers are named: a bad sync word, an absurd length, time going backwards.
+// Tests that corrupted headers are named: a bad sync word, an absurd length, a negative timestamp.
 TEST(LogReader, CorruptionNamesTheByteOffset) {
   std::string p = write_log("corrupt", 3);
   auto orig = bytes_of(p);
@@ -144,15 +144,15 @@ TEST(LogReader, CorruptionNamesTheByteOffset) {
     EXPECT_NE(r.problem().find("corrupt at byte " + std::to_string(event + 24)), std::string::npos) << r.problem();
   }
   b = orig;
-  b[2 * event + 12] = 0x00;  // timestamp of event 3 -> still fine only if not below event 2's
-  for (int i = 0; i < 8; ++i) b[2 * event + 12 + i] = 0;
+  b[2 * event + 12] = static_cast<char>(0xff);  // timestamp of event 3 negative
   write_bytes(p, b);
   {
     LogReader r(p);
     LogEvent ev;
     while (r.next(ev)) {
     }
-    EXPECT_NE(r.problem().find("goes backwards"), std::string::npos) << r.problem();
+    EXPECT_NE(r.problem().find("corrupt at byte " + std::to_string(2 * event + 12) + ": negative timestamp"),
+              std::string::npos) << r.problem();
   }
   std::filesystem::remove(p);
 }
