@@ -1,4 +1,5 @@
 #include "bench/batch.h"
+#include "bench/run_dir.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -247,7 +248,9 @@ std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& 
       const Job* j = todo[next++];
       fs::path dir = root / j->dir;
       std::error_code ec;
-      fs::create_directories(dir, ec);
+      // A run directory of the bench's own (marker; stale outputs of an earlier game removed).
+      // When it cannot be one, the game's run_game says why and the game is a failed row.
+      prepare_run_dir(dir.string());
       fs::remove(dir / "status.json", ec);
       std::fflush(stdout);
       std::fflush(stderr);

@@ -14,6 +14,7 @@
 #include <filesystem>
 
 #include "bench/report.h"
+#include "bus/log_reader.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
 #include "domain/layout_rules.h"
@@ -172,6 +173,29 @@ int cmd_render(const RenderArgs& in) {
   if (!bare && (fs::exists(base / "report.json") || !a.force)) {
     nlohmann::json rep;
     if (int rc = load_run_report(base.string(), a.force, rep); rc != kExitOk) return rc;
+  }
+  // What the log can show, before anything else is read: name a truncation or corruption and the
+  // range that can be drawn, and refuse times beyond it.
+  try {
+    const bus::LogSummary sum = bus::summarize_log(log.string());
+    if (sum.last_world_us < 0) {
+      std::fprintf(stderr, "rcll-bench: %s: nothing to draw: %s\n", log.string().c_str(),
+                   sum.problem.empty() ? "the log holds no WORLD_STATE" : sum.problem.c_str());
+      return kExitBadInput;
+    }
+    const double first = sum.first_world_us / 1e6, last = sum.last_world_us / 1e6;
+    if (!sum.problem.empty())
+      std::fprintf(stderr, "rcll-bench: %s: %s; the game can be drawn from %.1f s to %.1f s\n", log.string().c_str(),
+                   sum.problem.c_str(), first, last);
+    for (double t : a.at)
+      if (t > last + 1e-9) {
+        std::fprintf(stderr, "rcll-bench: --at %g: beyond the end of what the log shows (%.1f s .. %.1f s)%s\n", t, first,
+                     last, sum.problem.empty() ? "" : " (the log is damaged, see above)");
+        return kExitFailure;
+      }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+    return kExitBadInput;
   }
   const std::string out = a.out.empty() ? (base / "frames").string() : a.out;
   std::string ffmpeg;

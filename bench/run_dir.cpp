@@ -13,6 +13,7 @@ namespace {
 bool is_game_output(const std::string& name) {
   auto ends = [&](const std::string& s) { return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0; };
   if (name == "game.lcmlog" || name == "report.json" || name == "scenario.yaml" || name == ".supervisor.json") return true;
+  if (name == "bench.log") return false;  // a batch's record of the game, written before the game starts
   if (ends(".log") && name.find('/') == std::string::npos) return true;  // sim.log, refbox.log, agent-cyan-2.log
   return name.rfind("frame_", 0) == 0 && ends(".png");
 }

@@ -118,7 +118,7 @@ TEST(Hostile, BrokenScenarioInputs) {
   expect_bad_input(run({"layout", "check", "/dev/zero"}), "not a regular file", "layout check /dev/zero");
   expect_bad_input(run({"layout", "generate", "--seed", "3", "--out", "/nonexistent/dir/l.yaml"}), "cannot write", "layout generate");
   expect_bad_input(run({"report", "/nonexistent"}), "report.json", "report of nothing");
-  expect_bad_input(run({"render", "/nonexistent", "--at", "1"}), "no game.lcmlog", "render of nothing");
+  expect_bad_input(run({"render", "/nonexistent", "--at", "1"}), "no such run directory or log file", "render of nothing");
 }
 
 // Tests that refbox reports with wrongly typed keys are exit 2 naming the key, in check and layout check.
@@ -259,8 +259,10 @@ TEST(Hostile, AuditAndExpectations) {
 // Tests that SIGTERM and SIGINT at many points of a multi-process game give exit 6 every time,
 // naming the signal, and that kill -9 of the game supervisor gives exit 3.
 TEST(Hostile, SignalsAtManyPointsGiveExit6) {
+  // a full-length game (well over a second even on a quiet machine), so that every delay below
+  // lands inside the run and not after its end
   std::string s = e2e::write_temp("sig.yaml", kTeams + kField +
-                                                  "game: {setup_s: 0, exploration_s: 0, production_s: 120, overtime_s: 0}\n");
+                                                  "game: {setup_s: 0, exploration_s: 0, production_s: 1020, overtime_s: 0}\n");
   int n = 0;
   for (int delay_ms : {0, 2, 5, 10, 20, 40, 80, 150, 300, 600}) {
     for (int sig : {SIGTERM, SIGINT}) {
