@@ -180,6 +180,10 @@ void Game::advance_phase() {
 void Game::enter_phase(Phase p) {
   // Skip phases of 0 s (the carried-over time is dropped: game time resets per phase).
   while (p != Phase::PostGame && duration_of(cfg_, p) <= 0) p = next_phase(p);
+  start_phase(p);
+}
+
+void Game::start_phase(Phase p) {
   st_.phase = p;
   st_.phase_start = st_.now;
   st_.game_time = 0;
@@ -424,19 +428,24 @@ void Game::on_maintenance(const rcll::robot_maintenance_t& m) {
     return;
   }
   if (r.state == rcll::robot_t::MAINTENANCE) return;
-  ++r.maint_cycles;
   report("robots", json{{"t", st_.game_time}, {"event", "maintenance"}, {"team", domain::to_string(r.team)},
-                        {"number", r.number}, {"cycle", r.maint_cycles}});
+                        {"number", r.number}, {"cycle", r.maint_cycles + 1}});
+  start_maintenance(r);
+}
+
+bool Game::start_maintenance(Robot& r) {
+  ++r.maint_cycles;
   if (r.maint_cycles > cfg_.robot.maintenance_max_cycles) {
     r.state = rcll::robot_t::DISQUALIFIED;
     attention(static_cast<int>(r.team), "Robot " + r.name + " disqualified: third maintenance");
-    return;
+    return false;
   }
   r.state = rcll::robot_t::MAINTENANCE;
   r.maint_start = st_.now;
   r.maint_warned = false;
   award(r.team, cfg_.scoring.maintenance[static_cast<std::size_t>(std::min(r.maint_cycles, 2) - 1)], "maintenance",
         json{{"robot", r.number}, {"cycle", r.maint_cycles}});
+  return true;
 }
 
 void Game::update_robots() {
@@ -463,17 +472,7 @@ void Game::update_robots() {
     if (!st_.maint_done.count(2 * i) && pt >= ms.at_s) {
       st_.maint_done.insert(2 * i);
       if (r.state == rcll::robot_t::DISQUALIFIED) continue;
-      ++r.maint_cycles;
-      if (r.maint_cycles > cfg_.robot.maintenance_max_cycles) {
-        r.state = rcll::robot_t::DISQUALIFIED;
-        attention(static_cast<int>(r.team), "Robot " + r.name + " disqualified: third maintenance");
-        continue;
-      }
-      r.state = rcll::robot_t::MAINTENANCE;
-      r.maint_start = st_.now;
-      r.maint_warned = false;
-      int cost = cfg_.scoring.maintenance[static_cast<std::size_t>(std::min(r.maint_cycles, 2) - 1)];
-      award(r.team, cost, "maintenance", json{{"robot", r.number}, {"cycle", r.maint_cycles}});
+      if (!start_maintenance(r)) continue;
     }
     if (st_.maint_done.count(2 * i) && !st_.maint_done.count(2 * i + 1) && r.state == rcll::robot_t::MAINTENANCE &&
         pt >= ms.at_s + ms.duration_s) {

@@ -236,6 +236,8 @@ class Game {
   // clock and publications
   void advance_phase();
   void enter_phase(domain::Phase p);
+  /// The phase starts now: clock, report, the production message schedule (both ways in).
+  void start_phase(domain::Phase p);
   void publish_periodic();
   rcll::game_state_t game_state_msg() const;
   rcll::machine_info_t machine_info_msg(Team t) const;
@@ -259,6 +261,10 @@ class Game {
   void on_beacon(const Inputs::FromTeam<rcll::beacon_t>& b);
   void update_robots();
   void on_maintenance(const rcll::robot_maintenance_t& m);
+  /// A robot goes into maintenance under the rules (one place for the scheduled, the field
+  /// crew's and the referee's): the next cycle, DISQUALIFIED beyond the allowed cycles, else
+  /// MAINTENANCE with the cycle's cost. Returns false if the robot was disqualified.
+  bool start_maintenance(Robot& r);
   // exploration
   void on_report(const Inputs::FromTeam<rcll::machine_report_t>& r);
   // orders

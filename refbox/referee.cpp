@@ -38,16 +38,7 @@ const char* state_name(int s) {
 }  // namespace
 
 void Game::enter_phase_exact(Phase p) {
-  st_.phase = p;
-  st_.phase_start = st_.now;
-  st_.game_time = 0;
-  report("game", json{{"t", 0.0}, {"event", "phase"}, {"phase", domain::to_string(p)}});
-  if (p == Phase::Production) {
-    st_.next_order_info = st_.now;
-    st_.next_machine_info = st_.now;
-    st_.next_ring_info = st_.now;
-    st_.machine_burst_left = cfg_.periods.machine_info_burst_count;
-  }
+  start_phase(p);
   if (p == Phase::PostGame) st_.state = rcll::game_state_t::STATE_PAUSED;
 }
 
@@ -129,17 +120,7 @@ void Game::on_referee(const rcll::referee_command_t& c) {
         return ok(json{{"robot", r.number}, {"maintenance", false}});
       }
       if (r.state == rcll::robot_t::MAINTENANCE) return refuse("robot " + r.name + " is already in maintenance");
-      ++r.maint_cycles;
-      if (r.maint_cycles > cfg_.robot.maintenance_max_cycles) {
-        r.state = rcll::robot_t::DISQUALIFIED;
-        attention(static_cast<int>(r.team), "Robot " + r.name + " disqualified: third maintenance");
-        return ok(json{{"robot", r.number}, {"maintenance", true}, {"disqualified", true}});
-      }
-      r.state = rcll::robot_t::MAINTENANCE;
-      r.maint_start = st_.now;
-      r.maint_warned = false;
-      int cost = cfg_.scoring.maintenance[static_cast<std::size_t>(std::min(r.maint_cycles, 2) - 1)];
-      award(r.team, cost, "maintenance", json{{"robot", r.number}, {"cycle", r.maint_cycles}});
+      if (!start_maintenance(r)) return ok(json{{"robot", r.number}, {"maintenance", true}, {"disqualified", true}});
       return ok(json{{"robot", r.number}, {"maintenance", true}, {"cycle", r.maint_cycles}});
     }
     case R::SET_MACHINE_STATE:
