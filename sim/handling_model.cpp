@@ -135,23 +135,7 @@ void World::profile_end_act(std::size_t i) {
   }
   const std::string eff = to_string(cq);
 
-  if (c.skill == skill::kDiscard) {
-    const int id = r.holding;
-    if (failed && cq == Consequence::Retry) {
-      fault("robot", r.name, kind, eff, id);
-      return finish_skill(i, false, "discard failed (injected)");
-    }
-    r.holding = 0;
-    if (failed) {
-      fault("robot", r.name, kind, "drop", id);
-      drop_to_floor(id, fx, fy);
-      return finish_skill(i, false, "workpiece fell to the floor (injected)");
-    }
-    auto& w = wps_[id];
-    w.at = at::kDiscarded;
-    w.holder.clear();
-    return finish_skill(i, true);
-  }
+  if (c.skill == skill::kDiscard) return finish_discard(i, kind, failed, cq == Consequence::Retry, eff, fx, fy);
 
   MachineState& m = machines_.at(c.machine);
   if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {

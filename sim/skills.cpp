@@ -272,24 +272,8 @@ void World::end_act(std::size_t i) {
   bool failed = rng_[i][static_cast<int>(cls)].chance(fs.p);
   const char* kind = to_string(cls);
 
-  if (c.skill == skill::kDiscard) {
-    int id = r.holding;
-    r.holding = 0;
-    if (failed && fs.effect == FailEffect::Retry) {
-      r.holding = id;
-      fault("robot", r.name, kind, "retry", id);
-      return finish_skill(i, false, "discard failed (injected)");
-    }
-    if (failed) {  // drop or misplace: it falls to the floor instead of the bin
-      fault("robot", r.name, kind, "drop", id);
-      drop_to_floor(id, fx, fy);
-      return finish_skill(i, false, "workpiece fell to the floor (injected)");
-    }
-    auto& w = wps_[id];
-    w.at = at::kDiscarded;
-    w.holder.clear();
-    return finish_skill(i, true);
-  }
+  // (a drop or misplace on discard: the piece falls to the floor instead of the bin)
+  if (c.skill == skill::kDiscard) return finish_discard(i, kind, failed, fs.effect == FailEffect::Retry, "retry", fx, fy);
 
   MachineState& m = machines_.at(c.machine);
   if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
@@ -348,6 +332,26 @@ void World::end_act(std::size_t i) {
     m.slide.push_back(id);
     m.slide_count += 1;
   }
+  finish_skill(i, true);
+}
+
+void World::finish_discard(std::size_t i, const char* kind, bool failed, bool retry, const std::string& retry_effect,
+                           double fx, double fy) {
+  RobotState& r = robots_[i];
+  const int id = r.holding;
+  if (failed && retry) {
+    fault("robot", r.name, kind, retry_effect, id);
+    return finish_skill(i, false, "discard failed (injected)");
+  }
+  r.holding = 0;
+  if (failed) {
+    fault("robot", r.name, kind, "drop", id);
+    drop_to_floor(id, fx, fy);
+    return finish_skill(i, false, "workpiece fell to the floor (injected)");
+  }
+  auto& w = wps_[id];
+  w.at = at::kDiscarded;
+  w.holder.clear();
   finish_skill(i, true);
 }
 

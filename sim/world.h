@@ -256,6 +256,10 @@ class World {
   void update_outages();
   double act_duration(int8_t sk) const;
   void drop_to_floor(int wp, double x, double y);
+  /// The end of a DISCARD, for both robot models: a failure that is retried keeps the piece
+  /// (fault effect `retry_effect`), another drops it at (fx, fy); else it goes to the bin.
+  void finish_discard(std::size_t i, const char* kind, bool failed, bool retry, const std::string& retry_effect,
+                      double fx, double fy);
   // the robotino-2019 profile (handling_model.cpp)
   void init_profile();
   void profile_start_drive(std::size_t i);
