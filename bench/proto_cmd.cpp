@@ -372,16 +372,16 @@ CLI::App* add_proto_command(CLI::App& app) {
   p->add_option("--host", g_opt.host, "refbox / gateway address (default 127.0.0.1)");
   g_observe = p->add_subcommand("observe", "print decoded messages (GameState, OrderInfo, MachineInfo, ...)");
   g_observe->add_option("--via", g_opt.via, "tcp (default), public, cyan or magenta");
-  g_observe->add_option("--port", g_opt.port, "TCP port (default 4444)");
+  g_observe->add_option("--port", g_opt.port, "TCP port (default 4444)")->check(CLI::Range(1, 65535));
   g_observe->add_option("--key", g_opt.key, "team key for an encrypted team peer (aes-128-cbc)");
   g_observe->add_option("--duration", g_opt.duration, "seconds to listen (default 5)");
   g_observe->add_option("--count", g_opt.count, "stop after N messages");
   g_observe->add_option("--type", g_opt.types, "only these message types (e.g. GameState); repeatable");
   g_observe->add_flag("--summary", g_opt.summary, "only count messages per type");
-  g_observe->add_option("--public-ports", g_opt.public_ports, "public peer: bind and send port (default 4444 4445)")->expected(2);
-  g_observe->add_option("--team-ports", g_opt.team_ports, "team peer: bind and send port (default 4441 4446 / 4442 4447)")->expected(2);
+  g_observe->add_option("--public-ports", g_opt.public_ports, "public peer: bind and send port (default 4444 4445)")->expected(2)->check(CLI::Range(1, 65535));
+  g_observe->add_option("--team-ports", g_opt.team_ports, "team peer: bind and send port (default 4441 4446 / 4442 4447)")->expected(2)->check(CLI::Range(1, 65535));
   g_send = p->add_subcommand("send", "send controller messages over TCP (the referee's tools)");
-  g_send->add_option("--port", g_opt.port, "TCP port (default 4444)");
+  g_send->add_option("--port", g_opt.port, "TCP port (default 4444)")->check(CLI::Range(1, 65535));
   g_send->add_option("-c,--command", g_opt.commands,
                      "'team-name cyan NAME', 'phase PRODUCTION', 'state RUNNING', 'machine-state C-BS RESET', "
                      "'add-base C-RS1', 'lights C-BS ON OFF BLINK', 'delivered cyan 3', 'confirm 1 yes', "
@@ -397,8 +397,8 @@ CLI::App* add_proto_command(CLI::App& app) {
   g_team->add_option("--duration", g_opt.duration, "seconds to play (default 5)");
   g_team->add_option("--prepare", g_opt.prepares, "prepare once the machine is IDLE in PRODUCTION: 'C-BS INPUT BASE_RED'; repeatable");
   g_team->add_option("--report", g_opt.reports, "exploration report entry 'C-BS C_Z11 90'; repeatable");
-  g_team->add_option("--public-ports", g_opt.public_ports, "public peer: bind and send port (default 4444 4445)")->expected(2);
-  g_team->add_option("--team-ports", g_opt.team_ports, "team peer: bind and send port (default 4441 4446 / 4442 4447)")->expected(2);
+  g_team->add_option("--public-ports", g_opt.public_ports, "public peer: bind and send port (default 4444 4445)")->expected(2)->check(CLI::Range(1, 65535));
+  g_team->add_option("--team-ports", g_opt.team_ports, "team peer: bind and send port (default 4441 4446 / 4442 4447)")->expected(2)->check(CLI::Range(1, 65535));
   return p;
 }
 
