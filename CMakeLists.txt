@@ -51,7 +51,7 @@ add_library(lcm::lcm UNKNOWN IMPORTED)
 set_target_properties(lcm::lcm PROPERTIES IMPORTED_LOCATION ${LCM_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES ${LCM_INCLUDE_DIR})
 
-include_directories(${CMAKE_SOURCE_DIR})
+include(cmake/IncludeViews.cmake)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(domain)
@@ -62,6 +62,15 @@ add_subdirectory(agent)
 add_subdirectory(render)
 add_subdirectory(gateway)
 add_subdirectory(bench)
+
+# The dependency rule (architecture.md section 2), one line per library: the folders it may include.
+# scripts/check-includes checks the same rule from the sources; House.IncludeViews checks both agree.
+rcll_include_view(rcll_domain  domain)
+rcll_include_view(rcll_bus     bus domain)
+foreach(c sim refbox agent render gateway)
+  rcll_include_view(rcll_${c}  ${c} bus domain)
+endforeach()
+rcll_include_view(rcll_bench   domain bus sim refbox agent render gateway bench)
 if(RCLL_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -1,5 +1,7 @@
 # libFuzzer targets (scripts/fuzz). Only with -DRCLL_FUZZ=ON and clang; each links the reader
 # it fuzzes and nothing else.
+# Tests and fuzz targets may include every folder (the dependency rule, cmake/IncludeViews.cmake).
+include_directories(${CMAKE_SOURCE_DIR})
 add_library(rcll_fuzz_pddl STATIC ${CMAKE_SOURCE_DIR}/agent/pddl/pddl_domain.cpp)
 target_link_libraries(rcll_fuzz_pddl PUBLIC rcll::domain)
 foreach(t scenario layout refbox_report pddl game_log)
