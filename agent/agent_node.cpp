@@ -12,6 +12,7 @@
 #include "agent/coord_adapters.h"
 #include "agent/executive.h"
 #include "agent/goal_classes.h"
+#include "bus/channels.h"
 #include "domain/error.h"
 #include "domain/field.h"
 #include "domain/types.h"
@@ -102,30 +103,30 @@ ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
 class AgentNode : public bus::Node {
  public:
   AgentNode(const domain::Scenario& s, int node_id) : id_(identity_of(node_id)), exec_(make_exec(s, id_)) {
-    const std::string ch = domain::to_string(id_.team);
-    ch_beacon_ = ch + "/BEACON";
-    ch_cmd_ = ch + "/SKILL_COMMAND";
-    ch_status_ = ch + "/SKILL_STATUS";
-    ch_minfo_ = ch + "/MACHINE_INFO";
-    ch_rinfo_ = ch + "/RING_INFO";
-    ch_prepare_ = ch + "/PREPARE_MACHINE";
-    ch_reset_ = ch + "/RESET_MACHINE";
-    ch_mutex_ = ch + "/MUTEX";
-    ch_wm_ = ch + "/WM_UPDATE";
-    ch_report_ = ch + "/MACHINE_REPORT";
-    ch_report_info_ = ch + "/MACHINE_REPORT_INFO";
+    namespace ch = bus::channel;
+    ch_beacon_ = ch::kBeacon.name(id_.team);
+    ch_cmd_ = ch::kSkillCommand.name(id_.team);
+    ch_status_ = ch::kSkillStatus.name(id_.team);
+    ch_minfo_ = ch::kMachineInfo.name(id_.team);
+    ch_rinfo_ = ch::kRingInfo.name(id_.team);
+    ch_prepare_ = ch::kPrepareMachine.name(id_.team);
+    ch_reset_ = ch::kResetMachine.name(id_.team);
+    ch_mutex_ = ch::kMutex.name(id_.team);
+    ch_wm_ = ch::kWmUpdate.name(id_.team);
+    ch_report_ = ch::kMachineReport.name(id_.team);
+    ch_report_info_ = ch::kMachineReportInfo.name(id_.team);
   }
 
   bool wants(const std::string& c) const override {
-    return c == "GAME_STATE" || c == "ORDER_INFO" || c == ch_status_ || c == ch_minfo_ || c == ch_rinfo_ || c == ch_mutex_ ||
+    return bus::channel::kGameState.is(c) || bus::channel::kOrderInfo.is(c) || c == ch_status_ || c == ch_minfo_ || c == ch_rinfo_ || c == ch_mutex_ ||
            c == ch_wm_ || c == ch_report_info_;
   }
 
   void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
     Inputs in;
     for (const auto& m : inbox) {
-      if (m.channel == "GAME_STATE") decode_into(m, in.game_states);
-      else if (m.channel == "ORDER_INFO") decode_into(m, in.order_infos);
+      if (bus::channel::kGameState.is(m.channel)) decode_into(m, in.game_states);
+      else if (bus::channel::kOrderInfo.is(m.channel)) decode_into(m, in.order_infos);
       else if (m.channel == ch_minfo_) decode_into(m, in.machine_infos);
       else if (m.channel == ch_rinfo_) decode_into(m, in.ring_infos);
       else if (m.channel == ch_status_) decode_into(m, in.skill_status);
@@ -140,7 +141,7 @@ class AgentNode : public bus::Node {
     for (const auto& x : o.resets) out.publish(ch_reset_, x);
     for (const auto& x : o.mutexes) out.publish(ch_mutex_, x);
     for (const auto& x : o.wm_updates) out.publish(ch_wm_, x);
-    for (const auto& x : o.reports) out.publish("REPORT", x);
+    for (const auto& x : o.reports) out.publish(bus::channel::kReport, x);
     for (const auto& x : o.machine_reports) out.publish(ch_report_, x);
     publish_view(out);
   }
@@ -194,7 +195,7 @@ class AgentNode : public bus::Node {
       return;
     view_sent_ = true;
     last_view_ = v;
-    out.publish("VIEW/ROBOT", v);
+    out.publish(bus::channel::kViewRobot, v);
   }
 
   template <class T>

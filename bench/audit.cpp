@@ -5,6 +5,7 @@
 #include <set>
 #include <tuple>
 
+#include "bus/channels.h"
 #include "bus/log_reader.h"
 #include "rcll/game_state_t.hpp"
 #include "rcll/mutex_t.hpp"
@@ -189,7 +190,7 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
           votes.kill(o.team, o.robot, o.kill_s, o.restart_s);
           o.done = true;
         }
-      if (ev.channel == "WORLD_STATE") {
+      if (bus::channel::kWorldState.is(ev.channel)) {
         if (!bus::decode_message(ws, ev.data)) {
           ++decode_failures;
           continue;
@@ -197,10 +198,10 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
         for (const auto& w : ws.workpieces) first_seen.emplace(w.id, w);
         last_ws = ws;
         have_ws = true;
-      } else if (ev.channel == "GAME_STATE") {
+      } else if (bus::channel::kGameState.is(ev.channel)) {
         if (bus::decode_message(last_gs, ev.data)) have_gs = true;
         else ++decode_failures;
-      } else if (coord_locks && (ev.channel == "CYAN/MUTEX" || ev.channel == "MAGENTA/MUTEX")) {
+      } else if (coord_locks && bus::channel::kMutex.is_any(ev.channel)) {
         if (bus::decode_message(mx, ev.data)) votes.on(mx, t);
         else ++decode_failures;
       }

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "bus/channels.h"
 #include "bus/log_reader.h"
 #include "domain/error.h"
 #include "rcll/game_state_t.hpp"
@@ -64,14 +65,14 @@ nlohmann::json build_report(const domain::Scenario& s, const std::string& log_pa
     while (log.next(ev)) {
       ++events;
       ++per_channel[ev.channel];
-      if (ev.channel == "GAME_STATE") {
+      if (bus::channel::kGameState.is(ev.channel)) {
         if (bus::decode_message(gs, ev.data)) {
           score["cyan"] = gs.points_cyan;
           score["magenta"] = gs.points_magenta;
           r["final_phase"] = static_cast<int>(gs.phase);
           r["overtime"] = gs.overtime;
         }
-      } else if (ev.channel == "REPORT") {
+      } else if (bus::channel::kReport.is(ev.channel)) {
         if (bus::decode_message(re, ev.data)) {
           json entry = json::parse(re.json, nullptr, false);
           if (entry.is_discarded()) entry = {{"unparsed", re.json}};

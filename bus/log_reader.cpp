@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "bus/channels.h"
 namespace rcll::bus {
 
 namespace {
@@ -97,7 +98,7 @@ LogSummary summarize_log(const std::string& path) {
   LogEvent ev;
   rcll::world_state_t ws;
   while (r.next(ev)) {
-    if (ev.channel != "WORLD_STATE") continue;
+    if (!channel::kWorldState.is(ev.channel)) continue;
     if (!decode_message(ws, ev.data)) {
       s.problem = "corrupt at byte " + std::to_string(ev.offset) + ": a WORLD_STATE message that does not decode";
       break;

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "bus/channels.h"
+
 namespace rcll::bus {
 
 /// One application message, as delivered to a node.
@@ -38,6 +40,15 @@ class Outbox {
     std::vector<uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
     msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
     items_.emplace_back(channel, std::move(buf));
+  }
+  /// Publishes on a channel of the table (bus/channels.h); msg must be the channel's type.
+  template <class T>
+  void publish(const Channel<T>& channel, const T& msg) {
+    publish(std::string(channel.name), msg);
+  }
+  template <class T>
+  void publish(const TeamChannel<T>& channel, domain::Team team, const T& msg) {
+    publish(channel.name(team), msg);
   }
   void publish_raw(const std::string& channel, std::vector<uint8_t> data) {
     items_.emplace_back(channel, std::move(data));

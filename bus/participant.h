@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bus/channels.h"
 #include "bus/faults.h"
 #include "bus/node.h"
 #include "rcll/bus_packet_t.hpp"
@@ -20,9 +21,10 @@
 
 namespace rcll::bus {
 
-constexpr const char* kChanTick = "RCLL_TICK";
-constexpr const char* kChanPacket = "RCLL_PKT";
-constexpr const char* kChanJoin = "RCLL_JOIN";
+// The physical channels of the lockstep protocol (the table: bus/channels.h).
+constexpr const char* kChanTick = channel::kTick.name;
+constexpr const char* kChanPacket = channel::kPacket.name;
+constexpr const char* kChanJoin = channel::kJoin.name;
 /// Packets are cut well below LCM's 64 KB fragmentation limit (platform.md).
 constexpr std::size_t kMaxPacketBytes = 48 * 1024;
 

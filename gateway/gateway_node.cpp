@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "bus/channels.h"
 #include "domain/error.h"
 #include "gateway/frame.h"
 #include "gateway/protocol.h"
@@ -77,15 +78,10 @@ class GatewayNode : public bus::Node {
   }
 
   bool wants(const std::string& ch) const override {
-    static const std::set<std::string> plain = {"GAME_STATE", "ORDER_INFO", "ROBOT_INFO", "ATTENTION", "MACHINE_INFO_ALL"};
-    if (plain.count(ch)) return true;
-    for (const char* t : {"CYAN/", "MAGENTA/"}) {
-      std::string p(t);
-      if (ch.compare(0, p.size(), p) != 0) continue;
-      std::string r = ch.substr(p.size());
-      return r == "MACHINE_INFO" || r == "RING_INFO" || r == "MACHINE_REPORT_INFO" || r == "BEACON";
-    }
-    return false;
+    namespace c = bus::channel;
+    return c::kGameState.is(ch) || c::kOrderInfo.is(ch) || c::kRobotInfo.is(ch) || c::kAttention.is(ch) ||
+           c::kMachineInfoAll.is(ch) || c::kMachineInfo.is_any(ch) || c::kRingInfo.is_any(ch) ||
+           c::kMachineReportInfo.is_any(ch) || c::kBeacon.is_any(ch);
   }
 
   void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
@@ -127,7 +123,7 @@ class GatewayNode : public bus::Node {
     r.section = section;
     r.t = sim();
     r.json = j.dump();
-    out_->publish("REPORT", r);
+    out_->publish(bus::channel::kReport, r);
   }
   void count(const std::string& k) {
     ++counts_[k];
@@ -304,7 +300,7 @@ class GatewayNode : public bus::Node {
   // ---- the bus side ----
   void on_bus(const bus::Message& m) {
     if (m.sender == domain::kNodeGateway) return;
-    if (m.channel == "GAME_STATE") {
+    if (bus::channel::kGameState.is(m.channel)) {
       rcll::game_state_t g;
       if (!m.decode(g)) return;
       bool names = g.team_cyan != gs_.team_cyan || g.team_magenta != gs_.team_magenta || !have_gs_;
@@ -319,13 +315,13 @@ class GatewayNode : public bus::Node {
         final_stats_ = true;
         publish_stats(true);
       }
-    } else if (m.channel == "ORDER_INFO") {
+    } else if (bus::channel::kOrderInfo.is(m.channel)) {
       rcll::order_info_t o;
       if (!m.decode(o)) return;
       auto p = to_pb(o);
       send_udp(Channel::Public, p, "orders");
       send_tcp(p);
-    } else if (m.channel == "ROBOT_INFO") {
+    } else if (bus::channel::kRobotInfo.is(m.channel)) {
       if (!m.decode(robots_)) return;
       robots_frame_.clear();
       for (auto& r : robots_.robots) {
@@ -337,26 +333,26 @@ class GatewayNode : public bus::Node {
         }
       }
       send_udp(Channel::Public, to_pb(robots_, false, gs_, [this](double s) { return wall_of(s); }), "robots");
-    } else if (m.channel == "ATTENTION") {
+    } else if (bus::channel::kAttention.is(m.channel)) {
       rcll::attention_t a;
       if (m.decode(a)) send_tcp(to_pb(a));
-    } else if (m.channel == "MACHINE_INFO_ALL") {
+    } else if (bus::channel::kMachineInfoAll.is(m.channel)) {
       if (m.decode(all_machines_)) have_machines_ = true;
       machines_frame_.clear();
     } else {
       bool magenta = m.channel.rfind("MAGENTA/", 0) == 0;
       Channel ch = magenta ? Channel::TeamMagenta : Channel::TeamCyan;
       std::string rest = m.channel.substr(magenta ? 8 : 5);
-      if (rest == "MACHINE_INFO") {
+      if (rest == bus::channel::kMachineInfo.suffix) {
         rcll::machine_info_t mi;
         if (m.decode(mi)) send_udp(ch, to_pb(mi, false, gs_.phase), "machines");
-      } else if (rest == "RING_INFO") {
+      } else if (rest == bus::channel::kRingInfo.suffix) {
         rcll::ring_info_t ri;
         if (m.decode(ri)) send_udp(ch, to_pb(ri));
-      } else if (rest == "MACHINE_REPORT_INFO") {
+      } else if (rest == bus::channel::kMachineReportInfo.suffix) {
         rcll::machine_report_info_t ri;
         if (m.decode(ri)) send_udp(ch, to_pb(ri));
-      } else if (rest == "BEACON") {
+      } else if (rest == bus::channel::kBeacon.suffix) {
         rcll::beacon_t b;
         if (m.decode(b)) {
           poses_[{b.team, b.number}] = {b.x, b.y, b.ori};
@@ -619,17 +615,17 @@ class GatewayNode : public bus::Node {
         known_robots_.insert({team, bt.number});
         version_left_ += kVersionBurst;
       }
-      out_->publish(std::string(bus_team == 1 ? "MAGENTA" : "CYAN") + "/BEACON", bt);
+      out_->publish(bus::channel::kBeacon.name(bus_team), bt);
       accepted(via, *msg);
     } else if (const auto* p = dynamic_cast<const llsf_msgs::PrepareMachine*>(msg.get())) {
       rcll::prepare_machine_t pm;
       from_pb(*p, pm, err);
-      out_->publish(std::string(chan_team == 1 ? "MAGENTA" : "CYAN") + "/PREPARE_MACHINE", pm);
+      out_->publish(bus::channel::kPrepareMachine.name(chan_team), pm);
       accepted(via, *msg);
     } else if (const auto* r = dynamic_cast<const llsf_msgs::ResetMachine*>(msg.get())) {
       rcll::reset_machine_t rm;
       from_pb(*r, rm, err);
-      out_->publish(std::string(chan_team == 1 ? "MAGENTA" : "CYAN") + "/RESET_MACHINE", rm);
+      out_->publish(bus::channel::kResetMachine.name(chan_team), rm);
       accepted(via, *msg);
     } else if (const auto* mr = dynamic_cast<const llsf_msgs::MachineReport*>(msg.get())) {
       rcll::machine_report_t rep;
@@ -638,7 +634,7 @@ class GatewayNode : public bus::Node {
         return;
       }
       int bus_team = chan_team >= 0 ? chan_team : static_cast<int>(mr->team_color());
-      out_->publish(std::string(bus_team == 1 ? "MAGENTA" : "CYAN") + "/MACHINE_REPORT", rep);
+      out_->publish(bus::channel::kMachineReport.name(bus_team), rep);
       accepted(via, *msg);
     } else {
       rcll::referee_command_t c;
@@ -647,7 +643,7 @@ class GatewayNode : public bus::Node {
         return;
       }
       c.source = via;
-      out_->publish("REFEREE", c);
+      out_->publish(bus::channel::kReferee, c);
       accepted(via, *msg);
       if (c.command == rcll::referee_command_t::SET_GAME_PHASE) next_stats_ = 0;  // it may end the game: totals now
     }

@@ -1,4 +1,5 @@
 #include "refbox/game.h"
+#include "bus/channels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -64,7 +65,7 @@ Outputs Game::step(const Inputs& in, double now_s) {
     st_.started = true;
     st_.phase_start = now_s;
     st_.game_time = 0;
-    out.pubs.push_back({"GAME_STATE", game_state_msg()});
+    out.pubs.push_back({bus::channel::kGameState.name, game_state_msg()});
     st_.last_gs = game_state_msg();
     st_.gs_sent = true;
     st_.next_game_state = now_s + cfg_.periods.game_state;
@@ -216,24 +217,24 @@ void Game::publish_periodic() {
   bool changed = gs.state != l.state || gs.phase != l.phase || gs.overtime != l.overtime ||
                  gs.points_cyan != l.points_cyan || gs.points_magenta != l.points_magenta;
   if (changed || now >= st_.next_game_state) {
-    out_->pubs.push_back({"GAME_STATE", gs});
+    out_->pubs.push_back({bus::channel::kGameState.name, gs});
     st_.last_gs = gs;
     st_.next_game_state = now + cfg_.periods.game_state;
   }
   if (st_.phase == Phase::Production) {
     if (now >= st_.next_order_info) {
-      out_->pubs.push_back({"ORDER_INFO", order_info_msg()});
+      out_->pubs.push_back({bus::channel::kOrderInfo.name, order_info_msg()});
       reschedule(st_.next_order_info, st_.order_burst_left, now, cfg_.periods.order_info_burst, cfg_.periods.order_info);
     }
     if (now >= st_.next_machine_info) {
       for (Team t : {Team::Cyan, Team::Magenta})
-        if (cfg_.plays(t)) out_->pubs.push_back({std::string(domain::to_string(t)) + "/MACHINE_INFO", machine_info_msg(t)});
+        if (cfg_.plays(t)) out_->pubs.push_back({bus::channel::kMachineInfo.name(t), machine_info_msg(t)});
       reschedule(st_.next_machine_info, st_.machine_burst_left, now, cfg_.periods.machine_info_burst,
                  cfg_.periods.machine_info);
     }
     if (now >= st_.next_ring_info) {
       for (Team t : {Team::Cyan, Team::Magenta})
-        if (cfg_.plays(t)) out_->pubs.push_back({std::string(domain::to_string(t)) + "/RING_INFO", ring_info_msg()});
+        if (cfg_.plays(t)) out_->pubs.push_back({bus::channel::kRingInfo.name(t), ring_info_msg()});
       st_.next_ring_info = now + cfg_.periods.ring_info;
     }
   }
@@ -247,13 +248,13 @@ void Game::publish_periodic() {
         if (m.team == t && z != st_.expl_zone_state.end() && z->second != 0) ri.reported_machines.push_back(n);
       }
       ri.nreported = static_cast<int32_t>(ri.reported_machines.size());
-      out_->pubs.push_back({std::string(domain::to_string(t)) + "/MACHINE_REPORT_INFO", ri});
+      out_->pubs.push_back({bus::channel::kMachineReportInfo.name(t), ri});
     }
     st_.next_report_info = now + cfg_.periods.machine_report_info;
   }
   if (cfg_.gateway) publish_machines_all();
   if (now >= st_.next_robot_info) {
-    out_->pubs.push_back({"ROBOT_INFO", robot_info_msg()});
+    out_->pubs.push_back({bus::channel::kRobotInfo.name, robot_info_msg()});
     st_.next_robot_info = now + cfg_.periods.robot_info;
   }
 }
@@ -345,7 +346,7 @@ void Game::attention(int team, const std::string& text, double show_s) {
   a.team = static_cast<int8_t>(team);
   a.message = text;
   a.time_to_show = show_s;
-  out_->pubs.push_back({"ATTENTION", a});
+  out_->pubs.push_back({bus::channel::kAttention.name, a});
   report("attention", json{{"t", st_.game_time},
                            {"phase", domain::to_string(st_.phase)},
                            {"team", team < 0 ? "" : domain::to_string(static_cast<Team>(team))},
@@ -358,7 +359,7 @@ void Game::report(const std::string& section, const json& j) {
   r.section = section;
   r.t = st_.now;
   r.json = j.dump();
-  out_->pubs.push_back({"REPORT", r});
+  out_->pubs.push_back({bus::channel::kReport.name, r});
 }
 
 void Game::award(Team t, int pts, const std::string& kind, json extra) {
@@ -379,7 +380,7 @@ int Game::send(const std::string& machine, int8_t command, int a1, int a2, int a
   c.arg1 = a1;
   c.arg2 = a2;
   c.arg3 = a3;
-  if (out_) out_->pubs.push_back({"MPS_COMMAND", c});
+  if (out_) out_->pubs.push_back({bus::channel::kMpsCommand.name, c});
   return c.id;
 }
 

@@ -1,5 +1,6 @@
 #include "refbox/refbox_node.h"
 
+#include "bus/channels.h"
 #include "refbox/game.h"
 
 namespace rcll::refbox {
@@ -22,28 +23,29 @@ class RefboxNode : public bus::Node {
   explicit RefboxNode(Config c) : game_(std::move(c)) {}
 
   bool wants(const std::string& ch) const override {
-    if (ch == "MPS_SENSOR" || ch == "REFEREE" || ch == "ROBOT_MAINTENANCE") return true;
+    if (bus::channel::kMpsSensor.is(ch) || bus::channel::kReferee.is(ch) || bus::channel::kRobotMaintenance.is(ch)) return true;
     std::string rest;
     if (!channel_team(ch, rest)) return false;
-    return rest == "BEACON" || rest == "PREPARE_MACHINE" || rest == "RESET_MACHINE" || rest == "MACHINE_REPORT";
+    return rest == bus::channel::kBeacon.suffix || rest == bus::channel::kPrepareMachine.suffix || rest == bus::channel::kResetMachine.suffix ||
+           rest == bus::channel::kMachineReport.suffix;
   }
 
   void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
     Inputs in;
     for (const auto& m : inbox) {
-      if (m.channel == "MPS_SENSOR") {
+      if (bus::channel::kMpsSensor.is(m.channel)) {
         rcll::mps_sensor_t s;
         if (m.decode(s)) in.sensors.push_back(s);
         else in.garbled.emplace_back(-1, "MPS_SENSOR from node " + std::to_string(m.sender));
         continue;
       }
-      if (m.channel == "REFEREE") {
+      if (bus::channel::kReferee.is(m.channel)) {
         rcll::referee_command_t c;
         if (m.decode(c)) in.referee.push_back(c);
         else in.garbled.emplace_back(-1, "REFEREE from node " + std::to_string(m.sender));
         continue;
       }
-      if (m.channel == "ROBOT_MAINTENANCE") {
+      if (bus::channel::kRobotMaintenance.is(m.channel)) {
         rcll::robot_maintenance_t s;
         if (m.decode(s)) in.maintenance.push_back(s);
         else in.garbled.emplace_back(-1, "ROBOT_MAINTENANCE from node " + std::to_string(m.sender));
@@ -53,10 +55,10 @@ class RefboxNode : public bus::Node {
       auto t = channel_team(m.channel, rest);
       if (!t) continue;
       bool ok = true;
-      if (rest == "BEACON") ok = decode_into(m, *t, in.beacons);
-      else if (rest == "PREPARE_MACHINE") ok = decode_into(m, *t, in.prepares);
-      else if (rest == "RESET_MACHINE") ok = decode_into(m, *t, in.resets);
-      else if (rest == "MACHINE_REPORT") ok = decode_into(m, *t, in.reports);
+      if (rest == bus::channel::kBeacon.suffix) ok = decode_into(m, *t, in.beacons);
+      else if (rest == bus::channel::kPrepareMachine.suffix) ok = decode_into(m, *t, in.prepares);
+      else if (rest == bus::channel::kResetMachine.suffix) ok = decode_into(m, *t, in.resets);
+      else if (rest == bus::channel::kMachineReport.suffix) ok = decode_into(m, *t, in.reports);
       if (!ok) in.garbled.emplace_back(static_cast<int>(*t), m.channel + " from node " + std::to_string(m.sender));
     }
     Outputs o = game_.step(in, ctx.t());

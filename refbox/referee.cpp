@@ -5,6 +5,7 @@
 // (refbox-protocol-2019.md section c). A refusal is an ATTENTION message and a `referee` report line.
 #include <algorithm>
 
+#include "bus/channels.h"
 #include "refbox/game.h"
 
 namespace rcll::refbox {
@@ -219,7 +220,7 @@ void Game::publish_machines_all() {
   if (buf == st_.last_machines_all && st_.now < st_.next_machines_all) return;
   st_.last_machines_all = std::move(buf);
   st_.next_machines_all = st_.now + 2.0;
-  out_->pubs.push_back({"MACHINE_INFO_ALL", all});
+  out_->pubs.push_back({bus::channel::kMachineInfoAll.name, all});
 }
 
 }  // namespace rcll::refbox

@@ -14,6 +14,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "bus/channels.h"
 #include "domain/field.h"
 #include "render/canvas.h"
 #include "render/log_reader.h"
@@ -535,7 +536,7 @@ int walk_log(const std::string& log_path, TimeOf time_of, size_t nwanted, bool o
     flush_until(r.timestamp_us);  // wanted times strictly before this event
     if (k >= nwanted) return false;
     sc.apply(r, log_path);
-    if (r.channel == "WORLD_STATE") last_ws_us = r.timestamp_us;
+    if (bus::channel::kWorldState.is(r.channel)) last_ws_us = r.timestamp_us;
     return true;
   });
   if (sc.have_ws) flush_until(open_ended ? last_ws_us + 1 : INT64_MAX);

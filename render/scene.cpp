@@ -11,6 +11,7 @@
 #include <rcll/report_event_t.hpp>
 #include <rcll/robot_info_t.hpp>
 
+#include "bus/channels.h"
 #include "domain/field.h"
 
 namespace rcll::render {
@@ -111,40 +112,40 @@ std::string prepared_text(const std::string& type, int8_t bs_side, int8_t bs_col
 void Scene::apply(const LogRecord& r, const std::string& file) {
   t_us = r.timestamp_us;
   const std::string& c = r.channel;
-  if (c == "WORLD_STATE") {
+  if (bus::channel::kWorldState.is(c)) {
     decode_or_throw(ws, r, file);
     have_ws = true;
-  } else if (c == "GAME_STATE") {
+  } else if (bus::channel::kGameState.is(c)) {
     decode_or_throw(gs, r, file);
     have_gs = true;
-  } else if (c == "ORDER_INFO") {
+  } else if (bus::channel::kOrderInfo.is(c)) {
     rcll::order_info_t oi;
     decode_or_throw(oi, r, file);
     orders = oi.orders;
     have_orders = true;
-  } else if (c == "ROBOT_INFO") {
+  } else if (bus::channel::kRobotInfo.is(c)) {
     rcll::robot_info_t ri;
     decode_or_throw(ri, r, file);
     for (const auto& x : ri.robots) robot_info[{x.team, x.number}] = x;
-  } else if (c == "VIEW/ROBOT") {
+  } else if (bus::channel::kViewRobot.is(c)) {
     rcll::robot_view_t v;
     decode_or_throw(v, r, file);
     views[{v.team, v.robot}] = v;
-  } else if (c == "VIEW/PATH") {
+  } else if (bus::channel::kViewPath.is(c)) {
     rcll::robot_path_t p;
     decode_or_throw(p, r, file);
     paths[{p.team, p.robot}] = p;
-  } else if (c.size() > 13 && c.compare(c.size() - 13, 13, "/MACHINE_INFO") == 0) {
+  } else if (bus::channel::kMachineInfo.is_any(c)) {
     rcll::machine_info_t mi;
     decode_or_throw(mi, r, file);
     for (const auto& m : mi.machines) machines[m.name] = m;
-  } else if (c.size() > 16 && c.compare(c.size() - 16, 16, "/PREPARE_MACHINE") == 0) {
+  } else if (bus::channel::kPrepareMachine.is_any(c)) {
     rcll::prepare_machine_t p;
     decode_or_throw(p, r, file);
     std::string type = p.machine.size() > 2 ? p.machine.substr(2, 2) : "";
     prepared[p.machine] =
         prepared_text(type, p.bs_side, p.bs_color, p.ds_order_id, p.ss_operation, p.rs_ring_color, p.cs_operation);
-  } else if (c == "REPORT") {
+  } else if (bus::channel::kReport.is(c)) {
     rcll::report_event_t e;
     decode_or_throw(e, r, file);
     nlohmann::json j = nlohmann::json::parse(e.json, nullptr, false);
@@ -164,7 +165,7 @@ domain::FieldLayout layout_from_log(const std::string& log_path) {
   try {
   read_game_log(log_path, [&](const LogRecord& r) {
     const std::string& c = r.channel;
-    if (c.size() > 13 && c.compare(c.size() - 13, 13, "/MACHINE_INFO") == 0) {
+    if (bus::channel::kMachineInfo.is_any(c)) {
       rcll::machine_info_t mi;
       if (mi.decode(r.data.data(), 0, int(r.data.size())) != int(r.data.size()))
         throw LogError(log_path, r.offset, "message on " + c + " does not decode as rcll.machine_info_t");

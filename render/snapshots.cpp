@@ -10,6 +10,7 @@
 
 #include <rcll/report_event_t.hpp>
 
+#include "bus/channels.h"
 #include "domain/error.h"
 #include "render/log_reader.h"
 #include "render/scene.h"
@@ -141,8 +142,8 @@ void LiveSnapshots::run() {
       if (st == LogReader::Status::Event) {
         draw_before(rec.timestamp_us);
         sc.apply(rec, log_);
-        if (rec.channel == "WORLD_STATE") last_ws_us = rec.timestamp_us;
-        if (rec.channel == "REPORT" && !cfg_.on.empty()) {
+        if (bus::channel::kWorldState.is(rec.channel)) last_ws_us = rec.timestamp_us;
+        if (bus::channel::kReport.is(rec.channel) && !cfg_.on.empty()) {
           const std::string k = kind_of(rec);
           if (!k.empty() && cfg_.on.count(k)) wanted[rec.timestamp_us].insert(k);
         }

@@ -13,14 +13,15 @@
 
 #include <map>
 
+#include "bus/channels.h"
 #include "domain/layout_rules.h"
 #include "sim/world.h"
 
 namespace rcll::sim {
 namespace {
 
-const char* const kSkillCommand[2] = {"CYAN/SKILL_COMMAND", "MAGENTA/SKILL_COMMAND"};
-const char* const kSkillStatus[2] = {"CYAN/SKILL_STATUS", "MAGENTA/SKILL_STATUS"};
+const std::string kSkillCommand[2] = {bus::channel::kSkillCommand.name(domain::Team::Cyan), bus::channel::kSkillCommand.name(domain::Team::Magenta)};
+const std::string kSkillStatus[2] = {bus::channel::kSkillStatus.name(domain::Team::Cyan), bus::channel::kSkillStatus.name(domain::Team::Magenta)};
 
 rcll::mps_state_t encode_machine(const MachineState& m) {
   rcll::mps_state_t s;
@@ -68,14 +69,14 @@ class SimNode : public bus::Node {
   SimNode(const SimConfig& cfg, const domain::FieldLayout& layout) : world_(cfg, layout) {}
 
   bool wants(const std::string& ch) const override {
-    return ch == kSkillCommand[0] || ch == kSkillCommand[1] || ch == "MPS_COMMAND";
+    return ch == kSkillCommand[0] || ch == kSkillCommand[1] || bus::channel::kMpsCommand.is(ch);
   }
 
   void step(const bus::StepContext& ctx, const std::vector<bus::Message>& inbox, bus::Outbox& out) override {
     std::vector<SkillCommand> skills;
     std::vector<MpsCommand> mcmds;
     for (const auto& msg : inbox) {
-      if (msg.channel == "MPS_COMMAND") {
+      if (bus::channel::kMpsCommand.is(msg.channel)) {
         rcll::mps_command_t c;
         if (!msg.decode(c)) continue;
         mcmds.push_back(MpsCommand{c.machine, c.id, c.command, c.arg1, c.arg2, c.arg3});
@@ -123,7 +124,7 @@ class SimNode : public bus::Node {
       auto& last = last_sensor_[name];
       if (refresh || buf != last) {
         last = buf;
-        out.publish_raw("MPS_SENSOR", std::move(buf));
+        out.publish_raw(bus::channel::kMpsSensor.name, std::move(buf));
       }
     }
 
@@ -132,16 +133,16 @@ class SimNode : public bus::Node {
       e.section = "faults";
       e.t = f.t;
       e.json = f.json;
-      out.publish("REPORT", e);
+      out.publish(bus::channel::kReport, e);
     }
     for (const auto& mr : res.maintenance) {
       rcll::robot_maintenance_t m;
       m.team = static_cast<int8_t>(mr.team);
       m.robot = mr.robot;
       m.maintenance = mr.out;
-      out.publish("ROBOT_MAINTENANCE", m);
+      out.publish(bus::channel::kRobotMaintenance, m);
     }
-    out.publish("WORLD_STATE", world_state());
+    out.publish(bus::channel::kWorldState, world_state());
     publish_paths(out);
   }
 
@@ -168,7 +169,7 @@ class SimNode : public bus::Node {
         m.x.push_back(xy[k]);
         m.y.push_back(xy[k + 1]);
       }
-      out.publish("VIEW/PATH", m);
+      out.publish(bus::channel::kViewPath, m);
     }
   }
 

@@ -1,4 +1,5 @@
 #include "agent/coord/mutex_manager.h"
+#include "bus/channels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,7 @@ const char* to_string(MutexState s) {
   return "?";
 }
 
-std::string mutex_channel(int team) { return team == 1 ? "MAGENTA/MUTEX" : "CYAN/MUTEX"; }
+std::string mutex_channel(int team) { return bus::channel::kMutex.name(team); }
 
 std::string location_mutex(const std::string& machine, const std::string& side) { return "loc:" + machine + "-" + side; }
 

@@ -1,11 +1,12 @@
 #include "agent/coord/wm_sync.h"
+#include "bus/channels.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace rcll::agent::coord {
 
-std::string wm_channel(int team) { return team == 1 ? "MAGENTA/WM_UPDATE" : "CYAN/WM_UPDATE"; }
+std::string wm_channel(int team) { return bus::channel::kWmUpdate.name(team); }
 
 const std::set<std::string>& rcll_synced_predicates() {
   static const std::set<std::string> s = {
