@@ -150,9 +150,9 @@ struct VoteAudit {
 
 }  // namespace
 
-Audit audit_game(const domain::Scenario& s, const std::string& log_path, const json& report) {
-  Audit a;
-  // --- read the log once ---
+namespace {
+// What the audit needs from the game log, read in one pass.
+struct AuditLog {
   std::map<int, rcll::workpiece_t> first_seen;  // every workpiece ever in a WORLD_STATE
   rcll::world_state_t last_ws;
   bool have_ws = false;
@@ -160,8 +160,13 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
   bool have_gs = false;
   VoteAudit votes;
   bool coord_locks = true;
+  std::string problem;
+  uint64_t decode_failures = 0;
+};
+
+void read_audit_log(const domain::Scenario& s, const std::string& log_path, AuditLog& L) {
   try {
-    coord_locks = !s.section(s.agent, "agent").get<bool>("peer_locks", false);
+    L.coord_locks = !s.section(s.agent, "agent").get<bool>("peer_locks", false);
   } catch (const domain::InputError&) {  // validated before the game; keep the default
   }
   struct Outage {
@@ -176,8 +181,6 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
     Outage o{id <= 4 ? 0 : 1, id <= 4 ? id - 1 : id - 4, r.kill_at_s, r.restart_after_s < 0 ? -1.0 : r.kill_at_s + r.restart_after_s};
     outages.push_back(o);
   }
-  std::string log_problem;
-  uint64_t decode_failures = 0;
   try {
     bus::LogReader reader(log_path);
     bus::LogEvent ev;
@@ -187,40 +190,39 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
       const double t = ev.timestamp_us / 1e6;
       for (auto& o : outages)
         if (!o.done && t >= o.kill_s) {
-          votes.kill(o.team, o.robot, o.kill_s, o.restart_s);
+          L.votes.kill(o.team, o.robot, o.kill_s, o.restart_s);
           o.done = true;
         }
       if (bus::channel::kWorldState.is(ev.channel)) {
         if (!bus::decode_message(ws, ev.data)) {
-          ++decode_failures;
+          ++L.decode_failures;
           continue;
         }
-        for (const auto& w : ws.workpieces) first_seen.emplace(w.id, w);
-        last_ws = ws;
-        have_ws = true;
+        for (const auto& w : ws.workpieces) L.first_seen.emplace(w.id, w);
+        L.last_ws = ws;
+        L.have_ws = true;
       } else if (bus::channel::kGameState.is(ev.channel)) {
-        if (bus::decode_message(last_gs, ev.data)) have_gs = true;
-        else ++decode_failures;
-      } else if (coord_locks && bus::channel::kMutex.is_any(ev.channel)) {
-        if (bus::decode_message(mx, ev.data)) votes.on(mx, t);
-        else ++decode_failures;
+        if (bus::decode_message(L.last_gs, ev.data)) L.have_gs = true;
+        else ++L.decode_failures;
+      } else if (L.coord_locks && bus::channel::kMutex.is_any(ev.channel)) {
+        if (bus::decode_message(mx, ev.data)) L.votes.on(mx, t);
+        else ++L.decode_failures;
       }
     }
-    log_problem = reader.problem();
+    L.problem = reader.problem();
   } catch (const bus::LogReadError& e) {
-    log_problem = e.what();
+    L.problem = e.what();
   }
-  if (!log_problem.empty()) a.broken.push_back("game log: " + log_problem);
-  if (decode_failures) a.broken.push_back("game log: " + std::to_string(decode_failures) + " messages that do not decode");
-  if (!have_ws) a.broken.push_back("game log: no WORLD_STATE (no ground truth to audit)");
+}
 
-  // --- workpieces ---
+// Workpieces: each made once, in one place at the end, consistent with grippers and deliveries.
+void audit_workpieces(const AuditLog& L, const json& report, Audit& a) {
   json wp = json::object();
   std::map<std::string, int> places;
   json lost = json::array();
-  if (have_ws) {
+  if (L.have_ws) {
     std::map<int, const rcll::workpiece_t*> final_by_id;
-    for (const auto& w : last_ws.workpieces)
+    for (const auto& w : L.last_ws.workpieces)
       if (!final_by_id.emplace(w.id, &w).second)
         a.broken.push_back("workpiece " + std::to_string(w.id) + " is in two places at the end");
     std::map<int, json> drop_fault;  // workpiece -> the fault that dropped it
@@ -229,10 +231,10 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
         if (f.is_object() && f.value("effect", "") == "drop" && f.contains("workpiece") && f["workpiece"].is_number_integer())
           drop_fault[f["workpiece"].get<int>()] = f;
     std::map<std::string, int> holding;  // robot label -> workpiece held
-    for (const auto& r : last_ws.robots)
+    for (const auto& r : L.last_ws.robots)
       if (r.holding) holding[robot_label(r.team, r.robot)] = r.holding;
     std::map<std::tuple<std::string, int, int>, int> position;  // (holder, at, slot) -> id
-    for (const auto& [id, w0] : first_seen) {
+    for (const auto& [id, w0] : L.first_seen) {
       auto it = final_by_id.find(id);
       if (it == final_by_id.end()) {
         a.broken.push_back("workpiece " + std::to_string(id) + " vanished (made, then missing from the sim's final state)");
@@ -280,12 +282,14 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
                              ", which the sim has " + (it == final_by_id.end() ? "never made" : place_name(it->second->at)));
       }
   }
-  wp["made"] = first_seen.size();
+  wp["made"] = L.first_seen.size();
   wp["places"] = places;
   wp["lost"] = lost;
   a.details["workpieces"] = wp;
+}
 
-  // --- score ---
+// Score: the awards add up to the refbox's phase totals and the final score.
+void audit_score(const AuditLog& L, const json& report, Audit& a) {
   json score = json::object();
   std::map<std::string, std::map<std::string, long long>> awards;  // team -> phase -> sum
   if (report.contains("points") && report["points"].is_array())
@@ -307,9 +311,9 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
       per_phase[phase] = sum;
       floored += std::max(0LL, sum);
     }
-    const long long final_score = !have_gs ? -1 : std::string(team) == "CYAN" ? last_gs.points_cyan : last_gs.points_magenta;
+    const long long final_score = !L.have_gs ? -1 : std::string(team) == "CYAN" ? L.last_gs.points_cyan : L.last_gs.points_magenta;
     score[team] = {{"awards_per_phase", per_phase}, {"sum_floored", floored}, {"final", final_score}};
-    if (have_gs && floored != final_score)
+    if (L.have_gs && floored != final_score)
       a.broken.push_back(std::string("score of ") + team + ": the awards add up to " + std::to_string(floored) +
                          " but the final score is " + std::to_string(final_score));
     auto tt = totals.find(team);
@@ -321,29 +325,44 @@ Audit audit_game(const domain::Scenario& s, const std::string& log_path, const j
           a.broken.push_back(std::string("score of ") + team + ": the refbox's total for " + it.key() + " is " +
                              it.value().dump() + " but its awards add up to " + std::to_string(want));
       }
-      if (have_gs && tt->second.contains("total") && tt->second["total"] != final_score)
+      if (L.have_gs && tt->second.contains("total") && tt->second["total"] != final_score)
         a.broken.push_back(std::string("score of ") + team + ": phase_totals.total " + tt->second["total"].dump() +
                            " differs from the final score " + std::to_string(final_score));
     }
-    if (!have_gs) a.broken.push_back("game log: no GAME_STATE (no final score to audit)");
-    if (!have_gs) break;
+    if (!L.have_gs) a.broken.push_back("game log: no GAME_STATE (no final score to audit)");
+    if (!L.have_gs) break;
   }
   a.details["score"] = score;
+}
 
-  // --- mutexes ---
+// Mutexes: no two agents ever hold one at once.
+void audit_mutexes(const AuditLog& L, Audit& a) {
   json mx = json::object();
-  if (!coord_locks) {
+  if (!L.coord_locks) {
     mx["checked"] = false;
-    mx["why"] = "agent.peer_locks: the built-in DENY-based locks send no votes to audit";
+    mx["why"] = "agent.peer_locks: the built-in DENY-based locks send no L.votes to audit";
   } else {
     mx["checked"] = true;
-    mx["mutexes"] = votes.names.size();
-    mx["sessions"] = votes.sessions;
-    mx["grants"] = votes.grants;
-    mx["conflicts"] = votes.broken;
-    for (const auto& b : votes.broken) a.broken.push_back(b);
+    mx["mutexes"] = L.votes.names.size();
+    mx["sessions"] = L.votes.sessions;
+    mx["grants"] = L.votes.grants;
+    mx["conflicts"] = L.votes.broken;
+    for (const auto& b : L.votes.broken) a.broken.push_back(b);
   }
   a.details["mutexes"] = mx;
+}
+}  // namespace
+
+Audit audit_game(const domain::Scenario& s, const std::string& log_path, const json& report) {
+  Audit a;
+  AuditLog L;
+  read_audit_log(s, log_path, L);
+  if (!L.problem.empty()) a.broken.push_back("game log: " + L.problem);
+  if (L.decode_failures) a.broken.push_back("game log: " + std::to_string(L.decode_failures) + " messages that do not decode");
+  if (!L.have_ws) a.broken.push_back("game log: no WORLD_STATE (no ground truth to audit)");
+  audit_workpieces(L, report, a);
+  audit_score(L, report, a);
+  audit_mutexes(L, a);
   return a;
 }
 

@@ -37,27 +37,6 @@ namespace {
 std::atomic<int> g_stop{0};
 void on_stop(int sig) { g_stop = sig; }
 
-std::string sanitize(const std::string& s) {
-  std::string o;
-  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '=') ? c : '_';
-  return o.empty() ? "_" : o;
-}
-
-std::string seed_dir(long long seed) {
-  char b[32];
-  std::snprintf(b, sizeof b, "seed%04lld", seed);
-  return b;
-}
-
-std::string yaml_quote(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
-
 std::string fmt_duration(double s) {
   if (!(s >= 0) || std::isinf(s)) return "?";
   long t = std::lround(s);
@@ -229,15 +208,68 @@ double first_score(const GameRow& r) {
   return 0;
 }
 
+// SIGINT/SIGTERM set g_stop while a batch plays (no SA_RESTART: wait4 returns on a signal).
+// The handlers from before come back when it ends, and in each forked game.
+struct StopSignals {
+  struct sigaction oi {}, ot {};
+  StopSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = on_stop;
+    sigaction(SIGINT, &sa, &oi);
+    sigaction(SIGTERM, &sa, &ot);
+    g_stop = 0;
+  }
+  ~StopSignals() { restore(); }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  void restore() const {
+    sigaction(SIGINT, &oi, nullptr);
+    sigaction(SIGTERM, &ot, nullptr);
+  }
+};
+
+// Forks one game into its run directory; -1 (after saying why) if the fork failed.
+pid_t start_game(const BatchSpec& spec, const Job& j, const fs::path& root, const StopSignals& signals) {
+  fs::path dir = root / j.dir;
+  std::error_code ec;
+  // A run directory of the bench's own (marker; stale outputs of an earlier game removed).
+  // When it cannot be one, the game's run_game says why and the game is a failed row.
+  prepare_run_dir(dir.string());
+  fs::remove(dir / "status.json", ec);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  pid_t pid = fork();
+  if (pid < 0) {
+    std::fprintf(stderr, "rcll-bench batch: fork failed: %s\n", std::strerror(errno));
+    return -1;
+  }
+  if (pid == 0) {
+    signals.restore();
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch stops its games too
+    if (getppid() == 1) _exit(kExitInterrupted);
+    child_game(spec, j, dir);
+  }
+  return pid;
+}
+
+// A finished game's status.json and its row.
+GameRow finish_game(const BatchSpec& spec, const Job& j, const fs::path& dir, int st, const struct rusage& ru, double wall) {
+  write_status(spec, j, dir, st, ru, wall);
+  GameRow row;
+  try {
+    row = read_run_dir(dir.string());
+  } catch (const std::exception& e) {
+    row.exit_code = kExitInternal;
+    row.message = e.what();
+  }
+  return row;
+}
+
 // Plays `todo` with at most `jobs` children at a time. Returns (played, interrupted).
 std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& todo, int jobs, Progress* prog,
                           int total, int* done, int* failed, std::vector<long>* rss, std::vector<double>* walls,
                           bool echo) {
-  struct sigaction sa {}, oi {}, ot {};
-  sa.sa_handler = on_stop;  // no SA_RESTART: wait4 returns on a signal
-  sigaction(SIGINT, &sa, &oi);
-  sigaction(SIGTERM, &sa, &ot);
-  g_stop = 0;
+  StopSignals signals;
   std::map<pid_t, Running> running;
   std::size_t next = 0;
   int played = 0;
@@ -246,26 +278,10 @@ std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& 
   while (next < todo.size() || !running.empty()) {
     while (!g_stop && next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const Job* j = todo[next++];
-      fs::path dir = root / j->dir;
-      std::error_code ec;
-      // A run directory of the bench's own (marker; stale outputs of an earlier game removed).
-      // When it cannot be one, the game's run_game says why and the game is a failed row.
-      prepare_run_dir(dir.string());
-      fs::remove(dir / "status.json", ec);
-      std::fflush(stdout);
-      std::fflush(stderr);
-      pid_t pid = fork();
+      pid_t pid = start_game(spec, *j, root, signals);
       if (pid < 0) {
-        std::fprintf(stderr, "rcll-bench batch: fork failed: %s\n", std::strerror(errno));
         g_stop = SIGTERM;
         break;
-      }
-      if (pid == 0) {
-        sigaction(SIGINT, &oi, nullptr);
-        sigaction(SIGTERM, &ot, nullptr);
-        prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch stops its games too
-        if (getppid() == 1) _exit(kExitInterrupted);
-        child_game(spec, *j, dir);
       }
       running[pid] = {j, std::chrono::steady_clock::now()};
     }
@@ -290,15 +306,7 @@ std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& 
     const Job& j = *it->second.job;
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.t0).count();
     running.erase(it);
-    fs::path dir = root / j.dir;
-    write_status(spec, j, dir, st, ru, wall);
-    GameRow row;
-    try {
-      row = read_run_dir(dir.string());
-    } catch (const std::exception& e) {
-      row.exit_code = kExitInternal;
-      row.message = e.what();
-    }
+    GameRow row = finish_game(spec, j, root / j.dir, st, ru, wall);
     if (row.exit_code == kExitInterrupted) {
       interrupted = true;
       continue;
@@ -316,8 +324,6 @@ std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& 
                   row.message.c_str());
     if (prog) prog->line(*done, total, *failed, static_cast<int>(running.size()), played, !row.ok());
   }
-  sigaction(SIGINT, &oi, nullptr);
-  sigaction(SIGTERM, &ot, nullptr);
   return {played, interrupted || g_stop != 0};
 }
 
@@ -326,103 +332,6 @@ std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& 
 int default_jobs() {
   long n = sysconf(_SC_NPROCESSORS_ONLN);
   return n > 0 ? static_cast<int>(n) : 1;
-}
-
-std::vector<long long> parse_seeds(const std::string& spec, const std::string& what) {
-  std::vector<long long> out;
-  std::set<long long> seen;
-  auto bad = [&](const std::string& why) -> void { throw domain::InputError(what + ": " + why); };
-  std::stringstream ss(spec);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    auto dash = part.find('-', 1);
-    try {
-      std::size_t used = 0;
-      long long a = std::stoll(part, &used);
-      long long b = a;
-      if (dash != std::string::npos) {
-        if (used != dash) bad("expected N or N-M, got '" + part + "'");
-        std::size_t u2 = 0;
-        b = std::stoll(part.substr(dash + 1), &u2);
-        if (u2 != part.size() - dash - 1) bad("expected N or N-M, got '" + part + "'");
-      } else if (used != part.size()) {
-        bad("expected N or N-M, got '" + part + "'");
-      }
-      if (a < 0 || b < a) bad("expected 0 <= N <= M in '" + part + "'");
-      if (b - a > 1000000) bad("more than a million seeds in '" + part + "'");
-      for (long long s = a; s <= b; ++s)
-        if (seen.insert(s).second) out.push_back(s);
-    } catch (const std::logic_error&) {
-      bad("expected seeds such as 1-100 or 1,5,9, got '" + part + "'");
-    }
-  }
-  if (out.empty()) bad("no seeds");
-  return out;
-}
-
-std::vector<Job> plan_batch(const BatchSpec& spec) {
-  if (spec.scenarios.empty()) throw domain::InputError("batch: no scenario given");
-  std::vector<long long> seeds;
-  if (!spec.seeds.empty()) seeds = parse_seeds(spec.seeds, "--seeds " + spec.seeds);
-  std::vector<std::string> layouts;  // absolute paths
-  if (!spec.layouts_dir.empty()) {
-    if (!fs::is_directory(spec.layouts_dir))
-      throw domain::InputError("--layouts " + spec.layouts_dir + ": not a directory");
-    for (const auto& e : fs::directory_iterator(spec.layouts_dir)) {
-      std::string ext = e.path().extension().string();
-      if (e.is_regular_file() && (ext == ".json" || ext == ".yaml" || ext == ".yml"))
-        layouts.push_back(fs::absolute(e.path()).lexically_normal().string());
-    }
-    std::sort(layouts.begin(), layouts.end());
-    if (layouts.empty())
-      throw domain::InputError("--layouts " + spec.layouts_dir + ": no layout files (*.json refbox reports, *.yaml)");
-  }
-  std::vector<Job> jobs;
-  std::set<std::string> labels;
-  for (const auto& sc : spec.scenarios) {
-    std::vector<std::string> lays = layouts.empty() ? std::vector<std::string>{""} : layouts;
-    std::string label;
-    for (const auto& lay : lays) {
-      std::vector<std::string> ov = sc.overrides;
-      if (!lay.empty()) ov.push_back("field={layout: " + yaml_quote(lay) + "}");
-      // Everything is checked here (scenario, overrides, layout, every component section).
-      domain::Scenario base;
-      {
-        domain::Scenario full = load_and_validate(sc.file, -1, ov);
-        base = domain::load_scenario(sc.file, domain::parse_overrides(ov));
-        if (label.empty()) {
-          label = sc.label.empty() ? full.name : sc.label;
-          std::string l = label;
-          for (int k = 2; labels.count(l); ++k) l = label + "-" + std::to_string(k);
-          label = l;
-          labels.insert(label);
-        }
-      }
-      std::string lay_name = !lay.empty() ? fs::path(lay).stem().string()
-                             : base.layout_generate ? "generated"
-                             : !base.layout_file.empty() ? fs::path(base.layout_file).stem().string()
-                                                         : "inline";
-      std::vector<long long> ss = seeds.empty() ? std::vector<long long>{static_cast<long long>(base.seed)} : seeds;
-      for (long long seed : ss) {
-        Job j;
-        j.label = label;
-        j.scenario_file = fs::absolute(sc.file).lexically_normal().string();
-        j.layout = lay_name;
-        j.overrides = ov;
-        j.seed = seed;
-        j.dir = sanitize(label) + "/" + (lay.empty() ? "" : sanitize(lay_name) + "/") + seed_dir(seed);
-        domain::Scenario s = base;
-        s.seed = static_cast<uint64_t>(seed);
-        if (s.layout_generate) {
-          s.setup.layout = domain::generate_layout(s.seed);
-          s.layout_generate = false;
-        }
-        j.resolved = s.resolved_yaml();
-        jobs.push_back(std::move(j));
-      }
-    }
-  }
-  return jobs;
 }
 
 static json plan_json(const BatchSpec& spec, const std::vector<Job>& jobs) {
@@ -438,6 +347,63 @@ static json plan_json(const BatchSpec& spec, const std::vector<Job>& jobs) {
   p["jobs"] = js;
   return p;
 }
+
+namespace {
+// The rows of every game that has a status (unplayed and interrupted ones counted apart).
+void collect_rows(const BatchSpec& spec, const std::vector<Job>& jobs, BatchOutcome& out) {
+  for (const auto& j : jobs) {
+    fs::path d = fs::path(spec.out) / j.dir;
+    if (!fs::exists(d / "status.json")) {
+      ++out.unplayed;
+      continue;
+    }
+    try {
+      GameRow r = read_run_dir(d.string());
+      if (r.exit_code == kExitInterrupted) {
+        ++out.unplayed;
+        continue;
+      }
+      r.dir = j.dir;
+      out.rows.push_back(std::move(r));
+    } catch (const std::exception& e) {
+      out.gaps.push_back({d.string(), e.what()});
+    }
+  }
+}
+
+// The batch's summary on stdout: scores per label, throughput, what was resumed or failed.
+void print_summary(const BatchSpec& spec, const std::vector<Job>& jobs, const BatchOutcome& out, int played,
+                   bool interrupted, int jn, const std::vector<long>& rss, const std::vector<double>& walls) {
+  std::map<std::string, std::vector<double>> sc;
+  std::map<std::string, std::string> metric;
+  for (const auto& r : out.rows)
+    if (r.ok())
+      for (const auto& [k, v] : r.metrics)
+        if (k.rfind("score_", 0) == 0) {
+          sc[r.label + " " + k].push_back(v);
+        }
+  for (const auto& [k, v] : sc) {
+    stats::Summary s = stats::summarize(v);
+    std::printf("%-40s n %4d  mean %7.1f  95%% CI [%.1f, %.1f]  median %.1f  sd %.1f  min %.0f  max %.0f\n",
+                k.c_str(), s.n, s.mean, s.ci_lo, s.ci_hi, s.median, s.stdev, s.min, s.max);
+  }
+  if (played > 0) {
+    stats::Summary w = stats::summarize(walls);
+    long peak = rss.empty() ? 0 : *std::max_element(rss.begin(), rss.end());
+    std::vector<double> rd(rss.begin(), rss.end());
+    std::printf("played %d games in %.1f s with %d at a time: %.0f games/hour, mean wall %.2f s per game, "
+                "peak RSS per game %.1f MB (median %.1f MB)\n",
+                played, out.wall_s, jn, played / out.wall_s * 3600.0, w.mean, peak / 1024.0,
+                stats::summarize(rd).median / 1024.0);
+  }
+  if (out.skipped) std::printf("resumed: %d finished games were not played again\n", out.skipped);
+  if (out.failed) std::printf("%d game%s failed (rows with their exit status in results.csv)\n", out.failed, out.failed == 1 ? "" : "s");
+  if (interrupted)
+    std::printf("interrupted: %d of %zu games not played; run the same command again to resume\n", out.unplayed,
+                jobs.size());
+  std::printf("results: %s/results.csv, %s/summary.json\n", spec.out.c_str(), spec.out.c_str());
+}
+}  // namespace
 
 BatchOutcome run_batch(const BatchSpec& spec, const std::vector<Job>& jobs) {
   BatchOutcome out;
@@ -469,57 +435,11 @@ BatchOutcome run_batch(const BatchSpec& spec, const std::vector<Job>& jobs) {
   if (spec.progress) prog.end();
   out.played = played;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& j : jobs) {
-    fs::path d = fs::path(spec.out) / j.dir;
-    if (!fs::exists(d / "status.json")) {
-      ++out.unplayed;
-      continue;
-    }
-    try {
-      GameRow r = read_run_dir(d.string());
-      if (r.exit_code == kExitInterrupted) {
-        ++out.unplayed;
-        continue;
-      }
-      r.dir = j.dir;
-      out.rows.push_back(std::move(r));
-    } catch (const std::exception& e) {
-      out.gaps.push_back({d.string(), e.what()});
-    }
-  }
+  collect_rows(spec, jobs, out);
   for (const auto& r : out.rows) out.failed += !r.ok();
   write_merged(spec.out, out.rows, out.gaps);
   out.exit_code = interrupted ? kExitInterrupted : (out.failed || !out.gaps.empty()) ? kExitFailure : kExitOk;
-  if (spec.summary_line) {
-    std::map<std::string, std::vector<double>> sc;
-    std::map<std::string, std::string> metric;
-    for (const auto& r : out.rows)
-      if (r.ok())
-        for (const auto& [k, v] : r.metrics)
-          if (k.rfind("score_", 0) == 0) {
-            sc[r.label + " " + k].push_back(v);
-          }
-    for (const auto& [k, v] : sc) {
-      stats::Summary s = stats::summarize(v);
-      std::printf("%-40s n %4d  mean %7.1f  95%% CI [%.1f, %.1f]  median %.1f  sd %.1f  min %.0f  max %.0f\n",
-                  k.c_str(), s.n, s.mean, s.ci_lo, s.ci_hi, s.median, s.stdev, s.min, s.max);
-    }
-    if (played > 0) {
-      stats::Summary w = stats::summarize(walls);
-      long peak = rss.empty() ? 0 : *std::max_element(rss.begin(), rss.end());
-      std::vector<double> rd(rss.begin(), rss.end());
-      std::printf("played %d games in %.1f s with %d at a time: %.0f games/hour, mean wall %.2f s per game, "
-                  "peak RSS per game %.1f MB (median %.1f MB)\n",
-                  played, out.wall_s, jn, played / out.wall_s * 3600.0, w.mean, peak / 1024.0,
-                  stats::summarize(rd).median / 1024.0);
-    }
-    if (out.skipped) std::printf("resumed: %d finished games were not played again\n", out.skipped);
-    if (out.failed) std::printf("%d game%s failed (rows with their exit status in results.csv)\n", out.failed, out.failed == 1 ? "" : "s");
-    if (interrupted)
-      std::printf("interrupted: %d of %zu games not played; run the same command again to resume\n", out.unplayed,
-                  jobs.size());
-    std::printf("results: %s/results.csv, %s/summary.json\n", spec.out.c_str(), spec.out.c_str());
-  }
+  if (spec.summary_line) print_summary(spec, jobs, out, played, interrupted, jn, rss, walls);
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "bench/game.h"
@@ -266,70 +267,135 @@ int main_cli(int argc, char** argv) {
 }
 
 namespace {
+// Each subcommand binds its options and, when chosen, sets `selected` to what it does.
+using Selected = std::function<int()>;
+
+// Reads a --seed text into out ("" keeps it); false, after saying why on stderr, if it is no seed.
+bool seed_ok(const std::string& text, long long& out) {
+  if (text.empty()) return true;
+  if (std::string why = seed_problem(text, out); !why.empty()) {
+    std::fprintf(stderr, "rcll-bench: %s\n", why.c_str());
+    return false;
+  }
+  return true;
+}
+
+void add_run_command(CLI::App& app, Selected& selected) {
+  auto ro = std::make_shared<RunOptions>();
+  auto seed = std::make_shared<std::string>();
+  auto* run = app.add_subcommand("run", "play one game and leave a run directory (game.lcmlog, report.json, logs)");
+  run->add_option("scenario", ro->scenario_file, "scenario YAML, e.g. scenarios/default.yaml")->required();
+  run->add_option("--seed", *seed, "override the scenario's seed (0 .. 2^63-1)");
+  run->add_option("--out", ro->out_dir, "run directory (default runs/<scenario>-seed<N>)");
+  run->add_flag("--realtime", ro->realtime, "pace the game with the wall clock (for live viewing)");
+  run->add_flag("--inproc", ro->inproc, "run every component in this process over memq:// instead of processes");
+  run->add_flag("--quiet", ro->quiet, "no progress output");
+  run->add_option("--bin-dir", ro->bin_dir, "folder of rcll-sim, rcll-refbox, rcll-agent (default: next to rcll-bench)");
+  run->add_option("--set", ro->overrides, "override a scenario key, e.g. --set sim.failures.shelf_get.p=0.35 (repeatable)")->allow_extra_args(false);
+  run->add_flag("!--no-frames", ro->frames, "skip the end-of-game PNG");
+  run->callback([&selected, ro, seed] {
+    selected = [ro, seed] { return seed_ok(*seed, ro->seed) ? cmd_run(*ro) : int(kExitBadInput); };
+  });
+}
+
+struct CheckArgs {
+  std::string file, seed_text;
+  long long seed = -1;
+  std::vector<std::string> set;
+};
+
+int cmd_check(CheckArgs& c) {
+  if (!seed_ok(c.seed_text, c.seed)) return kExitBadInput;
+  try {
+    domain::Scenario s = load_and_validate(c.file, c.seed, c.set);
+    std::printf("%s: valid (%s, seed %llu, %d+%d robots)\n", c.file.c_str(), s.name.c_str(),
+                static_cast<unsigned long long>(s.seed), s.cyan.robots, s.magenta.robots);
+    return kExitOk;
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+void add_check_command(CLI::App& app, Selected& selected) {
+  auto c = std::make_shared<CheckArgs>();
+  auto* check = app.add_subcommand("check", "validate a scenario (and every component section) without running it");
+  check->add_option("scenario", c->file, "scenario YAML")->required();
+  check->add_option("--seed", c->seed_text, "seed to resolve a generated layout with (0 .. 2^63-1)");
+  check->add_option("--set", c->set, "override a scenario key (repeatable), checked like the file")->allow_extra_args(false);
+  check->callback([&selected, c] { selected = [c] { return cmd_check(*c); }; });
+}
+
+void add_layout_commands(CLI::App& app, Selected& selected) {
+  auto* layout = app.add_subcommand("layout", "field layouts: check or generate");
+  layout->require_subcommand(1);
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto* lcheck = layout->add_subcommand("check", "check layouts against the refbox placement rules (exit 0 if valid)");
+  lcheck->add_option("files", *files, "YAML layouts or refbox game report JSON files")->required();
+  lcheck->callback([&selected, files] { selected = [files] { return cmd_layout_check(*files); }; });
+  auto seed = std::make_shared<long long>(0);
+  auto out = std::make_shared<std::string>();
+  auto* lgen = layout->add_subcommand("generate", "generate a layout from a seed under the refbox's constraints");
+  lgen->add_option("--seed", *seed, "seed")->required()->check(CLI::NonNegativeNumber);
+  lgen->add_option("--out", *out, "output YAML file (default: standard output)");
+  lgen->callback([&selected, seed, out] { selected = [seed, out] { return cmd_layout_generate(*seed, *out); }; });
+}
+
+struct ReportArgs {
+  std::vector<std::string> dirs;
+  std::string against;
+  bool print_reference = false, force = false;
+};
+
+int cmd_report_args(const ReportArgs& r) {
+  if (r.print_reference) return std::fputs(reference_yaml(paper_reference()).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
+  if (!r.against.empty()) return report_against(r.dirs, r.against);
+  if (r.dirs.size() != 1) {
+    std::fprintf(stderr, "rcll-bench report: expected one run directory (several only with --against)\n");
+    return kExitBadInput;
+  }
+  return cmd_report(r.dirs[0], r.force);
+}
+
+void add_report_command(CLI::App& app, Selected& selected) {
+  auto r = std::make_shared<ReportArgs>();
+  auto* report = app.add_subcommand("report", "print a run's summary and the per-goal-class table (paper Figure 6)");
+  report->add_option("run_dir", r->dirs, "run directory (several, or folders of run directories, with --against)");
+  report->add_option("--against", r->against,
+                     "'paper' (Figure 6 and section 7 of the 2019 CX paper) or a reference YAML of a team's own "
+                     "numbers: goal classes and game figures side by side with deltas");
+  report->add_flag("--print-reference", r->print_reference, "print the paper's numbers in the reference-file format");
+  report->add_flag("--force", r->force, "go on when game.lcmlog does not match the report's log_sha256");
+  report->callback([&selected, r] { selected = [r] { return cmd_report_args(*r); }; });
+}
+
+void add_bench_command(CLI::App& app, Selected& selected) {
+  auto scen = std::make_shared<std::string>("scenarios/default.yaml");
+  auto out = std::make_shared<std::string>("runs/bench");
+  auto n = std::make_shared<int>(3);
+  auto* bench = app.add_subcommand("bench", "speed benchmark: N games multi-process and in-process; prints median "
+                                            "wall time, real-time factor, peak RSS per process");
+  bench->add_option("scenario", *scen, "scenario YAML (default scenarios/default.yaml)");
+  bench->add_option("-n,--runs", *n, "runs per mode (default 3)")->check(CLI::PositiveNumber);
+  bench->add_option("--out", *out, "folder for the run directories (default runs/bench)");
+  bench->callback([&selected, scen, n, out] { selected = [scen, n, out] { return cmd_bench(*scen, *n, *out); }; });
+}
+
 int dispatch(int argc, char** argv) {
   CLI::App app{"rcll-bench: simulation-in-the-loop test bench for the RoboCup Logistics League", "rcll-bench"};
   app.require_subcommand(1);
   app.footer(kExitTable);
-
-  RunOptions ro;
-  auto* run = app.add_subcommand("run", "play one game and leave a run directory (game.lcmlog, report.json, logs)");
-  run->add_option("scenario", ro.scenario_file, "scenario YAML, e.g. scenarios/default.yaml")->required();
-  std::string run_seed, check_seed_text;
-  run->add_option("--seed", run_seed, "override the scenario's seed (0 .. 2^63-1)");
-  run->add_option("--out", ro.out_dir, "run directory (default runs/<scenario>-seed<N>)");
-  run->add_flag("--realtime", ro.realtime, "pace the game with the wall clock (for live viewing)");
-  run->add_flag("--inproc", ro.inproc, "run every component in this process over memq:// instead of processes");
-  run->add_flag("--quiet", ro.quiet, "no progress output");
-  run->add_option("--bin-dir", ro.bin_dir, "folder of rcll-sim, rcll-refbox, rcll-agent (default: next to rcll-bench)");
-  run->add_option("--set", ro.overrides, "override a scenario key, e.g. --set sim.failures.shelf_get.p=0.35 (repeatable)")->allow_extra_args(false);
-  run->add_flag("!--no-frames", ro.frames, "skip the end-of-game PNG");
-
-  std::string check_file;
-  long long check_seed = -1;
-  auto* check = app.add_subcommand("check", "validate a scenario (and every component section) without running it");
-  check->add_option("scenario", check_file, "scenario YAML")->required();
-  check->add_option("--seed", check_seed_text, "seed to resolve a generated layout with (0 .. 2^63-1)");
-  std::vector<std::string> check_set;
-  check->add_option("--set", check_set, "override a scenario key (repeatable), checked like the file")->allow_extra_args(false);
-
-  auto* layout = app.add_subcommand("layout", "field layouts: check or generate");
-  layout->require_subcommand(1);
-  std::vector<std::string> layout_files;
-  auto* lcheck = layout->add_subcommand("check", "check layouts against the refbox placement rules (exit 0 if valid)");
-  lcheck->add_option("files", layout_files, "YAML layouts or refbox game report JSON files")->required();
-  long long gen_seed = 0;
-  std::string gen_out;
-  auto* lgen = layout->add_subcommand("generate", "generate a layout from a seed under the refbox's constraints");
-  lgen->add_option("--seed", gen_seed, "seed")->required()->check(CLI::NonNegativeNumber);
-  lgen->add_option("--out", gen_out, "output YAML file (default: standard output)");
-
-  std::vector<std::string> report_dirs;
-  std::string against_ref;
-  bool print_reference = false;
-  auto* report = app.add_subcommand("report", "print a run's summary and the per-goal-class table (paper Figure 6)");
-  report->add_option("run_dir", report_dirs, "run directory (several, or folders of run directories, with --against)");
-  report->add_option("--against", against_ref,
-                     "'paper' (Figure 6 and section 7 of the 2019 CX paper) or a reference YAML of a team's own "
-                     "numbers: goal classes and game figures side by side with deltas");
-  report->add_flag("--print-reference", print_reference, "print the paper's numbers in the reference-file format");
-  bool report_force = false, render_force = false;
-  report->add_flag("--force", report_force, "go on when game.lcmlog does not match the report's log_sha256");
-
+  Selected selected;
+  add_run_command(app, selected);
+  add_check_command(app, selected);
+  add_layout_commands(app, selected);
+  add_report_command(app, selected);
   RenderArgs render_args;
   auto* rend = add_render_command(app, render_args);
   FiguresArgs figures_args;
   auto* figures = add_figures_command(app, figures_args);
-
-  std::string bench_scen = "scenarios/default.yaml", bench_out = "runs/bench";
-  int bench_n = 3;
-  auto* bench = app.add_subcommand("bench", "speed benchmark: N games multi-process and in-process; prints median "
-                                            "wall time, real-time factor, peak RSS per process");
-  bench->add_option("scenario", bench_scen, "scenario YAML (default scenarios/default.yaml)");
-  bench->add_option("-n,--runs", bench_n, "runs per mode (default 3)")->check(CLI::PositiveNumber);
-  bench->add_option("--out", bench_out, "folder for the run directories (default runs/bench)");
-
-  std::function<int()> workflow;
-  add_workflow_commands(app, workflow);
+  add_bench_command(app, selected);
+  add_workflow_commands(app, selected);
   CLI::App* proto = add_proto_command(app);
 
   try {
@@ -338,40 +404,9 @@ int dispatch(int argc, char** argv) {
     int rc = app.exit(e);
     return rc == 0 ? kExitOk : kExitBadInput;
   }
-  for (auto [text, out] : {std::pair<const std::string*, long long*>{&run_seed, &ro.seed}, {&check_seed_text, &check_seed}}) {
-    if (text->empty()) continue;
-    if (std::string why = seed_problem(*text, *out); !why.empty()) {
-      std::fprintf(stderr, "rcll-bench: %s\n", why.c_str());
-      return kExitBadInput;
-    }
-  }
-  if (workflow) return workflow();
-  if (*run) return cmd_run(ro);
-  if (*check) {
-    try {
-      domain::Scenario s = load_and_validate(check_file, check_seed, check_set);
-      std::printf("%s: valid (%s, seed %llu, %d+%d robots)\n", check_file.c_str(), s.name.c_str(),
-                  static_cast<unsigned long long>(s.seed), s.cyan.robots, s.magenta.robots);
-      return kExitOk;
-    } catch (const domain::InputError& e) {
-      std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-      return kExitBadInput;
-    }
-  }
-  if (*lcheck) return cmd_layout_check(layout_files);
-  if (*lgen) return cmd_layout_generate(gen_seed, gen_out);
-  if (*report) {
-    if (print_reference) return std::fputs(reference_yaml(paper_reference()).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
-    if (!against_ref.empty()) return report_against(report_dirs, against_ref);
-    if (report_dirs.size() != 1) {
-      std::fprintf(stderr, "rcll-bench report: expected one run directory (several only with --against)\n");
-      return kExitBadInput;
-    }
-    return cmd_report(report_dirs[0], report_force);
-  }
+  if (selected) return selected();
   if (*rend) return cmd_render(render_args);
   if (*figures) return cmd_figures(figures_args);
-  if (*bench) return cmd_bench(bench_scen, bench_n, bench_out);
   if (*proto) return run_proto_command();
   return kExitInternal;
 }

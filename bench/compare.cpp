@@ -123,6 +123,87 @@ void sort_metrics(std::vector<std::string>& v) {
 }
 }  // namespace
 
+namespace {
+// Moments of every metric of one scenario (label) of a side: from its summary when it has only
+// moments, else rebuilt from its game rows.
+std::map<std::string, stats::Summary> side_moments(const Side& s, const std::string& label) {
+  std::map<std::string, stats::Summary> m;
+  if (s.moments_only) {
+    for (auto& [k, v] : s.summary["scenarios"][label]["metrics"].items()) {
+      stats::Summary q;
+      q.n = v.value("n", 0);
+      q.mean = v.value("mean", 0.0);
+      q.stdev = v.value("stdev", 0.0);
+      m[k] = q;
+    }
+    return m;
+  }
+  std::set<std::string> names;
+  std::vector<const GameRow*> ok;
+  for (const auto& r : s.rows)
+    if (r.label == label && r.ok()) ok.push_back(&r);
+  for (const auto* r : ok)
+    for (const auto& [k, v] : r->metrics) names.insert(k);
+  for (const auto& k : names) {
+    std::vector<double> v;
+    for (const auto* r : ok) v.push_back(r->metrics.count(k) ? r->metrics.at(k) : 0.0);
+    m[k] = stats::summarize(v);
+  }
+  return m;
+}
+
+// Moments on at least one side: Welch's test from n/mean/stdev of both.
+void compare_moments(const Side& a, const Side& b, const std::string& x, const std::string& y,
+                     const CompareOptions& o, std::vector<MetricComparison>& out) {
+  auto ma = side_moments(a, x), mb = side_moments(b, y);
+  std::vector<std::string> names;
+  for (const auto& [k, v] : ma)
+    if (mb.count(k) && wanted(k, o)) names.push_back(k);
+  sort_metrics(names);
+  for (const auto& k : names) {
+    MetricComparison c;
+    c.label_a = x;
+    c.label_b = y;
+    c.metric = k;
+    c.direction = metric_direction(k);
+    c.na = ma[k].n;
+    c.nb = mb[k].n;
+    c.mean_a = ma[k].mean;
+    c.mean_b = mb[k].mean;
+    c.test = stats::welch_moments(c.na, c.mean_a, ma[k].stdev, c.nb, c.mean_b, mb[k].stdev, o.alpha);
+    c.verdict = verdict_of(c.test, c.direction, o.alpha);
+    out.push_back(c);
+  }
+}
+
+// Game rows on both sides: each metric compared game by game (paired where possible).
+void compare_rows(const Side& a, const Side& b, const std::string& x, const std::string& y, const CompareOptions& o,
+                  std::vector<MetricComparison>& out) {
+  std::vector<const GameRow*> ra, rb;
+  std::set<std::string> names;
+  for (const auto& r : a.rows)
+    if (r.label == x && r.ok()) {
+      ra.push_back(&r);
+      for (const auto& [k, v] : r.metrics) names.insert(k);
+    }
+  for (const auto& r : b.rows)
+    if (r.label == y && r.ok()) {
+      rb.push_back(&r);
+      for (const auto& [k, v] : r.metrics) names.insert(k);
+    }
+  std::vector<std::string> ms;
+  for (const auto& k : names)
+    if (wanted(k, o)) ms.push_back(k);
+  sort_metrics(ms);
+  for (const auto& k : ms) {
+    MetricComparison c = compare_metric(ra, rb, k, o.alpha);
+    c.label_a = x;
+    c.label_b = y;
+    out.push_back(c);
+  }
+}
+}  // namespace
+
 std::vector<MetricComparison> compare_sides(const Side& a, const Side& b, const CompareOptions& o) {
   std::vector<std::pair<std::string, std::string>> pairs;
   auto la = a.labels(), lb = b.labels();
@@ -134,76 +215,10 @@ std::vector<MetricComparison> compare_sides(const Side& a, const Side& b, const 
                              " (compare matches scenarios by name; each side has several)");
   std::vector<MetricComparison> out;
   for (const auto& [x, y] : pairs) {
-    if (a.moments_only || b.moments_only) {
-      // Moments on at least one side: rebuild n/mean/stdev for both.
-      auto moments = [&](const Side& s, const std::string& label) {
-        std::map<std::string, stats::Summary> m;
-        if (s.moments_only) {
-          for (auto& [k, v] : s.summary["scenarios"][label]["metrics"].items()) {
-            stats::Summary q;
-            q.n = v.value("n", 0);
-            q.mean = v.value("mean", 0.0);
-            q.stdev = v.value("stdev", 0.0);
-            m[k] = q;
-          }
-        } else {
-          std::set<std::string> names;
-          std::vector<const GameRow*> ok;
-          for (const auto& r : s.rows)
-            if (r.label == label && r.ok()) ok.push_back(&r);
-          for (const auto* r : ok)
-            for (const auto& [k, v] : r->metrics) names.insert(k);
-          for (const auto& k : names) {
-            std::vector<double> v;
-            for (const auto* r : ok) v.push_back(r->metrics.count(k) ? r->metrics.at(k) : 0.0);
-            m[k] = stats::summarize(v);
-          }
-        }
-        return m;
-      };
-      auto ma = moments(a, x), mb = moments(b, y);
-      std::vector<std::string> names;
-      for (const auto& [k, v] : ma)
-        if (mb.count(k) && wanted(k, o)) names.push_back(k);
-      sort_metrics(names);
-      for (const auto& k : names) {
-        MetricComparison c;
-        c.label_a = x;
-        c.label_b = y;
-        c.metric = k;
-        c.direction = metric_direction(k);
-        c.na = ma[k].n;
-        c.nb = mb[k].n;
-        c.mean_a = ma[k].mean;
-        c.mean_b = mb[k].mean;
-        c.test = stats::welch_moments(c.na, c.mean_a, ma[k].stdev, c.nb, c.mean_b, mb[k].stdev, o.alpha);
-        c.verdict = verdict_of(c.test, c.direction, o.alpha);
-        out.push_back(c);
-      }
-      continue;
-    }
-    std::vector<const GameRow*> ra, rb;
-    std::set<std::string> names;
-    for (const auto& r : a.rows)
-      if (r.label == x && r.ok()) {
-        ra.push_back(&r);
-        for (const auto& [k, v] : r.metrics) names.insert(k);
-      }
-    for (const auto& r : b.rows)
-      if (r.label == y && r.ok()) {
-        rb.push_back(&r);
-        for (const auto& [k, v] : r.metrics) names.insert(k);
-      }
-    std::vector<std::string> ms;
-    for (const auto& k : names)
-      if (wanted(k, o)) ms.push_back(k);
-    sort_metrics(ms);
-    for (const auto& k : ms) {
-      MetricComparison c = compare_metric(ra, rb, k, o.alpha);
-      c.label_a = x;
-      c.label_b = y;
-      out.push_back(c);
-    }
+    if (a.moments_only || b.moments_only)
+      compare_moments(a, b, x, y, o, out);
+    else
+      compare_rows(a, b, x, y, o, out);
   }
   return out;
 }

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -169,274 +170,327 @@ RunResult interrupted(RunResult res) {
 }
 }  // namespace
 
-RunResult run_game(const RunOptions& opts) {
-  RunResult res;
-  SignalScope signals;
-  auto t0 = std::chrono::steady_clock::now();
+namespace {
+// A run made ready to play: the run directory holds the resolved scenario, which every
+// process (and this one) reads, so they all see the same game.
+struct PreparedRun {
+  domain::Scenario rs;
+  std::string bin_dir, scen_path, log_path;
+  GatewayPlan gw;
+  bus::MasterOptions mo;
+  double total_s = 0;
+  std::chrono::steady_clock::time_point t0;
+};
+
+RunResult failed(RunResult res, int code, std::string message) {
+  res.exit_code = code;
+  res.message = std::move(message);
+  return res;
+}
+
+// Reads and checks the scenario, checks the executables, prepares the run directory and writes
+// the resolved scenario into it. Fills `res` and returns false when the run cannot start.
+bool prepare_run(const RunOptions& opts, RunResult& res, PreparedRun& p) {
   domain::Scenario s;
   try {
     s = load_and_validate(opts.scenario_file, opts.seed, opts.overrides);
   } catch (const domain::InputError& e) {
-    res.exit_code = kExitBadInput;
-    res.message = e.what();
-    return res;
+    res = failed(res, kExitBadInput, e.what());
+    return false;
   }
-  if (g_signal) return interrupted(res);
-  const std::string bin_dir = opts.bin_dir.empty() ? self_dir() : opts.bin_dir;
+  if (g_signal) return res = interrupted(res), false;
+  p.bin_dir = opts.bin_dir.empty() ? self_dir() : opts.bin_dir;
   if (!opts.inproc) {
     for (const char* prog : {"rcll-sim", "rcll-refbox", "rcll-agent"}) {
-      const std::string p = (fs::path(bin_dir) / prog).string();
-      if (access(p.c_str(), X_OK) != 0) {
-        res.exit_code = kExitBadInput;
-        res.message = "--bin-dir " + bin_dir + ": no executable " + prog + " there (" + std::strerror(errno) + ")";
-        return res;
+      const std::string path = (fs::path(p.bin_dir) / prog).string();
+      if (access(path.c_str(), X_OK) != 0) {
+        res = failed(res, kExitBadInput, "--bin-dir " + p.bin_dir + ": no executable " + prog + " there (" + std::strerror(errno) + ")");
+        return false;
       }
     }
   }
   res.out_dir = opts.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : opts.out_dir;
   if (std::string why = prepare_run_dir(res.out_dir); !why.empty()) {
-    res.exit_code = kExitBadInput;
-    res.message = why;
+    res = failed(res, kExitBadInput, why);
     res.out_dir.clear();
-    return res;
+    return false;
   }
-  std::error_code ec;
-  std::string scen_path = (fs::path(res.out_dir) / "scenario.yaml").string();
-  std::string resolved = s.resolved_yaml();
+  p.scen_path = (fs::path(res.out_dir) / "scenario.yaml").string();
   {
-    std::ofstream f(scen_path);
-    f << resolved;
+    std::ofstream f(p.scen_path);
+    f << s.resolved_yaml();
     f.flush();
-    if (!f) {
-      res.exit_code = kExitBadInput;
-      res.message = "cannot write " + scen_path;
-      return res;
+    if (!f) return res = failed(res, kExitBadInput, "cannot write " + p.scen_path), false;
+  }
+  try {
+    p.rs = domain::load_scenario(p.scen_path);
+  } catch (const domain::InputError& e) {
+    res = failed(res, kExitInternal, std::string("the resolved scenario does not load again: ") + e.what());
+    return false;
+  }
+  if (g_signal) return res = interrupted(res), false;
+  p.log_path = (fs::path(res.out_dir) / "game.lcmlog").string();
+  try {
+    p.gw = gateway_plan(p.rs);
+    gateway_preflight(p.rs, opts.inproc);
+  } catch (const domain::InputError& e) {
+    res = failed(res, kExitBadInput, e.what());
+    return false;
+  }
+  p.mo = master_options(p.rs, p.log_path, opts.realtime || p.gw.realtime);
+  p.total_s = p.rs.setup_s + p.rs.exploration_s + p.rs.production_s;
+  return true;
+}
+
+// Every component in this process over memq.
+bus::MasterResult run_in_process(const RunOptions& opts, const PreparedRun& p, RunResult& res) {
+  std::vector<bus::InprocNode> nodes;
+  const domain::Scenario& rs = p.rs;
+  for (int id : p.mo.nodes) nodes.push_back({id, domain::node_name(id), [&rs, id] { return make_component(rs, id); }});
+  bus::MasterResult mr = bus::run_inproc(p.mo, nodes, bus::parse_faults(rs), [&](bus::Master& m) {
+    m.on_progress = [&](int64_t tick, int64_t us) {
+      if (g_signal) throw Interrupted{g_signal};
+      progress_line(opts.quiet, tick, us, p.total_s, p.t0);
+    };
+  });
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  ProcessRecord pr;
+  pr.name = "rcll-bench (in-process)";
+  pr.exit_status = "exit 0";
+  pr.max_rss_kb = ru.ru_maxrss;
+  res.processes.push_back(pr);
+  return mr;
+}
+
+// The supervisor's result, handed to the parent through a small file in the run directory.
+nlohmann::json supervisor_json(const bus::MasterResult& r, const Supervisor& sup) {
+  nlohmann::json j;
+  j["exit_code"] = r.exit_code;
+  j["ticks"] = r.ticks;
+  j["stop_reason"] = r.stop_reason;
+  j["processes"] = nlohmann::json::array();
+  for (const auto& pr : sup.records())
+    j["processes"].push_back({{"name", pr.name}, {"exit_status", pr.exit_status}, {"exit_code", pr.exit_code},
+                              {"max_rss_kb", pr.max_rss_kb}, {"starts", pr.starts}});
+  std::map<std::string, std::string> deaths;
+  for (const auto& [n, why] : r.deaths) deaths[domain::node_name(n)] = why;
+  j["deaths"] = deaths;
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  j["supervisor_max_rss_kb"] = ru.ru_maxrss;
+  return j;
+}
+
+// The forked game supervisor: alone in a private network namespace with its children; plays
+// the game as the bus master and exits with the game's code.
+[[noreturn]] void supervise_game(const RunOptions& opts, const PreparedRun& p, const std::string& out_dir) {
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  int code = kExitInternal;
+  try {
+    // bind: host-loopback: the gateway's sockets are opened here, in the host's namespace,
+    // and handed to rcll-gateway; the bus itself stays inside the private namespace.
+    gateway::Sockets host_sockets;
+    if (p.gw.enabled && p.gw.host_loopback) host_sockets = open_host_sockets(p.rs);
+    enter_private_netns();
+    Supervisor sup(p.bin_dir, out_dir, p.scen_path);
+    if (host_sockets.tcp >= 0)
+      sup.set_extra(domain::kNodeGateway, {"--fds", gateway::to_arg(host_sockets)}, host_sockets.all());
+    lcm::LCM tx(kUdpmUrl);
+    lcm::LCM rx(bus::master_url(kUdpmUrl));
+    if (!tx.good() || !rx.good()) throw bus::BusError(kExitBusError, "cannot open the bus " + std::string(kUdpmUrl));
+    bus::Master master(rx, tx, p.mo);
+    master.on_kill = [&](int n) { sup.kill_node(n); };
+    master.on_restart = [&](int n) { sup.start(n); };
+    master.on_progress = [&](int64_t tick, int64_t us) {
+      if (g_signal) throw Interrupted{g_signal};
+      progress_line(opts.quiet, tick, us, p.total_s, p.t0);
+    };
+    master.process_gone = [&](int n) {
+      if (g_signal) throw Interrupted{g_signal};
+      return sup.gone(n);
+    };
+    for (int n : p.mo.nodes) sup.start(n);
+    host_sockets.close_all();  // rcll-gateway holds them now
+    bus::MasterResult r = master.run();
+    sup.wait_all(5.0);
+    std::ofstream(fs::path(out_dir) / ".supervisor.json") << supervisor_json(r, sup).dump();
+    code = r.exit_code;
+  } catch (const Interrupted& i) {
+    std::fprintf(stderr, "rcll-bench: interrupted by %s; stopping every component\n", signal_name(i.sig).c_str());
+    code = kExitInterrupted;
+  } catch (const bus::BusError& e) {
+    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+    code = e.code();
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+    code = kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcll-bench: internal error: %s\n", e.what());
+  }
+  std::fflush(stderr);
+  _exit(code);
+}
+
+// Reads the supervisor's .supervisor.json into `mr` and the process records.
+void read_supervisor_result(const nlohmann::json& j, int st, int code, bus::MasterResult& mr, RunResult& res) {
+  mr.exit_code = j["exit_code"];
+  mr.ticks = j["ticks"];
+  mr.stop_reason = j["stop_reason"];
+  for (const auto& p : j["processes"]) {
+    ProcessRecord pr;
+    pr.name = p["name"];
+    pr.exit_status = p["exit_status"];
+    pr.exit_code = p["exit_code"];
+    pr.max_rss_kb = p["max_rss_kb"];
+    pr.starts = p["starts"];
+    res.processes.push_back(pr);
+  }
+  ProcessRecord sup;
+  sup.name = "rcll-bench (supervisor)";
+  sup.exit_status = describe_status(st);
+  sup.exit_code = code;
+  sup.max_rss_kb = j["supervisor_max_rss_kb"];
+  res.processes.push_back(sup);
+  for (auto& [name, why] : j["deaths"].items()) mr.deaths[domain::node_id_from_name(name)] = why;
+}
+
+// One process per component, under a forked supervisor in a private network namespace.
+// Returns false (with `res` filled) when the supervisor left no result.
+bool run_supervised(const RunOptions& opts, const PreparedRun& p, const std::function<void()>& start_snapshots,
+                    bus::MasterResult& mr, RunResult& res) {
+  pid_t game = fork();
+  if (game < 0) throw bus::BusError(kExitInternal, "fork failed");
+  if (game == 0) supervise_game(opts, p, res.out_dir);
+  start_snapshots();  // in the parent only: no thread crosses the fork
+  int st = 0;
+  bool forwarded = false;
+  while (true) {
+    // The signal may have come between the fork and here: pass it on (the same one).
+    if (g_signal && !forwarded) {
+      ::kill(game, g_signal);
+      forwarded = true;
     }
+    if (waitpid(game, &st, 0) >= 0) break;
+    if (errno != EINTR) throw bus::BusError(kExitInternal, std::string("waitpid: ") + std::strerror(errno));
   }
-  // Every process reads the resolved scenario, so they all see the same game.
-  domain::Scenario rs;
-  try {
-    rs = domain::load_scenario(scen_path);
-  } catch (const domain::InputError& e) {
-    res.exit_code = kExitInternal;
-    res.message = std::string("the resolved scenario does not load again: ") + e.what();
-    return res;
+  int code = WIFEXITED(st) ? WEXITSTATUS(st) : kExitComponentDied;
+  if (g_signal) return res = interrupted(res), false;
+  std::ifstream sj(fs::path(res.out_dir) / ".supervisor.json");
+  if (!sj) {
+    res.exit_code = code == kExitOk ? kExitInternal : code;
+    res.message = WIFSIGNALED(st) ? "the game supervisor died (" + describe_status(st) + "); its components died with it"
+                                  : "the game supervisor failed (" + describe_status(st) + ")";
+    return false;
   }
-  if (g_signal) return interrupted(res);
-  std::string log_path = (fs::path(res.out_dir) / "game.lcmlog").string();
-  GatewayPlan gw;
-  try {
-    gw = gateway_plan(rs);
-    gateway_preflight(rs, opts.inproc);
-  } catch (const domain::InputError& e) {
-    res.exit_code = kExitBadInput;
-    res.message = e.what();
-    return res;
-  }
-  bus::MasterOptions mo = master_options(rs, log_path, opts.realtime || gw.realtime);
-  const double total_s = rs.setup_s + rs.exploration_s + rs.production_s;
-  if (!opts.quiet)
-    std::fprintf(stderr, "rcll-bench: %s, seed %llu, %s, %zu nodes -> %s\n", rs.name.c_str(),
-                 static_cast<unsigned long long>(rs.seed), opts.inproc ? "in-process" : "multi-process",
-                 mo.nodes.size(), res.out_dir.c_str());
-  bus::MasterResult mr;
-  std::string mode = opts.inproc ? "inproc" : "multi-process";
+  nlohmann::json j = nlohmann::json::parse(sj, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw bus::BusError(kExitInternal, "the game supervisor left an unreadable .supervisor.json");
+  std::error_code ec;
+  fs::remove(fs::path(res.out_dir) / ".supervisor.json", ec);
+  read_supervisor_result(j, st, code, mr, res);
+  return true;
+}
+
+// Plays the game in either mode; a failure to play ends up in `res`. Returns false when the
+// run ends here (interrupted, or the supervisor left no result).
+bool play(const RunOptions& opts, const PreparedRun& p, std::unique_ptr<render::LiveSnapshots>& snaps,
+          bus::MasterResult& mr, RunResult& res) {
   // Snapshots while the game is played (scenario `render:` section), drawn from the growing log.
-  std::unique_ptr<render::LiveSnapshots> snaps;
-  const render::SnapshotConfig snap_cfg = render::read_snapshot_config(rs);
+  const render::SnapshotConfig snap_cfg = render::read_snapshot_config(p.rs);
   auto start_snapshots = [&] {
     if (snap_cfg.enabled())
-      snaps = std::make_unique<render::LiveSnapshots>(log_path, rs.setup.layout, snap_cfg,
+      snaps = std::make_unique<render::LiveSnapshots>(p.log_path, p.rs.setup.layout, snap_cfg,
                                                       (fs::path(res.out_dir) / "snapshots").string());
   };
   try {
     if (opts.inproc) {
       start_snapshots();
-      std::vector<bus::InprocNode> nodes;
-      for (int id : mo.nodes) nodes.push_back({id, domain::node_name(id), [&rs, id] { return make_component(rs, id); }});
-      mr = bus::run_inproc(mo, nodes, bus::parse_faults(rs), [&](bus::Master& m) {
-        m.on_progress = [&](int64_t tick, int64_t us) {
-          if (g_signal) throw Interrupted{g_signal};
-          progress_line(opts.quiet, tick, us, total_s, t0);
-        };
-      });
-      struct rusage ru {};
-      getrusage(RUSAGE_SELF, &ru);
-      ProcessRecord pr;
-      pr.name = "rcll-bench (in-process)";
-      pr.exit_status = "exit 0";
-      pr.max_rss_kb = ru.ru_maxrss;
-      res.processes.push_back(pr);
-    } else {
-      pid_t game = fork();
-      if (game < 0) throw bus::BusError(kExitInternal, "fork failed");
-      if (game > 0) start_snapshots();  // in the parent only: no thread crosses the fork
-      if (game == 0) {
-        // The game supervisor: alone in a private network namespace with its children.
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        int code = kExitInternal;
-        try {
-          // bind: host-loopback: the gateway's sockets are opened here, in the host's namespace,
-          // and handed to rcll-gateway; the bus itself stays inside the private namespace.
-          gateway::Sockets host_sockets;
-          if (gw.enabled && gw.host_loopback) host_sockets = open_host_sockets(rs);
-          enter_private_netns();
-          Supervisor sup(bin_dir, res.out_dir, scen_path);
-          if (host_sockets.tcp >= 0)
-            sup.set_extra(domain::kNodeGateway, {"--fds", gateway::to_arg(host_sockets)}, host_sockets.all());
-          lcm::LCM tx(kUdpmUrl);
-          lcm::LCM rx(bus::master_url(kUdpmUrl));
-          if (!tx.good() || !rx.good()) throw bus::BusError(kExitBusError, "cannot open the bus " + std::string(kUdpmUrl));
-          bus::Master master(rx, tx, mo);
-          master.on_kill = [&](int n) { sup.kill_node(n); };
-          master.on_restart = [&](int n) { sup.start(n); };
-          master.on_progress = [&](int64_t tick, int64_t us) {
-            if (g_signal) throw Interrupted{g_signal};
-            progress_line(opts.quiet, tick, us, total_s, t0);
-          };
-          master.process_gone = [&](int n) {
-            if (g_signal) throw Interrupted{g_signal};
-            return sup.gone(n);
-          };
-          for (int n : mo.nodes) sup.start(n);
-          host_sockets.close_all();  // rcll-gateway holds them now
-          bus::MasterResult r = master.run();
-          sup.wait_all(5.0);
-          // Hand the result to the parent through a small file in the run directory.
-          nlohmann::json j;
-          j["exit_code"] = r.exit_code;
-          j["ticks"] = r.ticks;
-          j["stop_reason"] = r.stop_reason;
-          j["processes"] = nlohmann::json::array();
-          for (const auto& p : sup.records())
-            j["processes"].push_back({{"name", p.name}, {"exit_status", p.exit_status}, {"exit_code", p.exit_code},
-                                      {"max_rss_kb", p.max_rss_kb}, {"starts", p.starts}});
-          std::map<std::string, std::string> deaths;
-          for (const auto& [n, why] : r.deaths) deaths[domain::node_name(n)] = why;
-          j["deaths"] = deaths;
-          struct rusage ru {};
-          getrusage(RUSAGE_SELF, &ru);
-          j["supervisor_max_rss_kb"] = ru.ru_maxrss;
-          std::ofstream(fs::path(res.out_dir) / ".supervisor.json") << j.dump();
-          code = r.exit_code;
-        } catch (const Interrupted& i) {
-          std::fprintf(stderr, "rcll-bench: interrupted by %s; stopping every component\n", signal_name(i.sig).c_str());
-          code = kExitInterrupted;
-        } catch (const bus::BusError& e) {
-          std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-          code = e.code();
-        } catch (const domain::InputError& e) {
-          std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-          code = kExitBadInput;
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "rcll-bench: internal error: %s\n", e.what());
-        }
-        std::fflush(stderr);
-        _exit(code);
-      }
-      int st = 0;
-      bool forwarded = false;
-      while (true) {
-        // The signal may have come between the fork and here: pass it on (the same one).
-        if (g_signal && !forwarded) {
-          ::kill(game, g_signal);
-          forwarded = true;
-        }
-        if (waitpid(game, &st, 0) >= 0) break;
-        if (errno != EINTR) throw bus::BusError(kExitInternal, std::string("waitpid: ") + std::strerror(errno));
-      }
-      int code = WIFEXITED(st) ? WEXITSTATUS(st) : kExitComponentDied;
-      if (g_signal) return interrupted(res);
-      std::ifstream sj(fs::path(res.out_dir) / ".supervisor.json");
-      if (!sj) {
-        res.exit_code = code == kExitOk ? kExitInternal : code;
-        res.message = WIFSIGNALED(st) ? "the game supervisor died (" + describe_status(st) + "); its components died with it"
-                                      : "the game supervisor failed (" + describe_status(st) + ")";
-        return res;
-      }
-      nlohmann::json j = nlohmann::json::parse(sj, nullptr, false);
-      if (j.is_discarded() || !j.is_object())
-        throw bus::BusError(kExitInternal, "the game supervisor left an unreadable .supervisor.json");
-      fs::remove(fs::path(res.out_dir) / ".supervisor.json", ec);
-      mr.exit_code = j["exit_code"];
-      mr.ticks = j["ticks"];
-      mr.stop_reason = j["stop_reason"];
-      for (const auto& p : j["processes"]) {
-        ProcessRecord pr;
-        pr.name = p["name"];
-        pr.exit_status = p["exit_status"];
-        pr.exit_code = p["exit_code"];
-        pr.max_rss_kb = p["max_rss_kb"];
-        pr.starts = p["starts"];
-        res.processes.push_back(pr);
-      }
-      ProcessRecord sup;
-      sup.name = "rcll-bench (supervisor)";
-      sup.exit_status = describe_status(st);
-      sup.exit_code = code;
-      sup.max_rss_kb = j["supervisor_max_rss_kb"];
-      res.processes.push_back(sup);
-      for (auto& [name, why] : j["deaths"].items()) mr.deaths[domain::node_id_from_name(name)] = why;
+      mr = run_in_process(opts, p, res);
+    } else if (!run_supervised(opts, p, start_snapshots, mr, res)) {
+      return false;
     }
   } catch (const Interrupted& i) {
-    res.exit_code = kExitInterrupted;
-    res.message = "interrupted by " + signal_name(i.sig) + "; every child was stopped";
+    res = failed(res, kExitInterrupted, "interrupted by " + signal_name(i.sig) + "; every child was stopped");
   } catch (const bus::BusError& e) {
-    res.exit_code = e.code();
-    res.message = e.what();
+    res = failed(res, e.code(), e.what());
   } catch (const domain::InputError& e) {
-    res.exit_code = kExitBadInput;
-    res.message = e.what();
+    res = failed(res, kExitBadInput, e.what());
   } catch (const nlohmann::json::exception& e) {
-    res.exit_code = kExitInternal;
-    res.message = std::string("the game supervisor's result is malformed: ") + e.what();
+    res = failed(res, kExitInternal, std::string("the game supervisor's result is malformed: ") + e.what());
   }
-  if (g_signal && res.exit_code != kExitInterrupted) return interrupted(res);
-  if (snaps) {
-    try {
-      const int n = snaps->finish();
-      if (!opts.quiet) std::fprintf(stderr, "rcll-bench: %d snapshots in %s\n", n, snaps->out_dir().c_str());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "rcll-bench: warning: snapshots: %s\n", e.what());
-    }
+  return true;
+}
+
+void finish_snapshots(const RunOptions& opts, render::LiveSnapshots* snaps) {
+  if (!snaps) return;
+  try {
+    const int n = snaps->finish();
+    if (!opts.quiet) std::fprintf(stderr, "rcll-bench: %d snapshots in %s\n", n, snaps->out_dir().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcll-bench: warning: snapshots: %s\n", e.what());
   }
-  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (res.exit_code != kExitOk) return res;
+}
+
+// After a game that played: report.json (report, audit, expectations) from the game log, the
+// run's exit code from them, and the final snapshot.
+void finish_run(const RunOptions& opts, const PreparedRun& p, const bus::MasterResult& mr, RunResult& res) {
+  const domain::Scenario& rs = p.rs;
   res.exit_code = mr.exit_code;
   if (mr.exit_code != kExitOk) res.message = mr.stop_reason;
   for (const auto& [n, why] : mr.deaths)
     std::fprintf(stderr, "rcll-bench: %s died: %s\n", domain::node_name(n).c_str(), why.c_str());
-  nlohmann::json report = build_report(rs, log_path, res, mr.ticks, mr.stop_reason, mode);
+  nlohmann::json report = build_report(rs, p.log_path, res, mr.ticks, mr.stop_reason, opts.inproc ? "inproc" : "multi-process");
   // The audit and the scenario's expectations, from the game log (never changes the log).
-  Audit audit = audit_game(rs, log_path, report);
+  Audit audit = audit_game(rs, p.log_path, report);
   report["audit"] = audit.to_json();
   std::vector<std::string> unmet = check_expectations(rs.expectations, report);
   report["expectations"] = {{"checked", rs.expectations.any()}, {"unmet", unmet}};
   {
-    std::ofstream f(fs::path(res.out_dir) / "report.json");
+    const std::string path = (fs::path(res.out_dir) / "report.json").string();
+    std::ofstream f(path);
     f << report.dump(2) << "\n";
     f.flush();
     if (!f) {
-      res.exit_code = kExitBadInput;
-      res.message = "cannot write " + (fs::path(res.out_dir) / "report.json").string();
-      return res;
+      res = failed(res, kExitBadInput, "cannot write " + path);
+      return;
     }
   }
   if (res.exit_code != kExitOk) {
     // the game itself failed: that code stands
   } else if (!audit.ok()) {
-    res.exit_code = kExitFailure;
-    res.message = "game audit failed: " + audit.summary();
+    res = failed(res, kExitFailure, "game audit failed: " + audit.summary());
   } else if (!unmet.empty()) {
-    res.exit_code = kExitFailure;
-    res.message = "expectation unmet: " + unmet.front() + (unmet.size() > 1 ? " (and " + std::to_string(unmet.size() - 1) + " more)" : "");
+    res = failed(res, kExitFailure, "expectation unmet: " + unmet.front() +
+                                        (unmet.size() > 1 ? " (and " + std::to_string(unmet.size() - 1) + " more)" : ""));
   }
   // A snapshot of the final moment, drawn from the log alone.
   if (opts.frames) try {
-    render::render_log(log_path, rs.setup.layout, {static_cast<double>(mr.ticks - 1) * rs.tick_ms / 1000.0}, res.out_dir, {});
+    render::render_log(p.log_path, rs.setup.layout, {static_cast<double>(mr.ticks - 1) * rs.tick_ms / 1000.0}, res.out_dir, {});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rcll-bench: warning: no final snapshot: %s\n", e.what());
   }
+}
+}  // namespace
+
+RunResult run_game(const RunOptions& opts) {
+  RunResult res;
+  SignalScope signals;
+  PreparedRun p;
+  p.t0 = std::chrono::steady_clock::now();
+  if (!prepare_run(opts, res, p)) return res;
+  if (!opts.quiet)
+    std::fprintf(stderr, "rcll-bench: %s, seed %llu, %s, %zu nodes -> %s\n", p.rs.name.c_str(),
+                 static_cast<unsigned long long>(p.rs.seed), opts.inproc ? "in-process" : "multi-process",
+                 p.mo.nodes.size(), res.out_dir.c_str());
+  bus::MasterResult mr;
+  std::unique_ptr<render::LiveSnapshots> snaps;
+  if (!play(opts, p, snaps, mr, res)) return res;
+  if (g_signal && res.exit_code != kExitInterrupted) return interrupted(res);
+  finish_snapshots(opts, snaps.get());
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - p.t0).count();
+  if (res.exit_code != kExitOk) return res;
+  finish_run(opts, p, mr, res);
   if (g_signal) return interrupted(res);
   return res;
 }

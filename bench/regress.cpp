@@ -122,9 +122,11 @@ Suite load_suite(const std::string& file) {
   return s;
 }
 
-int cmd_regress(const RegressOptions& o) {
-  Suite suite;
-  std::vector<Job> jobs;
+namespace {
+constexpr const char* kMe = "rcll-bench regress";
+
+// The suite and its games; false (after saying why) on bad input.
+bool plan_suite(const RegressOptions& o, Suite& suite, std::vector<Job>& jobs) {
   try {
     suite = load_suite(o.suite);
     std::set<std::string> labels;
@@ -141,63 +143,58 @@ int cmd_regress(const RegressOptions& o) {
       jobs.insert(jobs.end(), js.begin(), js.end());
     }
   } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench regress: %s\n", e.what());
+    std::fprintf(stderr, "%s: %s\n", kMe, e.what());
+    return false;
+  }
+  return true;
+}
+
+bool read_baseline(const std::string& path, json& base) {
+  std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "%s: %s: cannot read the baseline (make one with --update-baseline)\n", kMe, path.c_str());
+    return false;
+  }
+  base = json::parse(in, nullptr, false);
+  if (base.is_discarded() || !base.is_object() || !base.contains("games") || !base["games"].is_array()) {
+    std::fprintf(stderr, "%s: %s: not a baseline of rcll-bench regress (no 'games' list)\n", kMe, path.c_str());
+    return false;
+  }
+  return true;
+}
+
+// Always fresh games: a batch directory left from an older build would otherwise be resumed.
+bool clear_out_dir(const std::string& out) {
+  if (!fs::exists(out)) return true;
+  if (!fs::exists(fs::path(out) / "batch.json") && !fs::is_empty(out)) {
+    std::fprintf(stderr, "%s: %s exists and is not a batch directory; give another --out\n", kMe, out.c_str());
+    return false;
+  }
+  fs::remove_all(out);
+  return true;
+}
+
+int write_baseline(const RegressOptions& o, const Suite& suite, const BatchOutcome& bo) {
+  json b;
+  b["suite"] = suite.name;
+  b["note"] = "baseline of rcll-bench regress " + o.suite + "; regenerate with --update-baseline";
+  json games = json::array();
+  for (const auto& r : bo.rows)
+    if (r.ok())
+      games.push_back({{"scenario", r.label}, {"layout", r.layout}, {"seed", r.seed}, {"log_sha256", r.log_sha256},
+                       {"metrics", r.metrics}});
+  b["games"] = games;
+  std::ofstream f(o.baseline);
+  if (!f) {
+    std::fprintf(stderr, "%s: %s: cannot write\n", kMe, o.baseline.c_str());
     return kExitBadInput;
   }
-  json base;
-  if (!o.update) {
-    std::ifstream in(o.baseline);
-    if (!in) {
-      std::fprintf(stderr, "rcll-bench regress: %s: cannot read the baseline (make one with --update-baseline)\n",
-                   o.baseline.c_str());
-      return kExitBadInput;
-    }
-    base = json::parse(in, nullptr, false);
-    if (base.is_discarded() || !base.is_object() || !base.contains("games") || !base["games"].is_array()) {
-      std::fprintf(stderr, "rcll-bench regress: %s: not a baseline of rcll-bench regress (no 'games' list)\n",
-                   o.baseline.c_str());
-      return kExitBadInput;
-    }
-  }
-  // Always fresh games: a batch directory left from an older build would otherwise be resumed.
-  BatchSpec run;
-  run.out = o.out.empty() ? "runs/regress/" + suite.name : o.out;
-  if (fs::exists(run.out)) {
-    if (!fs::exists(fs::path(run.out) / "batch.json") && !fs::is_empty(run.out)) {
-      std::fprintf(stderr, "rcll-bench regress: %s exists and is not a batch directory; give another --out\n",
-                   run.out.c_str());
-      return kExitBadInput;
-    }
-    fs::remove_all(run.out);
-  }
-  run.jobs = o.jobs;
-  auto t0 = std::chrono::steady_clock::now();
-  std::printf("regress %s: %zu games\n", suite.name.c_str(), jobs.size());
-  std::fflush(stdout);
-  BatchOutcome bo = run_batch(run, jobs);
-  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (bo.exit_code == kExitInterrupted) return kExitInterrupted;
+  f << b.dump(1) << "\n";
+  std::printf("baseline %s: %zu games written\n", o.baseline.c_str(), games.size());
+  return bo.failed ? kExitFailure : kExitOk;
+}
 
-  if (o.update) {
-    json b;
-    b["suite"] = suite.name;
-    b["note"] = "baseline of rcll-bench regress " + o.suite + "; regenerate with --update-baseline";
-    json games = json::array();
-    for (const auto& r : bo.rows)
-      if (r.ok())
-        games.push_back({{"scenario", r.label}, {"layout", r.layout}, {"seed", r.seed}, {"log_sha256", r.log_sha256},
-                         {"metrics", r.metrics}});
-    b["games"] = games;
-    std::ofstream f(o.baseline);
-    if (!f) {
-      std::fprintf(stderr, "rcll-bench regress: %s: cannot write\n", o.baseline.c_str());
-      return kExitBadInput;
-    }
-    f << b.dump(1) << "\n";
-    std::printf("baseline %s: %zu games written\n", o.baseline.c_str(), games.size());
-    return bo.failed ? kExitFailure : kExitOk;
-  }
-
+std::vector<GameRow> baseline_rows(const json& base) {
   std::vector<GameRow> brows;
   for (const auto& g : base["games"]) {
     GameRow r;
@@ -210,138 +207,179 @@ int cmd_regress(const RegressOptions& o) {
         if (v.is_number()) r.metrics[k] = v.get<double>();
     brows.push_back(r);
   }
+  return brows;
+}
+
+// What the checks found: JUnit cases, a line per failure, the table printed.
+struct Findings {
+  std::vector<Case> cases;
+  std::vector<std::string> worse_lines;
+  std::string table;
+};
+
+// One metric of one scenario against the baseline: a table line and a case.
+void check_metric(const std::string& label, const std::string& cls, const SuiteMetric& m,
+                  const std::vector<const GameRow*>& a, const std::vector<const GameRow*>& b, Findings& f) {
+  MetricComparison mc = compare_metric(a, b, m.name, m.alpha > 0 ? m.alpha : 0.05);
+  const double worsening = (mc.mean_b - mc.mean_a) * -m.direction;
+  double allowed = -1;
+  if (m.tolerance >= 0) allowed = std::max(allowed, m.tolerance);
+  if (m.tolerance_pct >= 0) allowed = std::max(allowed, m.tolerance_pct / 100.0 * std::fabs(mc.mean_a));
+  bool tol_bad = allowed < 0 || worsening > allowed + 1e-9;
+  bool stat_bad = m.alpha < 0 || (mc.test.p < m.alpha && worsening > 0);
+  bool bad = tol_bad && stat_bad && worsening > 0;
+  char al[32], pv[32], line[512];
+  if (allowed >= 0) std::snprintf(al, sizeof al, "%.2f", allowed); else std::snprintf(al, sizeof al, "-");
+  std::snprintf(pv, sizeof pv, "%.4f", mc.test.p);
+  std::snprintf(line, sizeof line, "%-22s %-22s %10.2f %10.2f %+9.2f %9s %8s  %s\n", label.c_str(), m.name.c_str(),
+                mc.mean_a, mc.mean_b, mc.mean_b - mc.mean_a, al, pv, bad ? "WORSE" : "ok");
+  f.table += line;
+  Case c{cls, m.name, "", ""};
+  char d[400];
+  std::snprintf(d, sizeof d, "baseline mean %.3f (n %d), now %.3f (n %d), change %+.3f, allowed worsening %s, %s p %.4g%s",
+                mc.mean_a, mc.na, mc.mean_b, mc.nb, mc.mean_b - mc.mean_a, al, mc.test.name.c_str(), mc.test.p,
+                mc.paired ? " (paired by layout and seed)" : "");
+  c.detail = d;
+  if (bad) {
+    c.failure = m.name + " got worse: " + d;
+    f.worse_lines.push_back(label + " " + m.name);
+  }
+  f.cases.push_back(c);
+}
+
+// --exact: every game's log hash of one scenario against the baseline's.
+void check_hashes(const std::string& label, const std::string& cls, const std::vector<const GameRow*>& a,
+                  const BatchOutcome& bo, const std::string& out_dir, Findings& f) {
+  Case c{cls, "log_hashes", "", ""};
+  std::map<std::string, const GameRow*> now;
+  for (const auto& r : bo.rows)
+    if (r.label == label) now[r.key()] = &r;
+  std::map<std::string, const GameRow*> was;
+  for (const auto* r : a) was[r->key()] = r;
+  int differ = 0;
+  for (const auto& [k, r] : was) {
+    auto it = now.find(k);
+    std::string why;
+    if (it == now.end())
+      why = "not played now";
+    else if (it->second->log_sha256 != r->log_sha256)
+      why = "log " + it->second->log_sha256.substr(0, 16) + " instead of " + r->log_sha256.substr(0, 16) + " (" +
+            (fs::path(out_dir) / it->second->dir).string() + ")";
+    if (!why.empty()) {
+      if (!differ) c.failure = "first differing game: " + label + " layout " + r->layout + " seed " +
+                               std::to_string(r->seed) + ": " + why;
+      ++differ;
+    }
+  }
+  for (const auto& [k, r] : now)
+    if (!was.count(k)) {
+      if (!differ) c.failure = "first differing game: " + label + " " + k + ": not in the baseline";
+      ++differ;
+    }
+  if (differ) {
+    c.detail = std::to_string(differ) + " of " + std::to_string(was.size()) + " games differ";
+    f.worse_lines.push_back(label + ": " + c.failure + " (" + c.detail + ")");
+  }
+  f.cases.push_back(c);
+}
+
+// Every check of one scenario (label): its games ended normally, each metric, the hashes.
+void check_scenario(const RegressOptions& o, const Suite& suite, const std::string& label,
+                    const std::vector<GameRow>& brows, const BatchOutcome& bo, const std::string& out_dir, Findings& f) {
+  std::vector<const GameRow*> a, b;
+  for (const auto& r : brows)
+    if (r.label == label) a.push_back(&r);
+  std::vector<std::string> failed_games;
+  for (const auto& r : bo.rows)
+    if (r.label == label) {
+      if (r.ok())
+        b.push_back(&r);
+      else
+        failed_games.push_back(r.dir + ": " + r.status + (r.message.empty() ? "" : ": " + r.message));
+    }
+  const std::string cls = suite.name + "." + label;
+  Case games{cls, "games", "", ""};
+  if (!failed_games.empty()) {
+    games.failure = std::to_string(failed_games.size()) + " game(s) did not end normally";
+    for (const auto& g : failed_games) games.detail += g + "\n";
+    f.worse_lines.push_back(label + ": " + games.failure);
+  }
+  f.cases.push_back(games);
+  if (a.empty()) {
+    Case c{cls, "baseline", "no baseline games for scenario '" + label + "' (run with --update-baseline)", ""};
+    f.cases.push_back(c);
+    f.worse_lines.push_back(label + ": " + c.failure);
+    return;
+  }
+  for (const auto& m : suite.metrics) check_metric(label, cls, m, a, b, f);
+  if (o.exact) check_hashes(label, cls, a, bo, out_dir, f);
+}
+
+bool write_junit(const std::string& path, const std::string& suite, const std::vector<Case>& cases, int failures,
+                 double secs) {
+  std::ofstream x(path);
+  if (!x) {
+    std::fprintf(stderr, "%s: %s: cannot write\n", kMe, path.c_str());
+    return false;
+  }
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x << "<testsuites name=\"rcll-bench regress\" tests=\"" << cases.size() << "\" failures=\"" << failures
+    << "\" time=\"" << secs << "\">\n";
+  x << "  <testsuite name=\"" << xml_escape(suite) << "\" tests=\"" << cases.size() << "\" failures=\""
+    << failures << "\" errors=\"0\" skipped=\"0\" time=\"" << secs << "\">\n";
+  for (const auto& c : cases) {
+    x << "    <testcase classname=\"" << xml_escape(c.classname) << "\" name=\"" << xml_escape(c.name)
+      << "\" time=\"0\">";
+    if (!c.failure.empty())
+      x << "\n      <failure type=\"regression\" message=\"" << xml_escape(c.failure) << "\">" << xml_escape(c.detail)
+        << "</failure>\n    ";
+    else if (!c.detail.empty())
+      x << "<system-out>" << xml_escape(c.detail) << "</system-out>";
+    x << "</testcase>\n";
+  }
+  x << "  </testsuite>\n</testsuites>\n";
+  return true;
+}
+}  // namespace
+
+int cmd_regress(const RegressOptions& o) {
+  Suite suite;
+  std::vector<Job> jobs;
+  if (!plan_suite(o, suite, jobs)) return kExitBadInput;
+  json base;
+  if (!o.update && !read_baseline(o.baseline, base)) return kExitBadInput;
+  BatchSpec run;
+  run.out = o.out.empty() ? "runs/regress/" + suite.name : o.out;
+  if (!clear_out_dir(run.out)) return kExitBadInput;
+  run.jobs = o.jobs;
+  auto t0 = std::chrono::steady_clock::now();
+  std::printf("regress %s: %zu games\n", suite.name.c_str(), jobs.size());
+  std::fflush(stdout);
+  BatchOutcome bo = run_batch(run, jobs);
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (bo.exit_code == kExitInterrupted) return kExitInterrupted;
+  if (o.update) return write_baseline(o, suite, bo);
+
+  const std::vector<GameRow> brows = baseline_rows(base);
   std::vector<std::string> labels;
   for (const auto& j : jobs)
     if (std::find(labels.begin(), labels.end(), j.label) == labels.end()) labels.push_back(j.label);
-
-  std::vector<Case> cases;
-  std::vector<std::string> worse_lines;
+  Findings f;
   char line[512];
-  std::string table;
   std::snprintf(line, sizeof line, "%-22s %-22s %10s %10s %9s %9s %8s  %s\n", "scenario", "metric", "baseline", "now",
                 "change", "allowed", "p", "result");
-  table += line;
-  for (const auto& label : labels) {
-    std::vector<const GameRow*> a, b;
-    for (const auto& r : brows)
-      if (r.label == label) a.push_back(&r);
-    std::vector<std::string> failed_games;
-    for (const auto& r : bo.rows)
-      if (r.label == label) {
-        if (r.ok())
-          b.push_back(&r);
-        else
-          failed_games.push_back(r.dir + ": " + r.status + (r.message.empty() ? "" : ": " + r.message));
-      }
-    const std::string cls = suite.name + "." + label;
-    {
-      Case c{cls, "games", "", ""};
-      if (!failed_games.empty()) {
-        c.failure = std::to_string(failed_games.size()) + " game(s) did not end normally";
-        for (const auto& f : failed_games) c.detail += f + "\n";
-        worse_lines.push_back(label + ": " + c.failure);
-      }
-      cases.push_back(c);
-    }
-    if (a.empty()) {
-      Case c{cls, "baseline", "no baseline games for scenario '" + label + "' (run with --update-baseline)", ""};
-      cases.push_back(c);
-      worse_lines.push_back(label + ": " + c.failure);
-      continue;
-    }
-    for (const auto& m : suite.metrics) {
-      MetricComparison mc = compare_metric(a, b, m.name, m.alpha > 0 ? m.alpha : 0.05);
-      const double worsening = (mc.mean_b - mc.mean_a) * -m.direction;
-      double allowed = -1;
-      if (m.tolerance >= 0) allowed = std::max(allowed, m.tolerance);
-      if (m.tolerance_pct >= 0) allowed = std::max(allowed, m.tolerance_pct / 100.0 * std::fabs(mc.mean_a));
-      bool tol_bad = allowed < 0 || worsening > allowed + 1e-9;
-      bool stat_bad = m.alpha < 0 || (mc.test.p < m.alpha && worsening > 0);
-      bool bad = tol_bad && stat_bad && worsening > 0;
-      char al[32], pv[32];
-      if (allowed >= 0) std::snprintf(al, sizeof al, "%.2f", allowed); else std::snprintf(al, sizeof al, "-");
-      std::snprintf(pv, sizeof pv, "%.4f", mc.test.p);
-      std::snprintf(line, sizeof line, "%-22s %-22s %10.2f %10.2f %+9.2f %9s %8s  %s\n", label.c_str(), m.name.c_str(),
-                    mc.mean_a, mc.mean_b, mc.mean_b - mc.mean_a, al, pv, bad ? "WORSE" : "ok");
-      table += line;
-      Case c{cls, m.name, "", ""};
-      char d[400];
-      std::snprintf(d, sizeof d, "baseline mean %.3f (n %d), now %.3f (n %d), change %+.3f, allowed worsening %s, %s p %.4g%s",
-                    mc.mean_a, mc.na, mc.mean_b, mc.nb, mc.mean_b - mc.mean_a, al, mc.test.name.c_str(), mc.test.p,
-                    mc.paired ? " (paired by layout and seed)" : "");
-      c.detail = d;
-      if (bad) {
-        c.failure = m.name + " got worse: " + d;
-        worse_lines.push_back(label + " " + m.name);
-      }
-      cases.push_back(c);
-    }
-    if (o.exact) {
-      Case c{cls, "log_hashes", "", ""};
-      std::map<std::string, const GameRow*> now;
-      for (const auto& r : bo.rows)
-        if (r.label == label) now[r.key()] = &r;
-      std::map<std::string, const GameRow*> was;
-      for (const auto* r : a) was[r->key()] = r;
-      int differ = 0;
-      for (const auto& [k, r] : was) {
-        auto it = now.find(k);
-        std::string why;
-        if (it == now.end())
-          why = "not played now";
-        else if (it->second->log_sha256 != r->log_sha256)
-          why = "log " + it->second->log_sha256.substr(0, 16) + " instead of " + r->log_sha256.substr(0, 16) + " (" +
-                (fs::path(run.out) / it->second->dir).string() + ")";
-        if (!why.empty()) {
-          if (!differ) c.failure = "first differing game: " + label + " layout " + r->layout + " seed " +
-                                   std::to_string(r->seed) + ": " + why;
-          ++differ;
-        }
-      }
-      for (const auto& [k, r] : now)
-        if (!was.count(k)) {
-          if (!differ) c.failure = "first differing game: " + label + " " + k + ": not in the baseline";
-          ++differ;
-        }
-      if (differ) {
-        c.detail = std::to_string(differ) + " of " + std::to_string(was.size()) + " games differ";
-        worse_lines.push_back(label + ": " + c.failure + " (" + c.detail + ")");
-      }
-      cases.push_back(c);
-    }
-  }
-  std::printf("\n%s", table.c_str());
+  f.table += line;
+  for (const auto& label : labels) check_scenario(o, suite, label, brows, bo, run.out, f);
+  std::printf("\n%s", f.table.c_str());
   int failures = 0;
-  for (const auto& c : cases) failures += !c.failure.empty();
-  if (!o.junit.empty()) {
-    std::ofstream x(o.junit);
-    if (!x) {
-      std::fprintf(stderr, "rcll-bench regress: %s: cannot write\n", o.junit.c_str());
-      return kExitBadInput;
-    }
-    x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    x << "<testsuites name=\"rcll-bench regress\" tests=\"" << cases.size() << "\" failures=\"" << failures
-      << "\" time=\"" << secs << "\">\n";
-    x << "  <testsuite name=\"" << xml_escape(suite.name) << "\" tests=\"" << cases.size() << "\" failures=\""
-      << failures << "\" errors=\"0\" skipped=\"0\" time=\"" << secs << "\">\n";
-    for (const auto& c : cases) {
-      x << "    <testcase classname=\"" << xml_escape(c.classname) << "\" name=\"" << xml_escape(c.name)
-        << "\" time=\"0\">";
-      if (!c.failure.empty())
-        x << "\n      <failure type=\"regression\" message=\"" << xml_escape(c.failure) << "\">" << xml_escape(c.detail)
-          << "</failure>\n    ";
-      else if (!c.detail.empty())
-        x << "<system-out>" << xml_escape(c.detail) << "</system-out>";
-      x << "</testcase>\n";
-    }
-    x << "  </testsuite>\n</testsuites>\n";
-  }
+  for (const auto& c : f.cases) failures += !c.failure.empty();
+  if (!o.junit.empty() && !write_junit(o.junit, suite.name, f.cases, failures, secs)) return kExitBadInput;
   if (failures) {
-    std::printf("\nREGRESSION: %d of %zu checks failed against %s:\n", failures, cases.size(), o.baseline.c_str());
-    for (const auto& w : worse_lines) std::printf("  %s\n", w.c_str());
+    std::printf("\nREGRESSION: %d of %zu checks failed against %s:\n", failures, f.cases.size(), o.baseline.c_str());
+    for (const auto& w : f.worse_lines) std::printf("  %s\n", w.c_str());
     return kExitFailure;
   }
-  std::printf("\nregress %s: all %zu checks passed against %s (%.0f s)\n", suite.name.c_str(), cases.size(),
+  std::printf("\nregress %s: all %zu checks passed against %s (%.0f s)\n", suite.name.c_str(), f.cases.size(),
               o.baseline.c_str(), secs);
   return kExitOk;
 }

@@ -137,12 +137,10 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
   return r;
 }
 
-int cmd_render(const RenderArgs& in) {
-  RenderArgs a = in;
-  // Frames allocate and free megabytes (llvmpipe, zlib): keep that memory in the heap instead
-  // of mapping and faulting it in again for every frame (a third of a frame's CPU time).
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+namespace {
+constexpr int kGoOn = -1;  // a step of cmd_render found nothing wrong
+
+int check_render_args(RenderArgs& a) {
   if (!a.video.empty() && a.every <= 0) a.every = 1;
   if (a.at.empty() && a.every <= 0) {
     std::fprintf(stderr, "rcll-bench: render needs --at T..., --every S or --video FILE\n");
@@ -152,9 +150,12 @@ int cmd_render(const RenderArgs& in) {
     std::fprintf(stderr, "rcll-bench: render: --to %g is before --from %g\n", a.to, a.from);
     return kExitBadInput;
   }
-  // Where the log is, and the field layout.
-  fs::path log, base;
-  const bool bare = fs::is_regular_file(a.input);
+  return kGoOn;
+}
+
+// Where the log is (a bare log file or a run directory's game.lcmlog), and the folder beside it.
+int locate_log(const RenderArgs& a, fs::path& log, fs::path& base, bool& bare) {
+  bare = fs::is_regular_file(a.input);
   if (bare) {
     log = a.input;
     base = log.parent_path().empty() ? fs::path(".") : log.parent_path();
@@ -174,8 +175,12 @@ int cmd_render(const RenderArgs& in) {
     nlohmann::json rep;
     if (int rc = load_run_report(base.string(), a.force, rep); rc != kExitOk) return rc;
   }
-  // What the log can show, before anything else is read: name a truncation or corruption and the
-  // range that can be drawn, and refuse times beyond it.
+  return kGoOn;
+}
+
+// What the log can show, before anything else is read: name a truncation or corruption and the
+// range that can be drawn, and refuse times beyond it.
+int check_log_range(const RenderArgs& a, const fs::path& log) {
   try {
     const bus::LogSummary sum = bus::summarize_log(log.string());
     if (sum.last_world_us < 0) {
@@ -197,6 +202,84 @@ int cmd_render(const RenderArgs& in) {
     std::fprintf(stderr, "rcll-bench: %s\n", e.what());
     return kExitBadInput;
   }
+  return kGoOn;
+}
+
+// The field layout: the run's scenario, else the machine zones the log names.
+domain::FieldLayout layout_for(bool bare, const fs::path& base, const fs::path& log) {
+  domain::FieldLayout layout;
+  const fs::path scen = base / "scenario.yaml";
+  if (!bare && fs::exists(scen)) {
+    domain::Scenario s = domain::load_scenario(scen.string());
+    layout = s.setup.layout;
+    if (s.layout_generate) layout = domain::generate_layout(s.seed);
+  } else {
+    layout = render::layout_from_log(log.string());
+    if (layout.machines.empty())
+      std::fprintf(stderr, "rcll-bench: render: %s names no machine zones (MACHINE_INFO); drawing without machines\n",
+                   log.string().c_str());
+  }
+  return layout;
+}
+
+// The replay (--every/--video): frames, progress, and the video through ffmpeg when there is one.
+// Adds the frames written to n; counts them in replay_frames as they come.
+int render_replay_frames(const RenderArgs& a, const fs::path& log, const domain::FieldLayout& layout,
+                         const std::string& out, const render::FrameOptions& fo, const std::string& ffmpeg, int& n,
+                         int& replay_frames) {
+  render::ReplayWindow w;
+  w.every_s = a.every;
+  w.from_s = a.from;
+  if (a.to >= 0) w.to_s = a.to;
+  std::unique_ptr<Encoder> enc;
+  if (!ffmpeg.empty()) {
+    const fs::path vp = fs::path(a.video).parent_path();
+    if (!vp.empty()) fs::create_directories(vp);
+    enc = std::make_unique<Encoder>(ffmpeg, a.video, a.width, a.height, a.fps);
+  }
+  int& count = replay_frames;
+  const bool tty = ::isatty(2);
+  w.on_frame = [&](const std::vector<uint8_t>& px) {
+    if (enc) enc->frame(px);
+    if (++count % 100 == 0)
+      std::fprintf(stderr, tty ? "\r%d frames (t = %.0f s)" : "%d frames (t = %.0f s)\n", count,
+                   a.from + (count - 1) * a.every);
+  };
+  std::fprintf(stderr, "rendering a frame every %g s%s ...\n", a.every, enc ? " and encoding the video" : "");
+  int written = 0;
+  try {
+    written = render::render_replay(log.string(), layout, w, out, fo);
+  } catch (...) {
+    if (tty && count >= 100) std::fputc('\n', stderr);
+    if (enc) enc->finish();
+    throw;
+  }
+  if (tty && count >= 100) std::fputc('\n', stderr);
+  n += written;
+  if (enc) {
+    const int frames = enc->frames();
+    if (!enc->finish() || frames != written) {
+      std::fprintf(stderr, "rcll-bench: render: ffmpeg failed encoding %s (%d of %d frames sent); frames are in %s\n",
+                   a.video.c_str(), frames, written, out.c_str());
+      return kExitFailure;
+    }
+    std::printf("video: %s (%d frames at %g fps)\n", a.video.c_str(), frames, a.fps);
+  }
+  return kGoOn;
+}
+}  // namespace
+
+int cmd_render(const RenderArgs& in) {
+  RenderArgs a = in;
+  // Frames allocate and free megabytes (llvmpipe, zlib): keep that memory in the heap instead
+  // of mapping and faulting it in again for every frame (a third of a frame's CPU time).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  if (int rc = check_render_args(a); rc != kGoOn) return rc;
+  fs::path log, base;
+  bool bare = false;
+  if (int rc = locate_log(a, log, base, bare); rc != kGoOn) return rc;
+  if (int rc = check_log_range(a, log); rc != kGoOn) return rc;
   const std::string out = a.out.empty() ? (base / "frames").string() : a.out;
   std::string ffmpeg;
   if (!a.video.empty()) {
@@ -208,63 +291,14 @@ int cmd_render(const RenderArgs& in) {
   }
   int n = 0, replay_frames = 0;
   try {
-    domain::FieldLayout layout;
-    const fs::path scen = base / "scenario.yaml";
-    if (!bare && fs::exists(scen)) {
-      domain::Scenario s = domain::load_scenario(scen.string());
-      layout = s.setup.layout;
-      if (s.layout_generate) layout = domain::generate_layout(s.seed);
-    } else {
-      layout = render::layout_from_log(log.string());
-      if (layout.machines.empty())
-        std::fprintf(stderr, "rcll-bench: render: %s names no machine zones (MACHINE_INFO); drawing without machines\n",
-                     log.string().c_str());
-    }
+    const domain::FieldLayout layout = layout_for(bare, base, log);
     render::FrameOptions fo;
     fo.width = a.width;
     fo.height = a.height;
     fo.panel = !a.no_panel;
     if (!a.at.empty()) n += render::render_log(log.string(), layout, a.at, out, fo);
-    if (a.every > 0) {
-      render::ReplayWindow w;
-      w.every_s = a.every;
-      w.from_s = a.from;
-      if (a.to >= 0) w.to_s = a.to;
-      std::unique_ptr<Encoder> enc;
-      if (!ffmpeg.empty()) {
-        const fs::path vp = fs::path(a.video).parent_path();
-        if (!vp.empty()) fs::create_directories(vp);
-        enc = std::make_unique<Encoder>(ffmpeg, a.video, a.width, a.height, a.fps);
-      }
-      int& count = replay_frames;
-      const bool tty = ::isatty(2);
-      w.on_frame = [&](const std::vector<uint8_t>& px) {
-        if (enc) enc->frame(px);
-        if (++count % 100 == 0)
-          std::fprintf(stderr, tty ? "\r%d frames (t = %.0f s)" : "%d frames (t = %.0f s)\n", count,
-                       a.from + (count - 1) * a.every);
-      };
-      std::fprintf(stderr, "rendering a frame every %g s%s ...\n", a.every, enc ? " and encoding the video" : "");
-      int written = 0;
-      try {
-        written = render::render_replay(log.string(), layout, w, out, fo);
-      } catch (...) {
-        if (tty && count >= 100) std::fputc('\n', stderr);
-        if (enc) enc->finish();
-        throw;
-      }
-      if (tty && count >= 100) std::fputc('\n', stderr);
-      n += written;
-      if (enc) {
-        const int frames = enc->frames();
-        if (!enc->finish() || frames != written) {
-          std::fprintf(stderr, "rcll-bench: render: ffmpeg failed encoding %s (%d of %d frames sent); frames are in %s\n",
-                       a.video.c_str(), frames, written, out.c_str());
-          return kExitFailure;
-        }
-        std::printf("video: %s (%d frames at %g fps)\n", a.video.c_str(), frames, a.fps);
-      }
-    }
+    if (a.every > 0)
+      if (int rc = render_replay_frames(a, log, layout, out, fo, ffmpeg, n, replay_frames); rc != kGoOn) return rc;
     std::printf("%d frames in %s\n", n, out.c_str());
     if (!a.video.empty() && ffmpeg.empty()) {
       std::fprintf(stderr, "rcll-bench: render: no video written (ffmpeg missing); to encode later: %s\n",

@@ -339,6 +339,62 @@ std::vector<GameRow> read_results_csv(const std::string& path) {
   return rows;
 }
 
+namespace {
+// Per metric of a scenario's good games: statistics, the scores, deliveries per complexity.
+void add_metric_stats(json& s, const std::vector<const GameRow*>& ok) {
+  std::set<std::string> names;
+  for (const auto* r : ok)
+    for (const auto& [k, v] : r->metrics) names.insert(k);
+  json metrics = json::object(), score = json::object(), dpc = json::object();
+  for (const auto& m : names) {
+    std::vector<double> v;
+    for (const auto* r : ok) {
+      auto it = r->metrics.find(m);
+      v.push_back(it == r->metrics.end() ? 0.0 : it->second);
+    }
+    metrics[m] = stats_json(v);
+    if (m.rfind("score_", 0) == 0) score[m.substr(6)] = metrics[m];
+    if (m.rfind("deliveries_", 0) == 0 && m.size() > 14 && m[m.size() - 3] == '_')
+      dpc[m.substr(11, m.size() - 14)][m.substr(m.size() - 2)] = metrics[m]["mean"];
+  }
+  s["score"] = score;
+  s["deliveries_per_complexity"] = dpc;  // mean per game
+  s["metrics"] = metrics;
+}
+
+// Per goal class and action class of a scenario's good games: counts, times, failure rates.
+void add_class_tables(json& s, const std::vector<const GameRow*>& ok) {
+  std::map<std::string, GameRow::GoalClass> goals;
+  std::map<std::string, GameRow::ActionClass> actions;
+  for (const auto* r : ok) {
+    for (const auto& [k, g] : r->goals) {
+      auto& t = goals[k];
+      t.finished += g.finished;
+      t.failed += g.failed;
+      t.t_finished += g.t_finished;
+      t.t_failed += g.t_failed;
+    }
+    for (const auto& [k, a] : r->actions) {
+      actions[k].n += a.n;
+      actions[k].failed += a.failed;
+    }
+  }
+  json gt = json::object();
+  for (const auto& [k, g] : goals) {
+    int n = g.finished + g.failed;
+    gt[k] = {{"finished", g.finished}, {"failed", g.failed}, {"t_finished_s", g.t_finished}, {"t_failed_s", g.t_failed},
+             {"fail_rate", n ? static_cast<double>(g.failed) / n : 0.0},
+             {"mean_time_s", n ? (g.t_finished + g.t_failed) / n : 0.0},
+             {"per_game_finished", ok.empty() ? 0.0 : static_cast<double>(g.finished) / ok.size()}};
+  }
+  s["goal_classes"] = gt;
+  json at = json::object();
+  for (const auto& [k, a] : actions)
+    at[k] = {{"n", a.n}, {"failed", a.failed}, {"fail_rate", a.n ? static_cast<double>(a.failed) / a.n : 0.0}};
+  s["action_failure_rates"] = at;
+}
+}  // namespace
+
 json summary_json(const std::vector<GameRow>& rows, const std::vector<Gap>& gaps) {
   json out;
   std::map<std::string, std::vector<const GameRow*>> by_label;
@@ -360,56 +416,14 @@ json summary_json(const std::vector<GameRow>& rows, const std::vector<Gap>& gaps
     s["n"] = static_cast<int>(ok.size());
     s["games"] = static_cast<int>(rs.size());
     s["failed"] = failed;
-    std::set<std::string> names;
-    for (const auto* r : ok)
-      for (const auto& [k, v] : r->metrics) names.insert(k);
-    json metrics = json::object(), score = json::object(), dpc = json::object();
-    for (const auto& m : names) {
-      std::vector<double> v;
-      for (const auto* r : ok) {
-        auto it = r->metrics.find(m);
-        v.push_back(it == r->metrics.end() ? 0.0 : it->second);
-      }
-      metrics[m] = stats_json(v);
-      if (m.rfind("score_", 0) == 0) score[m.substr(6)] = metrics[m];
-      if (m.rfind("deliveries_", 0) == 0 && m.size() > 14 && m[m.size() - 3] == '_')
-        dpc[m.substr(11, m.size() - 14)][m.substr(m.size() - 2)] = metrics[m]["mean"];
-    }
-    s["score"] = score;
-    s["deliveries_per_complexity"] = dpc;  // mean per game
-    s["metrics"] = metrics;
-    std::map<std::string, GameRow::GoalClass> goals;
-    std::map<std::string, GameRow::ActionClass> actions;
+    add_metric_stats(s, ok);
+    add_class_tables(s, ok);
     std::vector<double> walls;
     long rss = 0;
     for (const auto* r : ok) {
-      for (const auto& [k, g] : r->goals) {
-        auto& t = goals[k];
-        t.finished += g.finished;
-        t.failed += g.failed;
-        t.t_finished += g.t_finished;
-        t.t_failed += g.t_failed;
-      }
-      for (const auto& [k, a] : r->actions) {
-        actions[k].n += a.n;
-        actions[k].failed += a.failed;
-      }
       walls.push_back(r->wall_s);
       rss = std::max(rss, r->peak_rss_kb);
     }
-    json gt = json::object();
-    for (const auto& [k, g] : goals) {
-      int n = g.finished + g.failed;
-      gt[k] = {{"finished", g.finished}, {"failed", g.failed}, {"t_finished_s", g.t_finished}, {"t_failed_s", g.t_failed},
-               {"fail_rate", n ? static_cast<double>(g.failed) / n : 0.0},
-               {"mean_time_s", n ? (g.t_finished + g.t_failed) / n : 0.0},
-               {"per_game_finished", ok.empty() ? 0.0 : static_cast<double>(g.finished) / ok.size()}};
-    }
-    s["goal_classes"] = gt;
-    json at = json::object();
-    for (const auto& [k, a] : actions)
-      at[k] = {{"n", a.n}, {"failed", a.failed}, {"fail_rate", a.n ? static_cast<double>(a.failed) / a.n : 0.0}};
-    s["action_failure_rates"] = at;
     s["wall_seconds"] = stats_json(walls);
     s["peak_rss_kb_max"] = rss;
     scen[label] = s;

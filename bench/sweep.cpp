@@ -51,59 +51,57 @@ std::string short_key(const std::string& k) {
 }
 }  // namespace
 
-int cmd_sweep(const SweepOptions& o) {
+namespace {
+// The grid of a sweep: one batch scenario per grid point, the values of each point.
+struct SweepPlan {
   std::vector<SweepParam> ps;
   BatchSpec spec;
   std::vector<Job> jobs;
   std::vector<std::vector<std::string>> grid;  // values per grid point
-  try {
-    if (o.params.empty() || o.params.size() > 2) throw domain::InputError("sweep: give one or two --param k=v1,v2,...");
-    for (const auto& a : o.params) ps.push_back(parse_sweep_param(a));
-    if (ps.size() == 2 && ps[0].key == ps[1].key) throw domain::InputError("sweep: the two --param name the same key");
-    std::vector<std::string> second = ps.size() == 2 ? ps[1].values : std::vector<std::string>{""};
-    for (const auto& v1 : ps[0].values)
-      for (const auto& v2 : second) {
-        BatchScenario sc;
-        sc.file = o.scenario;
-        sc.overrides = o.overrides;
-        sc.overrides.push_back(ps[0].key + "=" + v1);
-        sc.label = ps[0].key + "=" + v1;
-        if (ps.size() == 2) {
-          sc.overrides.push_back(ps[1].key + "=" + v2);
-          sc.label += "," + ps[1].key + "=" + v2;
-        }
-        spec.scenarios.push_back(sc);
-        grid.push_back(ps.size() == 2 ? std::vector<std::string>{v1, v2} : std::vector<std::string>{v1});
-      }
-    spec.seeds = o.seeds;
-    spec.layouts_dir = o.layouts;
-    spec.jobs = o.jobs;
-    spec.frames = o.frames;
-    spec.multi_process = o.multi_process;
-    spec.keep_logs = o.keep_logs;
-    spec.out = o.out;
-    try {
-      jobs = plan_batch(spec);
-    } catch (const domain::InputError& e) {
-      std::string m = e.what();
-      // name the --param the value came from
-      for (const auto& p : ps)
-        if (m.rfind("--set " + p.key + "=", 0) == 0) m = "--param " + p.key + "=...: value " + m.substr(6 + p.key.size() + 1);
-      throw domain::InputError(m);
-    }
-  } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench sweep: %s\n", e.what());
-    return kExitBadInput;
-  }
-  BatchOutcome bo = run_batch(spec, jobs);
-  if (bo.exit_code == kExitInterrupted) return bo.exit_code;
+};
 
-  std::string metric = o.metric;
-  if (metric.empty()) {
-    metric = "score_cyan";
-    for (const auto& r : bo.rows)
-      if (r.ok() && !r.metrics.count("score_cyan") && r.metrics.count("score_magenta")) metric = "score_magenta";
+void plan_sweep(const SweepOptions& o, SweepPlan& p) {
+  std::vector<SweepParam>& ps = p.ps;
+  if (o.params.empty() || o.params.size() > 2) throw domain::InputError("sweep: give one or two --param k=v1,v2,...");
+  for (const auto& a : o.params) ps.push_back(parse_sweep_param(a));
+  if (ps.size() == 2 && ps[0].key == ps[1].key) throw domain::InputError("sweep: the two --param name the same key");
+  std::vector<std::string> second = ps.size() == 2 ? ps[1].values : std::vector<std::string>{""};
+  for (const auto& v1 : ps[0].values)
+    for (const auto& v2 : second) {
+      BatchScenario sc;
+      sc.file = o.scenario;
+      sc.overrides = o.overrides;
+      sc.overrides.push_back(ps[0].key + "=" + v1);
+      sc.label = ps[0].key + "=" + v1;
+      if (ps.size() == 2) {
+        sc.overrides.push_back(ps[1].key + "=" + v2);
+        sc.label += "," + ps[1].key + "=" + v2;
+      }
+      p.spec.scenarios.push_back(sc);
+      p.grid.push_back(ps.size() == 2 ? std::vector<std::string>{v1, v2} : std::vector<std::string>{v1});
+    }
+  p.spec.seeds = o.seeds;
+  p.spec.layouts_dir = o.layouts;
+  p.spec.jobs = o.jobs;
+  p.spec.frames = o.frames;
+  p.spec.multi_process = o.multi_process;
+  p.spec.keep_logs = o.keep_logs;
+  p.spec.out = o.out;
+  try {
+    p.jobs = plan_batch(p.spec);
+  } catch (const domain::InputError& e) {
+    std::string m = e.what();
+    // name the --param the value came from
+    for (const auto& q : ps)
+      if (m.rfind("--set " + q.key + "=", 0) == 0) m = "--param " + q.key + "=...: value " + m.substr(6 + q.key.size() + 1);
+    throw domain::InputError(m);
   }
+}
+
+// sweep.csv and the table on stdout, one line per grid point; fills the chart's series.
+void write_sweep_table(const SweepPlan& p, const std::string& metric, const BatchOutcome& bo, const fs::path& csv,
+                       render::ChartSpec& chart) {
+  const std::vector<SweepParam>& ps = p.ps;
   std::map<std::string, std::vector<double>> vals;
   std::map<std::string, int> failed;
   for (const auto& r : bo.rows) {
@@ -114,7 +112,6 @@ int cmd_sweep(const SweepOptions& o) {
     auto it = r.metrics.find(metric);
     if (it != r.metrics.end()) vals[r.label].push_back(it->second);
   }
-  fs::path csv = fs::path(o.out) / "sweep.csv";
   std::ofstream f(csv);
   f << ps[0].key;
   if (ps.size() == 2) f << "," << ps[1].key;
@@ -124,38 +121,60 @@ int cmd_sweep(const SweepOptions& o) {
   const bool numeric = all_numeric(ps[0].values);
   std::printf("\n%-28s %-14s %5s %9s %9s %21s\n", ps[0].key.c_str(), ps.size() == 2 ? short_key(ps[1].key).c_str() : "",
               "n", "mean", "stdev", "95% CI");
-  for (std::size_t i = 0; i < spec.scenarios.size(); ++i) {
-    const std::string& label = spec.scenarios[i].label;
+  for (std::size_t i = 0; i < p.spec.scenarios.size(); ++i) {
+    const std::string& label = p.spec.scenarios[i].label;
+    const std::vector<std::string>& g = p.grid[i];
     stats::Summary s = stats::summarize(vals[label]);
-    f << grid[i][0];
-    if (ps.size() == 2) f << "," << grid[i][1];
+    f << g[0];
+    if (ps.size() == 2) f << "," << g[1];
     f << "," << metric << "," << s.n << "," << failed[label] << "," << s.mean << "," << s.stdev << "," << s.ci_lo << ","
       << s.ci_hi << "," << s.median << "," << s.min << "," << s.max << "\n";
-    std::printf("%-28s %-14s %5d %9.1f %9.1f   [%8.1f, %8.1f]%s\n", grid[i][0].c_str(),
-                ps.size() == 2 ? grid[i][1].c_str() : "", s.n, s.mean, s.stdev, s.ci_lo, s.ci_hi,
+    std::printf("%-28s %-14s %5d %9.1f %9.1f   [%8.1f, %8.1f]%s\n", g[0].c_str(), ps.size() == 2 ? g[1].c_str() : "",
+                s.n, s.mean, s.stdev, s.ci_lo, s.ci_hi,
                 failed[label] ? (" (" + std::to_string(failed[label]) + " failed)").c_str() : "");
-    const std::string k2 = ps.size() == 2 ? grid[i][1] : "";
+    const std::string k2 = ps.size() == 2 ? g[1] : "";
     if (!series.count(k2)) order2.push_back(k2);
     auto& se = series[k2];
     se.name = ps.size() == 2 ? short_key(ps[1].key) + " = " + k2 : "";
     if (s.n == 0) continue;
-    std::size_t xi = static_cast<std::size_t>(std::find(ps[0].values.begin(), ps[0].values.end(), grid[i][0]) - ps[0].values.begin());
-    se.x.push_back(numeric ? std::strtod(grid[i][0].c_str(), nullptr) : static_cast<double>(xi));
+    std::size_t xi = static_cast<std::size_t>(std::find(ps[0].values.begin(), ps[0].values.end(), g[0]) - ps[0].values.begin());
+    se.x.push_back(numeric ? std::strtod(g[0].c_str(), nullptr) : static_cast<double>(xi));
     se.y.push_back(s.mean);
     se.lo.push_back(s.ci_lo);
     se.hi.push_back(s.ci_hi);
   }
-  f.close();
-  render::ChartSpec chart;
-  std::string scen_name = jobs.empty() ? o.scenario : fs::path(o.scenario).stem().string();
-  chart.title = scen_name + ": " + metric + " against " + ps[0].key;
-  chart.subtitle = "mean and 95 % interval over " + std::to_string(parse_seeds(o.seeds, "--seeds").size()) +
-                   " seeds per point" + (o.layouts.empty() ? "" : " and layout");
-  chart.x_label = ps[0].key;
-  chart.y_label = metric;
   if (!numeric) chart.x_categories = ps[0].values;
   for (const auto& k : order2) chart.series.push_back(series[k]);
-  if (ps.size() == 2) chart.legend_title = ps[1].key;
+}
+}  // namespace
+
+int cmd_sweep(const SweepOptions& o) {
+  SweepPlan p;
+  try {
+    plan_sweep(o, p);
+  } catch (const domain::InputError& e) {
+    std::fprintf(stderr, "rcll-bench sweep: %s\n", e.what());
+    return kExitBadInput;
+  }
+  BatchOutcome bo = run_batch(p.spec, p.jobs);
+  if (bo.exit_code == kExitInterrupted) return bo.exit_code;
+
+  std::string metric = o.metric;
+  if (metric.empty()) {
+    metric = "score_cyan";
+    for (const auto& r : bo.rows)
+      if (r.ok() && !r.metrics.count("score_cyan") && r.metrics.count("score_magenta")) metric = "score_magenta";
+  }
+  const fs::path csv = fs::path(o.out) / "sweep.csv";
+  render::ChartSpec chart;
+  write_sweep_table(p, metric, bo, csv, chart);
+  std::string scen_name = p.jobs.empty() ? o.scenario : fs::path(o.scenario).stem().string();
+  chart.title = scen_name + ": " + metric + " against " + p.ps[0].key;
+  chart.subtitle = "mean and 95 % interval over " + std::to_string(parse_seeds(o.seeds, "--seeds").size()) +
+                   " seeds per point" + (o.layouts.empty() ? "" : " and layout");
+  chart.x_label = p.ps[0].key;
+  chart.y_label = metric;
+  if (p.ps.size() == 2) chart.legend_title = p.ps[1].key;
   fs::path png = fs::path(o.out) / "sweep.png";
   try {
     render::write_chart_png(png.string(), chart);

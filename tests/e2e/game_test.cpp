@@ -1,6 +1,11 @@
 // End-to-end: the default 17-minute game, multi-process and in-process, and determinism.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
 #include "e2e_util.h"
 
 namespace fs = std::filesystem;
@@ -31,6 +36,28 @@ TEST(Game, DefaultGameMultiProcess) {
   for (const char* ch : {"GAME_STATE", "WORLD_STATE", "CYAN/BEACON", "CYAN/SKILL_COMMAND", "CYAN/SKILL_STATUS",
                          "CYAN/MACHINE_INFO", "ORDER_INFO"})
     EXPECT_TRUE(rep["channels"].contains(ch)) << ch;
+  // report.json's schema: exactly these top-level keys, and the record keys the workflows read
+  // (merge, compare, figures, report --against).
+  std::set<std::string> keys;
+  for (const auto& [k, v] : rep.items()) keys.insert(k);
+  EXPECT_EQ(keys, (std::set<std::string>{"actions", "attention", "audit", "channels", "deliveries", "expectations",
+                                         "faults", "final_phase", "game", "goals", "log_events", "log_sha256",
+                                         "machines", "mode", "orders", "overtime", "phase_totals", "points",
+                                         "processes", "realtime_factor", "robots", "scenario", "scenario_file", "score",
+                                         "seed", "setup", "sim_seconds", "stop_reason", "tick_ms", "ticks",
+                                         "wall_seconds"}));
+  const std::map<std::string, std::vector<std::string>> record_keys = {
+      {"goals", {"class", "params", "robot", "start", "end", "outcome"}},
+      {"actions", {"name", "params", "robot", "start", "end", "outcome"}},
+      {"points", {"team", "phase", "points", "kind", "t"}},
+      {"deliveries", {"team", "order", "workpiece", "t"}},
+      {"phase_totals", {"team", "phases", "total"}},
+      {"processes", {"name", "exit_status", "exit_code", "max_rss_kb", "starts"}}};
+  for (const auto& [section, want] : record_keys) {
+    ASSERT_TRUE(rep[section].is_array() && !rep[section].empty()) << section;
+    for (const auto& rec : rep[section])
+      for (const auto& k : want) EXPECT_TRUE(rec.contains(k)) << section << " record without '" << k << "': " << rec.dump();
+  }
   fs::remove_all(out);
 }
 
