@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "bus/channels.h"
+
 namespace rcll::bus {
 
 namespace {
@@ -48,19 +49,37 @@ bool LogReader::fail(uint64_t at, const std::string& what) {
   return false;
 }
 
+bool LogReader::fail_sync(uint64_t at) {
+  return fail(at, "corrupt at byte " + std::to_string(at) +
+                      (events_ == 0 ? ": not an LCM game log (no sync word)"
+                                    : ": no sync word where event " + std::to_string(events_ + 1) + " should begin"));
+}
+
+bool LogReader::fail_truncated(uint64_t at, const std::string& what) {
+  truncated_ = true;
+  return fail(at, what);
+}
+
+bool LogReader::follow() {
+  if (!problem_.empty() && !truncated_) return false;
+  problem_.clear();
+  truncated_ = false;
+  std::clearerr(f_);
+  return std::fseek(f_, static_cast<long>(offset_), SEEK_SET) == 0;
+}
+
 bool LogReader::next(LogEvent& ev) {
   if (!problem_.empty() || !f_) return false;
   const uint64_t start = offset_;
   uint8_t h[28];
   std::size_t got = std::fread(h, 1, sizeof h, f_);
   if (got == 0 && std::feof(f_)) return false;  // clean end
+  // A foreign file shows itself in its first bytes, complete header or not.
+  for (std::size_t i = 0; i < std::min<std::size_t>(got, 4); ++i)
+    if (h[i] != static_cast<uint8_t>(kSync >> (24 - 8 * i))) return fail_sync(start);
   if (got < sizeof h)
-    return fail(start, "truncated at byte " + std::to_string(start + got) + " (inside the header of event " +
+    return fail_truncated(start, "truncated at byte " + std::to_string(start + got) + " (inside the header of event " +
                            std::to_string(events_ + 1) + " at byte " + std::to_string(start) + ")");
-  if (be(h, 4) != kSync)
-    return fail(start, "corrupt at byte " + std::to_string(start) +
-                           (events_ == 0 ? ": not an LCM game log (no sync word)" : ": no sync word where event " +
-                                                                                        std::to_string(events_ + 1) + " should begin"));
   const int64_t number = static_cast<int64_t>(be(h + 4, 8));
   const int64_t ts = static_cast<int64_t>(be(h + 12, 8));
   const uint32_t clen = static_cast<uint32_t>(be(h + 20, 4)), dlen = static_cast<uint32_t>(be(h + 24, 4));
@@ -77,7 +96,7 @@ bool LogReader::next(LogEvent& ev) {
   std::size_t c = std::fread(ev.channel.data(), 1, clen, f_);
   std::size_t d = c == clen ? std::fread(ev.data.data(), 1, dlen, f_) : 0;
   if (c < clen || d < dlen)
-    return fail(start, "truncated at byte " + std::to_string(start + 28 + c + d) + " (inside event " +
+    return fail_truncated(start, "truncated at byte " + std::to_string(start + 28 + c + d) + " (inside event " +
                            std::to_string(events_ + 1) + " on " + (c == clen ? ev.channel : std::string("?")) +
                            ", which begins at byte " + std::to_string(start) + ")");
   for (char ch : ev.channel)

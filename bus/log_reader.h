@@ -53,6 +53,12 @@ class LogReader {
   bool next(LogEvent& ev);
   /// "" after a clean end; else e.g. "truncated at byte 5120 (inside an event of 900 bytes)".
   const std::string& problem() const { return problem_; }
+  /// The problem is the end of the file inside an event (a log cut short, or still being written).
+  bool truncated() const { return truncated_; }
+  /// For a log still being written: after next() returned false at the end of the file or at an
+  /// event the end cut short, the next call reads again from the start of that event. False
+  /// (nothing changes) after a corruption, which no amount of waiting mends.
+  bool follow();
   uint64_t problem_offset() const { return problem_offset_; }
   /// Events read so far, bytes consumed, latest timestamp (-1 before the first event).
   uint64_t events() const { return events_; }
@@ -62,11 +68,14 @@ class LogReader {
 
  private:
   bool fail(uint64_t at, const std::string& what);
+  bool fail_sync(uint64_t at);
+  bool fail_truncated(uint64_t at, const std::string& what);
   std::string path_;
   std::FILE* f_ = nullptr;
   uint64_t offset_ = 0, events_ = 0, problem_offset_ = 0;
   int64_t last_ts_ = -1;
   std::string problem_;
+  bool truncated_ = false;
 };
 
 /// What a whole log holds: for render/report to say which range of the game they can use.

@@ -93,6 +93,13 @@ class Canvas {
   void draw_path(const rcll::robot_state_t& r, const rcll::robot_path_t& p);
   void draw_product_px(double x, double y_bottom, double w, int base, const std::vector<int8_t>& rings, int cap);
   void draw_panel(const Scene& sc);    // frame_panel.cpp
+  // Sizes of the side panel: x0 its left edge, s the scale (1 for a 360 px panel), font sizes.
+  struct Panel {
+    double x0, s, pad;
+    int W, H, title, body, small;
+  };
+  double draw_panel_orders(const Scene& sc, const Panel& p, double y);  // returns the y below
+  void draw_panel_robots(const Scene& sc, const Panel& p, double y);
   void draw_ticker(const Scene& sc);   // frame_panel.cpp
   void draw_header_text(TextPainter& t, const Scene& sc);
 

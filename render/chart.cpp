@@ -209,15 +209,29 @@ std::string tick_label(double v, double step) {
   return b;
 }
 
-std::vector<uint8_t> draw_chart(const ChartSpec& s) {
+namespace {
+// The axes of a chart: data ranges, ticks and the plot area (pixels).
+struct Axes {
+  bool cat = false;
+  double xmin = 0, xmax = 0, y0 = 0, y1 = 0, xstep = 1.0, ystep = 1.0;
+  std::vector<double> xt, yt;
+  int left = 0, top = 0;
+  double pw = 0, ph = 0;
+  double X(double v) const { return left + (v - xmin) / (xmax - xmin) * pw; }
+  double Y(double v) const { return top + ph - (v - y0) / (y1 - y0) * ph; }
+};
+
+void check_spec(const ChartSpec& s) {
   if (s.width < 200 || s.height < 150) throw std::invalid_argument("draw_chart: the chart must be at least 200x150 pixels");
   for (const auto& se : s.series)
     if (se.x.size() != se.y.size() || (!se.lo.empty() && se.lo.size() != se.x.size()) ||
         (!se.hi.empty() && se.hi.size() != se.x.size()))
       throw std::invalid_argument("draw_chart: series '" + se.name + "' has vectors of different lengths");
-  Canvas cv(s.width, s.height);
-  const int fs = std::max(11, s.height / 45);
-  const bool cat = !s.x_categories.empty();
+}
+
+Axes chart_axes(const ChartSpec& s, int fs) {
+  Axes a;
+  a.cat = !s.x_categories.empty();
   // data ranges
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   for (const auto& se : s.series)
@@ -229,7 +243,7 @@ std::vector<uint8_t> draw_chart(const ChartSpec& s) {
       ymax = std::max({ymax, se.y[i], hi});
     }
   if (!std::isfinite(xmin)) xmin = 0, xmax = 1, ymin = 0, ymax = 1;
-  if (cat) xmin = -0.5, xmax = static_cast<double>(s.x_categories.size()) - 0.5;
+  if (a.cat) xmin = -0.5, xmax = static_cast<double>(s.x_categories.size()) - 0.5;
   std::vector<double> yt = nice_ticks(ymin, ymax, 6);
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   // the axis runs from a tick at or below the data to a tick at or above it
@@ -239,7 +253,7 @@ std::vector<uint8_t> draw_chart(const ChartSpec& s) {
   for (int i = 0; y0 + i * ystep <= y1 + ystep * 1e-9; ++i) yt.push_back(std::fabs(y0 + i * ystep) < ystep * 1e-9 ? 0.0 : y0 + i * ystep);
   std::vector<double> xt;
   double xstep = 1.0;
-  if (cat) {
+  if (a.cat) {
     for (std::size_t i = 0; i < s.x_categories.size(); ++i) xt.push_back(static_cast<double>(i));
   } else {
     if (xmax == xmin) xmin -= 0.5, xmax += 0.5;
@@ -253,84 +267,107 @@ std::vector<uint8_t> draw_chart(const ChartSpec& s) {
   // plot area
   int ylw = 0;
   for (double v : yt) ylw = std::max(ylw, text_width(tick_label(v, ystep), fs));
-  const int left = 24 + fs + 10 + std::max(ylw, 2 * fs);
+  a.left = 24 + fs + 10 + std::max(ylw, 2 * fs);
   const int right = 24;
-  const int top = (s.title.empty() ? 16 : fs * 2 + 14) + (s.subtitle.empty() ? 0 : fs + 6);
+  a.top = (s.title.empty() ? 16 : fs * 2 + 14) + (s.subtitle.empty() ? 0 : fs + 6);
   const int bottom = 20 + fs * 2 + 14;
-  const double pw = s.width - left - right, ph = s.height - top - bottom;
-  auto X = [&](double v) { return left + (v - xmin) / (xmax - xmin) * pw; };
-  auto Y = [&](double v) { return top + ph - (v - y0) / (y1 - y0) * ph; };
-  // titles
+  a.pw = s.width - a.left - right;
+  a.ph = s.height - a.top - bottom;
+  a.xmin = xmin, a.xmax = xmax, a.y0 = y0, a.y1 = y1, a.xstep = xstep, a.ystep = ystep;
+  a.xt = std::move(xt);
+  a.yt = std::move(yt);
+  return a;
+}
+
+// Titles, grid, ticks, axes and axis labels.
+void draw_frame(Canvas& cv, const ChartSpec& s, const Axes& a, int fs) {
+  const int left = a.left, top = a.top;
+  const double pw = a.pw, ph = a.ph;
   if (!s.title.empty()) text(cv, s.title, fs + 4, s.width / 2.0, 10, Align::Center, false, kInk, true);
   if (!s.subtitle.empty())
     text(cv, s.subtitle, fs, s.width / 2.0, s.title.empty() ? 10 : 10 + fs * 2, Align::Center, false, kAxis);
-  // grid and ticks
-  for (double v : yt) {
-    double y = Y(v);
+  for (double v : a.yt) {
+    double y = a.Y(v);
     if (y < top - 0.5 || y > top + ph + 0.5) continue;
     cv.line(left, y, left + pw, y, 1.0, kGrid);
     cv.line(left - 5, y, left, y, 1.0, kAxis);
-    text(cv, tick_label(v, ystep), fs, left - 8, y, Align::Right, true, kInk);
+    text(cv, tick_label(v, a.ystep), fs, left - 8, y, Align::Right, true, kInk);
   }
-  for (std::size_t i = 0; i < xt.size(); ++i) {
-    double x = X(xt[i]);
+  for (std::size_t i = 0; i < a.xt.size(); ++i) {
+    double x = a.X(a.xt[i]);
     cv.line(x, top, x, top + ph, 1.0, kGrid);
     cv.line(x, top + ph, x, top + ph + 5, 1.0, kAxis);
-    text(cv, cat ? s.x_categories[i] : tick_label(xt[i], xstep), fs, x, top + ph + 8, Align::Center, false, kInk);
+    text(cv, a.cat ? s.x_categories[i] : tick_label(a.xt[i], a.xstep), fs, x, top + ph + 8, Align::Center, false, kInk);
   }
   cv.line(left, top, left, top + ph, 1.5, kAxis);
   cv.line(left, top + ph, left + pw, top + ph, 1.5, kAxis);
   if (!s.x_label.empty()) text(cv, s.x_label, fs, left + pw / 2, s.height - 10 - fs * 1.3, Align::Center, false, kInk);
   if (!s.y_label.empty()) text(cv, s.y_label, fs, 12, top + ph / 2, Align::Left, true, kInk, false, true);
-  // series: interval bars, lines, markers
+}
+
+// Series: interval bars, lines, markers.
+void draw_series(Canvas& cv, const ChartSpec& s, const Axes& a) {
   const std::size_t ns = s.series.size();
   for (std::size_t k = 0; k < ns; ++k) {
     const auto& se = s.series[k];
     Col c = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
     // with several series, shift the bars apart a little so they do not hide each other
-    const double off = ns > 1 ? (static_cast<double>(k) - (ns - 1) / 2.0) * std::min(6.0, pw / 200.0) : 0.0;
+    const double off = ns > 1 ? (static_cast<double>(k) - (ns - 1) / 2.0) * std::min(6.0, a.pw / 200.0) : 0.0;
     for (std::size_t i = 0; i < se.x.size(); ++i) {
       if (se.lo.empty() || se.hi.empty()) continue;
-      double x = X(se.x[i]) + off;
-      cv.line(x, Y(se.lo[i]), x, Y(se.hi[i]), 1.5, c);
-      cv.line(x - 5, Y(se.lo[i]), x + 5, Y(se.lo[i]), 1.5, c);
-      cv.line(x - 5, Y(se.hi[i]), x + 5, Y(se.hi[i]), 1.5, c);
+      double x = a.X(se.x[i]) + off;
+      cv.line(x, a.Y(se.lo[i]), x, a.Y(se.hi[i]), 1.5, c);
+      cv.line(x - 5, a.Y(se.lo[i]), x + 5, a.Y(se.lo[i]), 1.5, c);
+      cv.line(x - 5, a.Y(se.hi[i]), x + 5, a.Y(se.hi[i]), 1.5, c);
     }
     for (std::size_t i = 1; i < se.x.size(); ++i)
-      cv.line(X(se.x[i - 1]) + off, Y(se.y[i - 1]), X(se.x[i]) + off, Y(se.y[i]), 2.5, c);
+      cv.line(a.X(se.x[i - 1]) + off, a.Y(se.y[i - 1]), a.X(se.x[i]) + off, a.Y(se.y[i]), 2.5, c);
     for (std::size_t i = 0; i < se.x.size(); ++i) {
-      cv.disc(X(se.x[i]) + off, Y(se.y[i]), 4.5, kWhite);
-      cv.disc(X(se.x[i]) + off, Y(se.y[i]), 3.5, c);
+      cv.disc(a.X(se.x[i]) + off, a.Y(se.y[i]), 4.5, kWhite);
+      cv.disc(a.X(se.x[i]) + off, a.Y(se.y[i]), 3.5, c);
     }
   }
-  // legend (top right inside the plot)
+}
+
+// The legend, top right inside the plot (named series only).
+void draw_legend(Canvas& cv, const ChartSpec& s, const Axes& a, int fs) {
   std::vector<std::size_t> named;
-  for (std::size_t k = 0; k < ns; ++k)
+  for (std::size_t k = 0; k < s.series.size(); ++k)
     if (!s.series[k].name.empty()) named.push_back(k);
-  if (!named.empty()) {
-    int lw = s.legend_title.empty() ? 0 : text_width(s.legend_title, fs, true);
-    for (auto k : named) lw = std::max(lw, text_width(s.series[k].name, fs) + 34);
-    const int lh = static_cast<int>((named.size() + (s.legend_title.empty() ? 0 : 1)) * (fs + 8)) + 10;
-    const int lx = static_cast<int>(left + pw - lw - 22), ly = top + 10;
-    cv.rect(lx, ly, lx + lw + 14, ly + lh, kWhite);
-    cv.line(lx, ly, lx + lw + 14, ly, 1, kGrid);
-    cv.line(lx, ly + lh, lx + lw + 14, ly + lh, 1, kGrid);
-    cv.line(lx, ly, lx, ly + lh, 1, kGrid);
-    cv.line(lx + lw + 14, ly, lx + lw + 14, ly + lh, 1, kGrid);
-    int row = ly + 6;
-    if (!s.legend_title.empty()) {
-      text(cv, s.legend_title, fs, lx + 7, row, Align::Left, false, kInk, true);
-      row += fs + 8;
-    }
-    for (auto k : named) {
-      Col c = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
-      const double cy = row + (fs + 4) / 2.0;
-      cv.line(lx + 8, cy, lx + 30, cy, 2.5, c);
-      cv.disc(lx + 19, cy, 3.5, c);
-      text(cv, s.series[k].name, fs, lx + 36, cy, Align::Left, true, kInk);
-      row += fs + 8;
-    }
+  if (named.empty()) return;
+  int lw = s.legend_title.empty() ? 0 : text_width(s.legend_title, fs, true);
+  for (auto k : named) lw = std::max(lw, text_width(s.series[k].name, fs) + 34);
+  const int lh = static_cast<int>((named.size() + (s.legend_title.empty() ? 0 : 1)) * (fs + 8)) + 10;
+  const int lx = static_cast<int>(a.left + a.pw - lw - 22), ly = a.top + 10;
+  cv.rect(lx, ly, lx + lw + 14, ly + lh, kWhite);
+  cv.line(lx, ly, lx + lw + 14, ly, 1, kGrid);
+  cv.line(lx, ly + lh, lx + lw + 14, ly + lh, 1, kGrid);
+  cv.line(lx, ly, lx, ly + lh, 1, kGrid);
+  cv.line(lx + lw + 14, ly, lx + lw + 14, ly + lh, 1, kGrid);
+  int row = ly + 6;
+  if (!s.legend_title.empty()) {
+    text(cv, s.legend_title, fs, lx + 7, row, Align::Left, false, kInk, true);
+    row += fs + 8;
   }
+  for (auto k : named) {
+    Col c = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+    const double cy = row + (fs + 4) / 2.0;
+    cv.line(lx + 8, cy, lx + 30, cy, 2.5, c);
+    cv.disc(lx + 19, cy, 3.5, c);
+    text(cv, s.series[k].name, fs, lx + 36, cy, Align::Left, true, kInk);
+    row += fs + 8;
+  }
+}
+}  // namespace
+
+std::vector<uint8_t> draw_chart(const ChartSpec& s) {
+  check_spec(s);
+  Canvas cv(s.width, s.height);
+  const int fs = std::max(11, s.height / 45);
+  const Axes a = chart_axes(s, fs);
+  draw_frame(cv, s, a, fs);
+  draw_series(cv, s, a);
+  draw_legend(cv, s, a, fs);
   return cv.px;
 }
 

@@ -60,9 +60,15 @@ void Canvas::draw_panel(const Scene& sc) {
   const double s = std::clamp(pw / 360.0, 0.6, 1.3);  // sizes are given for a 360 px panel
   const int title = int(std::lround(14 * s)), body = int(std::lround(12 * s)), small = int(std::lround(10 * s));
   const double pad = std::round(10 * s);
-  double y = kHeaderPx + pad;
+  const Panel p{x0, s, pad, W, H, title, body, small};
+  const double y = draw_panel_orders(sc, p, kHeaderPx + pad);
+  draw_panel_robots(sc, p, y);
+}
 
-  // --- Orders ---
+// The orders: id, complexity, product, quantities, gate and the delivery window.
+double Canvas::draw_panel_orders(const Scene& sc, const Panel& p, double y) {
+  const double x0 = p.x0, s = p.s, pad = p.pad;
+  const int W = p.W, title = p.title, body = p.body, small = p.small;
   label("ORDERS", x0 + pad, y + title * 0.5, title, kTitle, true, Align::Left);
   const double now = production_time(sc);
   label(now >= 1e9 ? "production over" : sc.have_gs && sc.gs.phase == 30 ? "production " + std::to_string(int(now)) + " s"
@@ -109,8 +115,13 @@ void Canvas::draw_panel(const Scene& sc) {
     if (done) label("DELIVERED", (bx0 + bx1) / 2, (by0 + by1) / 2, small - 1, kWhite, true);
     y += row;
   }
+  return y;
+}
 
-  // --- Robots ---
+// The robots: number, what each works on (or why it is out), what it holds.
+void Canvas::draw_panel_robots(const Scene& sc, const Panel& p, double y) {
+  const double x0 = p.x0, s = p.s, pad = p.pad;
+  const int W = p.W, H = p.H, title = p.title, body = p.body, small = p.small;
   y += pad * 0.5;
   rect(x0 + pad, y, W - pad, y + 1, kPanelLine);
   y += pad * 0.7;

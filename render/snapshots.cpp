@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include <rcll/report_event_t.hpp>
 
@@ -114,8 +115,9 @@ void LiveSnapshots::run() {
     fo.height = cfg_.height;
     FrameRenderer fr(fo);
     Scene sc;
-    LogReader rd(log_);
+    std::unique_ptr<bus::LogReader> rd = open_log(log_);
     LogRecord rec;
+    int64_t last_us = INT64_MIN;
     std::map<int64_t, std::set<std::string>> wanted;  // time (us) -> reasons
     int64_t next_every_us = cfg_.every_s > 0 ? 0 : INT64_MAX;
     const int64_t every_us = int64_t(std::llround(cfg_.every_s * 1e6));
@@ -138,8 +140,8 @@ void LiveSnapshots::run() {
     };
     for (;;) {
       const bool was_done = done_;
-      const LogReader::Status st = rd.next(rec);
-      if (st == LogReader::Status::Event) {
+      if (rd->next(rec)) {
+        check_order(log_, rec, last_us);
         draw_before(rec.timestamp_us);
         sc.apply(rec, log_);
         if (bus::channel::kWorldState.is(rec.channel)) last_ws_us = rec.timestamp_us;
@@ -149,11 +151,13 @@ void LiveSnapshots::run() {
         }
         continue;
       }
+      if (!rd->problem().empty() && !rd->truncated()) fail_stopped(*rd);  // corrupt
       if (!was_done) {  // the game goes on: look again soon
         std::this_thread::sleep_for(100ms);
+        rd->follow();
         continue;
       }
-      if (st == LogReader::Status::Partial) rd.fail_incomplete();
+      if (rd->truncated()) fail_stopped(*rd);
       // The end: the pending snapshots up to the last world state (periodic ones no further).
       if (last_ws_us >= 0) {
         if (next_every_us <= last_ws_us) draw_before(last_ws_us + 1);

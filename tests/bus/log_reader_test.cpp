@@ -118,6 +118,57 @@ TEST(LogReader, TruncationNamesTheByteOffset) {
   std::filesystem::remove(p);
 }
 
+// Tests that follow() reads a growing log on: an event cut short by the end of the file is read
+// again from its start once the rest is there, and new events after a clean end are read too.
+TEST(LogReader, FollowReadsAGrowingLog) {
+  std::string full = write_log("grow-full", 4);
+  auto b = bytes_of(full);
+  const std::size_t event = b.size() / 4;
+  std::string p = tmp("grow");
+  write_bytes(p, std::vector<char>(b.begin(), b.begin() + static_cast<long>(event + 40)));  // 1 event and a bit
+  LogReader r(p);
+  LogEvent ev;
+  ASSERT_TRUE(r.next(ev));
+  EXPECT_FALSE(r.next(ev));
+  EXPECT_TRUE(r.truncated()) << r.problem();
+  write_bytes(p, std::vector<char>(b.begin(), b.begin() + static_cast<long>(2 * event)));  // the 2nd complete
+  ASSERT_TRUE(r.follow());
+  ASSERT_TRUE(r.next(ev)) << r.problem();
+  EXPECT_EQ(ev.timestamp_us, 200000);
+  EXPECT_EQ(ev.offset, event);
+  EXPECT_FALSE(r.next(ev));  // a clean end
+  EXPECT_EQ(r.problem(), "");
+  write_bytes(p, b);
+  ASSERT_TRUE(r.follow());
+  int more = 0;
+  while (r.next(ev)) ++more;
+  EXPECT_EQ(more, 2);
+  EXPECT_EQ(r.events(), 4u);
+  // A corruption is not mended by waiting.
+  b[3 * event] = 'X';
+  write_bytes(p, b);
+  LogReader bad(p);
+  while (bad.next(ev)) {
+  }
+  EXPECT_FALSE(bad.truncated());
+  EXPECT_FALSE(bad.follow());
+  EXPECT_FALSE(bad.next(ev));
+  std::filesystem::remove(p);
+  std::filesystem::remove(full);
+}
+
+// Tests that a foreign file shorter than an event header is told apart from a truncated log.
+TEST(LogReader, ShortForeignFileIsNotALog) {
+  std::string p = tmp("short");
+  write_bytes(p, {'n', 'a', 'm', 'e', ':', ' ', 'x', '\n'});
+  LogReader r(p);
+  LogEvent ev;
+  EXPECT_FALSE(r.next(ev));
+  EXPECT_NE(r.problem().find("corrupt at byte 0: not an LCM game log"), std::string::npos) << r.problem();
+  EXPECT_FALSE(r.truncated());
+  std::filesystem::remove(p);
+}
+
 // Tests that corrupted headers are named: a bad sync word, an absurd length, a negative timestamp.
 TEST(LogReader, CorruptionNamesTheByteOffset) {
   std::string p = write_log("corrupt", 3);
