@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "bus/exit_codes.h"
+#include "bus/lcm_subscribe.h"
 #include "bus/participant.h"
 #include "domain/scenario.h"
 #include "rcll/bus_tick_t.hpp"
@@ -19,8 +20,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 }  // namespace
 
 Master::Master(lcm::LCM& rx, lcm::LCM& tx, MasterOptions opts) : rx_(rx), tx_(tx), opts_(std::move(opts)) {
-  sub_join_ = rx_.subscribe(kChanJoin, &Master::on_join, this);
-  sub_pkt_ = rx_.subscribe(kChanPacket, &Master::on_packet, this);
+  sub_join_ = subscribe_member<Master, &Master::on_join>(rx_, kChanJoin, this);
+  sub_pkt_ = subscribe_member<Master, &Master::on_packet>(rx_, kChanPacket, this);
   sub_join_->setQueueCapacity(1000);
   sub_pkt_->setQueueCapacity(10000);
   if (!opts_.log_path.empty()) {

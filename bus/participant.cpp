@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bus/exit_codes.h"
+#include "bus/lcm_subscribe.h"
 #include "rcll/bus_join_t.hpp"
 
 namespace rcll::bus {
@@ -35,7 +36,7 @@ std::string master_url(const std::string& url) {
 
 Participant::Participant(lcm::LCM& rx, lcm::LCM& tx, Node& node, ParticipantOptions opts)
     : rx_(rx), tx_(tx), node_(node), opts_(std::move(opts)) {
-  sub_tick_ = rx_.subscribe(kChanTick, &Participant::on_tick, this);
+  sub_tick_ = subscribe_member<Participant, &Participant::on_tick>(rx_, kChanTick, this);
   sub_tick_->setQueueCapacity(10000);
 }
 
