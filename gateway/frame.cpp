@@ -20,6 +20,21 @@ const EVP_CIPHER* evp_of(Cipher c) {
   }
 }
 
+// OpenSSL 3 looks a cipher or digest up by name on every use of the legacy getters; the gateway
+// encrypts thousands of datagrams per lockstep game, so each is fetched once (and kept).
+const EVP_CIPHER* fetched(Cipher c) {
+  static const EVP_CIPHER* const all[] = {
+      nullptr, EVP_CIPHER_fetch(nullptr, "AES-128-ECB", nullptr), EVP_CIPHER_fetch(nullptr, "AES-128-CBC", nullptr),
+      EVP_CIPHER_fetch(nullptr, "AES-256-ECB", nullptr), EVP_CIPHER_fetch(nullptr, "AES-256-CBC", nullptr)};
+  const auto i = static_cast<std::size_t>(c);
+  return i < 5 && all[i] ? all[i] : evp_of(c);
+}
+
+const EVP_MD* sha256() {
+  static const EVP_MD* const md = EVP_MD_fetch(nullptr, "SHA256", nullptr);
+  return md ? md : EVP_sha256();
+}
+
 std::size_t iv_bytes(Cipher c) { return c == Cipher::Aes128Cbc || c == Cipher::Aes256Cbc ? 16 : 0; }
 
 void put16(std::vector<uint8_t>& b, uint16_t v) {
@@ -38,12 +53,13 @@ struct CtxFree {
   void operator()(EVP_CIPHER_CTX* c) const { EVP_CIPHER_CTX_free(c); }
 };
 
-// One-shot AES with OpenSSL's default PKCS#7 padding; false on a padding error.
+// One-shot AES with OpenSSL's default PKCS#7 padding; false on a padding error. The context is
+// one per thread, reset by each init.
 bool crypt(bool encrypt, Cipher c, const std::vector<uint8_t>& key, const uint8_t* iv, const uint8_t* in,
            std::size_t len, std::vector<uint8_t>& out) {
-  std::unique_ptr<EVP_CIPHER_CTX, CtxFree> ctx(EVP_CIPHER_CTX_new());
+  thread_local std::unique_ptr<EVP_CIPHER_CTX, CtxFree> ctx(EVP_CIPHER_CTX_new());
   if (!ctx) return false;
-  if (EVP_CipherInit_ex(ctx.get(), evp_of(c), nullptr, key.data(), iv, encrypt ? 1 : 0) != 1) return false;
+  if (EVP_CipherInit_ex(ctx.get(), fetched(c), nullptr, key.data(), iv, encrypt ? 1 : 0) != 1) return false;
   out.resize(len + 32);
   int n1 = 0, n2 = 0;
   if (EVP_CipherUpdate(ctx.get(), out.data(), &n1, in, static_cast<int>(len)) != 1) return false;
@@ -112,7 +128,7 @@ std::vector<uint8_t> encode_frame(uint16_t comp, uint16_t type, const std::strin
   if (ivn) {
     uint64_t ctr = iv_counter ? (*iv_counter)++ : 0;
     unsigned char h[SHA256_DIGEST_LENGTH];
-    SHA256(reinterpret_cast<const unsigned char*>(&ctr), sizeof ctr, h);
+    EVP_Digest(&ctr, sizeof ctr, h, nullptr, sha256(), nullptr);
     std::memcpy(iv, h, 16);
   }
   std::vector<uint8_t> enc;

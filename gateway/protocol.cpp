@@ -65,8 +65,18 @@ Registry::Registry() {
   };
   for (const auto* m : all) {
     uint16_t c = 0, t = 0;
-    if (comp_type_of(m->GetDescriptor(), c, t)) types_[{c, t}] = m;
+    if (!comp_type_of(m->GetDescriptor(), c, t)) continue;
+    types_[{c, t}] = m;
+    ids_[m->GetDescriptor()->full_name()] = {c, t};
   }
+}
+
+bool Registry::ids_of(const google::protobuf::Descriptor* d, uint16_t& comp, uint16_t& type) const {
+  auto it = ids_.find(d->full_name());
+  if (it == ids_.end()) return comp_type_of(d, comp, type);
+  comp = it->second.first;
+  type = it->second.second;
+  return true;
 }
 
 std::unique_ptr<google::protobuf::Message> Registry::make(uint16_t comp, uint16_t type) const {

@@ -26,10 +26,14 @@ class Registry {
   /// A new empty message of that type, or nullptr if the pair is not registered.
   std::unique_ptr<google::protobuf::Message> make(uint16_t comp, uint16_t type) const;
   std::size_t size() const { return types_.size(); }
+  /// (comp_id, msg_type) of a registered type, looked up without the descriptor's name search;
+  /// false if `d` is not registered.
+  bool ids_of(const google::protobuf::Descriptor* d, uint16_t& comp, uint16_t& type) const;
 
  private:
   Registry();
   std::map<std::pair<uint16_t, uint16_t>, const google::protobuf::Message*> types_;
+  std::map<std::string, std::pair<uint16_t, uint16_t>> ids_;  // by full type name
 };
 
 /// Why a message from outside is refused although it decoded (counted, logged).

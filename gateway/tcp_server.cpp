@@ -1,0 +1,149 @@
+#include "gateway/tcp_server.h"
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <string>
+
+namespace rcll::gateway {
+namespace {
+constexpr std::size_t kMaxClientOutBytes = 4 << 20;  // a client that reads slower than this is dropped
+constexpr std::size_t kReadPerTurn = 64 * 1024;
+constexpr int kAcceptsPerTurn = 16;
+std::string via_of(int id) { return "tcp#" + std::to_string(id); }
+}  // namespace
+
+TcpServer::TcpServer(int listen_fd, const Limits& limits, IoSink& sink)
+    : listen_fd_(listen_fd), limits_(limits), sink_(sink) {}
+
+TcpServer::~TcpServer() {
+  for (auto& [id, c] : clients_) ::close(c.fd);
+}
+
+void TcpServer::broadcast(const std::vector<uint8_t>& f) {
+  for (auto& [id, c] : clients_) {
+    c.out.insert(c.out.end(), f.begin(), f.end());
+    ++sent_;
+  }
+}
+
+void TcpServer::send_to(int id, const std::vector<uint8_t>& f) {
+  auto it = clients_.find(id);
+  if (it == clients_.end()) return;
+  it->second.out.insert(it->second.out.end(), f.begin(), f.end());
+  ++sent_;
+}
+
+void TcpServer::add_pollfds(std::vector<pollfd>& fds) const {
+  fds.push_back({listen_fd_, POLLIN, 0});
+  for (const auto& [id, c] : clients_) fds.push_back({c.fd, POLLIN, 0});
+}
+
+void TcpServer::handle(const std::vector<pollfd>& fds, std::size_t first) {
+  if (first >= fds.size()) return;
+  const bool incoming = fds[first].revents & POLLIN;
+  std::vector<int> gone;
+  for (std::size_t i = first + 1; i < fds.size(); ++i) {
+    if (!fds[i].revents) continue;
+    for (auto& [id, c] : clients_)
+      if (c.fd == fds[i].fd && !read(c)) gone.push_back(id);
+  }
+  for (int id : gone) drop(id);
+  if (incoming) accept_all();  // after the reads: the new clients are not in `fds`
+}
+
+void TcpServer::accept_all() {
+  for (int k = 0; k < kAcceptsPerTurn; ++k) {
+    sockaddr_in from{};
+    socklen_t len = sizeof from;
+    int fd = ::accept4(listen_fd_, reinterpret_cast<sockaddr*>(&from), &len, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    if (fd < 0) return;
+    const int id = ++next_id_;
+    if (static_cast<int>(clients_.size()) >= limits_.max_connections) {
+      ::close(fd);
+      sink_.refused(via_of(id), "too many connections",
+                    "already " + std::to_string(clients_.size()) + " clients (gateway.limits.max_connections)");
+      continue;
+    }
+    Client& c = clients_[id];
+    c.fd = fd;
+    c.id = id;
+    sink_.connected(id);
+  }
+}
+
+void TcpServer::drop(int id) {
+  auto it = clients_.find(id);
+  if (it == clients_.end()) return;
+  ::close(it->second.fd);
+  clients_.erase(it);
+  sink_.disconnected(id);
+}
+
+bool TcpServer::read(Client& c) {
+  const std::string via = via_of(c.id);
+  uint8_t buf[16384];
+  std::size_t total = 0;
+  while (total < kReadPerTurn) {
+    ssize_t n = ::recv(c.fd, buf, sizeof buf, MSG_DONTWAIT);
+    if (n == 0) {
+      if (c.reader.buffered() > 0 && c.reader.error() == FrameError::None)
+        sink_.refused(via, "truncated frame", std::to_string(c.reader.buffered()) + " bytes of an unfinished frame at close");
+      return false;
+    }
+    if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR;
+    total += static_cast<std::size_t>(n);
+    c.reader.feed(buf, static_cast<std::size_t>(n));
+    deliver(c, via);
+    if (c.reader.error() != FrameError::None) {
+      sink_.refused(via, to_string(c.reader.error()),
+                    "unrecoverable stream error; connection closed (payload limit " +
+                        std::to_string(kMaxStreamPayloadBytes) + " bytes)");
+      return false;
+    }
+  }
+  return true;
+}
+
+void TcpServer::deliver(Client& c, const std::string& via) {
+  Frame f;
+  while (c.reader.next(f)) {
+    const double w = mono_now();
+    if (w - c.window >= 1.0) {
+      c.window = w;
+      c.frames = 0;
+    }
+    if (++c.frames > limits_.max_frames_per_s) {
+      sink_.refused(via, "flood", "more than " + std::to_string(limits_.max_frames_per_s) + " frames/s on one connection");
+      continue;
+    }
+    sink_.frame_in(Channel::Stream, via, f);
+  }
+}
+
+void TcpServer::flush() {
+  std::vector<int> gone;
+  for (auto& [id, c] : clients_) {
+    while (c.out_pos < c.out.size()) {
+      ssize_t n = ::send(c.fd, c.out.data() + c.out_pos, c.out.size() - c.out_pos, MSG_DONTWAIT | MSG_NOSIGNAL);
+      if (n <= 0) {
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) break;
+        gone.push_back(id);
+        break;
+      }
+      c.out_pos += static_cast<std::size_t>(n);
+    }
+    if (c.out_pos == c.out.size()) {
+      c.out.clear();
+      c.out_pos = 0;
+    } else if (c.out.size() - c.out_pos > kMaxClientOutBytes) {
+      sink_.refused(via_of(id), "slow client", "more than 4 MB unread; connection closed");
+      gone.push_back(id);
+    }
+  }
+  for (int id : gone) drop(id);
+}
+
+}  // namespace rcll::gateway
