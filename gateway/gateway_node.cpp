@@ -17,6 +17,7 @@ namespace pb = google::protobuf;
 // every tick.
 constexpr double kIoPeriodWall = 0.010;
 constexpr int kVersionBurst = 10;  // VersionInfo 10 times (refbox-protocol-2019.md)
+constexpr std::size_t kMaxClientBacklog = 4 << 20;  // a TCP client that reads slower is dropped
 
 double wall_now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -32,7 +33,8 @@ std::string short_text(const pb::Message& m) {
 GatewayNode::GatewayNode(Config c, Sockets s) : cfg_(std::move(c)), sock_(s), version_left_(kVersionBurst) {
   if (sock_.tcp < 0) sock_ = open_sockets(cfg_);
   IoSink& sink = *this;
-  tcp_ = std::make_unique<TcpServer>(sock_.tcp, cfg_.limits, sink);
+  writer_ = std::make_unique<SocketWriter>(kMaxClientBacklog);
+  tcp_ = std::make_unique<TcpServer>(sock_.tcp, cfg_.limits, sink, *writer_);
   udp_ = std::make_unique<UdpPeers>(cfg_, sock_, sink);
   wall_offset_ = wall_now();
   gs_.phase = rcll::game_state_t::PHASE_PRE_GAME;
@@ -44,6 +46,7 @@ GatewayNode::GatewayNode(Config c, Sockets s) : cfg_(std::move(c)), sock_(s), ve
 }
 
 GatewayNode::~GatewayNode() {
+  writer_.reset();  // sends what is queued, then stops; the server closes its clients after
   tcp_.reset();
   sock_.close_all();
 }
@@ -84,13 +87,16 @@ bool GatewayNode::waiting_for_referee() const {
   return !cfg_.realtime && cfg_.referee_external && gs_.phase == rcll::game_state_t::PHASE_PRE_GAME;
 }
 
-// poll_only: read what came in (accepts, frames); else write what is queued.
+// poll_only: read what came in (accepts, frames); else hand what is queued to the writer.
 void GatewayNode::io_turn(bool poll_only) {
   if (!poll_only) {
-    tcp_->flush();
-    udp_->flush();
+    SocketWriter::Batch b;
+    tcp_->flush(b);
+    udp_->flush(b);
+    writer_->submit(std::move(b));
     return;
   }
+  tcp_->on_failures(writer_->take_failures());
   // Waiting for an outside referee in a lockstep run: give the controller time instead of
   // spinning through PRE_GAME ticks (the game time does not move before it starts anyway).
   const int timeout_ms = waiting_for_referee() ? 20 : 0;
@@ -157,7 +163,7 @@ void GatewayNode::publish_stats(bool final) {
   }
   json j{{"t", sim()}, {"received", rec}, {"rejected", rej}, {"connections", connections_}};
   if (final)
-    j["sent"] = json{{"tcp_frames", tcp_->frames_sent()}, {"udp_datagrams", udp_->datagrams_sent()}, {"final", true}};
+    j["sent"] = json{{"tcp_frames", tcp_->frames_sent()}, {"udp_datagrams", writer_->datagrams_sent()}, {"final", true}};
   report("gateway_stats", j);
   stats_dirty_ = false;
   next_stats_ = sim() + 1.0;

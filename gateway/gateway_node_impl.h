@@ -20,6 +20,7 @@
 #include "gateway/sockets.h"
 #include "gateway/tcp_server.h"
 #include "gateway/udp_peers.h"
+#include "gateway/writer.h"
 #include "rcll/game_state_t.hpp"
 #include "rcll/machine_info_t.hpp"
 #include "rcll/robot_info_t.hpp"
@@ -81,6 +82,7 @@ class GatewayNode : public bus::Node, private IoSink {
 
   const Config cfg_;
   Sockets sock_;
+  std::unique_ptr<SocketWriter> writer_;
   std::unique_ptr<TcpServer> tcp_;
   std::unique_ptr<UdpPeers> udp_;
   bus::StepContext ctx_;

@@ -6,17 +6,17 @@
 
 #include <cerrno>
 #include <string>
+#include <utility>
 
 namespace rcll::gateway {
 namespace {
-constexpr std::size_t kMaxClientOutBytes = 4 << 20;  // a client that reads slower than this is dropped
 constexpr std::size_t kReadPerTurn = 64 * 1024;
 constexpr int kAcceptsPerTurn = 16;
 std::string via_of(int id) { return "tcp#" + std::to_string(id); }
 }  // namespace
 
-TcpServer::TcpServer(int listen_fd, const Limits& limits, IoSink& sink)
-    : listen_fd_(listen_fd), limits_(limits), sink_(sink) {}
+TcpServer::TcpServer(int listen_fd, const Limits& limits, IoSink& sink, SocketWriter& writer)
+    : listen_fd_(listen_fd), limits_(limits), sink_(sink), writer_(writer) {}
 
 TcpServer::~TcpServer() {
   for (auto& [id, c] : clients_) ::close(c.fd);
@@ -77,7 +77,7 @@ void TcpServer::accept_all() {
 void TcpServer::drop(int id) {
   auto it = clients_.find(id);
   if (it == clients_.end()) return;
-  ::close(it->second.fd);
+  writer_.close_client(it->second.fd);
   clients_.erase(it);
   sink_.disconnected(id);
 }
@@ -123,27 +123,21 @@ void TcpServer::deliver(Client& c, const std::string& via) {
   }
 }
 
-void TcpServer::flush() {
-  std::vector<int> gone;
-  for (auto& [id, c] : clients_) {
-    while (c.out_pos < c.out.size()) {
-      ssize_t n = ::send(c.fd, c.out.data() + c.out_pos, c.out.size() - c.out_pos, MSG_DONTWAIT | MSG_NOSIGNAL);
-      if (n <= 0) {
-        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) break;
-        gone.push_back(id);
-        break;
-      }
-      c.out_pos += static_cast<std::size_t>(n);
-    }
-    if (c.out_pos == c.out.size()) {
-      c.out.clear();
-      c.out_pos = 0;
-    } else if (c.out.size() - c.out_pos > kMaxClientOutBytes) {
+void TcpServer::flush(SocketWriter::Batch& batch) {
+  for (auto& [id, c] : clients_)
+    if (!c.out.empty()) batch.tcp.emplace_back(c.fd, std::exchange(c.out, {}));
+}
+
+void TcpServer::on_failures(const std::vector<std::pair<int, SocketWriter::Failure>>& failures) {
+  for (const auto& [fd, why] : failures) {
+    int id = -1;
+    for (const auto& [i, c] : clients_)
+      if (c.fd == fd) id = i;
+    if (id < 0) continue;  // dropped already
+    if (why == SocketWriter::Failure::Slow)
       sink_.refused(via_of(id), "slow client", "more than 4 MB unread; connection closed");
-      gone.push_back(id);
-    }
+    drop(id);
   }
-  for (int id : gone) drop(id);
 }
 
 }  // namespace rcll::gateway

@@ -1,8 +1,9 @@
 #pragma once
 // The gateway's TCP side: the listening socket's clients (controllers, the shell, observers).
 // Non-blocking throughout: accept, bounded reads (64 KB per client and turn), frames per second
-// limited per connection, and an output backlog per client that is written when the node says
-// so (one send() per client and I/O turn) and drops a client that does not read (4 MB).
+// limited per connection. Output is collected per client and handed, once per I/O turn, to the
+// SocketWriter (writer.h), which sends it on its own thread; a client that does not read (4 MB
+// backlog) or whose connection failed is dropped at the next turn.
 #include <poll.h>
 
 #include <cstddef>
@@ -12,13 +13,15 @@
 
 #include "gateway/config.h"
 #include "gateway/io_sink.h"
+#include "gateway/writer.h"
 
 namespace rcll::gateway {
 
 class TcpServer {
  public:
-  /// `listen_fd`: bound, listening, non-blocking (owned by the caller).
-  TcpServer(int listen_fd, const Limits& limits, IoSink& sink);
+  /// `listen_fd`: bound, listening, non-blocking (owned by the caller). `writer` outlives the
+  /// server's use of it (the node stops it before destroying the server).
+  TcpServer(int listen_fd, const Limits& limits, IoSink& sink, SocketWriter& writer);
   ~TcpServer();  // closes the clients' sockets
   TcpServer(const TcpServer&) = delete;
   TcpServer& operator=(const TcpServer&) = delete;
@@ -33,8 +36,10 @@ class TcpServer {
   void add_pollfds(std::vector<pollfd>& fds) const;
   /// Handles what poll() reported for the entries add_pollfds() appended, from `fds[first]` on.
   void handle(const std::vector<pollfd>& fds, std::size_t first);
-  /// Writes the queued output (never blocks); drops clients that closed or do not read.
-  void flush();
+  /// Moves the collected output into `batch` (for the writer).
+  void flush(SocketWriter::Batch& batch);
+  /// Drops the clients the writer reported (closed connection, or more than 4 MB unread).
+  void on_failures(const std::vector<std::pair<int, SocketWriter::Failure>>& failures);
   long frames_sent() const { return sent_; }
 
  private:
@@ -42,8 +47,7 @@ class TcpServer {
     int fd = -1;
     int id = 0;
     StreamReader reader;
-    std::vector<uint8_t> out;
-    std::size_t out_pos = 0;
+    std::vector<uint8_t> out;  // since the last flush
     double window = 0;  // wall second of the rate window
     int frames = 0;
   };
@@ -55,6 +59,7 @@ class TcpServer {
   int listen_fd_;
   Limits limits_;
   IoSink& sink_;
+  SocketWriter& writer_;
   std::map<int, Client> clients_;
   int next_id_ = 0;
   long sent_ = 0;

@@ -4,6 +4,8 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <utility>
+
 namespace rcll::gateway {
 namespace {
 constexpr int kDatagramsPerTurn = 256;
@@ -42,26 +44,16 @@ void UdpPeers::queue(Channel ch, std::vector<uint8_t> frame) {
   p.queue.push_back(std::move(frame));
 }
 
-void UdpPeers::flush() {
+void UdpPeers::flush(SocketWriter::Batch& batch) {
   for (Peer& p : peers_) {
     if (p.queue.empty()) continue;
-    sockaddr_in to{};
-    to.sin_family = AF_INET;
-    to.sin_port = htons(static_cast<uint16_t>(p.spec.send_port));
-    inet_pton(AF_INET, address_.c_str(), &to.sin_addr);
-    std::vector<mmsghdr> hdr(p.queue.size());
-    std::vector<iovec> iov(p.queue.size());
-    for (std::size_t i = 0; i < p.queue.size(); ++i) {
-      iov[i] = {p.queue[i].data(), p.queue[i].size()};
-      hdr[i] = {};
-      hdr[i].msg_hdr.msg_name = &to;
-      hdr[i].msg_hdr.msg_namelen = sizeof to;
-      hdr[i].msg_hdr.msg_iov = &iov[i];
-      hdr[i].msg_hdr.msg_iovlen = 1;
-    }
-    int n = ::sendmmsg(p.fd, hdr.data(), static_cast<unsigned>(hdr.size()), MSG_DONTWAIT);
-    if (n > 0) sent_ += n;
-    p.queue.clear();
+    SocketWriter::Datagrams d;
+    d.fd = p.fd;
+    d.to.sin_family = AF_INET;
+    d.to.sin_port = htons(static_cast<uint16_t>(p.spec.send_port));
+    inet_pton(AF_INET, address_.c_str(), &d.to.sin_addr);
+    d.frames = std::exchange(p.queue, {});
+    batch.udp.push_back(std::move(d));
   }
 }
 

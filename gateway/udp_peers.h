@@ -1,7 +1,8 @@
 #pragma once
 // The gateway's UDP peers (public, cyan, magenta): one socket each, bound to the peer's recv_port
 // and sending to its send_port on the loopback address. Outgoing datagrams wait in a queue per
-// peer (at most 512) until the node's next I/O turn and then go out with one sendmmsg() per peer.
+// peer (at most 512) until the node's next I/O turn and are then handed to the SocketWriter
+// (writer.h), which sends them with one sendmmsg() per peer on its own thread.
 // Incoming ones are read bounded (256 per peer and turn), filtered (our own datagrams), limited
 // per wall second, checked for size and decoded with the peer's current cipher and key.
 #include <poll.h>
@@ -14,6 +15,7 @@
 #include "gateway/config.h"
 #include "gateway/io_sink.h"
 #include "gateway/sockets.h"
+#include "gateway/writer.h"
 
 namespace rcll::gateway {
 
@@ -26,13 +28,12 @@ class UdpPeers {
   void set_crypto(Channel team, Cipher cipher, const std::string& key_string);
   /// Queues one encoded frame (at most 1,024 bytes) for the peer.
   void queue(Channel ch, std::vector<uint8_t> frame);
-  /// Sends every queued datagram (one sendmmsg per peer, never blocks).
-  void flush();
+  /// Moves every queued datagram into `batch` (for the writer).
+  void flush(SocketWriter::Batch& batch);
 
   /// Appends the three sockets to `fds` (POLLIN) and handles them from `fds[first]` on.
   void add_pollfds(std::vector<pollfd>& fds) const;
   void handle(const std::vector<pollfd>& fds, std::size_t first);
-  long datagrams_sent() const { return sent_; }
 
  private:
   struct Peer {
@@ -53,7 +54,6 @@ class UdpPeers {
   Limits limits_;
   IoSink& sink_;
   Peer peers_[3];
-  long sent_ = 0;
 };
 
 }  // namespace rcll::gateway
