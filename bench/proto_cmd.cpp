@@ -251,116 +251,145 @@ int cmd_send() {
   return kExitOk;
 }
 
-// A minimal external team (refbox-protocol-2019.md section e).
-int cmd_team() {
-  const llsf_msgs::Team color = team_arg(g_opt.team);
-  std::vector<int> tp = team_ports(g_opt.team);
-  PeerClient pub(g_opt.host, g_opt.public_ports.at(0), g_opt.public_ports.at(1));
-  PeerClient team(g_opt.host, tp.at(0), tp.at(1));
-  double t0 = now_s(), next_beacon = 0, next_report = 0;
+// A minimal external team (refbox-protocol-2019.md section e): its state between two polls.
+struct TeamPlay {
+  llsf_msgs::Team color = llsf_msgs::CYAN;
+  double t0 = 0, next_beacon = 0, next_report = 0;
   uint64_t seq = 0;
   bool crypto = false;
   llsf_msgs::GameState gs;
   std::map<std::string, std::string> mstate;  // machine -> state from MachineInfo
-  std::vector<bool> prepared(g_opt.prepares.size(), false);
+  std::vector<bool> prepared;
   std::map<std::string, int> seen;
+};
+
+void send_beacons(TeamPlay& tp, PeerClient& team) {
+  for (int r = 1; r <= g_opt.robots; ++r) {
+    llsf_msgs::BeaconSignal b;
+    set_time(b.mutable_time(), epoch_s());
+    b.set_seq(tp.seq++);
+    b.set_number(static_cast<uint32_t>(r));
+    b.set_team_name(g_opt.name);
+    b.set_peer_name("R-" + std::to_string(r));
+    b.set_team_color(tp.color);
+    auto* p = b.mutable_pose();
+    set_time(p->mutable_timestamp(), epoch_s());
+    p->set_x(static_cast<float>(-1.0 * r));
+    p->set_y(0.5f);
+    p->set_ori(0);
+    team.send(b);
+  }
+}
+
+void send_report(const TeamPlay& tp, PeerClient& team, double t) {
+  llsf_msgs::MachineReport rep;
+  rep.set_team_color(tp.color);
+  for (const auto& spec : g_opt.reports) {
+    auto w = words(spec);
+    if (w.empty()) continue;
+    auto* e = rep.add_machines();
+    e->set_name(w[0]);
+    if (w.size() > 1) e->set_zone(enum_arg<llsf_msgs::Zone>(w[1], llsf_msgs::Zone_Parse, "zone"));
+    if (w.size() > 2) e->set_rotation(static_cast<uint32_t>(std::stoul(w[2])));
+  }
+  team.send(rep);
+  std::printf("%8.3f sent MachineReport %s\n", t, rep.ShortDebugString().c_str());
+}
+
+// "C-BS INPUT BASE_RED", "C-DS 3", "C-CS1 RETRIEVE_CAP", "C-RS1 RING_BLUE", "C-SS RETRIEVE"
+llsf_msgs::PrepareMachine prepare_message(const std::string& spec, const std::vector<std::string>& w,
+                                          llsf_msgs::Team color) {
+  llsf_msgs::PrepareMachine p;
+  p.set_team_color(color);
+  p.set_machine(w[0]);
+  const std::string type = w[0].size() > 3 ? w[0].substr(2, 2) : "";
+  if (type == "BS" && w.size() == 3) {
+    p.mutable_instruction_bs()->set_side(enum_arg<llsf_msgs::MachineSide>(w[1], llsf_msgs::MachineSide_Parse, "side"));
+    p.mutable_instruction_bs()->set_color(enum_arg<llsf_msgs::BaseColor>(w[2], llsf_msgs::BaseColor_Parse, "base colour"));
+  } else if (type == "DS" && w.size() == 2) {
+    p.mutable_instruction_ds()->set_order_id(static_cast<uint32_t>(std::stoul(w[1])));
+  } else if (type == "CS" && w.size() == 2) {
+    p.mutable_instruction_cs()->set_operation(enum_arg<llsf_msgs::CSOp>(w[1], llsf_msgs::CSOp_Parse, "cap operation"));
+  } else if (type == "RS" && w.size() == 2) {
+    p.mutable_instruction_rs()->set_ring_color(enum_arg<llsf_msgs::RingColor>(w[1], llsf_msgs::RingColor_Parse, "ring colour"));
+  } else if (type == "SS" && w.size() == 2) {
+    p.mutable_instruction_ss()->set_operation(enum_arg<llsf_msgs::SSOp>(w[1], llsf_msgs::SSOp_Parse, "SS operation"));
+  } else {
+    throw BadArg("--prepare '" + spec + "': expected 'C-BS INPUT BASE_RED', 'C-RS1 RING_BLUE', "
+                 "'C-CS1 RETRIEVE_CAP', 'C-DS 3' or 'C-SS RETRIEVE'");
+  }
+  return p;
+}
+
+// Each --prepare once, when its machine is IDLE in PRODUCTION/RUNNING.
+void send_prepares(TeamPlay& tp, PeerClient& team, double t) {
+  for (std::size_t i = 0; i < g_opt.prepares.size(); ++i) {
+    if (tp.prepared[i]) continue;
+    auto w = words(g_opt.prepares[i]);
+    if (w.empty()) continue;
+    auto st = tp.mstate.find(w[0]);
+    if (st == tp.mstate.end() || st->second != "IDLE") continue;
+    llsf_msgs::PrepareMachine p = prepare_message(g_opt.prepares[i], w, tp.color);
+    team.send(p);
+    tp.prepared[i] = true;
+    std::printf("%8.3f sent PrepareMachine %s\n", t, p.ShortDebugString().c_str());
+  }
+}
+
+void on_team_received(TeamPlay& tp, PeerClient& team, const Received& r) {
+  if (!r.msg) {
+    ++tp.seen["undecodable"];
+    return;
+  }
+  const std::string n = r.msg->GetDescriptor()->name();
+  ++tp.seen[n];
+  if (auto* g = dynamic_cast<llsf_msgs::GameState*>(r.msg.get())) {
+    if (g->phase() != tp.gs.phase() || g->state() != tp.gs.state())
+      std::printf("%8.3f GameState %s\n", now_s() - tp.t0, g->ShortDebugString().c_str());
+    tp.gs = *g;
+    const bool ours = (tp.color == llsf_msgs::CYAN ? tp.gs.team_cyan() : tp.gs.team_magenta()) == g_opt.name;
+    const bool want = ours && !g_opt.plain && !g_opt.key.empty();
+    if (want != tp.crypto) {
+      tp.crypto = want;
+      team.set_crypto(want ? Cipher::Aes128Cbc : Cipher::None, g_opt.key);
+      std::printf("%8.3f team peer %s\n", now_s() - tp.t0, want ? "encrypted (aes-128-cbc)" : "plain");
+    }
+  } else if (auto* mi = dynamic_cast<llsf_msgs::MachineInfo*>(r.msg.get())) {
+    for (const auto& m : mi->machines()) tp.mstate[m.name()] = m.state();
+  } else if (n == "MachineReportInfo" || n == "RingInfo" || n == "OrderInfo") {
+    if (tp.seen[n] == 1) std::printf("%8.3f %s %s\n", now_s() - tp.t0, n.c_str(), r.msg->ShortDebugString().c_str());
+  }
+}
+
+int cmd_team() {
+  TeamPlay tp;
+  tp.color = team_arg(g_opt.team);
+  tp.prepared.assign(g_opt.prepares.size(), false);
+  std::vector<int> ports = team_ports(g_opt.team);
+  PeerClient pub(g_opt.host, g_opt.public_ports.at(0), g_opt.public_ports.at(1));
+  PeerClient team(g_opt.host, ports.at(0), ports.at(1));
+  tp.t0 = now_s();
   std::vector<Received> rs;
-  while (now_s() - t0 < g_opt.duration) {
-    double t = now_s() - t0;
-    if (t >= next_beacon) {
-      next_beacon = t + 1.0;
-      for (int r = 1; r <= g_opt.robots; ++r) {
-        llsf_msgs::BeaconSignal b;
-        set_time(b.mutable_time(), epoch_s());
-        b.set_seq(seq++);
-        b.set_number(static_cast<uint32_t>(r));
-        b.set_team_name(g_opt.name);
-        b.set_peer_name("R-" + std::to_string(r));
-        b.set_team_color(color);
-        auto* p = b.mutable_pose();
-        set_time(p->mutable_timestamp(), epoch_s());
-        p->set_x(static_cast<float>(-1.0 * r));
-        p->set_y(0.5f);
-        p->set_ori(0);
-        team.send(b);
-      }
+  while (now_s() - tp.t0 < g_opt.duration) {
+    const double t = now_s() - tp.t0;
+    if (t >= tp.next_beacon) {
+      tp.next_beacon = t + 1.0;
+      send_beacons(tp, team);
     }
-    if (gs.phase() == llsf_msgs::GameState::EXPLORATION && !g_opt.reports.empty() && t >= next_report) {
-      next_report = t + 2.0;
-      llsf_msgs::MachineReport rep;
-      rep.set_team_color(color);
-      for (const auto& spec : g_opt.reports) {
-        auto w = words(spec);
-        if (w.empty()) continue;
-        auto* e = rep.add_machines();
-        e->set_name(w[0]);
-        if (w.size() > 1) e->set_zone(enum_arg<llsf_msgs::Zone>(w[1], llsf_msgs::Zone_Parse, "zone"));
-        if (w.size() > 2) e->set_rotation(static_cast<uint32_t>(std::stoul(w[2])));
-      }
-      team.send(rep);
-      std::printf("%8.3f sent MachineReport %s\n", t, rep.ShortDebugString().c_str());
+    if (tp.gs.phase() == llsf_msgs::GameState::EXPLORATION && !g_opt.reports.empty() && t >= tp.next_report) {
+      tp.next_report = t + 2.0;
+      send_report(tp, team, t);
     }
-    if (gs.phase() == llsf_msgs::GameState::PRODUCTION && gs.state() == llsf_msgs::GameState::RUNNING)
-      for (std::size_t i = 0; i < g_opt.prepares.size(); ++i) {
-        if (prepared[i]) continue;
-        auto w = words(g_opt.prepares[i]);  // "C-BS INPUT BASE_RED", "C-DS 3", "C-CS1 RETRIEVE_CAP", "C-RS1 RING_BLUE"
-        if (w.empty()) continue;
-        auto st = mstate.find(w[0]);
-        if (st == mstate.end() || st->second != "IDLE") continue;
-        llsf_msgs::PrepareMachine p;
-        p.set_team_color(color);
-        p.set_machine(w[0]);
-        std::string type = w[0].size() > 3 ? w[0].substr(2, 2) : "";
-        if (type == "BS" && w.size() == 3) {
-          p.mutable_instruction_bs()->set_side(enum_arg<llsf_msgs::MachineSide>(w[1], llsf_msgs::MachineSide_Parse, "side"));
-          p.mutable_instruction_bs()->set_color(enum_arg<llsf_msgs::BaseColor>(w[2], llsf_msgs::BaseColor_Parse, "base colour"));
-        } else if (type == "DS" && w.size() == 2) {
-          p.mutable_instruction_ds()->set_order_id(static_cast<uint32_t>(std::stoul(w[1])));
-        } else if (type == "CS" && w.size() == 2) {
-          p.mutable_instruction_cs()->set_operation(enum_arg<llsf_msgs::CSOp>(w[1], llsf_msgs::CSOp_Parse, "cap operation"));
-        } else if (type == "RS" && w.size() == 2) {
-          p.mutable_instruction_rs()->set_ring_color(enum_arg<llsf_msgs::RingColor>(w[1], llsf_msgs::RingColor_Parse, "ring colour"));
-        } else if (type == "SS" && w.size() == 2) {
-          p.mutable_instruction_ss()->set_operation(enum_arg<llsf_msgs::SSOp>(w[1], llsf_msgs::SSOp_Parse, "SS operation"));
-        } else {
-          throw BadArg("--prepare '" + g_opt.prepares[i] + "': expected 'C-BS INPUT BASE_RED', 'C-RS1 RING_BLUE', "
-                       "'C-CS1 RETRIEVE_CAP', 'C-DS 3' or 'C-SS RETRIEVE'");
-        }
-        team.send(p);
-        prepared[i] = true;
-        std::printf("%8.3f sent PrepareMachine %s\n", t, p.ShortDebugString().c_str());
-      }
+    if (tp.gs.phase() == llsf_msgs::GameState::PRODUCTION && tp.gs.state() == llsf_msgs::GameState::RUNNING)
+      send_prepares(tp, team, t);
     pub.poll(0.02, rs);
     team.poll(0.02, rs);
-    for (auto& r : rs) {
-      if (!r.msg) {
-        ++seen["undecodable"];
-        continue;
-      }
-      const std::string n = r.msg->GetDescriptor()->name();
-      ++seen[n];
-      if (auto* g = dynamic_cast<llsf_msgs::GameState*>(r.msg.get())) {
-        if (g->phase() != gs.phase() || g->state() != gs.state())
-          std::printf("%8.3f GameState %s\n", now_s() - t0, g->ShortDebugString().c_str());
-        gs = *g;
-        bool ours = (color == llsf_msgs::CYAN ? gs.team_cyan() : gs.team_magenta()) == g_opt.name;
-        bool want = ours && !g_opt.plain && !g_opt.key.empty();
-        if (want != crypto) {
-          crypto = want;
-          team.set_crypto(want ? Cipher::Aes128Cbc : Cipher::None, g_opt.key);
-          std::printf("%8.3f team peer %s\n", now_s() - t0, want ? "encrypted (aes-128-cbc)" : "plain");
-        }
-      } else if (auto* mi = dynamic_cast<llsf_msgs::MachineInfo*>(r.msg.get())) {
-        for (const auto& m : mi->machines()) mstate[m.name()] = m.state();
-      } else if (n == "MachineReportInfo" || n == "RingInfo" || n == "OrderInfo") {
-        if (seen[n] == 1) std::printf("%8.3f %s %s\n", now_s() - t0, n.c_str(), r.msg->ShortDebugString().c_str());
-      }
-    }
+    for (auto& r : rs) on_team_received(tp, team, r);
     rs.clear();
     std::fflush(stdout);
   }
-  for (const auto& [k, v] : seen) std::printf("%-20s %d\n", k.c_str(), v);
-  return seen.count("GameState") ? kExitOk : kExitFailure;
+  for (const auto& [k, v] : tp.seen) std::printf("%-20s %d\n", k.c_str(), v);
+  return tp.seen.count("GameState") ? kExitOk : kExitFailure;
 }
 
 }  // namespace
