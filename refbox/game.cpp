@@ -8,20 +8,6 @@ using domain::MachineType;
 using domain::Phase;
 using nlohmann::json;
 
-const char* to_string(MState s) {
-  switch (s) {
-    case MState::Idle: return "IDLE";
-    case MState::Prepared: return "PREPARED";
-    case MState::Processing: return "PROCESSING";
-    case MState::Processed: return "PROCESSED";
-    case MState::ReadyAtOutput: return "READY-AT-OUTPUT";
-    case MState::WaitIdle: return "WAIT-IDLE";
-    case MState::Broken: return "BROKEN";
-    case MState::Down: return "DOWN";
-  }
-  return "?";
-}
-
 int ScoringTable::delivery_points(double late_s) const {
   if (late_s <= 0) return delivery;
   if (late_s < late_window_s) return static_cast<int>(std::trunc(delivery - late_slope * std::floor(late_s)));
@@ -294,10 +280,8 @@ rcll::order_info_t Game::order_info_msg() const {
     x.nrings = static_cast<int8_t>(x.ring_colors.size());
     x.cap_color = static_cast<int8_t>(o.cap);
     x.quantity_requested = o.quantity;
-    auto dc = st_.delivered.find({0, o.id});
-    auto dm = st_.delivered.find({1, o.id});
-    x.quantity_delivered_cyan = dc == st_.delivered.end() ? 0 : dc->second;
-    x.quantity_delivered_magenta = dm == st_.delivered.end() ? 0 : dm->second;
+    x.quantity_delivered_cyan = delivered_count(Team::Cyan, o.id);
+    x.quantity_delivered_magenta = delivered_count(Team::Magenta, o.id);
     x.delivery_period_begin = o.delivery_begin;
     x.delivery_period_end = o.delivery_end;
     x.delivery_gate = o.gate;
@@ -315,28 +299,6 @@ rcll::ring_info_t Game::ring_info_msg() const {
     ri.raw_material.push_back(static_cast<int8_t>(cost));
   }
   ri.nrings = static_cast<int8_t>(ri.ring_colors.size());
-  return ri;
-}
-
-rcll::robot_info_t Game::robot_info_msg() const {
-  rcll::robot_info_t ri{};
-  for (const auto& [k, r] : st_.robots) {
-    rcll::robot_t x{};
-    x.name = r.name;
-    x.team = static_cast<int8_t>(r.team);
-    x.number = r.number;
-    x.last_seen = r.last_seen;
-    x.lost = r.lost;
-    x.state = r.state;
-    x.maintenance_time_remaining =
-        r.state == rcll::robot_t::MAINTENANCE ? std::max(0.0, cfg_.robot.maintenance_max_s - (st_.now - r.maint_start)) : 0;
-    x.maintenance_cycles = r.maint_cycles;
-    x.x = r.x;
-    x.y = r.y;
-    x.ori = r.ori;
-    ri.robots.push_back(x);
-  }
-  ri.nrobots = static_cast<int32_t>(ri.robots.size());
   return ri;
 }
 
@@ -383,117 +345,6 @@ int Game::send(const std::string& machine, int8_t command, int a1, int a2, int a
   return c.id;
 }
 
-// ---- robots ----
-
-void Game::on_beacon(const Inputs::FromTeam<rcll::beacon_t>& b) {
-  if (b.msg.team != static_cast<int8_t>(b.channel_team)) {
-    attention(static_cast<int>(b.channel_team), "Beacon of robot " + std::to_string(b.msg.number) + " on the wrong team channel ignored");
-    return;
-  }
-  auto key = std::make_pair(static_cast<int>(b.channel_team), b.msg.number);
-  auto it = st_.robots.find(key);
-  if (it == st_.robots.end()) {
-    Robot r;
-    r.team = b.channel_team;
-    r.number = b.msg.number;
-    r.name = b.msg.peer_name;
-    r.team_name = b.msg.team_name;
-    it = st_.robots.emplace(key, r).first;
-    if (b.msg.number <= 0) attention(key.first, "Robot " + b.msg.peer_name + " sends robot number 0");
-    report("robots", json{{"t", st_.game_time}, {"event", "registered"}, {"team", domain::to_string(r.team)},
-                          {"number", r.number}, {"name", r.name}});
-  }
-  Robot& r = it->second;
-  if (r.lost) attention(key.first, "Robot " + r.name + " is back", 3);
-  r.lost = false;
-  r.last_seen = st_.now;
-  r.x = b.msg.x;
-  r.y = b.msg.y;
-  r.ori = b.msg.ori;
-}
-
-// The field crew's SetRobotMaintenance: the same rules as a scheduled maintenance.
-void Game::on_maintenance(const rcll::robot_maintenance_t& m) {
-  if (m.team != 0 && m.team != 1) return attention(-1, "ROBOT_MAINTENANCE for an unknown team ignored");
-  auto it = st_.robots.find({static_cast<int>(m.team), m.robot});
-  if (it == st_.robots.end())
-    return attention(m.team, "ROBOT_MAINTENANCE for unregistered robot " + std::to_string(m.robot) + " ignored");
-  Robot& r = it->second;
-  if (r.state == rcll::robot_t::DISQUALIFIED) return;
-  if (!m.maintenance) {
-    if (r.state != rcll::robot_t::MAINTENANCE) return;
-    r.state = rcll::robot_t::ACTIVE;
-    report("robots", json{{"t", st_.game_time}, {"event", "maintenance-end"}, {"team", domain::to_string(r.team)},
-                          {"number", r.number}});
-    return;
-  }
-  if (r.state == rcll::robot_t::MAINTENANCE) return;
-  report("robots", json{{"t", st_.game_time}, {"event", "maintenance"}, {"team", domain::to_string(r.team)},
-                        {"number", r.number}, {"cycle", r.maint_cycles + 1}});
-  start_maintenance(r);
-}
-
-bool Game::start_maintenance(Robot& r) {
-  ++r.maint_cycles;
-  if (r.maint_cycles > cfg_.robot.maintenance_max_cycles) {
-    r.state = rcll::robot_t::DISQUALIFIED;
-    attention(static_cast<int>(r.team), "Robot " + r.name + " disqualified: third maintenance");
-    return false;
-  }
-  r.state = rcll::robot_t::MAINTENANCE;
-  r.maint_start = st_.now;
-  r.maint_warned = false;
-  award(r.team, cfg_.scoring.maintenance[static_cast<std::size_t>(std::min(r.maint_cycles, 2) - 1)], "maintenance",
-        json{{"robot", r.number}, {"cycle", r.maint_cycles}});
-  return true;
-}
-
-void Game::update_robots() {
-  for (auto it = st_.robots.begin(); it != st_.robots.end();) {
-    Robot& r = it->second;
-    double since = st_.now - r.last_seen;
-    if (!r.lost && since > cfg_.robot.lost_after_s) {
-      r.lost = true;
-      attention(static_cast<int>(r.team), "Robot " + r.name + " lost");
-    }
-    if (since > cfg_.robot.removed_after_s) {
-      it = st_.robots.erase(it);
-      continue;
-    }
-    ++it;
-  }
-  // scheduled maintenance (production seconds)
-  double pt = st_.phase == Phase::Production ? st_.game_time : -1;
-  for (std::size_t i = 0; i < cfg_.maintenance.size(); ++i) {
-    const auto& ms = cfg_.maintenance[i];
-    auto it = st_.robots.find({static_cast<int>(ms.team), ms.robot});
-    if (it == st_.robots.end()) continue;
-    Robot& r = it->second;
-    if (!st_.maint_done.count(2 * i) && pt >= ms.at_s) {
-      st_.maint_done.insert(2 * i);
-      if (r.state == rcll::robot_t::DISQUALIFIED) continue;
-      if (!start_maintenance(r)) continue;
-    }
-    if (st_.maint_done.count(2 * i) && !st_.maint_done.count(2 * i + 1) && r.state == rcll::robot_t::MAINTENANCE &&
-        pt >= ms.at_s + ms.duration_s) {
-      st_.maint_done.insert(2 * i + 1);
-      r.state = rcll::robot_t::ACTIVE;
-    }
-  }
-  for (auto& [k, r] : st_.robots) {
-    if (r.state != rcll::robot_t::MAINTENANCE) continue;
-    double in = st_.now - r.maint_start;
-    if (!r.maint_warned && in > cfg_.robot.maintenance_warn_s) {
-      r.maint_warned = true;
-      attention(static_cast<int>(r.team), "Robot " + r.name + ": maintenance ends in 30 s");
-    }
-    if (in > cfg_.robot.maintenance_max_s) {
-      r.state = rcll::robot_t::DISQUALIFIED;
-      attention(static_cast<int>(r.team), "Robot " + r.name + " disqualified: maintenance too long");
-    }
-  }
-}
-
 // ---- exploration ----
 
 void Game::on_report(const Inputs::FromTeam<rcll::machine_report_t>& r) {
@@ -537,6 +388,11 @@ const domain::Order* Game::find_order(int id) const {
   for (const auto& o : st_.orders)
     if (o.id == id) return &o;
   return nullptr;
+}
+
+int Game::delivered_count(Team t, int order) const {
+  auto it = st_.delivered.find({static_cast<int>(t), order});
+  return it == st_.delivered.end() ? 0 : it->second;
 }
 
 bool Game::order_is_active(int id) const {
@@ -586,8 +442,6 @@ void Game::end_game() {
         dl.push_back(json{{"team", domain::to_string(d.team)}, {"t", d.t}, {"confirmed", d.confirmed}, {"points", d.points}});
     json rings = json::array();
     for (auto r : o.rings) rings.push_back(domain::to_string(r));
-    auto dc = st_.delivered.find({0, o.id});
-    auto dm = st_.delivered.find({1, o.id});
     report("orders", json{{"id", o.id},
                           {"complexity", "C" + std::to_string(o.complexity)},
                           {"base", domain::to_string(o.base)},
@@ -600,8 +454,8 @@ void Game::end_game() {
                           {"activate_at", o.activate_at},
                           {"competitive", o.competitive},
                           {"allow_overtime", o.allow_overtime},
-                          {"delivered_cyan", dc == st_.delivered.end() ? 0 : dc->second},
-                          {"delivered_magenta", dm == st_.delivered.end() ? 0 : dm->second},
+                          {"delivered_cyan", delivered_count(Team::Cyan, o.id)},
+                          {"delivered_magenta", delivered_count(Team::Magenta, o.id)},
                           {"deliveries", dl}});
   }
   for (Team t : {Team::Cyan, Team::Magenta}) {

@@ -17,6 +17,7 @@
 
 #include "domain/types.h"
 #include "refbox/config.h"
+#include "refbox/flows.h"
 #include "refbox/orders.h"
 #include "rcll/attention_t.hpp"
 #include "rcll/beacon_t.hpp"
@@ -79,13 +80,6 @@ struct Outputs {
     return r;
   }
 };
-
-/// Machine states (rcll-rules-2019.md section 3).
-enum class MState { Idle, Prepared, Processing, Processed, ReadyAtOutput, WaitIdle, Broken, Down };
-const char* to_string(MState s);
-
-/// Internal step of a machine's flow (which PLC command it waits for).
-enum class Task { None, WaitInput, ToMiddle, Operate, ToOutput, WaitReady, Dispense, Deliver, SsWait, SsRetrieve };
 
 /// The refbox's record of a workpiece (keyed by barcode).
 struct Workpiece {
@@ -254,6 +248,11 @@ class Game {
   // referee / controller (referee.cpp)
   void on_referee(const rcll::referee_command_t& c);
   void referee_machine(const rcll::referee_command_t& c);
+  void referee_delivered(const rcll::referee_command_t& c);     // SetOrderDelivered
+  void referee_maintenance(const rcll::referee_command_t& c);   // SetRobotMaintenance
+  /// The `referee` report line answering c; a refusal is also an ATTENTION message (referee_refuse).
+  void referee_answer(const rcll::referee_command_t& c, bool accepted, nlohmann::json j);
+  void referee_refuse(const rcll::referee_command_t& c, const std::string& why);
   void enter_phase_exact(domain::Phase p);
   rcll::machine_info_t machine_info_all() const;
   void publish_machines_all();
@@ -271,27 +270,50 @@ class Game {
   void update_orders();
   const domain::Order* find_order(int id) const;
   bool order_is_active(int id) const;
+  int delivered_count(Team t, int order) const;  // counted deliveries of the order by the team
   // machines (machines.cpp)
   void init_machines();
   void on_prepare(const Inputs::FromTeam<rcll::prepare_machine_t>& p);
   void on_reset(const Inputs::FromTeam<rcll::reset_machine_t>& r);
   void on_sensor(const rcll::mps_sensor_t& s);
+  /// The request's refusals (phase, team, machine, state); the machine if it may be prepared.
+  Machine* preparable(const Inputs::FromTeam<rcll::prepare_machine_t>& in);
+  /// Checks the prepared operation against the machine type and takes it; "" or why it is bad.
+  std::string accept_prepare(Machine& m, const rcll::prepare_machine_t& p);
   void update_machines();
   void update_machine(Machine& m);
+  /// DOWN times: true while the machine is down (nothing else happens to it).
+  bool update_down(Machine& m);
+  /// The states outside a flow (IDLE, DOWN, BROKEN, WAIT-IDLE, READY-AT-OUTPUT): true if m is in one.
+  bool update_resting(Machine& m);
+  /// The flow table (flows.h): the guard's timeout, then the steps that have ended.
+  void run_flow(Machine& m);
+  bool step_ended(const Machine& m, const FlowStep& s) const;
+  void apply(Machine& m, Op op);
   void set_state(Machine& m, MState s);
   void break_machine(Machine& m, const std::string& why);
   bool cmd_done(const Machine& m) const;
   int unused_slide(const Machine& m) const;
+  int ring_cost(domain::RingColor c) const;       // additional bases the colour costs (0 if unknown)
   void update_lights(Machine& m);
   // tracking and scoring (scoring.cpp)
   Workpiece* piece(int id, Team t);
+  /// The piece a BS/RS step is about becomes m's; nullptr (and the step untracked) if unknown.
+  Workpiece* step_piece(Machine& m, int id);
+  void forget_location(int wp);                   // the tracked piece is at no machine any more
   void step_bs(Machine& m);
   void step_rs(Machine& m);
   void step_cs(Machine& m);
+  void step_ss(Machine& m);
   void tie_order(Workpiece& w);
   void record_delivery(Machine& m);
   void confirm_deliveries();
   void score_delivery(Delivery& d);
+  /// The tracked piece a delivery is about (the DS read, else the single fitting capped piece;
+  /// fail-safe may turn tracking off); nullptr if none.
+  Workpiece* delivered_piece(const Delivery& d, const domain::Order& o);
+  /// A delivered piece is taken as the order's (the referee's word beats the scanner).
+  void correct_to_order(Workpiece& w, const domain::Order& o);
   void pay_steps(Team t, const domain::Order& o, Workpiece& w, bool at_delivery);
 };
 

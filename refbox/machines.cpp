@@ -50,6 +50,11 @@ int Game::unused_slide_of(const std::string& name) const {
   return it == st_.machines.end() ? 0 : unused_slide(it->second);
 }
 
+int Game::ring_cost(domain::RingColor c) const {
+  auto it = rings_.cost.find(c);
+  return it == rings_.cost.end() ? 0 : it->second;
+}
+
 bool Game::cmd_done(const Machine& m) const { return m.sensor_done >= m.wait_cmd && !m.sensor.busy; }
 
 void Game::set_state(Machine& m, MState s) {
@@ -71,10 +76,7 @@ void Game::break_machine(Machine& m, const std::string& why) {
   if (m.type == MachineType::CS && m.cap_buffered) {
     award(m.team, -cfg_.scoring.cap_retrieved, "refund", json{{"machine", m.name}, {"refunds", "buffered-cap"}, {"count", 1}});
   }
-  if (m.wp) {
-    auto it = st_.wps.find(m.wp);
-    if (it != st_.wps.end()) it->second.at = "";
-  }
+  forget_location(m.wp);
   set_state(m, MState::Broken);
   m.task = Task::None;
   m.wait_cmd = 0;
@@ -82,101 +84,85 @@ void Game::break_machine(Machine& m, const std::string& why) {
   m.reset_cmd = send(m.name, C::RESET);
 }
 
-void Game::on_prepare(const Inputs::FromTeam<rcll::prepare_machine_t>& in) {
+Machine* Game::preparable(const Inputs::FromTeam<rcll::prepare_machine_t>& in) {
   const auto& p = in.msg;
   int ch = static_cast<int>(in.channel_team);
-  if (st_.phase != Phase::Production || st_.state != rcll::game_state_t::STATE_RUNNING) {
-    attention(ch, "Prepare of " + p.machine + " outside production ignored");
-    return;
-  }
-  if (p.team != static_cast<int8_t>(in.channel_team)) {
-    attention(ch, "Prepare of " + p.machine + " for team " + std::to_string(p.team) + " on the " +
-                      domain::to_string(in.channel_team) + " channel refused");
-    return;
-  }
+  auto refuse = [&](const std::string& why) -> Machine* {
+    attention(ch, "Prepare of " + why);
+    return nullptr;
+  };
+  if (st_.phase != Phase::Production || st_.state != rcll::game_state_t::STATE_RUNNING)
+    return refuse(p.machine + " outside production ignored");
+  if (p.team != static_cast<int8_t>(in.channel_team))
+    return refuse(p.machine + " for team " + std::to_string(p.team) + " on the " + domain::to_string(in.channel_team) +
+                  " channel refused");
   auto it = st_.machines.find(p.machine);
-  if (it == st_.machines.end()) {
-    attention(ch, "Prepare of unknown machine '" + p.machine + "' refused");
-    return;
-  }
+  if (it == st_.machines.end()) return refuse("unknown machine '" + p.machine + "' refused");
   Machine& m = it->second;
-  if (m.team != in.channel_team) {
-    attention(ch, "Prepare of " + m.name + ": the machine belongs to the other team, refused");
-    return;
+  if (m.team != in.channel_team) return refuse(m.name + ": the machine belongs to the other team, refused");
+  if (m.state == MState::Down) return refuse(m.name + " ignored: machine is down");
+  if (m.state == MState::ReadyAtOutput) {
+    break_machine(m, "prepared while a workpiece waits at the output");
+    return nullptr;
   }
-  if (m.state == MState::Down) {
-    attention(ch, "Prepare of " + m.name + " ignored: machine is down");
-    return;
-  }
-  if (m.state != MState::Idle) {
-    if (m.state == MState::ReadyAtOutput) break_machine(m, "prepared while a workpiece waits at the output");
-    else attention(ch, "Prepare of " + m.name + " ignored: machine is " + to_string(m.state));
-    return;
-  }
-  auto bad = [&](const std::string& why) { break_machine(m, "bad prepare: " + why); };
+  if (m.state != MState::Idle) return refuse(m.name + " ignored: machine is " + to_string(m.state));
+  return &m;
+}
+
+std::string Game::accept_prepare(Machine& m, const rcll::prepare_machine_t& p) {
   switch (m.type) {
     case MachineType::BS:
       if ((p.bs_side != P::SIDE_INPUT && p.bs_side != P::SIDE_OUTPUT) || p.bs_color < 1 || p.bs_color > 3)
-        return bad("BS needs side INPUT/OUTPUT and base colour 1..3 (got side " + std::to_string(p.bs_side) +
-                   ", colour " + std::to_string(p.bs_color) + ")");
+        return "BS needs side INPUT/OUTPUT and base colour 1..3 (got side " + std::to_string(p.bs_side) + ", colour " +
+               std::to_string(p.bs_color) + ")";
       m.bs_side = p.bs_side;
       m.bs_color = static_cast<domain::BaseColor>(p.bs_color);
-      break;
+      return "";
     case MachineType::DS:
-      if (!find_order(p.ds_order_id)) return bad("unknown order " + std::to_string(p.ds_order_id));
+      if (!find_order(p.ds_order_id)) return "unknown order " + std::to_string(p.ds_order_id);
       m.ds_order = p.ds_order_id;
-      break;
+      return "";
     case MachineType::SS:
-      if (p.ss_operation != P::SS_RETRIEVE) return bad("SS operation " + std::to_string(p.ss_operation) + " is not RETRIEVE");
-      if (!m.ss_full) return bad("SS RETRIEVE but the storage is empty");
-      break;
+      if (p.ss_operation != P::SS_RETRIEVE) return "SS operation " + std::to_string(p.ss_operation) + " is not RETRIEVE";
+      if (!m.ss_full) return "SS RETRIEVE but the storage is empty";
+      return "";
     case MachineType::RS: {
       auto c = static_cast<domain::RingColor>(p.rs_ring_color);
       if (std::find(m.rings.begin(), m.rings.end(), c) == m.rings.end() || p.rs_ring_color == 0)
-        return bad("ring colour " + std::to_string(p.rs_ring_color) + " is not mounted by " + m.name);
-      auto ci = rings_.cost.find(c);
-      int cost = ci == rings_.cost.end() ? 0 : ci->second;
+        return "ring colour " + std::to_string(p.rs_ring_color) + " is not mounted by " + m.name;
+      const int cost = ring_cost(c);
       if (unused_slide(m) < cost)
-        return bad("ring colour needs " + std::to_string(cost) + " bases, slide holds " + std::to_string(unused_slide(m)));
+        return "ring colour needs " + std::to_string(cost) + " bases, slide holds " + std::to_string(unused_slide(m));
       m.rs_color = c;
-      break;
+      return "";
     }
     case MachineType::CS:
       if (p.cs_operation == P::CS_RETRIEVE_CAP) {
-        if (m.cap_buffered) return bad("RETRIEVE_CAP while a cap is buffered");
+        if (m.cap_buffered) return "RETRIEVE_CAP while a cap is buffered";
       } else if (p.cs_operation == P::CS_MOUNT_CAP) {
-        if (!m.cap_buffered) return bad("MOUNT_CAP without a buffered cap");
+        if (!m.cap_buffered) return "MOUNT_CAP without a buffered cap";
       } else {
-        return bad("CS operation " + std::to_string(p.cs_operation) + " unknown");
+        return "CS operation " + std::to_string(p.cs_operation) + " unknown";
       }
       m.cs_op = p.cs_operation;
-      break;
+      return "";
   }
+  return "unknown machine type";
+}
+
+void Game::on_prepare(const Inputs::FromTeam<rcll::prepare_machine_t>& in) {
+  Machine* mp = preparable(in);
+  if (!mp) return;
+  Machine& m = *mp;
+  if (std::string why = accept_prepare(m, in.msg); !why.empty()) return break_machine(m, "bad prepare: " + why);
   m.prepared_t = st_.game_time;
   m.wp = 0;
   m.step_untracked = false;
   set_state(m, MState::Prepared);
   report("machines", json{{"t", st_.game_time}, {"machine", m.name}, {"event", "prepared"}});
-  switch (m.type) {
-    case MachineType::BS:
-      m.task = Task::Dispense;
-      m.wait_cmd = send(m.name, C::DISPENSE_BASE, static_cast<int>(m.bs_color), m.bs_side);
-      m.proc_t = st_.game_time;
-      set_state(m, MState::Processing);
-      break;
-    case MachineType::DS:
-      m.task = Task::WaitInput;
-      set_state(m, MState::Processing);
-      break;
-    case MachineType::SS:
-      m.task = Task::SsWait;
-      m.proc_t = st_.game_time;
-      set_state(m, MState::Processing);
-      break;
-    default:
-      m.task = Task::WaitInput;
-      break;
-  }
+  const Flow& f = flow_of(m.type);
+  m.task = f.steps.front().task;
+  for (Op op : f.start) apply(m, op);
 }
 
 void Game::on_reset(const Inputs::FromTeam<rcll::reset_machine_t>& in) {
@@ -238,33 +224,41 @@ void Game::update_machines() {
 }
 
 void Game::update_machine(Machine& m) {
+  if (update_down(m) || update_resting(m)) return;
+  run_flow(m);  // PREPARED / PROCESSING / PROCESSED
+}
+
+bool Game::update_down(Machine& m) {
+  if (m.down_start < 0 || m.down_done) return false;
+  const double pt = st_.game_time;
+  const double len = m.down_end - m.down_start;
+  if (m.state != MState::Down && pt >= m.down_start && pt < m.down_end) {
+    m.down_prev = m.state;
+    if (m.state == MState::Processing || m.state == MState::Processed) m.proc_t += len;
+    double keep = m.state_t;
+    set_state(m, MState::Down);
+    m.down_state_t = keep;
+    attention(static_cast<int>(m.team), m.name + " is down for " + std::to_string(static_cast<int>(len)) + " s");
+    return true;
+  }
+  if (m.state != MState::Down) return false;
+  if (pt < m.down_end) return true;
+  m.down_done = true;
+  MState back = m.down_prev;
+  set_state(m, back);
+  m.state_t = m.down_state_t;
+  if (back == MState::Broken || back == MState::WaitIdle) m.state_t += len;
+  if (!cfg_.machine.prepare_timeout_during_down) m.prepared_t += len;
+  return false;
+}
+
+bool Game::update_resting(Machine& m) {
   const double pt = st_.game_time;
   const auto& mt = cfg_.machine;
-  // down time
-  if (m.down_start >= 0 && !m.down_done) {
-    if (m.state != MState::Down && pt >= m.down_start && pt < m.down_end) {
-      m.down_prev = m.state;
-      if (m.state == MState::Processing || m.state == MState::Processed) m.proc_t += m.down_end - m.down_start;
-      double keep = m.state_t;
-      set_state(m, MState::Down);
-      m.down_state_t = keep;
-      attention(static_cast<int>(m.team), m.name + " is down for " + std::to_string(static_cast<int>(m.down_end - m.down_start)) + " s");
-      return;
-    }
-    if (m.state == MState::Down) {
-      if (pt < m.down_end) return;
-      m.down_done = true;
-      MState back = m.down_prev;
-      set_state(m, back);
-      m.state_t = m.down_state_t;
-      if (back == MState::Broken || back == MState::WaitIdle) m.state_t += m.down_end - m.down_start;
-      if (!cfg_.machine.prepare_timeout_during_down) m.prepared_t += m.down_end - m.down_start;
-    }
-  }
   switch (m.state) {
     case MState::Idle:
     case MState::Down:
-      return;
+      return true;
     case MState::Broken:
       if (pt - m.state_t > mt.broken_s) {
         m.slide_seen = 0;
@@ -273,130 +267,110 @@ void Game::update_machine(Machine& m) {
         m.reset_cmd = send(m.name, C::RESET, 1);  // full reset: slide and cap buffer emptied
         set_state(m, MState::Idle);
       }
-      return;
+      return true;
     case MState::WaitIdle:
       if (pt - m.state_t > mt.wait_idle_s) {
         m.reset_cmd = send(m.name, C::RESET);
         set_state(m, MState::Idle);
       }
-      return;
+      return true;
     case MState::ReadyAtOutput:
-      if (!m.sensor.ready) {
-        if (m.wp) {
-          auto it = st_.wps.find(m.wp);
-          if (it != st_.wps.end()) it->second.at = "";
-        }
-        set_state(m, MState::WaitIdle);
-        if (m.step_untracked && cfg_.fail_safe && st_.tracking) {
-          st_.tracking = false;
-          st_.wps.clear();
-          attention(-1, "Workpiece tracking turned off (fail-safe): step at " + m.name + " had no workpiece", 5);
-          report("tracking", json{{"t", pt}, {"event", "fail-safe"}, {"machine", m.name}});
-        }
-        m.wp = 0;
+      if (m.sensor.ready) return true;
+      forget_location(m.wp);
+      set_state(m, MState::WaitIdle);
+      if (m.step_untracked && cfg_.fail_safe && st_.tracking) {
+        st_.tracking = false;
+        st_.wps.clear();
+        attention(-1, "Workpiece tracking turned off (fail-safe): step at " + m.name + " had no workpiece", 5);
+        report("tracking", json{{"t", pt}, {"event", "fail-safe"}, {"machine", m.name}});
       }
-      return;
+      m.wp = 0;
+      return true;
     default:
+      return false;
+  }
+}
+
+void Game::run_flow(Machine& m) {
+  const double pt = st_.game_time;
+  const auto& mt = cfg_.machine;
+  switch (guard_of(m.type, m.task)) {
+    case Guard::Prepare:
+      if (pt - m.prepared_t > mt.prepare_timeout_s)
+        return break_machine(m, "no workpiece within " + std::to_string(static_cast<int>(mt.prepare_timeout_s)) +
+                                    " s of the prepare");
+      break;
+    case Guard::Processing:
+      if (pt - m.proc_t > mt.processing_timeout_s)
+        return break_machine(m, "processing took more than " +
+                                    std::to_string(static_cast<int>(mt.processing_timeout_s)) + " s");
+      break;
+    case Guard::None:
       break;
   }
-  // Prepared / Processing / Processed: timeouts, then the flow.
-  if (m.task == Task::WaitInput && m.type != MachineType::BS && pt - m.prepared_t > mt.prepare_timeout_s)
-    return break_machine(m, "no workpiece within " + std::to_string(static_cast<int>(mt.prepare_timeout_s)) + " s of the prepare");
-  if (m.task != Task::WaitInput && m.type != MachineType::DS && m.type != MachineType::SS &&
-      (m.state == MState::Processing || m.state == MState::Processed || m.state == MState::Prepared) &&
-      pt - m.proc_t > mt.processing_timeout_s)
-    return break_machine(m, "processing took more than " + std::to_string(static_cast<int>(mt.processing_timeout_s)) + " s");
-  if ((m.type == MachineType::DS || m.type == MachineType::SS) && m.task != Task::WaitInput && m.task != Task::SsWait &&
-      pt - m.proc_t > mt.processing_timeout_s)
-    return break_machine(m, "processing took more than " + std::to_string(static_cast<int>(mt.processing_timeout_s)) + " s");
+  for (const FlowStep* s = find_step(m.type, m.task); s && step_ended(m, *s);) {
+    m.task = next_task(m.type, m.task);
+    for (Op op : s->then) apply(m, op);
+    if (!s->at_once) return;
+    s = find_step(m.type, m.task);
+  }
+}
 
-  switch (m.task) {
-    case Task::WaitInput:
-      if (m.sensor.wp_input == 0) return;
-      m.wp = m.sensor.wp_input;
-      m.proc_t = pt;
-      if (m.type == MachineType::DS) {
-        const auto* o = find_order(m.ds_order);
-        m.task = Task::Deliver;
-        m.wait_cmd = send(m.name, C::DELIVER, o ? o->gate : 1);
-      } else {
-        m.task = Task::ToMiddle;
-        m.wait_cmd = send(m.name, C::CONVEYOR_TO_MIDDLE);
-      }
+bool Game::step_ended(const Machine& m, const FlowStep& s) const {
+  switch (s.until) {
+    case Until::Input: return m.sensor.wp_input != 0;
+    case Until::Command: return cmd_done(m);
+    case Until::Ready: return m.sensor.ready;
+    case Until::Delay: return st_.game_time - m.prepared_t > cfg_.machine.ss_retrieve_delay_s;
+  }
+  return false;
+}
+
+void Game::apply(Machine& m, Op op) {
+  const auto& s = m.sensor;
+  switch (op) {
+    case Op::TakeInput:
+      m.wp = s.wp_input;
+      m.proc_t = st_.game_time;
       return;
-    case Task::ToMiddle:
-      if (!cmd_done(m)) return;
-      if (m.sensor.wp_middle) m.wp = m.sensor.wp_middle;
-      m.task = Task::Operate;
-      set_state(m, MState::Processing);
-      if (m.type == MachineType::RS) {
-        auto ci = rings_.cost.find(m.rs_color);
-        int cost = ci == rings_.cost.end() ? 0 : ci->second;
-        int disp = m.rings.size() > 1 && m.rings[1] == m.rs_color ? 1 : 0;
-        if (cost > 0) send(m.name, C::CONSUME_SLIDE, cost);
-        m.slide_used += cost;
-        m.wait_cmd = send(m.name, C::MOUNT_RING, disp, static_cast<int>(m.rs_color));
-      } else {
-        m.wait_cmd = send(m.name, m.cs_op == P::CS_RETRIEVE_CAP ? C::RETRIEVE_CAP : C::MOUNT_CAP);
-      }
+    case Op::TakeMiddle:
+      if (s.wp_middle) m.wp = s.wp_middle;
       return;
-    case Task::Operate:
-      if (!cmd_done(m)) return;
-      if (m.type == MachineType::RS) step_rs(m);
-      else step_cs(m);
-      m.task = Task::ToOutput;
-      m.wait_cmd = send(m.name, C::CONVEYOR_TO_OUTPUT);
-      set_state(m, MState::Processed);
+    case Op::TakeOutput:
+      if (s.wp_output) m.wp = s.wp_output;
       return;
-    case Task::ToOutput:
-      if (!cmd_done(m)) return;
-      m.task = Task::WaitReady;
-      [[fallthrough]];
-    case Task::WaitReady:
-      if (!m.sensor.ready) return;
-      if (m.sensor.wp_output) m.wp = m.sensor.wp_output;
-      if (m.type == MachineType::SS) {
-        // the stored product (a capped C0, colour per barcode) becomes known to tracking
-        if (Workpiece* w = piece(m.wp, m.team)) {
-          w->capped = true;
-          w->cap_t = 0.1;
-          w->at = m.name;
-          tie_order(*w);
-        }
-      }
-      m.task = Task::None;
-      set_state(m, MState::ReadyAtOutput);
+    case Op::StartClock: m.proc_t = st_.game_time; return;
+    case Op::SendDispense: m.wait_cmd = send(m.name, C::DISPENSE_BASE, static_cast<int>(m.bs_color), m.bs_side); return;
+    case Op::SendToMiddle: m.wait_cmd = send(m.name, C::CONVEYOR_TO_MIDDLE); return;
+    case Op::SendToOutput: m.wait_cmd = send(m.name, C::CONVEYOR_TO_OUTPUT); return;
+    case Op::SendRing: {
+      const int cost = ring_cost(m.rs_color);
+      const int dispenser = m.rings.size() > 1 && m.rings[1] == m.rs_color ? 1 : 0;
+      if (cost > 0) send(m.name, C::CONSUME_SLIDE, cost);
+      m.slide_used += cost;
+      m.wait_cmd = send(m.name, C::MOUNT_RING, dispenser, static_cast<int>(m.rs_color));
       return;
-    case Task::Dispense:
-      if (!cmd_done(m)) return;
-      if (m.state == MState::Processing) set_state(m, MState::Processed);
-      if (!m.sensor.ready) return;
-      step_bs(m);
-      m.task = Task::None;
-      set_state(m, MState::ReadyAtOutput);
+    }
+    case Op::SendCap: m.wait_cmd = send(m.name, m.cs_op == P::CS_RETRIEVE_CAP ? C::RETRIEVE_CAP : C::MOUNT_CAP); return;
+    case Op::SendDeliver: {
+      const auto* o = find_order(m.ds_order);
+      m.wait_cmd = send(m.name, C::DELIVER, o ? o->gate : 1);
       return;
-    case Task::Deliver:
-      if (!cmd_done(m)) return;
-      record_delivery(m);
-      m.task = Task::None;
-      set_state(m, MState::Processed);
-      set_state(m, MState::WaitIdle);
-      return;
-    case Task::SsWait:
-      if (pt - m.prepared_t <= mt.ss_retrieve_delay_s) return;
+    }
+    case Op::SendSsRetrieve: m.wait_cmd = send(m.name, C::SS_RETRIEVE); return;
+    case Op::TrackBase: return step_bs(m);
+    case Op::TrackRing: return step_rs(m);
+    case Op::TrackCap: return step_cs(m);
+    case Op::TrackStored: return step_ss(m);
+    case Op::PayRetrieve:
       award(m.team, cfg_.scoring.ss_retrieve, "ss-retrieve", json{{"machine", m.name}});
       m.ss_full = false;
-      m.task = Task::SsRetrieve;
-      m.proc_t = pt;
-      m.wait_cmd = send(m.name, C::SS_RETRIEVE);
       return;
-    case Task::SsRetrieve:
-      if (!cmd_done(m)) return;
-      set_state(m, MState::Processed);
-      m.task = Task::WaitReady;
-      return;
-    case Task::None:
-      return;
+    case Op::RecordDelivery: return record_delivery(m);
+    case Op::ToProcessing: return set_state(m, MState::Processing);
+    case Op::ToProcessed: return set_state(m, MState::Processed);
+    case Op::ToReadyAtOutput: return set_state(m, MState::ReadyAtOutput);
+    case Op::ToWaitIdle: return set_state(m, MState::WaitIdle);
   }
 }
 

@@ -8,7 +8,6 @@
 #include "refbox/game.h"
 
 namespace rcll::refbox {
-using domain::MachineType;
 using domain::Phase;
 using nlohmann::json;
 using R = rcll::referee_command_t;
@@ -30,6 +29,7 @@ const char* command_name(int c) {
   }
   return "unknown command";
 }
+bool machine_command(int c) { return c == R::SET_MACHINE_STATE || c == R::MACHINE_ADD_BASE || c == R::SET_MACHINE_LIGHTS; }
 bool valid_phase(int p) { return p == 0 || p == 10 || p == 20 || p == 30 || p == 40; }
 const char* state_name(int s) {
   static const char* n[] = {"INIT", "WAIT_START", "RUNNING", "PAUSED"};
@@ -42,19 +42,28 @@ void Game::enter_phase_exact(Phase p) {
   if (p == Phase::PostGame) st_.state = rcll::game_state_t::STATE_PAUSED;
 }
 
+void Game::referee_answer(const rcll::referee_command_t& c, bool accepted, json j) {
+  j["t"] = st_.game_time;
+  j["command"] = command_name(c.command);
+  if (machine_command(c.command)) j["machine"] = c.name;
+  j["source"] = c.source;
+  j["accepted"] = accepted;
+  report("referee", j);
+}
+
+void Game::referee_refuse(const rcll::referee_command_t& c, const std::string& why) {
+  int team = c.team == 0 || c.team == 1 ? c.team : -1;
+  if (machine_command(c.command)) {
+    auto it = st_.machines.find(c.name);
+    team = it != st_.machines.end() ? static_cast<int>(it->second.team) : -1;
+  }
+  attention(team, std::string(command_name(c.command)) + " refused: " + why);
+  referee_answer(c, false, json{{"reason", why}});
+}
+
 void Game::on_referee(const rcll::referee_command_t& c) {
-  const std::string what = command_name(c.command);
-  auto refuse = [&](const std::string& why) {
-    attention(c.team == 0 || c.team == 1 ? c.team : -1, what + " refused: " + why);
-    report("referee", json{{"t", st_.game_time}, {"command", what}, {"source", c.source}, {"accepted", false}, {"reason", why}});
-  };
-  auto ok = [&](json extra) {
-    extra["t"] = st_.game_time;
-    extra["command"] = what;
-    extra["source"] = c.source;
-    extra["accepted"] = true;
-    report("referee", extra);
-  };
+  auto refuse = [&](const std::string& why) { referee_refuse(c, why); };
+  auto ok = [&](json extra) { referee_answer(c, true, std::move(extra)); };
   const bool team_ok = c.team == 0 || c.team == 1;
   switch (c.command) {
     case R::SET_TEAM_NAME: {
@@ -83,22 +92,8 @@ void Game::on_referee(const rcll::referee_command_t& c) {
     case R::RANDOMIZE_FIELD:
       if (st_.phase != Phase::PreGame && st_.phase != Phase::Setup) return refuse("only in PRE_GAME or SETUP");
       return refuse("the field is fixed by the scenario (field.layout or field.generate) and built in the simulator");
-    case R::SET_ORDER_DELIVERED: {
-      if (!team_ok) return refuse("team colour must be CYAN or MAGENTA");
-      if (st_.phase != Phase::Production) return refuse("only in PRODUCTION");
-      if (!find_order(c.value)) return refuse("unknown order " + std::to_string(c.value));
-      Delivery d;
-      d.id = st_.next_delivery++;
-      d.team = static_cast<Team>(c.team);
-      d.order = c.value;
-      d.t = st_.game_time;
-      d.confirmed = true;
-      st_.deliveries.push_back(d);
-      report("deliveries", json{{"t", d.t}, {"id", d.id}, {"team", domain::to_string(d.team)}, {"order", d.order},
-                                {"workpiece", 0}, {"by_referee", true}});
-      score_delivery(st_.deliveries.back());
-      return ok(json{{"team", domain::to_string(d.team)}, {"order", c.value}, {"delivery", d.id}});
-    }
+    case R::SET_ORDER_DELIVERED:
+      return referee_delivered(c);
     case R::CONFIRM_DELIVERY: {
       auto it = std::find_if(st_.deliveries.begin(), st_.deliveries.end(), [&](const Delivery& d) { return d.id == c.value; });
       if (it == st_.deliveries.end()) return refuse("unknown delivery " + std::to_string(c.value));
@@ -108,21 +103,8 @@ void Game::on_referee(const rcll::referee_command_t& c) {
       else it->scored = true;  // rejected by the referee: no points
       return ok(json{{"delivery", c.value}, {"correct", c.flag}});
     }
-    case R::SET_ROBOT_MAINTENANCE: {
-      if (!team_ok) return refuse("team colour must be CYAN or MAGENTA");
-      auto it = st_.robots.find({c.team, c.value});
-      if (it == st_.robots.end()) return refuse("no robot " + std::to_string(c.value) + " of that team is known (beacons)");
-      Robot& r = it->second;
-      if (r.state == rcll::robot_t::DISQUALIFIED) return refuse("robot " + r.name + " is disqualified");
-      if (!c.flag) {
-        if (r.state != rcll::robot_t::MAINTENANCE) return refuse("robot " + r.name + " is not in maintenance");
-        r.state = rcll::robot_t::ACTIVE;
-        return ok(json{{"robot", r.number}, {"maintenance", false}});
-      }
-      if (r.state == rcll::robot_t::MAINTENANCE) return refuse("robot " + r.name + " is already in maintenance");
-      if (!start_maintenance(r)) return ok(json{{"robot", r.number}, {"maintenance", true}, {"disqualified", true}});
-      return ok(json{{"robot", r.number}, {"maintenance", true}, {"cycle", r.maint_cycles}});
-    }
+    case R::SET_ROBOT_MAINTENANCE:
+      return referee_maintenance(c);
     case R::SET_MACHINE_STATE:
     case R::MACHINE_ADD_BASE:
     case R::SET_MACHINE_LIGHTS:
@@ -131,22 +113,49 @@ void Game::on_referee(const rcll::referee_command_t& c) {
   refuse("unknown command code " + std::to_string(c.command));
 }
 
+void Game::referee_delivered(const rcll::referee_command_t& c) {
+  auto refuse = [&](const std::string& why) { referee_refuse(c, why); };
+  auto ok = [&](json extra) { referee_answer(c, true, std::move(extra)); };
+  const bool team_ok = c.team == 0 || c.team == 1;
+  if (!team_ok) return refuse("team colour must be CYAN or MAGENTA");
+  if (st_.phase != Phase::Production) return refuse("only in PRODUCTION");
+  if (!find_order(c.value)) return refuse("unknown order " + std::to_string(c.value));
+  Delivery d;
+  d.id = st_.next_delivery++;
+  d.team = static_cast<Team>(c.team);
+  d.order = c.value;
+  d.t = st_.game_time;
+  d.confirmed = true;
+  st_.deliveries.push_back(d);
+  report("deliveries", json{{"t", d.t}, {"id", d.id}, {"team", domain::to_string(d.team)}, {"order", d.order},
+                            {"workpiece", 0}, {"by_referee", true}});
+  score_delivery(st_.deliveries.back());
+  return ok(json{{"team", domain::to_string(d.team)}, {"order", c.value}, {"delivery", d.id}});
+}
+
+void Game::referee_maintenance(const rcll::referee_command_t& c) {
+  auto refuse = [&](const std::string& why) { referee_refuse(c, why); };
+  auto ok = [&](json extra) { referee_answer(c, true, std::move(extra)); };
+  const bool team_ok = c.team == 0 || c.team == 1;
+  if (!team_ok) return refuse("team colour must be CYAN or MAGENTA");
+  auto it = st_.robots.find({c.team, c.value});
+  if (it == st_.robots.end()) return refuse("no robot " + std::to_string(c.value) + " of that team is known (beacons)");
+  Robot& r = it->second;
+  if (r.state == rcll::robot_t::DISQUALIFIED) return refuse("robot " + r.name + " is disqualified");
+  if (!c.flag) {
+    if (r.state != rcll::robot_t::MAINTENANCE) return refuse("robot " + r.name + " is not in maintenance");
+    r.state = rcll::robot_t::ACTIVE;
+    return ok(json{{"robot", r.number}, {"maintenance", false}});
+  }
+  if (r.state == rcll::robot_t::MAINTENANCE) return refuse("robot " + r.name + " is already in maintenance");
+  if (!start_maintenance(r)) return ok(json{{"robot", r.number}, {"maintenance", true}, {"disqualified", true}});
+  return ok(json{{"robot", r.number}, {"maintenance", true}, {"cycle", r.maint_cycles}});
+}
+
 void Game::referee_machine(const rcll::referee_command_t& c) {
-  const std::string what = command_name(c.command);
   auto it = st_.machines.find(c.name);
-  auto refuse = [&](const std::string& why) {
-    attention(it != st_.machines.end() ? static_cast<int>(it->second.team) : -1, what + " refused: " + why);
-    report("referee", json{{"t", st_.game_time}, {"command", what}, {"machine", c.name}, {"source", c.source},
-                           {"accepted", false}, {"reason", why}});
-  };
-  auto ok = [&](json extra) {
-    extra["t"] = st_.game_time;
-    extra["command"] = what;
-    extra["machine"] = c.name;
-    extra["source"] = c.source;
-    extra["accepted"] = true;
-    report("referee", extra);
-  };
+  auto refuse = [&](const std::string& why) { referee_refuse(c, why); };
+  auto ok = [&](json extra) { referee_answer(c, true, std::move(extra)); };
   if (it == st_.machines.end()) return refuse("unknown machine '" + c.name + "'");
   Machine& m = it->second;
   if (c.command == R::SET_MACHINE_LIGHTS) {
@@ -166,7 +175,7 @@ void Game::referee_machine(const rcll::referee_command_t& c) {
   if (st_.phase != Phase::Production || st_.state != rcll::game_state_t::STATE_RUNNING)
     return refuse("only in PRODUCTION while RUNNING");
   if (c.command == R::MACHINE_ADD_BASE) {
-    if (m.type != MachineType::RS) return refuse("only ring stations take additional bases");
+    if (m.type != domain::MachineType::RS) return refuse("only ring stations take additional bases");
     if (m.state == MState::Broken || m.state == MState::Down) return refuse("the machine is " + std::string(to_string(m.state)));
     m.slide_seen += 1;
     award(m.team, cfg_.scoring.additional_base, "additional-base", json{{"machine", m.name}, {"by_referee", true}});

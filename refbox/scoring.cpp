@@ -47,15 +47,23 @@ int machine_piece(const rcll::mps_state_t& s, int fallback) {
 }
 }  // namespace
 
+Workpiece* Game::step_piece(Machine& m, int id) {
+  m.wp = id;
+  Workpiece* w = piece(id, m.team);
+  if (!w) m.step_untracked = true;
+  return w;
+}
+
+void Game::forget_location(int wp) {
+  auto it = st_.wps.find(wp);
+  if (wp && it != st_.wps.end()) it->second.at = "";
+}
+
 void Game::step_bs(Machine& m) {
   int id = m.bs_side == rcll::prepare_machine_t::SIDE_INPUT ? m.sensor.wp_input : m.sensor.wp_output;
   if (!id) id = machine_piece(m.sensor, 0);
-  m.wp = id;
-  Workpiece* w = piece(id, m.team);
-  if (!w) {
-    m.step_untracked = true;
-    return;
-  }
+  Workpiece* w = step_piece(m, id);
+  if (!w) return;
   w->team = m.team;
   w->base = m.bs_color;
   w->rings.clear();
@@ -67,13 +75,8 @@ void Game::step_bs(Machine& m) {
 }
 
 void Game::step_rs(Machine& m) {
-  int id = machine_piece(m.sensor, m.wp);
-  m.wp = id;
-  Workpiece* w = piece(id, m.team);
-  if (!w) {
-    m.step_untracked = true;
-    return;
-  }
+  Workpiece* w = step_piece(m, machine_piece(m.sensor, m.wp));
+  if (!w) return;
   w->at = m.name;
   w->rings.push_back(m.rs_color);
   w->ring_t.push_back(st_.game_time);
@@ -99,6 +102,16 @@ void Game::step_cs(Machine& m) {
   w->cap_t = st_.game_time;
 }
 
+// The stored product (a capped C0, colour per barcode) becomes known to tracking.
+void Game::step_ss(Machine& m) {
+  Workpiece* w = piece(m.wp, m.team);
+  if (!w) return;
+  w->capped = true;
+  w->cap_t = 0.1;
+  w->at = m.name;
+  tie_order(*w);
+}
+
 void Game::pay_steps(Team t, const domain::Order& o, Workpiece& w, bool at_delivery) {
   const int ti = static_cast<int>(t);
   const auto& sc = cfg_.scoring;
@@ -112,8 +125,7 @@ void Game::pay_steps(Team t, const domain::Order& o, Workpiece& w, bool at_deliv
     if (!at_delivery && !order_is_active(o.id)) continue;
     ++n;
     w.rings_paid.insert(static_cast<int>(i));
-    auto ci = rings_.cost.find(o.rings[i]);
-    int cost = std::clamp(ci == rings_.cost.end() ? 0 : ci->second, 0, 2);
+    int cost = std::clamp(ring_cost(o.rings[i]), 0, 2);
     award(t, sc.ring_mounted[static_cast<std::size_t>(cost)], "ring-mounted",
           json{{"order", o.id}, {"ring", domain::to_string(o.rings[i])}, {"ring_cost", cost}, {"ring_index", i + 1}, {"workpiece", w.id}});
     if (static_cast<int>(i) + 1 == o.complexity && o.complexity >= 1) {
@@ -154,6 +166,45 @@ void Game::confirm_deliveries() {
     d.confirmed = true;
     score_delivery(d);
   }
+}
+
+Workpiece* Game::delivered_piece(const Delivery& d, const domain::Order& o) {
+  if (!st_.tracking) return nullptr;
+  if (d.wp) {
+    auto it = st_.wps.find(d.wp);
+    if (it != st_.wps.end()) return &it->second;
+  }
+  // The DS read failed: take the single fitting capped piece, else fail-safe turns tracking off.
+  std::vector<Workpiece*> fit;
+  for (auto& [id, p] : st_.wps)
+    if (p.capped && p.base == o.base && p.rings == o.rings) fit.push_back(&p);
+  if (fit.size() == 1) return fit[0];
+  if (cfg_.fail_safe) {
+    st_.tracking = false;
+    st_.wps.clear();
+    attention(-1, "Workpiece tracking turned off (fail-safe): delivered piece unknown", 5);
+    report("tracking", json{{"t", st_.game_time}, {"event", "fail-safe"}, {"delivery", d.id}});
+  }
+  return nullptr;
+}
+
+void Game::correct_to_order(Workpiece& w, const domain::Order& o) {
+  if (w.base == o.base && w.rings == o.rings && w.capped) return;
+  std::vector<double> ts;
+  for (std::size_t i = 0; i < o.rings.size(); ++i) {
+    bool same = i < w.rings.size() && w.rings[i] == o.rings[i];
+    ts.push_back(same && i < w.ring_t.size() ? w.ring_t[i] : 0.1);
+    if (!same) {
+      // everything from the first mismatch on is re-scored as the order's ring
+      for (auto it = w.rings_paid.begin(); it != w.rings_paid.end();)
+        it = *it >= static_cast<int>(i) ? w.rings_paid.erase(it) : std::next(it);
+    }
+  }
+  w.base = o.base;
+  w.rings = o.rings;
+  w.ring_t = ts;
+  if (!w.capped) w.cap_t = 0.1;
+  w.capped = true;
 }
 
 void Game::score_delivery(Delivery& d) {
@@ -202,48 +253,13 @@ void Game::score_delivery(Delivery& d) {
   // Step points: a tracked piece is corrected to the order (the referee's word beats the
   // scanner); without tracking a simulated piece with steps at t = 0.1 is scored.
   Workpiece sim;
-  Workpiece* w = nullptr;
-  if (st_.tracking && d.wp) {
-    auto it = st_.wps.find(d.wp);
-    if (it != st_.wps.end()) w = &it->second;
-  }
-  if (st_.tracking && !w) {
-    // The DS read failed: take the single fitting capped piece, else fail-safe turns tracking off.
-    std::vector<Workpiece*> fit;
-    for (auto& [id, p] : st_.wps)
-      if (p.capped && p.base == o->base && p.rings == o->rings) fit.push_back(&p);
-    if (fit.size() == 1) {
-      w = fit[0];
-    } else if (cfg_.fail_safe) {
-      st_.tracking = false;
-      st_.wps.clear();
-      attention(-1, "Workpiece tracking turned off (fail-safe): delivered piece unknown", 5);
-      report("tracking", json{{"t", st_.game_time}, {"event", "fail-safe"}, {"delivery", d.id}});
-    }
-  }
+  Workpiece* w = delivered_piece(d, *o);
   if (!w) {
     sim.id = d.wp;
     sim.team = d.team;
     w = &sim;
   }
-  bool match = w->base == o->base && w->rings == o->rings && w->capped;
-  if (!match) {
-    std::vector<double> ts;
-    for (std::size_t i = 0; i < o->rings.size(); ++i) {
-      bool same = i < w->rings.size() && w->rings[i] == o->rings[i];
-      ts.push_back(same && i < w->ring_t.size() ? w->ring_t[i] : 0.1);
-      if (!same) {
-        // everything from the first mismatch on is re-scored as the order's ring
-        for (auto it = w->rings_paid.begin(); it != w->rings_paid.end();)
-          it = *it >= static_cast<int>(i) ? w->rings_paid.erase(it) : std::next(it);
-      }
-    }
-    w->base = o->base;
-    w->rings = o->rings;
-    w->ring_t = ts;
-    if (!w->capped) w->cap_t = 0.1;
-    w->capped = true;
-  }
+  correct_to_order(*w, *o);
   pay_steps(d.team, *o, *w, true);
   if (w != &sim) st_.wps.erase(w->id);
 }

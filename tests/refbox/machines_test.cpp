@@ -47,12 +47,16 @@ TEST_F(Machines, BaseStationFlow) {
 TEST_F(Machines, BaseStationPassesProcessed) {
   g.mps.busy_for = 3;
   g.prepare(prep_bs("C-BS", P::SIDE_INPUT, 2), Team::Cyan);
-  bool processed = false;
-  for (int i = 0; i < 30 && g.machine("C-BS").state != MState::ReadyAtOutput; ++i) {
-    g.tick();
-    processed |= g.machine("C-BS").state == MState::Processed;
-  }
+  for (int i = 0; i < 30 && g.machine("C-BS").state != MState::ReadyAtOutput; ++i) g.tick();
   EXPECT_EQ(g.machine("C-BS").state, MState::ReadyAtOutput);
+  // the machines report: PROCESSING -> PROCESSED -> READY-AT-OUTPUT (PROCESSED may last less than a tick)
+  std::vector<std::string> to;
+  for (const auto& o : g.log)
+    for (const auto& e : o.all<rcll::report_event_t>("REPORT")) {
+      auto j = nlohmann::json::parse(e.json);
+      if (e.section == "machines" && j["machine"] == "C-BS" && j.contains("to")) to.push_back(j["to"]);
+    }
+  EXPECT_EQ(to, (std::vector<std::string>{"PREPARED", "PROCESSING", "PROCESSED", "READY-AT-OUTPUT"}));
 }
 
 // Tests that the RS counts slide bases (+2 each), moves to middle, mounts (PROCESSING), outputs (PROCESSED), READY-AT-OUTPUT.
@@ -412,10 +416,23 @@ TEST(DownTime, DownAndBack) {
   EXPECT_EQ(g.machine(name).state, MState::Idle);
 }
 
-// Tests that down times are switched off by the option.
+// Tests that down times are switched off by the option: all 14 machines, none with a down
+// time, where the same game with the option on has some.
 TEST(DownTime, Off) {
-  Loop g(fixed_config());
-  for (const auto& [n, m] : g.game.state().machines) EXPECT_LT(m.down_start, 0) << n;
+  Config off = fixed_config();
+  ASSERT_FALSE(off.down_times);
+  Loop g(off);
+  ASSERT_EQ(g.game.state().machines.size(), 14u);
+  for (const auto& n : domain::all_machine_names()) {
+    ASSERT_EQ(g.game.state().machines.count(n), 1u) << n;
+    EXPECT_LT(g.machine(n).down_start, 0) << n;
+  }
+  Config on = fixed_config();
+  on.down_times = true;
+  Loop h(on);
+  int down = 0;
+  for (const auto& [n, m] : h.game.state().machines) down += m.down_start >= 0;
+  EXPECT_GT(down, 0);
 }
 
 }  // namespace rcll::refbox
