@@ -39,7 +39,6 @@ Identity identity_of(int node_id) {
 //     allowed_complexities: [C0, C1, C2, C3]
 //     c1_after_cutoff: false             # 2019 gating: C1 only after 540 s, C2/C3 blocked then
 //     competitive_priority: DEFAULT      # DEFAULT, HIGH, LOW
-//     cs_caps: {CS1: GREY, CS2: BLACK}   # cap colour on each CS shelf
 //     enter_field_delay_s: 10
 //     report_bookkeeping: false
 //     refill_shelves: false              # true: empty shelves are refilled (REFILL-SHELF, as in 2019)
@@ -62,15 +61,7 @@ ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   c.competitive_priority = m.get<std::string>("competitive_priority", "DEFAULT");
   if (c.competitive_priority != "DEFAULT" && c.competitive_priority != "HIGH" && c.competitive_priority != "LOW")
     m.fail("competitive_priority", "expected DEFAULT, HIGH or LOW");
-  domain::YamlMap caps = m.map_or_empty("cs_caps");
-  for (const auto& k : caps.keys()) {
-    if (k != "CS1" && k != "CS2") caps.fail(k, "expected CS1 or CS2");
-    auto col = domain::cap_from_string(caps.get<std::string>(k));
-    if (!col || *col == domain::CapColor::None) caps.fail(k, "expected BLACK or GREY");
-    for (auto t : {domain::Team::Cyan, domain::Team::Magenta})
-      c.cs_cap_color[std::string(domain::team_prefix(t)) + "-" + k] = static_cast<int>(*col);
-  }
-  caps.finish();
+  c.shelves = s.setup.shelves;  // the shelf contents are the game setup's (scenario field.shelves)
   c.enter_field_delay_s = m.get<double>("enter_field_delay_s", 10.0);
   c.report_bookkeeping = m.get<bool>("report_bookkeeping", false);
   c.refill_shelves = m.get<bool>("refill_shelves", false);

@@ -23,7 +23,7 @@ struct ExecConfig {
   std::set<int> allowed_complexities{0, 1, 2, 3};  // 2019 used {C0, C2, C3} (+C1 after 540 s)
   bool c1_after_cutoff = false;           // 2019 gating: allow C1 only after 540 s
   std::string competitive_priority = "DEFAULT";  // DEFAULT, HIGH or LOW
-  std::map<std::string, int> cs_cap_color;        // CS name -> cap colour on its shelf (1 BLACK, 2 GREY)
+  domain::Shelves shelves = domain::default_shelves();  // the game setup's shelf contents (field.shelves)
   std::vector<domain::MachinePlacement> layout;  // known layout (scenario), used until MACHINE_INFO has zones
   double enter_field_delay_s = 10;        // robot n waits (n-1) * this before entering the field
   bool report_bookkeeping = false;        // also record SEND-BEACON / EXPIRE-LOCKS goals

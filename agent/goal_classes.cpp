@@ -56,9 +56,7 @@ int Ctx::cs_buffered(const std::string& m) const {
 }
 
 int Ctx::cs_color(const std::string& m) const {
-  auto it = cfg.cs_cap_color.find(m);
-  if (it != cfg.cs_cap_color.end()) return it->second;
-  return m.size() && m.back() == '1' ? 2 : 1;  // CS1 grey, CS2 black (the 2019 shelves)
+  return static_cast<int>(domain::shelf_cap(cfg.shelves, m));  // the game setup's shelves
 }
 
 int Ctx::rs_filled(const std::string& m) const {

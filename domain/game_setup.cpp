@@ -18,6 +18,32 @@ const MachinePlacement* FieldLayout::find(const std::string& name) const {
   return nullptr;
 }
 
+Shelves default_shelves() {
+  Shelves s;
+  for (Team t : {Team::Cyan, Team::Magenta}) {
+    const std::string p = team_prefix(t);
+    s[p + "-CS1"] = CapColor::Grey;
+    s[p + "-CS2"] = CapColor::Black;
+  }
+  return s;
+}
+
+CapColor shelf_cap(const Shelves& shelves, const std::string& cs) {
+  auto it = shelves.find(cs);
+  return it == shelves.end() ? CapColor::None : it->second;
+}
+
+void read_shelves(YamlMap& m, Shelves& shelves) {
+  for (const auto& k : m.keys()) {
+    if (!is_machine_name(k) || machine_type(k) != MachineType::CS)
+      m.fail(k, "expected a cap station name (C-CS1, C-CS2, M-CS1, M-CS2)");
+    auto col = cap_from_string(m.get<std::string>(k));
+    if (!col || *col == CapColor::None) m.fail(k, "expected a cap colour BLACK or GREY");
+    shelves[k] = *col;
+  }
+  m.finish();
+}
+
 void check_layout_basic(const FieldLayout& layout) {
   std::map<Zone, std::string> used;
   std::set<std::string> names;
@@ -106,7 +132,18 @@ bool jbool(const json& j, const std::string& key, const std::string& file, const
 }
 }  // namespace
 
-GameSetup load_refbox_report(const std::string& file) {
+namespace {
+std::vector<RingColor> jrings(const json& j, const std::string& key, const std::string& file, const std::string& path) {
+  std::vector<RingColor> out;
+  for (const auto& c : jarray(j, key, file, path)) {
+    auto r = c.is_string() ? ring_from_string(c.get<std::string>()) : std::nullopt;
+    if (!r) jfail(file, path + "." + key, "unknown ring colour");
+    out.push_back(*r);
+  }
+  return out;
+}
+
+json parse_report(const std::string& file) {
   const std::string text = read_bounded_file(file, "refbox game report");
   json root;
   try {
@@ -119,8 +156,10 @@ GameSetup load_refbox_report(const std::string& file) {
     throw InputError(format_location(file, 0, 0, "", std::string("JSON syntax: ") + e.what()));
   }
   if (!root.is_object()) throw InputError(format_location(file, 0, 0, "", "expected a JSON object at the top level"));
-  GameSetup g;
-  g.layout.source = file;
+  return root;
+}
+
+void read_report_machines(const json& root, const std::string& file, GameSetup& g) {
   const json& ms = jarray(root, "machines", file, "");
   for (std::size_t i = 0; i < ms.size(); ++i) {
     std::string p = "machines[" + std::to_string(i) + "]";
@@ -132,20 +171,50 @@ GameSetup load_refbox_report(const std::string& file) {
     if (!z) jfail(file, p + ".zone", "unknown zone '" + zs + "'");
     mp.zone = *z;
     mp.rotation = jint(m, "rotation", file, p);
-    if (m.contains("rs-ring-colors")) {
-      std::vector<RingColor> rc;
-      for (const auto& c : jarray(m, "rs-ring-colors", file, p)) {
-        auto r = c.is_string() ? ring_from_string(c.get<std::string>()) : std::nullopt;
-        if (!r) jfail(file, p + ".rs-ring-colors", "unknown ring colour");
-        rc.push_back(*r);
-      }
-      g.rs_rings[mp.name] = rc;
-    }
+    if (m.contains("rs-ring-colors")) g.rs_rings[mp.name] = jrings(m, "rs-ring-colors", file, p);
     g.layout.machines.push_back(mp);
   }
   std::sort(g.layout.machines.begin(), g.layout.machines.end(),
             [](const auto& a, const auto& b) { return a.name < b.name; });
   check_layout_basic(g.layout);
+}
+
+Order read_report_order(const json& o, const std::string& file, const std::string& p) {
+  Order ord;
+  ord.id = jint(o, "id", file, p);
+  std::string cx = jstr(o, "complexity", file, p);
+  if (cx.size() != 2 || cx[0] != 'C' || cx[1] < '0' || cx[1] > '3') jfail(file, p + ".complexity", "expected C0..C3");
+  ord.complexity = cx[1] - '0';
+  auto b = base_from_string(jstr(o, "base-color", file, p));
+  if (!b) jfail(file, p + ".base-color", "unknown base colour");
+  ord.base = *b;
+  ord.rings = jrings(o, "ring-colors", file, p);
+  if (static_cast<int>(ord.rings.size()) != ord.complexity)
+    jfail(file, p + ".ring-colors", "a C" + std::to_string(ord.complexity) + " order needs " +
+                                        std::to_string(ord.complexity) + " rings");
+  auto c = cap_from_string(jstr(o, "cap-color", file, p));
+  if (!c) jfail(file, p + ".cap-color", "unknown cap colour");
+  ord.cap = *c;
+  ord.quantity = jint(o, "quantity-requested", file, p);
+  const json& dp = jget(o, "delivery-period", file, p);
+  if (!dp.is_array() || dp.size() != 2 || !dp[0].is_number_integer() || !dp[1].is_number_integer() ||
+      dp[0].get<long long>() < 0 || dp[1].get<long long>() < dp[0].get<long long>() || dp[1].get<long long>() > 100000)
+    jfail(file, p + ".delivery-period", "expected [begin, end], integer seconds 0 <= begin <= end");
+  ord.delivery_begin = dp[0].get<int>();
+  ord.delivery_end = dp[1].get<int>();
+  ord.gate = jint(o, "delivery-gate", file, p);
+  ord.activate_at = jint(o, "activate-at", file, p);
+  ord.competitive = jbool(o, "competitive", file, p);
+  ord.allow_overtime = jbool(o, "allow-overtime", file, p);
+  return ord;
+}
+}  // namespace
+
+GameSetup load_refbox_report(const std::string& file) {
+  const json root = parse_report(file);
+  GameSetup g;
+  g.layout.source = file;
+  read_report_machines(root, file, g);
   if (root.contains("ring-specs")) {
     const json& rs = jarray(root, "ring-specs", file, "");
     for (std::size_t i = 0; i < rs.size(); ++i) {
@@ -158,41 +227,7 @@ GameSetup load_refbox_report(const std::string& file) {
   }
   if (root.contains("orders")) {
     const json& os = jarray(root, "orders", file, "");
-    for (std::size_t i = 0; i < os.size(); ++i) {
-      std::string p = "orders[" + std::to_string(i) + "]";
-      const json& o = os[i];
-      Order ord;
-      ord.id = jint(o, "id", file, p);
-      std::string cx = jstr(o, "complexity", file, p);
-      if (cx.size() != 2 || cx[0] != 'C' || cx[1] < '0' || cx[1] > '3') jfail(file, p + ".complexity", "expected C0..C3");
-      ord.complexity = cx[1] - '0';
-      auto b = base_from_string(jstr(o, "base-color", file, p));
-      if (!b) jfail(file, p + ".base-color", "unknown base colour");
-      ord.base = *b;
-      for (const auto& c : jarray(o, "ring-colors", file, p)) {
-        auto r = c.is_string() ? ring_from_string(c.get<std::string>()) : std::nullopt;
-        if (!r) jfail(file, p + ".ring-colors", "unknown ring colour");
-        ord.rings.push_back(*r);
-      }
-      if (static_cast<int>(ord.rings.size()) != ord.complexity)
-        jfail(file, p + ".ring-colors", "a C" + std::to_string(ord.complexity) + " order needs " +
-                                            std::to_string(ord.complexity) + " rings");
-      auto c = cap_from_string(jstr(o, "cap-color", file, p));
-      if (!c) jfail(file, p + ".cap-color", "unknown cap colour");
-      ord.cap = *c;
-      ord.quantity = jint(o, "quantity-requested", file, p);
-      const json& dp = jget(o, "delivery-period", file, p);
-      if (!dp.is_array() || dp.size() != 2 || !dp[0].is_number_integer() || !dp[1].is_number_integer() ||
-          dp[0].get<long long>() < 0 || dp[1].get<long long>() < dp[0].get<long long>() || dp[1].get<long long>() > 100000)
-        jfail(file, p + ".delivery-period", "expected [begin, end], integer seconds 0 <= begin <= end");
-      ord.delivery_begin = dp[0].get<int>();
-      ord.delivery_end = dp[1].get<int>();
-      ord.gate = jint(o, "delivery-gate", file, p);
-      ord.activate_at = jint(o, "activate-at", file, p);
-      ord.competitive = jbool(o, "competitive", file, p);
-      ord.allow_overtime = jbool(o, "allow-overtime", file, p);
-      g.orders.push_back(ord);
-    }
+    for (std::size_t i = 0; i < os.size(); ++i) g.orders.push_back(read_report_order(os[i], file, "orders[" + std::to_string(i) + "]"));
     std::sort(g.orders.begin(), g.orders.end(), [](const Order& a, const Order& b) { return a.id < b.id; });
   }
   return g;

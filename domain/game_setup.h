@@ -40,8 +40,22 @@ struct Order {
   bool allow_overtime = false;
 };
 
+/// The shelf contents: cap station name ("C-CS1") -> the cap colour of the three cap carriers
+/// on its shelf. The teams choose them (rcll-rules-2019.md section 4, [R 4.6.3]); the game
+/// setup holds the one record of it: the sim fills the shelves with it, the agents plan with it.
+using Shelves = std::map<std::string, CapColor>;
+/// The 2019 Carologistics shelves (the CX agent's cs-color facts): CS1 grey, CS2 black, both teams.
+Shelves default_shelves();
+/// The colour on the shelf of cap station `cs`; CapColor::None if `cs` has no shelf entry.
+CapColor shelf_cap(const Shelves& shelves, const std::string& cs);
+class YamlMap;
+/// Reads a `shelves` mapping over `shelves`: keys cap station names (C-CS1, C-CS2, M-CS1, M-CS2),
+/// values BLACK or GREY; errors name file, line and key.
+void read_shelves(YamlMap& m, Shelves& shelves);
+
 struct GameSetup {
   FieldLayout layout;
+  Shelves shelves = default_shelves();  // scenario field.shelves over the 2019 default
   /// RS ring colours: machine name -> its two colours (dispenser 0, 1). Empty if not given.
   std::map<std::string, std::vector<RingColor>> rs_rings;
   /// Additional bases each ring colour costs. Empty if not given.
@@ -54,7 +68,6 @@ struct GameSetup {
 /// twice; the refbox's full placement rules are checked by layout_rules.h.
 FieldLayout load_layout_yaml(const std::string& file);
 /// Reads the `machines` mapping of a layout (used for layouts inlined in a scenario).
-class YamlMap;
 FieldLayout read_layout_machines(YamlMap& machines, const std::string& source);
 /// Loads the machines, ring specs and orders of a refbox game report (mongoexport JSON).
 GameSetup load_refbox_report(const std::string& file);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <tuple>
 
 #include "domain/bounded_file.h"
 #include "domain/error.h"
@@ -187,18 +188,7 @@ Scenario load_scenario_string(const std::string& text, const std::string& name, 
 }
 
 namespace {
-Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::string& base_dir,
-                            const std::vector<Override>& overrides) {
-  Scenario s;
-  for (const auto& o : overrides) s.overrides.push_back(o.arg);
-  s.file = name;
-  s.name = root.get<std::string>("name", fs::path(name).stem().string());
-  if (std::string why = run_name_problem(s.name); !why.empty())
-    root.fail(root.has("name") ? "name" : "", why + " (it names the run directory), got '" + s.name + "'");
-  long long seed = root.get<long long>("seed", 1);
-  if (seed < 0) root.fail("seed", "expected an integer >= 0");
-  s.seed = static_cast<uint64_t>(seed);
-
+void read_bus_and_game(YamlMap& root, Scenario& s) {
   YamlMap bus = root.map_or_empty("bus");
   s.tick_ms = bus.get<int>("tick_ms", 200);
   if (s.tick_ms < 10 || s.tick_ms > 1000) bus.fail("tick_ms", "expected 10..1000 milliseconds");
@@ -220,7 +210,9 @@ Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::s
     game.fail("production_s", "expected phases of at most 86400 simulated seconds in total (24 h), got " +
                                   std::to_string(static_cast<long long>(s.max_game_seconds())));
   game.finish();
+}
 
+void read_teams(YamlMap& root, Scenario& s) {
   YamlMap teams = root.map_or_empty("teams");
   if (teams.has("cyan")) s.cyan = read_team(teams.map("cyan"));
   if (teams.has("magenta")) s.magenta = read_team(teams.map("magenta"));
@@ -229,7 +221,9 @@ Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::s
   teams.finish();
   if (s.cyan.robots + s.magenta.robots == 0 && !s.cyan.external && !s.magenta.external)
     root.fail("teams", "no team has robots");
+}
 
+void read_field(YamlMap& root, Scenario& s, const std::string& name, const std::string& base_dir) {
   YamlMap field = root.map_or_empty("field");
   int given = field.has("layout") + field.has("machines") + field.has("generate");
   if (given != 1) field.fail("layout", "give exactly one of field.layout (file), field.machines (inline) or field.generate: true");
@@ -245,40 +239,44 @@ Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::s
     s.layout_generate = field.get<bool>("generate");
     if (!s.layout_generate) field.fail("generate", "expected true (or give field.layout)");
   }
+  YamlMap shelves = field.map_or_empty("shelves");
+  read_shelves(shelves, s.setup.shelves);
   field.finish();
+}
 
-  {
-    YamlMap ex = root.map_or_empty("expect");
-    auto per_team = [&](const char* key, int (&out)[2]) {
-      if (!ex.has(key)) {
-        ex.touch(key);
-        return;
-      }
-      YamlMap m = ex.map(key);
-      const char* teams_[2] = {"cyan", "magenta"};
-      for (int t = 0; t < 2; ++t) {
-        if (!m.has(teams_[t])) continue;
-        int v = m.get<int>(teams_[t]);
-        if (v < 0) m.fail(teams_[t], "expected an integer >= 0");
-        if ((t == 0 ? s.cyan.robots : s.magenta.robots) == 0)
-          m.fail(teams_[t], std::string("team ") + teams_[t] + " does not play in this scenario");
-        out[t] = v;
-      }
-      m.finish();
-    };
-    per_team("min_score", s.expectations.min_score);
-    per_team("max_score", s.expectations.max_score);
-    per_team("min_deliveries", s.expectations.min_deliveries);
-    s.expectations.audit_ok = ex.get<bool>("audit_ok", true);
-    if (!s.expectations.audit_ok)
-      ex.fail("audit_ok", "expected true (every game is audited; a broken invariant always fails the run)");
-    for (int t = 0; t < 2; ++t)
-      if (s.expectations.min_score[t] >= 0 && s.expectations.max_score[t] >= 0 &&
-          s.expectations.min_score[t] > s.expectations.max_score[t])
-        ex.fail("max_score", "expected max_score >= min_score");
-    ex.finish();
-  }
+void read_expect(YamlMap& root, Scenario& s) {
+  YamlMap ex = root.map_or_empty("expect");
+  auto per_team = [&](const char* key, int (&out)[2]) {
+    if (!ex.has(key)) {
+      ex.touch(key);
+      return;
+    }
+    YamlMap m = ex.map(key);
+    const char* teams_[2] = {"cyan", "magenta"};
+    for (int t = 0; t < 2; ++t) {
+      if (!m.has(teams_[t])) continue;
+      int v = m.get<int>(teams_[t]);
+      if (v < 0) m.fail(teams_[t], "expected an integer >= 0");
+      if ((t == 0 ? s.cyan.robots : s.magenta.robots) == 0)
+        m.fail(teams_[t], std::string("team ") + teams_[t] + " does not play in this scenario");
+      out[t] = v;
+    }
+    m.finish();
+  };
+  per_team("min_score", s.expectations.min_score);
+  per_team("max_score", s.expectations.max_score);
+  per_team("min_deliveries", s.expectations.min_deliveries);
+  s.expectations.audit_ok = ex.get<bool>("audit_ok", true);
+  if (!s.expectations.audit_ok)
+    ex.fail("audit_ok", "expected true (every game is audited; a broken invariant always fails the run)");
+  for (int t = 0; t < 2; ++t)
+    if (s.expectations.min_score[t] >= 0 && s.expectations.max_score[t] >= 0 &&
+        s.expectations.min_score[t] > s.expectations.max_score[t])
+      ex.fail("max_score", "expected max_score >= min_score");
+  ex.finish();
+}
 
+void read_restarts(YamlMap& root, Scenario& s) {
   for (auto& r : root.maps("restarts")) {
     RestartSpec rs;
     rs.node = r.get<std::string>("node");
@@ -299,7 +297,10 @@ Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::s
     r.finish();
     s.restarts.push_back(rs);
   }
+}
 
+// The component sections, kept as YAML for their owners' strict readers.
+void read_sections(YamlMap& root, Scenario& s, const std::string& name, const std::string& base_dir) {
   for (const char* k : {"sim", "refbox", "agent", "network", "gateway", "render"}) root.touch(k);
   // Copy-construct (never assign) from the lookup: yaml-cpp throws when assigning a missing node.
   auto child = [&](const char* k) { return root.has(k) ? YAML::Node(root.node()[k]) : YAML::Node(); };
@@ -313,6 +314,14 @@ Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::s
   for (const auto* n : {&s.sim, &s.refbox, &s.agent, &s.network, &s.expect, &s.gateway, &s.render})
     if (n->IsDefined() && !n->IsNull() && !n->IsMap())
       throw InputError(format_location(name, n->Mark().line + 1, n->Mark().column + 1, "", "expected a mapping"));
+  // The shelf contents are the game setup's (field.shelves), read by sim and agent alike.
+  for (auto [n, key, sec] : {std::tuple<const YAML::Node*, const char*, const char*>{&s.sim, "shelves", "sim"},
+                             {&s.agent, "cs_caps", "agent"}})
+    if (n->IsMap() && (*n)[key].IsDefined()) {
+      const YAML::Mark mk = (*n)[key].Mark();
+      throw InputError(format_location(name, mk.line + 1, mk.column + 1, std::string(sec) + "." + key,
+                                       "the shelf contents moved to field.shelves: {C-CS1: GREY, C-CS2: BLACK, ...}"));
+    }
   // agent.domain (a PDDL file) is a path like field.layout: resolved here, written back absolute
   // so the resolved scenario of a run directory still finds it
   if (s.agent.IsMap() && s.agent["domain"].IsScalar()) {
@@ -324,6 +333,25 @@ Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::s
                                        "PDDL domain file '" + given + "' not found"));
     if (!given.empty()) s.agent["domain"] = fs::absolute(p).lexically_normal().string();
   }
+}
+
+Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::string& base_dir,
+                            const std::vector<Override>& overrides) {
+  Scenario s;
+  for (const auto& o : overrides) s.overrides.push_back(o.arg);
+  s.file = name;
+  s.name = root.get<std::string>("name", fs::path(name).stem().string());
+  if (std::string why = run_name_problem(s.name); !why.empty())
+    root.fail(root.has("name") ? "name" : "", why + " (it names the run directory), got '" + s.name + "'");
+  long long seed = root.get<long long>("seed", 1);
+  if (seed < 0) root.fail("seed", "expected an integer >= 0");
+  s.seed = static_cast<uint64_t>(seed);
+  read_bus_and_game(root, s);
+  read_teams(root, s);
+  read_field(root, s, name, base_dir);
+  read_expect(root, s);
+  read_restarts(root, s);
+  read_sections(root, s, name, base_dir);
   root.finish();
   return s;
 }
@@ -371,6 +399,11 @@ std::string Scenario::resolved_yaml() const {
     for (const auto& m : setup.layout.machines)
       e << YAML::Key << m.name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "zone" << YAML::Value
         << m.zone.name() << YAML::Key << "rotation" << YAML::Value << m.rotation << YAML::EndMap;
+    e << YAML::EndMap;
+  }
+  if (setup.shelves != default_shelves()) {  // written only when chosen: default runs read as before
+    e << YAML::Key << "shelves" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& [cs, cap] : setup.shelves) e << YAML::Key << cs << YAML::Value << to_string(cap);
     e << YAML::EndMap;
   }
   e << YAML::EndMap;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <utility>
+#include <vector>
 
 namespace rcll::domain {
 namespace {
@@ -70,36 +72,35 @@ const char* to_string(Phase p) {
   }
   return "?";
 }
-std::optional<BaseColor> base_from_string(const std::string& s) {
-  std::string u = strip_prefix(upper(s), "BASE_");
-  if (u == "RED") return BaseColor::Red;
-  if (u == "BLACK") return BaseColor::Black;
-  if (u == "SILVER") return BaseColor::Silver;
-  if (u == "CLEAR") return BaseColor::Clear;
+namespace {
+template <class E>
+using Names = std::vector<std::pair<std::string, E>>;
+template <class E>
+std::optional<E> find_name(const std::string& u, const Names<E>& names) {
+  for (const auto& [n, e] : names)
+    if (n == u) return e;
   return std::nullopt;
+}
+}  // namespace
+
+std::optional<BaseColor> base_from_string(const std::string& s) {
+  static const Names<BaseColor> k{{"RED", BaseColor::Red}, {"BLACK", BaseColor::Black}, {"SILVER", BaseColor::Silver},
+                                  {"CLEAR", BaseColor::Clear}};
+  return find_name(strip_prefix(upper(s), "BASE_"), k);
 }
 std::optional<RingColor> ring_from_string(const std::string& s) {
-  std::string u = strip_prefix(upper(s), "RING_");
-  if (u == "BLUE") return RingColor::Blue;
-  if (u == "GREEN") return RingColor::Green;
-  if (u == "ORANGE") return RingColor::Orange;
-  if (u == "YELLOW") return RingColor::Yellow;
-  return std::nullopt;
+  static const Names<RingColor> k{{"BLUE", RingColor::Blue}, {"GREEN", RingColor::Green}, {"ORANGE", RingColor::Orange},
+                                  {"YELLOW", RingColor::Yellow}};
+  return find_name(strip_prefix(upper(s), "RING_"), k);
 }
 std::optional<CapColor> cap_from_string(const std::string& s) {
-  std::string u = strip_prefix(upper(s), "CAP_");
-  if (u == "BLACK") return CapColor::Black;
-  if (u == "GREY" || u == "GRAY") return CapColor::Grey;
-  return std::nullopt;
+  static const Names<CapColor> k{{"BLACK", CapColor::Black}, {"GREY", CapColor::Grey}, {"GRAY", CapColor::Grey}};
+  return find_name(strip_prefix(upper(s), "CAP_"), k);
 }
 std::optional<MachineType> machine_type_from_string(const std::string& s) {
-  std::string u = upper(s);
-  if (u == "BS") return MachineType::BS;
-  if (u == "DS") return MachineType::DS;
-  if (u == "SS") return MachineType::SS;
-  if (u == "RS") return MachineType::RS;
-  if (u == "CS") return MachineType::CS;
-  return std::nullopt;
+  static const Names<MachineType> k{{"BS", MachineType::BS}, {"DS", MachineType::DS}, {"SS", MachineType::SS},
+                                    {"RS", MachineType::RS}, {"CS", MachineType::CS}};
+  return find_name(upper(s), k);
 }
 BaseColor base_of_barcode(int32_t id) {
   if (id >= 1001 && id <= 1999) return BaseColor::Red;

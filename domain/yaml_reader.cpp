@@ -161,12 +161,17 @@ YamlMap YamlMap::map_or_empty(const std::string& key) {
   return YamlMap(node_[key], file_, path_of(key));
 }
 
-std::vector<YamlMap> YamlMap::maps(const std::string& key) {
+YAML::Node YamlMap::sequence(const std::string& key, const std::string& expected) {
   used_.insert(key);
-  std::vector<YamlMap> out;
-  if (!has(key)) return out;
+  if (!has(key)) return YAML::Node(YAML::NodeType::Sequence);
   YAML::Node n = node_[key];
-  if (!n.IsSequence()) fail(key, "expected a sequence of mappings");
+  if (!n.IsSequence()) fail(key, expected);
+  return n;
+}
+
+std::vector<YamlMap> YamlMap::maps(const std::string& key) {
+  std::vector<YamlMap> out;
+  YAML::Node n = sequence(key, "expected a sequence of mappings");
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap()) fail(key, "element " + std::to_string(i) + " is not a mapping");
     out.emplace_back(n[i], file_, path_of(key) + "[" + std::to_string(i) + "]");

@@ -55,6 +55,8 @@ class YamlMap {
   std::string file_, path_;
   std::set<std::string> used_;
   template <class T> T convert(const YAML::Node& n, const std::string& key) const;
+  /// The sequence at key (marked used; an empty one if absent); fails with `expected` if not a sequence.
+  YAML::Node sequence(const std::string& key, const std::string& expected);
 };
 
 template <class T>
@@ -107,11 +109,8 @@ T YamlMap::get(const std::string& key, const T& def) {
 
 template <class T>
 std::vector<T> YamlMap::list(const std::string& key) {
-  used_.insert(key);
   std::vector<T> out;
-  if (!has(key)) return out;
-  YAML::Node n = node_[key];
-  if (!n.IsSequence()) fail(key, "expected a sequence");
+  YAML::Node n = sequence(key, "expected a sequence");
   for (std::size_t i = 0; i < n.size(); ++i) out.push_back(convert<T>(n[i], key + "[" + std::to_string(i) + "]"));
   return out;
 }

@@ -61,10 +61,7 @@ SimConfig read_config(const domain::Scenario& s) {
   c.seed = s.seed;
   c.cyan_robots = s.cyan.robots;
   c.magenta_robots = s.magenta.robots;
-  for (const char* t : {"C", "M"}) {
-    c.shelves[std::string(t) + "-CS1"] = domain::CapColor::Grey;
-    c.shelves[std::string(t) + "-CS2"] = domain::CapColor::Black;
-  }
+  c.shelves = s.setup.shelves;  // the game setup's shelf contents (scenario field.shelves)
 
   YamlMap m = s.section(s.sim, "sim");
   c.profile = read_profile(m);
@@ -120,17 +117,6 @@ SimConfig read_config(const domain::Scenario& s) {
       }
     }
     d.finish();
-  }
-  {
-    YamlMap sh = m.map_or_empty("shelves");
-    for (const auto& k : sh.keys()) {
-      if (!domain::is_machine_name(k) || domain::machine_type(k) != domain::MachineType::CS)
-        sh.fail(k, "expected a cap station name (C-CS1, C-CS2, M-CS1, M-CS2)");
-      auto col = domain::cap_from_string(sh.get<std::string>(k));
-      if (!col || *col == domain::CapColor::None) sh.fail(k, "expected a cap colour BLACK or GREY");
-      c.shelves[k] = *col;
-    }
-    sh.finish();
   }
   if (m.has("ss_piece")) {
     YamlMap p = m.map("ss_piece");

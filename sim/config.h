@@ -9,7 +9,6 @@
 //     durations: {conveyor_get: 10, shelf_get: 10, conveyor_put: 8, slide_put: 8, discard: 2,
 //                 in_to_mid: 1.538, mid_to_out: 2.656, cap: 17.5, ring: 17.308, dispense: 1.1,
 //                 ss_retrieve: 5, ds_gates: [3.746, 4.746, 3.983]}
-//     shelves: {C-CS1: GREY, C-CS2: BLACK, M-CS1: GREY, M-CS2: BLACK}
 //     ss_piece: {base: BLACK, rings: [], cap: BLACK}     # what each SS holds; base NONE: empty
 //     failures:                   # per action class: probability and consequence
 //       conveyor_get: {p: 0.15, effect: retry}          # effect: retry | drop | misplace
@@ -96,7 +95,7 @@ struct SimConfig {
   RobotParams robot;
   NavParams nav;
   Durations dur;
-  std::map<std::string, domain::CapColor> shelves;  // CS name -> cap colour of its 3 carriers
+  domain::Shelves shelves;  // CS name -> cap colour of its 3 carriers: the game setup's (field.shelves)
   PieceSpec ss_piece;
   std::array<FailureSpec, kActionClasses> failures{};
   double stuck_p = 0;

@@ -22,7 +22,9 @@ domain::Scenario scenario(const std::string& agent_section) {
 
 // Tests that validate_config accepts the documented keys and names an unknown one.
 TEST(AgentNode, ValidateConfig) {
-  EXPECT_NO_THROW(validate_config(scenario("agent: {enable_bot: true, allowed_complexities: [C0, C2], cs_caps: {CS1: BLACK}}\n")));
+  EXPECT_NO_THROW(validate_config(scenario("agent: {enable_bot: true, allowed_complexities: [C0, C2]}\n")));
+  // the shelf contents are the game setup's (field.shelves), not the agent's
+  EXPECT_THROW(scenario("agent: {cs_caps: {CS1: BLACK}}\n"), domain::InputError);
   try {
     validate_config(scenario("agent: {enable_bots: true}\n"));
     FAIL() << "no error";

@@ -34,20 +34,25 @@ TEST(Config, ReadsKeys) {
   SimConfig c = make_config(
       "  physics_hz: 50\n"
       "  durations: {conveyor_get: 4, ds_gates: [1, 2, 3]}\n"
-      "  shelves: {C-CS1: BLACK}\n"
       "  failures: {shelf_get: {p: 0.4, effect: drop}, slide_put: {p: 0.35, effect: misplace}}\n"
       "  stuck_p: 0.01\n"
       "  outages: [{robot: C-R3, at_s: 100, for_s: 30}]\n");
   EXPECT_EQ(c.physics_hz, 50);
   EXPECT_DOUBLE_EQ(c.dur.conveyor_get, 4);
   EXPECT_DOUBLE_EQ(c.dur.ds_gates[2], 3);
-  EXPECT_EQ(c.shelves.at("C-CS1"), domain::CapColor::Black);
   EXPECT_DOUBLE_EQ(c.failure(ActionClass::ShelfGet).p, 0.4);
   EXPECT_EQ(c.failure(ActionClass::ShelfGet).effect, FailEffect::Drop);
   EXPECT_EQ(c.failure(ActionClass::SlidePut).effect, FailEffect::Misplace);
   ASSERT_EQ(c.outages.size(), 1u);
   EXPECT_EQ(c.outages[0].robot, 3);
   EXPECT_DOUBLE_EQ(c.outages[0].for_s, 30);
+}
+
+// Tests that the shelves are the game setup's (field.shelves), which the agents read too.
+TEST(Config, ShelvesFromGameSetup) {
+  domain::Scenario s = make_scenario();
+  s.setup.shelves["C-CS1"] = domain::CapColor::Black;
+  EXPECT_EQ(read_config(s).shelves, s.setup.shelves);
 }
 
 // Tests that unknown keys and bad values are InputErrors naming the file, line and key.
@@ -66,8 +71,9 @@ TEST(Config, StrictErrors) {
   EXPECT_NE(e.find("sim.robot.radius"), std::string::npos) << e;
   e = error_of("  outages: [{robot: C-R3, at_s: 10}]\n", 2);
   EXPECT_NE(e.find("not in the game"), std::string::npos) << e;
-  e = error_of("  shelves: {C-BS: GREY}\n");
-  EXPECT_NE(e.find("sim.shelves.C-BS"), std::string::npos) << e;
+  e = error_of("  shelves: {C-CS1: GREY}\n");  // the shelf contents are the game setup's
+  EXPECT_NE(e.find("sim.shelves"), std::string::npos) << e;
+  EXPECT_NE(e.find("field.shelves"), std::string::npos) << e;
   e = error_of("  durations: {ds_gates: [1, 2]}\n");
   EXPECT_NE(e.find("ds_gates"), std::string::npos) << e;
   e = error_of("  machine_faults: [{machine: C-XX, at_s: 1}]\n");
