@@ -9,6 +9,7 @@
 
 #include "agent/action.h"
 #include "agent/goal.h"
+#include "agent/lock_names.h"
 #include "agent/pddl/state.h"
 #include "agent/world_model.h"
 #include "domain/types.h"
@@ -40,7 +41,7 @@ struct ExecState {
   bool exploration_done = false;                 // EXPLORATION goal finished (or every own machine found)
   double last_machine_report = -1;
   int next_skill_id = 1;
-  std::string at_place;                          // last place reached ("" unknown)
+  RobotPlace at_place;                           // last place reached (unknown before the first)
   std::string held_seen;                         // wp held at held_since ("" none)
   double held_since = 0;                         // simulated seconds since we hold held_seen
   // beacons
@@ -50,7 +51,7 @@ struct ExecState {
   // deferred location unlocks: lock name -> side pose
   std::map<std::string, domain::Pose2> deferred_unlocks;
   // per-goal plan-level locks taken by its actions (released if the goal fails)
-  std::map<int, std::set<std::string>> goal_locks;
+  std::map<int, std::map<std::string, LockName>> goal_locks;  // by wire name
   // per-goal private PDDL atoms (bs-prepared-color, ds-prepared-order, ...; see pddl_bridge.h)
   std::map<int, std::set<pddl::Atom>> goal_atoms;
   int64_t machine_infos = 0;                     // MACHINE_INFO messages of our team received so far

@@ -12,6 +12,7 @@
 
 #include "agent/executive_detail.h"
 #include "agent/goal_classes.h"
+#include "agent/lock_names.h"
 #include "agent/pddl/action_model.h"
 #include "agent/pddl_bridge.h"
 #include "agent/plan_library.h"
@@ -19,6 +20,7 @@
 namespace rcll::agent {
 
 using namespace detail;
+using MS = domain::MachineState;
 
 const char* to_string(ActionState s) {
   switch (s) {
@@ -70,9 +72,8 @@ Executive::Executive(ExecConfig cfg, std::unique_ptr<LockService> locks)
 }
 
 std::string Executive::held_wp() const {
-  for (const auto& a : st_.wm.query("wp-held"))
-    if (a.size() == 2 && a[1] == robot_name()) return a[0];
-  return "";
+  auto f = st_.wm.find(Pred::WpHeld, 1, robot_name());
+  return f ? (*f)[0] : "";
 }
 
 double Executive::dist_factor(const std::string& place) const {
@@ -81,6 +82,8 @@ double Executive::dist_factor(const std::string& place) const {
   const double d = 1.0 - distance(st_.pose, p->pose) / 16.124;
   return std::clamp(d, 0.001, 1.0);
 }
+
+Ctx Executive::ctx(double now) const { return Ctx{*this, cfg_, st_, now, st_.refbox.game_time_now(now)}; }
 
 bool is_production_critical_class(const std::string& cls) {
   static const std::set<std::string> critical{"DELIVER",  "PRODUCE-C0",      "MOUNT-FIRST-RING", "MOUNT-NEXT-RING", "PRODUCE-CX",
@@ -127,17 +130,17 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
     for (const auto& m : mi.machines) {
       if (m.team != team) continue;
       MachineView& v = st_.refbox.machines[m.name];
-      const std::string old = v.state;
       v.name = m.name;
       v.type = m.type;
       if (m.zone != v.zone || m.rotation != v.rotation) zones_changed = true;
       v.zone = m.zone;
       v.rotation = m.rotation;
       v.ring_colors.assign(m.ring_colors.begin(), m.ring_colors.end());
-      if (m.state != old) {
-        v.state = m.state;
+      const auto state = domain::machine_state_from_string(m.state);  // parsed once, here
+      if (state != v.state) {
+        v.state = state;
         v.state_since = now;
-        if (m.state == "BROKEN") on_machine_broken(m.name, now);
+        if (state == MS::Broken) on_machine_broken(m.name, now);
       }
     }
   }
@@ -231,7 +234,7 @@ void Executive::expand_roots(double now) {
   for (const auto& [id, g] : st_.goals.goals())
     if (g.parent == 0 && g.sub == SubType::RunEndless && g.mode == GoalMode::Selected && st_.goals.children(id).empty())
       todo.push_back(id);
-  Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+  Ctx c = ctx(now);
   for (int id : todo) {
     const std::string cls = st_.goals.find(id)->cls;
     auto child = [&](const std::string& ccls, Params p, double prio = 0, std::vector<std::string> req = {}) {
@@ -248,9 +251,7 @@ void Executive::expand_roots(double now) {
     else if (cls == "WP-SPAWN-MAINTAIN") {
       for (int r = 1; r <= cfg_.team_size; ++r) {
         const std::string rn = "R-" + std::to_string(r);
-        bool has = false;
-        for (const auto& a : st_.wm.query("spawned-for")) has |= a.size() == 2 && a[1] == rn;
-        if (has) continue;
+        if (st_.wm.find(Pred::SpawnedFor, 1, rn)) continue;
         char buf[32];
         std::snprintf(buf, sizeof buf, "WP-%c%d-%06llx", team_prefix()[0], r,
                       static_cast<unsigned long long>(rng_.next() & 0xffffff));
@@ -272,11 +273,10 @@ void Executive::expand_roots(double now) {
 }
 
 void Executive::build_mps_handling(int root, double now) {
-  Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
-  for (const auto& a : st_.wm.query("mps-handling")) {
-    if (a.size() != 6) continue;
+  Ctx c = ctx(now);
+  for (const auto& a : st_.wm.query(Pred::MpsHandling)) {
     const std::string& m = a[0];
-    if (c.mstate(m) != "IDLE" || !c.side_free(m, "OUTPUT")) continue;
+    if (c.mstate(m) != MS::Idle || !c.side_free(m, "OUTPUT")) continue;
     if (a[1] == "RING" && c.rs_filled(m) < std::atoi(a[5].c_str())) continue;
     Goal g;
     g.cls = "PROCESS-MPS";
@@ -290,7 +290,7 @@ void Executive::build_mps_handling(int root, double now) {
 }
 
 void Executive::build_production_tree(int root, double now) {
-  Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+  Ctx c = ctx(now);
   std::map<std::string, int> node_id;
   for (const auto& n : production_tree()) {
     if (!cfg_.enable_bot && n.name != "PRODUCTION-SELECTOR" && n.name != "NO-PROGRESS") continue;
@@ -355,7 +355,7 @@ void Executive::build_production_tree(int root, double now) {
 // Leaves: expand, commit, dispatch; resources
 
 void Executive::leaf_transitions(double now, bool& changed) {
-  Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+  Ctx c = ctx(now);
   bool production_dispatched = false;
   for (auto& [id, g] : st_.goals.goals()) {
     if (g.sub != SubType::Simple) continue;
@@ -414,8 +414,8 @@ void Executive::acquire_resources(double now, bool& changed) {
     if (g.meta["res-requested"] != "1") {
       bool reject = false;
       for (const auto& r : missing) {
-        if (locks_->held_by_other("res:" + r) || locks_->state("res:" + r) == LockState::Acquired ||
-            locks_->state("res:" + r) == LockState::Pending)
+        if (locks_->held_by_other(resource_lock(r)) || locks_->state(resource_lock(r)) == LockState::Acquired ||
+            locks_->state(resource_lock(r)) == LockState::Pending)
           reject = true;
         for (const auto& [oid, o] : st_.goals.goals()) {
           if (oid == id) continue;
@@ -427,15 +427,15 @@ void Executive::acquire_resources(double now, bool& changed) {
         changed = true;
         continue;
       }
-      for (const auto& r : missing) locks_->request("res:" + r, now);
+      for (const auto& r : missing) locks_->request(resource_lock(r), now);
       g.meta["res-requested"] = "1";
       changed = true;
       continue;
     }
     bool rejected = false;
     for (const auto& r : missing) {
-      LockState s = locks_->state("res:" + r);
-      if (s == LockState::None) s = locks_->request("res:" + r, now);
+      LockState s = locks_->state(resource_lock(r));
+      if (s == LockState::None) s = locks_->request(resource_lock(r), now);
       if (s == LockState::Acquired) {
         g.acquired.push_back(r);
         changed = true;
@@ -444,7 +444,7 @@ void Executive::acquire_resources(double now, bool& changed) {
       }
     }
     if (rejected) {
-      for (const auto& r : g.required) locks_->release("res:" + r, now);
+      for (const auto& r : g.required) locks_->release(resource_lock(r), now);
       g.acquired.clear();
       g.meta.erase("res-requested");
       st_.goals.finish(id, GoalOutcome::Rejected, "RESOURCE-LOCKED", now);
@@ -501,12 +501,12 @@ int Executive::send_skill(int8_t skill, const Action& a, Outputs& out) {
 PddlView Executive::view_of(int goal_id, const Action& a, double now) const {
   static const std::set<pddl::Atom> none;
   const auto ga = st_.goal_atoms.find(goal_id);
-  const Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+  const Ctx c = ctx(now);
   return pddl_view(*model_, a, c, *locks_, ga == st_.goal_atoms.end() ? none : ga->second);
 }
 
 std::vector<std::string> Executive::not_executable(int goal_id, const Action& a, double now) const {
-  Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+  Ctx c = ctx(now);
   std::vector<std::string> why;
   try {
     const PddlView v = view_of(goal_id, a, now);
@@ -546,7 +546,6 @@ std::vector<pddl::Literal> Executive::unconfirmed(const Goal& g, const Action& a
 }
 
 std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action& a, double now) {
-  const int64_t s = stamp(now);
   FactStore& wm = st_.wm;
   const std::string m = P(a.params, "m"), w = P(a.params, "wp");
   // the domain's effects, in the state of now (re-grounded: e.g. an RS slide may have changed)
@@ -554,7 +553,7 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
   try {
     const PddlView v = view_of(g.id, a, now);
     const pddl::Effects e = model_->effects(v.action, v.state);
-    write_back(*model_, v, e, PddlSink{wm, st_.at_place, st_.entered_field, st_.goal_atoms[g.id], s});
+    write_back(*model_, v, e, PddlSink{wm, st_.at_place, st_.entered_field, st_.goal_atoms[g.id]});
     if (model_->waits_for_sensed(v.action.name)) pending = model_->unconfirmed(e, v.state);
   } catch (const std::invalid_argument& e) {
     // the world changed so that the action can no longer be grounded (e.g. its order is gone):
@@ -562,30 +561,26 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
     std::fprintf(stderr, "agent R-%d: no effects for %s: %s\n", cfg_.robot, a.name.c_str(), e.what());
   }
   // the executive's own bookkeeping, outside the domain
-  Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+  Ctx c = ctx(now);
   if (a.name == "fulfill-order") {
     auto it = st_.refbox.orders.find(Pi(a.params, "order"));
     if (it != st_.refbox.orders.end()) {
       const int n = c.delivered(it->second);
-      for (const auto& d : wm.query("delivered"))
-        if (!d.empty() && d[0] == P(a.params, "order")) wm.retract(fact("delivered", d), s);
-      wm.assert_fact(fact("delivered", {P(a.params, "order"), std::to_string(std::max(n, a.baseline + 1))}), s);
+      wm.retract_all(Pred::Delivered, P(a.params, "order"));
+      wm.assert_fact({Pred::Delivered, {P(a.params, "order"), std::to_string(std::max(n, a.baseline + 1))}});
     }
   } else if (a.name == "request-cs-mount-cap" || a.name == "request-cs-retrieve-cap" || a.name == "request-rs-mount-ring") {
     const std::string op = a.name == "request-cs-mount-cap" ? "MOUNT_CAP" : a.name == "request-cs-retrieve-cap" ? "RETRIEVE_CAP" : "RING";
     const std::string pos = P(a.params, "ring-pos").empty() ? "0" : P(a.params, "ring-pos");
     const std::string cost = P(a.params, "cost").empty() ? "0" : P(a.params, "cost");
-    wm.assert_fact(fact("mps-handling", {m, op, P(a.params, "color"), w, pos, cost}), s);
+    wm.assert_fact({Pred::MpsHandling, {m, op, P(a.params, "color"), w, pos, cost}});
   } else if (a.name == "refill-shelf") {
-    for (int slot = 0; slot < 3; ++slot) wm.retract(fact("shelf-taken", {m, std::to_string(slot)}), s);  // the whole shelf
+    for (int slot = 0; slot < 3; ++slot) wm.retract({Pred::ShelfTaken, {m, std::to_string(slot)}});  // the whole shelf
   } else if (a.name == "explore-zone" && st_.last_skill_status_id == a.skill_id) {
     // exploration findings (synced): own machines in sight, with zone and rotation as seen
     for (const auto& x : st_.skill_seen) {
       if (x.machine.rfind(team_prefix() + "-", 0) != 0) continue;
-      const std::string key = fact("explored", {x.machine, std::to_string(x.zone), std::to_string(x.rotation)});
-      for (const auto& e : wm.query("explored"))
-        if (!e.empty() && e[0] == x.machine && fact("explored", e) != key) wm.retract(fact("explored", e), s);
-      if (!wm.has(key)) wm.assert_fact(key, s);
+      wm.set_only(Pred::Explored, x.machine, Fact{Pred::Explored, {x.machine, std::to_string(x.zone), std::to_string(x.rotation)}});
     }
   }
   return pending;
@@ -615,7 +610,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
     return;
   }
   const std::string m = P(a.params, "m");
-  const std::string ms = st_.refbox.state_of(m);
+  const std::optional<MS> ms = st_.refbox.state_of(m);
   auto pending_timeout = [&](double limit, const std::string& why) {
     if (now - a.state_since > limit) finish_action(g, a, false, why, now, out);
   };
@@ -652,7 +647,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
           return;
         }
         if (!executable(g, a, now, &why)) {
-          const bool busy_machine = a.name == "wp-put" && ms != "IDLE";  // incl. a product waiting at its output
+          const bool busy_machine = a.name == "wp-put" && ms != MS::Idle;  // incl. a product waiting at its output
           pending_timeout(busy_machine ? kBusyPutTimeout : kActionTimeout, "NOT-EXECUTABLE " + why);
           return;
         }
@@ -690,7 +685,8 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         return;
       }
       if (a.name == "lock" || a.name == "location-lock") {
-        std::string name = a.name == "lock" ? P(a.params, "name") : "loc:" + m + "-" + P(a.params, "side");
+        const LockName lock = a.name == "lock" ? LockName::plain(P(a.params, "name")) : LockName::location(m, P(a.params, "side"));
+        const std::string& name = lock.name;
         st_.deferred_unlocks.erase(name);  // still ours: a pending deferred release must not free the new hold
         if (a.state == ActionState::Pending) set_state(a, ActionState::Running, now);
         if (a.last_send < 0 || now - a.last_send >= kLockRetry - 1e-9 || locks_->state(name) == LockState::Pending ||
@@ -699,7 +695,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
           LockState s = locks_->request(name, now);
           if (s != LockState::Pending) a.last_send = now;
           if (s == LockState::Acquired) {
-            st_.goal_locks[g.id].insert(name);
+            st_.goal_locks[g.id].emplace(name, lock);
             finish_action(g, a, true, "", now, out);
             return;
           }
@@ -710,7 +706,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
             for (const auto& x : plan) has_dispense |= x.name == "bs-dispense";
             const std::string side = P(a.params, "side");
             const std::string other = side == "INPUT" ? "OUTPUT" : "INPUT";
-            if (has_dispense && !lock_taken("loc:" + m + "-" + other) && st_.geometry.side_pose(m, other)) {
+            if (has_dispense && !lock_taken(LockName::location(m, other).name) && st_.geometry.side_pose(m, other)) {
               locks_->release(name, now);
               const std::string from = m + "-" + side, to = m + "-" + other;
               for (auto& x : plan) {
@@ -735,7 +731,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         return;
       }
       if (a.name == "location-unlock") {
-        const std::string name = "loc:" + m + "-" + P(a.params, "side");
+        const std::string name = LockName::location(m, P(a.params, "side")).name;
         auto sp = st_.geometry.side_pose(m, P(a.params, "side"));
         if (sp && st_.pose_known && distance(*sp, st_.pose) <= kUnlockDistance) st_.deferred_unlocks[name] = *sp;
         else locks_->release(name, now);
@@ -747,7 +743,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
     }
     case ActionKind::Refbox: {
       if (a.name == "reset-mps") {
-        if (ms != "BROKEN") {
+        if (ms != MS::Broken) {
           if (!executable(g, a, now, &why)) {
             pending_timeout(kActionTimeout, "NOT-EXECUTABLE " + why);
             return;
@@ -759,7 +755,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         return;
       }
       if (a.state == ActionState::Pending) {
-        if (ms == "BROKEN") {
+        if (ms == MS::Broken) {
           finish_action(g, a, false, "MACHINE-BROKEN", now, out);
           return;
         }
@@ -776,11 +772,11 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
         set_state(a, ActionState::Running, now);
         a.last_send = -1;
       }
-      if (ms == "PREPARED" || ms == "PROCESSING" || ms == "PROCESSED" || ms == "READY-AT-OUTPUT") {
+      if (ms == MS::Prepared || ms == MS::Processing || ms == MS::Processed || ms == MS::ReadyAtOutput) {
         finish_action(g, a, true, "", now, out);
         return;
       }
-      if (ms == "BROKEN") {
+      if (ms == MS::Broken) {
         finish_action(g, a, false, "MACHINE-BROKEN", now, out);
         return;
       }
@@ -790,7 +786,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       }
       // Resend only when two MACHINE_INFO since the last send still say IDLE: a prepare that
       // reaches a READY-AT-OUTPUT machine breaks it.
-      if (ms == "IDLE" && (a.last_send < 0 || (now - a.last_send >= kPrepareResend - 1e-9 &&
+      if (ms == MS::Idle && (a.last_send < 0 || (now - a.last_send >= kPrepareResend - 1e-9 &&
                                                st_.machine_infos - a.infos_at_send >= 2))) {
         prepare_machine_t p{};
         p.team = static_cast<int8_t>(cfg_.team);
@@ -815,10 +811,10 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       if (a.state == ActionState::Pending && a.last_send < 0) {
         a.last_send = now;
         auto it = st_.refbox.orders.find(Pi(a.params, "order"));
-        Ctx c{*this, cfg_, st_, now, 0};
+        Ctx c = ctx(now);
         a.baseline = it == st_.refbox.orders.end() ? 0 : c.delivered(it->second);
       }
-      if (ms == "BROKEN") {
+      if (ms == MS::Broken) {
         finish_action(g, a, false, "MACHINE-BROKEN", now, out);
         return;
       }
@@ -826,8 +822,8 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       // same PREPARED/PROCESSING state for 45 s is stuck; failing here gets it reset (evaluate)
       // instead of waiting for the refbox to break it at 90 s
       if (const MachineView* mv = st_.refbox.machine(m);
-          mv && (ms == "PREPARED" || ms == "PROCESSING") && now - std::max(mv->state_since, a.start) > kStuckAfter) {
-        finish_action(g, a, false, "MACHINE-STUCK " + ms, now, out);
+          mv && (ms == MS::Prepared || ms == MS::Processing) && now - std::max(mv->state_since, a.start) > kStuckAfter) {
+        finish_action(g, a, false, std::string("MACHINE-STUCK ") + domain::to_string(*ms), now, out);
         return;
       }
       if (a.state == ActionState::Pending) {
@@ -841,12 +837,12 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       bool done = false;
       if (a.name == "fulfill-order") {
         auto it = st_.refbox.orders.find(Pi(a.params, "order"));
-        Ctx c{*this, cfg_, st_, now, 0};
+        Ctx c = ctx(now);
         if (it != st_.refbox.orders.end() && c.delivered(it->second) > a.baseline) done = true;
-        if (ms == "PROCESSING") a.seen_busy = true;
-        if (ms == "PROCESSED" || ms == "WAIT-IDLE" || (a.seen_busy && ms == "IDLE")) done = true;
+        if (ms == MS::Processing) a.seen_busy = true;
+        if (ms == MS::Processed || ms == MS::WaitIdle || (a.seen_busy && ms == MS::Idle)) done = true;
       } else {
-        done = ms == "READY-AT-OUTPUT";
+        done = ms == MS::ReadyAtOutput;
       }
       if (done) finish_action(g, a, true, "", now, out);
       else if (now - a.start > kExogenousTimeout) finish_action(g, a, false, "TIMEOUT", now, out);
@@ -990,7 +986,6 @@ void Executive::record_action(const Action& a, double now, Outputs& out) {
 }
 
 void Executive::evaluate(double now, Outputs& out) {
-  const int64_t s = stamp(now);
   for (auto& [id, g] : st_.goals.goals()) {
     if (g.mode != GoalMode::Finished) continue;
     if (g.sub == SubType::Simple) {
@@ -1012,32 +1007,29 @@ void Executive::evaluate(double now, Outputs& out) {
           if (a.state == ActionState::Failed) failed = &a;
       const std::string m = P(g.params, "m").empty() ? P(g.params, "mps") : P(g.params, "m");
       // class-specific evaluation
-      if ((g.cls == "PRODUCE-C0" || g.cls == "MOUNT-FIRST-RING") && g.started && st_.wm.has(fact("wp", {P(g.params, "wp")}))) {
-        bool bound = false;
-        for (const auto& a : st_.wm.query("wp-order")) bound |= !a.empty() && a[0] == P(g.params, "wp");
-        if (!bound) st_.wm.assert_fact(fact("wp-order", {P(g.params, "wp"), P(g.params, "order")}), s);
+      if ((g.cls == "PRODUCE-C0" || g.cls == "MOUNT-FIRST-RING") && g.started && st_.wm.has({Pred::Wp, {P(g.params, "wp")}})) {
+        if (!st_.wm.find(Pred::WpOrder, 0, P(g.params, "wp"))) st_.wm.assert_fact({Pred::WpOrder, {P(g.params, "wp"), P(g.params, "order")}});
       }
-      if (g.cls == "RESET-MPS") st_.wm.retract(fact("reset-mps", {m}), s);
+      if (g.cls == "RESET-MPS") st_.wm.retract({Pred::ResetMps, {m}});
       if (g.cls == "PROCESS-MPS" && g.outcome != GoalOutcome::Rejected) {
-        for (const auto& a : st_.wm.query("mps-handling"))
-          if (a.size() == 6 && a[0] == m && a[1] == P(g.params, "op") && a[3] == P(g.params, "wp"))
-            st_.wm.retract(fact("mps-handling", a), s);
+        for (const auto& a : st_.wm.query(Pred::MpsHandling))
+          if (a[0] == m && a[1] == P(g.params, "op") && a[3] == P(g.params, "wp")) st_.wm.retract(a);
         if (g.outcome == GoalOutcome::Completed && P(g.params, "op") == "RING") {
           // keep-mps-side-free: the wp needs its next ring from this same RS
-          Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
+          Ctx c = ctx(now);
           auto w = c.wp(P(g.params, "wp"));
           if (w && w->order) {
             auto it = st_.refbox.orders.find(w->order);
             const std::size_t k = w->rings.size();
             if (it != st_.refbox.orders.end() && k < static_cast<std::size_t>(it->second.nrings) &&
                 c.rs_for_ring(it->second.ring_colors[k]) == m)
-              st_.wm.assert_fact(fact("keep-free", {m}), s);
+              st_.wm.assert_fact({Pred::KeepFree, {m}});
           }
         }
       }
       if ((g.cls == "MOUNT-NEXT-RING" || g.cls == "PRODUCE-CX") && g.outcome == GoalOutcome::Completed) {
         const std::string prev = g.cls == "PRODUCE-CX" ? P(g.params, "rs") : P(g.params, "prev-rs");
-        if (!prev.empty()) st_.wm.retract(fact("keep-free", {prev}), s);
+        if (!prev.empty()) st_.wm.retract({Pred::KeepFree, {prev}});
       }
       if (g.cls == "EXPLORATION") st_.exploration_done = true;
       if (g.cls == "ENTER-FIELD" && g.outcome == GoalOutcome::Failed) {
@@ -1048,26 +1040,23 @@ void Executive::evaluate(double now, Outputs& out) {
       if (failed) {
         const std::string fm = P(failed->params, "m");
         if ((failed->name == "wp-put" || failed->name == "wp-put-slide-cc") && !st_.holding_sensed)
-          forget_workpiece(st_.wm, P(failed->params, "wp"), s);
+          forget_workpiece(st_.wm, P(failed->params, "wp"));
         else if (failed->name == "wp-get" && failed->error.rfind("SKILL-FAILED", 0) == 0)
-          st_.wm.assert_fact(fact("reset-mps", {fm}), s);
+          st_.wm.assert_fact({Pred::ResetMps, {fm}});
         else if (failed->name == "wp-get-shelf" &&
                  (cfg_.refill_shelves || failed->error.find("empty") != std::string::npos))
-          st_.wm.assert_fact(fact("shelf-taken", {fm, P(failed->params, "slot")}), s);  // try another spot
+          st_.wm.assert_fact({Pred::ShelfTaken, {fm, P(failed->params, "slot")}});  // try another spot
         else if (find_action_type(failed->name) && find_action_type(failed->name)->kind == ActionKind::Exogenous &&
-                 st_.refbox.state_of(fm) != "BROKEN" && failed->name != "fulfill-order")
-          st_.wm.assert_fact(fact("reset-mps", {fm}), s);
+                 st_.refbox.state_of(fm) != MS::Broken && failed->name != "fulfill-order")
+          st_.wm.assert_fact({Pred::ResetMps, {fm}});
       }
       if (g.outcome == GoalOutcome::Failed || g.outcome == GoalOutcome::Rejected) {
-        for (const auto& name : st_.goal_locks[id]) {
+        for (const auto& [name, lock] : st_.goal_locks[id]) {
           // a robot out of order blocks the side it stands at: the side stays locked until it
           // is back and 0.5 m away (an active robot is released at once: the sim makes idle
           // robots yield, and holding the lock would keep peers out instead)
-          if (!st_.robot_active && name.rfind("loc:", 0) == 0) {
-            const std::string place = name.substr(4);
-            const auto dash = place.rfind('-');
-            auto sp = dash == std::string::npos ? std::nullopt
-                                                : st_.geometry.side_pose(place.substr(0, dash), place.substr(dash + 1));
+          if (!st_.robot_active && lock.is_location()) {
+            auto sp = st_.geometry.side_pose(lock.machine, lock.side);
             if (sp && st_.pose_known && distance(*sp, st_.pose) <= kUnlockDistance) {
               st_.deferred_unlocks[name] = *sp;
               continue;
@@ -1089,9 +1078,9 @@ void Executive::evaluate(double now, Outputs& out) {
 void Executive::release_retracted(double now) {
   for (auto& [id, g] : st_.goals.goals()) {
     if (g.mode != GoalMode::Retracted) continue;
-    for (const auto& r : g.acquired) locks_->release("res:" + r, now);
+    for (const auto& r : g.acquired) locks_->release(resource_lock(r), now);
     if (!g.acquired.empty() || g.meta.count("res-requested")) {
-      for (const auto& r : g.required) locks_->release("res:" + r, now);
+      for (const auto& r : g.required) locks_->release(resource_lock(r), now);
       g.meta.erase("res-requested");
     }
     g.acquired.clear();

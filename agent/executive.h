@@ -30,6 +30,7 @@ namespace pddl {
 class ActionModel;
 }
 struct PddlView;
+struct Ctx;
 
 /// Production-tree leaf classes the special-role robot takes (the paper: starting an order,
 /// continuing an order, preparing an empty CS; plus the final steps and idling): DELIVER,
@@ -56,6 +57,8 @@ class Executive {
   /// in the projected state, or the executive's own timing conditions; empty if it may.
   std::vector<std::string> not_executable(int goal_id, const Action& a, double now) const;
   LockService& locks() { return *locks_; }
+  /// The world model at `now` as formulation, plans and executors read it (the one place a Ctx is made).
+  Ctx ctx(double now) const;
   std::string robot_name() const { return "R-" + std::to_string(cfg_.robot); }
   std::string team_prefix() const { return domain::team_prefix(cfg_.team); }
   int64_t stamp(double now) const { return static_cast<int64_t>(now * 10.0 + 0.5) * 8 + cfg_.robot; }

@@ -10,6 +10,8 @@ namespace rcll::agent {
 // ---------------------------------------------------------------------------------------------
 // Ctx: world-model queries
 
+using MS = domain::MachineState;
+
 namespace {
 int to_int(const std::string& s) { return std::atoi(s.c_str()); }
 std::string str(int v) { return std::to_string(v); }
@@ -30,29 +32,24 @@ std::vector<std::string> Ctx::machines_of(const char* type) const {
   return out;
 }
 
-std::string Ctx::mstate(const std::string& m) const { return st.refbox.state_of(m); }
+std::optional<MS> Ctx::mstate(const std::string& m) const { return st.refbox.state_of(m); }
 
 bool Ctx::usable(const std::string& m) const {
-  const std::string s = mstate(m);
-  return !s.empty() && s != "BROKEN" && s != "DOWN";
+  const auto s = mstate(m);
+  return s && *s != MS::Broken && *s != MS::Down;
 }
 
 bool Ctx::side_free(const std::string& m, const std::string& side) const {
-  for (const auto& a : st.wm.query("wp-at"))
-    if (a.size() == 3 && a[1] == m && a[2] == side) return false;
+  for (const auto& a : st.wm.query(Pred::WpAt))
+    if (a[1] == m && a[2] == side) return false;
   return true;
 }
 
-bool Ctx::handling_pending(const std::string& m) const {
-  for (const auto& a : st.wm.query("mps-handling"))
-    if (!a.empty() && a[0] == m) return true;
-  return false;
-}
+bool Ctx::handling_pending(const std::string& m) const { return st.wm.find(Pred::MpsHandling, 0, m).has_value(); }
 
 int Ctx::cs_buffered(const std::string& m) const {
-  for (const auto& a : st.wm.query("cs-buffered"))
-    if (a.size() == 2 && a[0] == m) return to_int(a[1]);
-  return 0;
+  auto f = st.wm.find(Pred::CsBuffered, 0, m);
+  return f ? to_int((*f)[1]) : 0;
 }
 
 int Ctx::cs_color(const std::string& m) const {
@@ -62,14 +59,13 @@ int Ctx::cs_color(const std::string& m) const {
 }
 
 int Ctx::rs_filled(const std::string& m) const {
-  for (const auto& a : st.wm.query("rs-filled"))
-    if (a.size() == 2 && a[0] == m) return to_int(a[1]);
-  return 0;
+  auto f = st.wm.find(Pred::RsFilled, 0, m);
+  return f ? to_int((*f)[1]) : 0;
 }
 
 int Ctx::shelf_slot(const std::string& m) const {
   for (int s = 0; s < 3; ++s)
-    if (!st.wm.has(fact("shelf-taken", {m, str(s)}))) return s;
+    if (!st.wm.has({Pred::ShelfTaken, {m, str(s)}})) return s;
   return -1;
 }
 
@@ -86,12 +82,9 @@ std::string Ctx::rs_for_ring(int color) const {
 
 std::vector<WorkpieceView> Ctx::workpieces() const {
   std::map<std::string, WorkpieceView> w;
-  for (const auto& a : st.wm.query("wp")) {
-    if (a.size() != 1) continue;
-    w[a[0]].id = a[0];
-  }
-  for (const auto& a : st.wm.query("wp-col")) {
-    if (a.size() != 4 || !w.count(a[0])) continue;
+  for (const auto& a : st.wm.query(Pred::Wp)) w[a[0]].id = a[0];
+  for (const auto& a : st.wm.query(Pred::WpCol)) {
+    if (!w.count(a[0])) continue;
     auto& v = w[a[0]];
     v.base = to_int(a[1]);
     v.rings.clear();
@@ -99,15 +92,15 @@ std::vector<WorkpieceView> Ctx::workpieces() const {
       if (ch >= '1' && ch <= '4') v.rings.push_back(ch - '0');
     v.cap = to_int(a[3]);
   }
-  for (const auto& a : st.wm.query("wp-at"))
-    if (a.size() == 3 && w.count(a[0])) {
+  for (const auto& a : st.wm.query(Pred::WpAt))
+    if (w.count(a[0])) {
       w[a[0]].machine = a[1];
       w[a[0]].side = a[2];
     }
-  for (const auto& a : st.wm.query("wp-held"))
-    if (a.size() == 2 && w.count(a[0])) w[a[0]].held_by = a[1];
-  for (const auto& a : st.wm.query("wp-order"))
-    if (a.size() == 2 && w.count(a[0])) w[a[0]].order = to_int(a[1]);
+  for (const auto& a : st.wm.query(Pred::WpHeld))
+    if (w.count(a[0])) w[a[0]].held_by = a[1];
+  for (const auto& a : st.wm.query(Pred::WpOrder))
+    if (w.count(a[0])) w[a[0]].order = to_int(a[1]);
   std::vector<WorkpieceView> out;
   for (auto& [k, v] : w) out.push_back(v);
   return out;
@@ -122,22 +115,21 @@ std::optional<WorkpieceView> Ctx::wp(const std::string& id) const {
 std::string Ctx::held() const { return ex.held_wp(); }
 
 std::string Ctx::spawned() const {
-  for (const auto& a : st.wm.query("spawned-for"))
-    if (a.size() == 2 && a[1] == robot()) return a[0];
-  return "";
+  auto f = st.wm.find(Pred::SpawnedFor, 1, robot());
+  return f ? (*f)[0] : "";
 }
 
 bool Ctx::order_started(int order) const {
-  for (const auto& a : st.wm.query("wp-order"))
-    if (a.size() == 2 && to_int(a[1]) == order) return true;
+  for (const auto& a : st.wm.query(Pred::WpOrder))
+    if (to_int(a[1]) == order) return true;
   return false;
 }
 
 int Ctx::delivered(const order_t& o) const {
   int n = cfg.team == domain::Team::Cyan ? o.quantity_delivered_cyan : o.quantity_delivered_magenta;
   // our own record bridges the ORDER_INFO period (a finished delivery shows up there later)
-  for (const auto& a : st.wm.query("delivered"))
-    if (a.size() == 2 && to_int(a[0]) == o.id) n = std::max(n, to_int(a[1]));
+  for (const auto& a : st.wm.query(Pred::Delivered))
+    if (to_int(a[0]) == o.id) n = std::max(n, to_int(a[1]));
   return n;
 }
 
@@ -268,8 +260,8 @@ bool competitive_high(const Ctx& c, const order_t& o) { return o.competitive && 
 bool competitive_low(const Ctx& c, const order_t& o) { return o.competitive && c.cfg.competitive_priority == "LOW"; }
 
 void f_reset_mps(const Ctx& c, std::vector<Candidate>& out) {
-  for (const auto& a : c.st.wm.query("reset-mps"))
-    if (a.size() == 1) out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
+  for (const auto& a : c.st.wm.query(Pred::ResetMps))
+    out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
 }
 
 void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
@@ -278,7 +270,7 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
     if (w.machine.empty() || w.side.empty()) continue;
     const std::string& m = w.machine;
     const auto* mv = c.st.refbox.machine(m);
-    if (!mv || mv->state != "READY-AT-OUTPUT") continue;
+    if (!mv || mv->state != MS::ReadyAtOutput) continue;
     double prio = -1;
     std::string node = "CLEAR";
     if (mv->type == "BS") {
@@ -321,7 +313,7 @@ void f_deliver(const Ctx& c, std::vector<Candidate>& out) {
     if (!holding_it) {
       if (!held.empty() || w.machine.empty() || w.side != "OUTPUT") continue;
       const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || (mv->type != "CS" && mv->type != "SS") || mv->state != "READY-AT-OUTPUT") continue;
+      if (!mv || (mv->type != "CS" && mv->type != "SS") || mv->state != MS::ReadyAtOutput) continue;
     }
     Params p{{"robot", c.robot()}, {"mps", holding_it ? "" : w.machine}, {"order", str(o.id)}, {"wp", w.id},
              {"ds", ds}, {"ds-gate", str(o.delivery_gate)}, {"base-color", str(o.base_color)},
@@ -383,7 +375,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     const int cost = c.ring_cost(col);
     if (c.rs_filled(rs) < cost) continue;
     if (!c.side_free(rs, "INPUT") || !c.side_free(rs, "OUTPUT")) continue;
-    if (c.st.wm.has(fact("keep-free", {rs}))) continue;
+    if (c.st.wm.has({Pred::KeepFree, {rs}})) continue;
     // deadlock guard: another RS keeps a free output for products moving on
     bool other_free = false;
     for (const auto& r2 : c.machines_of("RS")) other_free |= r2 != rs && c.side_free(r2, "OUTPUT");
@@ -415,7 +407,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (!holding_it) {
       if (!held.empty() || w.side != "OUTPUT") continue;
       const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || mv->type != "RS" || mv->state != "READY-AT-OUTPUT") continue;
+      if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) continue;
       prev = w.machine;
     }
     const int col = o.ring_colors[k];
@@ -425,7 +417,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (c.rs_filled(rs) < cost || !c.side_free(rs, "INPUT")) continue;
     // The target's output may still hold another product: the put waits until that one is
     // taken (two products crossing between the two RS resolve this way).
-    if (c.st.wm.has(fact("keep-free", {rs})) && prev != rs) continue;
+    if (c.st.wm.has({Pred::KeepFree, {rs}}) && prev != rs) continue;
     Params p{{"robot", c.robot()}, {"prev-rs", prev}, {"prev-rs-side", prev.empty() ? "" : "OUTPUT"}, {"wp", w.id},
              {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", str(k + 1)}, {"rs-before", str(c.rs_filled(rs))},
              {"rs-after", str(c.rs_filled(rs) - cost)}, {"rs-req", str(cost)}, {"order", str(o.id)}};
@@ -450,7 +442,7 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     if (!holding_it) {
       if (!held.empty() || w.side != "OUTPUT") continue;
       const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || mv->type != "RS" || mv->state != "READY-AT-OUTPUT") continue;
+      if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) continue;
       rs = w.machine;
     }
     if (!(o.delivery_period_begin < c.game_time + kCapLead)) continue;  // do not park products at a CS output
@@ -555,13 +547,13 @@ void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   auto w = c.wp(h);
   if (!w || w->order != 0 || w->cap != 0 || !w->rings.empty()) return;
   for (const auto& rs : c.machines_of("RS")) {
-    const std::string s = c.mstate(rs);
-    if (s.empty() || s == "BROKEN" || c.rs_filled(rs) > 2) continue;
+    const auto s = c.mstate(rs);
+    if (!s || *s == MS::Broken || c.rs_filled(rs) > 2) continue;
     int boost = 0;
     if (!ring_bases_needed(c, rs, boost)) continue;
     Params p{{"robot", c.robot()}, {"mps", rs}, {"wp", h}, {"rs-before", str(c.rs_filled(rs))},
              {"rs-after", str(c.rs_filled(rs) + 1)}};
-    double prio = base("FILL-RS") + boost + c.d(rs + "-INPUT") - (s == "DOWN" ? 1 : 0);
+    double prio = base("FILL-RS") + boost + c.d(rs + "-INPUT") - (*s == MS::Down ? 1 : 0);
     out.push_back({leaf("FILL-RS", prio, p, {rs, h}), "PREPARE-RINGS"});
   }
 }
@@ -585,21 +577,21 @@ void f_wait_for_process(const Ctx& c, std::vector<Candidate>& out) {
   if (zones.empty()) return;
   std::string pos = zones[static_cast<std::size_t>(c.cfg.robot - 1) % zones.size()].name;
   for (const auto& z : zones)
-    if (c.st.at_place == z.name) pos = z.name;
+    if (c.st.at_place.name() == z.name) pos = z.name;
   out.push_back({leaf("WAIT-FOR-MPS-PROCESS", base("WAIT-FOR-MPS-PROCESS"), {{"robot", c.robot()}, {"pos", pos}}, {"WAIT-PROCESS", pos}),
                  "WAIT-FOR-PROCESS"});
 }
 
 void f_wait(const Ctx& c, std::vector<Candidate>& out) {
   for (const auto& z : c.st.geometry.wait_zones())
-    if (c.st.at_place == z.name)
+    if (c.st.at_place.name() == z.name)
       out.push_back({leaf("WAIT", base("WAIT"), {{"r", c.robot()}, {"point", z.name}}, {z.name}), "NO-PROGRESS"});
 }
 
 void f_go_wait(const Ctx& c, std::vector<Candidate>& out) {
   const auto& zones = c.st.geometry.wait_zones();
   for (std::size_t i = 0; i < zones.size(); ++i) {
-    if (c.st.at_place == zones[i].name) continue;
+    if (c.st.at_place.name() == zones[i].name) continue;
     // nearer zones first
     out.push_back({leaf("GO-WAIT", base("GO-WAIT") + 0.01 * c.d(zones[i].name), {{"r", c.robot()}, {"point", zones[i].name}}, {zones[i].name}),
                    "NO-PROGRESS"});

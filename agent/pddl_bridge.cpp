@@ -7,6 +7,7 @@
 #include "agent/action.h"
 #include "agent/exec_config.h"
 #include "agent/exec_state.h"
+#include "agent/lock_names.h"
 #include "agent/plan_library.h"
 
 namespace rcll::agent {
@@ -35,8 +36,6 @@ const std::vector<std::string> kRing{"RING_NONE", "RING_BLUE", "RING_GREEN", "RI
 const std::vector<std::string> kCap{"CAP_NONE", "CAP_BLACK", "CAP_GREY"};
 const std::vector<std::string> kNum{"ZERO", "ONE", "TWO", "THREE"};
 const std::vector<std::string> kSpot{"LEFT", "MIDDLE", "RIGHT"};
-const std::set<std::string> kStates{"IDLE",      "BROKEN",          "PREPARED", "PROCESSING", "PROCESSED",
-                                    "WAIT-IDLE", "READY-AT-OUTPUT", "DOWN"};
 // Atoms only the goal that made them knows (prepare -> process within one plan).
 const std::set<std::string> kPrivate{"bs-prepared-color", "bs-prepared-side", "cs-prepared-for", "rs-prepared-color",
                                      "ds-prepared-order", "order-fulfilled",  "ss-prepared-for", "ss-stored-wp",
@@ -53,12 +52,9 @@ struct Projector {
 
   // The robot's place as (location, side).
   std::pair<std::string, std::string> place() const {
-    const std::string& p = c.st.at_place;
-    if (p.empty()) return {"START", "INPUT"};
-    if (p.rfind("WAIT-", 0) == 0) return {p, "WAIT"};
-    const auto dash = p.rfind('-');
-    if (dash == std::string::npos) return {p, "WAIT"};
-    return {p.substr(0, dash), p.substr(dash + 1)};
+    const RobotPlace& p = c.st.at_place;
+    if (!p.known()) return {"START", "INPUT"};
+    return {p.loc, p.side};
   }
 
   void robot(const std::string& r) {
@@ -73,8 +69,8 @@ struct Projector {
       else add("robot-waiting", {r});
     }
     bool holds = false;
-    for (const auto& h : c.st.wm.query("wp-held"))
-      if (h.size() == 2 && h[1] == r) {
+    for (const auto& h : c.st.wm.query(Pred::WpHeld))
+      if (h[1] == r) {
         add("holding", {r, h[0]});
         holds = true;
       }
@@ -89,12 +85,12 @@ struct Projector {
     if (type.empty() && domain::is_machine_name(m)) type = domain::to_string(domain::machine_type(m));
     if (!type.empty()) add("mps-type", {m, type});
     if (!m.empty()) add("mps-team", {m, m[0] == 'M' ? "MAGENTA" : "CYAN"});
-    if (v && kStates.count(v->state)) add("mps-state", {m, v->state});
+    if (v && v->state) add("mps-state", {m, domain::to_string(*v->state)});
     for (const char* side : {"INPUT", "OUTPUT"})
       if (c.side_free(m, side)) add("mps-side-free", {m, side});
     if (locks.state(m) == LockState::Acquired) add("locked", {m});
     for (const char* side : {"INPUT", "OUTPUT", "WAIT"})
-      if (locks.state("loc:" + m + "-" + side) == LockState::Acquired) add("location-locked", {m, side});
+      if (locks.state(LockName::location(m, side).name) == LockState::Acquired) add("location-locked", {m, side});
     if (type == "CS") {
       const int b = c.cs_buffered(m);
       if (b) add("cs-buffered", {m, pddl_cap(b)});
@@ -113,7 +109,7 @@ struct Projector {
   void shelf(const std::string& m, int slot, const std::string& cc) {
     for (int n = 0; n < 3; ++n) {
       const std::string spot = kSpot[static_cast<std::size_t>(n)];
-      if (c.st.wm.has(fact("shelf-taken", {m, std::to_string(n)}))) {
+      if (c.st.wm.has({Pred::ShelfTaken, {m, std::to_string(n)}})) {
         add("spot-free", {m, spot});
         continue;
       }
@@ -141,8 +137,8 @@ struct Projector {
       add("wp-cap-color", {w, pddl_cap(v->cap)});
       return;
     }
-    for (const auto& a : c.st.wm.query("spawned-for"))
-      if (a.size() == 2 && a[0] == w) {
+    for (const auto& a : c.st.wm.query(Pred::SpawnedFor))
+      if (a[0] == w) {
         s.add_object(a[1], "robot");
         add("wp-spawned-for", {w, a[1]});
         add("wp-unused", {w});
@@ -281,7 +277,7 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
     args = {w, P(a.params, "robot")};
   } else if (op == "refill-shelf") {
     int spot = 0;
-    while (spot < 2 && !c.st.wm.has(fact("shelf-taken", {m, std::to_string(spot)}))) ++spot;
+    while (spot < 2 && !c.st.wm.has({Pred::ShelfTaken, {m, std::to_string(spot)}})) ++spot;
     pr.shelf(m, -1, "");
     const std::string cc = "CC-" + m + "-" + std::to_string(spot);
     pr.s.add_object(cc, "cap-carrier");
@@ -303,22 +299,9 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
   return PddlView{model.ground(op, args), std::move(pr.s)};
 }
 
-namespace {
-
-// Makes `pred(first, ...)` exactly `want` (nothing if want is empty), touching nothing that is already right.
-void set_only(FactStore& wm, const char* pred, const std::string& first, const std::vector<std::string>& want, int64_t s) {
-  const std::string key = want.empty() ? "" : fact(pred, want);
-  for (const auto& a : wm.query(pred))
-    if (!a.empty() && a[0] == first && fact(pred, a) != key) wm.retract(fact(pred, a), s);
-  if (!key.empty() && !wm.has(key)) wm.assert_fact(key, s);
-}
-
-}  // namespace
-
 void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl::Effects& e, PddlSink sink) {
   pddl::State after = view.state;
   model.apply(e, after);
-  const int64_t s = sink.stamp;
   std::set<std::string> wps, machines;
   auto touched = [&](const Atom& a) {
     const std::string& p = a.predicate;
@@ -338,7 +321,7 @@ void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl
   for (const auto& a : e.add) {
     if (a.predicate == "at" && a.args.size() == 3) {
       const std::string& loc = a.args[1];
-      sink.at_place = loc == "START" ? "" : a.args[2] == "WAIT" ? loc : loc + "-" + a.args[2];
+      sink.at_place = loc == "START" ? RobotPlace{} : RobotPlace{loc, a.args[2]};
     }
     if (a.predicate == "entered-field") sink.entered_field = true;
   }
@@ -364,36 +347,37 @@ void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl
         if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
           rings += std::to_string(index_of(a.args[1], kRing));
     const bool usable = after.holds(Atom{"wp-usable", {w}});
-    set_only(sink.wm, "spawned-for", w, spawned_for.empty() ? std::vector<std::string>{} : std::vector<std::string>{w, spawned_for}, s);
+    FactStore& wm = sink.wm;
+    wm.set_only(Pred::SpawnedFor, w, spawned_for.empty() ? std::nullopt : std::optional<Fact>(Fact{Pred::SpawnedFor, {w, spawned_for}}));
     if (!usable || loc.empty()) {
-      forget_workpiece(sink.wm, w, s);
+      forget_workpiece(wm, w);
       continue;
     }
-    set_only(sink.wm, "wp", w, {w}, s);
-    set_only(sink.wm, "wp-col", w,
-             {w, std::to_string(index_of(base, kBase)), rings.empty() ? "0" : rings, std::to_string(index_of(cap, kCap))}, s);
+    wm.set_only(Pred::Wp, w, Fact{Pred::Wp, {w}});
+    wm.set_only(Pred::WpCol, w,
+                Fact{Pred::WpCol, {w, std::to_string(index_of(base, kBase)), rings.empty() ? "0" : rings, std::to_string(index_of(cap, kCap))}});
     std::vector<std::string> at{w};
     at.insert(at.end(), loc.begin(), loc.end());
-    set_only(sink.wm, "wp-at", w, held ? std::vector<std::string>{} : at, s);
-    set_only(sink.wm, "wp-held", w, held ? at : std::vector<std::string>{}, s);
+    wm.set_only(Pred::WpAt, w, held ? std::nullopt : std::optional<Fact>(Fact{Pred::WpAt, at}));
+    wm.set_only(Pred::WpHeld, w, held ? std::optional<Fact>(Fact{Pred::WpHeld, at}) : std::nullopt);
   }
   // machines
   for (const auto& m : machines) {
-    std::vector<std::string> buffered, filled;
+    std::optional<Fact> buffered, filled;
     for (const auto& a : after.atoms) {
       if (a.args.empty() || a.args[0] != m) continue;
-      if (a.predicate == "cs-buffered") buffered = {m, std::to_string(index_of(a.args[1], kCap))};
-      if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = {m, std::to_string(index_of(a.args[1], kNum))};
+      if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, std::to_string(index_of(a.args[1], kCap))}};
+      if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, std::to_string(index_of(a.args[1], kNum))}};
     }
     if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
-      set_only(sink.wm, "cs-buffered", m, buffered, s);
-    if (view.state.holds(Atom{"mps-type", {m, "RS"}})) set_only(sink.wm, "rs-filled", m, filled, s);
+      sink.wm.set_only(Pred::CsBuffered, m, buffered);
+    if (view.state.holds(Atom{"mps-type", {m, "RS"}})) sink.wm.set_only(Pred::RsFilled, m, filled);
     for (int n = 0; n < 3; ++n) {
       const bool was_free = view.state.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
       const bool free = after.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
-      const std::string key = fact("shelf-taken", {m, std::to_string(n)});
-      if (free && !was_free) sink.wm.assert_fact(key, s);
-      if (!free && was_free) sink.wm.retract(key, s);
+      const Fact taken{Pred::ShelfTaken, {m, std::to_string(n)}};
+      if (free && !was_free) sink.wm.assert_fact(taken);
+      if (!free && was_free) sink.wm.retract(taken);
     }
   }
 }

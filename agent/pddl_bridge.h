@@ -48,10 +48,9 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
 /// Where write_back() writes.
 struct PddlSink {
   FactStore& wm;
-  std::string& at_place;
+  RobotPlace& at_place;
   bool& entered_field;
   std::set<pddl::Atom>& private_atoms;  // the goal's
-  int64_t stamp;
 };
 
 /// Applies `e` (computed in `view.state`) to the executive: the non-sensed adds and deletes.

@@ -5,31 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace rcll::agent {
-
-std::string fact(const std::string& name, const std::vector<std::string>& args) {
-  std::string s = name + "(";
-  for (std::size_t i = 0; i < args.size(); ++i) s += (i ? "," : "") + args[i];
-  return s + ")";
-}
-
-bool parse_fact(const std::string& key, std::string& name, std::vector<std::string>& args) {
-  args.clear();
-  const auto open = key.find('(');
-  if (open == std::string::npos || key.empty() || key.back() != ')') return false;
-  name = key.substr(0, open);
-  std::string inner = key.substr(open + 1, key.size() - open - 2);
-  if (inner.empty()) return true;
-  std::size_t start = 0;
-  while (true) {
-    auto comma = inner.find(',', start);
-    args.push_back(inner.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return true;
-}
 
 struct FactStore::Impl {
   std::unique_ptr<coord::WmSync> sync = std::make_unique<coord::WmSync>(coord::WmSyncConfig{});
@@ -47,27 +25,51 @@ void FactStore::configure(int team, int self, double tick_s, bool rejoining) {
   c.tick_s = tick_s;
   c.rejoining = rejoining;
   impl_->sync = std::make_unique<coord::WmSync>(c);
-  for (const auto& k : facts_) impl_->sync->assert_fact(k);
+  for (const auto& [k, f] : facts_) impl_->sync->assert_fact(k);
 }
 
-bool FactStore::has(const std::string& key) const { return facts_.count(key) > 0; }
+bool FactStore::has(const Fact& f) const { return facts_.count(f.key()) > 0; }
 
-void FactStore::assert_fact(const std::string& key, int64_t) {
-  if (facts_.insert(key).second) impl_->sync->assert_fact(key);
+void FactStore::assert_fact(const Fact& f) {
+  if (static_cast<int>(f.args.size()) != arity(f.pred))
+    throw std::logic_error(std::string("fact ") + to_string(f.pred) + " with " + std::to_string(f.args.size()) + " arguments");
+  std::string key = f.key();
+  if (facts_.emplace(key, f).second) impl_->sync->assert_fact(key);
 }
 
-void FactStore::retract(const std::string& key, int64_t) {
+void FactStore::retract(const Fact& f) {
+  const std::string key = f.key();
   if (facts_.erase(key)) impl_->sync->retract_fact(key);
 }
 
-std::vector<std::vector<std::string>> FactStore::query(const std::string& name) const {
-  std::vector<std::vector<std::string>> out;
-  const std::string prefix = name + "(";
-  for (auto it = facts_.lower_bound(prefix); it != facts_.end() && it->compare(0, prefix.size(), prefix) == 0; ++it) {
-    std::string n;
-    std::vector<std::string> args;
-    if (parse_fact(*it, n, args) && n == name) out.push_back(args);
-  }
+std::vector<Fact> FactStore::query(Pred p) const {
+  std::vector<Fact> out;
+  const std::string prefix = std::string(to_string(p)) + "(";
+  for (auto it = facts_.lower_bound(prefix); it != facts_.end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it)
+    out.push_back(it->second);
+  return out;
+}
+
+std::optional<Fact> FactStore::find(Pred p, std::size_t i, const std::string& v) const {
+  for (auto& f : query(p))
+    if (f.args[i] == v) return f;
+  return std::nullopt;
+}
+
+void FactStore::retract_all(Pred p, const std::string& subject) {
+  for (const auto& f : query(p))
+    if (f.args[0] == subject) retract(f);
+}
+
+void FactStore::set_only(Pred p, const std::string& subject, const std::optional<Fact>& want) {
+  for (const auto& f : query(p))
+    if (f.args[0] == subject && (!want || f != *want)) retract(f);
+  if (want && !has(*want)) assert_fact(*want);
+}
+
+std::set<std::string> FactStore::keys() const {
+  std::set<std::string> out;
+  for (const auto& [k, f] : facts_) out.insert(k);
   return out;
 }
 
@@ -75,8 +77,13 @@ std::vector<wm_update_t> FactStore::sync_step(double now, const std::vector<wm_u
   auto out = impl_->sync->step(now, received);
   // local changes are mirrored in facts_ already; only the peers' changes are new here
   for (const auto& c : impl_->sync->changes()) {
-    if (impl_->sync->present(c.key)) facts_.insert(c.key);
-    else facts_.erase(c.key);
+    if (!impl_->sync->present(c.key)) {
+      facts_.erase(c.key);
+    } else if (auto f = Fact::parse(c.key)) {
+      facts_.emplace(c.key, std::move(*f));
+    } else {
+      ++rejected_;
+    }
   }
   return out;
 }
@@ -86,10 +93,8 @@ void FactStore::clear() {
   facts_.clear();
 }
 
-void forget_workpiece(FactStore& wm, const std::string& w, int64_t stamp) {
-  for (const char* pred : {"wp", "wp-col", "wp-at", "wp-held", "wp-order"})
-    for (const auto& a : wm.query(pred))
-      if (!a.empty() && a[0] == w) wm.retract(fact(pred, a), stamp);
+void forget_workpiece(FactStore& wm, const std::string& w) {
+  for (Pred p : {Pred::Wp, Pred::WpCol, Pred::WpAt, Pred::WpHeld, Pred::WpOrder}) wm.retract_all(p, w);
 }
 
 double distance(const domain::Pose2& a, const domain::Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }

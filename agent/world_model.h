@@ -2,6 +2,7 @@
 // The agent's world model: the shared fact store (synced among the team over WM_UPDATE), the
 // refbox view (game state, orders, machines, ring costs) and the field geometry the agent
 // derives from machine zones (side poses, waiting points). Times are simulated seconds.
+#include <rcll/game_state_t.hpp>
 #include <rcll/machine_t.hpp>
 #include <rcll/order_t.hpp>
 #include <rcll/wm_update_t.hpp>
@@ -14,22 +15,22 @@
 #include <string>
 #include <vector>
 
+#include "agent/fact.h"
 #include "domain/field.h"
 #include "domain/game_setup.h"
+#include "domain/machine_state.h"
 
 namespace rcll::agent {
 
-/// "name(a,b,c)" from a predicate name and arguments; parse_fact is its inverse.
-std::string fact(const std::string& name, const std::vector<std::string>& args);
-bool parse_fact(const std::string& key, std::string& name, std::vector<std::string>& args);
-
 class FactStore;
 /// Forgets a workpiece: its wp, wp-col, wp-at, wp-held and wp-order facts.
-void forget_workpiece(FactStore& wm, const std::string& w, int64_t stamp);
+void forget_workpiece(FactStore& wm, const std::string& w);
 
-/// Facts shared by the team's agents. A local view over the team replica (agent/coord
-/// WmSync: last writer wins by stamp, full dumps for rejoining agents): local changes are
-/// visible at once and published on the next sync_step().
+/// Facts shared by the team's agents, as typed atoms (fact.h). A local view over the team
+/// replica (agent/coord WmSync: last writer wins by stamp, full dumps for rejoining agents):
+/// local changes are visible at once and published on the next sync_step(). Keys from peers
+/// that are no atom of ours (unknown predicate, wrong arity) stay in the replica but are not
+/// facts here (counted in rejected()).
 class FactStore {
  public:
   FactStore();
@@ -38,27 +39,38 @@ class FactStore {
   FactStore& operator=(FactStore&&) noexcept;
   /// (Re)creates the replica for a team and robot; present facts are kept as local changes.
   void configure(int team, int self, double tick_s, bool rejoining);
-  bool has(const std::string& key) const;
-  void assert_fact(const std::string& key, int64_t stamp = 0);
-  void retract(const std::string& key, int64_t stamp = 0);
-  /// Present facts whose predicate is `name`, as argument lists, in key order.
-  std::vector<std::vector<std::string>> query(const std::string& name) const;
+  bool has(const Fact& f) const;
+  void assert_fact(const Fact& f);
+  void retract(const Fact& f);
+  /// Present facts of predicate `p`, in key order.
+  std::vector<Fact> query(Pred p) const;
+  /// The first present fact of `p` whose argument `i` is `v`, or nullopt.
+  std::optional<Fact> find(Pred p, std::size_t i, const std::string& v) const;
+  /// Retracts every fact of `p` whose first argument is `subject`.
+  void retract_all(Pred p, const std::string& subject);
+  /// Makes the facts of `p` about `subject` (first argument) exactly `want` (none if nullopt),
+  /// touching nothing that is already right.
+  void set_only(Pred p, const std::string& subject, const std::optional<Fact>& want);
   /// Applies peers' updates and returns what to publish (deltas, dumps, sync requests).
   std::vector<wm_update_t> sync_step(double now, const std::vector<wm_update_t>& received);
-  /// Present facts (key order).
-  const std::set<std::string>& keys() const { return facts_; }
+  /// Present facts' wire keys (key order).
+  std::set<std::string> keys() const;
+  /// Peer keys that were no atom of ours, so far.
+  std::size_t rejected() const { return rejected_; }
   /// Forgets everything (SETUP flush).
   void clear();
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  std::set<std::string> facts_;
+  std::map<std::string, Fact> facts_;  // by wire key: the replica's order
+  std::size_t rejected_ = 0;
 };
 
 /// One machine as the refbox reports it.
 struct MachineView {
-  std::string name, type, state;  // state "" until known
+  std::string name, type;
+  std::optional<domain::MachineState> state;  // until known
   int zone = 0, rotation = 0;     // refbox zone code; degrees
   std::vector<int> ring_colors;   // RS: its two colours
   double state_since = 0;         // simulated seconds of the last state change
@@ -77,16 +89,25 @@ struct RefboxView {
   /// Game time now (extrapolated while RUNNING).
   double game_time_now(double now) const {
     if (game_time_at < 0) return game_time;
-    return state == 2 ? game_time + (now - game_time_at) : game_time;
+    return state == game_state_t::STATE_RUNNING ? game_time + (now - game_time_at) : game_time;
   }
   const MachineView* machine(const std::string& m) const {
     auto it = machines.find(m);
     return it == machines.end() ? nullptr : &it->second;
   }
-  std::string state_of(const std::string& m) const {
+  std::optional<domain::MachineState> state_of(const std::string& m) const {
     const MachineView* v = machine(m);
-    return v ? v->state : "";
+    return v ? v->state : std::nullopt;
   }
+};
+
+/// Where the robot is, in the domain's terms (at r loc side).
+struct RobotPlace {
+  std::string loc;   // machine or waiting point; "" unknown (the domain's START)
+  std::string side;  // INPUT / OUTPUT at a machine, WAIT at a waiting point
+  bool known() const { return !loc.empty(); }
+  /// The place's name ("C-BS-INPUT", "WAIT-C-Z23"); "" unknown.
+  std::string name() const { return loc.empty() ? "" : side == "WAIT" ? loc : loc + "-" + side; }
 };
 
 /// A named place a robot can be sent to: a machine side or a waiting point.

@@ -15,6 +15,7 @@
 namespace rcll::agent {
 
 using namespace detail;
+using MS = domain::MachineState;
 
 // The robot is out of order (sim outage): production goals that still need it to move or
 // handle something fail, so their locks and resources go to the peers; goals whose robot part
@@ -40,20 +41,17 @@ void Executive::adopt_unknown_outputs(double now) {
   finish_orphaned_handling(now, kUnknownAfterS);
   for (const auto& [m, v] : st_.refbox.machines) {
     const std::string w = "WP-UNK-" + m;
-    if (v.state != "READY-AT-OUTPUT") {
-      if (st_.wm.has(fact("wp", {w})) && st_.wm.has(fact("wp-at", {w, m, "OUTPUT"}))) forget_workpiece(st_.wm, w, 0);
+    if (v.state != MS::ReadyAtOutput) {
+      if (st_.wm.has({Pred::Wp, {w}}) && st_.wm.has({Pred::WpAt, {w, m, "OUTPUT"}})) forget_workpiece(st_.wm, w);
       continue;
     }
     if (v.type == "DS" || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
     // the name is in use (e.g. held by the robot that just took it while the refbox still
     // says READY-AT-OUTPUT): adopting it again would make the model forget it is held
-    if (st_.wm.has(fact("wp", {w}))) continue;
-    bool known = false;
-    for (const auto& a : st_.wm.query("wp-at")) known |= a.size() == 3 && a[1] == m;
-    if (known) continue;
-    st_.wm.assert_fact(fact("wp", {w}));
-    st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}));
-    st_.wm.assert_fact(fact("wp-at", {w, m, "OUTPUT"}));
+    if (st_.wm.has({Pred::Wp, {w}}) || st_.wm.find(Pred::WpAt, 1, m)) continue;
+    st_.wm.assert_fact({Pred::Wp, {w}});
+    st_.wm.assert_fact({Pred::WpCol, {w, "0", "0", "0"}});
+    st_.wm.assert_fact({Pred::WpAt, {w, m, "OUTPUT"}});
   }
 }
 
@@ -63,12 +61,11 @@ void Executive::adopt_unknown_outputs(double now) {
 // cs-mount-cap, rs-mount-ring: the piece at the output, the cap buffered, the ring on, the
 // slide used) are applied as the dead goal would have, with the prepare it had made.
 void Executive::finish_orphaned_handling(double now, double after_s) {
-  for (const auto& h : st_.wm.query("mps-handling")) {
-    if (h.size() != 6) continue;
+  for (const auto& h : st_.wm.query(Pred::MpsHandling)) {
     const std::string& m = h[0];
     const MachineView* v = st_.refbox.machine(m);
-    if (!v || v->state != "READY-AT-OUTPUT" || now - v->state_since < after_s || lock_taken(m)) continue;
-    if (!st_.wm.has(fact("wp-at", {h[3], m, "INPUT"}))) continue;
+    if (!v || v->state != MS::ReadyAtOutput || now - v->state_since < after_s || lock_taken(m)) continue;
+    if (!st_.wm.has({Pred::WpAt, {h[3], m, "INPUT"}})) continue;
     bool mine = false;  // a goal of ours on it is alive: not orphaned
     for (const auto& [id, g] : st_.goals.goals()) mine |= g.cls == "PROCESS-MPS" && g.mode <= GoalMode::Dispatched && g.params.count("m") && g.params.at("m") == m;
     if (mine) continue;
@@ -83,21 +80,19 @@ void Executive::finish_orphaned_handling(double now, double after_s) {
         a.name = h[1] == "MOUNT_CAP" ? "cs-mount-cap" : "cs-retrieve-cap";
         prepared.insert(pddl::Atom{"cs-prepared-for", {m, h[1]}});
       }
-      Ctx c{*this, cfg_, st_, now, st_.refbox.game_time_now(now)};
-      PddlView view = pddl_view(*model_, a, c, *locks_, prepared);
+      PddlView view = pddl_view(*model_, a, ctx(now), *locks_, prepared);
       const pddl::Effects e = model_->effects(view.action, view.state);
-      write_back(*model_, view, e, PddlSink{st_.wm, st_.at_place, st_.entered_field, prepared, stamp(now)});
+      write_back(*model_, view, e, PddlSink{st_.wm, st_.at_place, st_.entered_field, prepared});
     } catch (const std::invalid_argument&) {
       // a handling the domain cannot express: leave it to the WP-UNK rule below
     }
-    st_.wm.retract(fact("mps-handling", h), stamp(now));
+    st_.wm.retract(h);
   }
 }
 
 bool Executive::all_own_machines_explored() const {
   std::set<std::string> explored;
-  for (const auto& e : st_.wm.query("explored"))
-    if (!e.empty()) explored.insert(e[0]);
+  for (const auto& e : st_.wm.query(Pred::Explored)) explored.insert(e[0]);
   for (const auto& [n, v] : st_.refbox.machines)
     if (!explored.count(n)) return false;
   return !st_.refbox.machines.empty();
@@ -110,8 +105,8 @@ void Executive::report_machines(double now, Outputs& out) {
   if (st_.last_machine_report >= 0 && now - st_.last_machine_report < 1.0 - 1e-9) return;
   machine_report_t r{};
   r.team = static_cast<int8_t>(cfg_.team);
-  for (const auto& e : st_.wm.query("explored")) {
-    if (e.size() != 3 || st_.refbox.reported.count(e[0])) continue;
+  for (const auto& e : st_.wm.query(Pred::Explored)) {
+    if (st_.refbox.reported.count(e[0])) continue;
     r.machine.push_back(e[0]);
     r.zone.push_back(std::atoi(e[1].c_str()));
     r.rotation.push_back(std::atoi(e[2].c_str()));
@@ -138,31 +133,28 @@ void Executive::reconcile_gripper(double now) {
   }
   if (st_.gripper_mismatch_since < 0) st_.gripper_mismatch_since = now;
   if (now - st_.gripper_mismatch_since < kMismatchS - 1e-9) return;
-  const int64_t s = stamp(now);
   if (held.empty()) {
     // most likely the piece last known at the machine side the robot stands at (e.g. a get
     // that finished while this agent was down): that one is in the gripper now
-    for (const auto& a : st_.wm.query("wp-at")) {
-      if (a.size() != 3) continue;
+    for (const auto& a : st_.wm.query(Pred::WpAt)) {
       auto sp = st_.geometry.side_pose(a[1], a[2]);
       if (!sp || distance(*sp, st_.pose) > kUnlockDistance) continue;
-      st_.wm.retract(fact("wp-at", a), s);
-      st_.wm.assert_fact(fact("wp-held", {a[0], robot_name()}), s);
+      st_.wm.retract(a);
+      st_.wm.assert_fact({Pred::WpHeld, {a[0], robot_name()}});
       st_.gripper_mismatch_since = -1;
       return;
     }
     const std::string w = "WP-UNK-" + robot_name();
-    st_.wm.assert_fact(fact("wp", {w}), s);
-    st_.wm.assert_fact(fact("wp-col", {w, "0", "0", "0"}), s);
-    st_.wm.assert_fact(fact("wp-held", {w, robot_name()}), s);
+    st_.wm.assert_fact({Pred::Wp, {w}});
+    st_.wm.assert_fact({Pred::WpCol, {w, "0", "0", "0"}});
+    st_.wm.assert_fact({Pred::WpHeld, {w, robot_name()}});
   } else {
-    forget_workpiece(st_.wm, held, s);
+    forget_workpiece(st_.wm, held);
   }
   st_.gripper_mismatch_since = -1;
 }
 
 void Executive::on_machine_broken(const std::string& m, double now) {
-  const int64_t s = stamp(now);
   // abort dispatched goals that still need the machine; reject goals not yet dispatched
   for (auto& [id, g] : st_.goals.goals()) {
     if (g.sub != SubType::Simple) continue;
@@ -180,18 +172,13 @@ void Executive::on_machine_broken(const std::string& m, double now) {
     }
   }
   // the refbox resets the machine: whatever was there is gone
-  for (const char* pred : {"mps-handling", "cs-buffered", "rs-filled"})
-    for (const auto& a : st_.wm.query(pred))
-      if (!a.empty() && a[0] == m) st_.wm.retract(fact(pred, a), s);
-  st_.wm.retract(fact("reset-mps", {m}), s);
-  st_.wm.retract(fact("keep-free", {m}), s);
+  for (Pred p : {Pred::MpsHandling, Pred::CsBuffered, Pred::RsFilled}) st_.wm.retract_all(p, m);
+  st_.wm.retract({Pred::ResetMps, {m}});
+  st_.wm.retract({Pred::KeepFree, {m}});
   std::vector<std::string> gone;
-  for (const auto& a : st_.wm.query("wp-at"))
-    if (a.size() == 3 && a[1] == m) gone.push_back(a[0]);
-  for (const auto& w : gone)
-    for (const char* pred : {"wp", "wp-col", "wp-at", "wp-held", "wp-order"})
-      for (const auto& a : st_.wm.query(pred))
-        if (!a.empty() && a[0] == w) st_.wm.retract(fact(pred, a), s);
+  for (const auto& a : st_.wm.query(Pred::WpAt))
+    if (a[1] == m) gone.push_back(a[0]);
+  for (const auto& w : gone) forget_workpiece(st_.wm, w);
 }
 
 }  // namespace rcll::agent

@@ -7,6 +7,7 @@
 
 #include "agent/executive.h"
 #include "agent/plan_library.h"
+#include "fact_helper.h"
 #include "fake_world.h"
 
 namespace rcll::agent {
@@ -215,12 +216,12 @@ TEST(Executive, PendingActionTimesOut) {
   ExecState& st = ex.mutable_state();
   w.run(ex, 3.0);
   // the robot holds a workpiece and the DS input is occupied: DISCARD is fine, put is not
-  st.wm.assert_fact("wp(WPX)");
-  st.wm.assert_fact("wp-col(WPX,1,0,2)");
-  st.wm.assert_fact("wp-held(WPX,R-1)");
-  st.wm.assert_fact("wp-order(WPX,1)");
-  st.wm.assert_fact("wp-at(WPY,C-DS,INPUT)");
-  st.wm.assert_fact("wp(WPY)");
+  st.wm.assert_fact(test::F("wp(WPX)"));
+  st.wm.assert_fact(test::F("wp-col(WPX,1,0,2)"));
+  st.wm.assert_fact(test::F("wp-held(WPX,R-1)"));
+  st.wm.assert_fact(test::F("wp-order(WPX,1)"));
+  st.wm.assert_fact(test::F("wp-at(WPY,C-DS,INPUT)"));
+  st.wm.assert_fact(test::F("wp(WPY)"));
   w.add_order(1, 0, 1, 2);
   w.machines["C-DS"].state = "IDLE";
   w.run(ex, 80.0);
@@ -250,10 +251,10 @@ TEST(Executive, KeepsHeldProductBeforeDiscarding) {
   Executive ex(test::single_robot_config());
   w.run(ex, 3.0);
   ExecState& st = ex.mutable_state();
-  st.wm.assert_fact("wp(WPX)");
-  st.wm.assert_fact("wp-col(WPX,1,1,0)");
-  st.wm.assert_fact("wp-held(WPX,R-1)");
-  st.wm.assert_fact("wp-order(WPX,4)");
+  st.wm.assert_fact(test::F("wp(WPX)"));
+  st.wm.assert_fact(test::F("wp-col(WPX,1,1,0)"));
+  st.wm.assert_fact(test::F("wp-held(WPX,R-1)"));
+  st.wm.assert_fact(test::F("wp-order(WPX,4)"));
   w.set_holding(1, true);
   w.machines["C-RS2"].state = "BROKEN";  // the RS of ring 2 cannot take it
   w.machines["C-RS2"].t_state = 1e9;
@@ -299,14 +300,14 @@ TEST(Executive, GripperSensorReconcilesWorldModel) {
     c.enable_bot = false;  // nothing but NO-PROGRESS: the robot fetches nothing itself
     Executive ex(c);
     w.run(ex, 3.0);
-    ex.mutable_state().wm.assert_fact("wp(WPY)");
-    ex.mutable_state().wm.assert_fact("wp-col(WPY,1,0,0)");
-    ex.mutable_state().wm.assert_fact("wp-held(WPY,R-1)");
+    ex.mutable_state().wm.assert_fact(test::F("wp(WPY)"));
+    ex.mutable_state().wm.assert_fact(test::F("wp-col(WPY,1,0,0)"));
+    ex.mutable_state().wm.assert_fact(test::F("wp-held(WPY,R-1)"));
     w.run(ex, 4.0);
     EXPECT_EQ(ex.held_wp(), "WPY");  // not yet: the sensor gets 3 s
     w.run(ex, 8.0);
     EXPECT_EQ(ex.held_wp(), "");
-    EXPECT_FALSE(ex.state().wm.has("wp(WPY)"));
+    EXPECT_FALSE(ex.state().wm.has(test::F("wp(WPY)")));
   }
 }
 

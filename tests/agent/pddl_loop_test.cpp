@@ -7,6 +7,7 @@
 
 #include "agent/executive.h"
 #include "agent/pddl_bridge.h"
+#include "fact_helper.h"
 #include "fake_world.h"
 
 namespace rcll::agent {
@@ -41,17 +42,17 @@ struct Loop : ::testing::Test {
   void apply(const Action& a, std::set<pddl::Atom>& priv) {
     PddlView v = view(a, priv);
     pddl::Effects e = ex.action_model().effects(v.action, v.state);
-    write_back(ex.action_model(), v, e, PddlSink{st().wm, st().at_place, st().entered_field, priv, 1});
+    write_back(ex.action_model(), v, e, PddlSink{st().wm, st().at_place, st().entered_field, priv});
   }
 };
 
 // Tests that a wp-get is judged on the projected state: robot place, workpiece, machine state.
 TEST_F(Loop, WpGetDecidedByDomain) {
-  st().wm.assert_fact("wp(WP-1)");
-  st().wm.assert_fact("wp-col(WP-1,1,0,0)");
-  st().wm.assert_fact("wp-at(WP-1,C-BS,OUTPUT)");
-  st().refbox.machines["C-BS"].state = "READY-AT-OUTPUT";
-  st().at_place = "C-BS-OUTPUT";
+  st().wm.assert_fact(test::F("wp(WP-1)"));
+  st().wm.assert_fact(test::F("wp-col(WP-1,1,0,0)"));
+  st().wm.assert_fact(test::F("wp-at(WP-1,C-BS,OUTPUT)"));
+  st().refbox.machines["C-BS"].state = domain::MachineState::ReadyAtOutput;
+  st().at_place = RobotPlace{"C-BS", "OUTPUT"};
   const Action get = make("wp-get", {{"m", "C-BS"}, {"side", "OUTPUT"}, {"wp", "WP-1"}});
   PddlView v = view(get);
   EXPECT_EQ(v.action.str(), "wp-get(R-1,WP-1,C-BS,OUTPUT)");
@@ -62,24 +63,24 @@ TEST_F(Loop, WpGetDecidedByDomain) {
   EXPECT_TRUE(v.state.holds("mps-side-free(C-BS,INPUT)"));
   EXPECT_TRUE(ex.not_executable(0, get, t).empty());
 
-  st().refbox.machines["C-BS"].state = "IDLE";
+  st().refbox.machines["C-BS"].state = domain::MachineState::Idle;
   EXPECT_EQ(ex.not_executable(0, get, t), (Strings{"mps-state(C-BS,READY-AT-OUTPUT)"}));
-  st().at_place = "WAIT-C-BS-OUTPUT";
+  st().at_place = RobotPlace{"WAIT-C-BS-OUTPUT", "WAIT"};
   EXPECT_EQ(ex.not_executable(0, get, t), (Strings{"at(R-1,C-BS,OUTPUT)", "mps-state(C-BS,READY-AT-OUTPUT)"}));
 
   // effects: the robot holds it, the side is free, the colour is kept
-  st().at_place = "C-BS-OUTPUT";
+  st().at_place = RobotPlace{"C-BS", "OUTPUT"};
   std::set<pddl::Atom> priv;
   apply(get, priv);
-  EXPECT_TRUE(st().wm.has("wp-held(WP-1,R-1)"));
-  EXPECT_FALSE(st().wm.has("wp-at(WP-1,C-BS,OUTPUT)"));
-  EXPECT_TRUE(st().wm.has("wp-col(WP-1,1,0,0)"));
+  EXPECT_TRUE(st().wm.has(test::F("wp-held(WP-1,R-1)")));
+  EXPECT_FALSE(st().wm.has(test::F("wp-at(WP-1,C-BS,OUTPUT)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-col(WP-1,1,0,0)")));
   EXPECT_EQ(ex.held_wp(), "WP-1");
   // holding now: a second get is refused for want of a free gripper
-  st().refbox.machines["C-BS"].state = "READY-AT-OUTPUT";
-  st().wm.assert_fact("wp(WP-2)");
-  st().wm.assert_fact("wp-col(WP-2,1,0,0)");
-  st().wm.assert_fact("wp-at(WP-2,C-BS,OUTPUT)");
+  st().refbox.machines["C-BS"].state = domain::MachineState::ReadyAtOutput;
+  st().wm.assert_fact(test::F("wp(WP-2)"));
+  st().wm.assert_fact(test::F("wp-col(WP-2,1,0,0)"));
+  st().wm.assert_fact(test::F("wp-at(WP-2,C-BS,OUTPUT)"));
   EXPECT_EQ(ex.not_executable(0, make("wp-get", {{"m", "C-BS"}, {"side", "OUTPUT"}, {"wp", "WP-2"}}), t),
             (Strings{"can-hold(R-1)"}));
 }
@@ -87,11 +88,11 @@ TEST_F(Loop, WpGetDecidedByDomain) {
 // Tests a ring mount: the goal's private rs-prepared-color is needed, and the effects move the
 // workpiece to the output with its second ring and take the bases off the slide.
 TEST_F(Loop, RingMountNeedsPreparedColourAndUpdatesSlide) {
-  st().wm.assert_fact("wp(WP-2)");
-  st().wm.assert_fact("wp-col(WP-2,2,2,0)");  // BLACK base, GREEN first ring
-  st().wm.assert_fact("wp-at(WP-2,C-RS1,INPUT)");
-  st().wm.assert_fact("rs-filled(C-RS1,2)");
-  st().refbox.machines["C-RS1"].state = "READY-AT-OUTPUT";
+  st().wm.assert_fact(test::F("wp(WP-2)"));
+  st().wm.assert_fact(test::F("wp-col(WP-2,2,2,0)"));  // BLACK base, GREEN first ring
+  st().wm.assert_fact(test::F("wp-at(WP-2,C-RS1,INPUT)"));
+  st().wm.assert_fact(test::F("rs-filled(C-RS1,2)"));
+  st().refbox.machines["C-RS1"].state = domain::MachineState::ReadyAtOutput;
   ASSERT_EQ(ex.locks().request("C-RS1", t), LockState::Acquired);  // no peers: granted at once
   // BLUE costs one base in the fake world
   const Action mount = make("rs-mount-ring", {{"m", "C-RS1"}, {"wp", "WP-2"}, {"color", "1"}, {"ring-pos", "2"}, {"cost", "1"}});
@@ -101,41 +102,41 @@ TEST_F(Loop, RingMountNeedsPreparedColourAndUpdatesSlide) {
   EXPECT_EQ(view(mount).action.str(), "rs-mount-ring2(C-RS1,WP-2,RING_BLUE,RING_GREEN,TWO,ONE,ONE)");
 
   apply(mount, st().goal_atoms[7]);
-  EXPECT_TRUE(st().wm.has("wp-col(WP-2,2,21,0)"));
-  EXPECT_TRUE(st().wm.has("wp-at(WP-2,C-RS1,OUTPUT)"));
-  EXPECT_FALSE(st().wm.has("wp-at(WP-2,C-RS1,INPUT)"));
-  EXPECT_TRUE(st().wm.has("rs-filled(C-RS1,1)"));
-  EXPECT_FALSE(st().wm.has("rs-filled(C-RS1,2)"));
+  EXPECT_TRUE(st().wm.has(test::F("wp-col(WP-2,2,21,0)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-at(WP-2,C-RS1,OUTPUT)")));
+  EXPECT_FALSE(st().wm.has(test::F("wp-at(WP-2,C-RS1,INPUT)")));
+  EXPECT_TRUE(st().wm.has(test::F("rs-filled(C-RS1,1)")));
+  EXPECT_FALSE(st().wm.has(test::F("rs-filled(C-RS1,2)")));
   EXPECT_TRUE(st().goal_atoms[7].empty());  // the prepared colour is used up
   // a third ring on a product whose slide has no base for it
-  st().wm.retract("rs-filled(C-RS1,1)");
+  st().wm.retract(test::F("rs-filled(C-RS1,1)"));
   st().goal_atoms[8] = {pddl::Atom{"rs-prepared-color", {"C-RS1", "RING_BLUE"}}};
-  st().wm.retract("wp-at(WP-2,C-RS1,OUTPUT)");
-  st().wm.assert_fact("wp-at(WP-2,C-RS1,INPUT)");
+  st().wm.retract(test::F("wp-at(WP-2,C-RS1,OUTPUT)"));
+  st().wm.assert_fact(test::F("wp-at(WP-2,C-RS1,INPUT)"));
   const Action third = make("rs-mount-ring", {{"m", "C-RS1"}, {"wp", "WP-2"}, {"color", "1"}, {"ring-pos", "3"}, {"cost", "1"}});
   EXPECT_EQ(ex.not_executable(8, third, t), (Strings{"rs-sub(ZERO,ONE,ZERO)"}));
 }
 
 // Tests the slide: a base goes onto it (the workpiece is used up) until it holds three.
 TEST_F(Loop, SlideCountsToThree) {
-  st().wm.assert_fact("wp(WP-3)");
-  st().wm.assert_fact("wp-col(WP-3,3,0,0)");
-  st().wm.assert_fact("wp-held(WP-3,R-1)");
-  st().at_place = "C-RS2-INPUT";
+  st().wm.assert_fact(test::F("wp(WP-3)"));
+  st().wm.assert_fact(test::F("wp-col(WP-3,3,0,0)"));
+  st().wm.assert_fact(test::F("wp-held(WP-3,R-1)"));
+  st().at_place = RobotPlace{"C-RS2", "INPUT"};
   const Action slide = make("wp-put-slide-cc", {{"m", "C-RS2"}, {"wp", "WP-3"}});
   EXPECT_EQ(view(slide).action.str(), "wp-put-slide-cc(R-1,WP-3,C-RS2,ZERO,ONE)");
   std::set<pddl::Atom> priv;
   apply(slide, priv);
-  EXPECT_FALSE(st().wm.has("wp(WP-3)"));
-  EXPECT_FALSE(st().wm.has("wp-held(WP-3,R-1)"));
-  EXPECT_FALSE(st().wm.has("wp-col(WP-3,3,0,0)"));
-  EXPECT_TRUE(st().wm.has("rs-filled(C-RS2,1)"));
-  st().wm.retract("rs-filled(C-RS2,1)");
-  st().wm.assert_fact("rs-filled(C-RS2,3)");
-  st().wm.assert_fact("wp(WP-4)");
-  st().wm.assert_fact("wp-held(WP-4,R-1)");
+  EXPECT_FALSE(st().wm.has(test::F("wp(WP-3)")));
+  EXPECT_FALSE(st().wm.has(test::F("wp-held(WP-3,R-1)")));
+  EXPECT_FALSE(st().wm.has(test::F("wp-col(WP-3,3,0,0)")));
+  EXPECT_TRUE(st().wm.has(test::F("rs-filled(C-RS2,1)")));
+  st().wm.retract(test::F("rs-filled(C-RS2,1)"));
+  st().wm.assert_fact(test::F("rs-filled(C-RS2,3)"));
+  st().wm.assert_fact(test::F("wp(WP-4)"));
+  st().wm.assert_fact(test::F("wp-held(WP-4,R-1)"));
   EXPECT_EQ(ex.not_executable(0, make("wp-put-slide-cc", {{"m", "C-RS2"}, {"wp", "WP-4"}}), t), (Strings{"rs-inc(THREE,NA)"}));
-  st().refbox.machines["C-RS2"].state = "BROKEN";
+  st().refbox.machines["C-RS2"].state = domain::MachineState::Broken;
   EXPECT_EQ(ex.not_executable(0, make("wp-put-slide-cc", {{"m", "C-RS2"}, {"wp", "WP-4"}}), t),
             (Strings{"!mps-state(C-RS2,BROKEN)", "rs-inc(THREE,NA)"}));
 }
@@ -143,7 +144,7 @@ TEST_F(Loop, SlideCountsToThree) {
 // Tests a shelf pick: the carrier of the chosen slot is the action's, it leaves the shelf and
 // is held with a CLEAR base and the shelf's cap colour.
 TEST_F(Loop, ShelfPickTakesTheSlot) {
-  st().at_place = "C-CS1-INPUT";
+  st().at_place = RobotPlace{"C-CS1", "INPUT"};
   const Action pick = make("wp-get-shelf", {{"m", "C-CS1"}, {"slot", "1"}, {"wp", "CC-X"}, {"color", "2"}});
   PddlView v = view(pick);
   EXPECT_EQ(v.action.str(), "wp-get-shelf(R-1,CC-X,C-CS1,MIDDLE)");
@@ -152,10 +153,10 @@ TEST_F(Loop, ShelfPickTakesTheSlot) {
   EXPECT_TRUE(ex.not_executable(0, pick, t).empty());
   std::set<pddl::Atom> priv;
   apply(pick, priv);
-  EXPECT_TRUE(st().wm.has("shelf-taken(C-CS1,1)"));
-  EXPECT_FALSE(st().wm.has("shelf-taken(C-CS1,0)"));
-  EXPECT_TRUE(st().wm.has("wp-held(CC-X,R-1)"));
-  EXPECT_TRUE(st().wm.has("wp-col(CC-X,4,0,2)"));
+  EXPECT_TRUE(st().wm.has(test::F("shelf-taken(C-CS1,1)")));
+  EXPECT_FALSE(st().wm.has(test::F("shelf-taken(C-CS1,0)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-held(CC-X,R-1)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-col(CC-X,4,0,2)")));
   EXPECT_EQ(ex.not_executable(0, make("wp-get-shelf", {{"m", "C-CS1"}, {"slot", "1"}, {"wp", "CC-Y"}, {"color", "2"}}), t),
             (Strings{"can-hold(R-1)", "wp-on-shelf(CC-Y,C-CS1,MIDDLE)"}));
 }
@@ -185,7 +186,7 @@ TEST(PddlSensed, ResetWaitsForBrokenMachine) {
     w.ignore_resets = ignore;
     Executive ex(test::single_robot_config());
     w.run(ex, 0.5);
-    ex.mutable_state().wm.assert_fact("reset-mps(C-CS2)");
+    ex.mutable_state().wm.assert_fact(test::F("reset-mps(C-CS2)"));
     w.run(ex, 60);
     int sent = 0;
     for (const auto& r : w.reset_log) sent += r.machine == "C-CS2";

@@ -147,7 +147,7 @@ TEST(Team, PeersFinishTheProcessOfADeadAgent) {
   for (int i = 0; i < 6000 && t.w.delivered(1) == 0; ++i) t.tick();
   EXPECT_EQ(t.w.delivered(1), 1);
   for (int i = 0; i < 50; ++i) t.tick();
-  for (const auto& e : t.ex) EXPECT_TRUE(e->state().wm.query("mps-handling").empty());
+  for (const auto& e : t.ex) EXPECT_TRUE(e->state().wm.query(Pred::MpsHandling).empty());
   EXPECT_EQ(t.ex[0]->state().wm.keys(), t.ex[static_cast<std::size_t>(victim)]->state().wm.keys());
 }
 
