@@ -10,6 +10,7 @@
 
 #include "domain/error.h"
 
+#include "agent/action_ctx.h"
 #include "agent/executive_detail.h"
 #include "agent/goal_classes.h"
 #include "agent/lock_names.h"
@@ -605,15 +606,11 @@ void Executive::finish_action(Goal& g, Action& a, bool ok, const std::string& er
 
 void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double now, Outputs& out) {
   const ActionType* t = find_action_type(a.name);
-  if (!t) {
+  if (!t || !t->step) {
     finish_action(g, a, false, "UNKNOWN-ACTION", now, out);
     return;
   }
-  const std::string m = P(a.params, "m");
-  const std::optional<MS> ms = st_.refbox.state_of(m);
-  auto pending_timeout = [&](double limit, const std::string& why) {
-    if (now - a.state_since > limit) finish_action(g, a, false, why, now, out);
-  };
+  ActionCtx c{*this, g, plan, a, now, out};
   if (a.state == ActionState::SensedEffectsWait && !a.sensed.empty()) {
     // executed; FINAL once the refbox / lock service shows the sensed effects
     a.sensed = unconfirmed(g, a, now);
@@ -625,263 +622,12 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
       std::string what;
       for (const auto& l : a.sensed) what += " " + l.str();
       finish_action(g, a, false, "SENSED-EFFECTS-TIMEOUT" + what, now, out);
-    } else if (a.name == "reset-mps" && now - a.last_send >= kResetResend - 1e-9) {
-      send_reset(a, now, out);
+    } else if (t->while_sensed) {
+      t->while_sensed(c);
     }
     return;
   }
-  std::string why;
-  switch (t->kind) {
-    case ActionKind::Skill: {
-      if (a.state == ActionState::Pending && a.name == "explore-zone" && all_own_machines_explored()) {
-        finish_action(g, a, true, "", now, out);  // nothing left to find
-        return;
-      }
-      if (a.state == ActionState::Pending) {
-        if (a.name == "go-wait" && !st_.geometry.place(P(a.params, "point"))) {
-          finish_action(g, a, true, "", now, out);  // nowhere known to wait: nothing to do
-          return;
-        }
-        if (skill_running(st_.plans, &a)) {
-          pending_timeout(kActionTimeout, "NOT-EXECUTABLE another skill runs");
-          return;
-        }
-        if (!executable(g, a, now, &why)) {
-          const bool busy_machine = a.name == "wp-put" && ms != MS::Idle;  // incl. a product waiting at its output
-          pending_timeout(busy_machine ? kBusyPutTimeout : kActionTimeout, "NOT-EXECUTABLE " + why);
-          return;
-        }
-        a.skill_id = send_skill(t->skill, a, out);
-        set_state(a, ActionState::Waiting, now);
-        return;
-      }
-      const bool mine = st_.last_skill_status_id == a.skill_id;
-      if (mine && st_.skill_status == skill_status_t::SUCCEEDED) {
-        finish_action(g, a, true, "", now, out);
-      } else if (mine && st_.skill_status == skill_status_t::FAILED) {
-        if (a.name == "wp-get" && a.retries < kMaxRetriesPick) {
-          ++a.retries;  // MAX-RETRIES-PICK: back to PENDING
-          set_state(a, ActionState::Pending, now);
-        } else if (a.name == "go-wait") {
-          a.error = "SKILL-FAILED " + st_.skill_reason;  // waiting points are a courtesy: go on
-          finish_action(g, a, true, "", now, out);
-        } else {
-          finish_action(g, a, false, "SKILL-FAILED " + st_.skill_reason, now, out);
-        }
-      } else if (mine && st_.skill_status == skill_status_t::RUNNING) {
-        if (a.state == ActionState::Waiting) set_state(a, ActionState::Running, now);
-        else if (now - a.state_since > kSkillRunTimeout) {
-          send_skill(skill_command_t::STOP, a, out);
-          finish_action(g, a, false, "SKILL-TIMEOUT", now, out);
-        }
-      } else if (a.state == ActionState::Waiting && now - a.state_since > kSkillStartTimeout) {
-        finish_action(g, a, false, "SKILL-NOT-STARTED", now, out);
-      }
-      return;
-    }
-    case ActionKind::Lock: {
-      if (a.state == ActionState::Pending && !executable(g, a, now, &why)) {
-        pending_timeout(kActionTimeout, "NOT-EXECUTABLE " + why);
-        return;
-      }
-      if (a.name == "lock" || a.name == "location-lock") {
-        const LockName lock = a.name == "lock" ? LockName::plain(P(a.params, "name")) : LockName::location(m, P(a.params, "side"));
-        const std::string& name = lock.name;
-        st_.deferred_unlocks.erase(name);  // still ours: a pending deferred release must not free the new hold
-        if (a.state == ActionState::Pending) set_state(a, ActionState::Running, now);
-        if (a.last_send < 0 || now - a.last_send >= kLockRetry - 1e-9 || locks_->state(name) == LockState::Pending ||
-            locks_->state(name) == LockState::Acquired) {
-          if (locks_->state(name) == LockState::Rejected) locks_->release(name, now);
-          LockState s = locks_->request(name, now);
-          if (s != LockState::Pending) a.last_send = now;
-          if (s == LockState::Acquired) {
-            st_.goal_locks[g.id].emplace(name, lock);
-            finish_action(g, a, true, "", now, out);
-            return;
-          }
-          // BS side switching: while waiting for one BS side, take the other one if it is free
-          if (s == LockState::Rejected && a.name == "location-lock" && domain::is_machine_name(m) &&
-              domain::machine_type(m) == domain::MachineType::BS) {
-            bool has_dispense = false;
-            for (const auto& x : plan) has_dispense |= x.name == "bs-dispense";
-            const std::string side = P(a.params, "side");
-            const std::string other = side == "INPUT" ? "OUTPUT" : "INPUT";
-            if (has_dispense && !lock_taken(LockName::location(m, other).name) && st_.geometry.side_pose(m, other)) {
-              locks_->release(name, now);
-              const std::string from = m + "-" + side, to = m + "-" + other;
-              for (auto& x : plan) {
-                if (x.state != ActionState::Formulated && &x != &a) continue;
-                for (auto& [k, v] : x.params) {
-                  if (k == "side" && P(x.params, "m") == m && v == side) v = other;
-                  if (v == "WAIT-" + from) v = "WAIT-" + to;
-                }
-              }
-              g.params["bs-side"] = other;
-              a.last_send = -1;
-            }
-          }
-        }
-        return;
-      }
-      if (a.name == "unlock") {
-        const std::string name = P(a.params, "name");
-        locks_->release(name, now);
-        st_.goal_locks[g.id].erase(name);
-        finish_action(g, a, true, "", now, out);
-        return;
-      }
-      if (a.name == "location-unlock") {
-        const std::string name = LockName::location(m, P(a.params, "side")).name;
-        auto sp = st_.geometry.side_pose(m, P(a.params, "side"));
-        if (sp && st_.pose_known && distance(*sp, st_.pose) <= kUnlockDistance) st_.deferred_unlocks[name] = *sp;
-        else locks_->release(name, now);
-        st_.goal_locks[g.id].erase(name);
-        finish_action(g, a, true, "", now, out);
-        return;
-      }
-      return;
-    }
-    case ActionKind::Refbox: {
-      if (a.name == "reset-mps") {
-        if (ms != MS::Broken) {
-          if (!executable(g, a, now, &why)) {
-            pending_timeout(kActionTimeout, "NOT-EXECUTABLE " + why);
-            return;
-          }
-          send_reset(a, now, out);
-        }
-        // sent: SENSED-EFFECTS-WAIT for mps-state BROKEN (resent every second, see above)
-        finish_action(g, a, true, "", now, out);
-        return;
-      }
-      if (a.state == ActionState::Pending) {
-        if (ms == MS::Broken) {
-          finish_action(g, a, false, "MACHINE-BROKEN", now, out);
-          return;
-        }
-        const std::vector<std::string> unmet = not_executable(g.id, a, now);
-        if (!unmet.empty()) {
-          if (unmet.size() == 1 && unmet[0].rfind("delivery window", 0) == 0) {
-            set_state(a, ActionState::Pending, now);  // waiting for the window (< 60 s, see DELIVER) is fine
-            return;
-          }
-          for (const auto& x : unmet) why += " " + x;
-          pending_timeout(kActionTimeout, "NOT-EXECUTABLE" + why);
-          return;
-        }
-        set_state(a, ActionState::Running, now);
-        a.last_send = -1;
-      }
-      if (ms == MS::Prepared || ms == MS::Processing || ms == MS::Processed || ms == MS::ReadyAtOutput) {
-        finish_action(g, a, true, "", now, out);
-        return;
-      }
-      if (ms == MS::Broken) {
-        finish_action(g, a, false, "MACHINE-BROKEN", now, out);
-        return;
-      }
-      if (now - a.state_since > kRefboxAbort) {
-        finish_action(g, a, false, "PREPARE-TIMEOUT", now, out);
-        return;
-      }
-      // Resend only when two MACHINE_INFO since the last send still say IDLE: a prepare that
-      // reaches a READY-AT-OUTPUT machine breaks it.
-      if (ms == MS::Idle && (a.last_send < 0 || (now - a.last_send >= kPrepareResend - 1e-9 &&
-                                               st_.machine_infos - a.infos_at_send >= 2))) {
-        prepare_machine_t p{};
-        p.team = static_cast<int8_t>(cfg_.team);
-        p.machine = m;
-        if (a.name == "prepare-bs") {
-          p.bs_side = P(a.params, "side") == "OUTPUT" ? prepare_machine_t::SIDE_OUTPUT : prepare_machine_t::SIDE_INPUT;
-          p.bs_color = static_cast<int8_t>(Pi(a.params, "color"));
-        } else if (a.name == "prepare-cs") {
-          p.cs_operation = P(a.params, "op") == "MOUNT_CAP" ? prepare_machine_t::CS_MOUNT_CAP : prepare_machine_t::CS_RETRIEVE_CAP;
-        } else if (a.name == "prepare-rs") {
-          p.rs_ring_color = static_cast<int8_t>(Pi(a.params, "color"));
-        } else if (a.name == "prepare-ds") {
-          p.ds_order_id = Pi(a.params, "order");
-        }
-        out.prepares.push_back(p);
-        a.last_send = now;
-        a.infos_at_send = st_.machine_infos;
-      }
-      return;
-    }
-    case ActionKind::Exogenous: {
-      if (a.state == ActionState::Pending && a.last_send < 0) {
-        a.last_send = now;
-        auto it = st_.refbox.orders.find(Pi(a.params, "order"));
-        Ctx c = ctx(now);
-        a.baseline = it == st_.refbox.orders.end() ? 0 : c.delivered(it->second);
-      }
-      if (ms == MS::Broken) {
-        finish_action(g, a, false, "MACHINE-BROKEN", now, out);
-        return;
-      }
-      // a process takes at most ~25 s (cap or ring + conveyor legs): a machine that has shown the
-      // same PREPARED/PROCESSING state for 45 s is stuck; failing here gets it reset (evaluate)
-      // instead of waiting for the refbox to break it at 90 s
-      if (const MachineView* mv = st_.refbox.machine(m);
-          mv && (ms == MS::Prepared || ms == MS::Processing) && now - std::max(mv->state_since, a.start) > kStuckAfter) {
-        finish_action(g, a, false, std::string("MACHINE-STUCK ") + domain::to_string(*ms), now, out);
-        return;
-      }
-      if (a.state == ActionState::Pending) {
-        // the machine's process is under way once the domain says the operator applies
-        if (!executable(g, a, now, &why)) {
-          pending_timeout(kExogenousTimeout, "NOT-EXECUTABLE " + why);
-          return;
-        }
-        set_state(a, ActionState::Running, now);
-      }
-      bool done = false;
-      if (a.name == "fulfill-order") {
-        auto it = st_.refbox.orders.find(Pi(a.params, "order"));
-        Ctx c = ctx(now);
-        if (it != st_.refbox.orders.end() && c.delivered(it->second) > a.baseline) done = true;
-        if (ms == MS::Processing) a.seen_busy = true;
-        if (ms == MS::Processed || ms == MS::WaitIdle || (a.seen_busy && ms == MS::Idle)) done = true;
-      } else {
-        done = ms == MS::ReadyAtOutput;
-      }
-      if (done) finish_action(g, a, true, "", now, out);
-      else if (now - a.start > kExogenousTimeout) finish_action(g, a, false, "TIMEOUT", now, out);
-      return;
-    }
-    case ActionKind::Local: {
-      if (a.state == ActionState::Pending && !executable(g, a, now, &why)) {
-        pending_timeout(kActionTimeout, "NOT-EXECUTABLE " + why);
-        return;
-      }
-      if (a.name == "wait") {
-        if (a.state == ActionState::Pending) set_state(a, ActionState::Running, now);
-        const double dur = P(a.params, "duration").empty() ? 5.0 : std::atof(P(a.params, "duration").c_str());
-        if (now - a.state_since >= dur - 1e-9) finish_action(g, a, true, "", now, out);
-        return;
-      }
-      if (a.name == "send-beacon") {
-        beacon_t b{};
-        b.team = static_cast<int8_t>(cfg_.team);
-        b.number = cfg_.robot;
-        b.team_name = cfg_.team_name;
-        b.peer_name = robot_name();
-        b.seq = st_.beacon_seq++;
-        b.time = st_.refbox.game_time_now(now);
-        b.x = st_.pose.x;
-        b.y = st_.pose.y;
-        b.ori = st_.pose.ori;
-        for (const auto& [gid, og] : st_.goals.goals())
-          if (og.sub == SubType::Simple && og.mode == GoalMode::Dispatched && og.cls != "SEND-BEACON" && og.cls != "EXPIRE-LOCKS" &&
-              goal_is_production(og))
-            b.task = og.cls + "#" + std::to_string(gid);
-        out.beacons.push_back(b);
-      } else if (a.name == "expire-locks") {
-        locks_->expire(now, kLockMaxAge);
-      }
-      finish_action(g, a, true, "", now, out);
-      return;
-    }
-  }
+  t->step(c);
 }
 
 void Executive::run_actions(double now, Outputs& out) {

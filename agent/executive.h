@@ -63,7 +63,10 @@ class Executive {
   std::string team_prefix() const { return domain::team_prefix(cfg_.team); }
   int64_t stamp(double now) const { return static_cast<int64_t>(now * 10.0 + 0.5) * 8 + cfg_.robot; }
 
-  // --- world-model queries used by goal classes and plans (public for tests) ---
+  // --- world-model queries used by goal classes, plans and executors (public for tests) ---
+  bool all_own_machines_explored() const;
+  /// The goal belongs to PRODUCTION-MAINTAIN or MPS-HANDLING-MAINTAIN.
+  bool goal_is_production(const Goal& g) const;
   std::string held_wp() const;   // wp the robot holds, "" none
   bool holding() const { return !held_wp().empty(); }
   double dist_factor(const std::string& place) const;  // d = 1 - dist/16.124 in (0, 1]
@@ -76,11 +79,11 @@ class Executive {
  private:
   friend struct FormulateCtx;
   friend struct PlanCtx;
+  friend struct ActionCtx;
   void ingest(const Inputs& in, double now, Outputs& out);
   void on_machine_broken(const std::string& m, double now);
   void abort_for_inactive_robot();
   void reconcile_gripper(double now);
-  bool all_own_machines_explored() const;
   void report_machines(double now, Outputs& out);
   void adopt_unknown_outputs(double now);
   void finish_orphaned_handling(double now, double after_s);
@@ -108,7 +111,6 @@ class Executive {
   void set_state(Action& a, ActionState s, double now);
   int send_skill(int8_t skill, const Action& a, Outputs& out);
   void send_reset(Action& a, double now, Outputs& out);  // RESET_MACHINE for a reset-mps action
-  bool goal_is_production(const Goal& g) const;
 
   const ExecConfig cfg_;
   std::shared_ptr<const pddl::ActionModel> model_;  // the shipped PDDL domain (shared, immutable)

@@ -1,11 +1,12 @@
 #pragma once
 // The plan library: each simple goal class -> a parameterised action sequence
-// (cx-agent-2019.md section 3.3, "Plan" column), plus the action registry that says how each
-// action executes (skill on the sim, message to the refbox, lock, exogenous wait, local).
+// (cx-agent-2019.md section 3.3, "Plan" column); the actions they are made of are in the
+// action registry (action_registry.h).
 #include <map>
 #include <string>
 #include <vector>
 
+#include "agent/action_registry.h"
 #include "agent/goal.h"
 #include "agent/goal_classes.h"
 #include "domain/types.h"
@@ -13,25 +14,6 @@
 namespace rcll::agent {
 
 struct Action;
-
-/// How an action is carried out.
-enum class ActionKind {
-  Skill,      // a skill_command_t to the sim; waits for skill_status_t
-  Refbox,     // prepare / reset messages, resent, done when the machine state says so
-  Lock,       // lock, unlock, location-lock, location-unlock (team mutexes)
-  Exogenous,  // the machine does it; done when the refbox reports the result
-  Local,      // world-model bookkeeping, beacons, waiting
-};
-
-struct ActionType {
-  std::string name;
-  ActionKind kind;
-  int8_t skill = 0;     // skill_command_t constant for Skill actions
-  std::string doc;
-};
-
-const std::map<std::string, ActionType>& action_types();
-const ActionType* find_action_type(const std::string& name);
 
 struct PlanEntry {
   std::string goal_class;
