@@ -97,6 +97,10 @@ class Executive {
   void execute(Goal& g, std::vector<Action>& plan, Action& a, double now, Outputs& out);
   void finish_action(Goal& g, Action& a, bool ok, const std::string& err, double now, Outputs& out);
   void evaluate(double now, Outputs& out);
+  void evaluate_simple(Goal& g, double now, Outputs& out);
+  void evaluate_class(Goal& g, double now);
+  void reevaluate_failure(const Action& failed);
+  void release_goal_locks(int goal_id, double now);
   void release_retracted(double now);
   void process_deferred_unlocks(double now);
   void record_goal(const Goal& g, double now, Outputs& out);

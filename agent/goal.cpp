@@ -267,27 +267,9 @@ bool GoalTree::step_once(double now, const std::vector<int>& dispatchable) {
       }
     }
     switch (g.mode) {
-      case GoalMode::Selected: {
-        if ((g.sub == SubType::Retry || g.sub == SubType::Timeout) && kids.size() > 1) {
-          finish(id, GoalOutcome::Failed, "TOO-MANY-SUBGOALS", now);
-          changed = true;
-          break;
-        }
-        if ((g.sub == SubType::Retry && !has_num(g, "max-tries")) ||
-            (g.sub == SubType::Timeout && !has_num(g, "timeout"))) {
-          finish(id, GoalOutcome::Failed, "INVALID-PARAMETERS", now);
-          changed = true;
-          break;
-        }
-        if (!kids.empty()) {
-          g.mode = GoalMode::Expanded;  // expanded = has children; commit_next decides what they mean
-          changed = true;
-        } else if (g.sub != SubType::RunEndless) {
-          finish(id, GoalOutcome::Failed, "NO-SUBGOALS", now);
-          changed = true;
-        }
+      case GoalMode::Selected:
+        changed |= step_selected(g, kids, now);
         break;
-      }
       case GoalMode::Expanded: {
         const GoalMode before = g.mode;
         commit_next(g, now);
@@ -302,55 +284,80 @@ bool GoalTree::step_once(double now, const std::vector<int>& dispatchable) {
           changed = true;
         }
         break;
-      case GoalMode::Dispatched: {
-        Goal* cg = find(g.committed_to);
-        if (!cg) {
-          g.mode = GoalMode::Expanded;
-          changed = true;
-          break;
-        }
-        if (g.sub == SubType::Timeout && cg->mode < GoalMode::Finished &&
-            now - g.dispatched_at > param_num(g, "timeout", 0)) {
-          finish(cg->id, GoalOutcome::Failed, "TIMEOUT", now);
-          changed = true;
-          break;
-        }
-        if (cg->mode == GoalMode::Retracted && cg->acquired.empty()) {
-          react_to_child(g, *cg, now);
-          changed = true;
-        }
+      case GoalMode::Dispatched:
+        changed |= step_dispatched(g, now);
         break;
-      }
       case GoalMode::Evaluated:
-        if (g.sub == SubType::RunEndless) {
-          if (!kids.empty()) {
-            bool releasing = false;
-            for (int c : kids) releasing |= !goals_.at(c).acquired.empty() || goals_.at(c).mode != GoalMode::Retracted;
-            if (!releasing) {
-              for (int c : kids) erase_subtree(c);
-              changed = true;
-            }
-            break;
-          }
-          auto ro = g.params.find("retract-on");
-          if (ro != g.params.end() && ro->second == to_string(g.outcome)) {
-            g.mode = GoalMode::Retracted;
-            changed = true;
-          } else if (now - g.last_formulated >= param_num(g, "frequency", 1.0) - 1e-9) {
-            g.mode = GoalMode::Formulated;
-            g.outcome = GoalOutcome::Unknown;
-            g.error.clear();
-            g.committed_to = 0;
-            g.last_formulated = now;
-            changed = true;
-          }
-        }
+        if (g.sub == SubType::RunEndless) changed |= step_endless_evaluated(g, kids, now);
         break;
       default:
         break;
     }
   }
   return changed;
+}
+
+bool GoalTree::step_selected(Goal& g, const std::vector<int>& kids, double now) {
+  if ((g.sub == SubType::Retry || g.sub == SubType::Timeout) && kids.size() > 1) {
+    finish(g.id, GoalOutcome::Failed, "TOO-MANY-SUBGOALS", now);
+    return true;
+  }
+  if ((g.sub == SubType::Retry && !has_num(g, "max-tries")) || (g.sub == SubType::Timeout && !has_num(g, "timeout"))) {
+    finish(g.id, GoalOutcome::Failed, "INVALID-PARAMETERS", now);
+    return true;
+  }
+  if (!kids.empty()) {
+    g.mode = GoalMode::Expanded;  // expanded = has children; commit_next decides what they mean
+    return true;
+  }
+  if (g.sub != SubType::RunEndless) {
+    finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
+    return true;
+  }
+  return false;
+}
+
+bool GoalTree::step_dispatched(Goal& g, double now) {
+  Goal* cg = find(g.committed_to);
+  if (!cg) {
+    g.mode = GoalMode::Expanded;
+    return true;
+  }
+  if (g.sub == SubType::Timeout && cg->mode < GoalMode::Finished && now - g.dispatched_at > param_num(g, "timeout", 0)) {
+    finish(cg->id, GoalOutcome::Failed, "TIMEOUT", now);
+    return true;
+  }
+  if (cg->mode == GoalMode::Retracted && cg->acquired.empty()) {
+    react_to_child(g, *cg, now);
+    return true;
+  }
+  return false;
+}
+
+// RUN-ENDLESS, evaluated: its children go once released, then it is formulated again after
+// `frequency` seconds (or retracted on the `retract-on` outcome).
+bool GoalTree::step_endless_evaluated(Goal& g, const std::vector<int>& kids, double now) {
+  if (!kids.empty()) {
+    bool releasing = false;
+    for (int c : kids) releasing |= !goals_.at(c).acquired.empty() || goals_.at(c).mode != GoalMode::Retracted;
+    if (releasing) return false;
+    for (int c : kids) erase_subtree(c);
+    return true;
+  }
+  auto ro = g.params.find("retract-on");
+  if (ro != g.params.end() && ro->second == to_string(g.outcome)) {
+    g.mode = GoalMode::Retracted;
+    return true;
+  }
+  if (now - g.last_formulated >= param_num(g, "frequency", 1.0) - 1e-9) {
+    g.mode = GoalMode::Formulated;
+    g.outcome = GoalOutcome::Unknown;
+    g.error.clear();
+    g.committed_to = 0;
+    g.last_formulated = now;
+    return true;
+  }
+  return false;
 }
 
 }  // namespace rcll::agent

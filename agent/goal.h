@@ -76,6 +76,9 @@ class GoalTree {
  private:
   void react_to_child(Goal& g, Goal& child, double now);
   void commit_next(Goal& g, double now);
+  bool step_selected(Goal& g, const std::vector<int>& kids, double now);
+  bool step_dispatched(Goal& g, double now);
+  bool step_endless_evaluated(Goal& g, const std::vector<int>& kids, double now);
   std::map<int, Goal> goals_;
   // parent id -> its children as (order, id), i.e. in creation order; kept by add/erase_subtree
   std::map<int, std::set<std::pair<int, int>>> kids_;

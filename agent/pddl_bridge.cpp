@@ -179,125 +179,222 @@ std::string pddl_cap(int c) { return name_of(c, kCap, "cap colour"); }
 std::string pddl_num(int n) { return name_of(n, kNum, "ring count"); }
 std::string pddl_order(int id) { return "O" + std::to_string(id); }
 
-PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c, const LockService& locks,
-                   const std::set<pddl::Atom>& private_atoms) {
-  Projector pr{c, locks, {}, {}};
-  const std::string op = pddl_operator(a.name, a.params);
-  const std::string r = c.robot(), m = P(a.params, "m"), w = P(a.params, "wp"), side = P(a.params, "side");
-  pr.robot(r);
-  auto [here, here_side] = pr.place();
+namespace {
+
+/// The arguments of one action's operator (and the objects they add to the projection).
+struct Grounding {
+  Projector& pr;
+  const Ctx& c;
+  const Action& a;
+  std::string op, r, m, w, side, here, here_side;
   std::vector<std::string> args;
-  auto rs_nums = [&](int req, std::string& before, std::string& after) {
+
+  void rs_nums(int req, std::string& before, std::string& after) {
     const int filled = std::min(c.rs_filled(m), 3);
     before = pddl_num(filled);
     after = pddl_num(std::max(0, filled - req));  // rs-sub fails when the slide has too few
     pr.ring_tables();
-  };
-  if (!m.empty()) pr.machine(m);
-  if (!w.empty()) pr.workpiece(w);
-  if (op == "enter-field") {
-    args = {r, c.cfg.team == domain::Team::Magenta ? "MAGENTA" : "CYAN"};
-  } else if (op == "move") {
-    args = {r, here, here_side, m, side};
-  } else if (op == "go-wait") {
-    const std::string point = P(a.params, "point");
-    pr.s.add_object(point, "waitpoint");
-    args = {r, here, here_side, point};
-  } else if (op == "wait") {
-    args = {r, here, here_side};
-  } else if (op == "wp-get") {
-    args = {r, w, m, side};
-  } else if (op == "wp-get-shelf") {
-    const int slot = Pi(a.params, "slot");
-    pr.shelf(m, slot, w);
-    args = {r, w, m, name_of(slot, kSpot, "shelf slot")};
-  } else if (op == "wp-put") {
-    args = {r, w, m};
-  } else if (op == "wp-put-slide-cc") {
-    const int filled = std::min(c.rs_filled(m), 3);
-    pr.ring_tables();
-    args = {r, w, m, pddl_num(filled), filled < 3 ? pddl_num(filled + 1) : "NA"};
-  } else if (op == "wp-discard") {
-    args = {r, w};
-  } else if (op == "prepare-bs") {
-    args = {r, m, side, pddl_base(Pi(a.params, "color"))};
-  } else if (op == "prepare-cs") {
-    args = {r, m, P(a.params, "op")};
-  } else if (op == "prepare-rs") {
-    const int col = Pi(a.params, "color"), req = c.ring_cost(col);
-    std::string before, after;
-    rs_nums(req, before, after);
-    args = {r, m, pddl_ring(col), before, after, pddl_num(req)};
-  } else if (op == "prepare-ds") {
-    pr.order(Pi(a.params, "order"));
-    args = {r, m, pddl_order(Pi(a.params, "order"))};
-  } else if (op == "reset-mps") {
-    args = {r, m};
-  } else if (op == "bs-dispense") {
-    args = {r, m, side, w, pddl_base(Pi(a.params, "color"))};
-  } else if (op == "cs-retrieve-cap" || op == "cs-mount-cap") {
-    args = {m, w, pddl_cap(Pi(a.params, "color"))};
-  } else if (op.rfind("rs-mount-ring", 0) == 0) {
-    const int col = Pi(a.params, "color"), req = Pi(a.params, "cost");
-    std::string before, after;
-    rs_nums(req, before, after);
-    args = {m, w, pddl_ring(col)};
-    auto v = c.wp(w);
-    const int pos = Pi(a.params, "ring-pos");
-    for (int i = 0; i + 1 < pos; ++i)
-      args.push_back(pddl_ring(v && i < static_cast<int>(v->rings.size()) ? v->rings[static_cast<std::size_t>(i)] : 0));
-    args.insert(args.end(), {before, after, pddl_num(req)});
-  } else if (op.rfind("fulfill-order-c", 0) == 0) {
-    const int id = Pi(a.params, "order");
-    pr.order(id);
-    auto it = c.st.refbox.orders.find(id);
-    if (it == c.st.refbox.orders.end()) throw std::invalid_argument("fulfill-order: order " + std::to_string(id) + " is unknown");
-    const order_t& o = it->second;
-    args = {pddl_order(id), w, m, "GATE-" + std::to_string(o.delivery_gate >= 1 && o.delivery_gate <= 3 ? o.delivery_gate : 1),
-            pddl_base(o.base_color), pddl_cap(o.cap_color)};
-    for (int i = 0; i < o.nrings; ++i) args.push_back(pddl_ring(o.ring_colors[static_cast<std::size_t>(i)]));
-  } else if (op == "request-cs-mount-cap" || op == "request-cs-retrieve-cap") {
-    args = {r, m, w, pddl_cap(Pi(a.params, "color"))};
-  } else if (op == "request-rs-mount-ring") {
-    const int req = Pi(a.params, "cost");
-    std::string before, after;
-    rs_nums(req, before, after);
-    args = {r, m, w, pddl_num(Pi(a.params, "ring-pos")), pddl_ring(Pi(a.params, "color")), before, after, pddl_num(req)};
-  } else if (op == "explore-zone") {
-    const std::string z = P(a.params, "zone");
-    pr.s.add_object(z, "zone");
-    args = {r, z};
-  } else if (op == "send-beacon") {
-    args = {};
-  } else if (op == "expire-locks") {
-    args = {r};
-  } else if (op == "spawn-wp") {
-    pr.workpiece(w);
-    pr.robot(P(a.params, "robot"));
-    args = {w, P(a.params, "robot")};
-  } else if (op == "refill-shelf") {
-    int spot = 0;
-    while (spot < 2 && !c.st.wm.has({Pred::ShelfTaken, {m, std::to_string(spot)}})) ++spot;
-    pr.shelf(m, -1, "");
-    const std::string cc = "CC-" + m + "-" + std::to_string(spot);
-    pr.s.add_object(cc, "cap-carrier");
-    args = {m, kSpot[static_cast<std::size_t>(spot)], cc, pddl_cap(c.cs_color(m))};
-  } else if (op == "lock" || op == "unlock") {
-    const std::string name = P(a.params, "name");
-    pr.machine(name);
-    args = {name};
-  } else if (op == "location-lock" || op == "location-unlock") {
-    args = {m, side};
-  } else {
-    throw std::invalid_argument("no PDDL grounding for action '" + a.name + "'");
   }
+  // the robot's own operators
+  bool robot_ops() {
+    if (op == "enter-field") {
+      args = {r, c.cfg.team == domain::Team::Magenta ? "MAGENTA" : "CYAN"};
+    } else if (op == "move") {
+      args = {r, here, here_side, m, side};
+    } else if (op == "go-wait") {
+      const std::string point = P(a.params, "point");
+      pr.s.add_object(point, "waitpoint");
+      args = {r, here, here_side, point};
+    } else if (op == "wait") {
+      args = {r, here, here_side};
+    } else if (op == "wp-get") {
+      args = {r, w, m, side};
+    } else if (op == "wp-get-shelf") {
+      const int slot = Pi(a.params, "slot");
+      pr.shelf(m, slot, w);
+      args = {r, w, m, name_of(slot, kSpot, "shelf slot")};
+    } else if (op == "wp-put") {
+      args = {r, w, m};
+    } else if (op == "wp-put-slide-cc") {
+      const int filled = std::min(c.rs_filled(m), 3);
+      pr.ring_tables();
+      args = {r, w, m, pddl_num(filled), filled < 3 ? pddl_num(filled + 1) : "NA"};
+    } else if (op == "wp-discard") {
+      args = {r, w};
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  // prepares, resets and the machines' processes
+  bool machine_ops() {
+    if (op == "prepare-bs") {
+      args = {r, m, side, pddl_base(Pi(a.params, "color"))};
+    } else if (op == "prepare-cs") {
+      args = {r, m, P(a.params, "op")};
+    } else if (op == "prepare-rs") {
+      const int col = Pi(a.params, "color"), req = c.ring_cost(col);
+      std::string before, after;
+      rs_nums(req, before, after);
+      args = {r, m, pddl_ring(col), before, after, pddl_num(req)};
+    } else if (op == "prepare-ds") {
+      pr.order(Pi(a.params, "order"));
+      args = {r, m, pddl_order(Pi(a.params, "order"))};
+    } else if (op == "reset-mps") {
+      args = {r, m};
+    } else if (op == "bs-dispense") {
+      args = {r, m, side, w, pddl_base(Pi(a.params, "color"))};
+    } else if (op == "cs-retrieve-cap" || op == "cs-mount-cap") {
+      args = {m, w, pddl_cap(Pi(a.params, "color"))};
+    } else if (op.rfind("rs-mount-ring", 0) == 0) {
+      const int col = Pi(a.params, "color"), req = Pi(a.params, "cost");
+      std::string before, after;
+      rs_nums(req, before, after);
+      args = {m, w, pddl_ring(col)};
+      auto v = c.wp(w);
+      const int pos = Pi(a.params, "ring-pos");
+      for (int i = 0; i + 1 < pos; ++i)
+        args.push_back(pddl_ring(v && i < static_cast<int>(v->rings.size()) ? v->rings[static_cast<std::size_t>(i)] : 0));
+      args.insert(args.end(), {before, after, pddl_num(req)});
+    } else if (op.rfind("fulfill-order-c", 0) == 0) {
+      const int id = Pi(a.params, "order");
+      pr.order(id);
+      auto it = c.st.refbox.orders.find(id);
+      if (it == c.st.refbox.orders.end()) throw std::invalid_argument("fulfill-order: order " + std::to_string(id) + " is unknown");
+      const order_t& o = it->second;
+      args = {pddl_order(id), w, m, "GATE-" + std::to_string(o.delivery_gate >= 1 && o.delivery_gate <= 3 ? o.delivery_gate : 1),
+              pddl_base(o.base_color), pddl_cap(o.cap_color)};
+      for (int i = 0; i < o.nrings; ++i) args.push_back(pddl_ring(o.ring_colors[static_cast<std::size_t>(i)]));
+    } else if (op == "request-cs-mount-cap" || op == "request-cs-retrieve-cap") {
+      args = {r, m, w, pddl_cap(Pi(a.params, "color"))};
+    } else if (op == "request-rs-mount-ring") {
+      const int req = Pi(a.params, "cost");
+      std::string before, after;
+      rs_nums(req, before, after);
+      args = {r, m, w, pddl_num(Pi(a.params, "ring-pos")), pddl_ring(Pi(a.params, "color")), before, after, pddl_num(req)};
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  // exploration, bookkeeping and locks
+  bool other_ops() {
+    if (op == "explore-zone") {
+      const std::string z = P(a.params, "zone");
+      pr.s.add_object(z, "zone");
+      args = {r, z};
+    } else if (op == "send-beacon") {
+      args = {};
+    } else if (op == "expire-locks") {
+      args = {r};
+    } else if (op == "spawn-wp") {
+      pr.workpiece(w);
+      pr.robot(P(a.params, "robot"));
+      args = {w, P(a.params, "robot")};
+    } else if (op == "refill-shelf") {
+      int spot = 0;
+      while (spot < 2 && !c.st.wm.has({Pred::ShelfTaken, {m, std::to_string(spot)}})) ++spot;
+      pr.shelf(m, -1, "");
+      const std::string cc = "CC-" + m + "-" + std::to_string(spot);
+      pr.s.add_object(cc, "cap-carrier");
+      args = {m, kSpot[static_cast<std::size_t>(spot)], cc, pddl_cap(c.cs_color(m))};
+    } else if (op == "lock" || op == "unlock") {
+      const std::string name = P(a.params, "name");
+      pr.machine(name);
+      args = {name};
+    } else if (op == "location-lock" || op == "location-unlock") {
+      args = {m, side};
+    } else {
+      return false;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c, const LockService& locks,
+                   const std::set<pddl::Atom>& private_atoms) {
+  Projector pr{c, locks, {}, {}};
+  const std::string r = c.robot();
+  pr.robot(r);
+  auto [here, here_side] = pr.place();
+  Grounding gr{pr, c, a, pddl_operator(a.name, a.params), r, P(a.params, "m"), P(a.params, "wp"), P(a.params, "side"),
+               here, here_side, {}};
+  if (!gr.m.empty()) pr.machine(gr.m);
+  if (!gr.w.empty()) pr.workpiece(gr.w);
+  if (!gr.robot_ops() && !gr.machine_ops() && !gr.other_ops())
+    throw std::invalid_argument("no PDDL grounding for action '" + a.name + "'");
   for (const auto& at : private_atoms) pr.s.atoms.insert(at);
   for (const auto& at : private_atoms)
     for (const auto& x : at.args)
       if (!pr.s.objects.count(x) && !model.domain().constants.count(x))
         pr.s.add_object(x, x.rfind("O", 0) == 0 ? "order" : x.rfind("CC-", 0) == 0 ? "cap-carrier" : "workpiece");
-  return PddlView{model.ground(op, args), std::move(pr.s)};
+  return PddlView{model.ground(gr.op, gr.args), std::move(pr.s)};
 }
+
+namespace {
+
+// Rewrites the facts of workpiece `w` from the state after the effects.
+void write_workpiece(const pddl::State& after, const std::string& w, PddlSink& sink) {
+  std::vector<std::string> loc;
+  bool held = false;
+  std::string base = "BASE_NONE", cap = "CAP_NONE", rings;
+  std::string spawned_for;
+  for (const auto& a : after.atoms) {
+    if (a.predicate == "holding" && a.args.size() == 2 && a.args[1] == w) {
+      held = true;
+      loc = {a.args[0]};
+    }
+    if (a.args.empty() || a.args[0] != w) continue;
+    if (a.predicate == "wp-at" && a.args.size() == 3 && !held) loc = {a.args[1], a.args[2]};
+    else if (a.predicate == "wp-base-color") base = a.args[1];
+    else if (a.predicate == "wp-cap-color") cap = a.args[1];
+    else if (a.predicate == "wp-spawned-for") spawned_for = a.args[1];
+  }
+  for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"})
+    for (const auto& a : after.atoms)
+      if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
+        rings += std::to_string(index_of(a.args[1], kRing));
+  const bool usable = after.holds(Atom{"wp-usable", {w}});
+  FactStore& wm = sink.wm;
+  wm.set_only(Pred::SpawnedFor, w, spawned_for.empty() ? std::nullopt : std::optional<Fact>(Fact{Pred::SpawnedFor, {w, spawned_for}}));
+  if (!usable || loc.empty()) {
+    forget_workpiece(wm, w);
+    return;
+  }
+  wm.set_only(Pred::Wp, w, Fact{Pred::Wp, {w}});
+  wm.set_only(Pred::WpCol, w,
+              Fact{Pred::WpCol, {w, std::to_string(index_of(base, kBase)), rings.empty() ? "0" : rings, std::to_string(index_of(cap, kCap))}});
+  std::vector<std::string> at{w};
+  at.insert(at.end(), loc.begin(), loc.end());
+  wm.set_only(Pred::WpAt, w, held ? std::nullopt : std::optional<Fact>(Fact{Pred::WpAt, at}));
+  wm.set_only(Pred::WpHeld, w, held ? std::optional<Fact>(Fact{Pred::WpHeld, at}) : std::nullopt);
+}
+
+// Rewrites the buffered cap, the slide count and the shelf of machine `m`.
+void write_machine(const PddlView& view, const pddl::State& after, const std::string& m, PddlSink& sink) {
+  std::optional<Fact> buffered, filled;
+  for (const auto& a : after.atoms) {
+    if (a.args.empty() || a.args[0] != m) continue;
+    if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, std::to_string(index_of(a.args[1], kCap))}};
+    if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, std::to_string(index_of(a.args[1], kNum))}};
+  }
+  if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
+    sink.wm.set_only(Pred::CsBuffered, m, buffered);
+  if (view.state.holds(Atom{"mps-type", {m, "RS"}})) sink.wm.set_only(Pred::RsFilled, m, filled);
+  for (int n = 0; n < 3; ++n) {
+    const bool was_free = view.state.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
+    const bool free = after.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
+    const Fact taken{Pred::ShelfTaken, {m, std::to_string(n)}};
+    if (free && !was_free) sink.wm.assert_fact(taken);
+    if (!free && was_free) sink.wm.retract(taken);
+  }
+}
+
+}  // namespace
 
 void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl::Effects& e, PddlSink sink) {
   pddl::State after = view.state;
@@ -325,61 +422,8 @@ void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl
     }
     if (a.predicate == "entered-field") sink.entered_field = true;
   }
-  // workpieces
-  for (const auto& w : wps) {
-    std::vector<std::string> loc;
-    bool held = false;
-    std::string base = "BASE_NONE", cap = "CAP_NONE", rings;
-    std::string spawned_for;
-    for (const auto& a : after.atoms) {
-      if (a.predicate == "holding" && a.args.size() == 2 && a.args[1] == w) {
-        held = true;
-        loc = {a.args[0]};
-      }
-      if (a.args.empty() || a.args[0] != w) continue;
-      if (a.predicate == "wp-at" && a.args.size() == 3 && !held) loc = {a.args[1], a.args[2]};
-      else if (a.predicate == "wp-base-color") base = a.args[1];
-      else if (a.predicate == "wp-cap-color") cap = a.args[1];
-      else if (a.predicate == "wp-spawned-for") spawned_for = a.args[1];
-    }
-    for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"})
-      for (const auto& a : after.atoms)
-        if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
-          rings += std::to_string(index_of(a.args[1], kRing));
-    const bool usable = after.holds(Atom{"wp-usable", {w}});
-    FactStore& wm = sink.wm;
-    wm.set_only(Pred::SpawnedFor, w, spawned_for.empty() ? std::nullopt : std::optional<Fact>(Fact{Pred::SpawnedFor, {w, spawned_for}}));
-    if (!usable || loc.empty()) {
-      forget_workpiece(wm, w);
-      continue;
-    }
-    wm.set_only(Pred::Wp, w, Fact{Pred::Wp, {w}});
-    wm.set_only(Pred::WpCol, w,
-                Fact{Pred::WpCol, {w, std::to_string(index_of(base, kBase)), rings.empty() ? "0" : rings, std::to_string(index_of(cap, kCap))}});
-    std::vector<std::string> at{w};
-    at.insert(at.end(), loc.begin(), loc.end());
-    wm.set_only(Pred::WpAt, w, held ? std::nullopt : std::optional<Fact>(Fact{Pred::WpAt, at}));
-    wm.set_only(Pred::WpHeld, w, held ? std::optional<Fact>(Fact{Pred::WpHeld, at}) : std::nullopt);
-  }
-  // machines
-  for (const auto& m : machines) {
-    std::optional<Fact> buffered, filled;
-    for (const auto& a : after.atoms) {
-      if (a.args.empty() || a.args[0] != m) continue;
-      if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, std::to_string(index_of(a.args[1], kCap))}};
-      if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, std::to_string(index_of(a.args[1], kNum))}};
-    }
-    if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
-      sink.wm.set_only(Pred::CsBuffered, m, buffered);
-    if (view.state.holds(Atom{"mps-type", {m, "RS"}})) sink.wm.set_only(Pred::RsFilled, m, filled);
-    for (int n = 0; n < 3; ++n) {
-      const bool was_free = view.state.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
-      const bool free = after.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
-      const Fact taken{Pred::ShelfTaken, {m, std::to_string(n)}};
-      if (free && !was_free) sink.wm.assert_fact(taken);
-      if (!free && was_free) sink.wm.retract(taken);
-    }
-  }
+  for (const auto& w : wps) write_workpiece(after, w, sink);
+  for (const auto& m : machines) write_machine(view, after, m, sink);
 }
 
 }  // namespace rcll::agent

@@ -51,32 +51,36 @@ std::string P(const Goal& g, const char* k) {
 }
 std::string W(const std::string& m, const std::string& side) { return "WAIT-" + m + "-" + side; }
 
-std::map<std::string, PlanEntry> build() {
-  std::map<std::string, PlanEntry> r;
-  auto add = [&](const char* cls, const char* doc, std::function<void(const Goal&, const Ctx&, Seq&)> f) {
-    r[cls] = PlanEntry{cls, doc, [f](const Goal& g, const Ctx& c) {
-                         Seq s;
-                         f(g, c, s);
-                         return s.v;
-                       }};
-  };
-  add("ENTER-FIELD", "wait (R-n: (n-1)*10 s); enter-field", [](const Goal& g, const Ctx& c, Seq& s) {
+using PlanBody = std::function<void(const Goal&, const Ctx&, Seq&)>;
+
+void add(std::map<std::string, PlanEntry>& r, const char* cls, const char* doc, PlanBody f) {
+  r[cls] = PlanEntry{cls, doc, [f](const Goal& g, const Ctx& c) {
+                       Seq s;
+                       f(g, c, s);
+                       return s.v;
+                     }};
+}
+
+// Roots' leaves and maintenance: entering the field, exploring, beacons, locks, spawning,
+// shelves, the machines' processes and resets.
+void add_maintenance_plans(std::map<std::string, PlanEntry>& r) {
+  add(r, "ENTER-FIELD", "wait (R-n: (n-1)*10 s); enter-field", [](const Goal& g, const Ctx& c, Seq& s) {
     const double delay = (c.cfg.robot - 1) * c.cfg.enter_field_delay_s;
     if (delay > 0) s.a("wait", {{"duration", std::to_string(delay)}});
     s.a("enter-field", {{"r", c.robot()}});
   });
-  add("EXPLORATION", "explore-zone over the robot's look-outs (exploration_zones())", [](const Goal&, const Ctx& c, Seq& s) {
+  add(r, "EXPLORATION", "explore-zone over the robot's look-outs (exploration_zones())", [](const Goal&, const Ctx& c, Seq& s) {
     for (const auto& z : exploration_zones(c.cfg.team, c.cfg.robot, c.cfg.team_size)) s.a("explore-zone", {{"zone", z}});
   });
-  add("SEND-BEACON", "send-beacon", [](const Goal&, const Ctx&, Seq& s) { s.a("send-beacon", {}); });
-  add("EXPIRE-LOCKS", "expire-locks", [](const Goal&, const Ctx&, Seq& s) { s.a("expire-locks", {}); });
-  add("SPAWN-WP", "spawn-wp", [](const Goal& g, const Ctx&, Seq& s) {
+  add(r, "SEND-BEACON", "send-beacon", [](const Goal&, const Ctx&, Seq& s) { s.a("send-beacon", {}); });
+  add(r, "EXPIRE-LOCKS", "expire-locks", [](const Goal&, const Ctx&, Seq& s) { s.a("expire-locks", {}); });
+  add(r, "SPAWN-WP", "spawn-wp", [](const Goal& g, const Ctx&, Seq& s) {
     s.a("spawn-wp", {{"wp", P(g, "wp")}, {"robot", P(g, "robot")}});
   });
-  add("REFILL-SHELF", "lock m; refill-shelf; unlock m", [](const Goal& g, const Ctx&, Seq& s) {
+  add(r, "REFILL-SHELF", "lock m; refill-shelf; unlock m", [](const Goal& g, const Ctx&, Seq& s) {
     s.a("lock", {{"name", P(g, "mps")}}).a("refill-shelf", {{"m", P(g, "mps")}}).a("unlock", {{"name", P(g, "mps")}});
   });
-  add("PROCESS-MPS", "lock m; prepare-cs|prepare-rs; cs-mount-cap|cs-retrieve-cap|rs-mount-ring; unlock m",
+  add(r, "PROCESS-MPS", "lock m; prepare-cs|prepare-rs; cs-mount-cap|cs-retrieve-cap|rs-mount-ring; unlock m",
       [](const Goal& g, const Ctx&, Seq& s) {
         const std::string m = P(g, "m"), op = P(g, "op");
         s.a("lock", {{"name", m}});
@@ -90,12 +94,16 @@ std::map<std::string, PlanEntry> build() {
         }
         s.a("unlock", {{"name", m}});
       });
-  add("RESET-MPS", "reset-mps", [](const Goal& g, const Ctx&, Seq& s) { s.a("reset-mps", {{"m", P(g, "m")}}); });
-  add("CLEAR-MPS", "S(m side); wp-get; L", [](const Goal& g, const Ctx&, Seq& s) {
+  add(r, "RESET-MPS", "reset-mps", [](const Goal& g, const Ctx&, Seq& s) { s.a("reset-mps", {{"m", P(g, "m")}}); });
+}
+
+// The production tree's leaves that make and deliver products.
+void add_production_plans(std::map<std::string, PlanEntry>& r) {
+  add(r, "CLEAR-MPS", "S(m side); wp-get; L", [](const Goal& g, const Ctx&, Seq& s) {
     const std::string m = P(g, "mps"), side = P(g, "side");
     s.S(m, side).a("wp-get", {{"m", m}, {"side", side}, {"wp", P(g, "wp")}}).L(m, side);
   });
-  add("DELIVER",
+  add(r, "DELIVER",
       "(if not holding: S(mps OUTPUT); lock; wp-get; unlock; L); S(DS INPUT); lock DS; wp-put; prepare-ds; "
       "fulfill-order; unlock; L",
       [](const Goal& g, const Ctx& c, Seq& s) {
@@ -111,14 +119,14 @@ std::map<std::string, PlanEntry> build() {
         s.a("fulfill-order", {{"m", ds}, {"order", P(g, "order")}, {"wp", wp}, {"complexity", cx}});
         s.a("unlock", {{"name", ds}}).L(ds, "INPUT");
       });
-  add("PRODUCE-C0", "(if not holding: GB); S(CS INPUT); wp-put; request-cs-mount-cap; L",
+  add(r, "PRODUCE-C0", "(if not holding: GB); S(CS INPUT); wp-put; request-cs-mount-cap; L",
       [](const Goal& g, const Ctx& c, Seq& s) {
         const std::string cs = P(g, "mps"), wp = P(g, "wp");
         if (c.held() != wp) s.GB(P(g, "bs"), P(g, "bs-side"), P(g, "bs-color"), wp, W(cs, "INPUT"));
         s.S(cs, "INPUT").a("wp-put", {{"m", cs}, {"wp", wp}});
         s.a("request-cs-mount-cap", {{"m", cs}, {"wp", wp}, {"color", P(g, "cs-color")}}).L(cs, "INPUT");
       });
-  add("MOUNT-FIRST-RING", "(if not holding: GB); S(RS INPUT); wp-put; request-rs-mount-ring ONE; L",
+  add(r, "MOUNT-FIRST-RING", "(if not holding: GB); S(RS INPUT); wp-put; request-rs-mount-ring ONE; L",
       [](const Goal& g, const Ctx& c, Seq& s) {
         const std::string rs = P(g, "mps"), wp = P(g, "wp");
         if (c.held() != wp) s.GB(P(g, "bs"), P(g, "bs-side"), P(g, "bs-color"), wp, W(rs, "INPUT"));
@@ -127,7 +135,7 @@ std::map<std::string, PlanEntry> build() {
                                       {"cost", P(g, "rs-req")}});
         s.L(rs, "INPUT");
       });
-  add("MOUNT-NEXT-RING", "(if not holding: S(prev OUTPUT); wp-get; L); S(RS INPUT); wp-put; request-rs-mount-ring; L",
+  add(r, "MOUNT-NEXT-RING", "(if not holding: S(prev OUTPUT); wp-get; L); S(RS INPUT); wp-put; request-rs-mount-ring; L",
       [](const Goal& g, const Ctx& c, Seq& s) {
         const std::string rs = P(g, "mps"), wp = P(g, "wp"), prev = P(g, "prev-rs");
         if (!prev.empty() && c.held() != wp)
@@ -137,7 +145,7 @@ std::map<std::string, PlanEntry> build() {
                                       {"cost", P(g, "rs-req")}});
         s.L(rs, "INPUT");
       });
-  add("PRODUCE-CX", "(if not holding: S(RS OUTPUT); lock; wp-get; unlock; L); S(CS INPUT); wp-put; request-cs-mount-cap; L",
+  add(r, "PRODUCE-CX", "(if not holding: S(RS OUTPUT); lock; wp-get; unlock; L); S(CS INPUT); wp-put; request-cs-mount-cap; L",
       [](const Goal& g, const Ctx& c, Seq& s) {
         const std::string cs = P(g, "mps"), wp = P(g, "wp"), rs = P(g, "rs");
         if (!rs.empty() && c.held() != wp) {
@@ -147,7 +155,11 @@ std::map<std::string, PlanEntry> build() {
         s.S(cs, "INPUT").a("wp-put", {{"m", cs}, {"wp", wp}});
         s.a("request-cs-mount-cap", {{"m", cs}, {"wp", wp}, {"color", P(g, "cs-color")}}).L(cs, "INPUT");
       });
-  add("FILL-CAP", "S(CS INPUT); (if not holding: wp-get-shelf); wp-put; request-cs-retrieve-cap; L",
+}
+
+// The production tree's leaves that prepare resources, wait or idle.
+void add_resource_plans(std::map<std::string, PlanEntry>& r) {
+  add(r, "FILL-CAP", "S(CS INPUT); (if not holding: wp-get-shelf); wp-put; request-cs-retrieve-cap; L",
       [](const Goal& g, const Ctx& c, Seq& s) {
     const std::string cs = P(g, "mps"), cc = P(g, "cc");
     s.S(cs, "INPUT");
@@ -155,25 +167,32 @@ std::map<std::string, PlanEntry> build() {
     s.a("wp-put", {{"m", cs}, {"wp", cc}});
     s.a("request-cs-retrieve-cap", {{"m", cs}, {"wp", cc}, {"color", P(g, "cap-color")}}).L(cs, "INPUT");
   });
-  add("WAIT-FOR-MPS-PROCESS", "wait 5 s at pos, else go-wait pos", [](const Goal& g, const Ctx& c, Seq& s) {
+  add(r, "WAIT-FOR-MPS-PROCESS", "wait 5 s at pos, else go-wait pos", [](const Goal& g, const Ctx& c, Seq& s) {
     if (c.st.at_place.name() == P(g, "pos")) s.a("wait", {{"duration", "5"}});
     else s.a("go-wait", {{"point", P(g, "pos")}});
   });
-  add("GET-BASE-TO-FILL-RS", "GB (the robot keeps the base)", [](const Goal& g, const Ctx&, Seq& s) {
+  add(r, "GET-BASE-TO-FILL-RS", "GB (the robot keeps the base)", [](const Goal& g, const Ctx&, Seq& s) {
     s.GB(P(g, "bs"), P(g, "bs-side"), P(g, "bs-color"), P(g, "wp"), "");
   });
-  add("GET-SHELF-TO-FILL-RS", "S(CS INPUT); wp-get-shelf; L", [](const Goal& g, const Ctx&, Seq& s) {
+  add(r, "GET-SHELF-TO-FILL-RS", "S(CS INPUT); wp-get-shelf; L", [](const Goal& g, const Ctx&, Seq& s) {
     const std::string cs = P(g, "mps");
     s.S(cs, "INPUT").a("wp-get-shelf", {{"m", cs}, {"slot", P(g, "slot")}, {"wp", P(g, "cc")}, {"color", P(g, "cap-color")}});
     s.L(cs, "INPUT");
   });
-  add("FILL-RS", "S(RS INPUT); wp-put-slide-cc; L", [](const Goal& g, const Ctx&, Seq& s) {
+  add(r, "FILL-RS", "S(RS INPUT); wp-put-slide-cc; L", [](const Goal& g, const Ctx&, Seq& s) {
     const std::string rs = P(g, "mps");
     s.S(rs, "INPUT").a("wp-put-slide-cc", {{"m", rs}, {"wp", P(g, "wp")}}).L(rs, "INPUT");
   });
-  add("DISCARD-UNKNOWN", "wp-discard", [](const Goal& g, const Ctx&, Seq& s) { s.a("wp-discard", {{"wp", P(g, "wp")}}); });
-  add("WAIT", "wait 5 s", [](const Goal&, const Ctx&, Seq& s) { s.a("wait", {{"duration", "5"}}); });
-  add("GO-WAIT", "go-wait point", [](const Goal& g, const Ctx&, Seq& s) { s.a("go-wait", {{"point", P(g, "point")}}); });
+  add(r, "DISCARD-UNKNOWN", "wp-discard", [](const Goal& g, const Ctx&, Seq& s) { s.a("wp-discard", {{"wp", P(g, "wp")}}); });
+  add(r, "WAIT", "wait 5 s", [](const Goal&, const Ctx&, Seq& s) { s.a("wait", {{"duration", "5"}}); });
+  add(r, "GO-WAIT", "go-wait point", [](const Goal& g, const Ctx&, Seq& s) { s.a("go-wait", {{"point", P(g, "point")}}); });
+}
+
+std::map<std::string, PlanEntry> build() {
+  std::map<std::string, PlanEntry> r;
+  add_maintenance_plans(r);
+  add_production_plans(r);
+  add_resource_plans(r);
   return r;
 }
 

@@ -1,0 +1,170 @@
+// Ctx (goal_classes.h): the world-model queries formulation, plans and executors read, over the
+// typed shared facts and the refbox view.
+#include <algorithm>
+#include <cstdlib>
+
+#include "agent/executive.h"
+#include "agent/goal_classes.h"
+
+namespace rcll::agent {
+
+using MS = domain::MachineState;
+
+using MS = domain::MachineState;
+
+namespace {
+int to_int(const std::string& s) { return std::atoi(s.c_str()); }
+std::string str(int v) { return std::to_string(v); }
+}  // namespace
+
+std::string Ctx::robot() const { return ex.robot_name(); }
+
+std::string Ctx::mname(const char* type, int index) const {
+  std::string n = ex.team_prefix() + std::string("-") + type;
+  if (index > 0) n += std::to_string(index);
+  return n;
+}
+
+std::vector<std::string> Ctx::machines_of(const char* type) const {
+  std::vector<std::string> out;
+  for (const auto& [n, m] : st.refbox.machines)
+    if (m.type == type) out.push_back(n);
+  return out;
+}
+
+std::optional<MS> Ctx::mstate(const std::string& m) const { return st.refbox.state_of(m); }
+
+bool Ctx::usable(const std::string& m) const {
+  const auto s = mstate(m);
+  return s && *s != MS::Broken && *s != MS::Down;
+}
+
+bool Ctx::side_free(const std::string& m, const std::string& side) const {
+  for (const auto& a : st.wm.query(Pred::WpAt))
+    if (a[1] == m && a[2] == side) return false;
+  return true;
+}
+
+bool Ctx::handling_pending(const std::string& m) const { return st.wm.find(Pred::MpsHandling, 0, m).has_value(); }
+
+int Ctx::cs_buffered(const std::string& m) const {
+  auto f = st.wm.find(Pred::CsBuffered, 0, m);
+  return f ? to_int((*f)[1]) : 0;
+}
+
+int Ctx::cs_color(const std::string& m) const {
+  auto it = cfg.cs_cap_color.find(m);
+  if (it != cfg.cs_cap_color.end()) return it->second;
+  return m.size() && m.back() == '1' ? 2 : 1;  // CS1 grey, CS2 black (the 2019 shelves)
+}
+
+int Ctx::rs_filled(const std::string& m) const {
+  auto f = st.wm.find(Pred::RsFilled, 0, m);
+  return f ? to_int((*f)[1]) : 0;
+}
+
+int Ctx::shelf_slot(const std::string& m) const {
+  for (int s = 0; s < 3; ++s)
+    if (!st.wm.has({Pred::ShelfTaken, {m, str(s)}})) return s;
+  return -1;
+}
+
+int Ctx::ring_cost(int color) const {
+  auto it = st.refbox.ring_cost.find(color);
+  return it == st.refbox.ring_cost.end() ? 0 : it->second;
+}
+
+std::string Ctx::rs_for_ring(int color) const {
+  for (const auto& [n, m] : st.refbox.machines)
+    if (m.type == "RS" && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
+  return "";
+}
+
+std::vector<WorkpieceView> Ctx::workpieces() const {
+  std::map<std::string, WorkpieceView> w;
+  for (const auto& a : st.wm.query(Pred::Wp)) w[a[0]].id = a[0];
+  for (const auto& a : st.wm.query(Pred::WpCol)) {
+    if (!w.count(a[0])) continue;
+    auto& v = w[a[0]];
+    v.base = to_int(a[1]);
+    v.rings.clear();
+    for (char ch : a[2])
+      if (ch >= '1' && ch <= '4') v.rings.push_back(ch - '0');
+    v.cap = to_int(a[3]);
+  }
+  for (const auto& a : st.wm.query(Pred::WpAt))
+    if (w.count(a[0])) {
+      w[a[0]].machine = a[1];
+      w[a[0]].side = a[2];
+    }
+  for (const auto& a : st.wm.query(Pred::WpHeld))
+    if (w.count(a[0])) w[a[0]].held_by = a[1];
+  for (const auto& a : st.wm.query(Pred::WpOrder))
+    if (w.count(a[0])) w[a[0]].order = to_int(a[1]);
+  std::vector<WorkpieceView> out;
+  for (auto& [k, v] : w) out.push_back(v);
+  return out;
+}
+
+std::optional<WorkpieceView> Ctx::wp(const std::string& id) const {
+  for (auto& v : workpieces())
+    if (v.id == id) return v;
+  return std::nullopt;
+}
+
+std::string Ctx::held() const { return ex.held_wp(); }
+
+std::string Ctx::spawned() const {
+  auto f = st.wm.find(Pred::SpawnedFor, 1, robot());
+  return f ? (*f)[0] : "";
+}
+
+bool Ctx::order_started(int order) const {
+  for (const auto& a : st.wm.query(Pred::WpOrder))
+    if (to_int(a[1]) == order) return true;
+  return false;
+}
+
+int Ctx::delivered(const order_t& o) const {
+  int n = cfg.team == domain::Team::Cyan ? o.quantity_delivered_cyan : o.quantity_delivered_magenta;
+  // our own record bridges the ORDER_INFO period (a finished delivery shows up there later)
+  for (const auto& a : st.wm.query(Pred::Delivered))
+    if (to_int(a[0]) == o.id) n = std::max(n, to_int(a[1]));
+  return n;
+}
+
+bool Ctx::order_open(int order) const {
+  auto it = st.refbox.orders.find(order);
+  return it != st.refbox.orders.end() && delivered(it->second) < it->second.quantity_requested;
+}
+
+const order_t* Ctx::open_order_of(const WorkpieceView& w) const {
+  if (!w.order || w.cap) return nullptr;
+  auto it = st.refbox.orders.find(w.order);
+  if (it == st.refbox.orders.end() || !order_open(it->second.id)) return nullptr;
+  return &it->second;
+}
+
+bool Ctx::order_allowed(const order_t& o) const {
+  if (o.complexity == 1 && cfg.c1_after_cutoff && game_time < 540) return false;
+  if (o.complexity == 1 && cfg.c1_after_cutoff && game_time >= 540) return true;
+  if (!cfg.allowed_complexities.count(o.complexity)) return false;
+  if ((o.complexity == 2 || o.complexity == 3) && cfg.c1_after_cutoff && game_time >= 540) return false;  // blocked
+  return true;
+}
+
+bool Ctx::bs_usable() const { return usable(mname("BS")); }
+
+bool Ctx::cap_available(int color) const {
+  for (const auto& cs : machines_of("CS")) {
+    if (cs_buffered(cs) == color) return true;
+    if (cs_color(cs) == color && shelf_slot(cs) >= 0) return true;
+  }
+  for (const auto& w : workpieces())
+    if (w.base == 4 && w.cap == color) return true;  // a carrier on its way
+  return false;
+}
+
+double Ctx::d(const std::string& place) const { return ex.dist_factor(place); }
+
+}  // namespace rcll::agent
