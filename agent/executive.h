@@ -30,6 +30,7 @@ namespace pddl {
 class ActionModel;
 }
 struct PddlView;
+struct Ctx;
 
 /// Production-tree leaf classes the special-role robot takes (the paper: starting an order,
 /// continuing an order, preparing an empty CS; plus the final steps and idling): DELIVER,
@@ -56,11 +57,16 @@ class Executive {
   /// in the projected state, or the executive's own timing conditions; empty if it may.
   std::vector<std::string> not_executable(int goal_id, const Action& a, double now) const;
   LockService& locks() { return *locks_; }
+  /// The world model at `now` as formulation, plans and executors read it (the one place a Ctx is made).
+  Ctx ctx(double now) const;
   std::string robot_name() const { return "R-" + std::to_string(cfg_.robot); }
   std::string team_prefix() const { return domain::team_prefix(cfg_.team); }
   int64_t stamp(double now) const { return static_cast<int64_t>(now * 10.0 + 0.5) * 8 + cfg_.robot; }
 
-  // --- world-model queries used by goal classes and plans (public for tests) ---
+  // --- world-model queries used by goal classes, plans and executors (public for tests) ---
+  bool all_own_machines_explored() const;
+  /// The goal belongs to PRODUCTION-MAINTAIN or MPS-HANDLING-MAINTAIN.
+  bool goal_is_production(const Goal& g) const;
   std::string held_wp() const;   // wp the robot holds, "" none
   bool holding() const { return !held_wp().empty(); }
   double dist_factor(const std::string& place) const;  // d = 1 - dist/16.124 in (0, 1]
@@ -73,11 +79,11 @@ class Executive {
  private:
   friend struct FormulateCtx;
   friend struct PlanCtx;
+  friend struct ActionCtx;
   void ingest(const Inputs& in, double now, Outputs& out);
   void on_machine_broken(const std::string& m, double now);
   void abort_for_inactive_robot();
   void reconcile_gripper(double now);
-  bool all_own_machines_explored() const;
   void report_machines(double now, Outputs& out);
   void adopt_unknown_outputs(double now);
   void finish_orphaned_handling(double now, double after_s);
@@ -91,6 +97,10 @@ class Executive {
   void execute(Goal& g, std::vector<Action>& plan, Action& a, double now, Outputs& out);
   void finish_action(Goal& g, Action& a, bool ok, const std::string& err, double now, Outputs& out);
   void evaluate(double now, Outputs& out);
+  void evaluate_simple(Goal& g, double now, Outputs& out);
+  void evaluate_class(Goal& g, double now);
+  void reevaluate_failure(const Action& failed);
+  void release_goal_locks(int goal_id, double now);
   void release_retracted(double now);
   void process_deferred_unlocks(double now);
   void record_goal(const Goal& g, double now, Outputs& out);
@@ -105,7 +115,6 @@ class Executive {
   void set_state(Action& a, ActionState s, double now);
   int send_skill(int8_t skill, const Action& a, Outputs& out);
   void send_reset(Action& a, double now, Outputs& out);  // RESET_MACHINE for a reset-mps action
-  bool goal_is_production(const Goal& g) const;
 
   const ExecConfig cfg_;
   std::shared_ptr<const pddl::ActionModel> model_;  // the shipped PDDL domain (shared, immutable)

@@ -7,176 +7,13 @@
 
 namespace rcll::agent {
 
-// ---------------------------------------------------------------------------------------------
-// Ctx: world-model queries
+// Formulation (the queries it reads are Ctx's, world_queries.cpp)
+
+using MS = domain::MachineState;
 
 namespace {
-int to_int(const std::string& s) { return std::atoi(s.c_str()); }
+
 std::string str(int v) { return std::to_string(v); }
-}  // namespace
-
-std::string Ctx::robot() const { return ex.robot_name(); }
-
-std::string Ctx::mname(const char* type, int index) const {
-  std::string n = ex.team_prefix() + std::string("-") + type;
-  if (index > 0) n += std::to_string(index);
-  return n;
-}
-
-std::vector<std::string> Ctx::machines_of(const char* type) const {
-  std::vector<std::string> out;
-  for (const auto& [n, m] : st.refbox.machines)
-    if (m.type == type) out.push_back(n);
-  return out;
-}
-
-std::string Ctx::mstate(const std::string& m) const { return st.refbox.state_of(m); }
-
-bool Ctx::usable(const std::string& m) const {
-  const std::string s = mstate(m);
-  return !s.empty() && s != "BROKEN" && s != "DOWN";
-}
-
-bool Ctx::side_free(const std::string& m, const std::string& side) const {
-  for (const auto& a : st.wm.query("wp-at"))
-    if (a.size() == 3 && a[1] == m && a[2] == side) return false;
-  return true;
-}
-
-bool Ctx::handling_pending(const std::string& m) const {
-  for (const auto& a : st.wm.query("mps-handling"))
-    if (!a.empty() && a[0] == m) return true;
-  return false;
-}
-
-int Ctx::cs_buffered(const std::string& m) const {
-  for (const auto& a : st.wm.query("cs-buffered"))
-    if (a.size() == 2 && a[0] == m) return to_int(a[1]);
-  return 0;
-}
-
-int Ctx::cs_color(const std::string& m) const {
-  return static_cast<int>(domain::shelf_cap(cfg.shelves, m));  // the game setup's shelves
-}
-
-int Ctx::rs_filled(const std::string& m) const {
-  for (const auto& a : st.wm.query("rs-filled"))
-    if (a.size() == 2 && a[0] == m) return to_int(a[1]);
-  return 0;
-}
-
-int Ctx::shelf_slot(const std::string& m) const {
-  for (int s = 0; s < 3; ++s)
-    if (!st.wm.has(fact("shelf-taken", {m, str(s)}))) return s;
-  return -1;
-}
-
-int Ctx::ring_cost(int color) const {
-  auto it = st.refbox.ring_cost.find(color);
-  return it == st.refbox.ring_cost.end() ? 0 : it->second;
-}
-
-std::string Ctx::rs_for_ring(int color) const {
-  for (const auto& [n, m] : st.refbox.machines)
-    if (m.type == "RS" && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
-  return "";
-}
-
-std::vector<WorkpieceView> Ctx::workpieces() const {
-  std::map<std::string, WorkpieceView> w;
-  for (const auto& a : st.wm.query("wp")) {
-    if (a.size() != 1) continue;
-    w[a[0]].id = a[0];
-  }
-  for (const auto& a : st.wm.query("wp-col")) {
-    if (a.size() != 4 || !w.count(a[0])) continue;
-    auto& v = w[a[0]];
-    v.base = to_int(a[1]);
-    v.rings.clear();
-    for (char ch : a[2])
-      if (ch >= '1' && ch <= '4') v.rings.push_back(ch - '0');
-    v.cap = to_int(a[3]);
-  }
-  for (const auto& a : st.wm.query("wp-at"))
-    if (a.size() == 3 && w.count(a[0])) {
-      w[a[0]].machine = a[1];
-      w[a[0]].side = a[2];
-    }
-  for (const auto& a : st.wm.query("wp-held"))
-    if (a.size() == 2 && w.count(a[0])) w[a[0]].held_by = a[1];
-  for (const auto& a : st.wm.query("wp-order"))
-    if (a.size() == 2 && w.count(a[0])) w[a[0]].order = to_int(a[1]);
-  std::vector<WorkpieceView> out;
-  for (auto& [k, v] : w) out.push_back(v);
-  return out;
-}
-
-std::optional<WorkpieceView> Ctx::wp(const std::string& id) const {
-  for (auto& v : workpieces())
-    if (v.id == id) return v;
-  return std::nullopt;
-}
-
-std::string Ctx::held() const { return ex.held_wp(); }
-
-std::string Ctx::spawned() const {
-  for (const auto& a : st.wm.query("spawned-for"))
-    if (a.size() == 2 && a[1] == robot()) return a[0];
-  return "";
-}
-
-bool Ctx::order_started(int order) const {
-  for (const auto& a : st.wm.query("wp-order"))
-    if (a.size() == 2 && to_int(a[1]) == order) return true;
-  return false;
-}
-
-int Ctx::delivered(const order_t& o) const {
-  int n = cfg.team == domain::Team::Cyan ? o.quantity_delivered_cyan : o.quantity_delivered_magenta;
-  // our own record bridges the ORDER_INFO period (a finished delivery shows up there later)
-  for (const auto& a : st.wm.query("delivered"))
-    if (a.size() == 2 && to_int(a[0]) == o.id) n = std::max(n, to_int(a[1]));
-  return n;
-}
-
-bool Ctx::order_open(int order) const {
-  auto it = st.refbox.orders.find(order);
-  return it != st.refbox.orders.end() && delivered(it->second) < it->second.quantity_requested;
-}
-
-const order_t* Ctx::open_order_of(const WorkpieceView& w) const {
-  if (!w.order || w.cap) return nullptr;
-  auto it = st.refbox.orders.find(w.order);
-  if (it == st.refbox.orders.end() || !order_open(it->second.id)) return nullptr;
-  return &it->second;
-}
-
-bool Ctx::order_allowed(const order_t& o) const {
-  if (o.complexity == 1 && cfg.c1_after_cutoff && game_time < 540) return false;
-  if (o.complexity == 1 && cfg.c1_after_cutoff && game_time >= 540) return true;
-  if (!cfg.allowed_complexities.count(o.complexity)) return false;
-  if ((o.complexity == 2 || o.complexity == 3) && cfg.c1_after_cutoff && game_time >= 540) return false;  // blocked
-  return true;
-}
-
-bool Ctx::bs_usable() const { return usable(mname("BS")); }
-
-bool Ctx::cap_available(int color) const {
-  for (const auto& cs : machines_of("CS")) {
-    if (cs_buffered(cs) == color) return true;
-    if (cs_color(cs) == color && shelf_slot(cs) >= 0) return true;
-  }
-  for (const auto& w : workpieces())
-    if (w.base == 4 && w.cap == color) return true;  // a carrier on its way
-  return false;
-}
-
-double Ctx::d(const std::string& place) const { return ex.dist_factor(place); }
-
-// ---------------------------------------------------------------------------------------------
-// Formulation
-
-namespace {
 
 // Base priorities of the production leaves (cx-agent-2019.md 3.3 and 7), in one place.
 // Formulation adds d = 1 - dist/16.124 where the digest says "+d", and the listed bonuses.
@@ -266,8 +103,8 @@ bool competitive_high(const Ctx& c, const order_t& o) { return o.competitive && 
 bool competitive_low(const Ctx& c, const order_t& o) { return o.competitive && c.cfg.competitive_priority == "LOW"; }
 
 void f_reset_mps(const Ctx& c, std::vector<Candidate>& out) {
-  for (const auto& a : c.st.wm.query("reset-mps"))
-    if (a.size() == 1) out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
+  for (const auto& a : c.st.wm.query(Pred::ResetMps))
+    out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
 }
 
 void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
@@ -276,7 +113,7 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
     if (w.machine.empty() || w.side.empty()) continue;
     const std::string& m = w.machine;
     const auto* mv = c.st.refbox.machine(m);
-    if (!mv || mv->state != "READY-AT-OUTPUT") continue;
+    if (!mv || mv->state != MS::ReadyAtOutput) continue;
     double prio = -1;
     std::string node = "CLEAR";
     if (mv->type == "BS") {
@@ -319,7 +156,7 @@ void f_deliver(const Ctx& c, std::vector<Candidate>& out) {
     if (!holding_it) {
       if (!held.empty() || w.machine.empty() || w.side != "OUTPUT") continue;
       const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || (mv->type != "CS" && mv->type != "SS") || mv->state != "READY-AT-OUTPUT") continue;
+      if (!mv || (mv->type != "CS" && mv->type != "SS") || mv->state != MS::ReadyAtOutput) continue;
     }
     Params p{{"robot", c.robot()}, {"mps", holding_it ? "" : w.machine}, {"order", str(o.id)}, {"wp", w.id},
              {"ds", ds}, {"ds-gate", str(o.delivery_gate)}, {"base-color", str(o.base_color)},
@@ -381,7 +218,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     const int cost = c.ring_cost(col);
     if (c.rs_filled(rs) < cost) continue;
     if (!c.side_free(rs, "INPUT") || !c.side_free(rs, "OUTPUT")) continue;
-    if (c.st.wm.has(fact("keep-free", {rs}))) continue;
+    if (c.st.wm.has({Pred::KeepFree, {rs}})) continue;
     // deadlock guard: another RS keeps a free output for products moving on
     bool other_free = false;
     for (const auto& r2 : c.machines_of("RS")) other_free |= r2 != rs && c.side_free(r2, "OUTPUT");
@@ -413,7 +250,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (!holding_it) {
       if (!held.empty() || w.side != "OUTPUT") continue;
       const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || mv->type != "RS" || mv->state != "READY-AT-OUTPUT") continue;
+      if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) continue;
       prev = w.machine;
     }
     const int col = o.ring_colors[k];
@@ -423,7 +260,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (c.rs_filled(rs) < cost || !c.side_free(rs, "INPUT")) continue;
     // The target's output may still hold another product: the put waits until that one is
     // taken (two products crossing between the two RS resolve this way).
-    if (c.st.wm.has(fact("keep-free", {rs})) && prev != rs) continue;
+    if (c.st.wm.has({Pred::KeepFree, {rs}}) && prev != rs) continue;
     Params p{{"robot", c.robot()}, {"prev-rs", prev}, {"prev-rs-side", prev.empty() ? "" : "OUTPUT"}, {"wp", w.id},
              {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", str(k + 1)}, {"rs-before", str(c.rs_filled(rs))},
              {"rs-after", str(c.rs_filled(rs) - cost)}, {"rs-req", str(cost)}, {"order", str(o.id)}};
@@ -448,7 +285,7 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     if (!holding_it) {
       if (!held.empty() || w.side != "OUTPUT") continue;
       const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || mv->type != "RS" || mv->state != "READY-AT-OUTPUT") continue;
+      if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) continue;
       rs = w.machine;
     }
     if (!(o.delivery_period_begin < c.game_time + kCapLead)) continue;  // do not park products at a CS output
@@ -553,13 +390,13 @@ void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   auto w = c.wp(h);
   if (!w || w->order != 0 || w->cap != 0 || !w->rings.empty()) return;
   for (const auto& rs : c.machines_of("RS")) {
-    const std::string s = c.mstate(rs);
-    if (s.empty() || s == "BROKEN" || c.rs_filled(rs) > 2) continue;
+    const auto s = c.mstate(rs);
+    if (!s || *s == MS::Broken || c.rs_filled(rs) > 2) continue;
     int boost = 0;
     if (!ring_bases_needed(c, rs, boost)) continue;
     Params p{{"robot", c.robot()}, {"mps", rs}, {"wp", h}, {"rs-before", str(c.rs_filled(rs))},
              {"rs-after", str(c.rs_filled(rs) + 1)}};
-    double prio = base("FILL-RS") + boost + c.d(rs + "-INPUT") - (s == "DOWN" ? 1 : 0);
+    double prio = base("FILL-RS") + boost + c.d(rs + "-INPUT") - (*s == MS::Down ? 1 : 0);
     out.push_back({leaf("FILL-RS", prio, p, {rs, h}), "PREPARE-RINGS"});
   }
 }
@@ -583,21 +420,21 @@ void f_wait_for_process(const Ctx& c, std::vector<Candidate>& out) {
   if (zones.empty()) return;
   std::string pos = zones[static_cast<std::size_t>(c.cfg.robot - 1) % zones.size()].name;
   for (const auto& z : zones)
-    if (c.st.at_place == z.name) pos = z.name;
+    if (c.st.at_place.name() == z.name) pos = z.name;
   out.push_back({leaf("WAIT-FOR-MPS-PROCESS", base("WAIT-FOR-MPS-PROCESS"), {{"robot", c.robot()}, {"pos", pos}}, {"WAIT-PROCESS", pos}),
                  "WAIT-FOR-PROCESS"});
 }
 
 void f_wait(const Ctx& c, std::vector<Candidate>& out) {
   for (const auto& z : c.st.geometry.wait_zones())
-    if (c.st.at_place == z.name)
+    if (c.st.at_place.name() == z.name)
       out.push_back({leaf("WAIT", base("WAIT"), {{"r", c.robot()}, {"point", z.name}}, {z.name}), "NO-PROGRESS"});
 }
 
 void f_go_wait(const Ctx& c, std::vector<Candidate>& out) {
   const auto& zones = c.st.geometry.wait_zones();
   for (std::size_t i = 0; i < zones.size(); ++i) {
-    if (c.st.at_place == zones[i].name) continue;
+    if (c.st.at_place.name() == zones[i].name) continue;
     // nearer zones first
     out.push_back({leaf("GO-WAIT", base("GO-WAIT") + 0.01 * c.d(zones[i].name), {{"r", c.robot()}, {"point", zones[i].name}}, {zones[i].name}),
                    "NO-PROGRESS"});

@@ -7,6 +7,7 @@
 #include "agent/action.h"
 #include "agent/exec_config.h"
 #include "agent/exec_state.h"
+#include "agent/lock_names.h"
 #include "agent/plan_library.h"
 
 namespace rcll::agent {
@@ -35,8 +36,6 @@ const std::vector<std::string> kRing{"RING_NONE", "RING_BLUE", "RING_GREEN", "RI
 const std::vector<std::string> kCap{"CAP_NONE", "CAP_BLACK", "CAP_GREY"};
 const std::vector<std::string> kNum{"ZERO", "ONE", "TWO", "THREE"};
 const std::vector<std::string> kSpot{"LEFT", "MIDDLE", "RIGHT"};
-const std::set<std::string> kStates{"IDLE",      "BROKEN",          "PREPARED", "PROCESSING", "PROCESSED",
-                                    "WAIT-IDLE", "READY-AT-OUTPUT", "DOWN"};
 // Atoms only the goal that made them knows (prepare -> process within one plan).
 const std::set<std::string> kPrivate{"bs-prepared-color", "bs-prepared-side", "cs-prepared-for", "rs-prepared-color",
                                      "ds-prepared-order", "order-fulfilled",  "ss-prepared-for", "ss-stored-wp",
@@ -53,12 +52,9 @@ struct Projector {
 
   // The robot's place as (location, side).
   std::pair<std::string, std::string> place() const {
-    const std::string& p = c.st.at_place;
-    if (p.empty()) return {"START", "INPUT"};
-    if (p.rfind("WAIT-", 0) == 0) return {p, "WAIT"};
-    const auto dash = p.rfind('-');
-    if (dash == std::string::npos) return {p, "WAIT"};
-    return {p.substr(0, dash), p.substr(dash + 1)};
+    const RobotPlace& p = c.st.at_place;
+    if (!p.known()) return {"START", "INPUT"};
+    return {p.loc, p.side};
   }
 
   void robot(const std::string& r) {
@@ -73,8 +69,8 @@ struct Projector {
       else add("robot-waiting", {r});
     }
     bool holds = false;
-    for (const auto& h : c.st.wm.query("wp-held"))
-      if (h.size() == 2 && h[1] == r) {
+    for (const auto& h : c.st.wm.query(Pred::WpHeld))
+      if (h[1] == r) {
         add("holding", {r, h[0]});
         holds = true;
       }
@@ -89,12 +85,12 @@ struct Projector {
     if (type.empty() && domain::is_machine_name(m)) type = domain::to_string(domain::machine_type(m));
     if (!type.empty()) add("mps-type", {m, type});
     if (!m.empty()) add("mps-team", {m, m[0] == 'M' ? "MAGENTA" : "CYAN"});
-    if (v && kStates.count(v->state)) add("mps-state", {m, v->state});
+    if (v && v->state) add("mps-state", {m, domain::to_string(*v->state)});
     for (const char* side : {"INPUT", "OUTPUT"})
       if (c.side_free(m, side)) add("mps-side-free", {m, side});
     if (locks.state(m) == LockState::Acquired) add("locked", {m});
     for (const char* side : {"INPUT", "OUTPUT", "WAIT"})
-      if (locks.state("loc:" + m + "-" + side) == LockState::Acquired) add("location-locked", {m, side});
+      if (locks.state(LockName::location(m, side).name) == LockState::Acquired) add("location-locked", {m, side});
     if (type == "CS") {
       const int b = c.cs_buffered(m);
       if (b) add("cs-buffered", {m, pddl_cap(b)});
@@ -113,7 +109,7 @@ struct Projector {
   void shelf(const std::string& m, int slot, const std::string& cc) {
     for (int n = 0; n < 3; ++n) {
       const std::string spot = kSpot[static_cast<std::size_t>(n)];
-      if (c.st.wm.has(fact("shelf-taken", {m, std::to_string(n)}))) {
+      if (c.st.wm.has({Pred::ShelfTaken, {m, std::to_string(n)}})) {
         add("spot-free", {m, spot});
         continue;
       }
@@ -141,8 +137,8 @@ struct Projector {
       add("wp-cap-color", {w, pddl_cap(v->cap)});
       return;
     }
-    for (const auto& a : c.st.wm.query("spawned-for"))
-      if (a.size() == 2 && a[0] == w) {
+    for (const auto& a : c.st.wm.query(Pred::SpawnedFor))
+      if (a[0] == w) {
         s.add_object(a[1], "robot");
         add("wp-spawned-for", {w, a[1]});
         add("wp-unused", {w});
@@ -183,134 +179,219 @@ std::string pddl_cap(int c) { return name_of(c, kCap, "cap colour"); }
 std::string pddl_num(int n) { return name_of(n, kNum, "ring count"); }
 std::string pddl_order(int id) { return "O" + std::to_string(id); }
 
-PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c, const LockService& locks,
-                   const std::set<pddl::Atom>& private_atoms) {
-  Projector pr{c, locks, {}, {}};
-  const std::string op = pddl_operator(a.name, a.params);
-  const std::string r = c.robot(), m = P(a.params, "m"), w = P(a.params, "wp"), side = P(a.params, "side");
-  pr.robot(r);
-  auto [here, here_side] = pr.place();
+namespace {
+
+/// The arguments of one action's operator (and the objects they add to the projection).
+struct Grounding {
+  Projector& pr;
+  const Ctx& c;
+  const Action& a;
+  std::string op, r, m, w, side, here, here_side;
   std::vector<std::string> args;
-  auto rs_nums = [&](int req, std::string& before, std::string& after) {
+
+  void rs_nums(int req, std::string& before, std::string& after) {
     const int filled = std::min(c.rs_filled(m), 3);
     before = pddl_num(filled);
     after = pddl_num(std::max(0, filled - req));  // rs-sub fails when the slide has too few
     pr.ring_tables();
-  };
-  if (!m.empty()) pr.machine(m);
-  if (!w.empty()) pr.workpiece(w);
-  if (op == "enter-field") {
-    args = {r, c.cfg.team == domain::Team::Magenta ? "MAGENTA" : "CYAN"};
-  } else if (op == "move") {
-    args = {r, here, here_side, m, side};
-  } else if (op == "go-wait") {
-    const std::string point = P(a.params, "point");
-    pr.s.add_object(point, "waitpoint");
-    args = {r, here, here_side, point};
-  } else if (op == "wait") {
-    args = {r, here, here_side};
-  } else if (op == "wp-get") {
-    args = {r, w, m, side};
-  } else if (op == "wp-get-shelf") {
-    const int slot = Pi(a.params, "slot");
-    pr.shelf(m, slot, w);
-    args = {r, w, m, name_of(slot, kSpot, "shelf slot")};
-  } else if (op == "wp-put") {
-    args = {r, w, m};
-  } else if (op == "wp-put-slide-cc") {
-    const int filled = std::min(c.rs_filled(m), 3);
-    pr.ring_tables();
-    args = {r, w, m, pddl_num(filled), filled < 3 ? pddl_num(filled + 1) : "NA"};
-  } else if (op == "wp-discard") {
-    args = {r, w};
-  } else if (op == "prepare-bs") {
-    args = {r, m, side, pddl_base(Pi(a.params, "color"))};
-  } else if (op == "prepare-cs") {
-    args = {r, m, P(a.params, "op")};
-  } else if (op == "prepare-rs") {
-    const int col = Pi(a.params, "color"), req = c.ring_cost(col);
-    std::string before, after;
-    rs_nums(req, before, after);
-    args = {r, m, pddl_ring(col), before, after, pddl_num(req)};
-  } else if (op == "prepare-ds") {
-    pr.order(Pi(a.params, "order"));
-    args = {r, m, pddl_order(Pi(a.params, "order"))};
-  } else if (op == "reset-mps") {
-    args = {r, m};
-  } else if (op == "bs-dispense") {
-    args = {r, m, side, w, pddl_base(Pi(a.params, "color"))};
-  } else if (op == "cs-retrieve-cap" || op == "cs-mount-cap") {
-    args = {m, w, pddl_cap(Pi(a.params, "color"))};
-  } else if (op.rfind("rs-mount-ring", 0) == 0) {
-    const int col = Pi(a.params, "color"), req = Pi(a.params, "cost");
-    std::string before, after;
-    rs_nums(req, before, after);
-    args = {m, w, pddl_ring(col)};
-    auto v = c.wp(w);
-    const int pos = Pi(a.params, "ring-pos");
-    for (int i = 0; i + 1 < pos; ++i)
-      args.push_back(pddl_ring(v && i < static_cast<int>(v->rings.size()) ? v->rings[static_cast<std::size_t>(i)] : 0));
-    args.insert(args.end(), {before, after, pddl_num(req)});
-  } else if (op.rfind("fulfill-order-c", 0) == 0) {
-    const int id = Pi(a.params, "order");
-    pr.order(id);
-    auto it = c.st.refbox.orders.find(id);
-    if (it == c.st.refbox.orders.end()) throw std::invalid_argument("fulfill-order: order " + std::to_string(id) + " is unknown");
-    const order_t& o = it->second;
-    args = {pddl_order(id), w, m, "GATE-" + std::to_string(o.delivery_gate >= 1 && o.delivery_gate <= 3 ? o.delivery_gate : 1),
-            pddl_base(o.base_color), pddl_cap(o.cap_color)};
-    for (int i = 0; i < o.nrings; ++i) args.push_back(pddl_ring(o.ring_colors[static_cast<std::size_t>(i)]));
-  } else if (op == "request-cs-mount-cap" || op == "request-cs-retrieve-cap") {
-    args = {r, m, w, pddl_cap(Pi(a.params, "color"))};
-  } else if (op == "request-rs-mount-ring") {
-    const int req = Pi(a.params, "cost");
-    std::string before, after;
-    rs_nums(req, before, after);
-    args = {r, m, w, pddl_num(Pi(a.params, "ring-pos")), pddl_ring(Pi(a.params, "color")), before, after, pddl_num(req)};
-  } else if (op == "explore-zone") {
-    const std::string z = P(a.params, "zone");
-    pr.s.add_object(z, "zone");
-    args = {r, z};
-  } else if (op == "send-beacon") {
-    args = {};
-  } else if (op == "expire-locks") {
-    args = {r};
-  } else if (op == "spawn-wp") {
-    pr.workpiece(w);
-    pr.robot(P(a.params, "robot"));
-    args = {w, P(a.params, "robot")};
-  } else if (op == "refill-shelf") {
-    int spot = 0;
-    while (spot < 2 && !c.st.wm.has(fact("shelf-taken", {m, std::to_string(spot)}))) ++spot;
-    pr.shelf(m, -1, "");
-    const std::string cc = "CC-" + m + "-" + std::to_string(spot);
-    pr.s.add_object(cc, "cap-carrier");
-    args = {m, kSpot[static_cast<std::size_t>(spot)], cc, pddl_cap(c.cs_color(m))};
-  } else if (op == "lock" || op == "unlock") {
-    const std::string name = P(a.params, "name");
-    pr.machine(name);
-    args = {name};
-  } else if (op == "location-lock" || op == "location-unlock") {
-    args = {m, side};
-  } else {
-    throw std::invalid_argument("no PDDL grounding for action '" + a.name + "'");
   }
+  // the robot's own operators
+  bool robot_ops() {
+    if (op == "enter-field") {
+      args = {r, c.cfg.team == domain::Team::Magenta ? "MAGENTA" : "CYAN"};
+    } else if (op == "move") {
+      args = {r, here, here_side, m, side};
+    } else if (op == "go-wait") {
+      const std::string point = P(a.params, "point");
+      pr.s.add_object(point, "waitpoint");
+      args = {r, here, here_side, point};
+    } else if (op == "wait") {
+      args = {r, here, here_side};
+    } else if (op == "wp-get") {
+      args = {r, w, m, side};
+    } else if (op == "wp-get-shelf") {
+      const int slot = Pi(a.params, "slot");
+      pr.shelf(m, slot, w);
+      args = {r, w, m, name_of(slot, kSpot, "shelf slot")};
+    } else if (op == "wp-put") {
+      args = {r, w, m};
+    } else if (op == "wp-put-slide-cc") {
+      const int filled = std::min(c.rs_filled(m), 3);
+      pr.ring_tables();
+      args = {r, w, m, pddl_num(filled), filled < 3 ? pddl_num(filled + 1) : "NA"};
+    } else if (op == "wp-discard") {
+      args = {r, w};
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  // prepares, resets and the machines' processes
+  bool machine_ops() {
+    if (op == "prepare-bs") {
+      args = {r, m, side, pddl_base(Pi(a.params, "color"))};
+    } else if (op == "prepare-cs") {
+      args = {r, m, P(a.params, "op")};
+    } else if (op == "prepare-rs") {
+      const int col = Pi(a.params, "color"), req = c.ring_cost(col);
+      std::string before, after;
+      rs_nums(req, before, after);
+      args = {r, m, pddl_ring(col), before, after, pddl_num(req)};
+    } else if (op == "prepare-ds") {
+      pr.order(Pi(a.params, "order"));
+      args = {r, m, pddl_order(Pi(a.params, "order"))};
+    } else if (op == "reset-mps") {
+      args = {r, m};
+    } else if (op == "bs-dispense") {
+      args = {r, m, side, w, pddl_base(Pi(a.params, "color"))};
+    } else if (op == "cs-retrieve-cap" || op == "cs-mount-cap") {
+      args = {m, w, pddl_cap(Pi(a.params, "color"))};
+    } else if (op.rfind("rs-mount-ring", 0) == 0) {
+      const int col = Pi(a.params, "color"), req = Pi(a.params, "cost");
+      std::string before, after;
+      rs_nums(req, before, after);
+      args = {m, w, pddl_ring(col)};
+      auto v = c.wp(w);
+      const int pos = Pi(a.params, "ring-pos");
+      for (int i = 0; i + 1 < pos; ++i)
+        args.push_back(pddl_ring(v && i < static_cast<int>(v->rings.size()) ? v->rings[static_cast<std::size_t>(i)] : 0));
+      args.insert(args.end(), {before, after, pddl_num(req)});
+    } else if (op.rfind("fulfill-order-c", 0) == 0) {
+      const int id = Pi(a.params, "order");
+      pr.order(id);
+      auto it = c.st.refbox.orders.find(id);
+      if (it == c.st.refbox.orders.end()) throw std::invalid_argument("fulfill-order: order " + std::to_string(id) + " is unknown");
+      const order_t& o = it->second;
+      args = {pddl_order(id), w, m, "GATE-" + std::to_string(o.delivery_gate >= 1 && o.delivery_gate <= 3 ? o.delivery_gate : 1),
+              pddl_base(o.base_color), pddl_cap(o.cap_color)};
+      for (int i = 0; i < o.nrings; ++i) args.push_back(pddl_ring(o.ring_colors[static_cast<std::size_t>(i)]));
+    } else if (op == "request-cs-mount-cap" || op == "request-cs-retrieve-cap") {
+      args = {r, m, w, pddl_cap(Pi(a.params, "color"))};
+    } else if (op == "request-rs-mount-ring") {
+      const int req = Pi(a.params, "cost");
+      std::string before, after;
+      rs_nums(req, before, after);
+      args = {r, m, w, pddl_num(Pi(a.params, "ring-pos")), pddl_ring(Pi(a.params, "color")), before, after, pddl_num(req)};
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  // exploration, bookkeeping and locks
+  bool other_ops() {
+    if (op == "explore-zone") {
+      const std::string z = P(a.params, "zone");
+      pr.s.add_object(z, "zone");
+      args = {r, z};
+    } else if (op == "send-beacon") {
+      args = {};
+    } else if (op == "expire-locks") {
+      args = {r};
+    } else if (op == "spawn-wp") {
+      pr.workpiece(w);
+      pr.robot(P(a.params, "robot"));
+      args = {w, P(a.params, "robot")};
+    } else if (op == "refill-shelf") {
+      int spot = 0;
+      while (spot < 2 && !c.st.wm.has({Pred::ShelfTaken, {m, std::to_string(spot)}})) ++spot;
+      pr.shelf(m, -1, "");
+      const std::string cc = "CC-" + m + "-" + std::to_string(spot);
+      pr.s.add_object(cc, "cap-carrier");
+      args = {m, kSpot[static_cast<std::size_t>(spot)], cc, pddl_cap(c.cs_color(m))};
+    } else if (op == "lock" || op == "unlock") {
+      const std::string name = P(a.params, "name");
+      pr.machine(name);
+      args = {name};
+    } else if (op == "location-lock" || op == "location-unlock") {
+      args = {m, side};
+    } else {
+      return false;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c, const LockService& locks,
+                   const std::set<pddl::Atom>& private_atoms) {
+  Projector pr{c, locks, {}, {}};
+  const std::string r = c.robot();
+  pr.robot(r);
+  auto [here, here_side] = pr.place();
+  Grounding gr{pr, c, a, pddl_operator(a.name, a.params), r, P(a.params, "m"), P(a.params, "wp"), P(a.params, "side"),
+               here, here_side, {}};
+  if (!gr.m.empty()) pr.machine(gr.m);
+  if (!gr.w.empty()) pr.workpiece(gr.w);
+  if (!gr.robot_ops() && !gr.machine_ops() && !gr.other_ops())
+    throw std::invalid_argument("no PDDL grounding for action '" + a.name + "'");
   for (const auto& at : private_atoms) pr.s.atoms.insert(at);
   for (const auto& at : private_atoms)
     for (const auto& x : at.args)
       if (!pr.s.objects.count(x) && !model.domain().constants.count(x))
         pr.s.add_object(x, x.rfind("O", 0) == 0 ? "order" : x.rfind("CC-", 0) == 0 ? "cap-carrier" : "workpiece");
-  return PddlView{model.ground(op, args), std::move(pr.s)};
+  return PddlView{model.ground(gr.op, gr.args), std::move(pr.s)};
 }
 
 namespace {
 
-// Makes `pred(first, ...)` exactly `want` (nothing if want is empty), touching nothing that is already right.
-void set_only(FactStore& wm, const char* pred, const std::string& first, const std::vector<std::string>& want, int64_t s) {
-  const std::string key = want.empty() ? "" : fact(pred, want);
-  for (const auto& a : wm.query(pred))
-    if (!a.empty() && a[0] == first && fact(pred, a) != key) wm.retract(fact(pred, a), s);
-  if (!key.empty() && !wm.has(key)) wm.assert_fact(key, s);
+// Rewrites the facts of workpiece `w` from the state after the effects.
+void write_workpiece(const pddl::State& after, const std::string& w, PddlSink& sink) {
+  std::vector<std::string> loc;
+  bool held = false;
+  std::string base = "BASE_NONE", cap = "CAP_NONE", rings;
+  std::string spawned_for;
+  for (const auto& a : after.atoms) {
+    if (a.predicate == "holding" && a.args.size() == 2 && a.args[1] == w) {
+      held = true;
+      loc = {a.args[0]};
+    }
+    if (a.args.empty() || a.args[0] != w) continue;
+    if (a.predicate == "wp-at" && a.args.size() == 3 && !held) loc = {a.args[1], a.args[2]};
+    else if (a.predicate == "wp-base-color") base = a.args[1];
+    else if (a.predicate == "wp-cap-color") cap = a.args[1];
+    else if (a.predicate == "wp-spawned-for") spawned_for = a.args[1];
+  }
+  for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"})
+    for (const auto& a : after.atoms)
+      if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
+        rings += std::to_string(index_of(a.args[1], kRing));
+  const bool usable = after.holds(Atom{"wp-usable", {w}});
+  FactStore& wm = sink.wm;
+  wm.set_only(Pred::SpawnedFor, w, spawned_for.empty() ? std::nullopt : std::optional<Fact>(Fact{Pred::SpawnedFor, {w, spawned_for}}));
+  if (!usable || loc.empty()) {
+    forget_workpiece(wm, w);
+    return;
+  }
+  wm.set_only(Pred::Wp, w, Fact{Pred::Wp, {w}});
+  wm.set_only(Pred::WpCol, w,
+              Fact{Pred::WpCol, {w, std::to_string(index_of(base, kBase)), rings.empty() ? "0" : rings, std::to_string(index_of(cap, kCap))}});
+  std::vector<std::string> at{w};
+  at.insert(at.end(), loc.begin(), loc.end());
+  wm.set_only(Pred::WpAt, w, held ? std::nullopt : std::optional<Fact>(Fact{Pred::WpAt, at}));
+  wm.set_only(Pred::WpHeld, w, held ? std::optional<Fact>(Fact{Pred::WpHeld, at}) : std::nullopt);
+}
+
+// Rewrites the buffered cap, the slide count and the shelf of machine `m`.
+void write_machine(const PddlView& view, const pddl::State& after, const std::string& m, PddlSink& sink) {
+  std::optional<Fact> buffered, filled;
+  for (const auto& a : after.atoms) {
+    if (a.args.empty() || a.args[0] != m) continue;
+    if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, std::to_string(index_of(a.args[1], kCap))}};
+    if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, std::to_string(index_of(a.args[1], kNum))}};
+  }
+  if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
+    sink.wm.set_only(Pred::CsBuffered, m, buffered);
+  if (view.state.holds(Atom{"mps-type", {m, "RS"}})) sink.wm.set_only(Pred::RsFilled, m, filled);
+  for (int n = 0; n < 3; ++n) {
+    const bool was_free = view.state.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
+    const bool free = after.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
+    const Fact taken{Pred::ShelfTaken, {m, std::to_string(n)}};
+    if (free && !was_free) sink.wm.assert_fact(taken);
+    if (!free && was_free) sink.wm.retract(taken);
+  }
 }
 
 }  // namespace
@@ -318,7 +399,6 @@ void set_only(FactStore& wm, const char* pred, const std::string& first, const s
 void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl::Effects& e, PddlSink sink) {
   pddl::State after = view.state;
   model.apply(e, after);
-  const int64_t s = sink.stamp;
   std::set<std::string> wps, machines;
   auto touched = [&](const Atom& a) {
     const std::string& p = a.predicate;
@@ -338,64 +418,12 @@ void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl
   for (const auto& a : e.add) {
     if (a.predicate == "at" && a.args.size() == 3) {
       const std::string& loc = a.args[1];
-      sink.at_place = loc == "START" ? "" : a.args[2] == "WAIT" ? loc : loc + "-" + a.args[2];
+      sink.at_place = loc == "START" ? RobotPlace{} : RobotPlace{loc, a.args[2]};
     }
     if (a.predicate == "entered-field") sink.entered_field = true;
   }
-  // workpieces
-  for (const auto& w : wps) {
-    std::vector<std::string> loc;
-    bool held = false;
-    std::string base = "BASE_NONE", cap = "CAP_NONE", rings;
-    std::string spawned_for;
-    for (const auto& a : after.atoms) {
-      if (a.predicate == "holding" && a.args.size() == 2 && a.args[1] == w) {
-        held = true;
-        loc = {a.args[0]};
-      }
-      if (a.args.empty() || a.args[0] != w) continue;
-      if (a.predicate == "wp-at" && a.args.size() == 3 && !held) loc = {a.args[1], a.args[2]};
-      else if (a.predicate == "wp-base-color") base = a.args[1];
-      else if (a.predicate == "wp-cap-color") cap = a.args[1];
-      else if (a.predicate == "wp-spawned-for") spawned_for = a.args[1];
-    }
-    for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"})
-      for (const auto& a : after.atoms)
-        if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
-          rings += std::to_string(index_of(a.args[1], kRing));
-    const bool usable = after.holds(Atom{"wp-usable", {w}});
-    set_only(sink.wm, "spawned-for", w, spawned_for.empty() ? std::vector<std::string>{} : std::vector<std::string>{w, spawned_for}, s);
-    if (!usable || loc.empty()) {
-      forget_workpiece(sink.wm, w, s);
-      continue;
-    }
-    set_only(sink.wm, "wp", w, {w}, s);
-    set_only(sink.wm, "wp-col", w,
-             {w, std::to_string(index_of(base, kBase)), rings.empty() ? "0" : rings, std::to_string(index_of(cap, kCap))}, s);
-    std::vector<std::string> at{w};
-    at.insert(at.end(), loc.begin(), loc.end());
-    set_only(sink.wm, "wp-at", w, held ? std::vector<std::string>{} : at, s);
-    set_only(sink.wm, "wp-held", w, held ? at : std::vector<std::string>{}, s);
-  }
-  // machines
-  for (const auto& m : machines) {
-    std::vector<std::string> buffered, filled;
-    for (const auto& a : after.atoms) {
-      if (a.args.empty() || a.args[0] != m) continue;
-      if (a.predicate == "cs-buffered") buffered = {m, std::to_string(index_of(a.args[1], kCap))};
-      if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = {m, std::to_string(index_of(a.args[1], kNum))};
-    }
-    if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
-      set_only(sink.wm, "cs-buffered", m, buffered, s);
-    if (view.state.holds(Atom{"mps-type", {m, "RS"}})) set_only(sink.wm, "rs-filled", m, filled, s);
-    for (int n = 0; n < 3; ++n) {
-      const bool was_free = view.state.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
-      const bool free = after.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
-      const std::string key = fact("shelf-taken", {m, std::to_string(n)});
-      if (free && !was_free) sink.wm.assert_fact(key, s);
-      if (!free && was_free) sink.wm.retract(key, s);
-    }
-  }
+  for (const auto& w : wps) write_workpiece(after, w, sink);
+  for (const auto& m : machines) write_machine(view, after, m, sink);
 }
 
 }  // namespace rcll::agent
