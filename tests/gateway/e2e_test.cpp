@@ -197,8 +197,9 @@ TEST(GatewayE2E, LockstepHostLoopbackReferee) {
   std::unique_ptr<TcpClient> ref;
   ASSERT_NO_THROW(ref = std::make_unique<TcpClient>("127.0.0.1", base, 30));
   std::vector<Received> rs;
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  ref->poll(0.2, rs);
+  // The greeting comes once rcll-gateway runs (the connect itself is accepted by the socket
+  // rcll-bench opened before starting it): up to 20 s on a loaded machine.
+  for (int i = 0; i < 100 && rs.size() < 3; ++i) ref->poll(0.2, rs);
   ASSERT_GE(rs.size(), 3u);
   auto* gs = dynamic_cast<llsf_msgs::GameState*>(rs[2].msg.get());
   ASSERT_TRUE(gs);
