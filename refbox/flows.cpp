@@ -7,17 +7,10 @@ namespace rcll::refbox {
 using domain::MachineType;
 
 const char* to_string(MState s) {
-  switch (s) {
-    case MState::Idle: return "IDLE";
-    case MState::Prepared: return "PREPARED";
-    case MState::Processing: return "PROCESSING";
-    case MState::Processed: return "PROCESSED";
-    case MState::ReadyAtOutput: return "READY-AT-OUTPUT";
-    case MState::WaitIdle: return "WAIT-IDLE";
-    case MState::Broken: return "BROKEN";
-    case MState::Down: return "DOWN";
-  }
-  return "?";
+  static constexpr std::array<const char*, 8> kNames = {"IDLE",            "PREPARED",  "PROCESSING", "PROCESSED",
+                                                        "READY-AT-OUTPUT", "WAIT-IDLE", "BROKEN",     "DOWN"};
+  const auto i = static_cast<std::size_t>(s);
+  return i < kNames.size() ? kNames[i] : "?";
 }
 
 const char* to_string(Task t) {

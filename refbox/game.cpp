@@ -302,6 +302,28 @@ rcll::ring_info_t Game::ring_info_msg() const {
   return ri;
 }
 
+rcll::robot_info_t Game::robot_info_msg() const {
+  rcll::robot_info_t ri{};
+  for (const auto& [k, r] : st_.robots) {
+    rcll::robot_t x{};
+    x.name = r.name;
+    x.team = static_cast<int8_t>(r.team);
+    x.number = r.number;
+    x.last_seen = r.last_seen;
+    x.lost = r.lost;
+    x.state = r.state;
+    x.x = r.x;
+    x.y = r.y;
+    x.ori = r.ori;
+    x.maintenance_cycles = r.maint_cycles;
+    x.maintenance_time_remaining =
+        r.state == rcll::robot_t::MAINTENANCE ? std::max(0.0, cfg_.robot.maintenance_max_s - (st_.now - r.maint_start)) : 0;
+    ri.robots.push_back(x);
+  }
+  ri.nrobots = static_cast<int32_t>(ri.robots.size());
+  return ri;
+}
+
 void Game::attention(int team, const std::string& text, double show_s) {
   rcll::attention_t a{};
   a.team = static_cast<int8_t>(team);

@@ -1,4 +1,4 @@
-// Robots: beacons, lost robots, ROBOT_INFO, maintenance (rcll-rules-2019.md section 7).
+// Robots: beacons, lost robots, maintenance (rcll-rules-2019.md section 7).
 #include <algorithm>
 
 #include "refbox/game.h"
@@ -6,28 +6,6 @@
 namespace rcll::refbox {
 using domain::Phase;
 using nlohmann::json;
-
-rcll::robot_info_t Game::robot_info_msg() const {
-  rcll::robot_info_t ri{};
-  for (const auto& [k, r] : st_.robots) {
-    rcll::robot_t x{};
-    x.name = r.name;
-    x.team = static_cast<int8_t>(r.team);
-    x.number = r.number;
-    x.last_seen = r.last_seen;
-    x.lost = r.lost;
-    x.state = r.state;
-    x.x = r.x;
-    x.y = r.y;
-    x.ori = r.ori;
-    x.maintenance_cycles = r.maint_cycles;
-    x.maintenance_time_remaining =
-        r.state == rcll::robot_t::MAINTENANCE ? std::max(0.0, cfg_.robot.maintenance_max_s - (st_.now - r.maint_start)) : 0;
-    ri.robots.push_back(x);
-  }
-  ri.nrobots = static_cast<int32_t>(ri.robots.size());
-  return ri;
-}
 
 void Game::on_beacon(const Inputs::FromTeam<rcll::beacon_t>& b) {
   if (b.msg.team != static_cast<int8_t>(b.channel_team)) {
