@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "domain/error.h"
+#include "bus/channels.h"
 #include "gateway/gateway_node_impl.h"
 #include "rcll/report_event_t.hpp"
 
@@ -53,11 +54,16 @@ GatewayNode::~GatewayNode() {
 
 // Called by the bus for every message of every tick: no allocation.
 bool GatewayNode::wants(const std::string& ch) const {
-  static const std::set<std::string, std::less<>> wanted = {
-      "GAME_STATE",        "ORDER_INFO",          "ROBOT_INFO",           "ATTENTION",
-      "MACHINE_INFO_ALL",  "CYAN/MACHINE_INFO",   "CYAN/RING_INFO",       "CYAN/MACHINE_REPORT_INFO",
-      "CYAN/BEACON",       "MAGENTA/MACHINE_INFO", "MAGENTA/RING_INFO",   "MAGENTA/MACHINE_REPORT_INFO",
-      "MAGENTA/BEACON"};
+  namespace c = bus::channel;
+  static const std::set<std::string, std::less<>> wanted = [] {
+    std::set<std::string, std::less<>> s = {c::kGameState.name, c::kOrderInfo.name, c::kRobotInfo.name,
+                                            c::kAttention.name, c::kMachineInfoAll.name};
+    for (auto t : {domain::Team::Cyan, domain::Team::Magenta})
+      for (const std::string& n : {c::kMachineInfo.name(t), c::kRingInfo.name(t), c::kMachineReportInfo.name(t),
+                                   c::kBeacon.name(t)})
+        s.insert(n);
+    return s;
+  }();
   return wanted.count(ch) > 0;
 }
 
@@ -117,7 +123,7 @@ void GatewayNode::report(const std::string& section, const json& j) {
   r.section = section;
   r.t = sim();
   r.json = j.dump();
-  out_->publish("REPORT", r);
+  out_->publish(bus::channel::kReport, r);
 }
 
 void GatewayNode::count(const std::string& k) {

@@ -1,5 +1,6 @@
 // Frames from outside -> refbox inputs on the bus, each only on the channel the 2019 refbox
 // accepts it on (protocol.h channel_refusal); everything else is refused and counted.
+#include "bus/channels.h"
 #include "gateway/gateway_node_impl.h"
 #include "gateway/translate.h"
 
@@ -7,7 +8,7 @@ namespace rcll::gateway {
 namespace {
 namespace pb = google::protobuf;
 constexpr int kVersionBurst = 10;  // VersionInfo 10 more times after a new robot's first beacon
-std::string team_prefix(int team) { return team == 1 ? "MAGENTA" : "CYAN"; }
+domain::Team bus_team_of(int team) { return team == 1 ? domain::Team::Magenta : domain::Team::Cyan; }
 int team_of(Channel c) { return c == Channel::TeamCyan ? 0 : c == Channel::TeamMagenta ? 1 : -1; }
 }  // namespace
 
@@ -37,12 +38,12 @@ void GatewayNode::frame_in(Channel ch, const std::string& via, const Frame& f) {
   } else if (const auto* p = dynamic_cast<const llsf_msgs::PrepareMachine*>(msg.get())) {
     rcll::prepare_machine_t pm;
     from_pb(*p, pm, err);
-    out_->publish(team_prefix(chan_team) + "/PREPARE_MACHINE", pm);
+    out_->publish(bus::channel::kPrepareMachine, bus_team_of(chan_team), pm);
     accepted(via, *msg);
   } else if (const auto* r = dynamic_cast<const llsf_msgs::ResetMachine*>(msg.get())) {
     rcll::reset_machine_t rm;
     from_pb(*r, rm, err);
-    out_->publish(team_prefix(chan_team) + "/RESET_MACHINE", rm);
+    out_->publish(bus::channel::kResetMachine, bus_team_of(chan_team), rm);
     accepted(via, *msg);
   } else if (const auto* mr = dynamic_cast<const llsf_msgs::MachineReport*>(msg.get())) {
     on_report(via, chan_team, *mr);
@@ -63,7 +64,7 @@ void GatewayNode::on_beacon(const std::string& via, int chan_team, const llsf_ms
   std::string err;
   from_pb(b, team, sim(), bt, err);
   if (known_robots_.insert({team, bt.number}).second) version_left_ += kVersionBurst;
-  out_->publish(team_prefix(bus_team) + "/BEACON", bt);
+  out_->publish(bus::channel::kBeacon, bus_team_of(bus_team), bt);
   accepted(via, b);
 }
 
@@ -75,7 +76,7 @@ void GatewayNode::on_report(const std::string& via, int chan_team, const llsf_ms
     return;
   }
   const int bus_team = chan_team >= 0 ? chan_team : static_cast<int>(r.team_color());
-  out_->publish(team_prefix(bus_team) + "/MACHINE_REPORT", rep);
+  out_->publish(bus::channel::kMachineReport, bus_team_of(bus_team), rep);
   accepted(via, r);
 }
 
@@ -87,7 +88,7 @@ void GatewayNode::on_controller(const std::string& via, const pb::Message& m) {
     return;
   }
   c.source = via;
-  out_->publish("REFEREE", c);
+  out_->publish(bus::channel::kReferee, c);
   accepted(via, m);
   if (c.command == rcll::referee_command_t::SET_GAME_PHASE) next_stats_ = 0;  // it may end the game: totals now
 }

@@ -5,6 +5,7 @@
 // encoded for the TCP stream while no client is connected.
 #include <set>
 
+#include "bus/channels.h"
 #include "gateway/gateway_node_impl.h"
 #include "gateway/translate.h"
 
@@ -100,17 +101,18 @@ void GatewayNode::send_udp_split(Channel ch, const pb::Message& m, const char* f
 
 void GatewayNode::on_bus(const bus::Message& m) {
   if (m.sender == domain::kNodeGateway) return;
-  if (m.channel == "GAME_STATE") {
+  namespace c = bus::channel;
+  if (c::kGameState.is(m.channel)) {
     on_game_state(m);
-  } else if (m.channel == "ORDER_INFO") {
+  } else if (c::kOrderInfo.is(m.channel)) {
     rcll::order_info_t o;
     if (m.decode(o)) send_plain(to_pb(o), true, "orders");
-  } else if (m.channel == "ROBOT_INFO") {
+  } else if (c::kRobotInfo.is(m.channel)) {
     on_robot_info(m);
-  } else if (m.channel == "ATTENTION") {
+  } else if (c::kAttention.is(m.channel)) {
     rcll::attention_t a;
     if (tcp_->has_clients() && m.decode(a)) tcp_->broadcast(frame_of(to_pb(a)));
-  } else if (m.channel == "MACHINE_INFO_ALL") {
+  } else if (c::kMachineInfoAll.is(m.channel)) {
     if (m.decode(all_machines_)) have_machines_ = true;
     machines_frame_.clear();
   } else {
@@ -147,19 +149,23 @@ void GatewayNode::on_robot_info(const bus::Message& m) {
 }
 
 void GatewayNode::on_team_channel(const bus::Message& m) {
-  const bool magenta = m.channel.rfind("MAGENTA/", 0) == 0;
-  const Channel ch = magenta ? Channel::TeamMagenta : Channel::TeamCyan;
-  const std::string rest = m.channel.substr(magenta ? 8 : 5);
-  if (rest == "MACHINE_INFO") {
+  namespace c = bus::channel;
+  const auto of_team = [&](domain::Team t) {
+    return c::kMachineInfo.is(m.channel, t) || c::kRingInfo.is(m.channel, t) ||
+           c::kMachineReportInfo.is(m.channel, t) || c::kBeacon.is(m.channel, t);
+  };
+  const domain::Team team = of_team(domain::Team::Magenta) ? domain::Team::Magenta : domain::Team::Cyan;
+  const Channel ch = team == domain::Team::Magenta ? Channel::TeamMagenta : Channel::TeamCyan;
+  if (c::kMachineInfo.is(m.channel, team)) {
     rcll::machine_info_t mi;
     if (m.decode(mi)) send_udp(ch, to_pb(mi, false, gs_.phase), "machines");
-  } else if (rest == "RING_INFO") {
+  } else if (c::kRingInfo.is(m.channel, team)) {
     rcll::ring_info_t ri;
     if (m.decode(ri)) send_udp(ch, to_pb(ri));
-  } else if (rest == "MACHINE_REPORT_INFO") {
+  } else if (c::kMachineReportInfo.is(m.channel, team)) {
     rcll::machine_report_info_t ri;
     if (m.decode(ri)) send_udp(ch, to_pb(ri));
-  } else if (rest == "BEACON") {
+  } else if (c::kBeacon.is(m.channel, team)) {
     rcll::beacon_t b;
     if (!m.decode(b)) return;
     poses_[{b.team, b.number}] = {b.x, b.y, b.ori};
