@@ -18,6 +18,7 @@
 #include "domain/game_setup.h"
 #include "domain/random.h"
 #include "sim/config.h"
+#include "sim/controller.h"
 #include "sim/navigation.h"
 
 class b2World;
@@ -216,6 +217,7 @@ class World {
 
  private:
   const SimConfig cfg_;
+  const control::ControllerParams ctl_{};
   std::unique_ptr<b2World> b2_;
   std::unique_ptr<GridPlanner> planner_;
   std::unique_ptr<GridPlanner> tight_planner_;  // nav.tight_clearance: for gaps planner_ cannot pass
@@ -249,7 +251,12 @@ class World {
   void start_drive(std::size_t i, domain::Pose2 goal);
   bool plan_path(std::size_t i, bool around_robots);
   void look_around(std::size_t i);  // EXPLORE arrival: the machines within nav.explore_range
+  // driving (driving.cpp): the controller (sim/controller.h) applied to the bodies
   void control_robot(std::size_t i, double h);
+  control::Twist drive(std::size_t i, double h, double speed);  // the target velocity of a driving robot
+  void arrive(std::size_t i);
+  void wait_for_blocker(std::size_t i, const control::Blocker& blk);  // wait, replan or back out
+  bool inject_move_failure(std::size_t i, const domain::Pose2& p);   // true: the move failed now
   void retreat(std::size_t i, std::size_t blocker);
   void begin_act(std::size_t i);
   void end_act(std::size_t i);

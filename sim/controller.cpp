@@ -1,0 +1,83 @@
+// The drive controller's pure parts. The expressions keep their operation order: the game logs
+// are golden, and -ffp-contract=off alone does not make a reordered sum give the same bits.
+#include "sim/controller.h"
+
+#include <algorithm>
+
+namespace rcll::sim::control {
+
+namespace {
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+}  // namespace
+
+std::size_t next_waypoint(const std::vector<Vec2>& path, std::size_t wp, Vec2 p, const ControllerParams& c) {
+  while (wp + 1 < path.size() && std::hypot(path[wp].x - p.x, path[wp].y - p.y) < c.waypoint_reached_m) ++wp;
+  return wp;
+}
+
+Blocker find_blocker(std::size_t self, Vec2 p, Vec2 u, double d, double speed, const std::vector<OtherRobot>& robots,
+                     const RobotParams& robot, const ControllerParams& c) {
+  Blocker b;
+  if (!(d > c.heading_eps_m)) return b;
+  const double look = std::min(d, c.look_base_m + c.look_brake_factor * speed * speed / (2 * robot.max_accel));
+  for (std::size_t j = 0; j < robots.size(); ++j) {
+    if (j == self) continue;
+    const Vec2 q = robots[j].pos;
+    const double ox = q.x - p.x, oy = q.y - p.y;
+    const double along = ox * u.x + oy * u.y;
+    if (along <= 0) continue;
+    const double ca = std::min(along, look);
+    const double ex = ox - ca * u.x, ey = oy - ca * u.y;
+    const double closest = std::hypot(ex, ey);
+    if (closest < 2 * robot.radius + c.blocker_gap_m && closest < std::hypot(ox, oy) - c.closing_min_m) {
+      if (!b.blocked) b.index = j;
+      b.blocked = true;
+      if (j < self || !robots[j].driving) b.yield = true;
+    }
+  }
+  return b;
+}
+
+Twist speed_profile(Vec2 p, Vec2 tgt, const Vec2* next, double d, Vec2 u, double dth, double vmax, double h,
+                    const RobotParams& robot, const ControllerParams& c) {
+  double vstop;
+  if (!next) {
+    vstop = std::min(std::sqrt(2 * robot.max_accel * c.brake_share * d), c.last_step_share * d / h);
+  } else {
+    const double a1 = std::atan2(tgt.y - p.y, tgt.x - p.x), a2 = std::atan2(next->y - tgt.y, next->x - tgt.x);
+    const double turn = std::fabs(wrap(a2 - a1));
+    const double vc =
+        turn < c.straight_rad ? vmax : std::max(c.corner_min_speed, vmax * (1.0 - turn / c.corner_stop_rad));
+    vstop = std::sqrt(vc * vc + 2 * robot.max_accel * c.brake_share * d);
+  }
+  const double sp = std::min(vmax, vstop);
+  Twist t;
+  t.vx = u.x * sp;
+  t.vy = u.y * sp;
+  const double wstop =
+      std::min(std::sqrt(2 * robot.max_alpha * c.brake_share * std::fabs(dth)), c.last_step_share * std::fabs(dth) / h);
+  t.omega = std::copysign(std::min(robot.max_omega, wstop), dth);
+  return t;
+}
+
+VelocityCommand limit_acceleration(Twist now, Twist target, double h, const RobotParams& robot,
+                                   const ControllerParams& c) {
+  double dvx = target.vx - now.vx, dvy = target.vy - now.vy;
+  const double dv = std::hypot(dvx, dvy), amax = robot.max_accel * h;
+  if (dv > amax) {
+    dvx *= amax / dv;
+    dvy *= amax / dv;
+  }
+  VelocityCommand cmd;
+  cmd.v.vx = now.vx + dvx;
+  cmd.v.vy = now.vy + dvy;
+  const double dw = std::clamp(target.omega - now.omega, -robot.max_alpha * h, robot.max_alpha * h);
+  cmd.v.omega = now.omega + dw;
+  const bool moving =
+      std::fabs(cmd.v.vx) > c.still_eps || std::fabs(cmd.v.vy) > c.still_eps || std::fabs(cmd.v.omega) > c.still_eps;
+  cmd.write = moving || now.vx != 0 || now.vy != 0 || now.omega != 0;
+  if (!moving) cmd.v = Twist{};
+  return cmd;
+}
+
+}  // namespace rcll::sim::control
