@@ -1,30 +1,30 @@
 #include "sim/config.h"
 
+#include <initializer_list>
+#include <iterator>
+#include <utility>
+
 #include "domain/field.h"
 
 namespace rcll::sim {
 
 using domain::YamlMap;
 
+namespace {
+// in the order of the enums
+constexpr const char* kActionClassNames[kActionClasses] = {"move",     "conveyor_get", "conveyor_put",
+                                                           "shelf_get", "slide_put",   "discard"};
+constexpr const char* kFailEffectNames[] = {"retry", "drop", "misplace"};
+}  // namespace
+
 const char* to_string(ActionClass c) {
-  switch (c) {
-    case ActionClass::Move: return "move";
-    case ActionClass::ConveyorGet: return "conveyor_get";
-    case ActionClass::ConveyorPut: return "conveyor_put";
-    case ActionClass::ShelfGet: return "shelf_get";
-    case ActionClass::SlidePut: return "slide_put";
-    case ActionClass::Discard: return "discard";
-  }
-  return "?";
+  const auto k = static_cast<std::size_t>(c);
+  return k < std::size(kActionClassNames) ? kActionClassNames[k] : "?";
 }
 
 const char* to_string(FailEffect e) {
-  switch (e) {
-    case FailEffect::Retry: return "retry";
-    case FailEffect::Drop: return "drop";
-    case FailEffect::Misplace: return "misplace";
-  }
-  return "?";
+  const auto k = static_cast<std::size_t>(e);
+  return k < std::size(kFailEffectNames) ? kFailEffectNames[k] : "?";
 }
 
 std::string robot_name(domain::Team team, int robot) {
@@ -44,6 +44,14 @@ double non_negative(YamlMap& m, const std::string& key, double def) {
   return v;
 }
 
+using Keys = std::initializer_list<std::pair<const char*, double*>>;
+void read_positive(YamlMap& m, Keys keys) {
+  for (const auto& [key, v] : keys) *v = positive(m, key, *v);
+}
+void read_non_negative(YamlMap& m, Keys keys) {
+  for (const auto& [key, v] : keys) *v = non_negative(m, key, *v);
+}
+
 void read_robot_ref(YamlMap& m, const std::string& key, domain::Team& team, int& robot, const SimConfig& c) {
   std::string n = m.get<std::string>(key);
   bool ok = n.size() == 4 && (n[0] == 'C' || n[0] == 'M') && n[1] == '-' && n[2] == 'R' && n[3] >= '1' && n[3] <= '3';
@@ -54,136 +62,111 @@ void read_robot_ref(YamlMap& m, const std::string& key, domain::Team& team, int&
   if (robot > have) m.fail(key, "robot " + n + " is not in the game (the team has " + std::to_string(have) + ")");
 }
 
-}  // namespace
+void read_robot(YamlMap& m, RobotParams& p) {
+  YamlMap r = m.map_or_empty("robot");
+  p.radius = positive(r, "radius", p.radius);
+  if (p.radius > 0.4) r.fail("radius", "expected at most 0.4 m");
+  read_positive(r, {{"max_speed", &p.max_speed}, {"max_omega", &p.max_omega}, {"max_accel", &p.max_accel},
+                    {"max_alpha", &p.max_alpha}});
+  r.finish();
+}
 
-SimConfig read_config(const domain::Scenario& s) {
-  SimConfig c;
-  c.seed = s.seed;
-  c.cyan_robots = s.cyan.robots;
-  c.magenta_robots = s.magenta.robots;
-  for (const char* t : {"C", "M"}) {
-    c.shelves[std::string(t) + "-CS1"] = domain::CapColor::Grey;
-    c.shelves[std::string(t) + "-CS2"] = domain::CapColor::Black;
-  }
+void read_nav(YamlMap& m, NavParams& nav) {
+  YamlMap n = m.map_or_empty("nav");
+  nav.cell = positive(n, "cell", nav.cell);
+  if (nav.cell < 0.02 || nav.cell > 0.5) n.fail("cell", "expected 0.02..0.5 m");
+  read_non_negative(n, {{"clearance", &nav.clearance}, {"tight_clearance", &nav.tight_clearance}});
+  nav.explore_range = positive(n, "explore_range", nav.explore_range);
+  if (nav.tight_clearance > nav.clearance) n.fail("tight_clearance", "expected at most clearance");
+  read_positive(n, {{"move_timeout_s", &nav.move_timeout_s}, {"replan_after_s", &nav.replan_after_s}});
+  n.finish();
+}
 
-  YamlMap m = s.section(s.sim, "sim");
-  c.profile = read_profile(m);
-  if (c.profile.active()) {  // the platform's kinematics are the defaults of sim.robot
-    c.robot.max_speed = c.profile.cruise_speed;
-    c.robot.max_accel = c.profile.max_accel;
+void read_durations(YamlMap& m, Durations& u) {
+  YamlMap d = m.map_or_empty("durations");
+  read_non_negative(d, {{"conveyor_get", &u.conveyor_get}, {"shelf_get", &u.shelf_get},
+                        {"conveyor_put", &u.conveyor_put}, {"slide_put", &u.slide_put}, {"discard", &u.discard},
+                        {"in_to_mid", &u.in_to_mid}, {"mid_to_out", &u.mid_to_out}, {"cap", &u.cap},
+                        {"ring", &u.ring}, {"dispense", &u.dispense}, {"ss_retrieve", &u.ss_retrieve}});
+  if (d.has("ds_gates")) {
+    auto g = d.list<double>("ds_gates");
+    if (g.size() != 3) d.fail("ds_gates", "expected 3 durations (gates 1..3)");
+    for (int i = 0; i < 3; ++i) {
+      if (!(g[i] >= 0)) d.fail("ds_gates", "expected numbers >= 0");
+      u.ds_gates[i] = g[i];
+    }
   }
-  c.physics_hz = m.get<int>("physics_hz", c.physics_hz);
-  if (c.physics_hz < 5 || c.physics_hz > 1000) m.fail("physics_hz", "expected 5..1000");
+  d.finish();
+}
 
-  {
-    YamlMap r = m.map_or_empty("robot");
-    c.robot.radius = positive(r, "radius", c.robot.radius);
-    if (c.robot.radius > 0.4) r.fail("radius", "expected at most 0.4 m");
-    c.robot.max_speed = positive(r, "max_speed", c.robot.max_speed);
-    c.robot.max_omega = positive(r, "max_omega", c.robot.max_omega);
-    c.robot.max_accel = positive(r, "max_accel", c.robot.max_accel);
-    c.robot.max_alpha = positive(r, "max_alpha", c.robot.max_alpha);
-    r.finish();
+void read_shelves(YamlMap& m, std::map<std::string, domain::CapColor>& shelves) {
+  YamlMap sh = m.map_or_empty("shelves");
+  for (const auto& k : sh.keys()) {
+    if (!domain::is_machine_name(k) || domain::machine_type(k) != domain::MachineType::CS)
+      sh.fail(k, "expected a cap station name (C-CS1, C-CS2, M-CS1, M-CS2)");
+    auto col = domain::cap_from_string(sh.get<std::string>(k));
+    if (!col || *col == domain::CapColor::None) sh.fail(k, "expected a cap colour BLACK or GREY");
+    shelves[k] = *col;
   }
-  {
-    YamlMap n = m.map_or_empty("nav");
-    c.nav.cell = positive(n, "cell", c.nav.cell);
-    if (c.nav.cell < 0.02 || c.nav.cell > 0.5) n.fail("cell", "expected 0.02..0.5 m");
-    c.nav.clearance = non_negative(n, "clearance", c.nav.clearance);
-    c.nav.tight_clearance = non_negative(n, "tight_clearance", c.nav.tight_clearance);
-    c.nav.explore_range = positive(n, "explore_range", c.nav.explore_range);
-    if (c.nav.tight_clearance > c.nav.clearance) n.fail("tight_clearance", "expected at most clearance");
-    c.nav.move_timeout_s = positive(n, "move_timeout_s", c.nav.move_timeout_s);
-    c.nav.replan_after_s = positive(n, "replan_after_s", c.nav.replan_after_s);
-    n.finish();
+  sh.finish();
+}
+
+void read_ss_piece(YamlMap& m, PieceSpec& piece) {
+  if (!m.has("ss_piece")) return;
+  YamlMap p = m.map("ss_piece");
+  std::string b = p.get<std::string>("base", "BLACK");
+  if (b == "NONE") {
+    piece.base = domain::BaseColor::None;
+  } else {
+    auto bc = domain::base_from_string(b);
+    if (!bc || *bc == domain::BaseColor::None) p.fail("base", "expected RED, BLACK, SILVER, CLEAR or NONE");
+    piece.base = *bc;
   }
-  {
-    YamlMap d = m.map_or_empty("durations");
-    auto& u = c.dur;
-    u.conveyor_get = non_negative(d, "conveyor_get", u.conveyor_get);
-    u.shelf_get = non_negative(d, "shelf_get", u.shelf_get);
-    u.conveyor_put = non_negative(d, "conveyor_put", u.conveyor_put);
-    u.slide_put = non_negative(d, "slide_put", u.slide_put);
-    u.discard = non_negative(d, "discard", u.discard);
-    u.in_to_mid = non_negative(d, "in_to_mid", u.in_to_mid);
-    u.mid_to_out = non_negative(d, "mid_to_out", u.mid_to_out);
-    u.cap = non_negative(d, "cap", u.cap);
-    u.ring = non_negative(d, "ring", u.ring);
-    u.dispense = non_negative(d, "dispense", u.dispense);
-    u.ss_retrieve = non_negative(d, "ss_retrieve", u.ss_retrieve);
-    if (d.has("ds_gates")) {
-      auto g = d.list<double>("ds_gates");
-      if (g.size() != 3) d.fail("ds_gates", "expected 3 durations (gates 1..3)");
-      for (int i = 0; i < 3; ++i) {
-        if (!(g[i] >= 0)) d.fail("ds_gates", "expected numbers >= 0");
-        u.ds_gates[i] = g[i];
-      }
-    }
-    d.finish();
+  piece.rings.clear();
+  for (const auto& r : p.list<std::string>("rings")) {
+    auto rc = domain::ring_from_string(r);
+    if (!rc || *rc == domain::RingColor::None) p.fail("rings", "expected ring colours BLUE, GREEN, ORANGE, YELLOW");
+    piece.rings.push_back(*rc);
   }
-  {
-    YamlMap sh = m.map_or_empty("shelves");
-    for (const auto& k : sh.keys()) {
-      if (!domain::is_machine_name(k) || domain::machine_type(k) != domain::MachineType::CS)
-        sh.fail(k, "expected a cap station name (C-CS1, C-CS2, M-CS1, M-CS2)");
-      auto col = domain::cap_from_string(sh.get<std::string>(k));
-      if (!col || *col == domain::CapColor::None) sh.fail(k, "expected a cap colour BLACK or GREY");
-      c.shelves[k] = *col;
-    }
-    sh.finish();
+  if (piece.rings.size() > 3) p.fail("rings", "at most 3 rings");
+  std::string cp = p.get<std::string>("cap", "BLACK");
+  if (cp == "NONE") {
+    piece.cap = domain::CapColor::None;
+  } else {
+    auto cc = domain::cap_from_string(cp);
+    if (!cc) p.fail("cap", "expected BLACK, GREY or NONE");
+    piece.cap = *cc;
   }
-  if (m.has("ss_piece")) {
-    YamlMap p = m.map("ss_piece");
-    std::string b = p.get<std::string>("base", "BLACK");
-    if (b == "NONE") {
-      c.ss_piece.base = domain::BaseColor::None;
-    } else {
-      auto bc = domain::base_from_string(b);
-      if (!bc || *bc == domain::BaseColor::None) p.fail("base", "expected RED, BLACK, SILVER, CLEAR or NONE");
-      c.ss_piece.base = *bc;
-    }
-    c.ss_piece.rings.clear();
-    for (const auto& r : p.list<std::string>("rings")) {
-      auto rc = domain::ring_from_string(r);
-      if (!rc || *rc == domain::RingColor::None) p.fail("rings", "expected ring colours BLUE, GREEN, ORANGE, YELLOW");
-      c.ss_piece.rings.push_back(*rc);
-    }
-    if (c.ss_piece.rings.size() > 3) p.fail("rings", "at most 3 rings");
-    std::string cp = p.get<std::string>("cap", "BLACK");
-    if (cp == "NONE") {
-      c.ss_piece.cap = domain::CapColor::None;
-    } else {
-      auto cc = domain::cap_from_string(cp);
-      if (!cc) p.fail("cap", "expected BLACK, GREY or NONE");
-      c.ss_piece.cap = *cc;
-    }
-    p.finish();
+  p.finish();
+}
+
+FailureSpec read_failure(YamlMap e) {
+  FailureSpec fs;
+  fs.p = e.get<double>("p", 0.0);
+  if (!(fs.p >= 0 && fs.p <= 1)) e.fail("p", "expected a probability 0..1");
+  std::string eff = e.get<std::string>("effect", "retry");
+  if (eff == "retry") fs.effect = FailEffect::Retry;
+  else if (eff == "drop") fs.effect = FailEffect::Drop;
+  else if (eff == "misplace") fs.effect = FailEffect::Misplace;
+  else e.fail("effect", "expected retry, drop or misplace, got '" + eff + "'");
+  e.finish();
+  return fs;
+}
+
+void read_failures(YamlMap& m, SimConfig& c) {
+  if (c.profile.active() && m.has("failures"))
+    m.fail("failures", "not used with profile " + c.profile.name +
+                           ": its handling failures are set in sim.profile.handling.<class>.p (sim/profile.h)");
+  YamlMap f = m.map_or_empty("failures");
+  for (int i = 0; i < kActionClasses; ++i) {
+    const char* key = to_string(static_cast<ActionClass>(i));
+    if (f.has(key)) c.failures[i] = read_failure(f.map(key));
+    else f.touch(key);
   }
-  {
-    if (c.profile.active() && m.has("failures"))
-      m.fail("failures", "not used with profile " + c.profile.name +
-                             ": its handling failures are set in sim.profile.handling.<class>.p (sim/profile.h)");
-    YamlMap f = m.map_or_empty("failures");
-    for (int i = 0; i < kActionClasses; ++i) {
-      const char* key = to_string(static_cast<ActionClass>(i));
-      if (!f.has(key)) {
-        f.touch(key);
-        continue;
-      }
-      YamlMap e = f.map(key);
-      FailureSpec fs;
-      fs.p = e.get<double>("p", 0.0);
-      if (!(fs.p >= 0 && fs.p <= 1)) e.fail("p", "expected a probability 0..1");
-      std::string eff = e.get<std::string>("effect", "retry");
-      if (eff == "retry") fs.effect = FailEffect::Retry;
-      else if (eff == "drop") fs.effect = FailEffect::Drop;
-      else if (eff == "misplace") fs.effect = FailEffect::Misplace;
-      else e.fail("effect", "expected retry, drop or misplace, got '" + eff + "'");
-      e.finish();
-      c.failures[i] = fs;
-    }
-    f.finish();
-  }
+  f.finish();
+}
+
+void read_faults(YamlMap& m, SimConfig& c) {
   c.stuck_p = m.get<double>("stuck_p", 0.0);
   if (!(c.stuck_p >= 0 && c.stuck_p <= 1)) m.fail("stuck_p", "expected a probability 0..1");
   c.shelf_refill_s = m.get<double>("shelf_refill_s", 0.0);
@@ -206,6 +189,35 @@ SimConfig read_config(const domain::Scenario& s) {
     o.finish();
     c.outages.push_back(spec);
   }
+}
+
+}  // namespace
+
+SimConfig read_config(const domain::Scenario& s) {
+  SimConfig c;
+  c.seed = s.seed;
+  c.cyan_robots = s.cyan.robots;
+  c.magenta_robots = s.magenta.robots;
+  for (const char* t : {"C", "M"}) {
+    c.shelves[std::string(t) + "-CS1"] = domain::CapColor::Grey;
+    c.shelves[std::string(t) + "-CS2"] = domain::CapColor::Black;
+  }
+
+  YamlMap m = s.section(s.sim, "sim");
+  c.profile = read_profile(m);
+  if (c.profile.active()) {  // the platform's kinematics are the defaults of sim.robot
+    c.robot.max_speed = c.profile.cruise_speed;
+    c.robot.max_accel = c.profile.max_accel;
+  }
+  c.physics_hz = m.get<int>("physics_hz", c.physics_hz);
+  if (c.physics_hz < 5 || c.physics_hz > 1000) m.fail("physics_hz", "expected 5..1000");
+  read_robot(m, c.robot);
+  read_nav(m, c.nav);
+  read_durations(m, c.dur);
+  read_shelves(m, c.shelves);
+  read_ss_piece(m, c.ss_piece);
+  read_failures(m, c);
+  read_faults(m, c);
   m.finish();
   return c;
 }

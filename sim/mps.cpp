@@ -164,6 +164,14 @@ void World::finish_op(MachineState& m) {
     m.wp[kSlotInput] = 0;
     place_at_machine(m, id, kSlotMiddle);
   }
+  if (station) finish_station_op(m, c);
+  else finish_transport_op(m, c);
+  m.last_command_id = c.id;
+  if (m.queue.empty() && m.deferred_id > c.id) m.last_command_id = m.deferred_id;  // ids stay in order
+  if (m.queue.empty()) m.deferred_id = 0;
+}
+
+void World::finish_transport_op(MachineState& m, const MpsCommand& c) {
   switch (c.command) {
     case mps::kDispenseBase: {
       int slot = c.arg2 == 1 ? kSlotInput : kSlotOutput;
@@ -194,43 +202,6 @@ void World::finish_op(MachineState& m) {
       if (m.wp[kSlotOutput]) m.ready = true;
       break;
     }
-    case mps::kMountRing: {
-      int id = m.wp[kSlotMiddle];
-      if (m.type == domain::MachineType::RS && id) {
-        auto& w = wps_[id];
-        if (w.rings.size() < 3 && w.cap == domain::CapColor::None)
-          w.rings.push_back(static_cast<domain::RingColor>(std::clamp(c.arg2, 1, 4)));
-        m.barcode = id;
-      }
-      if (m.type == domain::MachineType::RS) {
-        int n = std::max(0, c.arg3);
-        while (n-- > 0 && !m.slide.empty()) {
-          lose(m.slide.front());
-          m.slide.erase(m.slide.begin());
-        }
-      }
-      break;
-    }
-    case mps::kRetrieveCap: {
-      int id = m.wp[kSlotMiddle];
-      if (m.type == domain::MachineType::CS && id && !m.cap_buffered && wps_[id].cap != domain::CapColor::None) {
-        m.buffered_cap = wps_[id].cap;
-        wps_[id].cap = domain::CapColor::None;
-        m.cap_buffered = true;
-        m.barcode = id;
-      }
-      break;
-    }
-    case mps::kMountCap: {
-      int id = m.wp[kSlotMiddle];
-      if (m.type == domain::MachineType::CS && id && m.cap_buffered && wps_[id].cap == domain::CapColor::None) {
-        wps_[id].cap = m.buffered_cap;
-        m.cap_buffered = false;
-        m.buffered_cap = domain::CapColor::None;
-        m.barcode = id;
-      }
-      break;
-    }
     case mps::kDeliver: {
       int id = m.wp[kSlotInput];
       if (m.type == domain::MachineType::DS && id) {
@@ -256,9 +227,35 @@ void World::finish_op(MachineState& m) {
       break;
     default: break;
   }
-  m.last_command_id = c.id;
-  if (m.queue.empty() && m.deferred_id > c.id) m.last_command_id = m.deferred_id;  // ids stay in order
-  if (m.queue.empty()) m.deferred_id = 0;
+}
+
+void World::finish_station_op(MachineState& m, const MpsCommand& c) {
+  const int id = m.wp[kSlotMiddle];
+  if (c.command == mps::kMountRing && m.type == domain::MachineType::RS) {
+    if (id) {
+      auto& w = wps_[id];
+      if (w.rings.size() < 3 && w.cap == domain::CapColor::None)
+        w.rings.push_back(static_cast<domain::RingColor>(std::clamp(c.arg2, 1, 4)));
+      m.barcode = id;
+    }
+    int n = std::max(0, c.arg3);
+    while (n-- > 0 && !m.slide.empty()) {
+      lose(m.slide.front());
+      m.slide.erase(m.slide.begin());
+    }
+  } else if (c.command == mps::kRetrieveCap && m.type == domain::MachineType::CS && id && !m.cap_buffered &&
+             wps_[id].cap != domain::CapColor::None) {
+    m.buffered_cap = wps_[id].cap;
+    wps_[id].cap = domain::CapColor::None;
+    m.cap_buffered = true;
+    m.barcode = id;
+  } else if (c.command == mps::kMountCap && m.type == domain::MachineType::CS && id && m.cap_buffered &&
+             wps_[id].cap == domain::CapColor::None) {
+    wps_[id].cap = m.buffered_cap;
+    m.cap_buffered = false;
+    m.buffered_cap = domain::CapColor::None;
+    m.barcode = id;
+  }
 }
 
 void World::update_machine(MachineState& m) {

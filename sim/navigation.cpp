@@ -121,7 +121,17 @@ std::optional<std::vector<Vec2>> GridPlanner::plan(Vec2 from, Vec2 to, const std
   int start = nearest_free_cell(occ, sx, sy);
   if (start < 0) return std::nullopt;
   int goal = index(gx, gy);
+  if (!search(occ, start, goal)) return std::nullopt;
 
+  std::vector<Vec2> cells;
+  for (int i = goal; i >= 0; i = parent_[static_cast<std::size_t>(i)]) cells.push_back(centre(i % w_, i / w_));
+  std::reverse(cells.begin(), cells.end());
+  cells.back() = to;
+  return shortcut(from, to, cells, occ);
+}
+
+bool GridPlanner::search(const std::vector<uint8_t>& occ, int start, int goal) const {
+  const int gx = goal % w_, gy = goal / w_;
   const std::size_t n = static_cast<std::size_t>(w_ * h_);
   if (g_.size() != n) {
     g_.assign(n, 0);
@@ -136,7 +146,7 @@ std::optional<std::vector<Vec2>> GridPlanner::plan(Vec2 from, Vec2 to, const std
     return dx > dy ? 10 * dx + 4 * dy : 10 * dy + 4 * dx;
   };
   // weighted A* (1.3) with ties to the node nearer the goal: few expansions; the line-of-sight
-  // pass below straightens what the weight costs
+  // pass (shortcut) straightens what the weight costs
   auto key = [](int gv, int hv) { return static_cast<int64_t>(10 * gv + 13 * hv) * 4096 + hv; };
   auto cmp = std::greater<std::pair<int64_t, int>>();
   seen_[static_cast<std::size_t>(start)] = gen_;
@@ -144,17 +154,13 @@ std::optional<std::vector<Vec2>> GridPlanner::plan(Vec2 from, Vec2 to, const std
   parent_[static_cast<std::size_t>(start)] = -1;
   heap_.push_back({key(0, hfun(start % w_, start / w_)), start});
   static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  bool found = false;
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
     int i = heap_.back().second;
     heap_.pop_back();
     if (closed_[static_cast<std::size_t>(i)] == gen_) continue;
     closed_[static_cast<std::size_t>(i)] = gen_;
-    if (i == goal) {
-      found = true;
-      break;
-    }
+    if (i == goal) return true;
     int x = i % w_, y = i / w_;
     int gi = g_[static_cast<std::size_t>(i)];
     for (int k = 0; k < 8; ++k) {
@@ -175,14 +181,12 @@ std::optional<std::vector<Vec2>> GridPlanner::plan(Vec2 from, Vec2 to, const std
       }
     }
   }
-  if (!found) return std::nullopt;
+  return false;
+}
 
-  std::vector<Vec2> cells;
-  for (int i = goal; i >= 0; i = parent_[static_cast<std::size_t>(i)]) cells.push_back(centre(i % w_, i / w_));
-  std::reverse(cells.begin(), cells.end());
-  cells.back() = to;
-
-  // Shortcut by line of sight: keep a point only where the straight line breaks.
+std::vector<Vec2> GridPlanner::shortcut(Vec2 from, Vec2 to, const std::vector<Vec2>& cells,
+                                        const std::vector<uint8_t>& occ) const {
+  // keep a point only where the straight line breaks
   std::vector<Vec2> out;
   bool from_free = line_free(from, from, occ);
   Vec2 anchor = from;

@@ -50,6 +50,10 @@ class GridPlanner {
   /// The static grid, or a scratch copy with the discs added.
   const std::vector<uint8_t>& occupancy(const std::vector<Vec2>& discs, double disc_r) const;
   int nearest_free_cell(const std::vector<uint8_t>& occ, int sx, int sy) const;
+  /// Weighted A* from cell start to cell goal over occ; true: found, parent_ holds the way back.
+  bool search(const std::vector<uint8_t>& occ, int start, int goal) const;
+  /// The grid path `cells` (from `from` to `to`) shortened by line of sight.
+  std::vector<Vec2> shortcut(Vec2 from, Vec2 to, const std::vector<Vec2>& cells, const std::vector<uint8_t>& occ) const;
 
   // search scratch, reused between calls (single-threaded; values valid where stamp == gen)
   mutable std::vector<uint8_t> occ_;

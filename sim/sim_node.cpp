@@ -82,21 +82,12 @@ class SimNode : public bus::Node {
       } else if (msg.channel == kSkillCommand[0] || msg.channel == kSkillCommand[1]) {
         rcll::skill_command_t c;
         if (!msg.decode(c)) continue;
-        SkillCommand s;
         // the channel decides the team: a robot cannot command the other team's robots
-        s.team = msg.channel == kSkillCommand[0] ? domain::Team::Cyan : domain::Team::Magenta;
-        s.robot = c.robot;
-        if (c.team != static_cast<int8_t>(s.team))
-          s.reject = std::string("command for team ") + std::to_string(c.team) + " on channel " + msg.channel;
-        s.id = c.id;
-        s.skill = c.skill;
-        s.machine = c.machine;
-        s.side = c.side;
-        s.slot = c.slot;
-        s.x = c.x;
-        s.y = c.y;
-        s.ori = c.ori;
-        skills.push_back(std::move(s));
+        const auto team = msg.channel == kSkillCommand[0] ? domain::Team::Cyan : domain::Team::Magenta;
+        std::string reject;
+        if (c.team != static_cast<int8_t>(team))
+          reject = std::string("command for team ") + std::to_string(c.team) + " on channel " + msg.channel;
+        skills.push_back(SkillCommand{team, c.robot, c.id, c.skill, c.machine, c.side, c.slot, c.x, c.y, c.ori, reject});
       }
     }
     // the world's clock follows the bus: catch up if ticks were skipped

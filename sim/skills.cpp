@@ -46,31 +46,23 @@ void World::finish_skill(std::size_t i, bool ok, const std::string& reason) {
 }
 
 void World::on_skill_command(const SkillCommand& c) {
-  int ii = robot_index(c.team, c.robot);
-  SkillStatus rej;
-  rej.team = c.team;
-  rej.robot = c.robot;
-  rej.id = c.id;
-  rej.skill = c.skill;
-  rej.status = skill::kFailed;
+  const int ii = robot_index(c.team, c.robot);
   if (!c.reject.empty() || ii < 0) {
+    SkillStatus rej;
+    rej.team = c.team;
+    rej.robot = c.robot;
+    rej.id = c.id;
+    rej.skill = c.skill;
+    rej.status = skill::kFailed;
     rej.reason = !c.reject.empty() ? c.reject : "unknown robot " + robot_name(c.team, c.robot);
     rej.active = false;
     out_->extra_statuses.push_back(rej);
     return;
   }
-  std::size_t i = static_cast<std::size_t>(ii);
+  const std::size_t i = static_cast<std::size_t>(ii);
   RobotState& r = robots_[i];
-  auto reject = [&](const std::string& why) {
-    SkillStatus s = status(i);
-    s.id = c.id;
-    s.skill = c.skill;
-    s.status = skill::kFailed;
-    s.reason = why;
-    out_->extra_statuses.push_back(s);
-  };
   if (r.status == skill::kRunning && c.id == r.cmd.id && c.skill == r.cmd.skill) return;  // repeated command
-  if (!r.active) return reject("robot " + r.name + " is out of order");
+  if (!r.active) return reject_skill(i, c, "robot " + r.name + " is out of order");
   if (c.skill == skill::kStop) {
     if (r.status == skill::kRunning) {
       SkillStatus s = status(i);
@@ -83,76 +75,87 @@ void World::on_skill_command(const SkillCommand& c) {
     return;
   }
   if (r.status == skill::kRunning)
-    return reject("busy: skill " + std::to_string(r.cmd.id) + " is still running");
+    return reject_skill(i, c, "busy: skill " + std::to_string(r.cmd.id) + " is still running");
 
   r.cmd = c;
   r.status = skill::kRunning;
   r.reason.clear();
-  auto fail = [&](const std::string& why) { finish_skill(i, false, why); };
-
   const MachineState* m = nullptr;
-  bool machine_skill = c.skill == skill::kMoveToMachine || c.skill == skill::kGetFromConveyor ||
-                       c.skill == skill::kGetFromShelf || c.skill == skill::kPutOnConveyor ||
-                       c.skill == skill::kPutOnSlide;
+  const std::string why = skill_error(i, m);
+  if (!why.empty()) return finish_skill(i, false, why);
+  if (c.skill == skill::kDiscard) return begin_act(i);
+  if (c.skill == skill::kEnterField) {
+    const domain::Pose2 p = robot_pose(i);
+    const bool in_insertion = std::fabs(p.x) > 4.0 - 0.05 && std::fabs(p.x) < 7.0 && p.y < 1.0;
+    if (!in_insertion) return finish_skill(i, true);  // already in the field
+  }
+  drive_for_skill(i, m);
+}
+
+void World::reject_skill(std::size_t i, const SkillCommand& c, const std::string& why) {
+  SkillStatus s = status(i);
+  s.id = c.id;
+  s.skill = c.skill;
+  s.status = skill::kFailed;
+  s.reason = why;
+  out_->extra_statuses.push_back(s);
+}
+
+std::string World::skill_error(std::size_t i, const MachineState*& m) {
+  RobotState& r = robots_[i];
+  const SkillCommand& c = r.cmd;
+  const bool machine_skill = c.skill == skill::kMoveToMachine || c.skill == skill::kGetFromConveyor ||
+                             c.skill == skill::kGetFromShelf || c.skill == skill::kPutOnConveyor ||
+                             c.skill == skill::kPutOnSlide;
   if (machine_skill) {
     m = machine(c.machine);
-    if (!m) return fail("unknown machine '" + c.machine + "'");
+    if (!m) return "unknown machine '" + c.machine + "'";
     if (c.skill == skill::kGetFromShelf || c.skill == skill::kPutOnSlide) r.cmd.side = 1;
-    if (r.cmd.side != 1 && r.cmd.side != 2) return fail("bad side " + std::to_string(c.side) + " (1 input, 2 output)");
-    if (m->type == domain::MachineType::DS && r.cmd.side == 2) return fail(c.machine + " has no output side");
+    if (c.side != 1 && c.side != 2) return "bad side " + std::to_string(c.side) + " (1 input, 2 output)";
+    if (m->type == domain::MachineType::DS && c.side == 2) return c.machine + " has no output side";
   }
+  const std::string holds = "gripper already holds workpiece " + std::to_string(r.holding);
   switch (c.skill) {
     case skill::kMoveToMachine:
-      break;
+    case skill::kEnterField: return "";
     case skill::kMoveToPoint:
-      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return fail("bad target: not a number");
+      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return "bad target: not a number";
       if (!planner_->free(c.x, c.y))
-        return fail("unreachable point (" + fmt(c.x) + ", " + fmt(c.y) + "): outside the field or too close to a machine");
-      break;
+        return "unreachable point (" + fmt(c.x) + ", " + fmt(c.y) + "): outside the field or too close to a machine";
+      return "";
     case skill::kExplore:
-      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return fail("bad target: not a number");
+      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return "bad target: not a number";
       if (std::fabs(c.x) > domain::kFieldHalfWidth || c.y < 0 || c.y > domain::kFieldHeight)
-        return fail("explore point (" + fmt(c.x) + ", " + fmt(c.y) + ") is outside the field");
-      break;
-    case skill::kEnterField: {
-      domain::Pose2 p = robot_pose(i);
-      bool in_insertion = std::fabs(p.x) > 4.0 - 0.05 && std::fabs(p.x) < 7.0 && p.y < 1.0;
-      if (!in_insertion) return finish_skill(i, true);  // already in the field
-      break;
-    }
-    case skill::kGetFromConveyor:
-      if (r.holding) return fail("gripper already holds workpiece " + std::to_string(r.holding));
-      break;
+        return "explore point (" + fmt(c.x) + ", " + fmt(c.y) + ") is outside the field";
+      return "";
+    case skill::kGetFromConveyor: return r.holding ? holds : "";
     case skill::kGetFromShelf:
-      if (m->type != domain::MachineType::CS) return fail(c.machine + " has no shelf");
-      if (c.slot < 0 || c.slot > 2) return fail("bad shelf slot " + std::to_string(c.slot) + " (0..2)");
-      if (r.holding) return fail("gripper already holds workpiece " + std::to_string(r.holding));
-      break;
+      if (m->type != domain::MachineType::CS) return c.machine + " has no shelf";
+      if (c.slot < 0 || c.slot > 2) return "bad shelf slot " + std::to_string(c.slot) + " (0..2)";
+      return r.holding ? holds : "";
     case skill::kPutOnConveyor:
-      if (!r.holding) return fail("gripper is empty");
-      if (r.cmd.side != 1) return fail("can only put on the input conveyor");
-      break;
+      if (!r.holding) return "gripper is empty";
+      return c.side != 1 ? "can only put on the input conveyor" : "";
     case skill::kPutOnSlide:
-      if (m->type != domain::MachineType::RS) return fail(c.machine + " has no slide");
-      if (!r.holding) return fail("gripper is empty");
-      break;
-    case skill::kDiscard:
-      if (!r.holding) return fail("gripper is empty");
-      begin_act(i);
-      return;
-    default:
-      return fail("unknown skill " + std::to_string(c.skill));
+      if (m->type != domain::MachineType::RS) return c.machine + " has no slide";
+      return !r.holding ? "gripper is empty" : "";
+    case skill::kDiscard: return !r.holding ? "gripper is empty" : "";
   }
+  return "unknown skill " + std::to_string(c.skill);
+}
 
+void World::drive_for_skill(std::size_t i, const MachineState* m) {
+  RobotState& r = robots_[i];
+  const SkillCommand& c = r.cmd;
   domain::Pose2 goal;
-  if (machine_skill) {
-    goal = m->side_pose[r.cmd.side - 1];
+  if (m) {
+    goal = m->side_pose[c.side - 1];
   } else if (c.skill == skill::kMoveToPoint) {
     goal = domain::Pose2{c.x, c.y, c.ori};
   } else if (c.skill == skill::kExplore) {
     // a look-out near the point: the free cell nearest to it (machines may stand there)
     auto spot = planner_->nearest_free(Vec2{c.x, c.y});
-    if (!spot) return fail("no free spot near (" + fmt(c.x) + ", " + fmt(c.y) + ")");
+    if (!spot) return finish_skill(i, false, "no free spot near (" + fmt(c.x) + ", " + fmt(c.y) + ")");
     goal = domain::Pose2{spot->x, spot->y, c.ori};
     r.seen.clear();
   } else {  // ENTER_FIELD: the free spot nearest to just in front of the robot's start box
@@ -164,7 +167,7 @@ void World::on_skill_command(const SkillCommand& c) {
       if (robots_[j].phase == RobotState::Phase::Drive) others.push_back(Vec2{robots_[j].goal.x, robots_[j].goal.y});
     }
     auto spot = planner_->nearest_free(Vec2{r.start.x, 1.6}, others, 2 * cfg_.robot.radius + 0.15);
-    if (!spot) return fail("no free spot to enter the field");
+    if (!spot) return finish_skill(i, false, "no free spot to enter the field");
     goal = domain::Pose2{spot->x, spot->y, M_PI / 2};
   }
   start_drive(i, goal);
@@ -276,44 +279,55 @@ void World::end_act(std::size_t i) {
   if (c.skill == skill::kDiscard) return finish_discard(i, kind, failed, fs.effect == FailEffect::Retry, "retry", fx, fy);
 
   MachineState& m = machines_.at(c.machine);
-  if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
-    int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
-    int id = *src;
-    if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
-    if (failed) {
-      std::string eff = to_string(fs.effect);
-      fault("robot", r.name, kind, eff, id, c.machine);
-      if (fs.effect == FailEffect::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
-      if (fs.effect == FailEffect::Drop) {
-        *src = 0;
-        if (c.skill == skill::kGetFromConveyor) m.ready = false;
-        drop_to_floor(id, fx, fy);
-        return finish_skill(i, false, "workpiece dropped (injected)");
-      }
-      m.jam_next = true;  // knocked askew: it stays, and the machine's next operation jams
-      return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)");
-    }
-    *src = 0;
-    if (c.skill == skill::kGetFromConveyor) m.ready = false;
-    r.holding = id;
-    auto& w = wps_[id];
-    w.at = at::kGripper;
-    w.holder = r.name;
-    w.slot = 0;
-    return finish_skill(i, true);
-  }
+  if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf)
+    return end_get(i, m, kind, fs.effect, failed, fx, fy);
+  end_put(i, m, kind, fs.effect, failed, fx, fy);
+}
 
-  // puts
+void World::end_get(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx,
+                    double fy) {
+  RobotState& r = robots_[i];
+  const SkillCommand& c = r.cmd;
+  int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
+  int id = *src;
+  if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
+  if (failed) {
+    std::string eff = to_string(effect);
+    fault("robot", r.name, kind, eff, id, c.machine);
+    if (effect == FailEffect::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
+    if (effect == FailEffect::Drop) {
+      *src = 0;
+      if (c.skill == skill::kGetFromConveyor) m.ready = false;
+      drop_to_floor(id, fx, fy);
+      return finish_skill(i, false, "workpiece dropped (injected)");
+    }
+    m.jam_next = true;  // knocked askew: it stays, and the machine's next operation jams
+    return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)");
+  }
+  *src = 0;
+  if (c.skill == skill::kGetFromConveyor) m.ready = false;
+  r.holding = id;
+  auto& w = wps_[id];
+  w.at = at::kGripper;
+  w.holder = r.name;
+  w.slot = 0;
+  finish_skill(i, true);
+}
+
+void World::end_put(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx,
+                    double fy) {
+  RobotState& r = robots_[i];
+  const SkillCommand& c = r.cmd;
   int id = r.holding;
   if (!id) return finish_skill(i, false, "gripper is empty");
   if (c.skill == skill::kPutOnConveyor && m.wp[kSlotInput])
     return finish_skill(i, false, c.machine + " input conveyor is occupied");
-  if (failed && fs.effect == FailEffect::Retry) {
+  if (failed && effect == FailEffect::Retry) {
     fault("robot", r.name, kind, "retry", id, c.machine);
     return finish_skill(i, false, std::string(kind) + " failed (injected)");
   }
   r.holding = 0;
-  if (failed && fs.effect == FailEffect::Drop) {
+  if (failed && effect == FailEffect::Drop) {
     fault("robot", r.name, kind, "drop", id, c.machine);
     drop_to_floor(id, fx, fy);
     return finish_skill(i, false, "workpiece dropped (injected)");

@@ -54,25 +54,7 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
   make_static_box(*b2_, -W - t, H / 2, t, H / 2 + 2 * t, 0, 0);
   make_static_box(*b2_, W + t, H / 2, t, H / 2 + 2 * t, 0, 0);
 
-  // machines
-  for (const auto& mp : layout.machines) {
-    MachineState m;
-    m.name = mp.name;
-    m.type = domain::machine_type(mp.name);
-    m.pose = domain::machine_pose(mp.zone, mp.rotation);
-    m.side_pose[0] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Input);
-    m.side_pose[1] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Output);
-    m.zone_code = mp.zone.code();
-    m.rotation = mp.rotation;
-    Obb box{m.pose.x, m.pose.y, m.pose.ori, domain::kMachineDepth / 2, domain::kMachineWidth / 2};
-    machine_boxes_.push_back(box);
-    make_static_box(*b2_, box.cx, box.cy, box.hx, box.hy, box.ori, 1000 + machine_boxes_.size());
-    for (const auto& f : cfg_.machine_faults)
-      if (f.machine == m.name) m.stuck_at.push_back(f.at_s);
-    std::sort(m.stuck_at.begin(), m.stuck_at.end());
-    stuck_rng_.emplace(m.name, domain::Rng(cfg_.seed, "sim/stuck/" + m.name));
-    machines_.emplace(m.name, std::move(m));
-  }
+  for (const auto& mp : layout.machines) add_machine(mp);
   planner_ = std::make_unique<GridPlanner>(machine_boxes_, cfg_.nav.cell, cfg_.robot.radius + cfg_.nav.clearance);
   tight_planner_ =
       std::make_unique<GridPlanner>(machine_boxes_, cfg_.nav.cell, cfg_.robot.radius + cfg_.nav.tight_clearance);
@@ -95,41 +77,62 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
   // robots in the insertion area (cyan x 4..7, y 0..1; magenta mirrored), facing the field
   for (domain::Team team : {domain::Team::Cyan, domain::Team::Magenta}) {
     int n = team == domain::Team::Cyan ? cfg_.cyan_robots : cfg_.magenta_robots;
-    for (int r = 1; r <= n; ++r) {
-      RobotState rs;
-      rs.team = team;
-      rs.number = r;
-      rs.name = robot_name(team, r);
-      double sx = 4.5 + (r - 1);
-      rs.start = domain::Pose2{team == domain::Team::Cyan ? sx : -sx, 0.5, M_PI / 2};
-      b2BodyDef bd;
-      bd.type = b2_dynamicBody;
-      bd.position.Set(static_cast<float>(rs.start.x), static_cast<float>(rs.start.y));
-      bd.angle = static_cast<float>(rs.start.ori);
-      bd.userData.pointer = static_cast<uintptr_t>(robots_.size() + 1);
-      bd.linearDamping = 0.0f;
-      bd.angularDamping = 0.0f;
-      b2Body* b = b2_->CreateBody(&bd);
-      b2CircleShape c;
-      c.m_radius = static_cast<float>(cfg_.robot.radius);
-      b2FixtureDef fd;
-      fd.shape = &c;
-      fd.density = static_cast<float>(20.0 / (M_PI * cfg_.robot.radius * cfg_.robot.radius));  // 20 kg
-      fd.friction = 0.0f;
-      fd.restitution = 0.0f;
-      b->CreateFixture(&fd);
-      bodies_.push_back(b);
-      std::vector<domain::Rng> streams;
-      for (int k = 0; k < kActionClasses; ++k)
-        streams.emplace_back(cfg_.seed, std::string("sim/") + to_string(static_cast<ActionClass>(k)) + "/" +
-                                            domain::to_lower(team) + "/" + std::to_string(r));
-      rng_.push_back(std::move(streams));
-      robots_.push_back(std::move(rs));
-    }
+    for (int r = 1; r <= n; ++r) add_robot(team, r);
   }
   outages_pending_ = cfg_.outages;
   if (cfg_.profile.active()) init_profile();
   update_piece_positions();
+}
+
+void World::add_machine(const domain::MachinePlacement& mp) {
+  MachineState m;
+  m.name = mp.name;
+  m.type = domain::machine_type(mp.name);
+  m.pose = domain::machine_pose(mp.zone, mp.rotation);
+  m.side_pose[0] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Input);
+  m.side_pose[1] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Output);
+  m.zone_code = mp.zone.code();
+  m.rotation = mp.rotation;
+  Obb box{m.pose.x, m.pose.y, m.pose.ori, domain::kMachineDepth / 2, domain::kMachineWidth / 2};
+  machine_boxes_.push_back(box);
+  make_static_box(*b2_, box.cx, box.cy, box.hx, box.hy, box.ori, 1000 + machine_boxes_.size());
+  for (const auto& f : cfg_.machine_faults)
+    if (f.machine == m.name) m.stuck_at.push_back(f.at_s);
+  std::sort(m.stuck_at.begin(), m.stuck_at.end());
+  stuck_rng_.emplace(m.name, domain::Rng(cfg_.seed, "sim/stuck/" + m.name));
+  machines_.emplace(m.name, std::move(m));
+}
+
+void World::add_robot(domain::Team team, int r) {
+  RobotState rs;
+  rs.team = team;
+  rs.number = r;
+  rs.name = robot_name(team, r);
+  double sx = 4.5 + (r - 1);
+  rs.start = domain::Pose2{team == domain::Team::Cyan ? sx : -sx, 0.5, M_PI / 2};
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position.Set(static_cast<float>(rs.start.x), static_cast<float>(rs.start.y));
+  bd.angle = static_cast<float>(rs.start.ori);
+  bd.userData.pointer = static_cast<uintptr_t>(robots_.size() + 1);
+  bd.linearDamping = 0.0f;
+  bd.angularDamping = 0.0f;
+  b2Body* b = b2_->CreateBody(&bd);
+  b2CircleShape c;
+  c.m_radius = static_cast<float>(cfg_.robot.radius);
+  b2FixtureDef fd;
+  fd.shape = &c;
+  fd.density = static_cast<float>(20.0 / (M_PI * cfg_.robot.radius * cfg_.robot.radius));  // 20 kg
+  fd.friction = 0.0f;
+  fd.restitution = 0.0f;
+  b->CreateFixture(&fd);
+  bodies_.push_back(b);
+  std::vector<domain::Rng> streams;
+  for (int k = 0; k < kActionClasses; ++k)
+    streams.emplace_back(cfg_.seed, std::string("sim/") + to_string(static_cast<ActionClass>(k)) + "/" +
+                                        domain::to_lower(team) + "/" + std::to_string(r));
+  rng_.push_back(std::move(streams));
+  robots_.push_back(std::move(rs));
 }
 
 World::~World() = default;

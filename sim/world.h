@@ -240,6 +240,8 @@ class World {
   std::vector<OutageSpec> outages_pending_;
   StepResult* out_ = nullptr;
 
+  void add_machine(const domain::MachinePlacement& mp);
+  void add_robot(domain::Team team, int number);
   int new_workpiece(domain::BaseColor base);
   int robot_index(domain::Team team, int number) const;
   void fault(const std::string& who_key, const std::string& who, const std::string& kind, const std::string& effect,
@@ -247,6 +249,10 @@ class World {
 
   // skills (skills.cpp)
   void on_skill_command(const SkillCommand& c);
+  void reject_skill(std::size_t i, const SkillCommand& c, const std::string& why);  // refused, nothing changes
+  /// Why the command just accepted into robot i's cmd cannot run ("" when it can); m: its machine.
+  std::string skill_error(std::size_t i, const MachineState*& m);
+  void drive_for_skill(std::size_t i, const MachineState* m);  // the skill's goal pose, then start_drive
   void finish_skill(std::size_t i, bool ok, const std::string& reason = "");
   void start_drive(std::size_t i, domain::Pose2 goal);
   bool plan_path(std::size_t i, bool around_robots);
@@ -260,6 +266,8 @@ class World {
   void retreat(std::size_t i, std::size_t blocker);
   void begin_act(std::size_t i);
   void end_act(std::size_t i);
+  void end_get(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx, double fy);
+  void end_put(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx, double fy);
   void update_outages();
   double act_duration(int8_t sk) const;
   void drop_to_floor(int wp, double x, double y);
@@ -284,6 +292,8 @@ class World {
   void refill_shelves();             // the field crew: shelf_refill_s after a CS shelf ran empty
   bool start_op(MachineState& m);
   void finish_op(MachineState& m);
+  void finish_transport_op(MachineState& m, const MpsCommand& c);  // dispense, conveyor, deliver, SS
+  void finish_station_op(MachineState& m, const MpsCommand& c);    // ring and cap operations
   void lose(int wp);
   void place_at_machine(MachineState& m, int wp, int slot);
   void update_piece_positions();
