@@ -14,7 +14,7 @@ namespace {
 bool is_move(int8_t s) {
   return s == skill::kMoveToMachine || s == skill::kMoveToPoint || s == skill::kEnterField || s == skill::kExplore;
 }
-std::string side_name(int side) { return side == 1 ? "INPUT" : "OUTPUT"; }
+std::string side_name(int s) { return s == side::kInput ? "INPUT" : "OUTPUT"; }
 std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", v);
@@ -110,9 +110,9 @@ std::string World::skill_error(std::size_t i, const MachineState*& m) {
   if (machine_skill) {
     m = machine(c.machine);
     if (!m) return "unknown machine '" + c.machine + "'";
-    if (c.skill == skill::kGetFromShelf || c.skill == skill::kPutOnSlide) r.cmd.side = 1;
-    if (c.side != 1 && c.side != 2) return "bad side " + std::to_string(c.side) + " (1 input, 2 output)";
-    if (m->type == domain::MachineType::DS && c.side == 2) return c.machine + " has no output side";
+    if (c.skill == skill::kGetFromShelf || c.skill == skill::kPutOnSlide) r.cmd.side = side::kInput;
+    if (c.side != side::kInput && c.side != side::kOutput) return "bad side " + std::to_string(c.side) + " (1 input, 2 output)";
+    if (m->type == domain::MachineType::DS && c.side == side::kOutput) return c.machine + " has no output side";
   }
   const std::string holds = "gripper already holds workpiece " + std::to_string(r.holding);
   switch (c.skill) {
@@ -135,7 +135,7 @@ std::string World::skill_error(std::size_t i, const MachineState*& m) {
       return r.holding ? holds : "";
     case skill::kPutOnConveyor:
       if (!r.holding) return "gripper is empty";
-      return c.side != 1 ? "can only put on the input conveyor" : "";
+      return c.side != side::kInput ? "can only put on the input conveyor" : "";
     case skill::kPutOnSlide:
       if (m->type != domain::MachineType::RS) return c.machine + " has no slide";
       return !r.holding ? "gripper is empty" : "";
@@ -243,7 +243,7 @@ void World::begin_act(std::size_t i) {
   if (c.skill != skill::kDiscard) {
     const MachineState& m = machines_.at(c.machine);
     if (c.skill == skill::kGetFromConveyor) {
-      int slot = c.side == 1 ? kSlotInput : kSlotOutput;
+      int slot = c.side == side::kInput ? kSlotInput : kSlotOutput;
       if (!m.wp[slot]) return finish_skill(i, false, "no workpiece at " + c.machine + " " + side_name(c.side));
     } else if (c.skill == skill::kGetFromShelf) {
       if (!m.shelf[c.slot]) return finish_skill(i, false, c.machine + " shelf slot " + std::to_string(c.slot) + " is empty");
@@ -288,7 +288,7 @@ void World::end_get(std::size_t i, MachineState& m, const char* kind, FailEffect
                     double fy) {
   RobotState& r = robots_[i];
   const SkillCommand& c = r.cmd;
-  int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
+  int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == side::kInput ? kSlotInput : kSlotOutput];
   int id = *src;
   if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
   if (failed) {

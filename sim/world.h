@@ -26,12 +26,17 @@ class b2Body;
 
 namespace rcll::sim {
 
-/// Skill codes and statuses: the values of rcll::skill_command_t / skill_status_t.
+/// Skill codes and statuses: the values of rcll::skill_command_t / skill_status_t (each tied to
+/// the generated constant by a static_assert in lcm_constants.cpp).
 namespace skill {
 constexpr int8_t kNone = 0, kMoveToMachine = 1, kMoveToPoint = 2, kGetFromConveyor = 3, kGetFromShelf = 4,
                  kPutOnConveyor = 5, kPutOnSlide = 6, kDiscard = 7, kEnterField = 8, kStop = 9, kExplore = 10;
 constexpr int8_t kIdle = 0, kRunning = 1, kSucceeded = 2, kFailed = 3;
 }  // namespace skill
+/// Machine sides of a skill command: the values of rcll::skill_command_t SIDE_*.
+namespace side {
+constexpr int kInput = 1, kOutput = 2;
+}  // namespace side
 /// Machine command codes: the values of rcll::mps_command_t.
 namespace mps {
 constexpr int8_t kReset = 1, kDispenseBase = 2, kConveyorToMiddle = 3, kConveyorToOutput = 4, kMountRing = 5,
