@@ -80,8 +80,13 @@ uint64_t node_output_hash() {
   return h;
 }
 
-// Tests that two runs of the bus node publish byte-identical messages (the game log's content).
-TEST(Determinism, NodeOutputBytes) { EXPECT_EQ(node_output_hash(), node_output_hash()); }
+// Tests that two runs of the bus node publish byte-identical messages (the game log's content),
+// and the same bytes as when the golden value was taken (it changes only with the log hashes).
+TEST(Determinism, NodeOutputBytes) {
+  const uint64_t a = node_output_hash();
+  EXPECT_EQ(a, node_output_hash());
+  EXPECT_EQ(a, 0x0a8352703af837f7ULL) << std::hex << "hash 0x" << a;
+}
 
 }  // namespace
 }  // namespace rcll::sim
