@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sim/geometry.h"
 #include "sim/world.h"
 
 namespace rcll::sim {
@@ -123,8 +124,8 @@ bool World::inject_move_failure(std::size_t i, const domain::Pose2& p) {
   const bool drop = fs.effect == FailEffect::Drop && r.holding;
   fault("robot", r.name, "move", drop ? "drop" : "retry", drop ? r.holding : 0);
   if (drop) {
-    const double c = std::cos(p.ori), s = std::sin(p.ori);
-    drop_to_floor(r.holding, p.x + 0.35 * c, p.y + 0.35 * s);
+    const Eigen::Vector2d f = geom::ahead(p, geom::kDropAheadM);
+    drop_to_floor(r.holding, f.x(), f.y());
     r.holding = 0;
     finish_skill(i, false, "move failed, workpiece dropped (injected)");
   } else {

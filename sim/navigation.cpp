@@ -6,14 +6,13 @@
 #include <functional>
 #include <queue>
 
+#include <Eigen/Geometry>
+
 namespace rcll::sim {
 
 double Obb::distance(double x, double y) const {
-  double dx = x - cx, dy = y - cy;
-  double c = std::cos(ori), s = std::sin(ori);
-  double lx = c * dx + s * dy, ly = -s * dx + c * dy;
-  double ex = std::max(std::fabs(lx) - hx, 0.0), ey = std::max(std::fabs(ly) - hy, 0.0);
-  return std::sqrt(ex * ex + ey * ey);
+  const Eigen::Vector2d local = Eigen::Rotation2Dd(ori).toRotationMatrix().transpose() * Eigen::Vector2d(x - cx, y - cy);
+  return (local.cwiseAbs() - Eigen::Vector2d(hx, hy)).cwiseMax(0.0).norm();
 }
 
 GridPlanner::GridPlanner(const std::vector<Obb>& machines, double cell, double inflate) : cell_(cell) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sim/geometry.h"
 #include "sim/world.h"
 
 namespace rcll::sim {
@@ -261,7 +262,8 @@ void World::end_act(std::size_t i) {
   const SkillCommand c = r.cmd;
   r.phase = RobotState::Phase::None;
   domain::Pose2 p = robot_pose(i);
-  double fx = p.x + 0.35 * std::cos(p.ori), fy = p.y + 0.35 * std::sin(p.ori);
+  const Eigen::Vector2d f = geom::ahead(p, geom::kDropAheadM);
+  const double fx = f.x(), fy = f.y();
 
   ActionClass cls = ActionClass::Discard;
   switch (c.skill) {

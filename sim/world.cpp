@@ -1,5 +1,7 @@
 #include "sim/world.h"
 
+#include "sim/geometry.h"
+
 #include <box2d/box2d.h>
 
 #include <cmath>
@@ -315,9 +317,9 @@ void World::update_piece_positions() {
   for (std::size_t i = 0; i < robots_.size(); ++i) robot_of[robots_[i].name] = i;
   for (auto& [id, w] : wps_) {
     auto local = [&](const domain::Pose2& m, double lx, double ly) {
-      double c = std::cos(m.ori), s = std::sin(m.ori);
-      w.x = m.x + c * lx - s * ly;
-      w.y = m.y + s * lx + c * ly;
+      const Eigen::Vector2d q = geom::to_field(m, lx, ly);
+      w.x = q.x();
+      w.y = q.y();
     };
     if (w.at == at::kGripper) {
       auto it = robot_of.find(w.holder);
