@@ -1,5 +1,7 @@
 #include "sim/world.h"
 
+#include "sim/geometry.h"
+
 #include <box2d/box2d.h>
 
 #include <cmath>
@@ -54,25 +56,7 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
   make_static_box(*b2_, -W - t, H / 2, t, H / 2 + 2 * t, 0, 0);
   make_static_box(*b2_, W + t, H / 2, t, H / 2 + 2 * t, 0, 0);
 
-  // machines
-  for (const auto& mp : layout.machines) {
-    MachineState m;
-    m.name = mp.name;
-    m.type = domain::machine_type(mp.name);
-    m.pose = domain::machine_pose(mp.zone, mp.rotation);
-    m.side_pose[0] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Input);
-    m.side_pose[1] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Output);
-    m.zone_code = mp.zone.code();
-    m.rotation = mp.rotation;
-    Obb box{m.pose.x, m.pose.y, m.pose.ori, domain::kMachineDepth / 2, domain::kMachineWidth / 2};
-    machine_boxes_.push_back(box);
-    make_static_box(*b2_, box.cx, box.cy, box.hx, box.hy, box.ori, 1000 + machine_boxes_.size());
-    for (const auto& f : cfg_.machine_faults)
-      if (f.machine == m.name) m.stuck_at.push_back(f.at_s);
-    std::sort(m.stuck_at.begin(), m.stuck_at.end());
-    stuck_rng_.emplace(m.name, domain::Rng(cfg_.seed, "sim/stuck/" + m.name));
-    machines_.emplace(m.name, std::move(m));
-  }
+  for (const auto& mp : layout.machines) add_machine(mp);
   planner_ = std::make_unique<GridPlanner>(machine_boxes_, cfg_.nav.cell, cfg_.robot.radius + cfg_.nav.clearance);
   tight_planner_ =
       std::make_unique<GridPlanner>(machine_boxes_, cfg_.nav.cell, cfg_.robot.radius + cfg_.nav.tight_clearance);
@@ -95,41 +79,62 @@ World::World(const SimConfig& config, const domain::FieldLayout& layout) : cfg_(
   // robots in the insertion area (cyan x 4..7, y 0..1; magenta mirrored), facing the field
   for (domain::Team team : {domain::Team::Cyan, domain::Team::Magenta}) {
     int n = team == domain::Team::Cyan ? cfg_.cyan_robots : cfg_.magenta_robots;
-    for (int r = 1; r <= n; ++r) {
-      RobotState rs;
-      rs.team = team;
-      rs.number = r;
-      rs.name = robot_name(team, r);
-      double sx = 4.5 + (r - 1);
-      rs.start = domain::Pose2{team == domain::Team::Cyan ? sx : -sx, 0.5, M_PI / 2};
-      b2BodyDef bd;
-      bd.type = b2_dynamicBody;
-      bd.position.Set(static_cast<float>(rs.start.x), static_cast<float>(rs.start.y));
-      bd.angle = static_cast<float>(rs.start.ori);
-      bd.userData.pointer = static_cast<uintptr_t>(robots_.size() + 1);
-      bd.linearDamping = 0.0f;
-      bd.angularDamping = 0.0f;
-      b2Body* b = b2_->CreateBody(&bd);
-      b2CircleShape c;
-      c.m_radius = static_cast<float>(cfg_.robot.radius);
-      b2FixtureDef fd;
-      fd.shape = &c;
-      fd.density = static_cast<float>(20.0 / (M_PI * cfg_.robot.radius * cfg_.robot.radius));  // 20 kg
-      fd.friction = 0.0f;
-      fd.restitution = 0.0f;
-      b->CreateFixture(&fd);
-      bodies_.push_back(b);
-      std::vector<domain::Rng> streams;
-      for (int k = 0; k < kActionClasses; ++k)
-        streams.emplace_back(cfg_.seed, std::string("sim/") + to_string(static_cast<ActionClass>(k)) + "/" +
-                                            domain::to_lower(team) + "/" + std::to_string(r));
-      rng_.push_back(std::move(streams));
-      robots_.push_back(std::move(rs));
-    }
+    for (int r = 1; r <= n; ++r) add_robot(team, r);
   }
   outages_pending_ = cfg_.outages;
   if (cfg_.profile.active()) init_profile();
   update_piece_positions();
+}
+
+void World::add_machine(const domain::MachinePlacement& mp) {
+  MachineState m;
+  m.name = mp.name;
+  m.type = domain::machine_type(mp.name);
+  m.pose = domain::machine_pose(mp.zone, mp.rotation);
+  m.side_pose[0] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Input);
+  m.side_pose[1] = domain::machine_side_pose(mp.zone, mp.rotation, domain::Side::Output);
+  m.zone_code = mp.zone.code();
+  m.rotation = mp.rotation;
+  Obb box{m.pose.x, m.pose.y, m.pose.ori, domain::kMachineDepth / 2, domain::kMachineWidth / 2};
+  machine_boxes_.push_back(box);
+  make_static_box(*b2_, box.cx, box.cy, box.hx, box.hy, box.ori, 1000 + machine_boxes_.size());
+  for (const auto& f : cfg_.machine_faults)
+    if (f.machine == m.name) m.stuck_at.push_back(f.at_s);
+  std::sort(m.stuck_at.begin(), m.stuck_at.end());
+  stuck_rng_.emplace(m.name, domain::Rng(cfg_.seed, "sim/stuck/" + m.name));
+  machines_.emplace(m.name, std::move(m));
+}
+
+void World::add_robot(domain::Team team, int r) {
+  RobotState rs;
+  rs.team = team;
+  rs.number = r;
+  rs.name = robot_name(team, r);
+  double sx = 4.5 + (r - 1);
+  rs.start = domain::Pose2{team == domain::Team::Cyan ? sx : -sx, 0.5, M_PI / 2};
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position.Set(static_cast<float>(rs.start.x), static_cast<float>(rs.start.y));
+  bd.angle = static_cast<float>(rs.start.ori);
+  bd.userData.pointer = static_cast<uintptr_t>(robots_.size() + 1);
+  bd.linearDamping = 0.0f;
+  bd.angularDamping = 0.0f;
+  b2Body* b = b2_->CreateBody(&bd);
+  b2CircleShape c;
+  c.m_radius = static_cast<float>(cfg_.robot.radius);
+  b2FixtureDef fd;
+  fd.shape = &c;
+  fd.density = static_cast<float>(20.0 / (M_PI * cfg_.robot.radius * cfg_.robot.radius));  // 20 kg
+  fd.friction = 0.0f;
+  fd.restitution = 0.0f;
+  b->CreateFixture(&fd);
+  bodies_.push_back(b);
+  std::vector<domain::Rng> streams;
+  for (int k = 0; k < kActionClasses; ++k)
+    streams.emplace_back(cfg_.seed, std::string("sim/") + to_string(static_cast<ActionClass>(k)) + "/" +
+                                        domain::to_lower(team) + "/" + std::to_string(r));
+  rng_.push_back(std::move(streams));
+  robots_.push_back(std::move(rs));
 }
 
 World::~World() = default;
@@ -297,173 +302,6 @@ void World::update_outages() {
     }
 }
 
-void World::control_robot(std::size_t i, double h) {
-  RobotState& r = robots_[i];
-  b2Body* b = bodies_[i];
-  const RobotParams& P = cfg_.robot;
-  b2Vec2 v = b->GetLinearVelocity();
-  double w = b->GetAngularVelocity();
-  double tvx = 0, tvy = 0, tw = 0;
-
-  if (r.active && r.phase == RobotState::Phase::Drive && !r.path.empty()) {
-    domain::Pose2 p = robot_pose(i);
-    if (now_ - r.drive_start > cfg_.nav.move_timeout_s) {
-      finish_skill(i, false, "move timed out after " + nlohmann::json(cfg_.nav.move_timeout_s).dump() + " s");
-    } else if (r.unreachable_fail >= 0 && now_ >= r.unreachable_fail) {
-      fault("robot", r.name, "move", "unreachable", r.holding, "known unreachable position");
-      finish_skill(i, false, "target (" + nlohmann::json(r.goal.x).dump() + ", " + nlohmann::json(r.goal.y).dump() +
-                                 ") is unreachable for now (injected)");
-    } else {
-      while (r.wp + 1 < r.path.size() && std::hypot(r.path[r.wp].x - p.x, r.path[r.wp].y - p.y) < 0.15) ++r.wp;
-      Vec2 tgt = r.path[r.wp];
-      double dx = tgt.x - p.x, dy = tgt.y - p.y, d = std::hypot(dx, dy);
-      bool last = r.wp + 1 == r.path.size();
-      double dth = wrap(r.goal.ori - p.ori);
-      if (r.detour && last && d < 0.05) {  // out of the way: now head for the goal again
-        r.detour = false;
-        r.blocked_since = -1;
-        if (!plan_path(i, false)) finish_skill(i, false, "unreachable target");
-      } else if (last && d < 0.02 && std::fabs(dth) < 0.03) {
-        r.phase = RobotState::Phase::None;
-        r.path.clear();
-        if (r.cmd.skill == skill::kMoveToMachine || r.cmd.skill == skill::kMoveToPoint ||
-            r.cmd.skill == skill::kEnterField) {
-          finish_skill(i, true);
-        } else if (r.cmd.skill == skill::kExplore) {
-          look_around(i);
-          finish_skill(i, true);
-        } else {
-          begin_act(i);
-        }
-      } else {
-        // blocked by a robot ahead on the way to the current waypoint?
-        bool blocked = false, yield = false;
-        std::size_t blocker = 0;
-        double ux = d > 1e-9 ? dx / d : 0, uy = d > 1e-9 ? dy / d : 0;
-        double speed = std::hypot(v.x, v.y);
-        double look = std::min(d, 0.45 + 1.5 * speed * speed / (2 * P.max_accel));
-        for (std::size_t j = 0; j < robots_.size() && d > 1e-9; ++j) {
-          if (j == i) continue;
-          b2Vec2 q = bodies_[j]->GetPosition();
-          double ox = q.x - p.x, oy = q.y - p.y;
-          double along = ox * ux + oy * uy;
-          if (along <= 0) continue;
-          double ca = std::min(along, look);
-          double ex = ox - ca * ux, ey = oy - ca * uy;
-          double closest = std::hypot(ex, ey);
-          // blocked if the way ahead comes too close, unless it hardly closes in (sliding past
-          // or backing out of a contact)
-          if (closest < 2 * P.radius + 0.04 && closest < std::hypot(ox, oy) - 0.05) {
-            if (!blocked) blocker = j;
-            blocked = true;
-            // a driving robot of lower priority (higher index) gives way; a standing one is a
-            // fixed obstacle to plan around
-            if (j < i || robots_[j].phase != RobotState::Phase::Drive) yield = true;
-          }
-        }
-        if (blocked) {
-          if (r.blocked_since < 0) r.blocked_since = now_;
-          double waited = now_ - r.blocked_since;
-          bool replan = yield ? waited >= cfg_.nav.replan_after_s : waited >= 3 * cfg_.nav.replan_after_s;
-          if (replan && now_ >= r.next_replan) {
-            r.next_replan = now_ + cfg_.nav.replan_after_s;
-            if (!plan_path(i, true) && robots_[blocker].phase == RobotState::Phase::Drive &&
-                robots_[blocker].blocked_since >= 0)
-              retreat(i, blocker);  // a deadlock (e.g. each stands on the other's way out)
-          }
-        } else {
-          r.blocked_since = -1;
-          double vmax = P.max_speed;
-          const bool go = !cfg_.profile.active() || profile_drive_limits(i, p, vmax);
-          double vstop;
-          if (last) {
-            vstop = std::min(std::sqrt(2 * P.max_accel * 0.8 * d), 0.5 * d / h);
-          } else {
-            const Vec2& nx = r.path[r.wp + 1];
-            double a1 = std::atan2(dy, dx), a2 = std::atan2(nx.y - tgt.y, nx.x - tgt.x);
-            double turn = std::fabs(wrap(a2 - a1));
-            double vc = turn < 0.15 ? vmax : std::max(0.2, vmax * (1.0 - turn / (M_PI / 2)));
-            vstop = std::sqrt(vc * vc + 2 * P.max_accel * 0.8 * d);
-          }
-          double sp = std::min(vmax, vstop);
-          tvx = ux * sp;
-          tvy = uy * sp;
-          double wstop = std::min(std::sqrt(2 * P.max_alpha * 0.8 * std::fabs(dth)), 0.5 * std::fabs(dth) / h);
-          tw = std::copysign(std::min(P.max_omega, wstop), dth);
-          if (!go) tvx = tvy = tw = 0;
-          r.travelled += std::hypot(v.x, v.y) * h;
-          r.odo += std::hypot(v.x, v.y) * h;
-          if (r.fail_at >= 0 && r.travelled >= r.fail_at && r.fail_unreachable) {
-            const Profile& pf = cfg_.profile;
-            r.unreachable.push_back({r.goal.x, r.goal.y, now_ + pf.unreachable_for.sample(prng_[i][kUnreachable])});
-            fault("robot", r.name, "move", "unreachable", r.holding, "position unreachable for now");
-            finish_skill(i, false, "target (" + nlohmann::json(r.goal.x).dump() + ", " +
-                                       nlohmann::json(r.goal.y).dump() + ") is unreachable (injected)");
-            tvx = tvy = tw = 0;
-          } else if (r.fail_at >= 0 && r.travelled >= r.fail_at) {
-            const FailureSpec& fs = cfg_.failure(ActionClass::Move);
-            std::string eff = fs.effect == FailEffect::Drop && r.holding ? "drop" : "retry";
-            fault("robot", r.name, "move", eff, eff == "drop" ? r.holding : 0);
-            if (eff == "drop") {
-              double c = std::cos(p.ori), s = std::sin(p.ori);
-              drop_to_floor(r.holding, p.x + 0.35 * c, p.y + 0.35 * s);
-              r.holding = 0;
-              finish_skill(i, false, "move failed, workpiece dropped (injected)");
-            } else {
-              finish_skill(i, false, "move failed (injected)");
-            }
-            tvx = tvy = tw = 0;
-          }
-        }
-      }
-    }
-  }
-
-  double dvx = tvx - v.x, dvy = tvy - v.y, dv = std::hypot(dvx, dvy), amax = P.max_accel * h;
-  if (dv > amax) {
-    dvx *= amax / dv;
-    dvy *= amax / dv;
-  }
-  double nvx = v.x + dvx, nvy = v.y + dvy;
-  double dw = std::clamp(tw - w, -P.max_alpha * h, P.max_alpha * h);
-  double nw = w + dw;
-  bool moving = std::fabs(nvx) > 1e-6 || std::fabs(nvy) > 1e-6 || std::fabs(nw) > 1e-6;
-  if (moving || v.x != 0 || v.y != 0 || w != 0) {
-    if (!moving) nvx = nvy = nw = 0;
-    b->SetLinearVelocity(b2Vec2(static_cast<float>(nvx), static_cast<float>(nvy)));
-    b->SetAngularVelocity(static_cast<float>(nw));
-  }
-}
-
-void World::retreat(std::size_t i, std::size_t j) {
-  // the nearest free spot well away from j and the rest of j's way
-  const RobotState& o = robots_[j];
-  std::vector<Vec2> keep;
-  b2Vec2 q = bodies_[j]->GetPosition();
-  Vec2 prev{q.x, q.y};
-  keep.push_back(prev);
-  double len = 0;
-  for (std::size_t k = o.wp; k < o.path.size() && len < 4.0; ++k) {
-    Vec2 nx = o.path[k];
-    double seg = std::hypot(nx.x - prev.x, nx.y - prev.y);
-    for (double s = 0.15; s < seg; s += 0.15)
-      keep.push_back(Vec2{prev.x + (nx.x - prev.x) * s / seg, prev.y + (nx.y - prev.y) * s / seg});
-    keep.push_back(nx);
-    len += seg;
-    prev = nx;
-  }
-  domain::Pose2 p = robot_pose(i);
-  auto spot = planner_->nearest_free(Vec2{p.x, p.y}, keep, 2 * cfg_.robot.radius + 0.15);
-  if (!spot) return;
-  auto path = planner_->plan(Vec2{p.x, p.y}, *spot);
-  if (!path) return;
-  RobotState& r = robots_[i];
-  r.path = std::move(*path);
-  r.wp = 0;
-  r.detour = true;
-  r.blocked_since = -1;
-}
-
 void World::drop_to_floor(int id, double x, double y) {
   auto it = wps_.find(id);
   if (it == wps_.end()) return;
@@ -479,9 +317,9 @@ void World::update_piece_positions() {
   for (std::size_t i = 0; i < robots_.size(); ++i) robot_of[robots_[i].name] = i;
   for (auto& [id, w] : wps_) {
     auto local = [&](const domain::Pose2& m, double lx, double ly) {
-      double c = std::cos(m.ori), s = std::sin(m.ori);
-      w.x = m.x + c * lx - s * ly;
-      w.y = m.y + s * lx + c * ly;
+      const Eigen::Vector2d q = geom::to_field(m, lx, ly);
+      w.x = q.x();
+      w.y = q.y();
     };
     if (w.at == at::kGripper) {
       auto it = robot_of.find(w.holder);

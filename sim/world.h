@@ -18,6 +18,7 @@
 #include "domain/game_setup.h"
 #include "domain/random.h"
 #include "sim/config.h"
+#include "sim/controller.h"
 #include "sim/navigation.h"
 
 class b2World;
@@ -25,12 +26,17 @@ class b2Body;
 
 namespace rcll::sim {
 
-/// Skill codes and statuses: the values of rcll::skill_command_t / skill_status_t.
+/// Skill codes and statuses: the values of rcll::skill_command_t / skill_status_t (each tied to
+/// the generated constant by a static_assert in lcm_constants.cpp).
 namespace skill {
 constexpr int8_t kNone = 0, kMoveToMachine = 1, kMoveToPoint = 2, kGetFromConveyor = 3, kGetFromShelf = 4,
                  kPutOnConveyor = 5, kPutOnSlide = 6, kDiscard = 7, kEnterField = 8, kStop = 9, kExplore = 10;
 constexpr int8_t kIdle = 0, kRunning = 1, kSucceeded = 2, kFailed = 3;
 }  // namespace skill
+/// Machine sides of a skill command: the values of rcll::skill_command_t SIDE_*.
+namespace side {
+constexpr int kInput = 1, kOutput = 2;
+}  // namespace side
 /// Machine command codes: the values of rcll::mps_command_t.
 namespace mps {
 constexpr int8_t kReset = 1, kDispenseBase = 2, kConveyorToMiddle = 3, kConveyorToOutput = 4, kMountRing = 5,
@@ -216,6 +222,7 @@ class World {
 
  private:
   const SimConfig cfg_;
+  const control::ControllerParams ctl_{};
   std::unique_ptr<b2World> b2_;
   std::unique_ptr<GridPlanner> planner_;
   std::unique_ptr<GridPlanner> tight_planner_;  // nav.tight_clearance: for gaps planner_ cannot pass
@@ -238,6 +245,8 @@ class World {
   std::vector<OutageSpec> outages_pending_;
   StepResult* out_ = nullptr;
 
+  void add_machine(const domain::MachinePlacement& mp);
+  void add_robot(domain::Team team, int number);
   int new_workpiece(domain::BaseColor base);
   int robot_index(domain::Team team, int number) const;
   void fault(const std::string& who_key, const std::string& who, const std::string& kind, const std::string& effect,
@@ -245,14 +254,25 @@ class World {
 
   // skills (skills.cpp)
   void on_skill_command(const SkillCommand& c);
+  void reject_skill(std::size_t i, const SkillCommand& c, const std::string& why);  // refused, nothing changes
+  /// Why the command just accepted into robot i's cmd cannot run ("" when it can); m: its machine.
+  std::string skill_error(std::size_t i, const MachineState*& m);
+  void drive_for_skill(std::size_t i, const MachineState* m);  // the skill's goal pose, then start_drive
   void finish_skill(std::size_t i, bool ok, const std::string& reason = "");
   void start_drive(std::size_t i, domain::Pose2 goal);
   bool plan_path(std::size_t i, bool around_robots);
   void look_around(std::size_t i);  // EXPLORE arrival: the machines within nav.explore_range
+  // driving (driving.cpp): the controller (sim/controller.h) applied to the bodies
   void control_robot(std::size_t i, double h);
+  control::Twist drive(std::size_t i, double h, double speed);  // the target velocity of a driving robot
+  void arrive(std::size_t i);
+  void wait_for_blocker(std::size_t i, const control::Blocker& blk);  // wait, replan or back out
+  bool inject_move_failure(std::size_t i, const domain::Pose2& p);   // true: the move failed now
   void retreat(std::size_t i, std::size_t blocker);
   void begin_act(std::size_t i);
   void end_act(std::size_t i);
+  void end_get(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx, double fy);
+  void end_put(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx, double fy);
   void update_outages();
   double act_duration(int8_t sk) const;
   void drop_to_floor(int wp, double x, double y);
@@ -277,6 +297,8 @@ class World {
   void refill_shelves();             // the field crew: shelf_refill_s after a CS shelf ran empty
   bool start_op(MachineState& m);
   void finish_op(MachineState& m);
+  void finish_transport_op(MachineState& m, const MpsCommand& c);  // dispense, conveyor, deliver, SS
+  void finish_station_op(MachineState& m, const MpsCommand& c);    // ring and cap operations
   void lose(int wp);
   void place_at_machine(MachineState& m, int wp, int slot);
   void update_piece_positions();
