@@ -138,69 +138,16 @@ void World::profile_end_act(std::size_t i) {
   if (c.skill == skill::kDiscard) return finish_discard(i, kind, failed, cq == Consequence::Retry, eff, fx, fy);
 
   MachineState& m = machines_.at(c.machine);
+  const HandlingFail f = !failed                       ? HandlingFail::None
+                         : cq == Consequence::Retry    ? HandlingFail::Retry
+                         : cq == Consequence::Drop     ? HandlingFail::Drop
+                         : cq == Consequence::Misalign ? HandlingFail::Misalign
+                                                       : HandlingFail::Undetected;
   if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
     int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
-    const int id = *src;
-    if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
-    if (failed && cq == Consequence::Retry) {
-      fault("robot", r.name, kind, eff, id, c.machine);
-      return finish_skill(i, false, std::string(kind) + " failed (injected)");
-    }
-    *src = 0;
-    if (c.skill == skill::kGetFromConveyor) m.ready = false;
-    if (failed && cq == Consequence::Drop) {
-      fault("robot", r.name, kind, eff, id, c.machine);
-      drop_to_floor(id, fx, fy);
-      return finish_skill(i, false, "workpiece dropped (injected)");
-    }
-    r.holding = id;
-    auto& w = wps_[id];
-    w.at = at::kGripper;
-    w.holder = r.name;
-    w.slot = 0;
-    if (failed) {  // Undetected: it is in the gripper, but the skill did not see it arrive
-      fault("robot", r.name, kind, eff, id, c.machine);
-      return finish_skill(i, false, "object not detected in the gripper (injected)");
-    }
-    return finish_skill(i, true);
+    return finish_get(i, m, src, f, kind, eff, fx, fy);
   }
-
-  // puts
-  const int id = r.holding;
-  if (!id) return finish_skill(i, false, "gripper is empty");
-  if (c.skill == skill::kPutOnConveyor && (m.wp[kSlotInput] || m.askew))
-    return finish_skill(i, false, c.machine + " input conveyor is occupied");
-  if (failed && cq == Consequence::Retry) {
-    fault("robot", r.name, kind, eff, id, c.machine);
-    return finish_skill(i, false, std::string(kind) + " failed (injected)");
-  }
-  r.holding = 0;
-  if (failed && cq == Consequence::Drop) {
-    fault("robot", r.name, kind, eff, id, c.machine);
-    drop_to_floor(id, fx, fy);
-    return finish_skill(i, false, "workpiece dropped (injected)");
-  }
-  if (failed && cq == Consequence::Misalign && c.skill == skill::kPutOnConveyor) {
-    // the skill believes it worked; the piece sits askew where the input sensor cannot see it
-    fault("robot", r.name, kind, eff, id, c.machine);
-    m.askew = id;
-    auto& w = wps_[id];
-    w.at = at::kMachine;
-    w.holder = m.name;
-    w.slot = kSlotInput;
-    return finish_skill(i, true);
-  }
-  if (c.skill == skill::kPutOnConveyor) {
-    place_at_machine(m, id, kSlotInput);
-  } else {
-    auto& w = wps_[id];
-    w.at = at::kSlide;
-    w.holder = m.name;
-    w.slot = static_cast<int>(m.slide.size());
-    m.slide.push_back(id);
-    m.slide_count += 1;
-  }
-  finish_skill(i, true);
+  finish_put(i, m, f, kind, eff, fx, fy);
 }
 
 bool World::profile_stuck(MachineState& m, int8_t cmd) {

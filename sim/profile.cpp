@@ -175,6 +175,60 @@ double pos(YamlMap& m, const std::string& key, double def) {
   if (!(v > 0) || !std::isfinite(v)) m.fail(key, "expected a positive number");
   return v;
 }
+
+void read_drive(YamlMap& m, Profile& p) {
+  YamlMap d = m.map_or_empty("drive");
+  p.cruise_speed = pos(d, "cruise_speed", p.cruise_speed);
+  p.max_accel = pos(d, "max_accel", p.max_accel);
+  p.near_machine_m = nonneg(d, "near_machine_m", p.near_machine_m);
+  p.near_machine_speed = pos(d, "near_machine_speed", p.near_machine_speed);
+  p.align = read_dist(d, "align", p.align);
+  p.hiccup_per_m = nonneg(d, "hiccup_per_m", p.hiccup_per_m);
+  p.hiccup = read_dist(d, "hiccup", p.hiccup);
+  p.unreachable_p = prob(d, "unreachable_p", p.unreachable_p);
+  p.unreachable_for = read_dist(d, "unreachable_for", p.unreachable_for);
+  p.unreachable_detect_s = nonneg(d, "unreachable_detect_s", p.unreachable_detect_s);
+  d.finish();
+}
+
+void read_handling(YamlMap& m, Profile& p) {
+  YamlMap h = m.map_or_empty("handling");
+  for (int i = 0; i < kHandlings; ++i) {
+    const char* key = to_string(static_cast<Handling>(i));
+    if (!h.has(key)) {
+      h.touch(key);
+      continue;
+    }
+    YamlMap e = h.map(key);
+    HandlingModel& hm = p.handling[static_cast<std::size_t>(i)];
+    hm.duration = read_dist(e, "duration", hm.duration);
+    hm.p = prob(e, "p", hm.p);
+    hm.decalibrate_p = prob(e, "decalibrate_p", hm.decalibrate_p);
+    if (e.has("consequences")) {
+      YamlMap c = e.map("consequences");
+      double sum = 0;
+      for (int k = 0; k < 4; ++k) {
+        const char* ck = to_string(static_cast<Consequence>(k));
+        hm.w[static_cast<std::size_t>(k)] = c.get<double>(ck, 0.0);
+        if (!(hm.w[static_cast<std::size_t>(k)] >= 0 && hm.w[static_cast<std::size_t>(k)] <= 1))
+          c.fail(ck, "expected a share 0..1");
+        sum += hm.w[static_cast<std::size_t>(k)];
+      }
+      if (std::fabs(sum - 1.0) > 1e-6)
+        c.fail("retry", "expected shares retry + drop + misalign + undetected = 1, got " + std::to_string(sum));
+      if (i == static_cast<int>(Handling::Discard) && (hm.w[2] > 0 || hm.w[3] > 0))
+        c.fail("misalign", "a discard can only be retried or dropped");
+      const bool get = i == static_cast<int>(Handling::ConveyorGet) || i == static_cast<int>(Handling::ShelfGet);
+      if (i == static_cast<int>(Handling::SlidePut) && hm.w[2] > 0)
+        c.fail("misalign", "a base put askew on the slide falls off: use drop");
+      if (get && hm.w[2] > 0) c.fail("misalign", "misalign applies to puts; a get can retry, drop or be undetected");
+      if (!get && hm.w[3] > 0) c.fail("undetected", "undetected applies to gets (the gripper's object sensor)");
+      c.finish();
+    }
+    e.finish();
+  }
+  h.finish();
+}
 }  // namespace
 
 Profile read_profile(YamlMap& sim) {
@@ -197,58 +251,8 @@ Profile read_profile(YamlMap& sim) {
     m.finish();
     return p;
   }
-  {
-    YamlMap d = m.map_or_empty("drive");
-    p.cruise_speed = pos(d, "cruise_speed", p.cruise_speed);
-    p.max_accel = pos(d, "max_accel", p.max_accel);
-    p.near_machine_m = nonneg(d, "near_machine_m", p.near_machine_m);
-    p.near_machine_speed = pos(d, "near_machine_speed", p.near_machine_speed);
-    p.align = read_dist(d, "align", p.align);
-    p.hiccup_per_m = nonneg(d, "hiccup_per_m", p.hiccup_per_m);
-    p.hiccup = read_dist(d, "hiccup", p.hiccup);
-    p.unreachable_p = prob(d, "unreachable_p", p.unreachable_p);
-    p.unreachable_for = read_dist(d, "unreachable_for", p.unreachable_for);
-    p.unreachable_detect_s = nonneg(d, "unreachable_detect_s", p.unreachable_detect_s);
-    d.finish();
-  }
-  {
-    YamlMap h = m.map_or_empty("handling");
-    for (int i = 0; i < kHandlings; ++i) {
-      const char* key = to_string(static_cast<Handling>(i));
-      if (!h.has(key)) {
-        h.touch(key);
-        continue;
-      }
-      YamlMap e = h.map(key);
-      HandlingModel& hm = p.handling[static_cast<std::size_t>(i)];
-      hm.duration = read_dist(e, "duration", hm.duration);
-      hm.p = prob(e, "p", hm.p);
-      hm.decalibrate_p = prob(e, "decalibrate_p", hm.decalibrate_p);
-      if (e.has("consequences")) {
-        YamlMap c = e.map("consequences");
-        double sum = 0;
-        for (int k = 0; k < 4; ++k) {
-          const char* ck = to_string(static_cast<Consequence>(k));
-          hm.w[static_cast<std::size_t>(k)] = c.get<double>(ck, 0.0);
-          if (!(hm.w[static_cast<std::size_t>(k)] >= 0 && hm.w[static_cast<std::size_t>(k)] <= 1))
-            c.fail(ck, "expected a share 0..1");
-          sum += hm.w[static_cast<std::size_t>(k)];
-        }
-        if (std::fabs(sum - 1.0) > 1e-6)
-          c.fail("retry", "expected shares retry + drop + misalign + undetected = 1, got " + std::to_string(sum));
-        if (i == static_cast<int>(Handling::Discard) && (hm.w[2] > 0 || hm.w[3] > 0))
-          c.fail("misalign", "a discard can only be retried or dropped");
-        const bool get = i == static_cast<int>(Handling::ConveyorGet) || i == static_cast<int>(Handling::ShelfGet);
-        if (i == static_cast<int>(Handling::SlidePut) && hm.w[2] > 0)
-          c.fail("misalign", "a base put askew on the slide falls off: use drop");
-        if (get && hm.w[2] > 0) c.fail("misalign", "misalign applies to puts; a get can retry, drop or be undetected");
-        if (!get && hm.w[3] > 0) c.fail("undetected", "undetected applies to gets (the gripper's object sensor)");
-        c.finish();
-      }
-      e.finish();
-    }
-    h.finish();
-  }
+  read_drive(m, p);
+  read_handling(m, p);
   {
     YamlMap g = m.map_or_empty("gripper");
     p.decalibrated_for = read_dist(g, "decalibrated_for", p.decalibrated_for);

@@ -276,63 +276,15 @@ void World::end_act(std::size_t i) {
   if (c.skill == skill::kDiscard) return finish_discard(i, kind, failed, fs.effect == FailEffect::Retry, "retry", fx, fy);
 
   MachineState& m = machines_.at(c.machine);
+  const HandlingFail f = !failed                            ? HandlingFail::None
+                         : fs.effect == FailEffect::Retry ? HandlingFail::Retry
+                         : fs.effect == FailEffect::Drop  ? HandlingFail::Drop
+                                                          : HandlingFail::Misplace;
   if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
     int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
-    int id = *src;
-    if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
-    if (failed) {
-      std::string eff = to_string(fs.effect);
-      fault("robot", r.name, kind, eff, id, c.machine);
-      if (fs.effect == FailEffect::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
-      if (fs.effect == FailEffect::Drop) {
-        *src = 0;
-        if (c.skill == skill::kGetFromConveyor) m.ready = false;
-        drop_to_floor(id, fx, fy);
-        return finish_skill(i, false, "workpiece dropped (injected)");
-      }
-      m.jam_next = true;  // knocked askew: it stays, and the machine's next operation jams
-      return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)");
-    }
-    *src = 0;
-    if (c.skill == skill::kGetFromConveyor) m.ready = false;
-    r.holding = id;
-    auto& w = wps_[id];
-    w.at = at::kGripper;
-    w.holder = r.name;
-    w.slot = 0;
-    return finish_skill(i, true);
+    return finish_get(i, m, src, f, kind, to_string(fs.effect), fx, fy);
   }
-
-  // puts
-  int id = r.holding;
-  if (!id) return finish_skill(i, false, "gripper is empty");
-  if (c.skill == skill::kPutOnConveyor && m.wp[kSlotInput])
-    return finish_skill(i, false, c.machine + " input conveyor is occupied");
-  if (failed && fs.effect == FailEffect::Retry) {
-    fault("robot", r.name, kind, "retry", id, c.machine);
-    return finish_skill(i, false, std::string(kind) + " failed (injected)");
-  }
-  r.holding = 0;
-  if (failed && fs.effect == FailEffect::Drop) {
-    fault("robot", r.name, kind, "drop", id, c.machine);
-    drop_to_floor(id, fx, fy);
-    return finish_skill(i, false, "workpiece dropped (injected)");
-  }
-  if (failed) {  // misplaced: the robot believes it worked; the machine jams at its next operation
-    fault("robot", r.name, kind, "misplace", id, c.machine);
-    m.jam_next = true;
-  }
-  if (c.skill == skill::kPutOnConveyor) {
-    place_at_machine(m, id, kSlotInput);
-  } else {
-    auto& w = wps_[id];
-    w.at = at::kSlide;
-    w.holder = m.name;
-    w.slot = static_cast<int>(m.slide.size());
-    m.slide.push_back(id);
-    m.slide_count += 1;
-  }
-  finish_skill(i, true);
+  finish_put(i, m, f, kind, to_string(fs.effect), fx, fy);
 }
 
 void World::finish_discard(std::size_t i, const char* kind, bool failed, bool retry, const std::string& retry_effect,

@@ -1,0 +1,72 @@
+// The end of a grasp or a put at a machine, for both robot models: the ideal robot
+// (skills.cpp, end_act) and the robotino-2019 profile (handling_model.cpp, profile_end_act)
+// decide whether and how the action failed; what that does to the world is written once here.
+#include "sim/world.h"
+
+namespace rcll::sim {
+
+void World::finish_get(std::size_t i, MachineState& m, int* src, HandlingFail f, const char* kind,
+                       const std::string& effect, double fx, double fy) {
+  RobotState& r = robots_[i];
+  const int id = *src;
+  if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
+  if (f != HandlingFail::None) fault("robot", r.name, kind, effect, id, r.cmd.machine);
+  if (f == HandlingFail::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
+  if (f == HandlingFail::Misplace) {
+    m.jam_next = true;  // knocked askew: it stays, and the machine's next operation jams
+    return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)");
+  }
+  *src = 0;
+  if (r.cmd.skill == skill::kGetFromConveyor) m.ready = false;
+  if (f == HandlingFail::Drop) {
+    drop_to_floor(id, fx, fy);
+    return finish_skill(i, false, "workpiece dropped (injected)");
+  }
+  r.holding = id;
+  auto& w = wps_[id];
+  w.at = at::kGripper;
+  w.holder = r.name;
+  w.slot = 0;
+  // Undetected: it is in the gripper, but the skill did not see it arrive
+  if (f == HandlingFail::Undetected) return finish_skill(i, false, "object not detected in the gripper (injected)");
+  finish_skill(i, true);
+}
+
+void World::finish_put(std::size_t i, MachineState& m, HandlingFail f, const char* kind, const std::string& effect,
+                       double fx, double fy) {
+  RobotState& r = robots_[i];
+  const int id = r.holding;
+  if (!id) return finish_skill(i, false, "gripper is empty");
+  const bool conveyor = r.cmd.skill == skill::kPutOnConveyor;
+  if (conveyor && (m.wp[kSlotInput] || m.askew)) return finish_skill(i, false, r.cmd.machine + " input conveyor is occupied");
+  if (f != HandlingFail::None) fault("robot", r.name, kind, effect, id, r.cmd.machine);
+  if (f == HandlingFail::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
+  r.holding = 0;
+  if (f == HandlingFail::Drop) {
+    drop_to_floor(id, fx, fy);
+    return finish_skill(i, false, "workpiece dropped (injected)");
+  }
+  if (f == HandlingFail::Misalign && conveyor) {
+    // the skill believes it worked; the piece sits askew where the input sensor cannot see it
+    m.askew = id;
+    auto& w = wps_[id];
+    w.at = at::kMachine;
+    w.holder = m.name;
+    w.slot = kSlotInput;
+    return finish_skill(i, true);
+  }
+  if (f == HandlingFail::Misplace) m.jam_next = true;  // the robot believes it worked; the next operation jams
+  if (conveyor) {
+    place_at_machine(m, id, kSlotInput);
+  } else {
+    auto& w = wps_[id];
+    w.at = at::kSlide;
+    w.holder = m.name;
+    w.slot = static_cast<int>(m.slide.size());
+    m.slide.push_back(id);
+    m.slide_count += 1;
+  }
+  finish_skill(i, true);
+}
+
+}  // namespace rcll::sim
