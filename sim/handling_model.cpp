@@ -1,6 +1,7 @@
 // The robotino-2019 profile in the world (sim/profile.h): driving limits, localisation hiccups,
 // temporarily unreachable positions, handling durations and failure consequences, gripper
-// decalibration, stuck machine steps, inoperable robots and their human maintenance.
+// decalibration, a get that opens the gripper first, stuck machine steps, jammed base dispenses,
+// carriers a cap retrieval left tilted, inoperable robots and their human maintenance.
 // Only called when cfg_.profile.active(); the ideal robot never reaches this file.
 #include <box2d/box2d.h>
 
@@ -47,7 +48,10 @@ void World::init_profile() {
     r.inop_at = exponential(s[kRobotHealth], pf.inoperable_per_h / 3600.0);
     prng_.push_back(std::move(s));
   }
-  for (const auto& [name, m] : machines_) pstuck_rng_.emplace(name, domain::Rng(cfg_.seed, "sim/profile/stuck/" + name));
+  for (const auto& [name, m] : machines_) {
+    pstuck_rng_.emplace(name, domain::Rng(cfg_.seed, "sim/profile/stuck/" + name));
+    ptilt_rng_.emplace(name, domain::Rng(cfg_.seed, "sim/profile/tilt/" + name));
+  }
 }
 
 double World::machine_distance(double x, double y) const {
@@ -116,7 +120,7 @@ void World::profile_end_act(std::size_t i) {
   double pfail = hm.p;
   if (now_ < r.decal_until) pfail = std::min(1.0, pfail * pf.decalibrated_factor);
   auto& rng = prng_[i][kHandling0 + static_cast<int>(h)];
-  const bool failed = rng.chance(pfail);
+  bool failed = rng.chance(pfail);
   Consequence cq = Consequence::Retry;
   if (failed) {
     double u = rng.uniform() * (hm.w[0] + hm.w[1] + hm.w[2] + hm.w[3]), acc = 0;
@@ -132,6 +136,14 @@ void World::profile_end_act(std::size_t i) {
       r.decal_until = now_ + d;
       fault("robot", r.name, "decalibrated", "gripper decalibrated for " + num(d) + " s", 0, c.machine);
     }
+  }
+  if (c.skill == skill::kGetFromConveyor && c.side == 2) {
+    MachineState& m = machines_.at(c.machine);
+    if (m.tilted && m.tilted == m.wp[kSlotOutput]) {  // the gripper catches the tilted carrier's edge
+      failed = true;
+      cq = Consequence::Drop;
+    }
+    m.tilted = 0;
   }
   const std::string eff = to_string(cq);
 
@@ -150,16 +162,41 @@ void World::profile_end_act(std::size_t i) {
   finish_put(i, m, f, kind, eff, fx, fy);
 }
 
+void World::profile_open_gripper(std::size_t i) {
+  RobotState& r = robots_[i];
+  const int id = r.holding;
+  if (!id) return;
+  // the get skills open the gripper before they approach: a piece still in it falls down
+  const domain::Pose2 p = robot_pose(i);
+  fault("robot", r.name, "gripper", "drop", id, "opened for a get with a piece still in the gripper");
+  r.holding = 0;
+  drop_to_floor(id, p.x + 0.35 * std::cos(p.ori), p.y + 0.35 * std::sin(p.ori));
+}
+
 bool World::profile_stuck(MachineState& m, int8_t cmd) {
   const Profile& pf = cfg_.profile;
   const bool assembly = cmd == mps::kMountRing || cmd == mps::kRetrieveCap || cmd == mps::kMountCap;
   const bool conveyor = cmd == mps::kConveyorToMiddle || cmd == mps::kConveyorToOutput || cmd == mps::kDeliver ||
-                        cmd == mps::kDispenseBase || cmd == mps::kSsRetrieve;
-  const double p = assembly ? pf.stuck_assembly_p : conveyor ? pf.stuck_conveyor_p : 0.0;
-  if (!(p > 0) || !pstuck_rng_.at(m.name).chance(p)) return false;
+                        cmd == mps::kSsRetrieve;
+  const double p = assembly                    ? pf.stuck_assembly_p
+                   : cmd == mps::kDispenseBase ? pf.stuck_dispense_p
+                   : conveyor                  ? pf.stuck_conveyor_p
+                                               : 0.0;
+  if (!(p > 0) || !pstuck_rng_.at(m.name).chance(p)) {
+    if (cmd == mps::kRetrieveCap && pf.retrieve_tilt_p > 0 && ptilt_rng_.at(m.name).chance(pf.retrieve_tilt_p))
+    {
+      m.tilted = m.wp[kSlotInput] ? m.wp[kSlotInput] : m.wp[kSlotMiddle];
+      fault("machine", m.name, "tilted", "the cap retrieval left the carrier tilted", m.tilted);
+    }
+    return false;
+  }
   m.op_jammed = true;
   const int id = m.wp[kSlotInput] ? m.wp[kSlotInput] : m.wp[kSlotMiddle] ? m.wp[kSlotMiddle] : m.wp[kSlotOutput];
-  fault("machine", m.name, "stuck", assembly ? "assembly step stuck" : "workpiece stuck inside the machine", id);
+  fault("machine", m.name, "stuck",
+        assembly                    ? "assembly step stuck"
+        : cmd == mps::kDispenseBase ? "base jammed at the dispenser"
+                                    : "workpiece stuck inside the machine",
+        id);
   return true;
 }
 

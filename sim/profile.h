@@ -21,7 +21,8 @@
 //                        decalibrate_p: 0.1}
 //         ...                           # conveyor_put, shelf_get, slide_put, discard
 //       gripper: {decalibrated_for: {dist: uniform, min: 60, max: 180}, decalibrated_factor: 2.0}
-//       machines: {stuck_assembly_p: 0.03, stuck_conveyor_p: 0.005}
+//       machines: {stuck_assembly_p: 0.03, stuck_conveyor_p: 0.005, stuck_dispense_p: 0.2,
+//                  retrieve_tilt_p: 0.3}
 //       robots: {inoperable_per_h: 0.8, maintenance_react: {...}, maintenance: {...}, max_maintenance: 2}
 //
 // Every number of robotino-2019 says where it comes from in profile.cpp (robotino_2019()).
@@ -102,7 +103,9 @@ struct Profile {
   double decalibrated_factor = 1;   // failure probability multiplier while decalibrated (>= 1)
 
   double stuck_assembly_p = 0;      // per ring / cap operation: the step gets stuck
-  double stuck_conveyor_p = 0;      // per conveyor move
+  double stuck_conveyor_p = 0;      // per conveyor move (not a base dispense)
+  double stuck_dispense_p = 0;      // per base dispense: the base jams between magazine and conveyor
+  double retrieve_tilt_p = 0;       // per cap retrieval: the carrier comes out tilted, its get knocks it off
 
   double inoperable_per_h = 0;      // hazard of a robot becoming inoperable, per hour of running skills
   Dist maintenance_react;           // inoperable -> taken out for maintenance, s

@@ -121,11 +121,13 @@ void World::on_skill_command(const SkillCommand& c) {
       break;
     }
     case skill::kGetFromConveyor:
+      if (cfg_.profile.active()) profile_open_gripper(i);
       if (r.holding) return fail("gripper already holds workpiece " + std::to_string(r.holding));
       break;
     case skill::kGetFromShelf:
       if (m->type != domain::MachineType::CS) return fail(c.machine + " has no shelf");
       if (c.slot < 0 || c.slot > 2) return fail("bad shelf slot " + std::to_string(c.slot) + " (0..2)");
+      if (cfg_.profile.active()) profile_open_gripper(i);
       if (r.holding) return fail("gripper already holds workpiece " + std::to_string(r.holding));
       break;
     case skill::kPutOnConveyor:

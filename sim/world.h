@@ -125,6 +125,7 @@ struct MachineState {
   double op_end = 0;
   bool jam_next = false;    // a misplaced workpiece: the next operation jams
   int askew = 0;            // profile: a piece put askew on the input; the input sensor misses it
+  int tilted = 0;           // profile: a carrier a cap retrieval left tilted; its get at the output fails
   std::vector<double> stuck_at;  // scheduled stuck faults not yet fired
   int last_command_id = 0;
   int deferred_id = 0;  // highest id of an immediate command (lights, slide) done while busy
@@ -235,6 +236,7 @@ class World {
   enum PStream { kDrive, kUnreachable, kRobotHealth, kGripper, kHandling0 };
   std::vector<std::vector<domain::Rng>> prng_;
   std::map<std::string, domain::Rng> pstuck_rng_;
+  std::map<std::string, domain::Rng> ptilt_rng_;  // "sim/profile/tilt/<machine>"
   std::vector<OutageSpec> outages_pending_;
   StepResult* out_ = nullptr;
 
@@ -274,6 +276,7 @@ class World {
   void profile_start_drive(std::size_t i);
   bool profile_drive_limits(std::size_t i, domain::Pose2 p, double& vmax);  // false: stand still
   void profile_end_act(std::size_t i);
+  void profile_open_gripper(std::size_t i);  // a get starts by opening the gripper (drops what it holds)
   double profile_act_duration(std::size_t i, int8_t sk);
   void profile_robot_health(double dt);
   bool profile_stuck(MachineState& m, int8_t cmd);

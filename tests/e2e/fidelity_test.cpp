@@ -14,7 +14,7 @@ std::string scenario(const std::string& name, const std::string& handling, const
   return "name: " + name + "\nseed: 1\nbus: {tick_ms: 200}\ngame: {setup_s: 0, exploration_s: 0, production_s: 300}\n"
          "teams:\n  cyan: {name: Carologistics, robots: 3}\nfield: {layout: " + std::string(RCLL_SOURCE_DIR) +
          "/field-layouts/default.yaml}\nsim:\n  profile:\n    name: robotino-2019\n"
-         "    drive: {unreachable_p: 0, hiccup_per_m: 0}\n    machines: {stuck_assembly_p: 0, stuck_conveyor_p: 0}\n"
+         "    drive: {unreachable_p: 0, hiccup_per_m: 0}\n    machines: {stuck_assembly_p: 0, stuck_conveyor_p: 0, stuck_dispense_p: 0, retrieve_tilt_p: 0}\n"
          "    robots: " + robots + "\n    handling:\n" + handling;
 }
 const char* kNoHandlingFailures =

@@ -31,7 +31,7 @@ std::string quiet(const std::string& handling = "", const std::string& drive = "
   };
   std::string s = "  profile:\n    name: robotino-2019\n";
   s += "    drive: " + with("unreachable_p: 0, hiccup_per_m: 0", drive) + "\n";
-  s += "    machines: {stuck_assembly_p: 0, stuck_conveyor_p: 0}\n";
+  s += "    machines: {stuck_assembly_p: 0, stuck_conveyor_p: 0, stuck_dispense_p: 0, retrieve_tilt_p: 0}\n";
   s += "    robots: " + with("inoperable_per_h: 0", robots) + "\n";
   s += "    handling:\n";
   for (const char* h : {"conveyor_get", "conveyor_put", "shelf_get", "slide_put", "discard"})
@@ -170,6 +170,61 @@ TEST(Profile, UndetectedObjectIsInTheGripper) {
   EXPECT_TRUE(s.holding);  // the gripper sensor sees it once the skill is over
   EXPECT_EQ(h.world.workpiece(id)->at, at::kGripper);
   EXPECT_EQ(h.world.robots()[0].holding, id);
+  expect_all_accounted(h.world);
+}
+
+// Tests that a get with a piece still in the gripper (e.g. one the skill did not detect) opens
+// the gripper first: that piece falls to the floor and the new one is taken.
+TEST(Profile, GetOpensTheGripperFirst) {
+  Harness h(make_scenario(quiet(), 1));
+  h.world.give_workpiece(Team::Cyan, 1, BaseColor::Red);
+  const int old = h.world.robots()[0].holding;
+  const int id = dispense(h);
+  ASSERT_NE(id, 0);
+  SkillStatus s = h.skill(machine_skill(skill::kGetFromConveyor, "C-BS", 2), 200);
+  EXPECT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_EQ(h.world.robots()[0].holding, id);
+  EXPECT_EQ(h.world.workpiece(old)->at, at::kFloor);
+  ASSERT_EQ(faults_of(h, "gripper").size(), 1u);
+  EXPECT_EQ(faults_of(h, "gripper")[0]["workpiece"], old);
+  expect_all_accounted(h.world);
+}
+
+// Tests that a jammed base dispense leaves the BS busy with no base at its output until RESET.
+TEST(Profile, JammedDispense) {
+  std::string sim = quiet();
+  sim.replace(sim.find("stuck_dispense_p: 0"), 19, "stuck_dispense_p: 1");
+  Harness h(make_scenario(sim, 1));
+  EXPECT_EQ(dispense(h), 0);
+  h.run(60);
+  const MachineState* m = h.world.machine("C-BS");
+  EXPECT_TRUE(m->busy());
+  EXPECT_EQ(m->wp[kSlotOutput], 0);
+  ASSERT_EQ(faults_of(h, "stuck").size(), 1u);
+  EXPECT_EQ(faults_of(h, "stuck")[0]["effect"], "base jammed at the dispenser");
+  h.tick({}, {h.mps("C-BS", mps::kReset)});
+  EXPECT_FALSE(m->busy());
+  expect_all_accounted(h.world);
+}
+
+// Tests that a carrier a cap retrieval left tilted falls off when the robot grasps it at the
+// output, even with a gripper that never fails otherwise.
+TEST(Profile, TiltedCarrierFallsAtTheGet) {
+  std::string sim = quiet();
+  sim.replace(sim.find("retrieve_tilt_p: 0"), 18, "retrieve_tilt_p: 1");
+  Harness h(make_scenario(sim, 1));
+  const int id = h.world.spawn_workpiece(BaseColor::Red, "C-CS2", kSlotInput);
+  ASSERT_NE(id, 0);
+  h.tick({}, {h.mps("C-CS2", mps::kConveyorToMiddle), h.mps("C-CS2", mps::kRetrieveCap),
+              h.mps("C-CS2", mps::kConveyorToOutput)});
+  h.run(40);
+  ASSERT_EQ(h.world.machine("C-CS2")->wp[kSlotOutput], id);
+  ASSERT_EQ(faults_of(h, "tilted").size(), 1u);
+  SkillStatus s = h.skill(machine_skill(skill::kGetFromConveyor, "C-CS2", 2), 200);
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_EQ(h.world.workpiece(id)->at, at::kFloor);
+  EXPECT_EQ(h.world.machine("C-CS2")->wp[kSlotOutput], 0);
+  EXPECT_EQ(h.world.robots()[0].holding, 0);
   expect_all_accounted(h.world);
 }
 
