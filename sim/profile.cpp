@@ -130,31 +130,33 @@ Profile robotino_2019() {
   auto H = [&](Handling h, Dist d, double fail, std::array<double, 4> w, double decal) {
     p.handling[static_cast<std::size_t>(h)] = HandlingModel{d, fail, w, decal};
   };
-  // shelf p 0.40: 0.30 gave a shelf rate of 0.35-0.39 once a get opens the gripper first
-  // (handling_model.cpp), i.e. at the paper's limit; [P7] says clearly above 35 %.
+  // shelf p 0.33: 0.30 gave a shelf rate of 0.35-0.39 once a get opens the gripper first
+  // (handling_model.cpp), at the paper's limit; 0.40 gave 0.48 but cost caps [P7: above 35 %].
   // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
   // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
   // knocks the piece over, a failed put leaves it askew
   H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
   H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.30);
-  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.40, {0.65, 0.20, 0.0, 0.15}, 0.03);
+  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.33, {0.65, 0.20, 0.0, 0.15}, 0.03);
   H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
   H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
   // [P7 "decalibrated gripper axes"]: until the next calibration run [F]
   p.decalibrated_for = Dist::uniform(30.0, 150.0);
   p.decalibrated_factor = 2.5;
-  // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level]
-  p.stuck_assembly_p = 0.04;
+  // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level: 0.04
+  // cost products mid-way and, with the jammed dispense, put the score below 123 - 30]
+  p.stuck_assembly_p = 0.02;
   p.stuck_conveyor_p = 0.004;
   // [P7s] 350 of the 422 stuck actions were machine steps: ~0.31 per production goal of [P6]
   // (1132 goals without WAIT, GO-WAIT, WAIT-FOR-MPS); the bench had ~0.05. The base dispense
   // (the CX's exogenous bs-dispense, a machine step) jams [F level: MOUNT-FIRST-RING and
-  // PRODUCE-C0, the goals that dispense, fail as in [P6]; 0.2 gave 0.49 / 0.48, 0.3 gave 0.62 / 0.54].
-  p.stuck_dispense_p = 0.25;
+  // PRODUCE-C0, the goals that dispense, fail as in [P6]: 0.2 gave 0.49 / 0.48, 0.22 0.51 / 0.48,
+  // 0.25 0.59 / 0.53, 0.3 0.62 / 0.54; above 0.22 the score fell below 123 - 30].
+  p.stuck_dispense_p = 0.22;
   // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
-  // (26 s failed vs 40 s finished: the first grasp fails for good)]
-  p.retrieve_tilt_p = 0.30;
+  // (26 s failed vs 40 s finished: the first grasp fails for good); 0.30 gave 0.46, 0.25 0.40]
+  p.retrieve_tilt_p = 0.25;
   // [P7m] about one inoperable robot per team-game [F]; the team reacts within a minute and
   // maintenance takes at most the rules' 120 s [R]
   p.inoperable_per_h = 1.5;
