@@ -116,7 +116,7 @@ Profile robotino_2019() {
   p.max_accel = 0.5;
   // the collision avoidance slows down close to machines [F]
   p.near_machine_m = 0.8;
-  p.near_machine_speed = 0.3;
+  p.near_machine_speed = 0.4;  // 0.3 put most C0 productions above 4 min [F: paper 2.5-4 min]
   // laser-line + conveyor-vision fine alignment before every handling action [F, P7 "alignment"]
   p.align = Dist::lognormal(4.5, 2.0, 2.0);
   // AMCL relocalisation stops [F]: one per ~40 m driven, a few seconds each
@@ -151,8 +151,8 @@ Profile robotino_2019() {
   // (1132 goals without WAIT, GO-WAIT, WAIT-FOR-MPS); the bench had ~0.05. The base dispense
   // (the CX's exogenous bs-dispense, a machine step) jams [F level: MOUNT-FIRST-RING and
   // PRODUCE-C0, the goals that dispense, fail as in [P6]: 0.2 gave 0.49 / 0.48, 0.22 0.51 / 0.48,
-  // 0.25 0.59 / 0.53, 0.3 0.62 / 0.54; above 0.22 the score fell below 123 - 30].
-  p.stuck_dispense_p = 0.22;
+  // 0.25 0.59 / 0.53, 0.3 0.62 / 0.54; with the 0.3 m/s slow-down 0.25 put the score below 123 - 30].
+  p.stuck_dispense_p = 0.25;  // with near_machine_speed 0.4 the score stays in 123 +- 30
   // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
   // (26 s failed vs 40 s finished: the first grasp fails for good); 0.30 gave 0.46, 0.25 0.40]
