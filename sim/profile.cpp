@@ -110,12 +110,13 @@ Profile robotino_2019() {
   Profile p;
   p.name = "robotino-2019";
   // Robotino 3 with the 2019 navigation: cruise well under its 1 m/s hardware limit [F: GO-WAIT
-  // goals of [P6] finish in 9.7 s mean over ~3-4 m], gentle acceleration [F].
-  p.cruise_speed = 0.65;
+  // goals of [P6] finish in 9.7 s mean; at 0.65 m/s the bench's took 12.5-12.9 s], gentle
+  // acceleration [F].
+  p.cruise_speed = 0.75;
   p.max_accel = 0.5;
   // the collision avoidance slows down close to machines [F]
   p.near_machine_m = 0.8;
-  p.near_machine_speed = 0.3;
+  p.near_machine_speed = 0.4;  // 0.3 put most C0 productions above 4 min [F: paper 2.5-4 min]
   // laser-line + conveyor-vision fine alignment before every handling action [F, P7 "alignment"]
   p.align = Dist::lognormal(4.5, 2.0, 2.0);
   // AMCL relocalisation stops [F]: one per ~40 m driven, a few seconds each
@@ -129,20 +130,33 @@ Profile robotino_2019() {
   auto H = [&](Handling h, Dist d, double fail, std::array<double, 4> w, double decal) {
     p.handling[static_cast<std::size_t>(h)] = HandlingModel{d, fail, w, decal};
   };
+  // shelf p 0.33: 0.30 gave a shelf rate of 0.35-0.39 once a get opens the gripper first
+  // (handling_model.cpp), at the paper's limit; 0.40 gave 0.48 but cost caps [P7: above 35 %].
   // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
   // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
   // knocks the piece over, a failed put leaves it askew
   H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
   H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.30);
-  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.30, {0.65, 0.20, 0.0, 0.15}, 0.03);
+  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.33, {0.65, 0.20, 0.0, 0.15}, 0.03);
   H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
   H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
   // [P7 "decalibrated gripper axes"]: until the next calibration run [F]
   p.decalibrated_for = Dist::uniform(30.0, 150.0);
   p.decalibrated_factor = 2.5;
-  // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level]
-  p.stuck_assembly_p = 0.04;
+  // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level: 0.04
+  // cost products mid-way and, with the jammed dispense, put the score below 123 - 30]
+  p.stuck_assembly_p = 0.02;
   p.stuck_conveyor_p = 0.004;
+  // [P7s] 350 of the 422 stuck actions were machine steps: ~0.31 per production goal of [P6]
+  // (1132 goals without WAIT, GO-WAIT, WAIT-FOR-MPS); the bench had ~0.05. The base dispense
+  // (the CX's exogenous bs-dispense, a machine step) jams [F level: MOUNT-FIRST-RING and
+  // PRODUCE-C0, the goals that dispense, fail as in [P6]: 0.2 gave 0.49 / 0.48, 0.22 0.51 / 0.48,
+  // 0.25 0.59 / 0.53, 0.3 0.62 / 0.54; with the 0.3 m/s slow-down 0.25 put the score below 123 - 30].
+  p.stuck_dispense_p = 0.25;  // with near_machine_speed 0.4 the score stays in 123 +- 30
+  // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
+  // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
+  // (26 s failed vs 40 s finished: the first grasp fails for good); 0.30 gave 0.46, 0.25 0.40]
+  p.retrieve_tilt_p = 0.25;
   // [P7m] about one inoperable robot per team-game [F]; the team reacts within a minute and
   // maintenance takes at most the rules' 120 s [R]
   p.inoperable_per_h = 1.5;
@@ -175,6 +189,60 @@ double pos(YamlMap& m, const std::string& key, double def) {
   if (!(v > 0) || !std::isfinite(v)) m.fail(key, "expected a positive number");
   return v;
 }
+
+void read_drive(YamlMap& m, Profile& p) {
+  YamlMap d = m.map_or_empty("drive");
+  p.cruise_speed = pos(d, "cruise_speed", p.cruise_speed);
+  p.max_accel = pos(d, "max_accel", p.max_accel);
+  p.near_machine_m = nonneg(d, "near_machine_m", p.near_machine_m);
+  p.near_machine_speed = pos(d, "near_machine_speed", p.near_machine_speed);
+  p.align = read_dist(d, "align", p.align);
+  p.hiccup_per_m = nonneg(d, "hiccup_per_m", p.hiccup_per_m);
+  p.hiccup = read_dist(d, "hiccup", p.hiccup);
+  p.unreachable_p = prob(d, "unreachable_p", p.unreachable_p);
+  p.unreachable_for = read_dist(d, "unreachable_for", p.unreachable_for);
+  p.unreachable_detect_s = nonneg(d, "unreachable_detect_s", p.unreachable_detect_s);
+  d.finish();
+}
+
+void read_handling(YamlMap& m, Profile& p) {
+  YamlMap h = m.map_or_empty("handling");
+  for (int i = 0; i < kHandlings; ++i) {
+    const char* key = to_string(static_cast<Handling>(i));
+    if (!h.has(key)) {
+      h.touch(key);
+      continue;
+    }
+    YamlMap e = h.map(key);
+    HandlingModel& hm = p.handling[static_cast<std::size_t>(i)];
+    hm.duration = read_dist(e, "duration", hm.duration);
+    hm.p = prob(e, "p", hm.p);
+    hm.decalibrate_p = prob(e, "decalibrate_p", hm.decalibrate_p);
+    if (e.has("consequences")) {
+      YamlMap c = e.map("consequences");
+      double sum = 0;
+      for (int k = 0; k < 4; ++k) {
+        const char* ck = to_string(static_cast<Consequence>(k));
+        hm.w[static_cast<std::size_t>(k)] = c.get<double>(ck, 0.0);
+        if (!(hm.w[static_cast<std::size_t>(k)] >= 0 && hm.w[static_cast<std::size_t>(k)] <= 1))
+          c.fail(ck, "expected a share 0..1");
+        sum += hm.w[static_cast<std::size_t>(k)];
+      }
+      if (std::fabs(sum - 1.0) > 1e-6)
+        c.fail("retry", "expected shares retry + drop + misalign + undetected = 1, got " + std::to_string(sum));
+      if (i == static_cast<int>(Handling::Discard) && (hm.w[2] > 0 || hm.w[3] > 0))
+        c.fail("misalign", "a discard can only be retried or dropped");
+      const bool get = i == static_cast<int>(Handling::ConveyorGet) || i == static_cast<int>(Handling::ShelfGet);
+      if (i == static_cast<int>(Handling::SlidePut) && hm.w[2] > 0)
+        c.fail("misalign", "a base put askew on the slide falls off: use drop");
+      if (get && hm.w[2] > 0) c.fail("misalign", "misalign applies to puts; a get can retry, drop or be undetected");
+      if (!get && hm.w[3] > 0) c.fail("undetected", "undetected applies to gets (the gripper's object sensor)");
+      c.finish();
+    }
+    e.finish();
+  }
+  h.finish();
+}
 }  // namespace
 
 Profile read_profile(YamlMap& sim) {
@@ -197,58 +265,8 @@ Profile read_profile(YamlMap& sim) {
     m.finish();
     return p;
   }
-  {
-    YamlMap d = m.map_or_empty("drive");
-    p.cruise_speed = pos(d, "cruise_speed", p.cruise_speed);
-    p.max_accel = pos(d, "max_accel", p.max_accel);
-    p.near_machine_m = nonneg(d, "near_machine_m", p.near_machine_m);
-    p.near_machine_speed = pos(d, "near_machine_speed", p.near_machine_speed);
-    p.align = read_dist(d, "align", p.align);
-    p.hiccup_per_m = nonneg(d, "hiccup_per_m", p.hiccup_per_m);
-    p.hiccup = read_dist(d, "hiccup", p.hiccup);
-    p.unreachable_p = prob(d, "unreachable_p", p.unreachable_p);
-    p.unreachable_for = read_dist(d, "unreachable_for", p.unreachable_for);
-    p.unreachable_detect_s = nonneg(d, "unreachable_detect_s", p.unreachable_detect_s);
-    d.finish();
-  }
-  {
-    YamlMap h = m.map_or_empty("handling");
-    for (int i = 0; i < kHandlings; ++i) {
-      const char* key = to_string(static_cast<Handling>(i));
-      if (!h.has(key)) {
-        h.touch(key);
-        continue;
-      }
-      YamlMap e = h.map(key);
-      HandlingModel& hm = p.handling[static_cast<std::size_t>(i)];
-      hm.duration = read_dist(e, "duration", hm.duration);
-      hm.p = prob(e, "p", hm.p);
-      hm.decalibrate_p = prob(e, "decalibrate_p", hm.decalibrate_p);
-      if (e.has("consequences")) {
-        YamlMap c = e.map("consequences");
-        double sum = 0;
-        for (int k = 0; k < 4; ++k) {
-          const char* ck = to_string(static_cast<Consequence>(k));
-          hm.w[static_cast<std::size_t>(k)] = c.get<double>(ck, 0.0);
-          if (!(hm.w[static_cast<std::size_t>(k)] >= 0 && hm.w[static_cast<std::size_t>(k)] <= 1))
-            c.fail(ck, "expected a share 0..1");
-          sum += hm.w[static_cast<std::size_t>(k)];
-        }
-        if (std::fabs(sum - 1.0) > 1e-6)
-          c.fail("retry", "expected shares retry + drop + misalign + undetected = 1, got " + std::to_string(sum));
-        if (i == static_cast<int>(Handling::Discard) && (hm.w[2] > 0 || hm.w[3] > 0))
-          c.fail("misalign", "a discard can only be retried or dropped");
-        const bool get = i == static_cast<int>(Handling::ConveyorGet) || i == static_cast<int>(Handling::ShelfGet);
-        if (i == static_cast<int>(Handling::SlidePut) && hm.w[2] > 0)
-          c.fail("misalign", "a base put askew on the slide falls off: use drop");
-        if (get && hm.w[2] > 0) c.fail("misalign", "misalign applies to puts; a get can retry, drop or be undetected");
-        if (!get && hm.w[3] > 0) c.fail("undetected", "undetected applies to gets (the gripper's object sensor)");
-        c.finish();
-      }
-      e.finish();
-    }
-    h.finish();
-  }
+  read_drive(m, p);
+  read_handling(m, p);
   {
     YamlMap g = m.map_or_empty("gripper");
     p.decalibrated_for = read_dist(g, "decalibrated_for", p.decalibrated_for);
@@ -261,6 +279,8 @@ Profile read_profile(YamlMap& sim) {
     YamlMap mc = m.map_or_empty("machines");
     p.stuck_assembly_p = prob(mc, "stuck_assembly_p", p.stuck_assembly_p);
     p.stuck_conveyor_p = prob(mc, "stuck_conveyor_p", p.stuck_conveyor_p);
+    p.stuck_dispense_p = prob(mc, "stuck_dispense_p", p.stuck_dispense_p);
+    p.retrieve_tilt_p = prob(mc, "retrieve_tilt_p", p.retrieve_tilt_p);
     mc.finish();
   }
   {

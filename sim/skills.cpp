@@ -115,7 +115,6 @@ std::string World::skill_error(std::size_t i, const MachineState*& m) {
     if (c.side != side::kInput && c.side != side::kOutput) return "bad side " + std::to_string(c.side) + " (1 input, 2 output)";
     if (m->type == domain::MachineType::DS && c.side == side::kOutput) return c.machine + " has no output side";
   }
-  const std::string holds = "gripper already holds workpiece " + std::to_string(r.holding);
   switch (c.skill) {
     case skill::kMoveToMachine:
     case skill::kEnterField: return "";
@@ -129,11 +128,14 @@ std::string World::skill_error(std::size_t i, const MachineState*& m) {
       if (std::fabs(c.x) > domain::kFieldHalfWidth || c.y < 0 || c.y > domain::kFieldHeight)
         return "explore point (" + fmt(c.x) + ", " + fmt(c.y) + ") is outside the field";
       return "";
-    case skill::kGetFromConveyor: return r.holding ? holds : "";
+    case skill::kGetFromConveyor:
+      if (cfg_.profile.active()) profile_open_gripper(i);  // robotino-2019: an undetected piece falls first
+      return r.holding ? "gripper already holds workpiece " + std::to_string(r.holding) : "";
     case skill::kGetFromShelf:
       if (m->type != domain::MachineType::CS) return c.machine + " has no shelf";
       if (c.slot < 0 || c.slot > 2) return "bad shelf slot " + std::to_string(c.slot) + " (0..2)";
-      return r.holding ? holds : "";
+      if (cfg_.profile.active()) profile_open_gripper(i);
+      return r.holding ? "gripper already holds workpiece " + std::to_string(r.holding) : "";
     case skill::kPutOnConveyor:
       if (!r.holding) return "gripper is empty";
       return c.side != side::kInput ? "can only put on the input conveyor" : "";
@@ -281,74 +283,15 @@ void World::end_act(std::size_t i) {
   if (c.skill == skill::kDiscard) return finish_discard(i, kind, failed, fs.effect == FailEffect::Retry, "retry", fx, fy);
 
   MachineState& m = machines_.at(c.machine);
-  if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf)
-    return end_get(i, m, kind, fs.effect, failed, fx, fy);
-  end_put(i, m, kind, fs.effect, failed, fx, fy);
-}
-
-void World::end_get(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx,
-                    double fy) {
-  RobotState& r = robots_[i];
-  const SkillCommand& c = r.cmd;
-  int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == side::kInput ? kSlotInput : kSlotOutput];
-  int id = *src;
-  if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
-  if (failed) {
-    std::string eff = to_string(effect);
-    fault("robot", r.name, kind, eff, id, c.machine);
-    if (effect == FailEffect::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
-    if (effect == FailEffect::Drop) {
-      *src = 0;
-      if (c.skill == skill::kGetFromConveyor) m.ready = false;
-      drop_to_floor(id, fx, fy);
-      return finish_skill(i, false, "workpiece dropped (injected)");
-    }
-    m.jam_next = true;  // knocked askew: it stays, and the machine's next operation jams
-    return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)");
+  const HandlingFail f = !failed                            ? HandlingFail::None
+                         : fs.effect == FailEffect::Retry ? HandlingFail::Retry
+                         : fs.effect == FailEffect::Drop  ? HandlingFail::Drop
+                                                          : HandlingFail::Misplace;
+  if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
+    int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == side::kInput ? kSlotInput : kSlotOutput];
+    return finish_get(i, m, src, f, kind, to_string(fs.effect), fx, fy);
   }
-  *src = 0;
-  if (c.skill == skill::kGetFromConveyor) m.ready = false;
-  r.holding = id;
-  auto& w = wps_[id];
-  w.at = at::kGripper;
-  w.holder = r.name;
-  w.slot = 0;
-  finish_skill(i, true);
-}
-
-void World::end_put(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx,
-                    double fy) {
-  RobotState& r = robots_[i];
-  const SkillCommand& c = r.cmd;
-  int id = r.holding;
-  if (!id) return finish_skill(i, false, "gripper is empty");
-  if (c.skill == skill::kPutOnConveyor && m.wp[kSlotInput])
-    return finish_skill(i, false, c.machine + " input conveyor is occupied");
-  if (failed && effect == FailEffect::Retry) {
-    fault("robot", r.name, kind, "retry", id, c.machine);
-    return finish_skill(i, false, std::string(kind) + " failed (injected)");
-  }
-  r.holding = 0;
-  if (failed && effect == FailEffect::Drop) {
-    fault("robot", r.name, kind, "drop", id, c.machine);
-    drop_to_floor(id, fx, fy);
-    return finish_skill(i, false, "workpiece dropped (injected)");
-  }
-  if (failed) {  // misplaced: the robot believes it worked; the machine jams at its next operation
-    fault("robot", r.name, kind, "misplace", id, c.machine);
-    m.jam_next = true;
-  }
-  if (c.skill == skill::kPutOnConveyor) {
-    place_at_machine(m, id, kSlotInput);
-  } else {
-    auto& w = wps_[id];
-    w.at = at::kSlide;
-    w.holder = m.name;
-    w.slot = static_cast<int>(m.slide.size());
-    m.slide.push_back(id);
-    m.slide_count += 1;
-  }
-  finish_skill(i, true);
+  finish_put(i, m, f, kind, to_string(fs.effect), fx, fy);
 }
 
 void World::finish_discard(std::size_t i, const char* kind, bool failed, bool retry, const std::string& retry_effect,

@@ -131,6 +131,7 @@ struct MachineState {
   double op_end = 0;
   bool jam_next = false;    // a misplaced workpiece: the next operation jams
   int askew = 0;            // profile: a piece put askew on the input; the input sensor misses it
+  int tilted = 0;           // profile: a carrier a cap retrieval left tilted; its get at the output fails
   std::vector<double> stuck_at;  // scheduled stuck faults not yet fired
   int last_command_id = 0;
   int deferred_id = 0;  // highest id of an immediate command (lights, slide) done while busy
@@ -242,6 +243,7 @@ class World {
   enum PStream { kDrive, kUnreachable, kRobotHealth, kGripper, kHandling0 };
   std::vector<std::vector<domain::Rng>> prng_;
   std::map<std::string, domain::Rng> pstuck_rng_;
+  std::map<std::string, domain::Rng> ptilt_rng_;  // "sim/profile/tilt/<machine>"
   std::vector<OutageSpec> outages_pending_;
   StepResult* out_ = nullptr;
 
@@ -271,8 +273,6 @@ class World {
   void retreat(std::size_t i, std::size_t blocker);
   void begin_act(std::size_t i);
   void end_act(std::size_t i);
-  void end_get(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx, double fy);
-  void end_put(std::size_t i, MachineState& m, const char* kind, FailEffect effect, bool failed, double fx, double fy);
   void update_outages();
   double act_duration(int8_t sk) const;
   void drop_to_floor(int wp, double x, double y);
@@ -280,11 +280,21 @@ class World {
   /// (fault effect `retry_effect`), another drops it at (fx, fy); else it goes to the bin.
   void finish_discard(std::size_t i, const char* kind, bool failed, bool retry, const std::string& retry_effect,
                       double fx, double fy);
+  /// How a handling action at a machine failed (none: it worked). Misplace is the ideal model's
+  /// (the machine's next operation jams), Misalign and Undetected the profile's (sim/profile.h).
+  enum class HandlingFail : int8_t { None, Retry, Drop, Misplace, Misalign, Undetected };
+  /// The end of a get from `src` (a conveyor or shelf slot of m) and of a put on m's input
+  /// conveyor or slide, for both robot models (handling.cpp); `effect` names the fault.
+  void finish_get(std::size_t i, MachineState& m, int* src, HandlingFail f, const char* kind, const std::string& effect,
+                  double fx, double fy);
+  void finish_put(std::size_t i, MachineState& m, HandlingFail f, const char* kind, const std::string& effect,
+                  double fx, double fy);
   // the robotino-2019 profile (handling_model.cpp)
   void init_profile();
   void profile_start_drive(std::size_t i);
   bool profile_drive_limits(std::size_t i, domain::Pose2 p, double& vmax);  // false: stand still
   void profile_end_act(std::size_t i);
+  void profile_open_gripper(std::size_t i);  // a get starts by opening the gripper (drops what it holds)
   double profile_act_duration(std::size_t i, int8_t sk);
   void profile_robot_health(double dt);
   bool profile_stuck(MachineState& m, int8_t cmd);
