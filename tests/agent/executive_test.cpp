@@ -226,6 +226,19 @@ TEST(Executive, PendingActionTimesOut) {
   w.machines["C-DS"].state = "IDLE";
   w.run(ex, 80.0);
   EXPECT_TRUE(has_goal(w, "DELIVER", "FAILED", "wp-put NOT-EXECUTABLE"));
+  // the put waited its 30 s (kActionTimeout; the DS is IDLE, so not the 120 s of a busy
+  // machine) and failed on the first tick after them
+  int puts = 0;
+  for (const auto& j : records(w, "actions")) {
+    if (j["name"] != "wp-put" || j["params"]["m"] != "C-DS") continue;
+    ++puts;
+    EXPECT_EQ(j["outcome"], "FAILED");
+    EXPECT_EQ(j["reason"].get<std::string>().rfind("NOT-EXECUTABLE mps-side-free(C-DS,INPUT)", 0), 0u) << j["reason"];
+    const double waited = j["end"].get<double>() - j["start"].get<double>();
+    EXPECT_GT(waited, 30.0);
+    EXPECT_LE(waited, 30.0 + 0.1 + 1e-6);
+  }
+  EXPECT_EQ(puts, 1);
 }
 
 // Tests that a product finished before its delivery window waits at the DS and is delivered inside it.

@@ -3,6 +3,7 @@
 
 #include "agent/fact.h"
 #include "agent/world_model.h"
+#include "domain/machine_state.h"
 
 namespace rcll::agent {
 namespace {
@@ -57,6 +58,16 @@ TEST(FactStore, PeerKeysParsedAtIngest) {
   EXPECT_TRUE(b.has({Pred::ResetMps, {"C-CS2"}}));
   EXPECT_EQ(b.query(Pred::ResetMps).size(), 1u);
   EXPECT_EQ(b.rejected(), 0u);
+}
+
+TEST(MachineState, WireStringsParsedOnce) {
+  using domain::MachineState;
+  for (auto s : {MachineState::Idle, MachineState::Prepared, MachineState::Processing, MachineState::Processed,
+                 MachineState::ReadyAtOutput, MachineState::WaitIdle, MachineState::Broken, MachineState::Down})
+    EXPECT_EQ(domain::machine_state_from_string(domain::to_string(s)), s);
+  EXPECT_EQ(std::string(domain::to_string(MachineState::ReadyAtOutput)), "READY-AT-OUTPUT");
+  EXPECT_FALSE(domain::machine_state_from_string(""));
+  EXPECT_FALSE(domain::machine_state_from_string("idle"));
 }
 
 }  // namespace

@@ -1,0 +1,88 @@
+// Goal formulation: each goal class's formulate() on a world model set up by hand.
+#include <gtest/gtest.h>
+
+#include "agent/executive.h"
+#include "agent/goal_classes.h"
+#include "fact_helper.h"
+#include "fake_world.h"
+
+namespace rcll::agent {
+namespace {
+
+using test::F;
+
+struct Formulation : ::testing::Test {
+  Executive ex{test::single_robot_config()};
+  ExecState& st() { return ex.mutable_state(); }
+  void machine(const std::string& n, const char* type, domain::MachineState s) {
+    MachineView& v = st().refbox.machines[n];
+    v.name = n;
+    v.type = type;
+    v.state = s;
+  }
+  std::vector<Candidate> formulate(const char* cls) {
+    std::vector<Candidate> out;
+    find_goal_class(cls)->formulate(ex.ctx(100), out);
+    return out;
+  }
+};
+
+TEST_F(Formulation, ResetMpsFromTheSyncedRequest) {
+  EXPECT_TRUE(formulate("RESET-MPS").empty());
+  st().wm.assert_fact(F("reset-mps(C-CS2)"));
+  auto c = formulate("RESET-MPS");
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].node, "URGENT");
+  EXPECT_EQ(c[0].goal.cls, "RESET-MPS");
+  EXPECT_DOUBLE_EQ(c[0].goal.priority, 98);
+  EXPECT_EQ(c[0].goal.params.at("m"), "C-CS2");
+  EXPECT_EQ(c[0].goal.required, std::vector<std::string>{"C-CS2"});
+}
+
+TEST_F(Formulation, ClearMpsOnlyAtAMachineReadyAtOutput) {
+  st().wm.assert_fact(F("wp(CC-1)"));
+  st().wm.assert_fact(F("wp-col(CC-1,4,0,0)"));  // a carrier whose cap was retrieved
+  st().wm.assert_fact(F("wp-at(CC-1,C-CS1,OUTPUT)"));
+  machine("C-CS1", "CS", domain::MachineState::Processing);
+  EXPECT_TRUE(formulate("CLEAR-MPS").empty());
+  machine("C-CS1", "CS", domain::MachineState::ReadyAtOutput);
+  auto c = formulate("CLEAR-MPS");
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].node, "CLEAR");
+  EXPECT_DOUBLE_EQ(c[0].goal.priority, 70);  // CLEAR-MPS-CS, input free
+  EXPECT_EQ(c[0].goal.params.at("side"), "OUTPUT");
+  EXPECT_EQ(c[0].goal.required, (std::vector<std::string>{"C-CS1-OUTPUT", "CC-1"}));
+  st().wm.assert_fact(F("wp-at(WP-9,C-CS1,INPUT)"));  // the input is occupied: one more
+  EXPECT_DOUBLE_EQ(formulate("CLEAR-MPS")[0].goal.priority, 71);
+  st().wm.assert_fact(F("wp(WP-H)"));
+  st().wm.assert_fact(F("wp-held(WP-H,R-1)"));  // a robot with something in the gripper clears nothing
+  EXPECT_TRUE(formulate("CLEAR-MPS").empty());
+}
+
+TEST_F(Formulation, FillRsSkipsBrokenAndFullRingStations) {
+  st().wm.assert_fact(F("wp(WP-B)"));
+  st().wm.assert_fact(F("wp-col(WP-B,1,0,0)"));
+  st().wm.assert_fact(F("wp-held(WP-B,R-1)"));
+  machine("C-RS1", "RS", domain::MachineState::Broken);
+  st().refbox.machines["C-RS1"].ring_colors = {1, 2};
+  st().refbox.ring_cost = {{1, 2}, {2, 0}};
+  order_t o{};
+  o.id = 1;
+  o.complexity = 1;
+  o.nrings = 1;
+  o.ring_colors = {1, 0, 0};
+  o.quantity_requested = 1;
+  o.delivery_period_end = 1000;
+  st().refbox.orders[1] = o;
+  EXPECT_TRUE(formulate("FILL-RS").empty());
+  machine("C-RS1", "RS", domain::MachineState::Idle);
+  auto c = formulate("FILL-RS");
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].goal.params.at("mps"), "C-RS1");
+  EXPECT_EQ(c[0].goal.params.at("rs-before"), "0");
+  st().wm.assert_fact(F("rs-filled(C-RS1,3)"));
+  EXPECT_TRUE(formulate("FILL-RS").empty());
+}
+
+}  // namespace
+}  // namespace rcll::agent
