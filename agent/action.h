@@ -32,6 +32,7 @@ struct Action {
   bool seen_busy = false;      // exogenous: machine left its idle state once
   std::vector<pddl::Literal> sensed;  // SENSED-EFFECTS-WAIT: the sensed effects not confirmed yet
   std::string error;
+  int8_t skill_error = 0;      // the failed skill's skill_status_t::ERR_* (0 none): recovery branches on it
 };
 
 }  // namespace rcll::agent

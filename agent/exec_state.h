@@ -32,6 +32,7 @@ struct ExecState {
   int last_skill_status_id = 0;
   int skill_status = 0;                          // skill_status_t::IDLE..FAILED of last_skill_status_id
   std::string skill_reason;
+  int8_t skill_error = 0;                        // skill_status_t::ERR_* of last_skill_status_id
   struct Seen {
     std::string machine;
     int zone = 0, rotation = 0;

@@ -170,6 +170,7 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
     st_.last_skill_status_id = s.id;
     st_.skill_status = s.status;
     st_.skill_reason = s.reason;
+    st_.skill_error = s.error;
     st_.skill_seen.clear();
     const std::size_t n = std::min({s.seen_machine.size(), s.seen_zone.size(), s.seen_rotation.size()});
     for (std::size_t k = 0; k < n; ++k) st_.skill_seen.push_back({s.seen_machine[k], s.seen_zone[k], s.seen_rotation[k]});
@@ -671,6 +672,7 @@ void Executive::execute(Goal& g, std::vector<Action>& plan, Action& a, double no
           a.error = "SKILL-FAILED " + st_.skill_reason;  // waiting points are a courtesy: go on
           finish_action(g, a, true, "", now, out);
         } else {
+          a.skill_error = st_.skill_error;
           finish_action(g, a, false, "SKILL-FAILED " + st_.skill_reason, now, out);
         }
       } else if (mine && st_.skill_status == skill_status_t::RUNNING) {
@@ -1052,7 +1054,7 @@ void Executive::evaluate(double now, Outputs& out) {
         else if (failed->name == "wp-get" && failed->error.rfind("SKILL-FAILED", 0) == 0)
           st_.wm.assert_fact(fact("reset-mps", {fm}), s);
         else if (failed->name == "wp-get-shelf" &&
-                 (cfg_.refill_shelves || failed->error.find("empty") != std::string::npos))
+                 (cfg_.refill_shelves || failed->skill_error == skill_status_t::ERR_SHELF_EMPTY))
           st_.wm.assert_fact(fact("shelf-taken", {fm, P(failed->params, "slot")}), s);  // try another spot
         else if (find_action_type(failed->name) && find_action_type(failed->name)->kind == ActionKind::Exogenous &&
                  st_.refbox.state_of(fm) != "BROKEN" && failed->name != "fulfill-order")

@@ -36,12 +36,13 @@ control::Twist World::drive(std::size_t i, double h, double speed) {
   RobotState& r = robots_[i];
   const domain::Pose2 p = robot_pose(i);
   if (now_ - r.drive_start > cfg_.nav.move_timeout_s) {
-    finish_skill(i, false, "move timed out after " + nlohmann::json(cfg_.nav.move_timeout_s).dump() + " s");
+    finish_skill(i, false, "move timed out after " + nlohmann::json(cfg_.nav.move_timeout_s).dump() + " s",
+                 skill_error::kMoveTimeout);
     return {};
   }
   if (r.unreachable_fail >= 0 && now_ >= r.unreachable_fail) {
     fault("robot", r.name, "move", "unreachable", r.holding, "known unreachable position");
-    finish_skill(i, false, target_text(r.goal) + " is unreachable for now (injected)");
+    finish_skill(i, false, target_text(r.goal) + " is unreachable for now (injected)", skill_error::kUnreachable);
     return {};
   }
   r.wp = control::next_waypoint(r.path, r.wp, Vec2{p.x, p.y}, ctl_);
@@ -52,7 +53,7 @@ control::Twist World::drive(std::size_t i, double h, double speed) {
   if (r.detour && last && d < ctl_.detour_done_m) {  // out of the way: now head for the goal again
     r.detour = false;
     r.blocked_since = -1;
-    if (!plan_path(i, false)) finish_skill(i, false, "unreachable target");
+    if (!plan_path(i, false)) finish_skill(i, false, "unreachable target", skill_error::kUnreachable);
     return {};
   }
   if (last && d < ctl_.arrive_m && std::fabs(dth) < ctl_.arrive_rad) {
@@ -117,7 +118,7 @@ bool World::inject_move_failure(std::size_t i, const domain::Pose2& p) {
     const Profile& pf = cfg_.profile;
     r.unreachable.push_back({r.goal.x, r.goal.y, now_ + pf.unreachable_for.sample(prng_[i][kUnreachable])});
     fault("robot", r.name, "move", "unreachable", r.holding, "position unreachable for now");
-    finish_skill(i, false, target_text(r.goal) + " is unreachable (injected)");
+    finish_skill(i, false, target_text(r.goal) + " is unreachable (injected)", skill_error::kUnreachable);
     return true;
   }
   const FailureSpec& fs = cfg_.failure(ActionClass::Move);
@@ -127,9 +128,9 @@ bool World::inject_move_failure(std::size_t i, const domain::Pose2& p) {
     const Eigen::Vector2d f = geom::ahead(p, geom::kDropAheadM);
     drop_to_floor(r.holding, f.x(), f.y());
     r.holding = 0;
-    finish_skill(i, false, "move failed, workpiece dropped (injected)");
+    finish_skill(i, false, "move failed, workpiece dropped (injected)", skill_error::kDropped);
   } else {
-    finish_skill(i, false, "move failed (injected)");
+    finish_skill(i, false, "move failed (injected)", skill_error::kMoveFailed);
   }
   return true;
 }

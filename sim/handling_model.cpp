@@ -141,17 +141,17 @@ void World::profile_end_act(std::size_t i) {
   if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
     int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
     const int id = *src;
-    if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
+    if (!id) return finish_skill(i, false, "workpiece vanished during the grasp", skill_error::kNoWorkpiece);
     if (failed && cq == Consequence::Retry) {
       fault("robot", r.name, kind, eff, id, c.machine);
-      return finish_skill(i, false, std::string(kind) + " failed (injected)");
+      return finish_skill(i, false, std::string(kind) + " failed (injected)", skill_error::kHandlingFailed);
     }
     *src = 0;
     if (c.skill == skill::kGetFromConveyor) m.ready = false;
     if (failed && cq == Consequence::Drop) {
       fault("robot", r.name, kind, eff, id, c.machine);
       drop_to_floor(id, fx, fy);
-      return finish_skill(i, false, "workpiece dropped (injected)");
+      return finish_skill(i, false, "workpiece dropped (injected)", skill_error::kDropped);
     }
     r.holding = id;
     auto& w = wps_[id];
@@ -160,25 +160,25 @@ void World::profile_end_act(std::size_t i) {
     w.slot = 0;
     if (failed) {  // Undetected: it is in the gripper, but the skill did not see it arrive
       fault("robot", r.name, kind, eff, id, c.machine);
-      return finish_skill(i, false, "object not detected in the gripper (injected)");
+      return finish_skill(i, false, "object not detected in the gripper (injected)", skill_error::kNotDetected);
     }
     return finish_skill(i, true);
   }
 
   // puts
   const int id = r.holding;
-  if (!id) return finish_skill(i, false, "gripper is empty");
+  if (!id) return finish_skill(i, false, "gripper is empty", skill_error::kGripperEmpty);
   if (c.skill == skill::kPutOnConveyor && (m.wp[kSlotInput] || m.askew))
-    return finish_skill(i, false, c.machine + " input conveyor is occupied");
+    return finish_skill(i, false, c.machine + " input conveyor is occupied", skill_error::kOccupied);
   if (failed && cq == Consequence::Retry) {
     fault("robot", r.name, kind, eff, id, c.machine);
-    return finish_skill(i, false, std::string(kind) + " failed (injected)");
+    return finish_skill(i, false, std::string(kind) + " failed (injected)", skill_error::kHandlingFailed);
   }
   r.holding = 0;
   if (failed && cq == Consequence::Drop) {
     fault("robot", r.name, kind, eff, id, c.machine);
     drop_to_floor(id, fx, fy);
-    return finish_skill(i, false, "workpiece dropped (injected)");
+    return finish_skill(i, false, "workpiece dropped (injected)", skill_error::kDropped);
   }
   if (failed && cq == Consequence::Misalign && c.skill == skill::kPutOnConveyor) {
     // the skill believes it worked; the piece sits askew where the input sensor cannot see it
@@ -225,7 +225,7 @@ void World::profile_robot_health(double dt) {
         if (!r.active || r.status != skill::kRunning) break;
         r.run_s += dt;
         if (r.run_s < r.inop_at) break;
-        finish_skill(i, false, "robot inoperable");
+        finish_skill(i, false, "robot inoperable", skill_error::kOutOfOrder);
         r.active = false;
         r.back_at = std::numeric_limits<double>::infinity();  // not an outage: maintenance brings it back
         r.health = RobotState::Health::Inoperable;

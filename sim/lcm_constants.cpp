@@ -32,6 +32,24 @@ static_assert(skill::kRunning == rcll::skill_status_t::RUNNING);
 static_assert(skill::kSucceeded == rcll::skill_status_t::SUCCEEDED);
 static_assert(skill::kFailed == rcll::skill_status_t::FAILED);
 
+// why a skill failed (rcll::skill_status_t ERR_*)
+static_assert(skill_error::kNone == rcll::skill_status_t::ERR_NONE);
+static_assert(skill_error::kBadCommand == rcll::skill_status_t::ERR_BAD_COMMAND);
+static_assert(skill_error::kBusy == rcll::skill_status_t::ERR_BUSY);
+static_assert(skill_error::kOutOfOrder == rcll::skill_status_t::ERR_OUT_OF_ORDER);
+static_assert(skill_error::kAborted == rcll::skill_status_t::ERR_ABORTED);
+static_assert(skill_error::kUnreachable == rcll::skill_status_t::ERR_UNREACHABLE);
+static_assert(skill_error::kMoveTimeout == rcll::skill_status_t::ERR_MOVE_TIMEOUT);
+static_assert(skill_error::kMoveFailed == rcll::skill_status_t::ERR_MOVE_FAILED);
+static_assert(skill_error::kGripperFull == rcll::skill_status_t::ERR_GRIPPER_FULL);
+static_assert(skill_error::kGripperEmpty == rcll::skill_status_t::ERR_GRIPPER_EMPTY);
+static_assert(skill_error::kNoWorkpiece == rcll::skill_status_t::ERR_NO_WORKPIECE);
+static_assert(skill_error::kShelfEmpty == rcll::skill_status_t::ERR_SHELF_EMPTY);
+static_assert(skill_error::kOccupied == rcll::skill_status_t::ERR_OCCUPIED);
+static_assert(skill_error::kHandlingFailed == rcll::skill_status_t::ERR_HANDLING_FAILED);
+static_assert(skill_error::kDropped == rcll::skill_status_t::ERR_DROPPED);
+static_assert(skill_error::kNotDetected == rcll::skill_status_t::ERR_NOT_DETECTED);
+
 // machine commands (rcll::mps_command_t)
 static_assert(mps::kReset == rcll::mps_command_t::RESET);
 static_assert(mps::kDispenseBase == rcll::mps_command_t::DISPENSE_BASE);

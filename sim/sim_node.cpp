@@ -49,6 +49,7 @@ rcll::skill_status_t encode_status(const SkillStatus& st) {
   s.skill = st.skill;
   s.status = st.status;
   s.reason = st.reason;
+  s.error = st.error;
   s.holding = st.holding;
   s.x = st.x;
   s.y = st.y;

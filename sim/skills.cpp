@@ -34,10 +34,11 @@ double World::act_duration(int8_t sk) const {
   return 0;
 }
 
-void World::finish_skill(std::size_t i, bool ok, const std::string& reason) {
+void World::finish_skill(std::size_t i, bool ok, const std::string& reason, int8_t error) {
   RobotState& r = robots_[i];
   r.status = ok ? skill::kSucceeded : skill::kFailed;
   r.reason = reason;
+  r.error = ok ? skill_error::kNone : error;
   r.phase = RobotState::Phase::None;
   r.path.clear();
   r.fail_at = -1;
@@ -56,6 +57,7 @@ void World::on_skill_command(const SkillCommand& c) {
     rej.skill = c.skill;
     rej.status = skill::kFailed;
     rej.reason = !c.reject.empty() ? c.reject : "unknown robot " + robot_name(c.team, c.robot);
+    rej.error = skill_error::kBadCommand;
     rej.active = false;
     out_->extra_statuses.push_back(rej);
     return;
@@ -63,12 +65,13 @@ void World::on_skill_command(const SkillCommand& c) {
   const std::size_t i = static_cast<std::size_t>(ii);
   RobotState& r = robots_[i];
   if (r.status == skill::kRunning && c.id == r.cmd.id && c.skill == r.cmd.skill) return;  // repeated command
-  if (!r.active) return reject_skill(i, c, "robot " + r.name + " is out of order");
+  if (!r.active) return reject_skill(i, c, skill_error::kOutOfOrder, "robot " + r.name + " is out of order");
   if (c.skill == skill::kStop) {
     if (r.status == skill::kRunning) {
       SkillStatus s = status(i);
       s.status = skill::kFailed;
       s.reason = "aborted by STOP";
+      s.error = skill_error::kAborted;
       out_->extra_statuses.push_back(s);
     }
     r.cmd = c;
@@ -76,14 +79,15 @@ void World::on_skill_command(const SkillCommand& c) {
     return;
   }
   if (r.status == skill::kRunning)
-    return reject_skill(i, c, "busy: skill " + std::to_string(r.cmd.id) + " is still running");
+    return reject_skill(i, c, skill_error::kBusy, "busy: skill " + std::to_string(r.cmd.id) + " is still running");
 
   r.cmd = c;
   r.status = skill::kRunning;
   r.reason.clear();
+  r.error = skill_error::kNone;
   const MachineState* m = nullptr;
-  const std::string why = skill_error(i, m);
-  if (!why.empty()) return finish_skill(i, false, why);
+  const Refusal no = check_skill(i, m);
+  if (no.error != skill_error::kNone) return finish_skill(i, false, no.reason, no.error);
   if (c.skill == skill::kDiscard) return begin_act(i);
   if (c.skill == skill::kEnterField) {
     const domain::Pose2 p = robot_pose(i);
@@ -93,16 +97,17 @@ void World::on_skill_command(const SkillCommand& c) {
   drive_for_skill(i, m);
 }
 
-void World::reject_skill(std::size_t i, const SkillCommand& c, const std::string& why) {
+void World::reject_skill(std::size_t i, const SkillCommand& c, int8_t error, const std::string& why) {
   SkillStatus s = status(i);
   s.id = c.id;
   s.skill = c.skill;
   s.status = skill::kFailed;
   s.reason = why;
+  s.error = error;
   out_->extra_statuses.push_back(s);
 }
 
-std::string World::skill_error(std::size_t i, const MachineState*& m) {
+World::Refusal World::check_skill(std::size_t i, const MachineState*& m) {
   RobotState& r = robots_[i];
   const SkillCommand& c = r.cmd;
   const bool machine_skill = c.skill == skill::kMoveToMachine || c.skill == skill::kGetFromConveyor ||
@@ -110,39 +115,44 @@ std::string World::skill_error(std::size_t i, const MachineState*& m) {
                              c.skill == skill::kPutOnSlide;
   if (machine_skill) {
     m = machine(c.machine);
-    if (!m) return "unknown machine '" + c.machine + "'";
+    if (!m) return {skill_error::kBadCommand, "unknown machine '" + c.machine + "'"};
     if (c.skill == skill::kGetFromShelf || c.skill == skill::kPutOnSlide) r.cmd.side = side::kInput;
-    if (c.side != side::kInput && c.side != side::kOutput) return "bad side " + std::to_string(c.side) + " (1 input, 2 output)";
-    if (m->type == domain::MachineType::DS && c.side == side::kOutput) return c.machine + " has no output side";
+    if (c.side != side::kInput && c.side != side::kOutput) return {skill_error::kBadCommand, "bad side " + std::to_string(c.side) + " (1 input, 2 output)"};
+    if (m->type == domain::MachineType::DS && c.side == side::kOutput) return {skill_error::kBadCommand, c.machine + " has no output side"};
   }
-  const std::string holds = "gripper already holds workpiece " + std::to_string(r.holding);
+  const Refusal full{skill_error::kGripperFull, "gripper already holds workpiece " + std::to_string(r.holding)};
+  const Refusal empty{skill_error::kGripperEmpty, "gripper is empty"};
+  const Refusal bad_target{skill_error::kBadCommand, "bad target: not a number"};
   switch (c.skill) {
     case skill::kMoveToMachine:
-    case skill::kEnterField: return "";
+    case skill::kEnterField: return {};
     case skill::kMoveToPoint:
-      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return "bad target: not a number";
+      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return bad_target;
       if (!planner_->free(c.x, c.y))
-        return "unreachable point (" + fmt(c.x) + ", " + fmt(c.y) + "): outside the field or too close to a machine";
-      return "";
+        return {skill_error::kUnreachable, "unreachable point (" + fmt(c.x) + ", " + fmt(c.y) +
+                                               "): outside the field or too close to a machine"};
+      return {};
     case skill::kExplore:
-      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return "bad target: not a number";
+      if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.ori)) return bad_target;
       if (std::fabs(c.x) > domain::kFieldHalfWidth || c.y < 0 || c.y > domain::kFieldHeight)
-        return "explore point (" + fmt(c.x) + ", " + fmt(c.y) + ") is outside the field";
-      return "";
-    case skill::kGetFromConveyor: return r.holding ? holds : "";
+        return {skill_error::kBadCommand, "explore point (" + fmt(c.x) + ", " + fmt(c.y) + ") is outside the field"};
+      return {};
+    case skill::kGetFromConveyor: return r.holding ? full : Refusal{};
     case skill::kGetFromShelf:
-      if (m->type != domain::MachineType::CS) return c.machine + " has no shelf";
-      if (c.slot < 0 || c.slot > 2) return "bad shelf slot " + std::to_string(c.slot) + " (0..2)";
-      return r.holding ? holds : "";
+      if (m->type != domain::MachineType::CS) return {skill_error::kBadCommand, c.machine + " has no shelf"};
+      if (c.slot < 0 || c.slot > 2)
+        return {skill_error::kBadCommand, "bad shelf slot " + std::to_string(c.slot) + " (0..2)"};
+      return r.holding ? full : Refusal{};
     case skill::kPutOnConveyor:
-      if (!r.holding) return "gripper is empty";
-      return c.side != side::kInput ? "can only put on the input conveyor" : "";
+      if (!r.holding) return empty;
+      if (c.side != side::kInput) return {skill_error::kBadCommand, "can only put on the input conveyor"};
+      return {};
     case skill::kPutOnSlide:
-      if (m->type != domain::MachineType::RS) return c.machine + " has no slide";
-      return !r.holding ? "gripper is empty" : "";
-    case skill::kDiscard: return !r.holding ? "gripper is empty" : "";
+      if (m->type != domain::MachineType::RS) return {skill_error::kBadCommand, c.machine + " has no slide"};
+      return !r.holding ? empty : Refusal{};
+    case skill::kDiscard: return !r.holding ? empty : Refusal{};
   }
-  return "unknown skill " + std::to_string(c.skill);
+  return {skill_error::kBadCommand, "unknown skill " + std::to_string(c.skill)};
 }
 
 void World::drive_for_skill(std::size_t i, const MachineState* m) {
@@ -156,7 +166,8 @@ void World::drive_for_skill(std::size_t i, const MachineState* m) {
   } else if (c.skill == skill::kExplore) {
     // a look-out near the point: the free cell nearest to it (machines may stand there)
     auto spot = planner_->nearest_free(Vec2{c.x, c.y});
-    if (!spot) return finish_skill(i, false, "no free spot near (" + fmt(c.x) + ", " + fmt(c.y) + ")");
+    if (!spot) return finish_skill(i, false, "no free spot near (" + fmt(c.x) + ", " + fmt(c.y) + ")",
+                                  skill_error::kUnreachable);
     goal = domain::Pose2{spot->x, spot->y, c.ori};
     r.seen.clear();
   } else {  // ENTER_FIELD: the free spot nearest to just in front of the robot's start box
@@ -168,7 +179,7 @@ void World::drive_for_skill(std::size_t i, const MachineState* m) {
       if (robots_[j].phase == RobotState::Phase::Drive) others.push_back(Vec2{robots_[j].goal.x, robots_[j].goal.y});
     }
     auto spot = planner_->nearest_free(Vec2{r.start.x, 1.6}, others, 2 * cfg_.robot.radius + 0.15);
-    if (!spot) return finish_skill(i, false, "no free spot to enter the field");
+    if (!spot) return finish_skill(i, false, "no free spot to enter the field", skill_error::kUnreachable);
     goal = domain::Pose2{spot->x, spot->y, M_PI / 2};
   }
   start_drive(i, goal);
@@ -185,7 +196,7 @@ void World::start_drive(std::size_t i, domain::Pose2 goal) {
   r.travelled = 0;
   r.fail_at = -1;
   if (!plan_path(i, false)) {
-    finish_skill(i, false, "unreachable target (" + fmt(goal.x) + ", " + fmt(goal.y) + ")");
+    finish_skill(i, false, "unreachable target (" + fmt(goal.x) + ", " + fmt(goal.y) + ")", skill_error::kUnreachable);
     return;
   }
   if (is_move(r.cmd.skill) && cfg_.profile.active()) {
@@ -245,11 +256,14 @@ void World::begin_act(std::size_t i) {
     const MachineState& m = machines_.at(c.machine);
     if (c.skill == skill::kGetFromConveyor) {
       int slot = c.side == side::kInput ? kSlotInput : kSlotOutput;
-      if (!m.wp[slot]) return finish_skill(i, false, "no workpiece at " + c.machine + " " + side_name(c.side));
+      if (!m.wp[slot]) return finish_skill(i, false, "no workpiece at " + c.machine + " " + side_name(c.side),
+                                      skill_error::kNoWorkpiece);
     } else if (c.skill == skill::kGetFromShelf) {
-      if (!m.shelf[c.slot]) return finish_skill(i, false, c.machine + " shelf slot " + std::to_string(c.slot) + " is empty");
+      if (!m.shelf[c.slot]) return finish_skill(i, false, c.machine + " shelf slot " + std::to_string(c.slot) + " is empty",
+                                         skill_error::kShelfEmpty);
     } else if (c.skill == skill::kPutOnConveyor) {
-      if (m.wp[kSlotInput] || m.askew) return finish_skill(i, false, c.machine + " input conveyor is occupied");
+      if (m.wp[kSlotInput] || m.askew)
+        return finish_skill(i, false, c.machine + " input conveyor is occupied", skill_error::kOccupied);
     }
   }
   r.phase = RobotState::Phase::Act;
@@ -292,19 +306,21 @@ void World::end_get(std::size_t i, MachineState& m, const char* kind, FailEffect
   const SkillCommand& c = r.cmd;
   int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == side::kInput ? kSlotInput : kSlotOutput];
   int id = *src;
-  if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
+  if (!id) return finish_skill(i, false, "workpiece vanished during the grasp", skill_error::kNoWorkpiece);
   if (failed) {
     std::string eff = to_string(effect);
     fault("robot", r.name, kind, eff, id, c.machine);
-    if (effect == FailEffect::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
+    if (effect == FailEffect::Retry)
+      return finish_skill(i, false, std::string(kind) + " failed (injected)", skill_error::kHandlingFailed);
     if (effect == FailEffect::Drop) {
       *src = 0;
       if (c.skill == skill::kGetFromConveyor) m.ready = false;
       drop_to_floor(id, fx, fy);
-      return finish_skill(i, false, "workpiece dropped (injected)");
+      return finish_skill(i, false, "workpiece dropped (injected)", skill_error::kDropped);
     }
     m.jam_next = true;  // knocked askew: it stays, and the machine's next operation jams
-    return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)");
+    return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)",
+                        skill_error::kHandlingFailed);
   }
   *src = 0;
   if (c.skill == skill::kGetFromConveyor) m.ready = false;
@@ -321,18 +337,18 @@ void World::end_put(std::size_t i, MachineState& m, const char* kind, FailEffect
   RobotState& r = robots_[i];
   const SkillCommand& c = r.cmd;
   int id = r.holding;
-  if (!id) return finish_skill(i, false, "gripper is empty");
+  if (!id) return finish_skill(i, false, "gripper is empty", skill_error::kGripperEmpty);
   if (c.skill == skill::kPutOnConveyor && m.wp[kSlotInput])
-    return finish_skill(i, false, c.machine + " input conveyor is occupied");
+    return finish_skill(i, false, c.machine + " input conveyor is occupied", skill_error::kOccupied);
   if (failed && effect == FailEffect::Retry) {
     fault("robot", r.name, kind, "retry", id, c.machine);
-    return finish_skill(i, false, std::string(kind) + " failed (injected)");
+    return finish_skill(i, false, std::string(kind) + " failed (injected)", skill_error::kHandlingFailed);
   }
   r.holding = 0;
   if (failed && effect == FailEffect::Drop) {
     fault("robot", r.name, kind, "drop", id, c.machine);
     drop_to_floor(id, fx, fy);
-    return finish_skill(i, false, "workpiece dropped (injected)");
+    return finish_skill(i, false, "workpiece dropped (injected)", skill_error::kDropped);
   }
   if (failed) {  // misplaced: the robot believes it worked; the machine jams at its next operation
     fault("robot", r.name, kind, "misplace", id, c.machine);
@@ -357,13 +373,13 @@ void World::finish_discard(std::size_t i, const char* kind, bool failed, bool re
   const int id = r.holding;
   if (failed && retry) {
     fault("robot", r.name, kind, retry_effect, id);
-    return finish_skill(i, false, "discard failed (injected)");
+    return finish_skill(i, false, "discard failed (injected)", skill_error::kHandlingFailed);
   }
   r.holding = 0;
   if (failed) {
     fault("robot", r.name, kind, "drop", id);
     drop_to_floor(id, fx, fy);
-    return finish_skill(i, false, "workpiece fell to the floor (injected)");
+    return finish_skill(i, false, "workpiece fell to the floor (injected)", skill_error::kDropped);
   }
   auto& w = wps_[id];
   w.at = at::kDiscarded;

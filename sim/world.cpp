@@ -223,6 +223,7 @@ SkillStatus World::status(std::size_t i) const {
   s.skill = r.cmd.skill;
   s.status = r.status;
   s.reason = r.reason;
+  s.error = r.error;
   s.holding = r.holding != 0;
   domain::Pose2 p = robot_pose(i);
   s.x = p.x;
@@ -283,7 +284,7 @@ void World::update_outages() {
       int i = robot_index(it->team, it->robot);
       if (i >= 0) {
         RobotState& r = robots_[static_cast<std::size_t>(i)];
-        if (r.status == skill::kRunning) finish_skill(static_cast<std::size_t>(i), false, "robot out of order");
+        if (r.status == skill::kRunning) finish_skill(static_cast<std::size_t>(i), false, "robot out of order", skill_error::kOutOfOrder);
         r.active = false;
         r.back_at = it->for_s < 0 ? std::numeric_limits<double>::infinity() : now_ + it->for_s;
         fault("robot", r.name, "outage",

@@ -33,6 +33,12 @@ constexpr int8_t kNone = 0, kMoveToMachine = 1, kMoveToPoint = 2, kGetFromConvey
                  kPutOnConveyor = 5, kPutOnSlide = 6, kDiscard = 7, kEnterField = 8, kStop = 9, kExplore = 10;
 constexpr int8_t kIdle = 0, kRunning = 1, kSucceeded = 2, kFailed = 3;
 }  // namespace skill
+/// Why a skill failed: the values of rcll::skill_status_t ERR_* (SkillStatus::error).
+namespace skill_error {
+constexpr int8_t kNone = 0, kBadCommand = 1, kBusy = 2, kOutOfOrder = 3, kAborted = 4, kUnreachable = 5,
+                 kMoveTimeout = 6, kMoveFailed = 7, kGripperFull = 8, kGripperEmpty = 9, kNoWorkpiece = 10,
+                 kShelfEmpty = 11, kOccupied = 12, kHandlingFailed = 13, kDropped = 14, kNotDetected = 15;
+}  // namespace skill_error
 /// Machine sides of a skill command: the values of rcll::skill_command_t SIDE_*.
 namespace side {
 constexpr int kInput = 1, kOutput = 2;
@@ -76,7 +82,8 @@ struct SkillStatus {
   int id = 0;
   int8_t skill = 0;
   int8_t status = skill::kIdle;
-  std::string reason;
+  std::string reason;                      // FAILED: why, for people
+  int8_t error = skill_error::kNone;       // FAILED: why, for code (skill_error::k*)
   bool holding = false;
   double x = 0, y = 0, ori = 0;
   bool active = true;
@@ -149,6 +156,7 @@ struct RobotState {
   SkillCommand cmd;
   int8_t status = skill::kIdle;
   std::string reason;
+  int8_t error = skill_error::kNone;
   enum class Phase : int8_t { None, Drive, Act } phase = Phase::None;
   domain::Pose2 goal;
   std::vector<Vec2> path;
@@ -254,11 +262,16 @@ class World {
 
   // skills (skills.cpp)
   void on_skill_command(const SkillCommand& c);
-  void reject_skill(std::size_t i, const SkillCommand& c, const std::string& why);  // refused, nothing changes
-  /// Why the command just accepted into robot i's cmd cannot run ("" when it can); m: its machine.
-  std::string skill_error(std::size_t i, const MachineState*& m);
+  void reject_skill(std::size_t i, const SkillCommand& c, int8_t error, const std::string& why);  // refused
+  struct Refusal {
+    int8_t error = skill_error::kNone;  // kNone: the command can run
+    std::string reason;
+  };
+  /// Why the command just accepted into robot i's cmd cannot run; m: its machine.
+  Refusal check_skill(std::size_t i, const MachineState*& m);
   void drive_for_skill(std::size_t i, const MachineState* m);  // the skill's goal pose, then start_drive
-  void finish_skill(std::size_t i, bool ok, const std::string& reason = "");
+  /// Ends robot i's skill; a failure carries its code (skill_error::k*) and reason.
+  void finish_skill(std::size_t i, bool ok, const std::string& reason = "", int8_t error = skill_error::kNone);
   void start_drive(std::size_t i, domain::Pose2 goal);
   bool plan_path(std::size_t i, bool around_robots);
   void look_around(std::size_t i);  // EXPLORE arrival: the machines within nav.explore_range

@@ -231,9 +231,11 @@ class FakeWorld {
       --f->second;
       s.status = skill_status_t::FAILED;
       s.reason = "injected";
+      s.error = skill_status_t::ERR_HANDLING_FAILED;
       return;
     }
     s.status = skill_status_t::SUCCEEDED;
+    s.error = skill_status_t::ERR_NONE;
     s.seen_machine.clear();
     s.seen_zone.clear();
     s.seen_rotation.clear();

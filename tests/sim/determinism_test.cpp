@@ -2,6 +2,8 @@
 
 #include <rcll/skill_command_t.hpp>
 
+#include <set>
+
 #include "bus/node.h"
 #include "scripted_game.h"
 #include "sim/sim_node.h"
@@ -42,6 +44,28 @@ TEST(Determinism, ScriptedGameDoesWork) {
   int rings = 0;
   for (const auto& [id, wp] : w.workpieces()) rings += static_cast<int>(wp.rings.size());
   EXPECT_GT(rings, 0);
+}
+
+// Tests that every failed skill of a scripted game with failures carries a failure code, and no other status does.
+TEST(Determinism, EveryFailureHasACode) {
+  auto s = make_scenario(kScriptedSim, 3, 3, 3);
+  World w(read_config(s), domain::game_layout(s));
+  int failed = 0;
+  std::set<int> codes;
+  scripted_game(w, 300, [&] {
+    for (std::size_t i = 0; i < w.robots().size(); ++i) {
+      const SkillStatus st = w.status(i);
+      if (st.status == skill::kFailed) {
+        ++failed;
+        EXPECT_NE(st.error, skill_error::kNone) << st.reason;
+        codes.insert(st.error);
+      } else {
+        EXPECT_EQ(st.error, skill_error::kNone) << st.reason;
+      }
+    }
+  });
+  EXPECT_GT(failed, 0);
+  EXPECT_GE(codes.size(), 2u);  // the script's failures are of more than one kind
 }
 
 // Hash of every byte the node publishes over 60 s with a few commands and failures on.
@@ -85,7 +109,7 @@ uint64_t node_output_hash() {
 TEST(Determinism, NodeOutputBytes) {
   const uint64_t a = node_output_hash();
   EXPECT_EQ(a, node_output_hash());
-  EXPECT_EQ(a, 0x0a8352703af837f7ULL) << std::hex << "hash 0x" << a;
+  EXPECT_EQ(a, 0xb91c5629fda96948ULL) << std::hex << "hash 0x" << a;
 }
 
 }  // namespace

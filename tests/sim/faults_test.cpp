@@ -28,6 +28,7 @@ TEST(Faults, RetryableGraspChangesNothing) {
   SkillStatus s = h.skill(machine_skill(skill::kGetFromConveyor, "C-BS", 2));
   EXPECT_EQ(s.status, skill::kFailed);
   EXPECT_NE(s.reason.find("injected"), std::string::npos);
+  EXPECT_EQ(s.error, skill_error::kHandlingFailed);
   EXPECT_FALSE(s.holding);
   EXPECT_EQ(h.world.machine("C-BS")->wp[kSlotOutput], id);
   EXPECT_TRUE(h.world.machine("C-BS")->ready);
@@ -102,12 +103,14 @@ TEST(Faults, RobotOutage) {
   EXPECT_FALSE(h.world.status(0).active);
   EXPECT_EQ(h.world.status(0).status, skill::kFailed);
   EXPECT_EQ(h.world.status(0).reason, "robot out of order");
+  EXPECT_EQ(h.world.status(0).error, skill_error::kOutOfOrder);
   h.run(1);
   Vec2 v = h.world.robot_velocity(0);
   EXPECT_LT(std::hypot(v.x, v.y), 1e-3);
   h.tick({SkillCommand{Team::Cyan, 1, 2, skill::kEnterField}});
   ASSERT_FALSE(h.extra.empty());
   EXPECT_NE(h.extra.back().reason.find("out of order"), std::string::npos);
+  EXPECT_EQ(h.extra.back().error, skill_error::kOutOfOrder);
   h.run(4);
   EXPECT_TRUE(h.world.status(0).active);
   EXPECT_FALSE(h.world.status(1).active);  // for good
@@ -124,6 +127,7 @@ TEST(Faults, MoveFailure) {
   SkillStatus s = h.skill(move_to_point(6.5, 5.5, 0));
   EXPECT_EQ(s.status, skill::kFailed);
   EXPECT_EQ(s.reason, "move failed (injected)");
+  EXPECT_EQ(s.error, skill_error::kMoveFailed);
   EXPECT_GT(std::hypot(s.x - 6.5, s.y - 5.5), 0.02);
   EXPECT_EQ(last_fault(h)["kind"], "move");
 }

@@ -55,6 +55,7 @@ TEST(Skills, GetFromEmptyConveyorFails) {
   SkillStatus s = h.skill(machine_skill(skill::kGetFromConveyor, "C-BS", 2));
   EXPECT_EQ(s.status, skill::kFailed);
   EXPECT_NE(s.reason.find("no workpiece"), std::string::npos) << s.reason;
+  EXPECT_EQ(s.error, skill_error::kNoWorkpiece);
   EXPECT_FALSE(s.holding);
 }
 
@@ -77,6 +78,7 @@ TEST(Skills, GetFromShelf) {
   s = h.skill(machine_skill(skill::kGetFromShelf, "C-CS2", 1, 1));
   EXPECT_EQ(s.status, skill::kFailed);
   EXPECT_NE(s.reason.find("empty"), std::string::npos) << s.reason;
+  EXPECT_EQ(s.error, skill_error::kShelfEmpty);
 }
 
 // Tests that PUT_ON_CONVEYOR makes the held piece the input workpiece; an occupied input refuses one.
@@ -95,6 +97,7 @@ TEST(Skills, PutOnConveyor) {
   s = h.skill(machine_skill(skill::kPutOnConveyor, "C-RS1", 1));
   EXPECT_EQ(s.status, skill::kFailed);
   EXPECT_NE(s.reason.find("occupied"), std::string::npos) << s.reason;
+  EXPECT_EQ(s.error, skill_error::kOccupied);
   EXPECT_TRUE(s.holding);
 }
 
@@ -128,6 +131,7 @@ TEST(Skills, Discard) {
   s = h.skill(SkillCommand{Team::Cyan, 1, 0, skill::kDiscard});
   EXPECT_EQ(s.status, skill::kFailed);
   EXPECT_EQ(s.reason, "gripper is empty");
+  EXPECT_EQ(s.error, skill_error::kGripperEmpty);
 }
 
 // Tests that ENTER_FIELD takes each robot out of the insertion area to a distinct free spot.
@@ -167,6 +171,7 @@ TEST(Skills, BusyRobotRefusesSecondSkill) {
   EXPECT_EQ(h.extra[0].id, 2);
   EXPECT_EQ(h.extra[0].status, skill::kFailed);
   EXPECT_NE(h.extra[0].reason.find("busy"), std::string::npos);
+  EXPECT_EQ(h.extra[0].error, skill_error::kBusy);
   EXPECT_EQ(h.world.status(0).id, 1);
   EXPECT_EQ(h.world.status(0).status, skill::kRunning);
   // the same command again (a repeat) is ignored silently
@@ -183,6 +188,7 @@ TEST(Skills, StopAborts) {
   ASSERT_EQ(h.extra.size(), 1u);
   EXPECT_EQ(h.extra[0].id, 1);
   EXPECT_EQ(h.extra[0].reason, "aborted by STOP");
+  EXPECT_EQ(h.extra[0].error, skill_error::kAborted);
   EXPECT_EQ(h.world.status(0).id, 2);
   EXPECT_EQ(h.world.status(0).status, skill::kSucceeded);
   h.run(2);
@@ -197,6 +203,7 @@ TEST(Skills, BadCommandsFail) {
     SkillStatus s = h.skill(c);
     EXPECT_EQ(s.status, skill::kFailed);
     EXPECT_NE(s.reason.find(part), std::string::npos) << s.reason;
+    EXPECT_NE(s.error, skill_error::kNone) << s.reason;
   };
   expect_fail(move_to_machine("C-XX", 1), "unknown machine");
   expect_fail(SkillCommand{Team::Cyan, 1, 0, 42}, "unknown skill");
