@@ -2,6 +2,7 @@
 // release of their locks), the REPORT records, and the release of retracted goals' resources.
 // Members of Executive (executive.h).
 #include <nlohmann/json.hpp>
+#include <rcll/skill_status_t.hpp>
 
 #include "agent/executive.h"
 #include "agent/executive_detail.h"
@@ -129,7 +130,7 @@ void Executive::reevaluate_failure(const Action& failed) {
   else if (failed.name == "wp-get" && failed.error.rfind("SKILL-FAILED", 0) == 0)
     st_.wm.assert_fact({Pred::ResetMps, {fm}});
   else if (failed.name == "wp-get-shelf" &&
-           (cfg_.refill_shelves || failed.error.find("empty") != std::string::npos))
+           (cfg_.refill_shelves || failed.skill_error == skill_status_t::ERR_SHELF_EMPTY))
     st_.wm.assert_fact({Pred::ShelfTaken, {fm, P(failed.params, "slot")}});  // try another spot
   else if (find_action_type(failed.name) && find_action_type(failed.name)->kind == ActionKind::Exogenous &&
            st_.refbox.state_of(fm) != MS::Broken && failed.name != "fulfill-order")

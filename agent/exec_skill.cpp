@@ -44,6 +44,7 @@ void follow(ActionCtx& c, OnFailure on_failure) {
       a.error = "SKILL-FAILED " + st.skill_reason;
       c.finish(true);
     } else {
+      a.skill_error = st.skill_error;
       c.finish(false, "SKILL-FAILED " + st.skill_reason);
     }
   } else if (mine && st.skill_status == skill_status_t::RUNNING) {

@@ -168,6 +168,7 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
     st_.last_skill_status_id = s.id;
     st_.skill_status = s.status;
     st_.skill_reason = s.reason;
+    st_.skill_error = s.error;
     st_.skill_seen.clear();
     const std::size_t n = std::min({s.seen_machine.size(), s.seen_zone.size(), s.seen_rotation.size()});
     for (std::size_t k = 0; k < n; ++k) st_.skill_seen.push_back({s.seen_machine[k], s.seen_zone[k], s.seen_rotation[k]});

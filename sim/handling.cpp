@@ -9,18 +9,18 @@ void World::finish_get(std::size_t i, MachineState& m, int* src, HandlingFail f,
                        const std::string& effect, double fx, double fy) {
   RobotState& r = robots_[i];
   const int id = *src;
-  if (!id) return finish_skill(i, false, "workpiece vanished during the grasp");
+  if (!id) return finish_skill(i, false, "workpiece vanished during the grasp", skill_error::kNoWorkpiece);
   if (f != HandlingFail::None) fault("robot", r.name, kind, effect, id, r.cmd.machine);
-  if (f == HandlingFail::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
+  if (f == HandlingFail::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)", skill_error::kHandlingFailed);
   if (f == HandlingFail::Misplace) {
     m.jam_next = true;  // knocked askew: it stays, and the machine's next operation jams
-    return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)");
+    return finish_skill(i, false, std::string(kind) + " failed, workpiece misplaced (injected)", skill_error::kHandlingFailed);
   }
   *src = 0;
   if (r.cmd.skill == skill::kGetFromConveyor) m.ready = false;
   if (f == HandlingFail::Drop) {
     drop_to_floor(id, fx, fy);
-    return finish_skill(i, false, "workpiece dropped (injected)");
+    return finish_skill(i, false, "workpiece dropped (injected)", skill_error::kDropped);
   }
   r.holding = id;
   auto& w = wps_[id];
@@ -28,7 +28,7 @@ void World::finish_get(std::size_t i, MachineState& m, int* src, HandlingFail f,
   w.holder = r.name;
   w.slot = 0;
   // Undetected: it is in the gripper, but the skill did not see it arrive
-  if (f == HandlingFail::Undetected) return finish_skill(i, false, "object not detected in the gripper (injected)");
+  if (f == HandlingFail::Undetected) return finish_skill(i, false, "object not detected in the gripper (injected)", skill_error::kNotDetected);
   finish_skill(i, true);
 }
 
@@ -36,15 +36,15 @@ void World::finish_put(std::size_t i, MachineState& m, HandlingFail f, const cha
                        double fx, double fy) {
   RobotState& r = robots_[i];
   const int id = r.holding;
-  if (!id) return finish_skill(i, false, "gripper is empty");
+  if (!id) return finish_skill(i, false, "gripper is empty", skill_error::kGripperEmpty);
   const bool conveyor = r.cmd.skill == skill::kPutOnConveyor;
-  if (conveyor && (m.wp[kSlotInput] || m.askew)) return finish_skill(i, false, r.cmd.machine + " input conveyor is occupied");
+  if (conveyor && (m.wp[kSlotInput] || m.askew)) return finish_skill(i, false, r.cmd.machine + " input conveyor is occupied", skill_error::kOccupied);
   if (f != HandlingFail::None) fault("robot", r.name, kind, effect, id, r.cmd.machine);
-  if (f == HandlingFail::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)");
+  if (f == HandlingFail::Retry) return finish_skill(i, false, std::string(kind) + " failed (injected)", skill_error::kHandlingFailed);
   r.holding = 0;
   if (f == HandlingFail::Drop) {
     drop_to_floor(id, fx, fy);
-    return finish_skill(i, false, "workpiece dropped (injected)");
+    return finish_skill(i, false, "workpiece dropped (injected)", skill_error::kDropped);
   }
   if (f == HandlingFail::Misalign && conveyor) {
     // the skill believes it worked; the piece sits askew where the input sensor cannot see it

@@ -209,7 +209,7 @@ void World::profile_robot_health(double dt) {
         if (!r.active || r.status != skill::kRunning) break;
         r.run_s += dt;
         if (r.run_s < r.inop_at) break;
-        finish_skill(i, false, "robot inoperable");
+        finish_skill(i, false, "robot inoperable", skill_error::kOutOfOrder);
         r.active = false;
         r.back_at = std::numeric_limits<double>::infinity();  // not an outage: maintenance brings it back
         r.health = RobotState::Health::Inoperable;
