@@ -148,74 +148,80 @@ bool is_completed(const std::string& o) { return o == "COMPLETED" || o == "compl
 bool is_failed(const std::string& o) { return o == "FAILED" || o == "failed"; }
 }  // namespace
 
-Comparison compare(const std::vector<json>& reports, const Reference& ref) {
-  Comparison c;
-  std::map<std::string, GoalStats> bench;
-  // section 7: moves well below 10 %, conveyor and discard about 15 %, shelf and slide above 35 %
-  c.actions = {{"move", 0, 0, 0, 0.0, 0.10}, {"conveyor", 0, 0, 0, 0.10, 0.20}, {"discard", 0, 0, 0, 0.10, 0.20},
-               {"shelf", 0, 0, 0, 0.35, 1.0}, {"slide", 0, 0, 0, 0.35, 1.0}};
-  auto group_of = [](const std::string& a) -> int {
-    if (a == "move" || a == "go-wait") return 0;
-    if (a == "wp-get" || a == "wp-put") return 1;
-    if (a == "wp-discard") return 2;
-    if (a == "wp-get-shelf") return 3;
-    if (a == "wp-put-slide-cc") return 4;
-    return -1;
-  };
-  for (const auto& rep : reports) {
-    ++c.runs;
-    for (const auto& a : rep.value("actions", json::array())) {
-      const int k = group_of(a.value("name", ""));
-      if (k < 0) continue;
-      auto& row = c.actions[static_cast<std::size_t>(k)];
-      ++row.n;
-      row.failed += a.value("outcome", "") == "FAILED";
-      row.time += a.value("end", 0.0) - a.value("start", 0.0);
-    }
-    std::set<std::string> teams;
-    const json goals = rep.value("goals", json::array());
-    for (const auto& g : goals) {
-      const std::string t = team_of_robot(g.value("robot", ""));
-      if (!t.empty()) teams.insert(t);
-      const std::string o = g.value("outcome", "");
-      const double d = g.value("end", 0.0) - g.value("start", 0.0);
-      GoalStats& s = bench[g.value("class", "?")];
-      if (is_completed(o)) {
-        ++s.finished;
-        s.time_finished += d;
-      } else if (is_failed(o)) {
-        ++s.failed;
-        s.time_failed += d;
-      }
-    }
-    for (const auto& p : rep.value("points", json::array()))
-      if (p.value("kind", "") == "delivery") {
-        std::string t = p.value("team", "");
-        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return std::tolower(ch); });
-        teams.insert(t);
-        ++c.deliveries[p.value("complexity", "?")];
-      }
-    for (const auto& t : teams) {
-      ++c.team_games;
-      c.scores.push_back(rep.contains("score") ? rep["score"].value(t, 0) : 0);
-      // C0 production: the PRODUCE-C0 that made the piece (the last completed one of that order
-      // by the team before the delivery) to the completed DELIVER of the order
-      for (const auto& d : goals) {
-        if (d.value("class", "") != "DELIVER" || !is_completed(d.value("outcome", "")) ||
-            team_of_robot(d.value("robot", "")) != t)
-          continue;
-        const std::string order = d.contains("params") ? d["params"].value("order", "") : "";
-        const double end = d.value("end", 0.0);
-        double start = -1;
-        for (const auto& p : goals)
-          if (p.value("class", "") == "PRODUCE-C0" && is_completed(p.value("outcome", "")) &&
-              team_of_robot(p.value("robot", "")) == t && p.contains("params") && p["params"].value("order", "") == order &&
-              p.value("start", 0.0) < end)
-            start = std::max(start, p.value("start", 0.0));
-        if (start >= 0) c.c0_times.push_back(end - start);
-      }
+namespace {
+// section 7: moves well below 10 %, conveyor and discard about 15 %, shelf and slide above 35 %
+std::vector<Comparison::ActionRow> action_bands() {
+  return {{"move", 0, 0, 0, 0.0, 0.10}, {"conveyor", 0, 0, 0, 0.10, 0.20}, {"discard", 0, 0, 0, 0.10, 0.20},
+          {"shelf", 0, 0, 0, 0.35, 1.0}, {"slide", 0, 0, 0, 0.35, 1.0}};
+}
+
+int action_group(const std::string& a) {
+  if (a == "move" || a == "go-wait") return 0;
+  if (a == "wp-get" || a == "wp-put") return 1;
+  if (a == "wp-discard") return 2;
+  if (a == "wp-get-shelf") return 3;
+  if (a == "wp-put-slide-cc") return 4;
+  return -1;
+}
+
+void count_actions(const json& rep, Comparison& c) {
+  for (const auto& a : rep.value("actions", json::array())) {
+    const int k = action_group(a.value("name", ""));
+    if (k < 0) continue;
+    auto& row = c.actions[static_cast<std::size_t>(k)];
+    ++row.n;
+    row.failed += a.value("outcome", "") == "FAILED";
+    row.time += a.value("end", 0.0) - a.value("start", 0.0);
+  }
+}
+
+void count_goals(const json& goals, std::map<std::string, GoalStats>& bench, std::set<std::string>& teams) {
+  for (const auto& g : goals) {
+    const std::string t = team_of_robot(g.value("robot", ""));
+    if (!t.empty()) teams.insert(t);
+    const std::string o = g.value("outcome", "");
+    const double d = g.value("end", 0.0) - g.value("start", 0.0);
+    GoalStats& s = bench[g.value("class", "?")];
+    if (is_completed(o)) {
+      ++s.finished;
+      s.time_finished += d;
+    } else if (is_failed(o)) {
+      ++s.failed;
+      s.time_failed += d;
     }
   }
+}
+
+void count_deliveries(const json& rep, Comparison& c, std::set<std::string>& teams) {
+  for (const auto& p : rep.value("points", json::array()))
+    if (p.value("kind", "") == "delivery") {
+      std::string t = p.value("team", "");
+      std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      teams.insert(t);
+      ++c.deliveries[p.value("complexity", "?")];
+    }
+}
+
+// C0 production: the PRODUCE-C0 that made the piece (the last completed one of that order by the
+// team before the delivery) to the completed DELIVER of the order
+void c0_times(const json& goals, const std::string& t, std::vector<double>& out) {
+  for (const auto& d : goals) {
+    if (d.value("class", "") != "DELIVER" || !is_completed(d.value("outcome", "")) ||
+        team_of_robot(d.value("robot", "")) != t)
+      continue;
+    const std::string order = d.contains("params") ? d["params"].value("order", "") : "";
+    const double end = d.value("end", 0.0);
+    double start = -1;
+    for (const auto& p : goals)
+      if (p.value("class", "") == "PRODUCE-C0" && is_completed(p.value("outcome", "")) &&
+          team_of_robot(p.value("robot", "")) == t && p.contains("params") && p["params"].value("order", "") == order &&
+          p.value("start", 0.0) < end)
+        start = std::max(start, p.value("start", 0.0));
+    if (start >= 0) out.push_back(end - start);
+  }
+}
+
+void goal_rows(const Reference& ref, const std::map<std::string, GoalStats>& bench, Comparison& c) {
   for (const auto& cls : ref.order) {
     Comparison::Row row;
     row.cls = cls;
@@ -228,6 +234,9 @@ Comparison compare(const std::vector<json>& reports, const Reference& ref) {
     row.ok = row.time_ratio >= 0.75 && row.time_ratio <= 1.33 && std::fabs(row.rate_delta) <= 0.12 + 1e-12;
     c.rows.push_back(row);
   }
+}
+
+void game_figures(const Reference& ref, Comparison& c) {
   if (!c.scores.empty()) {
     double sum = 0;
     for (double s : c.scores) sum += s;
@@ -243,6 +252,28 @@ Comparison compare(const std::vector<json>& reports, const Reference& ref) {
     for (double t : c.c0_times) in += t >= ref.c0_lo && t <= ref.c0_hi;
     c.c0_in_range = static_cast<double>(in) / static_cast<double>(c.c0_times.size());
   }
+}
+}  // namespace
+
+Comparison compare(const std::vector<json>& reports, const Reference& ref) {
+  Comparison c;
+  std::map<std::string, GoalStats> bench;
+  c.actions = action_bands();
+  for (const auto& rep : reports) {
+    ++c.runs;
+    count_actions(rep, c);
+    std::set<std::string> teams;
+    const json goals = rep.value("goals", json::array());
+    count_goals(goals, bench, teams);
+    count_deliveries(rep, c, teams);
+    for (const auto& t : teams) {
+      ++c.team_games;
+      c.scores.push_back(rep.contains("score") ? rep["score"].value(t, 0) : 0);
+      c0_times(goals, t, c.c0_times);
+    }
+  }
+  goal_rows(ref, bench, c);
+  game_figures(ref, c);
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "sim/geometry.h"
 #include "sim/world.h"
 
 namespace rcll::sim {
@@ -112,7 +113,8 @@ void World::profile_end_act(std::size_t i) {
   const Profile& pf = cfg_.profile;
   r.phase = RobotState::Phase::None;
   const domain::Pose2 p = robot_pose(i);
-  const double fx = p.x + 0.35 * std::cos(p.ori), fy = p.y + 0.35 * std::sin(p.ori);
+  const Eigen::Vector2d drop_at = geom::ahead(p, geom::kDropAheadM);
+  const double fx = drop_at.x(), fy = drop_at.y();
   const Handling h = handling_of(c.skill);
   const HandlingModel& hm = pf.of(h);
   const char* kind = to_string(h);
@@ -170,7 +172,8 @@ void World::profile_open_gripper(std::size_t i) {
   const domain::Pose2 p = robot_pose(i);
   fault("robot", r.name, "gripper", "drop", id, "opened for a get with a piece still in the gripper");
   r.holding = 0;
-  drop_to_floor(id, p.x + 0.35 * std::cos(p.ori), p.y + 0.35 * std::sin(p.ori));
+  const Eigen::Vector2d drop_at = geom::ahead(p, geom::kDropAheadM);
+  drop_to_floor(id, drop_at.x(), drop_at.y());
 }
 
 bool World::profile_stuck(MachineState& m, int8_t cmd) {

@@ -282,8 +282,8 @@ void World::end_act(std::size_t i) {
   const SkillCommand c = r.cmd;
   r.phase = RobotState::Phase::None;
   domain::Pose2 p = robot_pose(i);
-  const Eigen::Vector2d f = geom::ahead(p, geom::kDropAheadM);
-  const double fx = f.x(), fy = f.y();
+  const Eigen::Vector2d drop_at = geom::ahead(p, geom::kDropAheadM);
+  const double fx = drop_at.x(), fy = drop_at.y();
 
   ActionClass cls = ActionClass::Discard;
   switch (c.skill) {
