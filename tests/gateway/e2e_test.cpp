@@ -26,27 +26,14 @@
 #include "RobotInfo.pb.h"
 #include "gateway/client.h"
 #include "gateway/translate.h"
+#include "tests/e2e/e2e_util.h"
 
 namespace {
 namespace fs = std::filesystem;
 using namespace rcll::gateway;
 
-struct Result {
-  int code = -1;
-  std::string output;
-};
-
-Result bench(const std::string& args) {
-  std::string cmd = std::string("cd ") + RCLL_SOURCE_DIR + " && " + RCLL_BENCH_EXE + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using e2e::bench;
+using e2e::Result;
 
 int base_port(int salt) { return 40000 + static_cast<int>((getpid() * 7 + salt * 131) % 2000) * 10; }
 
