@@ -1,11 +1,5 @@
-#include "bus/node_main.h"
 #include "agent/agent_node.h"
+#include "bus/node_main.h"
 
-int main(int argc, char** argv) {
-  rcll::bus::NodeProgram p;
-  p.name = "rcll-agent";
-  p.description = "RCLL bench agent node: runs on the lockstep bus until the game ends";
-  p.default_node = -1;
-  p.factory = [](const rcll::domain::Scenario& s, int id) { return rcll::agent::make_node(s, id); };
-  return rcll::bus::run_node_main(argc, argv, p);
-}
+RCLL_NODE_MAIN("rcll-agent", "RCLL bench agent node: runs on the lockstep bus until the game ends", -1,
+               rcll::agent::make_node)

@@ -1,31 +1,22 @@
 #include "domain/machine_state.h"
 
+#include <iterator>
+
+#include "domain/enum_names.h"
+
 namespace rcll::domain {
 
 namespace {
-constexpr MachineState kAll[] = {MachineState::Idle,      MachineState::Prepared,      MachineState::Processing,
-                                 MachineState::Processed, MachineState::ReadyAtOutput, MachineState::WaitIdle,
-                                 MachineState::Broken,    MachineState::Down};
+// Names by value (the wire strings), in the enum's order.
+constexpr const char* kStates[] = {"IDLE",      "PREPARED", "PROCESSING", "PROCESSED", "READY-AT-OUTPUT",
+                                   "WAIT-IDLE", "BROKEN",   "DOWN"};
+static_assert(std::size(kStates) == static_cast<std::size_t>(MachineState::Down) + 1);
 }  // namespace
 
-const char* to_string(MachineState s) {
-  switch (s) {
-    case MachineState::Idle: return "IDLE";
-    case MachineState::Prepared: return "PREPARED";
-    case MachineState::Processing: return "PROCESSING";
-    case MachineState::Processed: return "PROCESSED";
-    case MachineState::ReadyAtOutput: return "READY-AT-OUTPUT";
-    case MachineState::WaitIdle: return "WAIT-IDLE";
-    case MachineState::Broken: return "BROKEN";
-    case MachineState::Down: return "DOWN";
-  }
-  return "?";
-}
+const char* to_string(MachineState s) { return name_at(kStates, s); }
 
 std::optional<MachineState> machine_state_from_string(const std::string& s) {
-  for (MachineState m : kAll)
-    if (s == to_string(m)) return m;
-  return std::nullopt;
+  return value_at<MachineState>(kStates, s);
 }
 
 }  // namespace rcll::domain

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <utility>
-#include <vector>
+#include <iterator>
+
+#include "domain/enum_names.h"
 
 namespace rcll::domain {
 namespace {
@@ -27,80 +28,51 @@ std::optional<Team> team_from_string(const std::string& s) {
   return std::nullopt;
 }
 
-const char* to_string(BaseColor c) {
-  switch (c) {
-    case BaseColor::Red: return "BASE_RED";
-    case BaseColor::Black: return "BASE_BLACK";
-    case BaseColor::Silver: return "BASE_SILVER";
-    case BaseColor::Clear: return "BASE_CLEAR";
-    default: return "BASE_NONE";
-  }
-}
-const char* to_string(RingColor c) {
-  switch (c) {
-    case RingColor::Blue: return "RING_BLUE";
-    case RingColor::Green: return "RING_GREEN";
-    case RingColor::Orange: return "RING_ORANGE";
-    case RingColor::Yellow: return "RING_YELLOW";
-    default: return "RING_NONE";
-  }
-}
-const char* to_string(CapColor c) {
-  switch (c) {
-    case CapColor::Black: return "CAP_BLACK";
-    case CapColor::Grey: return "CAP_GREY";
-    default: return "CAP_NONE";
-  }
-}
-const char* to_string(MachineType t) {
-  switch (t) {
-    case MachineType::BS: return "BS";
-    case MachineType::DS: return "DS";
-    case MachineType::SS: return "SS";
-    case MachineType::RS: return "RS";
-    case MachineType::CS: return "CS";
-  }
-  return "?";
-}
-const char* to_string(Phase p) {
-  switch (p) {
-    case Phase::PreGame: return "PRE_GAME";
-    case Phase::Setup: return "SETUP";
-    case Phase::Exploration: return "EXPLORATION";
-    case Phase::Production: return "PRODUCTION";
-    case Phase::PostGame: return "POST_GAME";
-  }
-  return "?";
-}
 namespace {
-template <class E>
-using Names = std::vector<std::pair<std::string, E>>;
-template <class E>
-std::optional<E> find_name(const std::string& u, const Names<E>& names) {
-  for (const auto& [n, e] : names)
-    if (n == u) return e;
-  return std::nullopt;
+// Names by value (the enums' values are 0, 1, ... in this order; the sizes are checked below).
+constexpr const char* kBases[] = {"BASE_NONE", "BASE_RED", "BASE_BLACK", "BASE_SILVER", "BASE_CLEAR"};
+constexpr const char* kRings[] = {"RING_NONE", "RING_BLUE", "RING_GREEN", "RING_ORANGE", "RING_YELLOW"};
+constexpr const char* kCaps[] = {"CAP_NONE", "CAP_BLACK", "CAP_GREY"};
+constexpr const char* kTypes[] = {"BS", "DS", "SS", "RS", "CS"};
+static_assert(std::size(kBases) == static_cast<std::size_t>(BaseColor::Clear) + 1);
+static_assert(std::size(kRings) == static_cast<std::size_t>(RingColor::Yellow) + 1);
+static_assert(std::size(kCaps) == static_cast<std::size_t>(CapColor::Grey) + 1);
+static_assert(std::size(kTypes) == static_cast<std::size_t>(MachineType::CS) + 1);
+constexpr EnumName<Phase> kPhases[] = {{Phase::PreGame, "PRE_GAME"},
+                                       {Phase::Setup, "SETUP"},
+                                       {Phase::Exploration, "EXPLORATION"},
+                                       {Phase::Production, "PRODUCTION"},
+                                       {Phase::PostGame, "POST_GAME"}};
+
+// A colour given with or without its prefix, in any case ("red", "BASE_RED"); the NONE colour
+// is not a colour one can ask for.
+template <class E, std::size_t N>
+std::optional<E> colour_named(const char* const (&names)[N], std::string u, const std::string& prefix) {
+  std::optional<E> e = value_at<E>(names, prefix + strip_prefix(u, prefix));
+  if (e && *e == E::None) return std::nullopt;
+  return e;
 }
 }  // namespace
 
+const char* to_string(BaseColor c) { return name_at(kBases, c, "BASE_NONE"); }
+const char* to_string(RingColor c) { return name_at(kRings, c, "RING_NONE"); }
+const char* to_string(CapColor c) { return name_at(kCaps, c, "CAP_NONE"); }
+const char* to_string(MachineType t) { return name_at(kTypes, t); }
+const char* to_string(Phase p) { return name_of(kPhases, p); }
+
 std::optional<BaseColor> base_from_string(const std::string& s) {
-  static const Names<BaseColor> k{{"RED", BaseColor::Red}, {"BLACK", BaseColor::Black}, {"SILVER", BaseColor::Silver},
-                                  {"CLEAR", BaseColor::Clear}};
-  return find_name(strip_prefix(upper(s), "BASE_"), k);
+  return colour_named<BaseColor>(kBases, upper(s), "BASE_");
 }
 std::optional<RingColor> ring_from_string(const std::string& s) {
-  static const Names<RingColor> k{{"BLUE", RingColor::Blue}, {"GREEN", RingColor::Green}, {"ORANGE", RingColor::Orange},
-                                  {"YELLOW", RingColor::Yellow}};
-  return find_name(strip_prefix(upper(s), "RING_"), k);
+  return colour_named<RingColor>(kRings, upper(s), "RING_");
 }
 std::optional<CapColor> cap_from_string(const std::string& s) {
-  static const Names<CapColor> k{{"BLACK", CapColor::Black}, {"GREY", CapColor::Grey}, {"GRAY", CapColor::Grey}};
-  return find_name(strip_prefix(upper(s), "CAP_"), k);
+  std::string u = upper(s);
+  if (u == "GRAY" || u == "CAP_GRAY") u = "CAP_GREY";  // both spellings occur in setups; GREY is printed
+  return colour_named<CapColor>(kCaps, u, "CAP_");
 }
 std::optional<MachineType> machine_type_from_string(const std::string& s) {
-  static const Names<MachineType> k{{"BS", MachineType::BS}, {"DS", MachineType::DS}, {"SS", MachineType::SS},
-                                    {"RS", MachineType::RS}, {"CS", MachineType::CS}};
-  return find_name(upper(s), k);
+  return value_at<MachineType>(kTypes, upper(s));
 }
 BaseColor base_of_barcode(int32_t id) {
   if (id >= 1001 && id <= 1999) return BaseColor::Red;

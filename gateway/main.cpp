@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--fds") == 0 && i + 1 < argc) {
       if (!rcll::gateway::from_arg(argv[i + 1], sockets)) {
-        std::cerr << "rcll-gateway: --fds expects four open descriptors TCP,PUBLIC,CYAN,MAGENTA, got '" << argv[i + 1] << "'\n";
+        std::cerr << "rcll-gateway: --fds expects four open descriptors TCP,PUBLIC,CYAN,MAGENTA, got '" << argv[i + 1]
+                  << "'\n";
         return rcll::kExitBadInput;
       }
       ++i;
@@ -25,10 +26,9 @@ int main(int argc, char** argv) {
     }
     args.push_back(argv[i]);
   }
-  rcll::bus::NodeProgram p;
-  p.name = "rcll-gateway";
-  p.description = "rcll-gateway: the 2019 refbox protocol (protobuf_comm over TCP and UDP) as a bus node";
-  p.default_node = rcll::domain::kNodeGateway;
-  p.factory = [sockets](const rcll::domain::Scenario& s, int) { return rcll::gateway::make_node(s, sockets); };
-  return rcll::bus::run_node_main(static_cast<int>(args.size()), args.data(), p);
+  const rcll::bus::NodeProgram program{
+      "rcll-gateway", "rcll-gateway: the 2019 refbox protocol (protobuf_comm over TCP and UDP) as a bus node",
+      rcll::domain::kNodeGateway,
+      [sockets](const rcll::domain::Scenario& s, int) { return rcll::gateway::make_node(s, sockets); }};
+  return rcll::bus::run_node_main(static_cast<int>(args.size()), args.data(), program);
 }

@@ -1,7 +1,9 @@
 #include "sim/profile.h"
 
 #include <cmath>
+#include <iterator>
 
+#include "domain/enum_names.h"
 #include "domain/yaml_reader.h"
 
 namespace rcll::sim {
@@ -75,26 +77,16 @@ Dist read_dist(YamlMap& m, const std::string& key, const Dist& def) {
   return r;
 }
 
-const char* to_string(Handling h) {
-  switch (h) {
-    case Handling::ConveyorGet: return "conveyor_get";
-    case Handling::ConveyorPut: return "conveyor_put";
-    case Handling::ShelfGet: return "shelf_get";
-    case Handling::SlidePut: return "slide_put";
-    case Handling::Discard: return "discard";
-  }
-  return "?";
-}
+namespace {
+// Names by value, in the enums' order (the scenario keys and the log's words).
+constexpr const char* kHandlingNames[] = {"conveyor_get", "conveyor_put", "shelf_get", "slide_put", "discard"};
+constexpr const char* kConsequenceNames[] = {"retry", "drop", "misalign", "undetected"};
+static_assert(std::size(kHandlingNames) == kHandlings);
+static_assert(std::size(kConsequenceNames) == static_cast<std::size_t>(Consequence::Undetected) + 1);
+}  // namespace
 
-const char* to_string(Consequence c) {
-  switch (c) {
-    case Consequence::Retry: return "retry";
-    case Consequence::Drop: return "drop";
-    case Consequence::Misalign: return "misalign";
-    case Consequence::Undetected: return "undetected";
-  }
-  return "?";
-}
+const char* to_string(Handling h) { return domain::name_at(kHandlingNames, h); }
+const char* to_string(Consequence c) { return domain::name_at(kConsequenceNames, c); }
 
 // The 2019 Robotino 3 platform of the Carologistics team and the 2019 MPS. Sources:
 //  [P7]  paper section 7 "Action Level": moves well below 10 % failures, mainly temporarily
