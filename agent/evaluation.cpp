@@ -92,12 +92,13 @@ void Executive::evaluate_simple(Goal& g, double now, Outputs& out) {
 void Executive::evaluate_class(Goal& g, double now) {
   const std::string m = P(g.params, "m").empty() ? P(g.params, "mps") : P(g.params, "m");
   if ((g.cls == "PRODUCE-C0" || g.cls == "MOUNT-FIRST-RING") && g.started && st_.wm.has({Pred::Wp, {P(g.params, "wp")}})) {
-    if (!st_.wm.find(Pred::WpOrder, 0, P(g.params, "wp"))) st_.wm.assert_fact({Pred::WpOrder, {P(g.params, "wp"), P(g.params, "order")}});
+    if (!st_.wm.find(Pred::WpOrder, 0, P(g.params, "wp")))
+      st_.wm.assert_fact({Pred::WpOrder, {P(g.params, "wp"), Val::number(P(g.params, "order"))}});
   }
   if (g.cls == "RESET-MPS") st_.wm.retract({Pred::ResetMps, {m}});
   if (g.cls == "PROCESS-MPS" && g.outcome != GoalOutcome::Rejected) {
     for (const auto& a : st_.wm.query(Pred::MpsHandling))
-      if (a[0] == m && a[1] == P(g.params, "op") && a[3] == P(g.params, "wp")) st_.wm.retract(a);
+      if (a.is(0, m) && a.is(1, P(g.params, "op")) && a.is(3, P(g.params, "wp"))) st_.wm.retract(a);
     if (g.outcome == GoalOutcome::Completed && P(g.params, "op") == "RING") {
       // keep-mps-side-free: the wp needs its next ring from this same RS
       Ctx c = ctx(now);
@@ -131,7 +132,7 @@ void Executive::reevaluate_failure(const Action& failed) {
     st_.wm.assert_fact({Pred::ResetMps, {fm}});
   else if (failed.name == "wp-get-shelf" &&
            (cfg_.refill_shelves || failed.skill_error == skill_status_t::ERR_SHELF_EMPTY))
-    st_.wm.assert_fact({Pred::ShelfTaken, {fm, P(failed.params, "slot")}});  // try another spot
+    st_.wm.assert_fact({Pred::ShelfTaken, {fm, Val::number(P(failed.params, "slot"))}});  // try another spot
   else if (find_action_type(failed.name) && find_action_type(failed.name)->kind == ActionKind::Exogenous &&
            st_.refbox.state_of(fm) != MS::Broken && failed.name != "fulfill-order")
     st_.wm.assert_fact({Pred::ResetMps, {fm}});

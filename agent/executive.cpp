@@ -74,7 +74,7 @@ Executive::Executive(ExecConfig cfg, std::unique_ptr<LockService> locks)
 
 std::string Executive::held_wp() const {
   auto f = st_.wm.find(Pred::WpHeld, 1, robot_name());
-  return f ? (*f)[0] : "";
+  return f ? f->name(0) : "";
 }
 
 double Executive::dist_factor(const std::string& place) const {
@@ -392,21 +392,22 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
     auto it = st_.refbox.orders.find(Pi(a.params, "order"));
     if (it != st_.refbox.orders.end()) {
       const int n = c.delivered(it->second);
-      wm.retract_all(Pred::Delivered, P(a.params, "order"));
-      wm.assert_fact({Pred::Delivered, {P(a.params, "order"), std::to_string(std::max(n, a.baseline + 1))}});
+      const Val order = Val::number(P(a.params, "order"));
+      wm.retract_all(Pred::Delivered, order);
+      wm.assert_fact({Pred::Delivered, {order, std::max(n, a.baseline + 1)}});
     }
   } else if (a.name == "request-cs-mount-cap" || a.name == "request-cs-retrieve-cap" || a.name == "request-rs-mount-ring") {
     const std::string op = a.name == "request-cs-mount-cap" ? "MOUNT_CAP" : a.name == "request-cs-retrieve-cap" ? "RETRIEVE_CAP" : "RING";
-    const std::string pos = P(a.params, "ring-pos").empty() ? "0" : P(a.params, "ring-pos");
-    const std::string cost = P(a.params, "cost").empty() ? "0" : P(a.params, "cost");
-    wm.assert_fact({Pred::MpsHandling, {m, op, P(a.params, "color"), w, pos, cost}});
+    const Val pos = P(a.params, "ring-pos").empty() ? Val(0) : Val::number(P(a.params, "ring-pos"));
+    const Val cost = P(a.params, "cost").empty() ? Val(0) : Val::number(P(a.params, "cost"));
+    wm.assert_fact({Pred::MpsHandling, {m, op, Val::number(P(a.params, "color")), w, pos, cost}});
   } else if (a.name == "refill-shelf") {
-    for (int slot = 0; slot < 3; ++slot) wm.retract({Pred::ShelfTaken, {m, std::to_string(slot)}});  // the whole shelf
+    for (int slot = 0; slot < 3; ++slot) wm.retract({Pred::ShelfTaken, {m, slot}});  // the whole shelf
   } else if (a.name == "explore-zone" && st_.last_skill_status_id == a.skill_id) {
     // exploration findings (synced): own machines in sight, with zone and rotation as seen
     for (const auto& x : st_.skill_seen) {
       if (x.machine.rfind(team_prefix() + "-", 0) != 0) continue;
-      wm.set_only(Pred::Explored, x.machine, Fact{Pred::Explored, {x.machine, std::to_string(x.zone), std::to_string(x.rotation)}});
+      wm.set_only(Pred::Explored, x.machine, Fact{Pred::Explored, {x.machine, x.zone, x.rotation}});
     }
   }
   return pending;

@@ -110,14 +110,19 @@ void Executive::expand_roots(double now) {
 void Executive::build_mps_handling(int root, double now) {
   Ctx c = ctx(now);
   for (const auto& a : st_.wm.query(Pred::MpsHandling)) {
-    const std::string& m = a[0];
+    const std::string& m = a.name(0);
     if (c.mstate(m) != MS::Idle || !c.side_free(m, "OUTPUT")) continue;
-    if (a[1] == "RING" && c.rs_filled(m) < std::atoi(a[5].c_str())) continue;
+    if (a.name(1) == "RING" && c.rs_filled(m) < a.num(5)) continue;
     Goal g;
     g.cls = "PROCESS-MPS";
     g.parent = root;
     g.priority = 98;
-    g.params = {{"m", m}, {"op", a[1]}, {"color", a[2]}, {"wp", a[3]}, {"ring-pos", a[4]}, {"cost", a[5]}};
+    g.params = {{"m", m},
+                {"op", a.name(1)},
+                {"color", std::to_string(a.num(2))},
+                {"wp", a.name(3)},
+                {"ring-pos", std::to_string(a.num(4))},
+                {"cost", std::to_string(a.num(5))}};
     g.required = {m, m + "-INPUT", m + "-OUTPUT"};
     st_.goals.add(std::move(g), now);
     return;

@@ -104,7 +104,7 @@ bool competitive_low(const Ctx& c, const order_t& o) { return o.competitive && c
 
 void f_reset_mps(const Ctx& c, std::vector<Candidate>& out) {
   for (const auto& a : c.st.wm.query(Pred::ResetMps))
-    out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
+    out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a.name(0)}}, {a.name(0)}), "URGENT"});
 }
 
 void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {

@@ -69,9 +69,10 @@ struct Projector {
       else add("robot-waiting", {r});
     }
     bool holds = false;
+    const Obj ro(r);
     for (const auto& h : c.st.wm.query(Pred::WpHeld))
-      if (h[1] == r) {
-        add("holding", {r, h[0]});
+      if (h.obj(1) == ro) {
+        add("holding", {r, h.name(0)});
         holds = true;
       }
     if (!holds) add("can-hold", {r});
@@ -109,7 +110,7 @@ struct Projector {
   void shelf(const std::string& m, int slot, const std::string& cc) {
     for (int n = 0; n < 3; ++n) {
       const std::string spot = kSpot[static_cast<std::size_t>(n)];
-      if (c.st.wm.has({Pred::ShelfTaken, {m, std::to_string(n)}})) {
+      if (c.st.wm.has({Pred::ShelfTaken, {m, n}})) {
         add("spot-free", {m, spot});
         continue;
       }
@@ -137,10 +138,11 @@ struct Projector {
       add("wp-cap-color", {w, pddl_cap(v->cap)});
       return;
     }
+    const Obj wo(w);
     for (const auto& a : c.st.wm.query(Pred::SpawnedFor))
-      if (a[0] == w) {
-        s.add_object(a[1], "robot");
-        add("wp-spawned-for", {w, a[1]});
+      if (a.obj(0) == wo) {
+        s.add_object(a.name(1), "robot");
+        add("wp-spawned-for", {w, a.name(1)});
         add("wp-unused", {w});
         add("wp-base-color", {w, "BASE_NONE"});
         for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"}) add(k, {w, "RING_NONE"});
@@ -295,7 +297,7 @@ struct Grounding {
       args = {w, P(a.params, "robot")};
     } else if (op == "refill-shelf") {
       int spot = 0;
-      while (spot < 2 && !c.st.wm.has({Pred::ShelfTaken, {m, std::to_string(spot)}})) ++spot;
+      while (spot < 2 && !c.st.wm.has({Pred::ShelfTaken, {m, spot}})) ++spot;
       pr.shelf(m, -1, "");
       const std::string cc = "CC-" + m + "-" + std::to_string(spot);
       pr.s.add_object(cc, "cap-carrier");
@@ -337,11 +339,18 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
 
 namespace {
 
+domain::Side side_of(const std::string& s) {
+  if (s == "INPUT") return domain::Side::Input;
+  if (s == "OUTPUT") return domain::Side::Output;
+  throw std::logic_error("wp-at with side " + s);
+}
+
 // Rewrites the facts of workpiece `w` from the state after the effects.
 void write_workpiece(const pddl::State& after, const std::string& w, PddlSink& sink) {
   std::vector<std::string> loc;
   bool held = false;
-  std::string base = "BASE_NONE", cap = "CAP_NONE", rings;
+  std::string base = "BASE_NONE", cap = "CAP_NONE";
+  Rings rings;
   std::string spawned_for;
   for (const auto& a : after.atoms) {
     if (a.predicate == "holding" && a.args.size() == 2 && a.args[1] == w) {
@@ -357,7 +366,7 @@ void write_workpiece(const pddl::State& after, const std::string& w, PddlSink& s
   for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"})
     for (const auto& a : after.atoms)
       if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
-        rings += std::to_string(index_of(a.args[1], kRing));
+        rings.push_back(static_cast<domain::RingColor>(index_of(a.args[1], kRing)));
   const bool usable = after.holds(Atom{"wp-usable", {w}});
   FactStore& wm = sink.wm;
   wm.set_only(Pred::SpawnedFor, w, spawned_for.empty() ? std::nullopt : std::optional<Fact>(Fact{Pred::SpawnedFor, {w, spawned_for}}));
@@ -366,12 +375,10 @@ void write_workpiece(const pddl::State& after, const std::string& w, PddlSink& s
     return;
   }
   wm.set_only(Pred::Wp, w, Fact{Pred::Wp, {w}});
-  wm.set_only(Pred::WpCol, w,
-              Fact{Pred::WpCol, {w, std::to_string(index_of(base, kBase)), rings.empty() ? "0" : rings, std::to_string(index_of(cap, kCap))}});
-  std::vector<std::string> at{w};
-  at.insert(at.end(), loc.begin(), loc.end());
-  wm.set_only(Pred::WpAt, w, held ? std::nullopt : std::optional<Fact>(Fact{Pred::WpAt, at}));
-  wm.set_only(Pred::WpHeld, w, held ? std::optional<Fact>(Fact{Pred::WpHeld, at}) : std::nullopt);
+  const auto base_code = static_cast<domain::BaseColor>(index_of(base, kBase));
+  wm.set_only(Pred::WpCol, w, Fact{Pred::WpCol, {w, base_code, rings, static_cast<domain::CapColor>(index_of(cap, kCap))}});
+  wm.set_only(Pred::WpAt, w, held ? std::nullopt : std::optional<Fact>(Fact{Pred::WpAt, {w, loc[0], side_of(loc[1])}}));
+  wm.set_only(Pred::WpHeld, w, held ? std::optional<Fact>(Fact{Pred::WpHeld, {w, loc[0]}}) : std::nullopt);
 }
 
 // Rewrites the buffered cap, the slide count and the shelf of machine `m`.
@@ -379,8 +386,8 @@ void write_machine(const PddlView& view, const pddl::State& after, const std::st
   std::optional<Fact> buffered, filled;
   for (const auto& a : after.atoms) {
     if (a.args.empty() || a.args[0] != m) continue;
-    if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, std::to_string(index_of(a.args[1], kCap))}};
-    if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, std::to_string(index_of(a.args[1], kNum))}};
+    if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, static_cast<domain::CapColor>(index_of(a.args[1], kCap))}};
+    if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, index_of(a.args[1], kNum)}};
   }
   if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
     sink.wm.set_only(Pred::CsBuffered, m, buffered);
@@ -388,7 +395,7 @@ void write_machine(const PddlView& view, const pddl::State& after, const std::st
   for (int n = 0; n < 3; ++n) {
     const bool was_free = view.state.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
     const bool free = after.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
-    const Fact taken{Pred::ShelfTaken, {m, std::to_string(n)}};
+    const Fact taken{Pred::ShelfTaken, {m, n}};
     if (free && !was_free) sink.wm.assert_fact(taken);
     if (!free && was_free) sink.wm.retract(taken);
   }

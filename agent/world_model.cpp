@@ -31,8 +31,6 @@ void FactStore::configure(int team, int self, double tick_s, bool rejoining) {
 bool FactStore::has(const Fact& f) const { return facts_.count(f.key()) > 0; }
 
 void FactStore::assert_fact(const Fact& f) {
-  if (static_cast<int>(f.args.size()) != arity(f.pred))
-    throw std::logic_error(std::string("fact ") + to_string(f.pred) + " with " + std::to_string(f.args.size()) + " arguments");
   std::string key = f.key();
   if (facts_.emplace(key, f).second) impl_->sync->assert_fact(key);
 }
@@ -50,20 +48,20 @@ std::vector<Fact> FactStore::query(Pred p) const {
   return out;
 }
 
-std::optional<Fact> FactStore::find(Pred p, std::size_t i, const std::string& v) const {
+std::optional<Fact> FactStore::find(Pred p, int i, const Val& v) const {
   for (auto& f : query(p))
-    if (f.args[i] == v) return f;
+    if (f.is(i, v)) return f;
   return std::nullopt;
 }
 
-void FactStore::retract_all(Pred p, const std::string& subject) {
+void FactStore::retract_all(Pred p, const Val& subject) {
   for (const auto& f : query(p))
-    if (f.args[0] == subject) retract(f);
+    if (f.is(0, subject)) retract(f);
 }
 
-void FactStore::set_only(Pred p, const std::string& subject, const std::optional<Fact>& want) {
+void FactStore::set_only(Pred p, const Val& subject, const std::optional<Fact>& want) {
   for (const auto& f : query(p))
-    if (f.args[0] == subject && (!want || f != *want)) retract(f);
+    if (f.is(0, subject) && (!want || f != *want)) retract(f);
   if (want && !has(*want)) assert_fact(*want);
 }
 
@@ -93,7 +91,7 @@ void FactStore::clear() {
   facts_.clear();
 }
 
-void forget_workpiece(FactStore& wm, const std::string& w) {
+void forget_workpiece(FactStore& wm, const Val& w) {
   for (Pred p : {Pred::Wp, Pred::WpCol, Pred::WpAt, Pred::WpHeld, Pred::WpOrder}) wm.retract_all(p, w);
 }
 

@@ -24,7 +24,7 @@ namespace rcll::agent {
 
 class FactStore;
 /// Forgets a workpiece: its wp, wp-col, wp-at, wp-held and wp-order facts.
-void forget_workpiece(FactStore& wm, const std::string& w);
+void forget_workpiece(FactStore& wm, const Val& w);
 
 /// Facts shared by the team's agents, as typed atoms (fact.h). A local view over the team
 /// replica (agent/coord WmSync: last writer wins by stamp, full dumps for rejoining agents):
@@ -45,12 +45,12 @@ class FactStore {
   /// Present facts of predicate `p`, in key order.
   std::vector<Fact> query(Pred p) const;
   /// The first present fact of `p` whose argument `i` is `v`, or nullopt.
-  std::optional<Fact> find(Pred p, std::size_t i, const std::string& v) const;
+  std::optional<Fact> find(Pred p, int i, const Val& v) const;
   /// Retracts every fact of `p` whose first argument is `subject`.
-  void retract_all(Pred p, const std::string& subject);
+  void retract_all(Pred p, const Val& subject);
   /// Makes the facts of `p` about `subject` (first argument) exactly `want` (none if nullopt),
   /// touching nothing that is already right.
-  void set_only(Pred p, const std::string& subject, const std::optional<Fact>& want);
+  void set_only(Pred p, const Val& subject, const std::optional<Fact>& want);
   /// Applies peers' updates and returns what to publish (deltas, dumps, sync requests).
   std::vector<wm_update_t> sync_step(double now, const std::vector<wm_update_t>& received);
   /// Present facts' wire keys (key order).

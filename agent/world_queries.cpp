@@ -1,7 +1,6 @@
 // Ctx (goal_classes.h): the world-model queries formulation, plans and executors read, over the
 // typed shared facts and the refbox view.
 #include <algorithm>
-#include <cstdlib>
 
 #include "agent/executive.h"
 #include "agent/goal_classes.h"
@@ -9,13 +8,6 @@
 namespace rcll::agent {
 
 using MS = domain::MachineState;
-
-using MS = domain::MachineState;
-
-namespace {
-int to_int(const std::string& s) { return std::atoi(s.c_str()); }
-std::string str(int v) { return std::to_string(v); }
-}  // namespace
 
 std::string Ctx::robot() const { return ex.robot_name(); }
 
@@ -40,8 +32,9 @@ bool Ctx::usable(const std::string& m) const {
 }
 
 bool Ctx::side_free(const std::string& m, const std::string& side) const {
+  const Obj mo(m);
   for (const auto& a : st.wm.query(Pred::WpAt))
-    if (a[1] == m && a[2] == side) return false;
+    if (a.obj(1) == mo && domain::to_string(a.side(2)) == side) return false;
   return true;
 }
 
@@ -49,7 +42,7 @@ bool Ctx::handling_pending(const std::string& m) const { return st.wm.find(Pred:
 
 int Ctx::cs_buffered(const std::string& m) const {
   auto f = st.wm.find(Pred::CsBuffered, 0, m);
-  return f ? to_int((*f)[1]) : 0;
+  return f ? static_cast<int>(f->cap(1)) : 0;
 }
 
 int Ctx::cs_color(const std::string& m) const {
@@ -58,12 +51,12 @@ int Ctx::cs_color(const std::string& m) const {
 
 int Ctx::rs_filled(const std::string& m) const {
   auto f = st.wm.find(Pred::RsFilled, 0, m);
-  return f ? to_int((*f)[1]) : 0;
+  return f ? f->num(1) : 0;
 }
 
 int Ctx::shelf_slot(const std::string& m) const {
   for (int s = 0; s < 3; ++s)
-    if (!st.wm.has({Pred::ShelfTaken, {m, str(s)}})) return s;
+    if (!st.wm.has({Pred::ShelfTaken, {m, s}})) return s;
   return -1;
 }
 
@@ -79,26 +72,26 @@ std::string Ctx::rs_for_ring(int color) const {
 }
 
 std::vector<WorkpieceView> Ctx::workpieces() const {
-  std::map<std::string, WorkpieceView> w;
-  for (const auto& a : st.wm.query(Pred::Wp)) w[a[0]].id = a[0];
+  std::map<Obj, WorkpieceView> w;  // by name, as the facts are
+  for (const auto& a : st.wm.query(Pred::Wp)) w[a.obj(0)].id = a.name(0);
   for (const auto& a : st.wm.query(Pred::WpCol)) {
-    if (!w.count(a[0])) continue;
-    auto& v = w[a[0]];
-    v.base = to_int(a[1]);
+    auto it = w.find(a.obj(0));
+    if (it == w.end()) continue;
+    auto& v = it->second;
+    v.base = static_cast<int>(a.base(1));
     v.rings.clear();
-    for (char ch : a[2])
-      if (ch >= '1' && ch <= '4') v.rings.push_back(ch - '0');
-    v.cap = to_int(a[3]);
+    for (auto r : a.rings(2)) v.rings.push_back(static_cast<int>(r));
+    v.cap = static_cast<int>(a.cap(3));
   }
   for (const auto& a : st.wm.query(Pred::WpAt))
-    if (w.count(a[0])) {
-      w[a[0]].machine = a[1];
-      w[a[0]].side = a[2];
+    if (auto it = w.find(a.obj(0)); it != w.end()) {
+      it->second.machine = a.name(1);
+      it->second.side = domain::to_string(a.side(2));
     }
   for (const auto& a : st.wm.query(Pred::WpHeld))
-    if (w.count(a[0])) w[a[0]].held_by = a[1];
+    if (auto it = w.find(a.obj(0)); it != w.end()) it->second.held_by = a.name(1);
   for (const auto& a : st.wm.query(Pred::WpOrder))
-    if (w.count(a[0])) w[a[0]].order = to_int(a[1]);
+    if (auto it = w.find(a.obj(0)); it != w.end()) it->second.order = a.num(1);
   std::vector<WorkpieceView> out;
   for (auto& [k, v] : w) out.push_back(v);
   return out;
@@ -114,12 +107,12 @@ std::string Ctx::held() const { return ex.held_wp(); }
 
 std::string Ctx::spawned() const {
   auto f = st.wm.find(Pred::SpawnedFor, 1, robot());
-  return f ? (*f)[0] : "";
+  return f ? f->name(0) : "";
 }
 
 bool Ctx::order_started(int order) const {
   for (const auto& a : st.wm.query(Pred::WpOrder))
-    if (to_int(a[1]) == order) return true;
+    if (a.num(1) == order) return true;
   return false;
 }
 
@@ -127,7 +120,7 @@ int Ctx::delivered(const order_t& o) const {
   int n = cfg.team == domain::Team::Cyan ? o.quantity_delivered_cyan : o.quantity_delivered_magenta;
   // our own record bridges the ORDER_INFO period (a finished delivery shows up there later)
   for (const auto& a : st.wm.query(Pred::Delivered))
-    if (to_int(a[0]) == o.id) n = std::max(n, to_int(a[1]));
+    if (a.num(0) == o.id) n = std::max(n, a.num(1));
   return n;
 }
 

@@ -42,7 +42,7 @@ void Executive::adopt_unknown_outputs(double now) {
   for (const auto& [m, v] : st_.refbox.machines) {
     const std::string w = "WP-UNK-" + m;
     if (v.state != MS::ReadyAtOutput) {
-      if (st_.wm.has({Pred::Wp, {w}}) && st_.wm.has({Pred::WpAt, {w, m, "OUTPUT"}})) forget_workpiece(st_.wm, w);
+      if (st_.wm.has({Pred::Wp, {w}}) && st_.wm.has({Pred::WpAt, {w, m, domain::Side::Output}})) forget_workpiece(st_.wm, w);
       continue;
     }
     if (v.type == "DS" || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
@@ -50,8 +50,8 @@ void Executive::adopt_unknown_outputs(double now) {
     // says READY-AT-OUTPUT): adopting it again would make the model forget it is held
     if (st_.wm.has({Pred::Wp, {w}}) || st_.wm.find(Pred::WpAt, 1, m)) continue;
     st_.wm.assert_fact({Pred::Wp, {w}});
-    st_.wm.assert_fact({Pred::WpCol, {w, "0", "0", "0"}});
-    st_.wm.assert_fact({Pred::WpAt, {w, m, "OUTPUT"}});
+    st_.wm.assert_fact({Pred::WpCol, {w, domain::BaseColor::None, Rings{}, domain::CapColor::None}});
+    st_.wm.assert_fact({Pred::WpAt, {w, m, domain::Side::Output}});
   }
 }
 
@@ -62,23 +62,28 @@ void Executive::adopt_unknown_outputs(double now) {
 // slide used) are applied as the dead goal would have, with the prepare it had made.
 void Executive::finish_orphaned_handling(double now, double after_s) {
   for (const auto& h : st_.wm.query(Pred::MpsHandling)) {
-    const std::string& m = h[0];
+    const std::string& m = h.name(0);
     const MachineView* v = st_.refbox.machine(m);
     if (!v || v->state != MS::ReadyAtOutput || now - v->state_since < after_s || lock_taken(m)) continue;
-    if (!st_.wm.has({Pred::WpAt, {h[3], m, "INPUT"}})) continue;
+    if (!st_.wm.has({Pred::WpAt, {h.obj(3), m, domain::Side::Input}})) continue;
     bool mine = false;  // a goal of ours on it is alive: not orphaned
     for (const auto& [id, g] : st_.goals.goals()) mine |= g.cls == "PROCESS-MPS" && g.mode <= GoalMode::Dispatched && g.params.count("m") && g.params.at("m") == m;
     if (mine) continue;
     Action a;
-    a.params = {{"m", m}, {"wp", h[3]}, {"color", h[2]}, {"ring-pos", h[4]}, {"cost", h[5]}};
+    const std::string& op = h.name(1);
+    a.params = {{"m", m},
+                {"wp", h.name(3)},
+                {"color", std::to_string(h.num(2))},
+                {"ring-pos", std::to_string(h.num(4))},
+                {"cost", std::to_string(h.num(5))}};
     std::set<pddl::Atom> prepared;
     try {
-      if (h[1] == "RING") {
+      if (op == "RING") {
         a.name = "rs-mount-ring";
-        prepared.insert(pddl::Atom{"rs-prepared-color", {m, pddl_ring(std::atoi(h[2].c_str()))}});
+        prepared.insert(pddl::Atom{"rs-prepared-color", {m, pddl_ring(h.num(2))}});
       } else {
-        a.name = h[1] == "MOUNT_CAP" ? "cs-mount-cap" : "cs-retrieve-cap";
-        prepared.insert(pddl::Atom{"cs-prepared-for", {m, h[1]}});
+        a.name = op == "MOUNT_CAP" ? "cs-mount-cap" : "cs-retrieve-cap";
+        prepared.insert(pddl::Atom{"cs-prepared-for", {m, op}});
       }
       PddlView view = pddl_view(*model_, a, ctx(now), *locks_, prepared);
       const pddl::Effects e = model_->effects(view.action, view.state);
@@ -92,7 +97,7 @@ void Executive::finish_orphaned_handling(double now, double after_s) {
 
 bool Executive::all_own_machines_explored() const {
   std::set<std::string> explored;
-  for (const auto& e : st_.wm.query(Pred::Explored)) explored.insert(e[0]);
+  for (const auto& e : st_.wm.query(Pred::Explored)) explored.insert(e.name(0));
   for (const auto& [n, v] : st_.refbox.machines)
     if (!explored.count(n)) return false;
   return !st_.refbox.machines.empty();
@@ -106,10 +111,10 @@ void Executive::report_machines(double now, Outputs& out) {
   machine_report_t r{};
   r.team = static_cast<int8_t>(cfg_.team);
   for (const auto& e : st_.wm.query(Pred::Explored)) {
-    if (st_.refbox.reported.count(e[0])) continue;
-    r.machine.push_back(e[0]);
-    r.zone.push_back(std::atoi(e[1].c_str()));
-    r.rotation.push_back(std::atoi(e[2].c_str()));
+    if (st_.refbox.reported.count(e.name(0))) continue;
+    r.machine.push_back(e.name(0));
+    r.zone.push_back(e.num(1));
+    r.rotation.push_back(e.num(2));
   }
   r.nentries = static_cast<int32_t>(r.machine.size());
   if (r.nentries == 0) return;
@@ -137,16 +142,16 @@ void Executive::reconcile_gripper(double now) {
     // most likely the piece last known at the machine side the robot stands at (e.g. a get
     // that finished while this agent was down): that one is in the gripper now
     for (const auto& a : st_.wm.query(Pred::WpAt)) {
-      auto sp = st_.geometry.side_pose(a[1], a[2]);
+      auto sp = st_.geometry.side_pose(a.name(1), domain::to_string(a.side(2)));
       if (!sp || distance(*sp, st_.pose) > kUnlockDistance) continue;
       st_.wm.retract(a);
-      st_.wm.assert_fact({Pred::WpHeld, {a[0], robot_name()}});
+      st_.wm.assert_fact({Pred::WpHeld, {a.obj(0), robot_name()}});
       st_.gripper_mismatch_since = -1;
       return;
     }
     const std::string w = "WP-UNK-" + robot_name();
     st_.wm.assert_fact({Pred::Wp, {w}});
-    st_.wm.assert_fact({Pred::WpCol, {w, "0", "0", "0"}});
+    st_.wm.assert_fact({Pred::WpCol, {w, domain::BaseColor::None, Rings{}, domain::CapColor::None}});
     st_.wm.assert_fact({Pred::WpHeld, {w, robot_name()}});
   } else {
     forget_workpiece(st_.wm, held);
@@ -175,9 +180,10 @@ void Executive::on_machine_broken(const std::string& m, double now) {
   for (Pred p : {Pred::MpsHandling, Pred::CsBuffered, Pred::RsFilled}) st_.wm.retract_all(p, m);
   st_.wm.retract({Pred::ResetMps, {m}});
   st_.wm.retract({Pred::KeepFree, {m}});
-  std::vector<std::string> gone;
+  std::vector<Obj> gone;
+  const Obj mo(m);
   for (const auto& a : st_.wm.query(Pred::WpAt))
-    if (a[1] == m) gone.push_back(a[0]);
+    if (a.obj(1) == mo) gone.push_back(a.obj(0));
   for (const auto& w : gone) forget_workpiece(st_.wm, w);
 }
 

@@ -1,5 +1,10 @@
-// The typed shared facts: wire keys parsed once, arity checked, the store's order and updates.
+// The typed shared facts: interned objects, wire keys parsed once into typed values (arity and
+// kinds checked), the store's order and updates.
 #include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <stdexcept>
 
 #include "agent/fact.h"
 #include "agent/world_model.h"
@@ -8,43 +13,130 @@
 namespace rcll::agent {
 namespace {
 
+using domain::BaseColor;
+using domain::CapColor;
+using domain::RingColor;
+using domain::Side;
+
+// Tests that interning gives one id per name, names back from ids, and orders by name.
+TEST(Obj, InternedOncePerName) {
+  const Obj a("C-BS"), b(std::string("C-BS")), c("C-CS1");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.id(), b.id());
+  EXPECT_NE(a, c);
+  EXPECT_EQ(a.name(), "C-BS");
+  EXPECT_EQ(Obj::from_id(c.id()).name(), "C-CS1");
+  EXPECT_TRUE(Obj{}.empty());
+  EXPECT_EQ(Obj("").id(), 0u);
+  const std::size_t n = Obj::table_size();
+  Obj again("C-BS");
+  EXPECT_EQ(Obj::table_size(), n);  // no new entry for a known name
+  EXPECT_EQ(Obj::lookup("never-interned-name"), 0u);
+  EXPECT_EQ(Obj::table_size(), n);  // lookup does not intern
+}
+
+// Tests that Obj orders by name, not by id, so maps keyed by objects keep the names' order.
+TEST(Obj, OrdersByNameNotById) {
+  const Obj early("ZZZ-interned-before");
+  const Obj first("AAA-first-" + std::to_string(Obj::table_size()));  // a higher id than `early`
+  EXPECT_GT(first.id(), early.id());
+  EXPECT_TRUE(first < early);
+  EXPECT_FALSE(early < first);
+  EXPECT_FALSE(first < first);
+  std::map<Obj, int> m{{early, 1}, {first, 2}};
+  EXPECT_EQ(m.begin()->first, first);
+}
+
+// Tests that a typed fact writes the same wire key it is parsed from, argument by argument.
 TEST(Fact, KeyRoundTrip) {
-  const Fact f{Pred::WpAt, {"WP-1", "C-BS", "OUTPUT"}};
+  const Fact f{Pred::WpAt, {"WP-1", "C-BS", Side::Output}};
   EXPECT_EQ(f.key(), "wp-at(WP-1,C-BS,OUTPUT)");
   auto p = Fact::parse(f.key());
   ASSERT_TRUE(p);
   EXPECT_EQ(*p, f);
+  EXPECT_EQ(p->obj(1), Obj("C-BS"));
+  EXPECT_EQ(p->side(2), Side::Output);
+  for (const char* key : {"mps-handling(C-RS1,RING,2,WP-3,1,0)", "wp-col(WP-2,1,0,0)", "wp-col(WP-2,3,124,2)",
+                          "delivered(3,2)", "explored(C-RS2,-15,270)", "shelf-taken(C-CS1,0)", "cs-buffered(C-CS2,1)"}) {
+    auto k = Fact::parse(key);
+    ASSERT_TRUE(k) << key;
+    EXPECT_EQ(k->key(), key);
+  }
   EXPECT_EQ(Fact::parse("mps-handling(C-RS1,RING,2,WP-3,1,0)")->pred, Pred::MpsHandling);
 }
 
+// Tests that colours, rings and numbers are typed values of domain/, not text.
+TEST(Fact, TypedValues) {
+  const Fact col{Pred::WpCol, {"WP-7", BaseColor::Silver, Rings{RingColor::Blue, RingColor::Yellow}, CapColor::Grey}};
+  EXPECT_EQ(col.key(), "wp-col(WP-7,3,14,2)");
+  EXPECT_EQ(col.base(1), BaseColor::Silver);
+  EXPECT_EQ(col.rings(2), (Rings{RingColor::Blue, RingColor::Yellow}));
+  EXPECT_EQ(col.cap(3), CapColor::Grey);
+  const Fact none{Pred::WpCol, {"WP-8", BaseColor::None, Rings{}, CapColor::None}};
+  EXPECT_EQ(none.key(), "wp-col(WP-8,0,0,0)");
+  EXPECT_TRUE(none.rings(2).empty());
+  const Fact d{Pred::Delivered, {4, 2}};
+  EXPECT_EQ(d.num(0), 4);
+  EXPECT_TRUE(d.is(1, 2));
+  EXPECT_FALSE(d.is(1, 3));
+  EXPECT_EQ(Val::number("12").v, 12);
+  EXPECT_THROW(Val::number(""), std::logic_error);
+  EXPECT_THROW(Val::number("07"), std::logic_error);
+  EXPECT_THROW(Val::number("1a"), std::logic_error);
+  EXPECT_THROW(Val(Rings{RingColor::Blue, RingColor::None}), std::logic_error);
+  EXPECT_THROW(Val(Rings(4, RingColor::Blue)), std::logic_error);
+}
+
+// Tests that a fact of the wrong arity or with an argument of the wrong kind cannot be built.
+TEST(Fact, BuildChecksArityAndKinds) {
+  EXPECT_THROW((Fact{Pred::WpAt, {"WP-2"}}), std::logic_error);
+  EXPECT_THROW((Fact{Pred::WpAt, {"WP-2", "C-BS", "OUTPUT"}}), std::logic_error);  // a side, not a name
+  EXPECT_THROW((Fact{Pred::Delivered, {"3", 2}}), std::logic_error);             // a number, not a name
+  EXPECT_THROW((Fact{Pred::CsBuffered, {"C-CS1", 1}}), std::logic_error);        // a cap colour, not a number
+  EXPECT_THROW((Fact{Pred::Delivered, {3, 2}}.obj(0)), std::logic_error);
+}
+
+// Tests that keys with an unknown predicate, a wrong arity or an out-of-kind value are rejected.
 TEST(Fact, RejectsUnknownPredicateAndWrongArity) {
   EXPECT_FALSE(Fact::parse("wp-usable(WP-1)"));          // a PDDL atom we do not share
   EXPECT_FALSE(Fact::parse("wp-at(WP-1,C-BS)"));          // wp-at has three arguments
   EXPECT_FALSE(Fact::parse("wp-at(WP-1,C-BS,INPUT"));     // no closing parenthesis
   EXPECT_FALSE(Fact::parse("reset-mps()"));
+  EXPECT_FALSE(Fact::parse("wp-at(WP-1,C-BS,WAIT)"));     // no machine side
+  EXPECT_FALSE(Fact::parse("wp-col(WP-1,5,0,0)"));        // base colour codes are 0..4
+  EXPECT_FALSE(Fact::parse("wp-col(WP-1,1,15,0)"));       // ring colour codes are 1..4
+  EXPECT_FALSE(Fact::parse("wp-col(WP-1,1,1234,0)"));     // at most three rings
+  EXPECT_FALSE(Fact::parse("cs-buffered(C-CS1,3)"));      // cap colour codes are 0..2
+  EXPECT_FALSE(Fact::parse("delivered(x,1)"));
+  EXPECT_FALSE(Fact::parse("delivered(01,1)"));           // not the canonical form: the key would change
+  const std::size_t n = Obj::table_size();
+  EXPECT_FALSE(Fact::parse("wp-order(NEVER-SEEN-WP-42,x)"));
+  EXPECT_EQ(Obj::table_size(), n);  // a rejected key interns nothing
   for (int i = 0; i < kPredCount; ++i) {
     const Pred p = static_cast<Pred>(i);
     EXPECT_EQ(pred_from_string(to_string(p)), p);
     EXPECT_GE(arity(p), 1);
+    EXPECT_LE(arity(p), kMaxArity);
   }
 }
 
+// Tests that the store answers in the replica's key order and that set_only leaves one fact.
 TEST(FactStore, QueryInKeyOrderAndSetOnly) {
   FactStore wm;
-  wm.assert_fact({Pred::WpAt, {"WP-10", "C-CS1", "INPUT"}});
-  wm.assert_fact({Pred::WpAt, {"WP-1", "C-BS", "OUTPUT"}});
+  wm.assert_fact({Pred::WpAt, {"WP-10", "C-CS1", Side::Input}});
+  wm.assert_fact({Pred::WpAt, {"WP-1", "C-BS", Side::Output}});
   wm.assert_fact({Pred::Wp, {"WP-1"}});
   auto at = wm.query(Pred::WpAt);
   ASSERT_EQ(at.size(), 2u);
-  EXPECT_EQ(at[0][0], "WP-1");  // the replica's key order
-  EXPECT_EQ(wm.find(Pred::WpAt, 1, "C-CS1")->args[0], "WP-10");
+  EXPECT_EQ(at[0].name(0), "WP-1");  // the replica's key order
+  EXPECT_EQ(wm.find(Pred::WpAt, 1, "C-CS1")->name(0), "WP-10");
   EXPECT_FALSE(wm.find(Pred::WpAt, 1, "C-DS"));
-  wm.set_only(Pred::WpAt, "WP-1", Fact{Pred::WpAt, {"WP-1", "C-DS", "INPUT"}});
-  EXPECT_FALSE(wm.has({Pred::WpAt, {"WP-1", "C-BS", "OUTPUT"}}));
-  EXPECT_TRUE(wm.has({Pred::WpAt, {"WP-1", "C-DS", "INPUT"}}));
+  EXPECT_TRUE(wm.find(Pred::WpAt, 2, Side::Output));
+  wm.set_only(Pred::WpAt, "WP-1", Fact{Pred::WpAt, {"WP-1", "C-DS", Side::Input}});
+  EXPECT_FALSE(wm.has({Pred::WpAt, {"WP-1", "C-BS", Side::Output}}));
+  EXPECT_TRUE(wm.has({Pred::WpAt, {"WP-1", "C-DS", Side::Input}}));
   forget_workpiece(wm, "WP-1");
   EXPECT_EQ(wm.keys(), (std::set<std::string>{"wp-at(WP-10,C-CS1,INPUT)"}));
-  EXPECT_THROW(wm.assert_fact({Pred::WpAt, {"WP-2"}}), std::logic_error);
 }
 
 TEST(FactStore, PeerKeysParsedAtIngest) {
