@@ -7,6 +7,7 @@
 #include "agent/action.h"
 #include "agent/exec_config.h"
 #include "agent/exec_state.h"
+#include "agent/fact_pddl.h"
 #include "agent/lock_names.h"
 #include "agent/plan_library.h"
 
@@ -22,20 +23,6 @@ std::string P(const Params& p, const char* k) {
 }
 int Pi(const Params& p, const char* k) { return std::atoi(P(p, k).c_str()); }
 
-std::string name_of(int c, const std::vector<std::string>& names, const char* what) {
-  if (c < 0 || c >= static_cast<int>(names.size()))
-    throw std::invalid_argument(std::string("no PDDL constant for ") + what + " " + std::to_string(c));
-  return names[static_cast<std::size_t>(c)];
-}
-int index_of(const std::string& n, const std::vector<std::string>& names) {
-  auto it = std::find(names.begin(), names.end(), n);
-  return it == names.end() ? 0 : static_cast<int>(it - names.begin());
-}
-const std::vector<std::string> kBase{"BASE_NONE", "BASE_RED", "BASE_BLACK", "BASE_SILVER", "BASE_CLEAR"};
-const std::vector<std::string> kRing{"RING_NONE", "RING_BLUE", "RING_GREEN", "RING_ORANGE", "RING_YELLOW"};
-const std::vector<std::string> kCap{"CAP_NONE", "CAP_BLACK", "CAP_GREY"};
-const std::vector<std::string> kNum{"ZERO", "ONE", "TWO", "THREE"};
-const std::vector<std::string> kSpot{"LEFT", "MIDDLE", "RIGHT"};
 // Atoms only the goal that made them knows (prepare -> process within one plan).
 const std::set<std::string> kPrivate{"bs-prepared-color", "bs-prepared-side", "cs-prepared-for", "rs-prepared-color",
                                      "ds-prepared-order", "order-fulfilled",  "ss-prepared-for", "ss-stored-wp",
@@ -49,6 +36,10 @@ struct Projector {
   std::set<std::string> done;  // objects projected
 
   void add(const std::string& pred, std::vector<std::string> args) { s.atoms.insert(Atom{pred, std::move(args)}); }
+  // a shared fact, read in the domain's terms (fact_pddl.h)
+  void add(const Fact& f) {
+    for (auto& a : domain_atoms(f)) s.atoms.insert(std::move(a));
+  }
 
   // The robot's place as (location, side).
   std::pair<std::string, std::string> place() const {
@@ -72,7 +63,7 @@ struct Projector {
     const Obj ro(r);
     for (const auto& h : c.st.wm.query(Pred::WpHeld))
       if (h.obj(1) == ro) {
-        add("holding", {r, h.name(0)});
+        add(h);
         holds = true;
       }
     if (!holds) add("can-hold", {r});
@@ -93,60 +84,58 @@ struct Projector {
     for (const char* side : {"INPUT", "OUTPUT", "WAIT"})
       if (locks.state(LockName::location(m, side).name) == LockState::Acquired) add("location-locked", {m, side});
     if (type == "CS") {
-      const int b = c.cs_buffered(m);
-      if (b) add("cs-buffered", {m, pddl_cap(b)});
-      add("cs-can-perform", {m, b ? "MOUNT_CAP" : "RETRIEVE_CAP"});
+      if (auto f = c.st.wm.find(Pred::CsBuffered, 0, m)) add(*f);
+      add("cs-can-perform", {m, c.cs_buffered(m) ? "MOUNT_CAP" : "RETRIEVE_CAP"});
       add("cs-color", {m, pddl_cap(c.cs_color(m))});
     }
     if (type == "RS") {
       if (v)
         for (int col : v->ring_colors)
-          if (col > 0 && col < static_cast<int>(kRing.size())) add("rs-ring-spec", {m, pddl_ring(col), pddl_num(c.ring_cost(col))});
-      add("rs-filled-with", {m, pddl_num(std::min(c.rs_filled(m), 3))});
+          if (col > 0 && col <= static_cast<int>(domain::RingColor::Yellow)) add("rs-ring-spec", {m, pddl_ring(col), pddl_num(c.ring_cost(col))});
+      if (auto f = c.st.wm.find(Pred::RsFilled, 0, m)) add(*f);
+      else add("rs-filled-with", {m, "ZERO"});
     }
   }
 
   // Shelf of CS m; the carrier in `slot` is called `cc` (the action's), the others CC-<m>-<n>.
   void shelf(const std::string& m, int slot, const std::string& cc) {
     for (int n = 0; n < 3; ++n) {
-      const std::string spot = kSpot[static_cast<std::size_t>(n)];
-      if (c.st.wm.has({Pred::ShelfTaken, {m, n}})) {
-        add("spot-free", {m, spot});
+      const std::string spot = pddl_spot(n);
+      if (const Fact taken{Pred::ShelfTaken, {m, n}}; c.st.wm.has(taken)) {
+        add(taken);
         continue;
       }
       const std::string w = n == slot && !cc.empty() ? cc : "CC-" + m + "-" + std::to_string(n);
       s.add_object(w, "cap-carrier");
       add("wp-on-shelf", {w, m, spot});
-      add("wp-base-color", {w, "BASE_CLEAR"});
-      for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"}) add(k, {w, "RING_NONE"});
-      add("wp-cap-color", {w, pddl_cap(c.cs_color(m))});
+      add(Fact{Pred::WpCol, {w, domain::BaseColor::Clear, Rings{}, static_cast<domain::CapColor>(c.cs_color(m))}});
     }
   }
 
+  // A usable workpiece (wp) with its place (held wins) and colours (none without wp-col); the
+  // last fact of each kind counts, as in Ctx::workpieces(). Else a spawned one (spawned-for).
   void workpiece(const std::string& w) {
     if (!done.insert(w).second) return;
-    auto v = c.wp(w);
-    const bool carrier = (v && v->base == 4) || w.rfind("CC-", 0) == 0;
-    s.add_object(w, carrier ? "cap-carrier" : "workpiece");
-    if (v) {
-      add("wp-usable", {w});
-      if (!v->held_by.empty()) add("holding", {v->held_by, w});
-      else if (!v->machine.empty()) add("wp-at", {w, v->machine, v->side});
-      add("wp-base-color", {w, pddl_base(v->base)});
-      for (std::size_t i = 0; i < 3; ++i)
-        add("wp-ring" + std::to_string(i + 1) + "-color", {w, pddl_ring(i < v->rings.size() ? v->rings[i] : 0)});
-      add("wp-cap-color", {w, pddl_cap(v->cap)});
+    const Obj wo(w);
+    std::optional<Fact> usable, col, at, held;
+    for (Pred p : {Pred::Wp, Pred::WpCol, Pred::WpAt, Pred::WpHeld})
+      for (const auto& f : c.st.wm.query(p))
+        if (f.obj(0) == wo) (p == Pred::Wp ? usable : p == Pred::WpCol ? col : p == Pred::WpAt ? at : held) = f;
+    if (usable) {
+      if (!col) col = Fact{Pred::WpCol, {w, domain::BaseColor::None, Rings{}, domain::CapColor::None}};
+      const bool carrier = col->base(1) == domain::BaseColor::Clear || w.rfind("CC-", 0) == 0;
+      s.add_object(w, carrier ? "cap-carrier" : "workpiece");
+      add(*usable);
+      if (held && !held->obj(1).empty()) add(*held);
+      else if (at && !at->obj(1).empty()) add(*at);
+      add(*col);
       return;
     }
-    const Obj wo(w);
+    s.add_object(w, w.rfind("CC-", 0) == 0 ? "cap-carrier" : "workpiece");
     for (const auto& a : c.st.wm.query(Pred::SpawnedFor))
       if (a.obj(0) == wo) {
         s.add_object(a.name(1), "robot");
-        add("wp-spawned-for", {w, a.name(1)});
-        add("wp-unused", {w});
-        add("wp-base-color", {w, "BASE_NONE"});
-        for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"}) add(k, {w, "RING_NONE"});
-        add("wp-cap-color", {w, "CAP_NONE"});
+        add(a);
       }
   }
 
@@ -174,12 +163,6 @@ struct Projector {
 };
 
 }  // namespace
-
-std::string pddl_base(int c) { return name_of(c, kBase, "base colour"); }
-std::string pddl_ring(int c) { return name_of(c, kRing, "ring colour"); }
-std::string pddl_cap(int c) { return name_of(c, kCap, "cap colour"); }
-std::string pddl_num(int n) { return name_of(n, kNum, "ring count"); }
-std::string pddl_order(int id) { return "O" + std::to_string(id); }
 
 namespace {
 
@@ -214,7 +197,7 @@ struct Grounding {
     } else if (op == "wp-get-shelf") {
       const int slot = Pi(a.params, "slot");
       pr.shelf(m, slot, w);
-      args = {r, w, m, name_of(slot, kSpot, "shelf slot")};
+      args = {r, w, m, pddl_spot(slot)};
     } else if (op == "wp-put") {
       args = {r, w, m};
     } else if (op == "wp-put-slide-cc") {
@@ -301,7 +284,7 @@ struct Grounding {
       pr.shelf(m, -1, "");
       const std::string cc = "CC-" + m + "-" + std::to_string(spot);
       pr.s.add_object(cc, "cap-carrier");
-      args = {m, kSpot[static_cast<std::size_t>(spot)], cc, pddl_cap(c.cs_color(m))};
+      args = {m, pddl_spot(spot), cc, pddl_cap(c.cs_color(m))};
     } else if (op == "lock" || op == "unlock") {
       const std::string name = P(a.params, "name");
       pr.machine(name);
@@ -340,8 +323,7 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
 namespace {
 
 domain::Side side_of(const std::string& s) {
-  if (s == "INPUT") return domain::Side::Input;
-  if (s == "OUTPUT") return domain::Side::Output;
+  if (auto side = side_of_pddl(s)) return *side;
   throw std::logic_error("wp-at with side " + s);
 }
 
@@ -366,7 +348,7 @@ void write_workpiece(const pddl::State& after, const std::string& w, PddlSink& s
   for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"})
     for (const auto& a : after.atoms)
       if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
-        rings.push_back(static_cast<domain::RingColor>(index_of(a.args[1], kRing)));
+        rings.push_back(ring_of_pddl(a.args[1]).value_or(domain::RingColor::None));
   const bool usable = after.holds(Atom{"wp-usable", {w}});
   FactStore& wm = sink.wm;
   wm.set_only(Pred::SpawnedFor, w, spawned_for.empty() ? std::nullopt : std::optional<Fact>(Fact{Pred::SpawnedFor, {w, spawned_for}}));
@@ -375,8 +357,8 @@ void write_workpiece(const pddl::State& after, const std::string& w, PddlSink& s
     return;
   }
   wm.set_only(Pred::Wp, w, Fact{Pred::Wp, {w}});
-  const auto base_code = static_cast<domain::BaseColor>(index_of(base, kBase));
-  wm.set_only(Pred::WpCol, w, Fact{Pred::WpCol, {w, base_code, rings, static_cast<domain::CapColor>(index_of(cap, kCap))}});
+  const auto b = base_of_pddl(base).value_or(domain::BaseColor::None);
+  wm.set_only(Pred::WpCol, w, Fact{Pred::WpCol, {w, b, rings, cap_of_pddl(cap).value_or(domain::CapColor::None)}});
   wm.set_only(Pred::WpAt, w, held ? std::nullopt : std::optional<Fact>(Fact{Pred::WpAt, {w, loc[0], side_of(loc[1])}}));
   wm.set_only(Pred::WpHeld, w, held ? std::optional<Fact>(Fact{Pred::WpHeld, {w, loc[0]}}) : std::nullopt);
 }
@@ -386,15 +368,15 @@ void write_machine(const PddlView& view, const pddl::State& after, const std::st
   std::optional<Fact> buffered, filled;
   for (const auto& a : after.atoms) {
     if (a.args.empty() || a.args[0] != m) continue;
-    if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, static_cast<domain::CapColor>(index_of(a.args[1], kCap))}};
-    if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, index_of(a.args[1], kNum)}};
+    if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, cap_of_pddl(a.args[1]).value_or(domain::CapColor::None)}};
+    if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, num_of_pddl(a.args[1]).value_or(0)}};
   }
   if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
     sink.wm.set_only(Pred::CsBuffered, m, buffered);
   if (view.state.holds(Atom{"mps-type", {m, "RS"}})) sink.wm.set_only(Pred::RsFilled, m, filled);
   for (int n = 0; n < 3; ++n) {
-    const bool was_free = view.state.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
-    const bool free = after.holds(Atom{"spot-free", {m, kSpot[static_cast<std::size_t>(n)]}});
+    const bool was_free = view.state.holds(Atom{"spot-free", {m, pddl_spot(n)}});
+    const bool free = after.holds(Atom{"spot-free", {m, pddl_spot(n)}});
     const Fact taken{Pred::ShelfTaken, {m, n}};
     if (free && !was_free) sink.wm.assert_fact(taken);
     if (!free && was_free) sink.wm.retract(taken);

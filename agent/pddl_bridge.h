@@ -1,29 +1,34 @@
 #pragma once
 // The executive's world seen through the shipped PDDL domain (agent/pddl/rcll-domain.pddl),
-// and the way back. The executive keeps its world in its own terms (the team's shared facts,
-// the refbox view, its locks); before it dispatches an action it grounds the action as a
-// domain operator and projects the facts about that action's objects into a pddl::State; the
-// action model decides executability there, and the operator's effects are written back
-// into the executive's facts. See agent/README.md "PDDL in the loop".
+// and the way back. Before it dispatches an action the executive grounds it as a domain
+// operator and projects the world about that action's objects into a pddl::State; the action
+// model decides executability there, and the operator's effects are written back into the
+// shared facts. See agent/README.md "PDDL in the loop".
 //
-// Projection (per action, only the objects among its arguments plus the robot itself):
-//   robot      self, at (from the last place reached; START before any), can-hold, holding,
-//              entered-field / robot-waiting
-//   machine    mps-type, mps-team, mps-state (sensed: the refbox), mps-side-free (no wp-at),
-//              locked (own team lock), location-locked (sensed: the lock service), cs-buffered,
-//              cs-can-perform, cs-color, rs-ring-spec (RingInfo), rs-filled-with, shelf spots
-//              (spot-free / wp-on-shelf; the carrier of the action's slot is the action's cc)
-//   workpiece  wp-usable, wp-at / holding, wp-base/ring1..3/cap-color, or for a spawned one
-//              wp-spawned-for, wp-unused and *_NONE colours
-//   order      order-complexity, -base/-ring1..3/-cap-color, order-gate (OrderInfo)
-//   private    the goal's own atoms: bs-prepared-*, cs-prepared-for, rs-prepared-color,
-//              ds-prepared-order, order-fulfilled, ss-* (kept per goal, dropped with it)
-// Write-back: workpieces touched by an effect get their wp / wp-col / wp-at / wp-held facts
-// rewritten (gone when neither usable nor anywhere); cs-buffered, rs-filled, shelf-taken,
-// spawned-for likewise; at / entered-field update the robot; private atoms stay with the goal.
+// Projection (per action, only the objects among its arguments plus the robot itself). The
+// shared facts are not translated here: the facts about those objects are selected and read
+// through the one table of fact_pddl.h (domain_atoms()); what is added here is what the shared
+// facts do not hold:
+//   from the facts   holding (the robot's and the piece's wp-held), wp-usable, wp-at (unless
+//                    held), colours (wp-col, none without one), wp-spawned-for / wp-unused (a
+//                    piece not yet usable), cs-buffered, rs-filled-with, spot-free
+//   closed world     can-hold (no holding), mps-side-free (no wp-at there), rs-filled-with ZERO,
+//                    the shelf's carriers (wp-on-shelf on every spot not free)
+//   refbox           mps-type, mps-team, mps-state (sensed), rs-ring-spec (RingInfo), order-*
+//   game setup       cs-color (the shelves), cs-can-perform (from the buffered cap)
+//   robot / locks    self, at (the last place reached; START before any), entered-field /
+//                    robot-waiting, locked, location-locked (sensed: the lock service)
+//   private          the goal's own atoms: bs-prepared-*, cs-prepared-for, rs-prepared-color,
+//                    ds-prepared-order, order-fulfilled, ss-* (kept per goal, dropped with it)
+// Write-back: the facts of the workpieces and machines an effect touched are read back from
+// the state after it through the same names (gone when neither usable nor anywhere); at /
+// entered-field update the robot; private atoms stay with the goal. It stays because the shared
+// facts are the team's replica in their own wire form (their bytes are the logs' contract), not
+// the domain's atoms: a write-back is where a domain state becomes those facts again.
 #include <set>
 #include <string>
 
+#include "agent/fact_pddl.h"  // the domain names of the typed values (pddl_base, ...)
 #include "agent/goal_classes.h"
 #include "agent/locks.h"
 #include "agent/pddl/action_model.h"
@@ -55,12 +60,5 @@ struct PddlSink {
 
 /// Applies `e` (computed in `view.state`) to the executive: the non-sensed adds and deletes.
 void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl::Effects& e, PddlSink sink);
-
-/// Name mappings used by the projection (exposed for tests).
-std::string pddl_base(int c);   // 0 BASE_NONE, 1 BASE_RED .. 4 BASE_CLEAR
-std::string pddl_ring(int c);   // 0 RING_NONE, 1 RING_BLUE .. 4 RING_YELLOW
-std::string pddl_cap(int c);    // 0 CAP_NONE, 1 CAP_BLACK, 2 CAP_GREY
-std::string pddl_num(int n);    // 0 ZERO .. 3 THREE
-std::string pddl_order(int id);  // "O3"
 
 }  // namespace rcll::agent
