@@ -3,6 +3,7 @@
 #include <rcll/skill_command_t.hpp>
 
 #include "agent/executors.h"
+#include "agent/find_ptr.h"
 
 namespace rcll::agent {
 
@@ -51,8 +52,7 @@ const std::map<std::string, ActionType>& action_types() {
 }
 
 const ActionType* find_action_type(const std::string& name) {
-  auto it = action_types().find(name);
-  return it == action_types().end() ? nullptr : &it->second;
+  return find_ptr(action_types(), name);
 }
 
 }  // namespace rcll::agent

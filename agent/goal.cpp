@@ -2,45 +2,33 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iterator>
+
+#include "agent/find_ptr.h"
 
 namespace rcll::agent {
 
-const char* to_string(GoalMode m) {
-  switch (m) {
-    case GoalMode::Formulated: return "FORMULATED";
-    case GoalMode::Selected: return "SELECTED";
-    case GoalMode::Expanded: return "EXPANDED";
-    case GoalMode::Committed: return "COMMITTED";
-    case GoalMode::Dispatched: return "DISPATCHED";
-    case GoalMode::Finished: return "FINISHED";
-    case GoalMode::Evaluated: return "EVALUATED";
-    case GoalMode::Retracted: return "RETRACTED";
-  }
-  return "?";
-}
+namespace {
+// The names in declaration order (goal.h): the strings of records and logs.
+constexpr const char* kModeNames[] = {"FORMULATED", "SELECTED", "EXPANDED", "COMMITTED",
+                                      "DISPATCHED", "FINISHED", "EVALUATED", "RETRACTED"};
+constexpr const char* kOutcomeNames[] = {"UNKNOWN", "COMPLETED", "FAILED", "REJECTED"};
+constexpr const char* kSubTypeNames[] = {"SIMPLE",        "RUN-ONE-OF-SUBGOALS", "RUN-ALL-OF-SUBGOALS", "TRY-ALL-OF-SUBGOALS",
+                                         "RETRY-SUBGOAL", "TIMEOUT-SUBGOAL",     "RUN-ENDLESS"};
+static_assert(std::size(kModeNames) == static_cast<std::size_t>(GoalMode::Retracted) + 1);
+static_assert(std::size(kOutcomeNames) == static_cast<std::size_t>(GoalOutcome::Rejected) + 1);
+static_assert(std::size(kSubTypeNames) == static_cast<std::size_t>(SubType::RunEndless) + 1);
 
-const char* to_string(GoalOutcome o) {
-  switch (o) {
-    case GoalOutcome::Unknown: return "UNKNOWN";
-    case GoalOutcome::Completed: return "COMPLETED";
-    case GoalOutcome::Failed: return "FAILED";
-    case GoalOutcome::Rejected: return "REJECTED";
-  }
-  return "?";
+template <class E, std::size_t N>
+const char* name_in(const char* const (&names)[N], E e) {
+  const auto i = static_cast<std::size_t>(e);
+  return i < N ? names[i] : "?";
 }
+}  // namespace
 
-const char* to_string(SubType s) {
-  switch (s) {
-    case SubType::Simple: return "SIMPLE";
-    case SubType::RunOne: return "RUN-ONE-OF-SUBGOALS";
-    case SubType::RunAll: return "RUN-ALL-OF-SUBGOALS";
-    case SubType::TryAll: return "TRY-ALL-OF-SUBGOALS";
-    case SubType::Retry: return "RETRY-SUBGOAL";
-    case SubType::Timeout: return "TIMEOUT-SUBGOAL";
-    case SubType::RunEndless: return "RUN-ENDLESS";
-  }
-  return "?";
-}
+const char* to_string(GoalMode m) { return name_in(kModeNames, m); }
+const char* to_string(GoalOutcome o) { return name_in(kOutcomeNames, o); }
+const char* to_string(SubType s) { return name_in(kSubTypeNames, s); }
 
 int GoalTree::add(Goal g, double now) {
   g.id = next_id_++;
@@ -55,15 +43,8 @@ int GoalTree::add(Goal g, double now) {
   return id;
 }
 
-Goal* GoalTree::find(int id) {
-  auto it = goals_.find(id);
-  return it == goals_.end() ? nullptr : &it->second;
-}
-
-const Goal* GoalTree::find(int id) const {
-  auto it = goals_.find(id);
-  return it == goals_.end() ? nullptr : &it->second;
-}
+Goal* GoalTree::find(int id) { return find_ptr(goals_, id); }
+const Goal* GoalTree::find(int id) const { return find_ptr(goals_, id); }
 
 std::vector<int> GoalTree::children(int id) const {
   auto it = kids_.find(id);

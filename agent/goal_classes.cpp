@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "agent/executive.h"
+#include "agent/find_ptr.h"
 
 namespace rcll::agent {
 
@@ -199,6 +200,16 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
   }
 }
 
+// Where this robot gets an intermediate product from: "" when it holds it, else the RS at whose
+// output it is ready (with the gripper free); nullopt when it cannot get it.
+std::optional<std::string> fetch_from(const Ctx& c, const WorkpieceView& w, const std::string& held) {
+  if (w.id == held) return std::string();
+  if (!held.empty() || w.side != "OUTPUT") return std::nullopt;
+  const auto* mv = c.st.refbox.machine(w.machine);
+  if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) return std::nullopt;
+  return w.machine;
+}
+
 bool blocked(const Ctx& c, const order_t& o) {
   (void)c;
   (void)o;
@@ -245,14 +256,9 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     bool prefix_ok = true;
     for (int i = 0; i < k; ++i) prefix_ok &= w.rings[i] == o.ring_colors[i];
     if (!prefix_ok || w.base != o.base_color) continue;
-    const bool holding_it = w.id == held;
-    std::string prev;
-    if (!holding_it) {
-      if (!held.empty() || w.side != "OUTPUT") continue;
-      const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) continue;
-      prev = w.machine;
-    }
+    const auto source = fetch_from(c, w, held);
+    if (!source) continue;
+    const std::string prev = *source;
     const int col = o.ring_colors[k];
     const std::string rs = c.rs_for_ring(col);
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
@@ -280,14 +286,9 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     bool ok = true;
     for (int i = 0; i < o.nrings; ++i) ok &= w.rings[i] == o.ring_colors[i];
     if (!ok) continue;
-    const bool holding_it = w.id == held;
-    std::string rs;
-    if (!holding_it) {
-      if (!held.empty() || w.side != "OUTPUT") continue;
-      const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) continue;
-      rs = w.machine;
-    }
+    const auto source = fetch_from(c, w, held);
+    if (!source) continue;
+    const std::string rs = *source;
     if (!(o.delivery_period_begin < c.game_time + kCapLead)) continue;  // do not park products at a CS output
     for (const auto& cs : c.machines_of("CS")) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
@@ -506,8 +507,7 @@ const std::map<std::string, GoalClass>& goal_classes() {
 }
 
 const GoalClass* find_goal_class(const std::string& name) {
-  auto it = goal_classes().find(name);
-  return it == goal_classes().end() ? nullptr : &it->second;
+  return find_ptr(goal_classes(), name);
 }
 
 }  // namespace rcll::agent

@@ -1,5 +1,7 @@
 #include "agent/locks.h"
 
+#include "agent/coord/mutex_manager.h"
+
 namespace rcll::agent {
 
 const char* to_string(LockState s) {
@@ -13,15 +15,7 @@ const char* to_string(LockState s) {
 }
 
 mutex_t PeerLocks::msg(int8_t kind, const std::string& name, int owner, int64_t rid, double now) const {
-  mutex_t m{};
-  m.team = cfg_.team;
-  m.sender = cfg_.robot;
-  m.kind = kind;
-  m.name = name;
-  m.owner = owner;
-  m.request_id = rid;
-  m.time = now;
-  return m;
+  return coord::mutex_message(cfg_.team, cfg_.robot, kind, name, owner, rid, now);
 }
 
 LockState PeerLocks::request(const std::string& name, double now) {

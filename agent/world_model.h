@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "agent/fact.h"
+#include "agent/find_ptr.h"
 #include "domain/field.h"
 #include "domain/game_setup.h"
 #include "domain/machine_state.h"
@@ -92,8 +93,7 @@ struct RefboxView {
     return state == game_state_t::STATE_RUNNING ? game_time + (now - game_time_at) : game_time;
   }
   const MachineView* machine(const std::string& m) const {
-    auto it = machines.find(m);
-    return it == machines.end() ? nullptr : &it->second;
+    return find_ptr(machines, m);
   }
   std::optional<domain::MachineState> state_of(const std::string& m) const {
     const MachineView* v = machine(m);

@@ -20,6 +20,12 @@ std::string mutex_channel(int team) { return bus::channel::kMutex.name(team); }
 
 std::string location_mutex(const std::string& machine, const std::string& side) { return "loc:" + machine + "-" + side; }
 
+rcll::mutex_t mutex_message(int team, int sender, int8_t kind, const std::string& name, int owner, int64_t request_id,
+                            double time) {
+  // mutex_t's fields in their declaration order (lcmtypes/mutex_t.lcm); braces refuse a narrowing
+  return rcll::mutex_t{static_cast<int8_t>(team), sender, kind, name, owner, request_id, time};
+}
+
 MutexManager::MutexManager(MutexConfig config) : config_(config) {}
 
 void MutexManager::request(const std::string& name) {
@@ -56,15 +62,7 @@ bool MutexManager::may_vote(double now) const {
 }
 
 void MutexManager::emit(const std::string& name, int8_t kind, int owner, int64_t id) {
-  rcll::mutex_t m;
-  m.team = static_cast<int8_t>(config_.team);
-  m.sender = config_.self;
-  m.kind = kind;
-  m.name = name;
-  m.owner = owner;
-  m.request_id = id;
-  m.time = s_.now;
-  s_.out.push_back(m);
+  s_.out.push_back(mutex_message(config_.team, config_.self, kind, name, owner, id, s_.now));
 }
 
 int64_t MutexManager::send_own(const std::string& name, Entry& e, int8_t kind) {

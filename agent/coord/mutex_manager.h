@@ -50,6 +50,9 @@ const char* to_string(MutexState s);
 std::string mutex_channel(int team);
 /// Name of the location lock of a machine side: "loc:<machine>-<side>", e.g. "loc:C-BS-INPUT".
 std::string location_mutex(const std::string& machine, const std::string& side);
+/// One mutex message with every field set (the lock services' only way to build one).
+rcll::mutex_t mutex_message(int team, int sender, int8_t kind, const std::string& name, int owner, int64_t request_id,
+                            double time);
 
 struct MutexConfig {
   int team = 0;                    // 0 CYAN, 1 MAGENTA; messages of the other team are ignored

@@ -10,6 +10,25 @@ namespace {
 
 bool all_dispatchable(const Goal&) { return true; }
 
+// Tests that modes, outcomes and sub-types have the names records and logs use, and that the
+// goal tree's lookup answers nullptr for an unknown id.
+TEST(GoalNames, RecordStrings) {
+  EXPECT_STREQ(to_string(GoalMode::Formulated), "FORMULATED");
+  EXPECT_STREQ(to_string(GoalMode::Dispatched), "DISPATCHED");
+  EXPECT_STREQ(to_string(GoalMode::Retracted), "RETRACTED");
+  EXPECT_STREQ(to_string(GoalOutcome::Unknown), "UNKNOWN");
+  EXPECT_STREQ(to_string(GoalOutcome::Rejected), "REJECTED");
+  EXPECT_STREQ(to_string(SubType::Simple), "SIMPLE");
+  EXPECT_STREQ(to_string(SubType::RunOne), "RUN-ONE-OF-SUBGOALS");
+  EXPECT_STREQ(to_string(SubType::RunEndless), "RUN-ENDLESS");
+  EXPECT_STREQ(to_string(static_cast<GoalMode>(99)), "?");
+  GoalTree t;
+  const int id = t.add(Goal{}, 0);
+  EXPECT_NE(t.find(id), nullptr);
+  EXPECT_EQ(t.find(id + 1), nullptr);
+  EXPECT_EQ(static_cast<const GoalTree&>(t).find(id + 1), nullptr);
+}
+
 struct TreeFixture : ::testing::Test {
   GoalTree t;
   double now = 0;

@@ -17,6 +17,18 @@ namespace {
 
 constexpr double kTick = 0.1;  // s
 
+// Tests that a mutex message carries every field it is given (both lock services build theirs so).
+TEST(MutexMessage, EveryFieldSet) {
+  const mutex_t m = mutex_message(1, 3, mutex_t::RENEW, "loc:M-CS2-INPUT", 2, int64_t(1) << 40, 12.5);
+  EXPECT_EQ(m.team, 1);
+  EXPECT_EQ(m.sender, 3);
+  EXPECT_EQ(m.kind, mutex_t::RENEW);
+  EXPECT_EQ(m.name, "loc:M-CS2-INPUT");
+  EXPECT_EQ(m.owner, 2);
+  EXPECT_EQ(m.request_id, int64_t(1) << 40);
+  EXPECT_DOUBLE_EQ(m.time, 12.5);
+}
+
 // Three (or n) managers on a simulated team network: every message is broadcast to the
 // peers, each copy may be lost, is delayed 1..max_delay ticks, and is dropped between agents
 // in different partition groups. Inboxes are delivered in (sender, seq) order like the bus.
