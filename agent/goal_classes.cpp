@@ -11,6 +11,8 @@ namespace rcll::agent {
 // Formulation (the queries it reads are Ctx's, world_queries.cpp)
 
 using MS = domain::MachineState;
+using domain::BaseColor;
+using domain::CapColor;
 
 namespace {
 
@@ -67,17 +69,17 @@ Goal leaf(const std::string& cls, double prio, Params p, std::vector<std::string
   return g;
 }
 
-std::string rings_str(const std::vector<int>& r) {
+std::string rings_str(const Rings& r) {
   std::string s;
-  for (int x : r) s += std::to_string(x);
+  for (auto x : r) s += code(x);
   return s.empty() ? "0" : s;
 }
 
 bool colours_match(const WorkpieceView& w, const order_t& o) {
-  if (w.base != o.base_color || w.cap != o.cap_color) return false;
+  if (w.base != base_of(o) || w.cap != cap_of(o)) return false;
   if (static_cast<int>(w.rings.size()) != o.nrings) return false;
   for (int i = 0; i < o.nrings; ++i)
-    if (w.rings[i] != o.ring_colors[i]) return false;
+    if (w.rings[static_cast<std::size_t>(i)] != ring_of(o, i)) return false;
   return true;
 }
 
@@ -86,7 +88,7 @@ bool holds_base_for(const Ctx& c, const order_t& o, std::string& wp) {
   const std::string h = c.held();
   if (h.empty()) return false;
   auto w = c.wp(h);
-  if (!w || w->base != o.base_color || !w->rings.empty() || w->cap) return false;
+  if (!w || w->base != base_of(o) || !w->rings.empty() || w->cap != CapColor::None) return false;
   if (w->order != 0 && w->order != o.id) return false;
   if (w->order == 0 && c.order_started(o.id)) return false;
   wp = h;
@@ -122,16 +124,16 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
       prio = base("CLEAR-MPS-BS");
       node = "URGENT";
     } else if (mv->type == "CS" && w.side == "OUTPUT") {
-      if (w.cap == 0 && w.base == 4) prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
+      if (w.cap == CapColor::None && w.base == BaseColor::Clear) prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
       else if (w.order != 0) {
         auto it = c.st.refbox.orders.find(w.order);
         if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time || !c.order_open(w.order))
           prio = base("CLEAR-MPS-CS");
-      } else if (w.cap == 0) prio = base("CLEAR-MPS-CS");
+      } else if (w.cap == CapColor::None) prio = base("CLEAR-MPS-CS");
     } else if (mv->type == "RS" && w.side == "OUTPUT") {
-      if (w.cap == 0 && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
+      if (w.cap == CapColor::None && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
       auto it = c.st.refbox.orders.find(w.order);
-      if (w.cap == 0 && w.order && it != c.st.refbox.orders.end() && !c.cap_available(it->second.cap_color))
+      if (w.cap == CapColor::None && w.order && it != c.st.refbox.orders.end() && !c.cap_available(cap_of(it->second)))
         prio = base("CLEAR-MPS-RS");  // its ring points are earned; free the RS
     }
     if (prio < 0) continue;
@@ -190,7 +192,7 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
     if (!first_step_wp(c, o, wp, holding)) continue;
     for (const auto& cs : c.machines_of("CS")) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
-      if (c.cs_buffered(cs) != o.cap_color) continue;
+      if (c.cs_buffered(cs) != cap_of(o)) continue;
       Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
                {"mps", cs}, {"cs-color", str(o.cap_color)}, {"order", str(o.id)}, {"wp", wp}};
       double prio = base("PRODUCE-C0") + c.d(holding ? cs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]) - (competitive_low(c, o) ? 1 : 0);
@@ -222,7 +224,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (c.delivered(o) >= o.quantity_requested) continue;
     if (!(o.delivery_period_end > c.game_time + 30)) continue;
     if (!(o.delivery_period_begin < c.game_time + start_lead(o.complexity))) continue;
-    if (!c.cap_available(o.cap_color)) continue;  // the shelves are not refilled: no cap, no product
+    if (!c.cap_available(cap_of(o))) continue;  // the shelves are not refilled: no cap, no product
     const int col = o.ring_colors[0];
     const std::string rs = c.rs_for_ring(col);
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
@@ -254,8 +256,8 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     const int k = static_cast<int>(w.rings.size());
     if (o.complexity < 2 || k < 1 || k >= o.nrings) continue;
     bool prefix_ok = true;
-    for (int i = 0; i < k; ++i) prefix_ok &= w.rings[i] == o.ring_colors[i];
-    if (!prefix_ok || w.base != o.base_color) continue;
+    for (int i = 0; i < k; ++i) prefix_ok &= w.rings[static_cast<std::size_t>(i)] == ring_of(o, i);
+    if (!prefix_ok || w.base != base_of(o)) continue;
     const auto source = fetch_from(c, w, held);
     if (!source) continue;
     const std::string prev = *source;
@@ -282,9 +284,9 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     const order_t* op = c.open_order_of(w);
     if (!op) continue;
     const order_t& o = *op;
-    if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || w.base != o.base_color) continue;
+    if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || w.base != base_of(o)) continue;
     bool ok = true;
-    for (int i = 0; i < o.nrings; ++i) ok &= w.rings[i] == o.ring_colors[i];
+    for (int i = 0; i < o.nrings; ++i) ok &= w.rings[static_cast<std::size_t>(i)] == ring_of(o, i);
     if (!ok) continue;
     const auto source = fetch_from(c, w, held);
     if (!source) continue;
@@ -292,7 +294,7 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     if (!(o.delivery_period_begin < c.game_time + kCapLead)) continue;  // do not park products at a CS output
     for (const auto& cs : c.machines_of("CS")) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
-      if (c.cs_buffered(cs) != o.cap_color) continue;
+      if (c.cs_buffered(cs) != cap_of(o)) continue;
       Params p{{"robot", c.robot()}, {"wp", w.id}, {"rs", rs}, {"mps", cs}, {"cs-color", str(o.cap_color)},
                {"order", str(o.id)}};
       std::vector<std::string> req{cs + "-INPUT", w.id};
@@ -307,25 +309,25 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
   const std::string h = c.held();
   if (!h.empty()) {
     auto w = c.wp(h);
-    if (!w || w->base != 4 || w->cap == 0) return;
+    if (!w || w->base != BaseColor::Clear || w->cap == CapColor::None) return;
     for (const auto& cs : c.machines_of("CS")) {
-      if (!c.usable(cs) || c.cs_buffered(cs) || c.handling_pending(cs) || c.cs_color(cs) != w->cap) continue;
+      if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs) || c.cs_color(cs) != w->cap) continue;
       if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
-      Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", h}, {"slot", ""}, {"cap-color", str(w->cap)}};
+      Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", h}, {"slot", ""}, {"cap-color", code(w->cap)}};
       out.push_back({leaf("FILL-CAP", base("FILL-CAP") + c.d(cs + "-INPUT"), p, {cs + "-INPUT", h}), "PREPARE-CAPS"});
     }
     return;
   }
   for (const auto& cs : c.machines_of("CS")) {
-    if (!c.usable(cs) || c.cs_buffered(cs) || c.handling_pending(cs)) continue;
+    if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs)) continue;
     if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
     const int slot = c.shelf_slot(cs);
     if (slot < 0) continue;
-    const int col = c.cs_color(cs);
+    const CapColor col = c.cs_color(cs);
     bool needed = false;
-    for (const auto& [id, o] : c.st.refbox.orders) needed |= o.cap_color == col && c.order_started(id);
+    for (const auto& [id, o] : c.st.refbox.orders) needed |= cap_of(o) == col && c.order_started(id);
     const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
-    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", str(col)}};
+    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", code(col)}};
     double prio = base("FILL-CAP") + c.d(cs + "-INPUT") + (needed ? 1 : 0);
     out.push_back({leaf("FILL-CAP", prio, p, {cs + "-INPUT", cs + "-SHELF"}), "PREPARE-CAPS"});
   }
@@ -380,7 +382,7 @@ void f_get_shelf_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
     const int slot = c.shelf_slot(cs);
     if (slot < 0) continue;
     const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
-    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", str(c.cs_color(cs))}};
+    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", code(c.cs_color(cs))}};
     out.push_back({leaf("GET-SHELF-TO-FILL-RS", base("GET-SHELF-TO-FILL-RS") + c.d(cs + "-INPUT"), p, {cc, cs + "-SHELF"}), "PREPARE-RINGS"});
   }
 }
@@ -389,7 +391,7 @@ void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   const std::string h = c.held();
   if (h.empty()) return;
   auto w = c.wp(h);
-  if (!w || w->order != 0 || w->cap != 0 || !w->rings.empty()) return;
+  if (!w || w->order != 0 || w->cap != CapColor::None || !w->rings.empty()) return;
   for (const auto& rs : c.machines_of("RS")) {
     const auto s = c.mstate(rs);
     if (!s || *s == MS::Broken || c.rs_filled(rs) > 2) continue;
@@ -408,9 +410,10 @@ void f_discard(const Ctx& c, std::vector<Candidate>& out) {
   // a product of an open order is kept a while (e.g. its RS is being refilled after a failed put)
   auto w = c.wp(h);
   auto oit = w ? c.st.refbox.orders.find(w->order) : c.st.refbox.orders.end();
-  const bool cap_ok = w && (w->cap || (oit != c.st.refbox.orders.end() && c.cap_available(oit->second.cap_color)));
-  const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap) && cap_ok;
-  const bool capped_carrier = w && w->base == 4 && w->cap;
+  const bool capped = w && w->cap != CapColor::None;
+  const bool cap_ok = capped || (w && oit != c.st.refbox.orders.end() && c.cap_available(cap_of(oit->second)));
+  const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || capped) && cap_ok;
+  const bool capped_carrier = capped && w->base == BaseColor::Clear;
   if ((product || capped_carrier) && c.st.held_seen == h && c.now - c.st.held_since < kKeepProductS) return;
   out.push_back({leaf("DISCARD-UNKNOWN", base("DISCARD-UNKNOWN"), {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
 }

@@ -23,13 +23,25 @@ struct ExecState;
 /// A workpiece as the shared world model knows it.
 struct WorkpieceView {
   std::string id;              // "WP-..." (bases) or "CC-..." (cap carriers)
-  int base = 0;                // 1 RED 2 BLACK 3 SILVER 4 CLEAR
-  std::vector<int> rings;      // mounted rings, first first
-  int cap = 0;                 // 0 none, 1 BLACK, 2 GREY
+  domain::BaseColor base = domain::BaseColor::None;  // CLEAR: a cap carrier
+  Rings rings;                                       // mounted rings, first first
+  domain::CapColor cap = domain::CapColor::None;
   std::string machine, side;   // where it is ("" if held)
   std::string held_by;         // robot name "R-2", "" if not held
   int order = 0;               // bound order, 0 none
 };
+
+/// An order's colours in the domain's types (order_t keeps the refbox's codes).
+inline domain::BaseColor base_of(const order_t& o) { return static_cast<domain::BaseColor>(o.base_color); }
+inline domain::CapColor cap_of(const order_t& o) { return static_cast<domain::CapColor>(o.cap_color); }
+inline domain::RingColor ring_of(const order_t& o, int i) {
+  return static_cast<domain::RingColor>(o.ring_colors[static_cast<std::size_t>(i)]);
+}
+/// A colour's code as plan parameters and the refbox messages keep it ("2").
+template <class Colour>
+std::string code(Colour c) {
+  return std::to_string(static_cast<int>(c));
+}
 
 /// What formulation and plan expansion read: the executive's world model at one instant.
 struct Ctx {
@@ -46,8 +58,8 @@ struct Ctx {
   bool usable(const std::string& m) const;         // known and neither BROKEN nor DOWN
   bool side_free(const std::string& m, const std::string& side) const;  // no wp there
   bool handling_pending(const std::string& m) const;  // an mps-handling request waits
-  int cs_buffered(const std::string& m) const;     // cap colour buffered, 0 none
-  int cs_color(const std::string& m) const;        // cap colour on its shelf
+  domain::CapColor cs_buffered(const std::string& m) const;  // cap colour buffered, None none
+  domain::CapColor cs_color(const std::string& m) const;     // cap colour on its shelf
   int rs_filled(const std::string& m) const;       // unused bases on the slide
   int shelf_slot(const std::string& m) const;      // a slot with a cap carrier, -1 none
   int ring_cost(int color) const;                  // additional bases, 0 if unknown
@@ -64,7 +76,7 @@ struct Ctx {
   bool order_allowed(const order_t& o) const;
   bool bs_usable() const;
   /// A cap of this colour can still be had: buffered in a CS or a carrier on a shelf of its colour.
-  bool cap_available(int color) const;
+  bool cap_available(domain::CapColor color) const;
   double d(const std::string& place) const;        // distance factor (0, 1]
 };
 

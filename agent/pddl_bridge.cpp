@@ -85,8 +85,8 @@ struct Projector {
       if (locks.state(LockName::location(m, side).name) == LockState::Acquired) add("location-locked", {m, side});
     if (type == "CS") {
       if (auto f = c.st.wm.find(Pred::CsBuffered, 0, m)) add(*f);
-      add("cs-can-perform", {m, c.cs_buffered(m) ? "MOUNT_CAP" : "RETRIEVE_CAP"});
-      add("cs-color", {m, pddl_cap(c.cs_color(m))});
+      add("cs-can-perform", {m, c.cs_buffered(m) != domain::CapColor::None ? "MOUNT_CAP" : "RETRIEVE_CAP"});
+      add("cs-color", {m, pddl_name(c.cs_color(m))});
     }
     if (type == "RS") {
       if (v)
@@ -108,7 +108,7 @@ struct Projector {
       const std::string w = n == slot && !cc.empty() ? cc : "CC-" + m + "-" + std::to_string(n);
       s.add_object(w, "cap-carrier");
       add("wp-on-shelf", {w, m, spot});
-      add(Fact{Pred::WpCol, {w, domain::BaseColor::Clear, Rings{}, static_cast<domain::CapColor>(c.cs_color(m))}});
+      add(Fact{Pred::WpCol, {w, domain::BaseColor::Clear, Rings{}, c.cs_color(m)}});
     }
   }
 
@@ -240,7 +240,7 @@ struct Grounding {
       auto v = c.wp(w);
       const int pos = Pi(a.params, "ring-pos");
       for (int i = 0; i + 1 < pos; ++i)
-        args.push_back(pddl_ring(v && i < static_cast<int>(v->rings.size()) ? v->rings[static_cast<std::size_t>(i)] : 0));
+        args.push_back(pddl_name(v && i < static_cast<int>(v->rings.size()) ? v->rings[static_cast<std::size_t>(i)] : domain::RingColor::None));
       args.insert(args.end(), {before, after, pddl_num(req)});
     } else if (op.rfind("fulfill-order-c", 0) == 0) {
       const int id = Pi(a.params, "order");
@@ -284,7 +284,7 @@ struct Grounding {
       pr.shelf(m, -1, "");
       const std::string cc = "CC-" + m + "-" + std::to_string(spot);
       pr.s.add_object(cc, "cap-carrier");
-      args = {m, pddl_spot(spot), cc, pddl_cap(c.cs_color(m))};
+      args = {m, pddl_spot(spot), cc, pddl_name(c.cs_color(m))};
     } else if (op == "lock" || op == "unlock") {
       const std::string name = P(a.params, "name");
       pr.machine(name);

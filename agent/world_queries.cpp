@@ -40,13 +40,13 @@ bool Ctx::side_free(const std::string& m, const std::string& side) const {
 
 bool Ctx::handling_pending(const std::string& m) const { return st.wm.find(Pred::MpsHandling, 0, m).has_value(); }
 
-int Ctx::cs_buffered(const std::string& m) const {
+domain::CapColor Ctx::cs_buffered(const std::string& m) const {
   auto f = st.wm.find(Pred::CsBuffered, 0, m);
-  return f ? static_cast<int>(f->cap(1)) : 0;
+  return f ? f->cap(1) : domain::CapColor::None;
 }
 
-int Ctx::cs_color(const std::string& m) const {
-  return static_cast<int>(domain::shelf_cap(cfg.shelves, m));  // the game setup's shelves
+domain::CapColor Ctx::cs_color(const std::string& m) const {
+  return domain::shelf_cap(cfg.shelves, m);  // the game setup's shelves
 }
 
 int Ctx::rs_filled(const std::string& m) const {
@@ -78,10 +78,9 @@ std::vector<WorkpieceView> Ctx::workpieces() const {
     auto it = w.find(a.obj(0));
     if (it == w.end()) continue;
     auto& v = it->second;
-    v.base = static_cast<int>(a.base(1));
-    v.rings.clear();
-    for (auto r : a.rings(2)) v.rings.push_back(static_cast<int>(r));
-    v.cap = static_cast<int>(a.cap(3));
+    v.base = a.base(1);
+    v.rings = a.rings(2);
+    v.cap = a.cap(3);
   }
   for (const auto& a : st.wm.query(Pred::WpAt))
     if (auto it = w.find(a.obj(0)); it != w.end()) {
@@ -130,7 +129,7 @@ bool Ctx::order_open(int order) const {
 }
 
 const order_t* Ctx::open_order_of(const WorkpieceView& w) const {
-  if (!w.order || w.cap) return nullptr;
+  if (!w.order || w.cap != domain::CapColor::None) return nullptr;
   auto it = st.refbox.orders.find(w.order);
   if (it == st.refbox.orders.end() || !order_open(it->second.id)) return nullptr;
   return &it->second;
@@ -146,13 +145,13 @@ bool Ctx::order_allowed(const order_t& o) const {
 
 bool Ctx::bs_usable() const { return usable(mname("BS")); }
 
-bool Ctx::cap_available(int color) const {
+bool Ctx::cap_available(domain::CapColor color) const {
   for (const auto& cs : machines_of("CS")) {
     if (cs_buffered(cs) == color) return true;
     if (cs_color(cs) == color && shelf_slot(cs) >= 0) return true;
   }
   for (const auto& w : workpieces())
-    if (w.base == 4 && w.cap == color) return true;  // a carrier on its way
+    if (w.base == domain::BaseColor::Clear && w.cap == color) return true;  // a carrier on its way
   return false;
 }
 

@@ -27,6 +27,34 @@ struct Formulation : ::testing::Test {
   }
 };
 
+// Tests that the workpiece view reads the typed facts: colours as domain/ enums, place, holder
+// and order, in name order, and that a piece without wp(w) is no workpiece.
+TEST_F(Formulation, WorkpieceViewIsTyped) {
+  for (const char* k : {"wp(WP-B)", "wp-col(WP-B,2,31,1)", "wp-at(WP-B,C-RS1,OUTPUT)", "wp-order(WP-B,4)", "wp(WP-A)",
+                        "wp-col(WP-A,4,0,2)", "wp-held(WP-A,R-1)", "wp-col(WP-GHOST,1,0,0)"})
+    st().wm.assert_fact(F(k));
+  st().wm.assert_fact(F("cs-buffered(C-CS2,2)"));
+  const Ctx c = ex.ctx(100);
+  const auto ws = c.workpieces();
+  ASSERT_EQ(ws.size(), 2u);
+  EXPECT_EQ(ws[0].id, "WP-A");
+  EXPECT_EQ(ws[0].base, domain::BaseColor::Clear);
+  EXPECT_EQ(ws[0].cap, domain::CapColor::Grey);
+  EXPECT_EQ(ws[0].held_by, "R-1");
+  EXPECT_EQ(ws[1].id, "WP-B");
+  EXPECT_EQ(ws[1].base, domain::BaseColor::Black);
+  EXPECT_EQ(ws[1].rings, (Rings{domain::RingColor::Orange, domain::RingColor::Blue}));
+  EXPECT_EQ(ws[1].cap, domain::CapColor::Black);
+  EXPECT_EQ(ws[1].machine, "C-RS1");
+  EXPECT_EQ(ws[1].side, "OUTPUT");
+  EXPECT_EQ(ws[1].order, 4);
+  EXPECT_FALSE(c.wp("WP-GHOST"));
+  EXPECT_EQ(c.cs_buffered("C-CS2"), domain::CapColor::Grey);
+  EXPECT_EQ(c.cs_buffered("C-CS1"), domain::CapColor::None);
+  EXPECT_TRUE(c.cap_available(domain::CapColor::Grey));  // buffered in C-CS2, and the carrier WP-A
+  EXPECT_EQ(code(domain::CapColor::Grey), "2");
+}
+
 TEST_F(Formulation, ResetMpsFromTheSyncedRequest) {
   EXPECT_TRUE(formulate("RESET-MPS").empty());
   st().wm.assert_fact(F("reset-mps(C-CS2)"));
