@@ -126,7 +126,7 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
       if (m.team != team) continue;
       MachineView& v = st_.refbox.machines[m.name];
       v.name = m.name;
-      v.type = m.type;
+      v.type = domain::machine_type_from_string(m.type);
       if (m.zone != v.zone || m.rotation != v.rotation) zones_changed = true;
       v.zone = m.zone;
       v.rotation = m.rotation;

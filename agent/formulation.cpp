@@ -11,6 +11,7 @@ namespace rcll::agent {
 
 using namespace detail;
 using MS = domain::MachineState;
+using MT = domain::MachineType;
 
 bool is_production_critical_class(const std::string& cls) {
   static const std::set<std::string> critical{"DELIVER",  "PRODUCE-C0",      "MOUNT-FIRST-RING", "MOUNT-NEXT-RING", "PRODUCE-CX",
@@ -94,7 +95,7 @@ void Executive::expand_roots(double now) {
         break;
       }
     } else if (cls == "REFILL-SHELF-MAINTAIN") {
-      for (const auto& cs : c.machines_of("CS"))
+      for (const auto& cs : c.machines_of(MT::CS))
         if (c.shelf_slot(cs) < 0) {
           child("REFILL-SHELF", {{"mps", cs}});
           break;

@@ -11,6 +11,7 @@ namespace rcll::agent {
 // Formulation (the queries it reads are Ctx's, world_queries.cpp)
 
 using MS = domain::MachineState;
+using MT = domain::MachineType;
 using domain::BaseColor;
 using domain::CapColor;
 
@@ -119,18 +120,18 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
     if (!mv || mv->state != MS::ReadyAtOutput) continue;
     double prio = -1;
     std::string node = "CLEAR";
-    if (mv->type == "BS") {
+    if (mv->type == MT::BS) {
       if (c.ex.lock_taken(m)) continue;  // a robot is fetching its base there
       prio = base("CLEAR-MPS-BS");
       node = "URGENT";
-    } else if (mv->type == "CS" && w.side == "OUTPUT") {
+    } else if (mv->type == MT::CS && w.side == "OUTPUT") {
       if (w.cap == CapColor::None && w.base == BaseColor::Clear) prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
       else if (w.order != 0) {
         auto it = c.st.refbox.orders.find(w.order);
         if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time || !c.order_open(w.order))
           prio = base("CLEAR-MPS-CS");
       } else if (w.cap == CapColor::None) prio = base("CLEAR-MPS-CS");
-    } else if (mv->type == "RS" && w.side == "OUTPUT") {
+    } else if (mv->type == MT::RS && w.side == "OUTPUT") {
       if (w.cap == CapColor::None && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
       auto it = c.st.refbox.orders.find(w.order);
       if (w.cap == CapColor::None && w.order && it != c.st.refbox.orders.end() && !c.cap_available(cap_of(it->second)))
@@ -159,7 +160,7 @@ void f_deliver(const Ctx& c, std::vector<Candidate>& out) {
     if (!holding_it) {
       if (!held.empty() || w.machine.empty() || w.side != "OUTPUT") continue;
       const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || (mv->type != "CS" && mv->type != "SS") || mv->state != MS::ReadyAtOutput) continue;
+      if (!mv || (mv->type != MT::CS && mv->type != MT::SS) || mv->state != MS::ReadyAtOutput) continue;
     }
     Params p{{"robot", c.robot()}, {"mps", holding_it ? "" : w.machine}, {"order", str(o.id)}, {"wp", w.id},
              {"ds", ds}, {"ds-gate", str(o.delivery_gate)}, {"base-color", str(o.base_color)},
@@ -190,7 +191,7 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
     std::string wp;
     bool holding = false;
     if (!first_step_wp(c, o, wp, holding)) continue;
-    for (const auto& cs : c.machines_of("CS")) {
+    for (const auto& cs : c.machines_of(MT::CS)) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
       if (c.cs_buffered(cs) != cap_of(o)) continue;
       Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
@@ -208,7 +209,7 @@ std::optional<std::string> fetch_from(const Ctx& c, const WorkpieceView& w, cons
   if (w.id == held) return std::string();
   if (!held.empty() || w.side != "OUTPUT") return std::nullopt;
   const auto* mv = c.st.refbox.machine(w.machine);
-  if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) return std::nullopt;
+  if (!mv || mv->type != MT::RS || mv->state != MS::ReadyAtOutput) return std::nullopt;
   return w.machine;
 }
 
@@ -234,7 +235,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (c.st.wm.has({Pred::KeepFree, {rs}})) continue;
     // deadlock guard: another RS keeps a free output for products moving on
     bool other_free = false;
-    for (const auto& r2 : c.machines_of("RS")) other_free |= r2 != rs && c.side_free(r2, "OUTPUT");
+    for (const auto& r2 : c.machines_of(MT::RS)) other_free |= r2 != rs && c.side_free(r2, "OUTPUT");
     if (!other_free) continue;
     std::string wp;
     bool holding = false;
@@ -292,7 +293,7 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     if (!source) continue;
     const std::string rs = *source;
     if (!(o.delivery_period_begin < c.game_time + kCapLead)) continue;  // do not park products at a CS output
-    for (const auto& cs : c.machines_of("CS")) {
+    for (const auto& cs : c.machines_of(MT::CS)) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
       if (c.cs_buffered(cs) != cap_of(o)) continue;
       Params p{{"robot", c.robot()}, {"wp", w.id}, {"rs", rs}, {"mps", cs}, {"cs-color", str(o.cap_color)},
@@ -310,7 +311,7 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
   if (!h.empty()) {
     auto w = c.wp(h);
     if (!w || w->base != BaseColor::Clear || w->cap == CapColor::None) return;
-    for (const auto& cs : c.machines_of("CS")) {
+    for (const auto& cs : c.machines_of(MT::CS)) {
       if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs) || c.cs_color(cs) != w->cap) continue;
       if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
       Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", h}, {"slot", ""}, {"cap-color", code(w->cap)}};
@@ -318,7 +319,7 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
     }
     return;
   }
-  for (const auto& cs : c.machines_of("CS")) {
+  for (const auto& cs : c.machines_of(MT::CS)) {
     if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs)) continue;
     if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
     const int slot = c.shelf_slot(cs);
@@ -356,7 +357,7 @@ void f_get_base_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   if (!c.held().empty() || !c.bs_usable()) return;
   const std::string wp = c.spawned();
   if (wp.empty()) return;
-  for (const auto& rs : c.machines_of("RS")) {
+  for (const auto& rs : c.machines_of(MT::RS)) {
     int boost = 0;
     if (!c.usable(rs) || c.rs_filled(rs) > 2 || !ring_bases_needed(c, rs, boost)) continue;
     int color = 1;
@@ -372,12 +373,12 @@ void f_get_shelf_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   if (!c.held().empty()) return;
   if (!c.cfg.refill_shelves && c.bs_usable()) return;  // shelf caps are scarce: bases come from the BS
   bool need = false;
-  for (const auto& rs : c.machines_of("RS")) {
+  for (const auto& rs : c.machines_of(MT::RS)) {
     int boost = 0;
     need |= c.usable(rs) && c.rs_filled(rs) < 3 && ring_bases_needed(c, rs, boost);
   }
   if (!need) return;
-  for (const auto& cs : c.machines_of("CS")) {
+  for (const auto& cs : c.machines_of(MT::CS)) {
     if (!c.usable(cs)) continue;
     const int slot = c.shelf_slot(cs);
     if (slot < 0) continue;
@@ -392,7 +393,7 @@ void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   if (h.empty()) return;
   auto w = c.wp(h);
   if (!w || w->order != 0 || w->cap != CapColor::None || !w->rings.empty()) return;
-  for (const auto& rs : c.machines_of("RS")) {
+  for (const auto& rs : c.machines_of(MT::RS)) {
     const auto s = c.mstate(rs);
     if (!s || *s == MS::Broken || c.rs_filled(rs) > 2) continue;
     int boost = 0;

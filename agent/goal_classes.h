@@ -53,7 +53,7 @@ struct Ctx {
 
   std::string robot() const;                       // "R-1"
   std::string mname(const char* type, int index = 0) const;  // "C-BS", "C-CS1"
-  std::vector<std::string> machines_of(const char* type) const;  // known own machines of a type
+  std::vector<std::string> machines_of(domain::MachineType type) const;  // known own machines of a type
   std::optional<domain::MachineState> mstate(const std::string& m) const;  // refbox state, nullopt unknown
   bool usable(const std::string& m) const;         // known and neither BROKEN nor DOWN
   bool side_free(const std::string& m, const std::string& side) const;  // no wp there

@@ -73,9 +73,10 @@ struct Projector {
     if (!done.insert(m).second) return;
     s.add_object(m, "mps");
     const MachineView* v = c.st.refbox.machine(m);
-    std::string type = v ? v->type : "";
-    if (type.empty() && domain::is_machine_name(m)) type = domain::to_string(domain::machine_type(m));
-    if (!type.empty()) add("mps-type", {m, type});
+    // the refbox's type, else the name's; none for a name that is no machine
+    const bool known = (v && v->type) || domain::is_machine_name(m);
+    const domain::MachineType type = v && v->type ? *v->type : known ? domain::machine_type(m) : domain::MachineType::BS;
+    if (known) add("mps-type", {m, domain::to_string(type)});
     if (!m.empty()) add("mps-team", {m, m[0] == 'M' ? "MAGENTA" : "CYAN"});
     if (v && v->state) add("mps-state", {m, domain::to_string(*v->state)});
     for (const char* side : {"INPUT", "OUTPUT"})
@@ -83,12 +84,12 @@ struct Projector {
     if (locks.state(m) == LockState::Acquired) add("locked", {m});
     for (const char* side : {"INPUT", "OUTPUT", "WAIT"})
       if (locks.state(LockName::location(m, side).name) == LockState::Acquired) add("location-locked", {m, side});
-    if (type == "CS") {
+    if (known && type == domain::MachineType::CS) {
       if (auto f = c.st.wm.find(Pred::CsBuffered, 0, m)) add(*f);
       add("cs-can-perform", {m, c.cs_buffered(m) != domain::CapColor::None ? "MOUNT_CAP" : "RETRIEVE_CAP"});
       add("cs-color", {m, pddl_name(c.cs_color(m))});
     }
-    if (type == "RS") {
+    if (known && type == domain::MachineType::RS) {
       if (v)
         for (int col : v->ring_colors)
           if (col > 0 && col <= static_cast<int>(domain::RingColor::Yellow)) add("rs-ring-spec", {m, pddl_ring(col), pddl_num(c.ring_cost(col))});

@@ -70,7 +70,8 @@ class FactStore {
 
 /// One machine as the refbox reports it.
 struct MachineView {
-  std::string name, type;
+  std::string name;
+  std::optional<domain::MachineType> type;    // parsed at ingest; nullopt until known (or not a type)
   std::optional<domain::MachineState> state;  // until known
   int zone = 0, rotation = 0;     // refbox zone code; degrees
   std::vector<int> ring_colors;   // RS: its two colours

@@ -17,7 +17,7 @@ std::string Ctx::mname(const char* type, int index) const {
   return n;
 }
 
-std::vector<std::string> Ctx::machines_of(const char* type) const {
+std::vector<std::string> Ctx::machines_of(domain::MachineType type) const {
   std::vector<std::string> out;
   for (const auto& [n, m] : st.refbox.machines)
     if (m.type == type) out.push_back(n);
@@ -67,7 +67,7 @@ int Ctx::ring_cost(int color) const {
 
 std::string Ctx::rs_for_ring(int color) const {
   for (const auto& [n, m] : st.refbox.machines)
-    if (m.type == "RS" && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
+    if (m.type == domain::MachineType::RS && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
   return "";
 }
 
@@ -146,7 +146,7 @@ bool Ctx::order_allowed(const order_t& o) const {
 bool Ctx::bs_usable() const { return usable(mname("BS")); }
 
 bool Ctx::cap_available(domain::CapColor color) const {
-  for (const auto& cs : machines_of("CS")) {
+  for (const auto& cs : machines_of(domain::MachineType::CS)) {
     if (cs_buffered(cs) == color) return true;
     if (cs_color(cs) == color && shelf_slot(cs) >= 0) return true;
   }

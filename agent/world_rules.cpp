@@ -45,7 +45,7 @@ void Executive::adopt_unknown_outputs(double now) {
       if (st_.wm.has({Pred::Wp, {w}}) && st_.wm.has({Pred::WpAt, {w, m, domain::Side::Output}})) forget_workpiece(st_.wm, w);
       continue;
     }
-    if (v.type == "DS" || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
+    if (v.type == domain::MachineType::DS || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
     // the name is in use (e.g. held by the robot that just took it while the refbox still
     // says READY-AT-OUTPUT): adopting it again would make the model forget it is held
     if (st_.wm.has({Pred::Wp, {w}}) || st_.wm.find(Pred::WpAt, 1, m)) continue;

@@ -17,7 +17,7 @@ struct Formulation : ::testing::Test {
   void machine(const std::string& n, const char* type, domain::MachineState s) {
     MachineView& v = st().refbox.machines[n];
     v.name = n;
-    v.type = type;
+    v.type = domain::machine_type_from_string(type);
     v.state = s;
   }
   std::vector<Candidate> formulate(const char* cls) {
@@ -26,6 +26,21 @@ struct Formulation : ::testing::Test {
     return out;
   }
 };
+
+// Tests that the refbox's machine types are parsed once at ingest into domain::MachineType and
+// that machines_of() answers by type, in name order.
+TEST(MachineTypes, ParsedAtIngest) {
+  test::FakeWorld w;
+  Executive ex{test::single_robot_config()};
+  w.run(ex, 0.5);
+  const auto& ms = ex.state().refbox.machines;
+  ASSERT_TRUE(ms.count("C-RS1"));
+  EXPECT_EQ(ms.at("C-RS1").type, domain::MachineType::RS);
+  EXPECT_EQ(ms.at("C-DS").type, domain::MachineType::DS);
+  const Ctx c = ex.ctx(w.now);
+  EXPECT_EQ(c.machines_of(domain::MachineType::CS), (std::vector<std::string>{"C-CS1", "C-CS2"}));
+  EXPECT_EQ(c.machines_of(domain::MachineType::RS), (std::vector<std::string>{"C-RS1", "C-RS2"}));
+}
 
 // Tests that the workpiece view reads the typed facts: colours as domain/ enums, place, holder
 // and order, in name order, and that a piece without wp(w) is no workpiece.
