@@ -76,12 +76,16 @@ std::string rings_str(const Rings& r) {
   return s.empty() ? "0" : s;
 }
 
-bool colours_match(const WorkpieceView& w, const order_t& o) {
-  if (w.base != base_of(o) || w.cap != cap_of(o)) return false;
-  if (static_cast<int>(w.rings.size()) != o.nrings) return false;
-  for (int i = 0; i < o.nrings; ++i)
+// The order's base and its first k rings are the workpiece's (which has at least k).
+bool prefix_matches(const WorkpieceView& w, const order_t& o, int k) {
+  if (w.base != base_of(o) || static_cast<int>(w.rings.size()) < k) return false;
+  for (int i = 0; i < k; ++i)
     if (w.rings[static_cast<std::size_t>(i)] != ring_of(o, i)) return false;
   return true;
+}
+
+bool colours_match(const WorkpieceView& w, const order_t& o) {
+  return w.cap == cap_of(o) && static_cast<int>(w.rings.size()) == o.nrings && prefix_matches(w, o, o.nrings);
 }
 
 // A bare base this robot holds that is bound to `order` (or unbound), right colour.
@@ -255,10 +259,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (!op) continue;
     const order_t& o = *op;
     const int k = static_cast<int>(w.rings.size());
-    if (o.complexity < 2 || k < 1 || k >= o.nrings) continue;
-    bool prefix_ok = true;
-    for (int i = 0; i < k; ++i) prefix_ok &= w.rings[static_cast<std::size_t>(i)] == ring_of(o, i);
-    if (!prefix_ok || w.base != base_of(o)) continue;
+    if (o.complexity < 2 || k < 1 || k >= o.nrings || !prefix_matches(w, o, k)) continue;
     const auto source = fetch_from(c, w, held);
     if (!source) continue;
     const std::string prev = *source;
@@ -285,10 +286,7 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     const order_t* op = c.open_order_of(w);
     if (!op) continue;
     const order_t& o = *op;
-    if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || w.base != base_of(o)) continue;
-    bool ok = true;
-    for (int i = 0; i < o.nrings; ++i) ok &= w.rings[static_cast<std::size_t>(i)] == ring_of(o, i);
-    if (!ok) continue;
+    if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || !prefix_matches(w, o, o.nrings)) continue;
     const auto source = fetch_from(c, w, held);
     if (!source) continue;
     const std::string rs = *source;
