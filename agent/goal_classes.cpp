@@ -4,12 +4,16 @@
 #include <cstdlib>
 
 #include "agent/executive.h"
+#include "agent/find_ptr.h"
 
 namespace rcll::agent {
 
 // Formulation (the queries it reads are Ctx's, world_queries.cpp)
 
 using MS = domain::MachineState;
+using MT = domain::MachineType;
+using domain::BaseColor;
+using domain::CapColor;
 
 namespace {
 
@@ -66,18 +70,22 @@ Goal leaf(const std::string& cls, double prio, Params p, std::vector<std::string
   return g;
 }
 
-std::string rings_str(const std::vector<int>& r) {
+std::string rings_str(const Rings& r) {
   std::string s;
-  for (int x : r) s += std::to_string(x);
+  for (auto x : r) s += code(x);
   return s.empty() ? "0" : s;
 }
 
-bool colours_match(const WorkpieceView& w, const order_t& o) {
-  if (w.base != o.base_color || w.cap != o.cap_color) return false;
-  if (static_cast<int>(w.rings.size()) != o.nrings) return false;
-  for (int i = 0; i < o.nrings; ++i)
-    if (w.rings[i] != o.ring_colors[i]) return false;
+// The order's base and its first k rings are the workpiece's (which has at least k).
+bool prefix_matches(const WorkpieceView& w, const order_t& o, int k) {
+  if (w.base != base_of(o) || static_cast<int>(w.rings.size()) < k) return false;
+  for (int i = 0; i < k; ++i)
+    if (w.rings[static_cast<std::size_t>(i)] != ring_of(o, i)) return false;
   return true;
+}
+
+bool colours_match(const WorkpieceView& w, const order_t& o) {
+  return w.cap == cap_of(o) && static_cast<int>(w.rings.size()) == o.nrings && prefix_matches(w, o, o.nrings);
 }
 
 // A bare base this robot holds that is bound to `order` (or unbound), right colour.
@@ -85,7 +93,7 @@ bool holds_base_for(const Ctx& c, const order_t& o, std::string& wp) {
   const std::string h = c.held();
   if (h.empty()) return false;
   auto w = c.wp(h);
-  if (!w || w->base != o.base_color || !w->rings.empty() || w->cap) return false;
+  if (!w || w->base != base_of(o) || !w->rings.empty() || w->cap != CapColor::None) return false;
   if (w->order != 0 && w->order != o.id) return false;
   if (w->order == 0 && c.order_started(o.id)) return false;
   wp = h;
@@ -104,7 +112,7 @@ bool competitive_low(const Ctx& c, const order_t& o) { return o.competitive && c
 
 void f_reset_mps(const Ctx& c, std::vector<Candidate>& out) {
   for (const auto& a : c.st.wm.query(Pred::ResetMps))
-    out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a[0]}}, {a[0]}), "URGENT"});
+    out.push_back({leaf("RESET-MPS", base("RESET-MPS"), {{"r", c.robot()}, {"m", a.name(0)}}, {a.name(0)}), "URGENT"});
 }
 
 void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
@@ -116,21 +124,21 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
     if (!mv || mv->state != MS::ReadyAtOutput) continue;
     double prio = -1;
     std::string node = "CLEAR";
-    if (mv->type == "BS") {
+    if (mv->type == MT::BS) {
       if (c.ex.lock_taken(m)) continue;  // a robot is fetching its base there
       prio = base("CLEAR-MPS-BS");
       node = "URGENT";
-    } else if (mv->type == "CS" && w.side == "OUTPUT") {
-      if (w.cap == 0 && w.base == 4) prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
+    } else if (mv->type == MT::CS && w.side == "OUTPUT") {
+      if (w.cap == CapColor::None && w.base == BaseColor::Clear) prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
       else if (w.order != 0) {
         auto it = c.st.refbox.orders.find(w.order);
         if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time || !c.order_open(w.order))
           prio = base("CLEAR-MPS-CS");
-      } else if (w.cap == 0) prio = base("CLEAR-MPS-CS");
-    } else if (mv->type == "RS" && w.side == "OUTPUT") {
-      if (w.cap == 0 && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
+      } else if (w.cap == CapColor::None) prio = base("CLEAR-MPS-CS");
+    } else if (mv->type == MT::RS && w.side == "OUTPUT") {
+      if (w.cap == CapColor::None && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
       auto it = c.st.refbox.orders.find(w.order);
-      if (w.cap == 0 && w.order && it != c.st.refbox.orders.end() && !c.cap_available(it->second.cap_color))
+      if (w.cap == CapColor::None && w.order && it != c.st.refbox.orders.end() && !c.cap_available(cap_of(it->second)))
         prio = base("CLEAR-MPS-RS");  // its ring points are earned; free the RS
     }
     if (prio < 0) continue;
@@ -156,7 +164,7 @@ void f_deliver(const Ctx& c, std::vector<Candidate>& out) {
     if (!holding_it) {
       if (!held.empty() || w.machine.empty() || w.side != "OUTPUT") continue;
       const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || (mv->type != "CS" && mv->type != "SS") || mv->state != MS::ReadyAtOutput) continue;
+      if (!mv || (mv->type != MT::CS && mv->type != MT::SS) || mv->state != MS::ReadyAtOutput) continue;
     }
     Params p{{"robot", c.robot()}, {"mps", holding_it ? "" : w.machine}, {"order", str(o.id)}, {"wp", w.id},
              {"ds", ds}, {"ds-gate", str(o.delivery_gate)}, {"base-color", str(o.base_color)},
@@ -187,9 +195,9 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
     std::string wp;
     bool holding = false;
     if (!first_step_wp(c, o, wp, holding)) continue;
-    for (const auto& cs : c.machines_of("CS")) {
+    for (const auto& cs : c.machines_of(MT::CS)) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
-      if (c.cs_buffered(cs) != o.cap_color) continue;
+      if (c.cs_buffered(cs) != cap_of(o)) continue;
       Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
                {"mps", cs}, {"cs-color", str(o.cap_color)}, {"order", str(o.id)}, {"wp", wp}};
       double prio = base("PRODUCE-C0") + c.d(holding ? cs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]) - (competitive_low(c, o) ? 1 : 0);
@@ -197,6 +205,16 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
                      competitive_high(c, o) ? "URGENT" : "INTERMEDEATE-STEPS"});
     }
   }
+}
+
+// Where this robot gets an intermediate product from: "" when it holds it, else the RS at whose
+// output it is ready (with the gripper free); nullopt when it cannot get it.
+std::optional<std::string> fetch_from(const Ctx& c, const WorkpieceView& w, const std::string& held) {
+  if (w.id == held) return std::string();
+  if (!held.empty() || w.side != "OUTPUT") return std::nullopt;
+  const auto* mv = c.st.refbox.machine(w.machine);
+  if (!mv || mv->type != MT::RS || mv->state != MS::ReadyAtOutput) return std::nullopt;
+  return w.machine;
 }
 
 bool blocked(const Ctx& c, const order_t& o) {
@@ -211,7 +229,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (c.delivered(o) >= o.quantity_requested) continue;
     if (!(o.delivery_period_end > c.game_time + 30)) continue;
     if (!(o.delivery_period_begin < c.game_time + start_lead(o.complexity))) continue;
-    if (!c.cap_available(o.cap_color)) continue;  // the shelves are not refilled: no cap, no product
+    if (!c.cap_available(cap_of(o))) continue;  // the shelves are not refilled: no cap, no product
     const int col = o.ring_colors[0];
     const std::string rs = c.rs_for_ring(col);
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
@@ -221,7 +239,7 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (c.st.wm.has({Pred::KeepFree, {rs}})) continue;
     // deadlock guard: another RS keeps a free output for products moving on
     bool other_free = false;
-    for (const auto& r2 : c.machines_of("RS")) other_free |= r2 != rs && c.side_free(r2, "OUTPUT");
+    for (const auto& r2 : c.machines_of(MT::RS)) other_free |= r2 != rs && c.side_free(r2, "OUTPUT");
     if (!other_free) continue;
     std::string wp;
     bool holding = false;
@@ -241,18 +259,10 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (!op) continue;
     const order_t& o = *op;
     const int k = static_cast<int>(w.rings.size());
-    if (o.complexity < 2 || k < 1 || k >= o.nrings) continue;
-    bool prefix_ok = true;
-    for (int i = 0; i < k; ++i) prefix_ok &= w.rings[i] == o.ring_colors[i];
-    if (!prefix_ok || w.base != o.base_color) continue;
-    const bool holding_it = w.id == held;
-    std::string prev;
-    if (!holding_it) {
-      if (!held.empty() || w.side != "OUTPUT") continue;
-      const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) continue;
-      prev = w.machine;
-    }
+    if (o.complexity < 2 || k < 1 || k >= o.nrings || !prefix_matches(w, o, k)) continue;
+    const auto source = fetch_from(c, w, held);
+    if (!source) continue;
+    const std::string prev = *source;
     const int col = o.ring_colors[k];
     const std::string rs = c.rs_for_ring(col);
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
@@ -276,22 +286,14 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     const order_t* op = c.open_order_of(w);
     if (!op) continue;
     const order_t& o = *op;
-    if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || w.base != o.base_color) continue;
-    bool ok = true;
-    for (int i = 0; i < o.nrings; ++i) ok &= w.rings[i] == o.ring_colors[i];
-    if (!ok) continue;
-    const bool holding_it = w.id == held;
-    std::string rs;
-    if (!holding_it) {
-      if (!held.empty() || w.side != "OUTPUT") continue;
-      const auto* mv = c.st.refbox.machine(w.machine);
-      if (!mv || mv->type != "RS" || mv->state != MS::ReadyAtOutput) continue;
-      rs = w.machine;
-    }
+    if (o.complexity < 1 || static_cast<int>(w.rings.size()) != o.nrings || !prefix_matches(w, o, o.nrings)) continue;
+    const auto source = fetch_from(c, w, held);
+    if (!source) continue;
+    const std::string rs = *source;
     if (!(o.delivery_period_begin < c.game_time + kCapLead)) continue;  // do not park products at a CS output
-    for (const auto& cs : c.machines_of("CS")) {
+    for (const auto& cs : c.machines_of(MT::CS)) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
-      if (c.cs_buffered(cs) != o.cap_color) continue;
+      if (c.cs_buffered(cs) != cap_of(o)) continue;
       Params p{{"robot", c.robot()}, {"wp", w.id}, {"rs", rs}, {"mps", cs}, {"cs-color", str(o.cap_color)},
                {"order", str(o.id)}};
       std::vector<std::string> req{cs + "-INPUT", w.id};
@@ -306,25 +308,25 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
   const std::string h = c.held();
   if (!h.empty()) {
     auto w = c.wp(h);
-    if (!w || w->base != 4 || w->cap == 0) return;
-    for (const auto& cs : c.machines_of("CS")) {
-      if (!c.usable(cs) || c.cs_buffered(cs) || c.handling_pending(cs) || c.cs_color(cs) != w->cap) continue;
+    if (!w || w->base != BaseColor::Clear || w->cap == CapColor::None) return;
+    for (const auto& cs : c.machines_of(MT::CS)) {
+      if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs) || c.cs_color(cs) != w->cap) continue;
       if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
-      Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", h}, {"slot", ""}, {"cap-color", str(w->cap)}};
+      Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", h}, {"slot", ""}, {"cap-color", code(w->cap)}};
       out.push_back({leaf("FILL-CAP", base("FILL-CAP") + c.d(cs + "-INPUT"), p, {cs + "-INPUT", h}), "PREPARE-CAPS"});
     }
     return;
   }
-  for (const auto& cs : c.machines_of("CS")) {
-    if (!c.usable(cs) || c.cs_buffered(cs) || c.handling_pending(cs)) continue;
+  for (const auto& cs : c.machines_of(MT::CS)) {
+    if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs)) continue;
     if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
     const int slot = c.shelf_slot(cs);
     if (slot < 0) continue;
-    const int col = c.cs_color(cs);
+    const CapColor col = c.cs_color(cs);
     bool needed = false;
-    for (const auto& [id, o] : c.st.refbox.orders) needed |= o.cap_color == col && c.order_started(id);
+    for (const auto& [id, o] : c.st.refbox.orders) needed |= cap_of(o) == col && c.order_started(id);
     const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
-    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", str(col)}};
+    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", code(col)}};
     double prio = base("FILL-CAP") + c.d(cs + "-INPUT") + (needed ? 1 : 0);
     out.push_back({leaf("FILL-CAP", prio, p, {cs + "-INPUT", cs + "-SHELF"}), "PREPARE-CAPS"});
   }
@@ -353,7 +355,7 @@ void f_get_base_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   if (!c.held().empty() || !c.bs_usable()) return;
   const std::string wp = c.spawned();
   if (wp.empty()) return;
-  for (const auto& rs : c.machines_of("RS")) {
+  for (const auto& rs : c.machines_of(MT::RS)) {
     int boost = 0;
     if (!c.usable(rs) || c.rs_filled(rs) > 2 || !ring_bases_needed(c, rs, boost)) continue;
     int color = 1;
@@ -369,17 +371,17 @@ void f_get_shelf_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   if (!c.held().empty()) return;
   if (!c.cfg.refill_shelves && c.bs_usable()) return;  // shelf caps are scarce: bases come from the BS
   bool need = false;
-  for (const auto& rs : c.machines_of("RS")) {
+  for (const auto& rs : c.machines_of(MT::RS)) {
     int boost = 0;
     need |= c.usable(rs) && c.rs_filled(rs) < 3 && ring_bases_needed(c, rs, boost);
   }
   if (!need) return;
-  for (const auto& cs : c.machines_of("CS")) {
+  for (const auto& cs : c.machines_of(MT::CS)) {
     if (!c.usable(cs)) continue;
     const int slot = c.shelf_slot(cs);
     if (slot < 0) continue;
     const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
-    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", str(c.cs_color(cs))}};
+    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", code(c.cs_color(cs))}};
     out.push_back({leaf("GET-SHELF-TO-FILL-RS", base("GET-SHELF-TO-FILL-RS") + c.d(cs + "-INPUT"), p, {cc, cs + "-SHELF"}), "PREPARE-RINGS"});
   }
 }
@@ -388,8 +390,8 @@ void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
   const std::string h = c.held();
   if (h.empty()) return;
   auto w = c.wp(h);
-  if (!w || w->order != 0 || w->cap != 0 || !w->rings.empty()) return;
-  for (const auto& rs : c.machines_of("RS")) {
+  if (!w || w->order != 0 || w->cap != CapColor::None || !w->rings.empty()) return;
+  for (const auto& rs : c.machines_of(MT::RS)) {
     const auto s = c.mstate(rs);
     if (!s || *s == MS::Broken || c.rs_filled(rs) > 2) continue;
     int boost = 0;
@@ -407,9 +409,10 @@ void f_discard(const Ctx& c, std::vector<Candidate>& out) {
   // a product of an open order is kept a while (e.g. its RS is being refilled after a failed put)
   auto w = c.wp(h);
   auto oit = w ? c.st.refbox.orders.find(w->order) : c.st.refbox.orders.end();
-  const bool cap_ok = w && (w->cap || (oit != c.st.refbox.orders.end() && c.cap_available(oit->second.cap_color)));
-  const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || w->cap) && cap_ok;
-  const bool capped_carrier = w && w->base == 4 && w->cap;
+  const bool capped = w && w->cap != CapColor::None;
+  const bool cap_ok = capped || (w && oit != c.st.refbox.orders.end() && c.cap_available(cap_of(oit->second)));
+  const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || capped) && cap_ok;
+  const bool capped_carrier = capped && w->base == BaseColor::Clear;
   if ((product || capped_carrier) && c.st.held_seen == h && c.now - c.st.held_since < kKeepProductS) return;
   out.push_back({leaf("DISCARD-UNKNOWN", base("DISCARD-UNKNOWN"), {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
 }
@@ -506,8 +509,7 @@ const std::map<std::string, GoalClass>& goal_classes() {
 }
 
 const GoalClass* find_goal_class(const std::string& name) {
-  auto it = goal_classes().find(name);
-  return it == goal_classes().end() ? nullptr : &it->second;
+  return find_ptr(goal_classes(), name);
 }
 
 }  // namespace rcll::agent

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "agent/fact.h"
+#include "agent/find_ptr.h"
 #include "domain/field.h"
 #include "domain/game_setup.h"
 #include "domain/machine_state.h"
@@ -24,7 +25,7 @@ namespace rcll::agent {
 
 class FactStore;
 /// Forgets a workpiece: its wp, wp-col, wp-at, wp-held and wp-order facts.
-void forget_workpiece(FactStore& wm, const std::string& w);
+void forget_workpiece(FactStore& wm, const Val& w);
 
 /// Facts shared by the team's agents, as typed atoms (fact.h). A local view over the team
 /// replica (agent/coord WmSync: last writer wins by stamp, full dumps for rejoining agents):
@@ -45,12 +46,12 @@ class FactStore {
   /// Present facts of predicate `p`, in key order.
   std::vector<Fact> query(Pred p) const;
   /// The first present fact of `p` whose argument `i` is `v`, or nullopt.
-  std::optional<Fact> find(Pred p, std::size_t i, const std::string& v) const;
+  std::optional<Fact> find(Pred p, int i, const Val& v) const;
   /// Retracts every fact of `p` whose first argument is `subject`.
-  void retract_all(Pred p, const std::string& subject);
+  void retract_all(Pred p, const Val& subject);
   /// Makes the facts of `p` about `subject` (first argument) exactly `want` (none if nullopt),
   /// touching nothing that is already right.
-  void set_only(Pred p, const std::string& subject, const std::optional<Fact>& want);
+  void set_only(Pred p, const Val& subject, const std::optional<Fact>& want);
   /// Applies peers' updates and returns what to publish (deltas, dumps, sync requests).
   std::vector<wm_update_t> sync_step(double now, const std::vector<wm_update_t>& received);
   /// Present facts' wire keys (key order).
@@ -69,7 +70,8 @@ class FactStore {
 
 /// One machine as the refbox reports it.
 struct MachineView {
-  std::string name, type;
+  std::string name;
+  std::optional<domain::MachineType> type;    // parsed at ingest; nullopt until known (or not a type)
   std::optional<domain::MachineState> state;  // until known
   int zone = 0, rotation = 0;     // refbox zone code; degrees
   std::vector<int> ring_colors;   // RS: its two colours
@@ -92,8 +94,7 @@ struct RefboxView {
     return state == game_state_t::STATE_RUNNING ? game_time + (now - game_time_at) : game_time;
   }
   const MachineView* machine(const std::string& m) const {
-    auto it = machines.find(m);
-    return it == machines.end() ? nullptr : &it->second;
+    return find_ptr(machines, m);
   }
   std::optional<domain::MachineState> state_of(const std::string& m) const {
     const MachineView* v = machine(m);

@@ -1,7 +1,6 @@
 // Ctx (goal_classes.h): the world-model queries formulation, plans and executors read, over the
 // typed shared facts and the refbox view.
 #include <algorithm>
-#include <cstdlib>
 
 #include "agent/executive.h"
 #include "agent/goal_classes.h"
@@ -9,13 +8,6 @@
 namespace rcll::agent {
 
 using MS = domain::MachineState;
-
-using MS = domain::MachineState;
-
-namespace {
-int to_int(const std::string& s) { return std::atoi(s.c_str()); }
-std::string str(int v) { return std::to_string(v); }
-}  // namespace
 
 std::string Ctx::robot() const { return ex.robot_name(); }
 
@@ -25,7 +17,7 @@ std::string Ctx::mname(const char* type, int index) const {
   return n;
 }
 
-std::vector<std::string> Ctx::machines_of(const char* type) const {
+std::vector<std::string> Ctx::machines_of(domain::MachineType type) const {
   std::vector<std::string> out;
   for (const auto& [n, m] : st.refbox.machines)
     if (m.type == type) out.push_back(n);
@@ -40,30 +32,31 @@ bool Ctx::usable(const std::string& m) const {
 }
 
 bool Ctx::side_free(const std::string& m, const std::string& side) const {
+  const Obj mo(m);
   for (const auto& a : st.wm.query(Pred::WpAt))
-    if (a[1] == m && a[2] == side) return false;
+    if (a.obj(1) == mo && domain::to_string(a.side(2)) == side) return false;
   return true;
 }
 
 bool Ctx::handling_pending(const std::string& m) const { return st.wm.find(Pred::MpsHandling, 0, m).has_value(); }
 
-int Ctx::cs_buffered(const std::string& m) const {
+domain::CapColor Ctx::cs_buffered(const std::string& m) const {
   auto f = st.wm.find(Pred::CsBuffered, 0, m);
-  return f ? to_int((*f)[1]) : 0;
+  return f ? f->cap(1) : domain::CapColor::None;
 }
 
-int Ctx::cs_color(const std::string& m) const {
-  return static_cast<int>(domain::shelf_cap(cfg.shelves, m));  // the game setup's shelves
+domain::CapColor Ctx::cs_color(const std::string& m) const {
+  return domain::shelf_cap(cfg.shelves, m);  // the game setup's shelves
 }
 
 int Ctx::rs_filled(const std::string& m) const {
   auto f = st.wm.find(Pred::RsFilled, 0, m);
-  return f ? to_int((*f)[1]) : 0;
+  return f ? f->num(1) : 0;
 }
 
 int Ctx::shelf_slot(const std::string& m) const {
   for (int s = 0; s < 3; ++s)
-    if (!st.wm.has({Pred::ShelfTaken, {m, str(s)}})) return s;
+    if (!st.wm.has({Pred::ShelfTaken, {m, s}})) return s;
   return -1;
 }
 
@@ -74,31 +67,30 @@ int Ctx::ring_cost(int color) const {
 
 std::string Ctx::rs_for_ring(int color) const {
   for (const auto& [n, m] : st.refbox.machines)
-    if (m.type == "RS" && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
+    if (m.type == domain::MachineType::RS && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
   return "";
 }
 
 std::vector<WorkpieceView> Ctx::workpieces() const {
-  std::map<std::string, WorkpieceView> w;
-  for (const auto& a : st.wm.query(Pred::Wp)) w[a[0]].id = a[0];
+  std::map<Obj, WorkpieceView> w;  // by name, as the facts are
+  for (const auto& a : st.wm.query(Pred::Wp)) w[a.obj(0)].id = a.name(0);
   for (const auto& a : st.wm.query(Pred::WpCol)) {
-    if (!w.count(a[0])) continue;
-    auto& v = w[a[0]];
-    v.base = to_int(a[1]);
-    v.rings.clear();
-    for (char ch : a[2])
-      if (ch >= '1' && ch <= '4') v.rings.push_back(ch - '0');
-    v.cap = to_int(a[3]);
+    auto it = w.find(a.obj(0));
+    if (it == w.end()) continue;
+    auto& v = it->second;
+    v.base = a.base(1);
+    v.rings = a.rings(2);
+    v.cap = a.cap(3);
   }
   for (const auto& a : st.wm.query(Pred::WpAt))
-    if (w.count(a[0])) {
-      w[a[0]].machine = a[1];
-      w[a[0]].side = a[2];
+    if (auto it = w.find(a.obj(0)); it != w.end()) {
+      it->second.machine = a.name(1);
+      it->second.side = domain::to_string(a.side(2));
     }
   for (const auto& a : st.wm.query(Pred::WpHeld))
-    if (w.count(a[0])) w[a[0]].held_by = a[1];
+    if (auto it = w.find(a.obj(0)); it != w.end()) it->second.held_by = a.name(1);
   for (const auto& a : st.wm.query(Pred::WpOrder))
-    if (w.count(a[0])) w[a[0]].order = to_int(a[1]);
+    if (auto it = w.find(a.obj(0)); it != w.end()) it->second.order = a.num(1);
   std::vector<WorkpieceView> out;
   for (auto& [k, v] : w) out.push_back(v);
   return out;
@@ -114,12 +106,12 @@ std::string Ctx::held() const { return ex.held_wp(); }
 
 std::string Ctx::spawned() const {
   auto f = st.wm.find(Pred::SpawnedFor, 1, robot());
-  return f ? (*f)[0] : "";
+  return f ? f->name(0) : "";
 }
 
 bool Ctx::order_started(int order) const {
   for (const auto& a : st.wm.query(Pred::WpOrder))
-    if (to_int(a[1]) == order) return true;
+    if (a.num(1) == order) return true;
   return false;
 }
 
@@ -127,7 +119,7 @@ int Ctx::delivered(const order_t& o) const {
   int n = cfg.team == domain::Team::Cyan ? o.quantity_delivered_cyan : o.quantity_delivered_magenta;
   // our own record bridges the ORDER_INFO period (a finished delivery shows up there later)
   for (const auto& a : st.wm.query(Pred::Delivered))
-    if (to_int(a[0]) == o.id) n = std::max(n, to_int(a[1]));
+    if (a.num(0) == o.id) n = std::max(n, a.num(1));
   return n;
 }
 
@@ -137,7 +129,7 @@ bool Ctx::order_open(int order) const {
 }
 
 const order_t* Ctx::open_order_of(const WorkpieceView& w) const {
-  if (!w.order || w.cap) return nullptr;
+  if (!w.order || w.cap != domain::CapColor::None) return nullptr;
   auto it = st.refbox.orders.find(w.order);
   if (it == st.refbox.orders.end() || !order_open(it->second.id)) return nullptr;
   return &it->second;
@@ -153,13 +145,13 @@ bool Ctx::order_allowed(const order_t& o) const {
 
 bool Ctx::bs_usable() const { return usable(mname("BS")); }
 
-bool Ctx::cap_available(int color) const {
-  for (const auto& cs : machines_of("CS")) {
+bool Ctx::cap_available(domain::CapColor color) const {
+  for (const auto& cs : machines_of(domain::MachineType::CS)) {
     if (cs_buffered(cs) == color) return true;
     if (cs_color(cs) == color && shelf_slot(cs) >= 0) return true;
   }
   for (const auto& w : workpieces())
-    if (w.base == 4 && w.cap == color) return true;  // a carrier on its way
+    if (w.base == domain::BaseColor::Clear && w.cap == color) return true;  // a carrier on its way
   return false;
 }
 
