@@ -5,30 +5,26 @@
 #include <iterator>
 
 #include "agent/find_ptr.h"
+#include "domain/enum_names.h"
 
 namespace rcll::agent {
 
 namespace {
 // The names in declaration order (goal.h): the strings of records and logs.
-constexpr const char* kModeNames[] = {"FORMULATED", "SELECTED", "EXPANDED", "COMMITTED",
+constexpr const char* kModeNames[] = {"FORMULATED", "SELECTED", "EXPANDED",  "COMMITTED",
                                       "DISPATCHED", "FINISHED", "EVALUATED", "RETRACTED"};
 constexpr const char* kOutcomeNames[] = {"UNKNOWN", "COMPLETED", "FAILED", "REJECTED"};
-constexpr const char* kSubTypeNames[] = {"SIMPLE",        "RUN-ONE-OF-SUBGOALS", "RUN-ALL-OF-SUBGOALS", "TRY-ALL-OF-SUBGOALS",
-                                         "RETRY-SUBGOAL", "TIMEOUT-SUBGOAL",     "RUN-ENDLESS"};
+constexpr const char* kSubTypeNames[] = {
+    "SIMPLE",        "RUN-ONE-OF-SUBGOALS", "RUN-ALL-OF-SUBGOALS", "TRY-ALL-OF-SUBGOALS",
+    "RETRY-SUBGOAL", "TIMEOUT-SUBGOAL",     "RUN-ENDLESS"};
 static_assert(std::size(kModeNames) == static_cast<std::size_t>(GoalMode::Retracted) + 1);
 static_assert(std::size(kOutcomeNames) == static_cast<std::size_t>(GoalOutcome::Rejected) + 1);
 static_assert(std::size(kSubTypeNames) == static_cast<std::size_t>(SubType::RunEndless) + 1);
-
-template <class E, std::size_t N>
-const char* name_in(const char* const (&names)[N], E e) {
-  const auto i = static_cast<std::size_t>(e);
-  return i < N ? names[i] : "?";
-}
 }  // namespace
 
-const char* to_string(GoalMode m) { return name_in(kModeNames, m); }
-const char* to_string(GoalOutcome o) { return name_in(kOutcomeNames, o); }
-const char* to_string(SubType s) { return name_in(kSubTypeNames, s); }
+const char* to_string(GoalMode m) { return domain::name_at(kModeNames, m); }
+const char* to_string(GoalOutcome o) { return domain::name_at(kOutcomeNames, o); }
+const char* to_string(SubType s) { return domain::name_at(kSubTypeNames, s); }
 
 int GoalTree::add(Goal g, double now) {
   g.id = next_id_++;
@@ -154,23 +150,33 @@ void GoalTree::commit_next(Goal& g, double now) {
   if (any_active) return;
   switch (g.sub) {
     case SubType::RunOne:
-      if (n_children == 0) finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
-      else if (all_rejected) finish(g.id, GoalOutcome::Rejected, "ALL-SUBGOALS-REJECTED", now);
-      else finish(g.id, GoalOutcome::Failed, "NO-SUBGOAL-COMPLETED", now);
+      if (n_children == 0)
+        finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
+      else if (all_rejected)
+        finish(g.id, GoalOutcome::Rejected, "ALL-SUBGOALS-REJECTED", now);
+      else
+        finish(g.id, GoalOutcome::Failed, "NO-SUBGOAL-COMPLETED", now);
       break;
     case SubType::RunAll:
-      if (n_children == 0) finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
-      else if (all_completed) finish(g.id, GoalOutcome::Completed, "", now);
-      else finish(g.id, GoalOutcome::Failed, "SUBGOAL-NOT-COMPLETED", now);
+      if (n_children == 0)
+        finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
+      else if (all_completed)
+        finish(g.id, GoalOutcome::Completed, "", now);
+      else
+        finish(g.id, GoalOutcome::Failed, "SUBGOAL-NOT-COMPLETED", now);
       break;
     case SubType::TryAll:
-      if (n_children == 0) finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
-      else if (any_failed) finish(g.id, GoalOutcome::Failed, "ALL-SUBGOALS-FAILED", now);
-      else finish(g.id, GoalOutcome::Rejected, "ALL-SUBGOALS-REJECTED", now);
+      if (n_children == 0)
+        finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
+      else if (any_failed)
+        finish(g.id, GoalOutcome::Failed, "ALL-SUBGOALS-FAILED", now);
+      else
+        finish(g.id, GoalOutcome::Rejected, "ALL-SUBGOALS-REJECTED", now);
       break;
     case SubType::RunEndless:
       // The executive creates the children of a RUN-ENDLESS root when it selects it.
-      if (n_children > 0) finish(g.id, GoalOutcome::Failed, all_rejected ? "ALL-SUBGOALS-REJECTED" : "NO-SUBGOALS", now);
+      if (n_children > 0)
+        finish(g.id, GoalOutcome::Failed, all_rejected ? "ALL-SUBGOALS-REJECTED" : "NO-SUBGOALS", now);
       break;
     default:
       finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
@@ -183,16 +189,22 @@ void GoalTree::react_to_child(Goal& g, Goal& child, double now) {
   const GoalOutcome o = child.outcome;
   switch (g.sub) {
     case SubType::RunOne:
-      if (o == GoalOutcome::Rejected) g.mode = GoalMode::Expanded;  // backtracking: next child
-      else finish(g.id, o, child.error, now);
+      if (o == GoalOutcome::Rejected)
+        g.mode = GoalMode::Expanded;  // backtracking: next child
+      else
+        finish(g.id, o, child.error, now);
       break;
     case SubType::RunAll:
-      if (o == GoalOutcome::Completed) g.mode = GoalMode::Expanded;
-      else finish(g.id, o, child.error, now);
+      if (o == GoalOutcome::Completed)
+        g.mode = GoalMode::Expanded;
+      else
+        finish(g.id, o, child.error, now);
       break;
     case SubType::TryAll:
-      if (o == GoalOutcome::Completed) finish(g.id, o, "", now);
-      else g.mode = GoalMode::Expanded;
+      if (o == GoalOutcome::Completed)
+        finish(g.id, o, "", now);
+      else
+        g.mode = GoalMode::Expanded;
       break;
     case SubType::Retry: {
       const int tries = g.meta.count("num-tries") ? std::atoi(g.meta["num-tries"].c_str()) : 0;
@@ -215,8 +227,10 @@ void GoalTree::react_to_child(Goal& g, Goal& child, double now) {
       finish(g.id, o, child.error, now);
       break;
     case SubType::RunEndless:
-      if (o == GoalOutcome::Rejected) finish(g.id, GoalOutcome::Failed, "ALL-SUBGOALS-REJECTED", now);
-      else finish(g.id, o, child.error, now);
+      if (o == GoalOutcome::Rejected)
+        finish(g.id, GoalOutcome::Failed, "ALL-SUBGOALS-REJECTED", now);
+      else
+        finish(g.id, o, child.error, now);
       break;
     case SubType::Simple:
       break;
@@ -304,7 +318,8 @@ bool GoalTree::step_dispatched(Goal& g, double now) {
     g.mode = GoalMode::Expanded;
     return true;
   }
-  if (g.sub == SubType::Timeout && cg->mode < GoalMode::Finished && now - g.dispatched_at > param_num(g, "timeout", 0)) {
+  if (g.sub == SubType::Timeout && cg->mode < GoalMode::Finished &&
+      now - g.dispatched_at > param_num(g, "timeout", 0)) {
     finish(cg->id, GoalOutcome::Failed, "TIMEOUT", now);
     return true;
   }
