@@ -1,10 +1,13 @@
 #include "bench/audit.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <map>
 #include <set>
 #include <tuple>
 
+#include "bench/report.h"
 #include "bus/channels.h"
 #include "bus/log_reader.h"
 #include "rcll/game_state_t.hpp"
@@ -20,13 +23,6 @@ std::string Audit::summary() const {
   for (std::size_t i = 0; i < broken.size() && i < 3; ++i) s += (i ? "; " : "") + broken[i];
   if (broken.size() > 3) s += "; and " + std::to_string(broken.size() - 3) + " more (report.json: audit.broken)";
   return s;
-}
-
-json Audit::to_json() const {
-  json j = details;
-  j["ok"] = ok();
-  j["broken"] = broken;
-  return j;
 }
 
 namespace {
@@ -98,7 +94,6 @@ struct VoteAudit {
   void on(const rcll::mutex_t& m, double t) {
     const int team = m.team;
     names.insert(m.name);
-    auto k = killed_at.find({team, m.sender});
     switch (m.kind) {
       case rcll::mutex_t::GRANT:
         ++grants;
@@ -137,7 +132,6 @@ struct VoteAudit {
       default:
         break;
     }
-    (void)k;
   }
 
   void kill(int team, int robot, double t, double restart_t) {
@@ -148,10 +142,16 @@ struct VoteAudit {
   }
 };
 
+// A scheduled outage of an agent (scenario restarts): its votes end when it is killed.
+struct Outage {
+  int team, robot;
+  double kill_s, restart_s;
+  bool done = false;
+};
+
 }  // namespace
 
-namespace {
-// What the audit needs from the game log, read in one pass.
+// What the audit needs from the game log, read in the one pass.
 struct AuditLog {
   std::map<int, rcll::workpiece_t> first_seen;  // every workpiece ever in a WORLD_STATE
   rcll::world_state_t last_ws;
@@ -160,63 +160,55 @@ struct AuditLog {
   bool have_gs = false;
   VoteAudit votes;
   bool coord_locks = true;
-  std::string problem;
   uint64_t decode_failures = 0;
+  std::vector<Outage> outages;
+  rcll::world_state_t ws;  // decoding buffers
+  rcll::mutex_t mx;
 };
 
-void read_audit_log(const domain::Scenario& s, const std::string& log_path, AuditLog& L) {
+AuditCollector::AuditCollector(const domain::Scenario& s) : L_(std::make_unique<AuditLog>()) {
   try {
-    L.coord_locks = !s.section(s.agent, "agent").get<bool>("peer_locks", false);
+    L_->coord_locks = !s.section(s.agent, "agent").get<bool>("peer_locks", false);
   } catch (const domain::InputError&) {  // validated before the game; keep the default
   }
-  struct Outage {
-    int team, robot;
-    double kill_s, restart_s;
-    bool done = false;
-  };
-  std::vector<Outage> outages;
   for (const auto& r : s.restarts) {
     int id = domain::node_id_from_name(r.node);
     if (id < 2) continue;
-    Outage o{id <= 4 ? 0 : 1, id <= 4 ? id - 1 : id - 4, r.kill_at_s, r.restart_after_s < 0 ? -1.0 : r.kill_at_s + r.restart_after_s};
-    outages.push_back(o);
-  }
-  try {
-    bus::LogReader reader(log_path);
-    bus::LogEvent ev;
-    rcll::world_state_t ws;
-    rcll::mutex_t mx;
-    while (reader.next(ev)) {
-      const double t = ev.timestamp_us / 1e6;
-      for (auto& o : outages)
-        if (!o.done && t >= o.kill_s) {
-          L.votes.kill(o.team, o.robot, o.kill_s, o.restart_s);
-          o.done = true;
-        }
-      if (bus::channel::kWorldState.is(ev.channel)) {
-        if (!bus::decode_message(ws, ev.data)) {
-          ++L.decode_failures;
-          continue;
-        }
-        for (const auto& w : ws.workpieces) L.first_seen.emplace(w.id, w);
-        L.last_ws = ws;
-        L.have_ws = true;
-      } else if (bus::channel::kGameState.is(ev.channel)) {
-        if (bus::decode_message(L.last_gs, ev.data)) L.have_gs = true;
-        else ++L.decode_failures;
-      } else if (L.coord_locks && bus::channel::kMutex.is_any(ev.channel)) {
-        if (bus::decode_message(mx, ev.data)) L.votes.on(mx, t);
-        else ++L.decode_failures;
-      }
-    }
-    L.problem = reader.problem();
-  } catch (const bus::LogReadError& e) {
-    L.problem = e.what();
+    L_->outages.push_back({id <= 4 ? 0 : 1, id <= 4 ? id - 1 : id - 4, r.kill_at_s,
+                           r.restart_after_s < 0 ? -1.0 : r.kill_at_s + r.restart_after_s});
   }
 }
 
+AuditCollector::~AuditCollector() = default;
+
+void AuditCollector::on_event(const bus::LogEvent& ev) {
+  AuditLog& L = *L_;
+  const double t = ev.timestamp_us / 1e6;
+  for (auto& o : L.outages)
+    if (!o.done && t >= o.kill_s) {
+      L.votes.kill(o.team, o.robot, o.kill_s, o.restart_s);
+      o.done = true;
+    }
+  if (bus::channel::kWorldState.is(ev.channel)) {
+    if (!bus::decode_message(L.ws, ev.data)) {
+      ++L.decode_failures;
+      return;
+    }
+    for (const auto& w : L.ws.workpieces) L.first_seen.emplace(w.id, w);
+    L.last_ws = L.ws;
+    L.have_ws = true;
+  } else if (bus::channel::kGameState.is(ev.channel)) {
+    if (bus::decode_message(L.last_gs, ev.data)) L.have_gs = true;
+    else ++L.decode_failures;
+  } else if (L.coord_locks && bus::channel::kMutex.is_any(ev.channel)) {
+    if (bus::decode_message(L.mx, ev.data)) L.votes.on(L.mx, t);
+    else ++L.decode_failures;
+  }
+}
+
+namespace {
 // Workpieces: each made once, in one place at the end, consistent with grippers and deliveries.
-void audit_workpieces(const AuditLog& L, const json& report, Audit& a) {
+void audit_workpieces(const AuditLog& L, const Report& report, Audit& a) {
   json wp = json::object();
   std::map<std::string, int> places;
   json lost = json::array();
@@ -225,11 +217,9 @@ void audit_workpieces(const AuditLog& L, const json& report, Audit& a) {
     for (const auto& w : L.last_ws.workpieces)
       if (!final_by_id.emplace(w.id, &w).second)
         a.broken.push_back("workpiece " + std::to_string(w.id) + " is in two places at the end");
-    std::map<int, json> drop_fault;  // workpiece -> the fault that dropped it
-    if (report.contains("faults") && report["faults"].is_array())
-      for (const auto& f : report["faults"])
-        if (f.is_object() && f.value("effect", "") == "drop" && f.contains("workpiece") && f["workpiece"].is_number_integer())
-          drop_fault[f["workpiece"].get<int>()] = f;
+    std::map<int, const FaultRecord*> drop_fault;  // workpiece -> the fault that dropped it
+    for (const auto& f : report.faults)
+      if (f.effect == "drop" && f.workpiece) drop_fault[*f.workpiece] = &f;
     std::map<std::string, int> holding;  // robot label -> workpiece held
     for (const auto& r : L.last_ws.robots)
       if (r.holding) holding[robot_label(r.team, r.robot)] = r.holding;
@@ -263,7 +253,7 @@ void audit_workpieces(const AuditLog& L, const json& report, Audit& a) {
         if (f == drop_fault.end())
           a.broken.push_back("workpiece " + std::to_string(id) + " lies on the floor without a fault that dropped it");
         else
-          lost.push_back({{"workpiece", id}, {"cause", f->second}});
+          lost.push_back({{"workpiece", id}, {"cause", to_json(*f->second)}});
       }
     }
     for (const auto& [robot, id] : holding) {
@@ -271,16 +261,14 @@ void audit_workpieces(const AuditLog& L, const json& report, Audit& a) {
       if (it == final_by_id.end() || it->second->at != rcll::workpiece_t::AT_GRIPPER || it->second->holder != robot)
         a.broken.push_back(robot + " holds workpiece " + std::to_string(id) + ", which is not in its gripper");
     }
-    if (report.contains("deliveries") && report["deliveries"].is_array())
-      for (const auto& d : report["deliveries"]) {
-        if (!d.is_object() || !d.contains("workpiece") || !d["workpiece"].is_number_integer()) continue;
-        const int id = d["workpiece"].get<int>();
-        if (id <= 0) continue;
-        auto it = final_by_id.find(id);
-        if (it == final_by_id.end() || it->second->at != rcll::workpiece_t::AT_DELIVERED)
-          a.broken.push_back("the refbox recorded delivery of workpiece " + std::to_string(id) +
-                             ", which the sim has " + (it == final_by_id.end() ? "never made" : place_name(it->second->at)));
-      }
+    for (const auto& d : report.deliveries) {
+      const int id = d.workpiece;
+      if (id <= 0) continue;
+      auto it = final_by_id.find(id);
+      if (it == final_by_id.end() || it->second->at != rcll::workpiece_t::AT_DELIVERED)
+        a.broken.push_back("the refbox recorded delivery of workpiece " + std::to_string(id) + ", which the sim has " +
+                           (it == final_by_id.end() ? "never made" : place_name(it->second->at)));
+    }
   }
   wp["made"] = L.first_seen.size();
   wp["places"] = places;
@@ -289,21 +277,12 @@ void audit_workpieces(const AuditLog& L, const json& report, Audit& a) {
 }
 
 // Score: the awards add up to the refbox's phase totals and the final score.
-void audit_score(const AuditLog& L, const json& report, Audit& a) {
+void audit_score(const AuditLog& L, const Report& report, Audit& a) {
   json score = json::object();
   std::map<std::string, std::map<std::string, long long>> awards;  // team -> phase -> sum
-  if (report.contains("points") && report["points"].is_array())
-    for (const auto& p : report["points"]) {
-      if (!p.is_object() || !p.contains("points") || !p["points"].is_number_integer()) {
-        a.broken.push_back("a point award without an integer 'points'");
-        continue;
-      }
-      awards[p.value("team", "?")][p.value("phase", "?")] += p["points"].get<long long>();
-    }
-  std::map<std::string, json> totals;
-  if (report.contains("phase_totals") && report["phase_totals"].is_array())
-    for (const auto& t : report["phase_totals"])
-      if (t.is_object()) totals[t.value("team", "?")] = t;
+  for (const auto& p : report.points) awards[p.team][p.phase.value_or("?")] += p.points;
+  std::map<std::string, const PhaseTotal*> totals;
+  for (const auto& t : report.phase_totals) totals[t.team] = &t;
   for (const char* team : {"CYAN", "MAGENTA"}) {
     long long floored = 0;
     json per_phase = json::object();
@@ -318,15 +297,14 @@ void audit_score(const AuditLog& L, const json& report, Audit& a) {
                          " but the final score is " + std::to_string(final_score));
     auto tt = totals.find(team);
     if (tt != totals.end()) {
-      const json& ph = tt->second.contains("phases") && tt->second["phases"].is_object() ? tt->second["phases"] : json::object();
-      for (auto it = ph.begin(); it != ph.end(); ++it) {
-        long long want = awards[team].count(it.key()) ? awards[team][it.key()] : 0;
-        if (!it.value().is_number_integer() || it.value().get<long long>() != want)
-          a.broken.push_back(std::string("score of ") + team + ": the refbox's total for " + it.key() + " is " +
-                             it.value().dump() + " but its awards add up to " + std::to_string(want));
+      for (const auto& [phase, total] : tt->second->phases) {
+        long long want = awards[team].count(phase) ? awards[team][phase] : 0;
+        if (total != want)
+          a.broken.push_back(std::string("score of ") + team + ": the refbox's total for " + phase + " is " +
+                             std::to_string(total) + " but its awards add up to " + std::to_string(want));
       }
-      if (L.have_gs && tt->second.contains("total") && tt->second["total"] != final_score)
-        a.broken.push_back(std::string("score of ") + team + ": phase_totals.total " + tt->second["total"].dump() +
+      if (L.have_gs && tt->second->total != final_score)
+        a.broken.push_back(std::string("score of ") + team + ": phase_totals.total " + std::to_string(tt->second->total) +
                            " differs from the final score " + std::to_string(final_score));
     }
     if (!L.have_gs) a.broken.push_back("game log: no GAME_STATE (no final score to audit)");
@@ -353,37 +331,40 @@ void audit_mutexes(const AuditLog& L, Audit& a) {
 }
 }  // namespace
 
-Audit audit_game(const domain::Scenario& s, const std::string& log_path, const json& report) {
+Audit AuditCollector::finish(const Report& report, const std::string& log_problem) {
+  const AuditLog& L = *L_;
   Audit a;
-  AuditLog L;
-  read_audit_log(s, log_path, L);
-  if (!L.problem.empty()) a.broken.push_back("game log: " + L.problem);
+  if (!log_problem.empty()) a.broken.push_back("game log: " + log_problem);
   if (L.decode_failures) a.broken.push_back("game log: " + std::to_string(L.decode_failures) + " messages that do not decode");
   if (!L.have_ws) a.broken.push_back("game log: no WORLD_STATE (no ground truth to audit)");
+  if (!report.rejected_records.empty())
+    a.broken.push_back("game log: " + std::to_string(report.rejected_records.size()) +
+                       " REPORT records that do not fit the report schema (report.json: rejected_records)");
   audit_workpieces(L, report, a);
   audit_score(L, report, a);
   audit_mutexes(L, a);
   return a;
 }
 
-std::vector<std::string> check_expectations(const domain::Expectations& e, const json& report) {
+Audit audit_game(const domain::Scenario& s, const std::string& log_path, const Report& report) {
+  AuditCollector c(s);
+  const std::string problem = scan_game_log(log_path, [&](const bus::LogEvent& ev) { c.on_event(ev); });
+  return c.finish(report, problem);
+}
+
+std::vector<std::string> check_expectations(const domain::Expectations& e, const Report& report) {
   std::vector<std::string> out;
   const char* teams[2] = {"cyan", "magenta"};
   const char* upper[2] = {"CYAN", "MAGENTA"};
   for (int t = 0; t < 2; ++t) {
-    int score = 0;
-    if (report.contains("score") && report["score"].is_object() && report["score"].contains(teams[t]) &&
-        report["score"][teams[t]].is_number_integer())
-      score = report["score"][teams[t]].get<int>();
+    const int score = t == 0 ? report.score.cyan : report.score.magenta;
     if (e.min_score[t] >= 0 && score < e.min_score[t])
       out.push_back(std::string("expect.min_score.") + teams[t] + ": " + std::to_string(score) + " < " + std::to_string(e.min_score[t]));
     if (e.max_score[t] >= 0 && score > e.max_score[t])
       out.push_back(std::string("expect.max_score.") + teams[t] + ": " + std::to_string(score) + " > " + std::to_string(e.max_score[t]));
     if (e.min_deliveries[t] >= 0) {
-      int n = 0;
-      if (report.contains("deliveries") && report["deliveries"].is_array())
-        for (const auto& d : report["deliveries"])
-          if (d.is_object() && d.value("team", "") == upper[t]) ++n;
+      const auto n = std::count_if(report.deliveries.begin(), report.deliveries.end(),
+                                   [&](const DeliveryRecord& d) { return d.team == upper[t]; });
       if (n < e.min_deliveries[t])
         out.push_back(std::string("expect.min_deliveries.") + teams[t] + ": " + std::to_string(n) + " < " +
                       std::to_string(e.min_deliveries[t]));

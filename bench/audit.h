@@ -17,10 +17,13 @@
 //   it was given or renewed); with a majority needed, no two agents ever hold a mutex at once.
 //   The log shows when votes were sent; a vote's interval taken from it is never longer than
 //   the voter's own, so a reported overlap is a real one.
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "bench/report_schema.h"
+#include "bus/log_reader.h"
 #include "domain/scenario.h"
 
 namespace rcll::bench {
@@ -31,14 +34,33 @@ struct Audit {
   bool ok() const { return broken.empty(); }
   /// The first broken invariants, for one line of output.
   std::string summary() const;
-  nlohmann::json to_json() const;
+  /// report.json's "audit" record.
+  AuditRecord to_record() const { return {ok(), broken, details}; }
 };
 
-/// Audits a finished game. report: the report built from the same log (build_report).
+struct AuditLog;
+
+/// The audit's part of the one pass over the game log (bench/report.h scan_game_log): fed every
+/// event in order, then `finish` audits with the report built from the same pass.
+class AuditCollector {
+ public:
+  explicit AuditCollector(const domain::Scenario& scenario);
+  ~AuditCollector();
+  AuditCollector(const AuditCollector&) = delete;
+  AuditCollector& operator=(const AuditCollector&) = delete;
+  void on_event(const bus::LogEvent& ev);
+  /// log_problem: what stopped the reading ("" after a clean end; itself a broken invariant).
+  Audit finish(const Report& report, const std::string& log_problem);
+
+ private:
+  std::unique_ptr<AuditLog> L_;
+};
+
+/// Audits a finished game on its own pass over the log. report: the report of the same log.
 /// A log that cannot be read completely is itself a broken invariant.
-Audit audit_game(const domain::Scenario& scenario, const std::string& log_path, const nlohmann::json& report);
+Audit audit_game(const domain::Scenario& scenario, const std::string& log_path, const Report& report);
 
 /// The scenario's `expect:` checks against a report; one sentence per unmet expectation.
-std::vector<std::string> check_expectations(const domain::Expectations& e, const nlohmann::json& report);
+std::vector<std::string> check_expectations(const domain::Expectations& e, const Report& report);
 
 }  // namespace rcll::bench

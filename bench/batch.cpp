@@ -152,11 +152,11 @@ void write_status(const BatchSpec& spec, const Job& job, const fs::path& dir, in
   fs::remove(dir / ".result.json", ec);
   long rss = ru.ru_maxrss;
   if (spec.multi_process && code == 0) {
-    std::ifstream rf(dir / "report.json");
-    json rep = json::parse(rf, nullptr, false);
-    if (rep.is_object()) {
+    try {
+      const Report rep = read_report_file((dir / "report.json").string());
       rss = 0;
-      for (const auto& p : rep.value("processes", json::array())) rss += p.value("max_rss_kb", 0L);
+      for (const auto& p : rep.processes) rss += p.max_rss_kb;
+    } catch (const domain::InputError&) {  // merge names the unreadable report
     }
   }
   j["exit_code"] = code;

@@ -62,12 +62,10 @@ int cmd_run(const RunOptions& o) {
     if (!r.out_dir.empty()) std::fprintf(stderr, "rcll-bench: process logs are in %s\n", r.out_dir.c_str());
     return r.exit_code;
   }
-  std::ifstream in(fs::path(r.out_dir) / "report.json");
-  nlohmann::json rep = nlohmann::json::parse(in);  // written by this process a moment ago
-  std::printf("%s: score cyan %d, magenta %d; %.0f s simulated in %.2f s wall (%.0fx); log %s\n",
-              rep["scenario"].get<std::string>().c_str(), rep["score"]["cyan"].get<int>(),
-              rep["score"]["magenta"].get<int>(), rep["sim_seconds"].get<double>(), rep["wall_seconds"].get<double>(),
-              rep["realtime_factor"].get<double>(), rep["log_sha256"].get<std::string>().substr(0, 16).c_str());
+  const Report rep = read_report_file((fs::path(r.out_dir) / "report.json").string());  // written a moment ago
+  std::printf("%s: score cyan %d, magenta %d; %.0f s simulated in %.2f s wall (%.0fx); log %s\n", rep.scenario.c_str(),
+              rep.score.cyan, rep.score.magenta, rep.sim_seconds, rep.wall_seconds, rep.realtime_factor,
+              rep.log_sha256.substr(0, 16).c_str());
   std::printf("run directory: %s\n", r.out_dir.c_str());
   return kExitOk;
 }
@@ -118,61 +116,17 @@ int cmd_layout_generate(long long seed, const std::string& out) {
 
 }  // namespace
 
-// Reads RUN_DIR/report.json (bounded, checked shape) and verifies RUN_DIR/game.lcmlog against
-// its log_sha256. Returns kExitOk or prints why not and returns the exit code.
-int load_run_report(const std::string& dir, bool force, nlohmann::json& rep) {
-  const fs::path p = fs::path(dir) / "report.json";
-  std::string text;
-  try {
-    text = domain::read_bounded_file(p.string(), "report.json", std::size_t{256} << 20);
-  } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench: %s (is %s a run directory?)\n", e.what(), dir.c_str());
-    return kExitBadInput;
-  }
-  rep = nlohmann::json::parse(text, nullptr, false);
-  if (rep.is_discarded()) {
-    std::fprintf(stderr, "rcll-bench: %s: not valid JSON\n", p.string().c_str());
-    return kExitBadInput;
-  }
-  std::string why = report_shape_problem(rep);
-  if (!why.empty()) {
-    std::fprintf(stderr, "rcll-bench: %s: %s\n", p.string().c_str(), why.c_str());
-    return kExitBadInput;
-  }
-  const fs::path log = fs::path(dir) / "game.lcmlog";
-  const std::string want = rep["log_sha256"].get<std::string>();
-  std::error_code ec;
-  if (!fs::is_regular_file(log, ec)) {
-    std::fprintf(stderr, "rcll-bench: %s: no game log to verify the report against%s\n", log.string().c_str(),
-                 force ? " (--force: going on)" : " (--force to use the report anyway)");
-    return force ? kExitOk : kExitBadInput;
-  }
-  const std::string have = sha256_file(log.string());
-  if (have != want) {
-    std::fprintf(stderr, "rcll-bench: %s: SHA-256 %s does not match the report's log_sha256 %s: the log is not "
-                 "the one this report was made from%s\n",
-                 log.string().c_str(), have.substr(0, 16).c_str(), want.substr(0, 16).c_str(),
-                 force ? " (--force: going on)" : " (--force to go on anyway)");
-    if (!force) return kExitBadInput;
-  }
-  return kExitOk;
-}
-
 namespace {
 int cmd_report(const std::string& dir, bool force) {
-  nlohmann::json rep;
+  Report rep;
   if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
-  auto size_of = [&](const char* k) { return rep.contains(k) && rep[k].is_array() ? rep[k].size() : std::size_t{0}; };
-  const auto& sc = rep["score"];
   std::printf("%s (seed %llu): cyan %d, magenta %d; %zu point awards, %zu goals, %zu actions, %zu faults\n",
-              rep["scenario"].get<std::string>().c_str(), rep["seed"].get<unsigned long long>(), sc["cyan"].get<int>(),
-              sc["magenta"].get<int>(), size_of("points"), size_of("goals"), size_of("actions"), size_of("faults"));
-  if (rep.contains("audit") && rep["audit"].is_object()) {
-    const auto& a = rep["audit"];
-    const bool ok = a.contains("ok") && a["ok"].is_boolean() && a["ok"].get<bool>();
-    std::printf("audit: %s\n", ok ? "every invariant holds" : "BROKEN");
-    if (!ok && a.contains("broken") && a["broken"].is_array())
-      for (const auto& b : a["broken"]) std::printf("  - %s\n", b.is_string() ? b.get<std::string>().c_str() : b.dump().c_str());
+              rep.scenario.c_str(), static_cast<unsigned long long>(rep.seed), rep.score.cyan, rep.score.magenta,
+              rep.points.size(), rep.goals.size(), rep.actions.size(), rep.faults.size());
+  if (rep.audit) {
+    std::printf("audit: %s\n", rep.audit->ok ? "every invariant holds" : "BROKEN");
+    if (!rep.audit->ok)
+      for (const auto& b : rep.audit->broken) std::printf("  - %s\n", b.c_str());
   }
   std::printf("\n");
   std::fputs(goal_table(rep).c_str(), stdout);
@@ -208,17 +162,18 @@ int cmd_bench(const std::string& scenario, int n, const std::string& out_root) {
                      st < 0 ? "could not start" : describe_status(st).c_str());
         return st > 0 && WIFEXITED(st) && WEXITSTATUS(st) ? WEXITSTATUS(st) : kExitInternal;
       }
-      std::ifstream in(fs::path(dir) / "report.json");
-      nlohmann::json rep = nlohmann::json::parse(in, nullptr, false);
-      if (rep.is_discarded() || !report_shape_problem(rep).empty()) {
-        std::fprintf(stderr, "rcll-bench bench: %s/report.json is unreadable\n", dir.c_str());
+      Report rep;
+      try {
+        rep = read_report_file((fs::path(dir) / "report.json").string());
+      } catch (const domain::InputError& e) {
+        std::fprintf(stderr, "rcll-bench bench: %s\n", e.what());
         return kExitInternal;
       }
-      walls.push_back(rep["wall_seconds"]);
-      rtfs.push_back(rep["realtime_factor"]);
-      for (const auto& p : rep["processes"]) {
-        long& m = rss[p["name"].get<std::string>()];
-        m = std::max(m, p["max_rss_kb"].get<long>());
+      walls.push_back(rep.wall_seconds);
+      rtfs.push_back(rep.realtime_factor);
+      for (const auto& p : rep.processes) {
+        long& m = rss[p.name];
+        m = std::max(m, p.max_rss_kb);
       }
       std::fprintf(stderr, "  %s run %d: %.3f s wall, %.0fx\n", inproc ? "in-process" : "multi-process", i + 1,
                    walls.back(), rtfs.back());

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "bench/render_cmd.h"
+#include "bench/report_schema.h"
 #include "bus/exit_codes.h"
 #include "render/figures.h"
 #include "render/render.h"
@@ -49,12 +50,11 @@ int cmd_figures(const FiguresArgs& a) {
     const fs::path p = r / "report.json";
     std::ifstream in(p);
     auto j = std::make_unique<nlohmann::json>(nlohmann::json::parse(in, nullptr, false));
-    if (j->is_discarded() || !j->is_object()) {
-      std::fprintf(stderr, "rcll-bench: figures: %s: not a valid report (expected a JSON object)\n", p.string().c_str());
-      return kExitBadInput;
-    }
-    if (j->contains("goals") && !(*j)["goals"].is_array()) {
-      std::fprintf(stderr, "rcll-bench: figures: %s: key 'goals': expected an array\n", p.string().c_str());
+    try {
+      if (j->is_discarded()) throw SchemaError("not valid JSON");
+      report_from_json(*j);  // the figures read its records: they must fit the schema
+    } catch (const SchemaError& e) {
+      std::fprintf(stderr, "rcll-bench: figures: %s: %s\n", p.string().c_str(), e.what());
       return kExitBadInput;
     }
     reports.push_back(std::move(j));

@@ -440,16 +440,16 @@ void finish_run(const RunOptions& opts, const PreparedRun& p, const bus::MasterR
   if (mr.exit_code != kExitOk) res.message = mr.stop_reason;
   for (const auto& [n, why] : mr.deaths)
     std::fprintf(stderr, "rcll-bench: %s died: %s\n", domain::node_name(n).c_str(), why.c_str());
-  nlohmann::json report = build_report(rs, p.log_path, res, mr.ticks, mr.stop_reason, opts.inproc ? "inproc" : "multi-process");
-  // The audit and the scenario's expectations, from the game log (never changes the log).
-  Audit audit = audit_game(rs, p.log_path, report);
-  report["audit"] = audit.to_json();
-  std::vector<std::string> unmet = check_expectations(rs.expectations, report);
-  report["expectations"] = {{"checked", rs.expectations.any()}, {"unmet", unmet}};
+  // The report and the audit from one pass over the game log (never changes the log), then the
+  // scenario's expectations.
+  ReportAndAudit ra = report_and_audit(rs, p.log_path, res, mr.ticks, mr.stop_reason, opts.inproc ? "inproc" : "multi-process");
+  const Audit& audit = ra.audit;
+  std::vector<std::string> unmet = check_expectations(rs.expectations, ra.report);
+  ra.report.expectations = ExpectationsRecord{rs.expectations.any(), unmet};
   {
     const std::string path = (fs::path(res.out_dir) / "report.json").string();
     std::ofstream f(path);
-    f << report.dump(2) << "\n";
+    f << to_json(ra.report).dump(2) << "\n";
     f.flush();
     if (!f) {
       res = failed(res, kExitBadInput, "cannot write " + path);

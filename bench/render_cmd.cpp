@@ -172,7 +172,7 @@ int locate_log(const RenderArgs& a, fs::path& log, fs::path& base, bool& bare) {
   }
   // A run directory's log must be the one its report was made from (report.json's log_sha256).
   if (!bare && (fs::exists(base / "report.json") || !a.force)) {
-    nlohmann::json rep;
+    Report rep;
     if (int rc = load_run_report(base.string(), a.force, rep); rc != kExitOk) return rc;
   }
   return kGoOn;

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bench/report_schema.h"
 #include "bench/stats.h"
 #include "bus/exit_codes.h"
 
@@ -142,6 +143,37 @@ int metric_direction(const std::string& m) {
   return 0;
 }
 
+// The metrics of one game: score, deliveries and points per team, faults, goal and action failures.
+void add_metrics(const Report& rep, const std::vector<std::string>& teams, GameRow& row) {
+  for (const auto& team : teams) {
+    row.metrics["score_" + team] = team == "cyan" ? rep.score.cyan : team == "magenta" ? rep.score.magenta : 0;
+    double total = 0;
+    for (const char* c : {"C0", "C1", "C2", "C3"}) row.metrics["deliveries_" + team + "_" + c] = 0;
+    for (const auto& o : rep.orders) {
+      const double n = team == "cyan" ? o.delivered_cyan : o.delivered_magenta;
+      row.metrics["deliveries_" + team + "_" + o.complexity] += n;
+      total += n;
+    }
+    row.metrics["deliveries_" + team] = total;
+    for (const auto& p : rep.points)
+      if (lower(p.team) == team) row.metrics["points_" + team + "." + p.kind] += static_cast<double>(p.points);
+  }
+  for (const auto& f : rep.faults) row.metrics["faults." + f.kind] += 1;
+  double gf = 0, af = 0;
+  for (const auto& g : rep.goals) row.goals[g.cls].add(g);
+  for (const auto& [cls, t] : row.goals) gf += t.failed;
+  for (const auto& a : rep.actions) {
+    auto& ac = row.actions[a.name];
+    ++ac.n;
+    if (a.outcome == ActionOutcome::Failed) {
+      ++ac.failed;
+      ++af;
+    }
+  }
+  row.metrics["goal_failures"] = gf;
+  row.metrics["action_failures"] = af;
+}
+
 GameRow read_run_dir(const std::string& dir_s) {
   fs::path dir(dir_s);
   GameRow row;
@@ -161,60 +193,17 @@ GameRow read_run_dir(const std::string& dir_s) {
   }
   if (row.exit_code != 0 && !have_report) return row;
   if (!have_report) throw std::runtime_error((dir / "report.json").string() + ": missing although status.json says the game ended");
-  json rep = read_json(dir / "report.json");
-  if (!rep.contains("score") || !rep["score"].is_object() || !rep.contains("log_sha256"))
-    throw std::runtime_error((dir / "report.json").string() + ": no score or log_sha256 (corrupt?)");
+  const Report rep = read_report_file((dir / "report.json").string());
   if (!have_status) {
-    row.label = rep.value("scenario", "?");
+    row.label = rep.scenario;
     row.layout = layout_of(dir);
-    row.seed = rep.value("seed", -1LL);
-    row.wall_s = rep.value("wall_seconds", 0.0);
-    for (const auto& p : rep.value("processes", json::array())) row.peak_rss_kb += p.value("max_rss_kb", 0L);
+    row.seed = static_cast<long long>(rep.seed);
+    row.wall_s = rep.wall_seconds;
+    for (const auto& p : rep.processes) row.peak_rss_kb += p.max_rss_kb;
   }
   if (row.status.empty()) row.status = row.exit_code == 0 ? "ok" : "exit " + std::to_string(row.exit_code);
-  row.log_sha256 = rep.value("log_sha256", "");
-  try {
-    for (const auto& team : teams_of(dir)) {
-      row.metrics["score_" + team] = rep["score"].value(team, 0);
-      double total = 0;
-      for (const char* c : {"C0", "C1", "C2", "C3"}) row.metrics["deliveries_" + team + "_" + c] = 0;
-      for (const auto& o : rep.value("orders", json::array())) {
-        double n = o.value("delivered_" + team, 0);
-        row.metrics["deliveries_" + team + "_" + o.value("complexity", "C?")] += n;
-        total += n;
-      }
-      row.metrics["deliveries_" + team] = total;
-      for (const auto& p : rep.value("points", json::array()))
-        if (lower(p.value("team", "")) == team) row.metrics["points_" + team + "." + p.value("kind", "?")] += p.value("points", 0);
-    }
-    for (const auto& f : rep.value("faults", json::array())) row.metrics["faults." + f.value("kind", "?")] += 1;
-    double gf = 0, af = 0;
-    for (const auto& g : rep.value("goals", json::array())) {
-      std::string out = g.value("outcome", "");
-      auto& gc = row.goals[g.value("class", "?")];
-      double d = g.value("end", 0.0) - g.value("start", 0.0);
-      if (out == "COMPLETED" || out == "completed") {
-        ++gc.finished;
-        gc.t_finished += d;
-      } else if (out == "FAILED" || out == "failed") {
-        ++gc.failed;
-        gc.t_failed += d;
-        ++gf;
-      }
-    }
-    for (const auto& a : rep.value("actions", json::array())) {
-      auto& ac = row.actions[a.value("name", "?")];
-      ++ac.n;
-      if (a.value("outcome", "") == "FAILED") {
-        ++ac.failed;
-        ++af;
-      }
-    }
-    row.metrics["goal_failures"] = gf;
-    row.metrics["action_failures"] = af;
-  } catch (const json::exception& e) {
-    throw std::runtime_error((dir / "report.json").string() + ": unexpected content: " + e.what());
-  }
+  row.log_sha256 = rep.log_sha256;
+  add_metrics(rep, teams_of(dir), row);
   return row;
 }
 
@@ -364,16 +353,10 @@ void add_metric_stats(json& s, const std::vector<const GameRow*>& ok) {
 
 // Per goal class and action class of a scenario's good games: counts, times, failure rates.
 void add_class_tables(json& s, const std::vector<const GameRow*>& ok) {
-  std::map<std::string, GameRow::GoalClass> goals;
+  std::map<std::string, GoalTally> goals;
   std::map<std::string, GameRow::ActionClass> actions;
   for (const auto* r : ok) {
-    for (const auto& [k, g] : r->goals) {
-      auto& t = goals[k];
-      t.finished += g.finished;
-      t.failed += g.failed;
-      t.t_finished += g.t_finished;
-      t.t_failed += g.t_failed;
-    }
+    for (const auto& [k, g] : r->goals) goals[k] += g;
     for (const auto& [k, a] : r->actions) {
       actions[k].n += a.n;
       actions[k].failed += a.failed;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/report_schema.h"
+
 namespace rcll::bench {
 
 /// One game. Metric names: score_<team>, deliveries_<team>, deliveries_<team>_C0..C3,
@@ -27,8 +29,7 @@ struct GameRow {
   std::string log_sha256;
   std::map<std::string, double> metrics;
   // for the summary's tables (not in results.csv)
-  struct GoalClass { int finished = 0, failed = 0; double t_finished = 0, t_failed = 0; };
-  std::map<std::string, GoalClass> goals;
+  std::map<std::string, GoalTally> goals;  // per goal class
   struct ActionClass { int n = 0, failed = 0; };
   std::map<std::string, ActionClass> actions;
   bool ok() const { return exit_code == 0; }

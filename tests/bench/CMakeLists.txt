@@ -4,3 +4,11 @@ add_executable(bench_test audit_test.cpp run_dir_test.cpp stats_test.cpp overrid
 target_link_libraries(bench_test rcll::bench GTest::gtest_main)
 target_compile_definitions(bench_test PRIVATE RCLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(bench_test PROPERTIES TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+
+# report.json's schema: records, refusals, and one in-process game read through it and the CLI.
+add_executable(report_schema_test report_schema_test.cpp)
+target_link_libraries(report_schema_test rcll::bench GTest::gtest_main)
+target_compile_definitions(report_schema_test PRIVATE RCLL_BENCH_EXE="$<TARGET_FILE:rcll-bench>"
+  RCLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(report_schema_test rcll-bench)
+gtest_discover_tests(report_schema_test PROPERTIES TIMEOUT 120 DISCOVERY_TIMEOUT 30)

@@ -96,9 +96,16 @@ rcll::domain::Scenario scenario() {
       "teams: {cyan: {name: A, robots: 3}}\nfield: {machines: {C-BS: {zone: C_Z44, rotation: 90}}}\n", "t.yaml", "");
 }
 
-json points(std::vector<std::pair<std::string, int>> awards) {
-  json r = {{"points", json::array()}, {"faults", json::array()}, {"deliveries", json::array()}};
-  for (auto& [phase, p] : awards) r["points"].push_back({{"team", "CYAN"}, {"phase", phase}, {"points", p}});
+Report points(std::vector<std::pair<std::string, int>> awards) {
+  Report r;
+  for (auto& [phase, p] : awards) {
+    PointAward a;
+    a.team = "CYAN";
+    a.kind = "delivery";
+    a.points = p;
+    a.phase = phase;
+    r.points.push_back(a);
+  }
   return r;
 }
 
@@ -139,8 +146,12 @@ TEST(Audit, DroppedPieceIsLostWithItsCause) {
   LogWriter w("drop");
   w.add("WORLD_STATE", 0.4, world({wp(1002, rcll::workpiece_t::AT_FLOOR, "")}));
   w.add("GAME_STATE", 0.4, game(0));
-  json r = points({});
-  r["faults"].push_back({{"effect", "drop"}, {"workpiece", 1002}, {"kind", "move"}});
+  Report r = points({});
+  FaultRecord f;
+  f.kind = "move";
+  f.effect = "drop";
+  f.workpiece = 1002;
+  r.faults.push_back(f);
   Audit a = audit_game(scenario(), w.close(), r);
   EXPECT_TRUE(a.ok()) << a.summary();
   EXPECT_EQ(a.details["workpieces"]["lost"][0]["cause"]["kind"], "move");
@@ -218,11 +229,14 @@ TEST(Audit, Expectations) {
   rcll::domain::Expectations e;
   e.min_score[0] = 50;
   e.min_deliveries[0] = 1;
-  json r = {{"score", {{"cyan", 40}, {"magenta", 0}}}, {"deliveries", json::array()}};
+  Report r;
+  r.score.cyan = 40;
   auto unmet = check_expectations(e, r);
   ASSERT_EQ(unmet.size(), 2u);
   EXPECT_EQ(unmet[0], "expect.min_score.cyan: 40 < 50");
-  r["score"]["cyan"] = 60;
-  r["deliveries"].push_back({{"team", "CYAN"}});
+  r.score.cyan = 60;
+  DeliveryRecord d;
+  d.team = "CYAN";
+  r.deliveries.push_back(d);
   EXPECT_TRUE(check_expectations(e, r).empty());
 }

@@ -29,17 +29,22 @@ void game(const fs::path& dir, const std::string& label, long long seed, int sco
   std::ofstream(dir / "status.json") << st.dump();
   std::ofstream(dir / "scenario.yaml") << "teams: {cyan: {name: C, robots: 3}, magenta: {name: '', robots: 0}}\n";
   if (exit_code) return;
-  json rep = {{"scenario", label}, {"seed", seed}, {"log_sha256", "ab" + std::to_string(seed)},
+  json rep = {{"scenario", label}, {"seed", seed}, {"log_sha256", std::string(63, 'a') + std::to_string(seed % 10)},
+              {"sim_seconds", 1020.0}, {"wall_seconds", 1.0}, {"realtime_factor", 1020.0},
+              {"processes", json::array({{{"name", "bench"}, {"max_rss_kb", 40000}}})},
               {"score", {{"cyan", score}, {"magenta", 0}}},
-              {"orders", json::array({{{"complexity", "C0"}, {"delivered_cyan", 2}, {"delivered_magenta", 0}},
-                                      {{"complexity", "C2"}, {"delivered_cyan", 1}, {"delivered_magenta", 0}}})},
-              {"points", json::array({{{"team", "cyan"}, {"kind", "delivery"}, {"points", 20}},
-                                      {{"team", "cyan"}, {"kind", "delivery"}, {"points", 5}},
-                                      {{"team", "cyan"}, {"kind", "cap-mounted"}, {"points", 10}}})},
-              {"faults", json::array({{{"kind", "shelf_get"}}, {{"kind", "shelf_get"}}, {{"kind", "move"}}})},
+              {"orders", json::array({{{"id", 1}, {"complexity", "C0"}, {"delivered_cyan", 2}, {"delivered_magenta", 0}},
+                                      {{"id", 2}, {"complexity", "C2"}, {"delivered_cyan", 1}, {"delivered_magenta", 0}}})},
+              {"points", json::array({{{"team", "CYAN"}, {"kind", "delivery"}, {"points", 20}},
+                                      {{"team", "CYAN"}, {"kind", "delivery"}, {"points", 5}},
+                                      {{"team", "CYAN"}, {"kind", "cap-mounted"}, {"points", 10}}})},
+              {"faults", json::array({{{"t", 1.0}, {"kind", "shelf_get"}, {"effect", "retry"}},
+                                      {{"t", 2.0}, {"kind", "shelf_get"}, {"effect", "retry"}},
+                                      {{"t", 3.0}, {"kind", "move"}, {"effect", "retry"}}})},
               {"goals", json::array({{{"class", "DELIVER"}, {"outcome", "COMPLETED"}, {"start", 10.0}, {"end", 40.0}},
                                      {{"class", "DELIVER"}, {"outcome", "FAILED"}, {"start", 50.0}, {"end", 60.0}}})},
-              {"actions", json::array({{{"name", "move"}, {"outcome", "FINAL"}}, {{"name", "move"}, {"outcome", "FAILED"}}})}};
+              {"actions", json::array({{{"name", "move"}, {"outcome", "FINAL"}, {"start", 10.0}, {"end", 20.0}},
+                                       {{"name", "move"}, {"outcome", "FAILED"}, {"start", 20.0}, {"end", 30.0}}})}};
   std::ofstream(dir / "report.json") << rep.dump();
 }
 }  // namespace
@@ -85,7 +90,7 @@ TEST(Results, MergeWithGaps) {
   ASSERT_EQ(rows.size(), 3u);
   ASSERT_EQ(gaps.size(), 2u);
   EXPECT_NE(gaps[0].dir.find("seed0004"), std::string::npos);
-  EXPECT_NE(gaps[0].why.find("not a valid JSON"), std::string::npos) << gaps[0].why;
+  EXPECT_NE(gaps[0].why.find("not valid JSON"), std::string::npos) << gaps[0].why;
   EXPECT_NE(gaps[1].dir.find("seed0005"), std::string::npos);
   EXPECT_NE(gaps[1].why.find("missing"), std::string::npos);
   EXPECT_EQ(rows[2].exit_code, 3);
@@ -95,7 +100,7 @@ TEST(Results, MergeWithGaps) {
   auto back = rcll::bench::read_results_csv((d / "results.csv").string());
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[1].metrics.at("score_cyan"), 140);
-  EXPECT_EQ(back[1].log_sha256, "ab2");
+  EXPECT_EQ(back[1].log_sha256, std::string(63, 'a') + "2");
   EXPECT_EQ(back[2].status, "exit 3");
   EXPECT_EQ(back[2].metrics.count("score_cyan"), 0u);
 

@@ -1,0 +1,204 @@
+#pragma once
+// report.json's schema: the typed records of a game's report, written and read through this one
+// module (bench/README.md documents every key). Each record keeps the keys the schema types
+// (checked on reading) and passes any further key its producer wrote through unchanged (`extra`).
+// Outcomes are enums with one spelling each (the agent's: upper case); a reader meets any other
+// spelling with a SchemaError naming the key and what was expected, never with a guess.
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/game.h"
+#include "domain/error.h"
+
+namespace rcll::bench {
+
+/// report.json (or one of its records) does not fit the schema. The message names the key path
+/// and what was expected: "key 'goals[3].outcome': expected one of COMPLETED, ... (got "done")";
+/// the readers of files put the file in front.
+class SchemaError : public domain::InputError {
+ public:
+  using domain::InputError::InputError;
+};
+
+/// How a goal ended (agent/goal.h GoalOutcome; written "COMPLETED", "FAILED", "REJECTED", "UNKNOWN").
+enum class GoalOutcome { Completed, Failed, Rejected, Unknown };
+/// How an action ended ("FINAL", "FAILED").
+enum class ActionOutcome { Final, Failed };
+const char* to_string(GoalOutcome o);
+const char* to_string(ActionOutcome o);
+
+using RecordParams = std::map<std::string, std::string>;  // goal/action parameter -> value
+
+/// "goals": one per evaluated goal, written by the agent when it evaluates it.
+struct GoalRecord {
+  std::string cls;                     // key "class": the goal class, "DELIVER"
+  std::optional<std::string> robot;    // "C-R1" (team prefix C/M and robot number)
+  double start = 0, end = 0;           // game seconds: dispatched (or formulated), evaluated
+  GoalOutcome outcome = GoalOutcome::Unknown;
+  std::optional<std::string> reason;   // why it failed ("wp-put NOT-EXECUTABLE"), "" if it did not
+  std::optional<RecordParams> params;  // the goal's parameters ("order": "1")
+  std::optional<double> t;             // game seconds of the record
+  nlohmann::json extra = nlohmann::json::object();
+};
+
+/// "actions": one per finished action of a plan.
+struct ActionRecord {
+  std::string name;                    // "move", "wp-get"
+  std::optional<std::string> robot;
+  double start = 0, end = 0;           // game seconds
+  ActionOutcome outcome = ActionOutcome::Final;
+  std::optional<std::string> reason;
+  std::optional<RecordParams> params;
+  std::optional<double> t;
+  nlohmann::json extra = nlohmann::json::object();
+};
+
+/// "points": one per point award of the refbox (extra: the award's details, e.g. order, complexity).
+struct PointAward {
+  std::string team;                    // "CYAN" / "MAGENTA"
+  std::string kind;                    // "delivery", "cap-mounted", ...
+  long long points = 0;                // may be negative (penalties)
+  std::optional<std::string> phase;    // "PRODUCTION"
+  std::optional<double> t;             // game seconds
+  nlohmann::json extra = nlohmann::json::object();
+};
+
+/// "deliveries": one per delivery the refbox recorded (extra: by_referee).
+struct DeliveryRecord {
+  double t = 0;                        // game seconds
+  int id = 0;                          // delivery id
+  std::string team;                    // "CYAN" / "MAGENTA"
+  int order = 0;                       // order id
+  int workpiece = 0;                   // 0: unknown (a referee's delivery)
+  nlohmann::json extra = nlohmann::json::object();
+};
+
+/// "orders": one per order at the end of the game (extra: base, rings, cap, times, deliveries, ...).
+struct OrderRecord {
+  int id = 0;
+  std::string complexity;              // "C0" .. "C3"
+  int delivered_cyan = 0, delivered_magenta = 0;  // counted deliveries per team
+  nlohmann::json extra = nlohmann::json::object();
+};
+
+/// "faults": one per injected fault of the sim (extra: robot or machine, detail).
+struct FaultRecord {
+  double t = 0;                        // game seconds
+  std::string kind;                    // "move", "shelf_get", "hiccup", ...
+  std::string effect;                  // "drop", "retry", ...
+  std::optional<int> workpiece;        // the piece it concerned
+  nlohmann::json extra = nlohmann::json::object();
+};
+
+/// "phase_totals": one per team at the end of the game.
+struct PhaseTotal {
+  std::string team;                           // "CYAN" / "MAGENTA"
+  std::map<std::string, long long> phases;    // phase name -> points of the phase
+  long long total = 0;                        // final score (each phase floored at 0)
+  nlohmann::json extra = nlohmann::json::object();
+};
+
+/// "audit" (bench/audit.h): ok, broken, and the details (workpieces, score, mutexes).
+struct AuditRecord {
+  bool ok = true;
+  std::vector<std::string> broken;
+  nlohmann::json details = nlohmann::json::object();
+};
+
+/// "expectations": the scenario's `expect:` checks.
+struct ExpectationsRecord {
+  bool checked = false;
+  std::vector<std::string> unmet;
+};
+
+struct Score {
+  int cyan = 0, magenta = 0;
+};
+
+/// One game's report.json.
+struct Report {
+  std::string scenario, scenario_file, mode;  // mode: "inproc" / "multi-process"
+  uint64_t seed = 0;
+  int64_t ticks = 0;
+  int tick_ms = 0;
+  double sim_seconds = 0, wall_seconds = 0, realtime_factor = 0;
+  std::string stop_reason, log_sha256;
+  std::optional<int> final_phase;             // the last GAME_STATE's phase (40: POST_GAME)
+  std::optional<bool> overtime;
+  std::optional<std::string> log_problem;     // the log could not be read to its end
+  Score score;
+  uint64_t log_events = 0;
+  std::map<std::string, uint64_t> channels;   // channel -> events
+  std::vector<PointAward> points;
+  std::vector<OrderRecord> orders;
+  std::vector<FaultRecord> faults;
+  std::vector<GoalRecord> goals;
+  std::vector<ActionRecord> actions;
+  std::vector<DeliveryRecord> deliveries;
+  std::vector<PhaseTotal> phase_totals;
+  /// The other REPORT sections (attention, game, machines, robots, setup, ...): records as written.
+  std::map<std::string, nlohmann::json> sections;
+  /// Records of a typed section that did not fit the schema: {section, record, why}.
+  std::vector<nlohmann::json> rejected_records;
+  std::vector<ProcessRecord> processes;
+  std::optional<AuditRecord> audit;
+  std::optional<ExpectationsRecord> expectations;
+};
+
+/// One documented top-level key of report.json (bench/README.md lists the same).
+struct ReportKey {
+  const char* key;
+  const char* type;
+  bool always;       // every report written has it (else: see `meaning`)
+  const char* meaning;
+};
+const std::vector<ReportKey>& report_keys();
+/// The REPORT sections kept as written (sections of Report): the components that write them.
+const std::vector<ReportKey>& free_sections();
+
+/// Finished and failed goals of one class, with their summed durations (end - start, seconds).
+struct GoalTally {
+  int finished = 0, failed = 0;
+  double t_finished = 0, t_failed = 0;
+  void add(const GoalRecord& g);  // COMPLETED counts as finished, FAILED as failed, the rest not
+  GoalTally& operator+=(const GoalTally& o) {
+    finished += o.finished;
+    failed += o.failed;
+    t_finished += o.t_finished;
+    t_failed += o.t_failed;
+    return *this;
+  }
+};
+/// Per goal class.
+std::map<std::string, GoalTally> tally_goals(const std::vector<GoalRecord>& goals);
+
+/// Each record as report.json holds it (the typed keys and `extra`).
+nlohmann::json to_json(const GoalRecord& g);
+nlohmann::json to_json(const ActionRecord& a);
+nlohmann::json to_json(const PointAward& p);
+nlohmann::json to_json(const DeliveryRecord& d);
+nlohmann::json to_json(const OrderRecord& o);
+nlohmann::json to_json(const FaultRecord& f);
+nlohmann::json to_json(const PhaseTotal& p);
+nlohmann::json to_json(const ProcessRecord& p);
+nlohmann::json to_json(const Report& r);
+/// Reads a report (throws SchemaError naming the key). Keys the schema types are checked; every
+/// key the current writer always writes and the readers need is required (scenario, seed, score,
+/// log_sha256, sim_seconds, wall_seconds, realtime_factor, processes); records are checked in full.
+Report report_from_json(const nlohmann::json& j);
+/// Only the records and the game's identity (scenario, seed, score; sections as above): for
+/// inputs that are not a run's report.json (the paper comparison's reference games).
+Report records_from_json(const nlohmann::json& j);
+
+/// One REPORT record of a typed section read into r (false: not a typed section, nothing done).
+/// Throws SchemaError (key path "<section>[<index>]...") if the record does not fit.
+bool add_record(Report& r, const std::string& section, const nlohmann::json& record);
+
+/// Reads and checks PATH (bounded size): SchemaError / InputError with the file in the message.
+Report read_report_file(const std::string& path);
+
+}  // namespace rcll::bench
