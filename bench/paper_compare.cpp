@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "bench/report_schema.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
 #include "domain/yaml_reader.h"
@@ -144,8 +145,8 @@ std::string team_of_robot(const std::string& robot) {
   if (robot.rfind("M-", 0) == 0) return "magenta";
   return "";
 }
-bool is_completed(const std::string& o) { return o == "COMPLETED" || o == "completed"; }
-bool is_failed(const std::string& o) { return o == "FAILED" || o == "failed"; }
+bool is_completed(const std::string& o) { return o == to_string(GoalOutcome::Completed); }
+bool is_failed(const std::string& o) { return o == to_string(GoalOutcome::Failed); }
 }  // namespace
 
 namespace {
@@ -378,6 +379,12 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
     json rep = json::parse(in, nullptr, false);
     if (rep.is_discarded() || !rep.is_object()) {
       std::fprintf(stderr, "rcll-bench: %s: not valid JSON\n", p.string().c_str());
+      return kExitBadInput;
+    }
+    try {
+      records_from_json(rep);  // the records it counts fit the report schema (one outcome spelling)
+    } catch (const SchemaError& e) {
+      std::fprintf(stderr, "rcll-bench: %s: %s\n", p.string().c_str(), e.what());
       return kExitBadInput;
     }
     reports.push_back(std::move(rep));

@@ -144,6 +144,9 @@ TEST(ReportSchema, ReportCommandRefusesBadReports) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(bad + "/report.json: key 'goals[0].outcome': expected one of COMPLETED"), std::string::npos)
       << r.output;
+  r = e2e::bench("report " + bad + " --against paper");  // the paper comparison reads the same records
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("key 'goals[0].outcome': expected one of COMPLETED"), std::string::npos) << r.output;
   j["goals"][0]["outcome"] = "COMPLETED";
   j["deliveries"][0]["order"] = "1";
   std::ofstream(fs::path(bad) / "report.json") << j.dump();
