@@ -4,6 +4,7 @@
 #include <openssl/sha.h>
 
 #include <cstring>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 
@@ -70,6 +71,16 @@ bool crypt(bool encrypt, Cipher c, const std::vector<uint8_t>& key, const uint8_
 
 }  // namespace
 
+namespace {
+// Names indexed by the enums' values (frame.h).
+constexpr const char* kCipherNames[] = {"none", "aes-128-ecb", "aes-128-cbc", "aes-256-ecb", "aes-256-cbc"};
+static_assert(std::size(kCipherNames) == static_cast<std::size_t>(Cipher::Aes256Cbc) + 1, "a name per cipher");
+constexpr const char* kFrameErrorNames[] = {"ok", "truncated frame", "wrong size", "oversize", "bad frame version",
+                                            "wrong cipher", "decryption failed (wrong key?)"};
+static_assert(std::size(kFrameErrorNames) == static_cast<std::size_t>(FrameError::DecryptFailed) + 1,
+              "a name per frame error");
+}  // namespace
+
 bool cipher_from_name(const std::string& n, Cipher& out) {
   for (Cipher c : {Cipher::Aes128Ecb, Cipher::Aes128Cbc, Cipher::Aes256Ecb, Cipher::Aes256Cbc})
     if (n == cipher_name(c)) {
@@ -80,14 +91,8 @@ bool cipher_from_name(const std::string& n, Cipher& out) {
 }
 
 const char* cipher_name(Cipher c) {
-  switch (c) {
-    case Cipher::None: return "none";
-    case Cipher::Aes128Ecb: return "aes-128-ecb";
-    case Cipher::Aes128Cbc: return "aes-128-cbc";
-    case Cipher::Aes256Ecb: return "aes-256-ecb";
-    case Cipher::Aes256Cbc: return "aes-256-cbc";
-  }
-  return "?";
+  const auto i = static_cast<std::size_t>(c);
+  return i < std::size(kCipherNames) ? kCipherNames[i] : "?";
 }
 
 std::vector<uint8_t> derive_key(const std::string& key_string, Cipher cipher) {
@@ -141,16 +146,8 @@ std::vector<uint8_t> encode_frame(uint16_t comp, uint16_t type, const std::strin
 }
 
 const char* to_string(FrameError e) {
-  switch (e) {
-    case FrameError::None: return "ok";
-    case FrameError::Truncated: return "truncated frame";
-    case FrameError::WrongSize: return "wrong size";
-    case FrameError::Oversize: return "oversize";
-    case FrameError::BadVersion: return "bad frame version";
-    case FrameError::WrongCipher: return "wrong cipher";
-    case FrameError::DecryptFailed: return "decryption failed (wrong key?)";
-  }
-  return "?";
+  const auto i = static_cast<std::size_t>(e);
+  return i < std::size(kFrameErrorNames) ? kFrameErrorNames[i] : "?";
 }
 
 FrameError decode_datagram(const uint8_t* d, std::size_t len, Cipher expect, const std::string& key_string,

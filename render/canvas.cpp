@@ -15,23 +15,14 @@ constexpr int kCircleSegments = 48;
 
 namespace detail {
 
-Rgb base_rgb(int c) {
-  switch (c) {
-    case 1: return {215, 30, 30};     // RED
-    case 2: return {35, 35, 35};      // BLACK
-    case 3: return {185, 190, 196};   // SILVER
-    case 4: return {235, 245, 250};   // CLEAR
-    default: return {128, 128, 128};
-  }
+// Colours by the LCM colour value (1..4); anything else is grey.
+Rgb base_rgb(int c) {  // RED, BLACK, SILVER, CLEAR
+  static constexpr Rgb kBase[] = {{215, 30, 30}, {35, 35, 35}, {185, 190, 196}, {235, 245, 250}};
+  return c >= 1 && c <= 4 ? kBase[c - 1] : Rgb{128, 128, 128};
 }
-Rgb ring_rgb(int c) {
-  switch (c) {
-    case 1: return {30, 90, 230};     // BLUE
-    case 2: return {30, 170, 60};     // GREEN
-    case 3: return {250, 140, 0};     // ORANGE
-    case 4: return {250, 225, 0};     // YELLOW
-    default: return {128, 128, 128};
-  }
+Rgb ring_rgb(int c) {  // BLUE, GREEN, ORANGE, YELLOW
+  static constexpr Rgb kRing[] = {{30, 90, 230}, {30, 170, 60}, {250, 140, 0}, {250, 225, 0}};
+  return c >= 1 && c <= 4 ? kRing[c - 1] : Rgb{128, 128, 128};
 }
 Rgb cap_rgb(int c) { return c == 1 ? Rgb{10, 10, 10} : Rgb{120, 120, 120}; }
 

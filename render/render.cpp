@@ -441,10 +441,10 @@ std::vector<uint8_t> draw_scene(const domain::FieldLayout& layout, const Scene& 
   return c.draw(layout, scene);
 }
 
-FrameRenderer::FrameRenderer(const FrameOptions& opts) : opts_(opts), canvas_(new Canvas(opts)) {}
-FrameRenderer::~FrameRenderer() { delete static_cast<Canvas*>(canvas_); }
+FrameRenderer::FrameRenderer(const FrameOptions& opts) : opts_(opts), canvas_(std::make_unique<Canvas>(opts)) {}
+FrameRenderer::~FrameRenderer() = default;
 const std::vector<uint8_t>& FrameRenderer::draw(const domain::FieldLayout& layout, const Scene& scene) {
-  return static_cast<Canvas*>(canvas_)->draw(layout, scene);
+  return canvas_->draw(layout, scene);
 }
 
 std::vector<uint8_t> draw_frame(const domain::FieldLayout& layout, const rcll::world_state_t& ws,

@@ -20,6 +20,7 @@
 // does not decode, or an output file that cannot be written.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@
 #include "domain/game_setup.h"
 
 namespace rcll::render {
+namespace detail {
+class Canvas;
+}  // namespace detail
 
 /// Library version string, for --version output.
 const char* version();
@@ -84,19 +88,18 @@ std::vector<uint8_t> draw_scene(const domain::FieldLayout& layout, const Scene& 
 
 /// Draws many frames with one off-screen context (a frame costs milliseconds; making the
 /// context costs about 50 ms). Not thread-safe.
+/// Not copyable (it owns the context).
 class FrameRenderer {
  public:
   explicit FrameRenderer(const FrameOptions& opts);
   ~FrameRenderer();
-  FrameRenderer(const FrameRenderer&) = delete;
-  FrameRenderer& operator=(const FrameRenderer&) = delete;
   /// The frame, RGBA top row first; valid until the next draw.
   const std::vector<uint8_t>& draw(const domain::FieldLayout& layout, const Scene& scene);
   const FrameOptions& options() const { return opts_; }
 
  private:
   FrameOptions opts_;
-  void* canvas_;
+  std::unique_ptr<detail::Canvas> canvas_;  // render/canvas.h
 };
 
 /// Writes RGBA pixels (top row first, w*h*4 bytes) as an 8-bit RGB PNG (frames are opaque; the
