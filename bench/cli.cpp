@@ -201,17 +201,20 @@ int dispatch(int argc, char** argv);
 
 }  // namespace
 
+int bad_input(const std::exception& e) {
+  std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+  return kExitBadInput;
+}
+
 // One place where every error of every subcommand becomes an exit code: input errors 2, the
 // rest (bugs) 70 with the message; no exception leaves main.
 int main_cli(int argc, char** argv) {
   try {
     return dispatch(argc, argv);
   } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
+    return bad_input(e);
   } catch (const bus::LogReadError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
+    return bad_input(e);
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "rcll-bench: out of memory\n");
     return kExitInternal;
@@ -267,8 +270,7 @@ int cmd_check(CheckArgs& c) {
                 static_cast<unsigned long long>(s.seed), s.cyan.robots, s.magenta.robots);
     return kExitOk;
   } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
+    return bad_input(e);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "bench/proto_cmd.h"
 
 #include <chrono>
+#include <charconv>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -68,6 +69,15 @@ E enum_arg(const std::string& v, bool (*parse)(const std::string&, E*), const st
   return e;
 }
 
+// A decimal number 0..2^32-1 (std::stoul would take "12x", wrap "-1" and throw its own error).
+uint32_t number_arg(const std::string& v, const char* what) {
+  uint32_t n = 0;
+  auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (v.empty() || ec != std::errc() || p != v.data() + v.size())
+    throw BadArg(std::string("expected a number 0..4294967295 for ") + what + ", got '" + v + "'");
+  return n;
+}
+
 llsf_msgs::Team team_arg(const std::string& v) {
   if (v == "cyan" || v == "CYAN") return llsf_msgs::CYAN;
   if (v == "magenta" || v == "MAGENTA") return llsf_msgs::MAGENTA;
@@ -133,14 +143,14 @@ std::unique_ptr<pb::Message> controller_message(const std::vector<std::string>& 
   if (c == "delivered") {
     need(3, "delivered cyan|magenta ORDER_ID");
     auto m = std::make_unique<llsf_msgs::SetOrderDelivered>();
+    m->set_order_id(number_arg(w[2], "ORDER_ID"));
     m->set_team_color(team_arg(w[1]));
-    m->set_order_id(static_cast<uint32_t>(std::stoul(w[2])));
     return m;
   }
   if (c == "confirm") {
     need(3, "confirm DELIVERY_ID yes|no");
     auto m = std::make_unique<llsf_msgs::ConfirmDelivery>();
-    m->set_delivery_id(static_cast<uint32_t>(std::stoul(w[1])));
+    m->set_delivery_id(number_arg(w[1], "DELIVERY_ID"));
     m->set_correct(w[2] == "yes" || w[2] == "true");
     return m;
   }
@@ -148,7 +158,7 @@ std::unique_ptr<pb::Message> controller_message(const std::vector<std::string>& 
     need(4, "maintenance cyan|magenta NUMBER on|off");
     auto m = std::make_unique<llsf_msgs::SetRobotMaintenance>();
     m->set_team_color(team_arg(w[1]));
-    m->set_robot_number(static_cast<uint32_t>(std::stoul(w[2])));
+    m->set_robot_number(number_arg(w[2], "NUMBER"));
     m->set_maintenance(w[3] == "on");
     return m;
   }
@@ -290,7 +300,7 @@ void send_report(const TeamPlay& tp, PeerClient& team, double t) {
     auto* e = rep.add_machines();
     e->set_name(w[0]);
     if (w.size() > 1) e->set_zone(enum_arg<llsf_msgs::Zone>(w[1], llsf_msgs::Zone_Parse, "zone"));
-    if (w.size() > 2) e->set_rotation(static_cast<uint32_t>(std::stoul(w[2])));
+    if (w.size() > 2) e->set_rotation(number_arg(w[2], "rotation"));
   }
   team.send(rep);
   std::printf("%8.3f sent MachineReport %s\n", t, rep.ShortDebugString().c_str());
@@ -307,7 +317,7 @@ llsf_msgs::PrepareMachine prepare_message(const std::string& spec, const std::ve
     p.mutable_instruction_bs()->set_side(enum_arg<llsf_msgs::MachineSide>(w[1], llsf_msgs::MachineSide_Parse, "side"));
     p.mutable_instruction_bs()->set_color(enum_arg<llsf_msgs::BaseColor>(w[2], llsf_msgs::BaseColor_Parse, "base colour"));
   } else if (type == "DS" && w.size() == 2) {
-    p.mutable_instruction_ds()->set_order_id(static_cast<uint32_t>(std::stoul(w[1])));
+    p.mutable_instruction_ds()->set_order_id(number_arg(w[1], "ORDER_ID"));
   } else if (type == "CS" && w.size() == 2) {
     p.mutable_instruction_cs()->set_operation(enum_arg<llsf_msgs::CSOp>(w[1], llsf_msgs::CSOp_Parse, "cap operation"));
   } else if (type == "RS" && w.size() == 2) {

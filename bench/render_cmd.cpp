@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "bench/cli.h"
 #include "bench/report.h"
 #include "bus/log_reader.h"
 #include "bus/exit_codes.h"
@@ -199,8 +200,7 @@ int check_log_range(const RenderArgs& a, const fs::path& log) {
         return kExitFailure;
       }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
+    return bad_input(e);
   }
   return kGoOn;
 }
@@ -314,8 +314,7 @@ int cmd_render(const RenderArgs& in) {
                    out.c_str());
     return kExitBadInput;
   } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
+    return bad_input(e);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rcll-bench: render: %s\n", e.what());
     return kExitFailure;

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "bench/cli.h"
 #include "bus/exit_codes.h"
 
 #include "bus/channels.h"
@@ -127,8 +128,7 @@ int load_run_report(const std::string& dir, bool force, Report& rep) {
   try {
     rep = read_report_file(p.string());
   } catch (const SchemaError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
+    return bad_input(e);
   } catch (const domain::InputError& e) {
     std::fprintf(stderr, "rcll-bench: %s (is %s a run directory?)\n", e.what(), dir.c_str());
     return kExitBadInput;
