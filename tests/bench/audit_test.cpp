@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bench/audit.h"
+#include "tests/common/lcm_messages.h"
 #include "rcll/game_state_t.hpp"
 #include "rcll/mutex_t.hpp"
 #include "rcll/world_state_t.hpp"
@@ -50,22 +51,14 @@ class LogWriter {
 };
 
 rcll::workpiece_t wp(int id, int8_t at, const std::string& holder, int8_t slot = 0) {
-  rcll::workpiece_t w{};
-  w.id = id;
-  w.at = at;
-  w.holder = holder;
+  rcll::workpiece_t w = rcll::test::piece(id, at, 0, 0, 0, {}, holder);
   w.slot = slot;
-  w.nrings = 0;
   return w;
 }
 
 rcll::world_state_t world(std::vector<rcll::workpiece_t> wps, int holding = 0) {
   rcll::world_state_t w{};
-  rcll::robot_state_t r{};
-  r.team = 0;
-  r.robot = 1;
-  r.holding = holding;
-  w.robots = {r};
+  w.robots = {rcll::test::robot(0, 1, 0, 0, 0, holding)};
   w.nrobots = 1;
   w.workpieces = std::move(wps);
   w.nworkpieces = static_cast<int32_t>(w.workpieces.size());
@@ -80,16 +73,7 @@ rcll::game_state_t game(int cyan) {
   return g;
 }
 
-rcll::mutex_t mutex(int sender, int8_t kind, int owner, int64_t id, const std::string& name = "C-BS") {
-  rcll::mutex_t m{};
-  m.team = 0;
-  m.sender = sender;
-  m.kind = kind;
-  m.name = name;
-  m.owner = owner;
-  m.request_id = id;
-  return m;
-}
+using rcll::test::mutex;
 
 rcll::domain::Scenario scenario() {
   return rcll::domain::load_scenario_string(

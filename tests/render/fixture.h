@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "domain/field.h"
+#include "tests/common/lcm_messages.h"
 #include "render/scene.h"
 
 namespace rcll::render::fixture {
@@ -22,32 +23,8 @@ inline domain::FieldLayout full_layout() {
   return l;
 }
 
-inline rcll::robot_state_t robot(int team, int n, double x, double y, double ori, int holding = 0, bool active = true) {
-  rcll::robot_state_t r{};
-  r.team = int8_t(team);
-  r.robot = n;
-  r.x = x;
-  r.y = y;
-  r.ori = ori;
-  r.holding = holding;
-  r.active = active;
-  return r;
-}
-
-inline rcll::workpiece_t piece(int id, int8_t at, double x, double y, int cap, std::vector<int8_t> rings,
-                               std::string holder = "") {
-  rcll::workpiece_t w{};
-  w.id = id;
-  w.base_color = int8_t(id / 1000);
-  w.nrings = int8_t(rings.size());
-  w.ring_colors = rings;
-  w.cap_color = int8_t(cap);
-  w.at = at;
-  w.holder = holder;
-  w.x = x;
-  w.y = y;
-  return w;
-}
+using rcll::test::piece;
+using rcll::test::robot;
 
 inline rcll::order_t order(int id, int cx, int base, std::vector<int8_t> rings, int cap, int qty, int dc, int dm,
                            int begin, int end, int gate, bool competitive = false) {

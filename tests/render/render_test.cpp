@@ -10,6 +10,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "domain/field.h"
+#include "tests/common/lcm_messages.h"
 
 namespace fs = std::filesystem;
 using namespace rcll;
@@ -25,31 +26,8 @@ domain::FieldLayout test_layout() {
   return l;
 }
 
-rcll::robot_state_t robot(int team, int n, double x, double y, double ori, int holding = 0) {
-  rcll::robot_state_t r{};
-  r.team = int8_t(team);
-  r.robot = n;
-  r.x = x;
-  r.y = y;
-  r.ori = ori;
-  r.holding = holding;
-  r.active = true;
-  return r;
-}
-
-rcll::workpiece_t piece(int id, int8_t at, double x, double y, int cap = 0,
-                        std::vector<int8_t> rings = {}) {
-  rcll::workpiece_t w{};
-  w.id = id;
-  w.base_color = int8_t(id / 1000);
-  w.nrings = int8_t(rings.size());
-  w.ring_colors = rings;
-  w.cap_color = int8_t(cap);
-  w.at = at;
-  w.x = x;
-  w.y = y;
-  return w;
-}
+using rcll::test::piece;
+using rcll::test::robot;
 
 rcll::world_state_t test_world(int64_t t_us = 5000000) {
   rcll::world_state_t ws{};
