@@ -41,13 +41,11 @@ struct Audit {
 struct AuditLog;
 
 /// The audit's part of the one pass over the game log (bench/report.h scan_game_log): fed every
-/// event in order, then `finish` audits with the report built from the same pass.
+/// event in order, then `finish` audits with the report built from the same pass. Not copyable.
 class AuditCollector {
  public:
   explicit AuditCollector(const domain::Scenario& scenario);
   ~AuditCollector();
-  AuditCollector(const AuditCollector&) = delete;
-  AuditCollector& operator=(const AuditCollector&) = delete;
   void on_event(const bus::LogEvent& ev);
   /// log_problem: what stopped the reading ("" after a clean end; itself a broken invariant).
   Audit finish(const Report& report, const std::string& log_problem);

@@ -133,13 +133,15 @@ struct Report {
   Score score;
   uint64_t log_events = 0;
   std::map<std::string, uint64_t> channels;   // channel -> events
-  std::vector<PointAward> points;
-  std::vector<OrderRecord> orders;
-  std::vector<FaultRecord> faults;
-  std::vector<GoalRecord> goals;
+  // The typed REPORT sections, in the order the components write them.
+  std::vector<PointAward> points;          // refbox
+  std::vector<OrderRecord> orders;         // refbox, at the end
+  std::vector<FaultRecord> faults;         // sim
+  std::vector<GoalRecord> goals;           // agents
+  /// agents
   std::vector<ActionRecord> actions;
-  std::vector<DeliveryRecord> deliveries;
-  std::vector<PhaseTotal> phase_totals;
+  std::vector<DeliveryRecord> deliveries;  // refbox
+  std::vector<PhaseTotal> phase_totals;    // refbox, at the end
   /// The other REPORT sections (attention, game, machines, robots, setup, ...): records as written.
   std::map<std::string, nlohmann::json> sections;
   /// Records of a typed section that did not fit the schema: {section, record, why}.
@@ -148,17 +150,6 @@ struct Report {
   std::optional<AuditRecord> audit;
   std::optional<ExpectationsRecord> expectations;
 };
-
-/// One documented top-level key of report.json (bench/README.md lists the same).
-struct ReportKey {
-  const char* key;
-  const char* type;
-  bool always;       // every report written has it (else: see `meaning`)
-  const char* meaning;
-};
-const std::vector<ReportKey>& report_keys();
-/// The REPORT sections kept as written (sections of Report): the components that write them.
-const std::vector<ReportKey>& free_sections();
 
 /// Finished and failed goals of one class, with their summed durations (end - start, seconds).
 struct GoalTally {

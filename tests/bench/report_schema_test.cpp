@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -101,32 +102,43 @@ TEST(ReportSchema, RefusesWhatDoesNotFit) {
   EXPECT_EQ(refusal(json::array()), "expected a JSON object at the top level");
 }
 
-// Tests that a game's report.json has exactly the documented keys (every always-present one, no
-// undocumented one), reads through the schema and writes back byte for byte, and that
-// bench/README.md documents each key.
+// The keys bench/README.md documents for report.json (its table "| key | type | present | meaning |"):
+// key -> whether every report has it.
+std::map<std::string, bool> documented_keys() {
+  std::ifstream in(std::string(RCLL_SOURCE_DIR) + "/bench/README.md");
+  std::map<std::string, bool> keys;
+  std::string line;
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("| key | type | present | meaning |", 0) == 0) in_table = true;
+    else if (in_table && line.empty()) break;
+    else if (in_table && line.rfind("| `", 0) == 0) {
+      const std::size_t end = line.find('`', 3);
+      const std::size_t present = line.find(" | ", line.find(" | ", end) + 3);
+      keys[line.substr(3, end - 3)] = line.compare(present + 3, 6, "always") == 0;
+    }
+  }
+  return keys;
+}
+
+// Tests that a game's report.json has exactly the keys bench/README.md documents (every one
+// marked always, no undocumented one), and reads through the schema and writes back byte for byte.
 TEST(ReportSchema, GameReportHasTheDocumentedKeys) {
   std::ifstream in(fs::path(game_dir()) / "report.json");
   std::stringstream text;
   text << in.rdbuf();
   const json j = json::parse(text.str());
-  std::set<std::string> documented, always;
-  for (const auto* table : {&report_keys(), &free_sections()})
-    for (const auto& k : *table) {
-      documented.insert(k.key);
-      if (k.always) always.insert(k.key);
-    }
+  const auto documented = documented_keys();
+  ASSERT_GT(documented.size(), 30u) << "the README's report.json table was not found";
   for (const auto& [k, v] : j.items()) EXPECT_TRUE(documented.count(k)) << "undocumented key '" << k << "'";
-  for (const auto& k : always) EXPECT_TRUE(j.contains(k)) << "missing key '" << k << "'";
+  for (const auto& [k, always] : documented)
+    if (always) EXPECT_TRUE(j.contains(k)) << "missing key '" << k << "'";
   const Report r = report_from_json(j);
   EXPECT_FALSE(r.goals.empty());
   EXPECT_FALSE(r.actions.empty());
   EXPECT_FALSE(r.deliveries.empty());
   EXPECT_TRUE(r.rejected_records.empty());
   EXPECT_EQ(to_json(r).dump(2) + "\n", text.str()) << "reading and writing a report changes it";
-  std::ifstream readme(std::string(RCLL_SOURCE_DIR) + "/bench/README.md");
-  std::stringstream doc;
-  doc << readme.rdbuf();
-  for (const auto& k : documented) EXPECT_NE(doc.str().find("`" + k + "`"), std::string::npos) << "README: " << k;
 }
 
 // Tests that `rcll-bench report` refuses a report with an unknown outcome spelling or a wrong
