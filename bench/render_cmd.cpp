@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "bench/cli.h"
 #include "bench/report.h"
 #include "bus/log_reader.h"
 #include "bus/exit_codes.h"
@@ -172,7 +173,7 @@ int locate_log(const RenderArgs& a, fs::path& log, fs::path& base, bool& bare) {
   }
   // A run directory's log must be the one its report was made from (report.json's log_sha256).
   if (!bare && (fs::exists(base / "report.json") || !a.force)) {
-    nlohmann::json rep;
+    Report rep;
     if (int rc = load_run_report(base.string(), a.force, rep); rc != kExitOk) return rc;
   }
   return kGoOn;
@@ -199,8 +200,7 @@ int check_log_range(const RenderArgs& a, const fs::path& log) {
         return kExitFailure;
       }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
+    return bad_input(e);
   }
   return kGoOn;
 }
@@ -314,8 +314,7 @@ int cmd_render(const RenderArgs& in) {
                    out.c_str());
     return kExitBadInput;
   } catch (const domain::InputError& e) {
-    std::fprintf(stderr, "rcll-bench: %s\n", e.what());
-    return kExitBadInput;
+    return bad_input(e);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rcll-bench: render: %s\n", e.what());
     return kExitFailure;

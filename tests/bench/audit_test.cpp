@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bench/audit.h"
+#include "tests/common/lcm_messages.h"
 #include "rcll/game_state_t.hpp"
 #include "rcll/mutex_t.hpp"
 #include "rcll/world_state_t.hpp"
@@ -50,22 +51,14 @@ class LogWriter {
 };
 
 rcll::workpiece_t wp(int id, int8_t at, const std::string& holder, int8_t slot = 0) {
-  rcll::workpiece_t w{};
-  w.id = id;
-  w.at = at;
-  w.holder = holder;
+  rcll::workpiece_t w = rcll::test::piece(id, at, 0, 0, 0, {}, holder);
   w.slot = slot;
-  w.nrings = 0;
   return w;
 }
 
 rcll::world_state_t world(std::vector<rcll::workpiece_t> wps, int holding = 0) {
   rcll::world_state_t w{};
-  rcll::robot_state_t r{};
-  r.team = 0;
-  r.robot = 1;
-  r.holding = holding;
-  w.robots = {r};
+  w.robots = {rcll::test::robot(0, 1, 0, 0, 0, holding)};
   w.nrobots = 1;
   w.workpieces = std::move(wps);
   w.nworkpieces = static_cast<int32_t>(w.workpieces.size());
@@ -80,25 +73,23 @@ rcll::game_state_t game(int cyan) {
   return g;
 }
 
-rcll::mutex_t mutex(int sender, int8_t kind, int owner, int64_t id, const std::string& name = "C-BS") {
-  rcll::mutex_t m{};
-  m.team = 0;
-  m.sender = sender;
-  m.kind = kind;
-  m.name = name;
-  m.owner = owner;
-  m.request_id = id;
-  return m;
-}
+using rcll::test::mutex;
 
 rcll::domain::Scenario scenario() {
   return rcll::domain::load_scenario_string(
       "teams: {cyan: {name: A, robots: 3}}\nfield: {machines: {C-BS: {zone: C_Z44, rotation: 90}}}\n", "t.yaml", "");
 }
 
-json points(std::vector<std::pair<std::string, int>> awards) {
-  json r = {{"points", json::array()}, {"faults", json::array()}, {"deliveries", json::array()}};
-  for (auto& [phase, p] : awards) r["points"].push_back({{"team", "CYAN"}, {"phase", phase}, {"points", p}});
+Report points(std::vector<std::pair<std::string, int>> awards) {
+  Report r;
+  for (auto& [phase, p] : awards) {
+    PointAward a;
+    a.team = "CYAN";
+    a.kind = "delivery";
+    a.points = p;
+    a.phase = phase;
+    r.points.push_back(a);
+  }
   return r;
 }
 
@@ -139,8 +130,12 @@ TEST(Audit, DroppedPieceIsLostWithItsCause) {
   LogWriter w("drop");
   w.add("WORLD_STATE", 0.4, world({wp(1002, rcll::workpiece_t::AT_FLOOR, "")}));
   w.add("GAME_STATE", 0.4, game(0));
-  json r = points({});
-  r["faults"].push_back({{"effect", "drop"}, {"workpiece", 1002}, {"kind", "move"}});
+  Report r = points({});
+  FaultRecord f;
+  f.kind = "move";
+  f.effect = "drop";
+  f.workpiece = 1002;
+  r.faults.push_back(f);
   Audit a = audit_game(scenario(), w.close(), r);
   EXPECT_TRUE(a.ok()) << a.summary();
   EXPECT_EQ(a.details["workpieces"]["lost"][0]["cause"]["kind"], "move");
@@ -218,11 +213,14 @@ TEST(Audit, Expectations) {
   rcll::domain::Expectations e;
   e.min_score[0] = 50;
   e.min_deliveries[0] = 1;
-  json r = {{"score", {{"cyan", 40}, {"magenta", 0}}}, {"deliveries", json::array()}};
+  Report r;
+  r.score.cyan = 40;
   auto unmet = check_expectations(e, r);
   ASSERT_EQ(unmet.size(), 2u);
   EXPECT_EQ(unmet[0], "expect.min_score.cyan: 40 < 50");
-  r["score"]["cyan"] = 60;
-  r["deliveries"].push_back({{"team", "CYAN"}});
+  r.score.cyan = 60;
+  DeliveryRecord d;
+  d.team = "CYAN";
+  r.deliveries.push_back(d);
   EXPECT_TRUE(check_expectations(e, r).empty());
 }
