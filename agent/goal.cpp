@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iterator>
+#include <utility>
 
 #include "agent/find_ptr.h"
 #include "domain/enum_names.h"
@@ -148,40 +149,23 @@ void GoalTree::commit_next(Goal& g, double now) {
     return;
   }
   if (any_active) return;
-  switch (g.sub) {
-    case SubType::RunOne:
-      if (n_children == 0)
-        finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
-      else if (all_rejected)
-        finish(g.id, GoalOutcome::Rejected, "ALL-SUBGOALS-REJECTED", now);
-      else
-        finish(g.id, GoalOutcome::Failed, "NO-SUBGOAL-COMPLETED", now);
-      break;
-    case SubType::RunAll:
-      if (n_children == 0)
-        finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
-      else if (all_completed)
-        finish(g.id, GoalOutcome::Completed, "", now);
-      else
-        finish(g.id, GoalOutcome::Failed, "SUBGOAL-NOT-COMPLETED", now);
-      break;
-    case SubType::TryAll:
-      if (n_children == 0)
-        finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
-      else if (any_failed)
-        finish(g.id, GoalOutcome::Failed, "ALL-SUBGOALS-FAILED", now);
-      else
-        finish(g.id, GoalOutcome::Rejected, "ALL-SUBGOALS-REJECTED", now);
-      break;
-    case SubType::RunEndless:
-      // The executive creates the children of a RUN-ENDLESS root when it selects it.
-      if (n_children > 0)
-        finish(g.id, GoalOutcome::Failed, all_rejected ? "ALL-SUBGOALS-REJECTED" : "NO-SUBGOALS", now);
-      break;
-    default:
-      finish(g.id, GoalOutcome::Failed, "NO-SUBGOALS", now);
-      break;
+  if (g.sub == SubType::RunEndless) {
+    // The executive creates the children of a RUN-ENDLESS root when it selects it.
+    if (n_children > 0) finish(g.id, GoalOutcome::Failed, all_rejected ? "ALL-SUBGOALS-REJECTED" : "NO-SUBGOALS", now);
+    return;
   }
+  // How the compound goal ends now that no child is active: (outcome, reason).
+  using End = std::pair<GoalOutcome, const char*>;
+  End end{GoalOutcome::Failed, "NO-SUBGOALS"};
+  if (n_children > 0 && g.sub == SubType::RunOne)
+    end = all_rejected ? End{GoalOutcome::Rejected, "ALL-SUBGOALS-REJECTED"}
+                       : End{GoalOutcome::Failed, "NO-SUBGOAL-COMPLETED"};
+  else if (n_children > 0 && g.sub == SubType::RunAll)
+    end = all_completed ? End{GoalOutcome::Completed, ""} : End{GoalOutcome::Failed, "SUBGOAL-NOT-COMPLETED"};
+  else if (n_children > 0 && g.sub == SubType::TryAll)
+    end = any_failed ? End{GoalOutcome::Failed, "ALL-SUBGOALS-FAILED"}
+                     : End{GoalOutcome::Rejected, "ALL-SUBGOALS-REJECTED"};
+  finish(g.id, end.first, end.second, now);
 }
 
 void GoalTree::react_to_child(Goal& g, Goal& child, double now) {

@@ -67,7 +67,9 @@ int Ctx::ring_cost(int color) const {
 
 std::string Ctx::rs_for_ring(int color) const {
   for (const auto& [n, m] : st.refbox.machines)
-    if (m.type == domain::MachineType::RS && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
+    if (m.type == domain::MachineType::RS &&
+        std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end())
+      return n;
   return "";
 }
 
@@ -128,11 +130,14 @@ bool Ctx::order_open(int order) const {
   return it != st.refbox.orders.end() && delivered(it->second) < it->second.quantity_requested;
 }
 
-const order_t* Ctx::open_order_of(const WorkpieceView& w) const {
-  if (!w.order || w.cap != domain::CapColor::None) return nullptr;
-  auto it = st.refbox.orders.find(w.order);
-  if (it == st.refbox.orders.end() || !order_open(it->second.id)) return nullptr;
-  return &it->second;
+std::vector<std::pair<WorkpieceView, const order_t*>> Ctx::open_products() const {
+  std::vector<std::pair<WorkpieceView, const order_t*>> out;
+  for (auto& w : workpieces()) {
+    if (!w.order || w.cap != domain::CapColor::None) continue;
+    auto it = st.refbox.orders.find(w.order);
+    if (it != st.refbox.orders.end() && order_open(it->second.id)) out.emplace_back(std::move(w), &it->second);
+  }
+  return out;
 }
 
 bool Ctx::order_allowed(const order_t& o) const {
