@@ -21,5 +21,10 @@ field:
   layout: field-layouts/refbox-2019/benchmark_007.json
 sim:
   profile: robotino-2019
+  # the field crew refills an empty CS shelf (paper section 4: humans refill the cap station
+  # shelves; the CX agent assumes it at once, REFILL-SHELF); no time is given: 20 s assumed for a
+  # referee to notice and walk over. Without it the agent's gets found empty slots (~40 quick
+  # FILL-CAP / GET-SHELF failures per 20 games that were no physics)
+  shelf_refill_s: 20
 agent:
   action_latency_s: 0.6

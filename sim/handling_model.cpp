@@ -120,7 +120,7 @@ void World::profile_end_act(std::size_t i) {
   const char* kind = to_string(h);
 
   double pfail = hm.p;
-  if (now_ < r.decal_until) pfail = std::min(1.0, pfail * pf.decalibrated_factor);
+  if (now_ < r.decal_until) pfail = decalibrated_p(pfail, pf.decalibrated_factor);
   auto& rng = prng_[i][kHandling0 + static_cast<int>(h)];
   bool failed = rng.chance(pfail);
   Consequence cq = Consequence::Retry;

@@ -1,5 +1,6 @@
 #include "sim/profile.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "domain/yaml_reader.h"
@@ -75,6 +76,10 @@ Dist read_dist(YamlMap& m, const std::string& key, const Dist& def) {
   return r;
 }
 
+double decalibrated_p(double p, double factor) {
+  return 1.0 - std::pow(1.0 - std::clamp(p, 0.0, 1.0), std::max(1.0, factor));
+}
+
 const char* to_string(Handling h) {
   switch (h) {
     case Handling::ConveyorGet: return "conveyor_get";
@@ -130,17 +135,28 @@ Profile robotino_2019() {
   auto H = [&](Handling h, Dist d, double fail, std::array<double, 4> w, double decal) {
     p.handling[static_cast<std::size_t>(h)] = HandlingModel{d, fail, w, decal};
   };
-  // shelf p 0.33: 0.30 gave a shelf rate of 0.35-0.39 once a get opens the gripper first
-  // (handling_model.cpp), at the paper's limit; 0.40 gave 0.48 but cost caps [P7: above 35 %].
+  // shelf p 0.40 [P7: above 35 %; F: FILL-CAP fails 0.51 in [P6] = shelf get, then a conveyor
+  // put]: with the field crew refilling empty shelves (scenario sim.shelf_refill_s) a get no
+  // longer finds an empty slot, which had been ~40 of ~330 shelf gets per 20 games (the 0.42-0.44
+  // measured with p 0.33 included them); with 0.40 the shelf rate measures 0.47-0.49
+  // (decalibration and undetected carriers included), FILL-CAP 0.53-0.55.
+  // slide p 0.34 [P6 / P7]: a FILL-RS is one slide put (no retry, cx-agent-2019.md), so its
+  // failure rate (0.33 in [P6]) bounds the slide's from above, while [P7] puts "CS shelf and RS
+  // slide operations" above 35 %: 0.34 is where both meet. Measured slide rate 0.30 on seeds
+  // 1-20, 0.42 on seeds 101-120 (the same per-seed draws in every round), FILL-RS 0.36 / 0.45;
+  // 0.38 (with the old p x 2.5 decalibration) gave FILL-RS 0.42 / 0.50.
   // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
   // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
   // knocks the piece over, a failed put leaves it askew
   H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
   H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.30);
-  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.33, {0.65, 0.20, 0.0, 0.15}, 0.03);
-  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
+  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.40, {0.65, 0.20, 0.0, 0.15}, 0.03);
+  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.34, {0.60, 0.40, 0.0, 0.0}, 0.08);
   H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
-  // [P7 "decalibrated gripper axes"]: until the next calibration run [F]
+  // [P7 "decalibrated gripper axes"]: until the next calibration run [F]; while decalibrated an
+  // action fails with 1 - (1 - p)^2.5 (decalibrated_p: conveyor get 0.17 -> 0.37, slide 0.34 ->
+  // 0.65). It was p x 2.5, which made every shelf get and slide put fail (0.95-1.0) and drove
+  // FILL-RS to 0.50 on the generated setups [P7r: 22 % of retried plans still succeeded].
   p.decalibrated_for = Dist::uniform(30.0, 150.0);
   p.decalibrated_factor = 2.5;
   // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level: 0.04
@@ -152,11 +168,17 @@ Profile robotino_2019() {
   // (the CX's exogenous bs-dispense, a machine step) jams [F level: MOUNT-FIRST-RING and
   // PRODUCE-C0, the goals that dispense, fail as in [P6]: 0.2 gave 0.49 / 0.48, 0.22 0.51 / 0.48,
   // 0.25 0.59 / 0.53, 0.3 0.62 / 0.54; with the 0.3 m/s slow-down 0.25 put the score below 123 - 30].
-  p.stuck_dispense_p = 0.25;  // with near_machine_speed 0.4 the score stays in 123 +- 30
+  // Measured again (tilt 0.30; the 0.30 row with tilt 0.25) with the shelf refill and the decalibration above (MOUNT-FIRST-RING /
+  // PRODUCE-C0 / score on seeds 1-20 and generated 101-120): 0.25 0.59 / 0.53 / 97 and 0.49 /
+  // 0.48 / 96; 0.28 0.62 / 0.54 / 93 and 0.57 / 0.51 / 88; 0.30 0.65 / 0.53 / 89 and 0.56 / 0.55 / 89.
+  // A jam costs a robot ~45 s (the agent's wait) plus the BS reset, far more than the 24 s a
+  // real failed MOUNT-FIRST-RING took [P6], so the level that fits its rate costs the score.
+  p.stuck_dispense_p = 0.25;  // the score stays in 123 +- 30
   // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
-  // (26 s failed vs 40 s finished: the first grasp fails for good); 0.30 gave 0.46, 0.25 0.40]
-  p.retrieve_tilt_p = 0.25;
+  // (26 s failed vs 40 s finished: the first grasp fails for good); 0.30 gave 0.46, 0.25 0.40;
+  // with the shelf refill 0.25 gave 0.43 / 0.35 on seeds 1-20 / 101-120, 0.30 0.45 / 0.42]
+  p.retrieve_tilt_p = 0.30;
   // [P7m] about one inoperable robot per team-game [F]; the team reacts within a minute and
   // maintenance takes at most the rules' 120 s [R]
   p.inoperable_per_h = 1.5;

@@ -100,7 +100,8 @@ struct Profile {
 
   std::array<HandlingModel, kHandlings> handling{};
   Dist decalibrated_for;            // how long a decalibrated gripper stays so, s
-  double decalibrated_factor = 1;   // failure probability multiplier while decalibrated (>= 1)
+  double decalibrated_factor = 1;   // while decalibrated an action fails as if it had this many
+                                    // chances to fail (>= 1): decalibrated_p(p, factor)
 
   double stuck_assembly_p = 0;      // per ring / cap operation: the step gets stuck
   double stuck_conveyor_p = 0;      // per conveyor move (not a base dispense)
@@ -114,6 +115,12 @@ struct Profile {
 
   const HandlingModel& of(Handling h) const { return handling[static_cast<std::size_t>(h)]; }
 };
+
+/// The failure probability of an action of healthy failure probability `p` with a gripper
+/// decalibrated by `factor`: 1 - (1 - p)^factor, as if the action had `factor` independent
+/// chances to fail (a decalibrated axis misses more often; a factor times p would saturate at
+/// 1 for the hard shelf and slide actions, which real robots did not: 22 % of retries worked).
+double decalibrated_p(double p, double factor);
 
 /// The named profiles: "ideal", "robotino-2019".
 Profile profile_by_name(const std::string& name, bool* known = nullptr);

@@ -2,6 +2,8 @@
 // profile's own override keys, and its effect on the world (every workpiece accounted for).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "domain/error.h"
@@ -260,10 +262,10 @@ TEST(Profile, MisalignedPutTheMachineCannotTake) {
 }
 
 // Tests that a failure can decalibrate the gripper: while it is, every action of the class fails
-// (p 0.4 x factor 2.5 = 1) until the configured time is over.
+// (p 0.4 with factor 100: 1 - 0.6^100, practically 1) until the configured time is over.
 TEST(Profile, DecalibratedGripperFailsWhileDecalibrated) {
   Harness h(make_scenario(quiet("      conveyor_get: {p: 0.4, consequences: {retry: 1}, decalibrate_p: 1}\n", "", "",
-                                "decalibrated_for: 60, decalibrated_factor: 2.5"),
+                                "decalibrated_for: 60, decalibrated_factor: 100"),
                           1));
   dispense(h);
   int first_fail = -1;
@@ -290,9 +292,22 @@ TEST(Profile, DecalibratedGripperFailsWhileDecalibrated) {
     fails += s.status == skill::kFailed;
   }
   EXPECT_GE(tries, 2);
-  EXPECT_EQ(fails, tries);  // 0.4 x 2.5: every try fails while decalibrated
+  EXPECT_EQ(fails, tries);  // 1 - 0.6^100: every try fails while decalibrated
   EXPECT_EQ(faults_of(h, "decalibrated").size(), 1u);  // no new decalibration while it lasts
   expect_all_accounted(h.world);
+}
+
+// Tests the decalibrated failure probability: as if the action had `factor` chances to fail,
+// so it rises with the factor but never saturates below a factor of infinity (a factor times p
+// made every shelf and slide action fail while decalibrated: 0.4 x 2.5 = 1).
+TEST(Profile, DecalibratedProbabilityDoesNotSaturate) {
+  EXPECT_DOUBLE_EQ(decalibrated_p(0.2, 1.0), 0.2);
+  EXPECT_NEAR(decalibrated_p(0.17, 2.5), 1 - std::pow(0.83, 2.5), 1e-12);  // conveyor get: 0.37
+  EXPECT_NEAR(decalibrated_p(0.4, 2.5), 0.72, 0.005);
+  EXPECT_LT(decalibrated_p(0.4, 2.5), 1.0);
+  EXPECT_GT(decalibrated_p(0.4, 3.0), decalibrated_p(0.4, 2.5));
+  EXPECT_DOUBLE_EQ(decalibrated_p(0.0, 50.0), 0.0);
+  EXPECT_DOUBLE_EQ(decalibrated_p(1.0, 2.0), 1.0);
 }
 
 // Tests that an unreachable target fails the move part-way and stays unreachable for a while:
