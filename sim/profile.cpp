@@ -294,7 +294,7 @@ Profile read_profile(YamlMap& sim) {
     p.decalibrated_for = read_dist(g, "decalibrated_for", p.decalibrated_for);
     p.decalibrated_factor = g.get<double>("decalibrated_factor", p.decalibrated_factor);
     if (!(p.decalibrated_factor >= 1 && p.decalibrated_factor <= 100))
-      g.fail("decalibrated_factor", "expected a failure multiplier 1..100");
+      g.fail("decalibrated_factor", "expected a factor 1..100 (a decalibrated action fails with 1 - (1 - p)^factor)");
     g.finish();
   }
   {
