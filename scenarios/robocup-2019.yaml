@@ -22,9 +22,10 @@ field:
 sim:
   profile: robotino-2019
   # the field crew refills an empty CS shelf (paper section 4: humans refill the cap station
-  # shelves; the CX agent assumes it at once, REFILL-SHELF); no time is given: 20 s assumed for a
-  # referee to notice and walk over. Without it the agent's gets found empty slots (~40 quick
-  # FILL-CAP / GET-SHELF failures per 20 games that were no physics)
+  # shelves); no time is given: 20 s assumed for a referee to notice and walk over. Our agent
+  # keeps REFILL-SHELF off (agent.refill_shelves, as in the ideal games), so it takes a refilled
+  # slot only if it never found it empty; its gets still find slots empty whose carrier an
+  # earlier failed get knocked down (~35 per 20 games)
   shelf_refill_s: 20
 agent:
   action_latency_s: 0.6

@@ -136,10 +136,10 @@ Profile robotino_2019() {
     p.handling[static_cast<std::size_t>(h)] = HandlingModel{d, fail, w, decal};
   };
   // shelf p 0.40 [P7: above 35 %; F: FILL-CAP fails 0.51 in [P6] = shelf get, then a conveyor
-  // put]: with the field crew refilling empty shelves (scenario sim.shelf_refill_s) a get no
-  // longer finds an empty slot, which had been ~40 of ~330 shelf gets per 20 games (the 0.42-0.44
-  // measured with p 0.33 included them); with 0.40 the shelf rate measures 0.47-0.49
-  // (decalibration and undetected carriers included), FILL-CAP 0.53-0.55.
+  // put]: measured shelf rate 0.47-0.50 (decalibration, undetected carriers and ~0.10 gets at
+  // slots whose carrier an earlier failed get knocked down included: the agent tries such a slot
+  // again until it finds it empty), FILL-CAP 0.53-0.57; p 0.33 gave a shelf
+  // rate of 0.42-0.44 and FILL-CAP 0.48-0.51 with the old p x 2.5 decalibration.
   // slide p 0.34 [P6 / P7]: a FILL-RS is one slide put (no retry, cx-agent-2019.md), so its
   // failure rate (0.33 in [P6]) bounds the slide's from above, while [P7] puts "CS shelf and RS
   // slide operations" above 35 %: 0.34 is where both meet. Measured slide rate 0.30 on seeds
@@ -155,7 +155,7 @@ Profile robotino_2019() {
   H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
   // [P7 "decalibrated gripper axes"]: until the next calibration run [F]; while decalibrated an
   // action fails with 1 - (1 - p)^2.5 (decalibrated_p: conveyor get 0.17 -> 0.37, slide 0.34 ->
-  // 0.65). It was p x 2.5, which made every shelf get and slide put fail (0.95-1.0) and drove
+  // 0.65). It was p x 2.5, which made shelf gets fail 0.83 and slide puts 0.95 and drove
   // FILL-RS to 0.50 on the generated setups [P7r: 22 % of retried plans still succeeded].
   p.decalibrated_for = Dist::uniform(30.0, 150.0);
   p.decalibrated_factor = 2.5;
