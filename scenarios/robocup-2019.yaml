@@ -2,8 +2,8 @@
 # production 1020 s, both teams on the field running our agents, on a real 2019 game setup
 # (field, orders and ring colours of refbox report benchmark_007), with the robotino-2019
 # platform model (sim/profile.h: slower driving, alignment, localisation hiccups, unreachable
-# positions, handling durations and failures with their consequences, stuck machine steps,
-# inoperable robots and human maintenance) and the CX agent's own coordination latency
+# positions, handling durations and failures with their consequences, bases grasped askew,
+# stuck machine steps, inoperable robots and human maintenance) and the CX agent's own coordination latency
 # (agent.action_latency_s; the paper: ~23 % of goal time was not spent in actions).
 # Calibrated at the action level, validated against the paper's Figure 6: README "How real is it?".
 name: robocup-2019

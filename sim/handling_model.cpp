@@ -41,7 +41,7 @@ void World::init_profile() {
   for (auto& r : robots_) {
     const std::string who = std::string(domain::to_lower(r.team)) + "/" + std::to_string(r.number);
     std::vector<domain::Rng> s;
-    for (const char* k : {"drive", "unreachable", "health", "gripper"})
+    for (const char* k : {"drive", "unreachable", "health", "gripper", "askew"})
       s.emplace_back(cfg_.seed, std::string("sim/profile/") + k + "/" + who);
     for (int h = 0; h < kHandlings; ++h)
       s.emplace_back(cfg_.seed, std::string("sim/profile/") + to_string(static_cast<Handling>(h)) + "/" + who);
@@ -139,6 +139,14 @@ void World::profile_end_act(std::size_t i) {
       fault("robot", r.name, "decalibrated", "gripper decalibrated for " + num(d) + " s", 0, c.machine);
     }
   }
+  // a piece that sits askew in the gripper (a poor conveyor grasp): its conveyor put fails again
+  // and again, the piece still held (or falling off), until one works or it is gone
+  if (!failed && c.skill == skill::kPutOnConveyor && r.holding && r.holding == r.askew_wp &&
+      !machines_.at(c.machine).wp[kSlotInput] && !machines_.at(c.machine).askew && prng_[i][kAskew].chance(pf.askew_put_p)) {
+    failed = true;
+    cq = prng_[i][kAskew].chance(pf.askew_drop_p) ? Consequence::Drop : Consequence::Retry;
+    fault("robot", r.name, "askew", "put failed: the piece sits askew in the gripper", r.holding, c.machine);
+  }
   if (c.skill == skill::kGetFromConveyor && c.side == 2) {
     MachineState& m = machines_.at(c.machine);
     if (m.tilted && m.tilted == m.wp[kSlotOutput]) {  // the gripper catches the tilted carrier's edge
@@ -159,7 +167,14 @@ void World::profile_end_act(std::size_t i) {
                                                        : HandlingFail::Undetected;
   if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
     int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];
-    return finish_get(i, m, src, f, kind, eff, fx, fy);
+    finish_get(i, m, src, f, kind, eff, fx, fy);
+    r.askew_wp = 0;  // a new grasp: the piece sits as this one left it (only a fresh base can sit askew)
+    if (c.skill == skill::kGetFromConveyor && m.type == domain::MachineType::BS && f == HandlingFail::None &&
+        r.holding && prng_[i][kAskew].chance(pf.askew_grasp_p)) {
+      r.askew_wp = r.holding;
+      fault("robot", r.name, "askew", "grasped askew: the piece sits off-centre in the gripper", r.holding, c.machine);
+    }
+    return;
   }
   finish_put(i, m, f, kind, eff, fx, fy);
 }

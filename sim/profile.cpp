@@ -111,6 +111,24 @@ const char* to_string(Consequence c) {
 //  [R]   rules digest: maintenance at most 120 s (+15 s grace), the 3rd maintenance disqualifies.
 //  [F]   fitted: chosen so that the ACTION-level times and rates match [P7] and the goal times
 //        land near [P6] on the twenty 2019 setups (scripts/fidelity-check); see README "How real is it?".
+namespace {
+void askew_grasps(Profile& p) {
+  // A base the BS pushed onto its conveyor is grasped off-centre now and then; the piece then sits
+  // askew in the gripper and its conveyor puts fail again and again (the put needs it centred)
+  // until one works, it falls off, or it is discarded [P7 "alignment issues"; F: the paper's
+  // failed MOUNT-FIRST-RING took 24 s [P6], the length of a goal that skips the get because the
+  // robot still holds its base: go-wait, lock, move, wp-put]. Measured (with conveyor put p 0.06;
+  // MOUNT-FIRST-RING / PRODUCE-C0 rates, classes on target, score on seeds 1-20 / generated
+  // 101-120 / 201-220): 0.12 / 0.85 / 0.10: 0.63 / 0.57, 0.58 / 0.48, 0.61 / 0.62; 8 / 8 / 8 of 9;
+  // 98 / 98 / 107 (without: 0.59 / 0.53, 0.49 / 0.48, 0.57 / 0.56; 9 / 5 / 5 of 9; 97 / 96 / 95).
+  // The held base stays bound to its order, so its repeated failures land in MOUNT-FIRST-RING
+  // and PRODUCE-C0 alike (a failed held MOUNT-FIRST-RING took 25-28 s, as in [P6]).
+  p.askew_grasp_p = 0.12;  // [F] per base grasped at a BS
+  p.askew_put_p = 0.85;    // [F] per conveyor put of an askew piece
+  p.askew_drop_p = 0.10;   // [F] share of those failures in which the piece falls off
+}
+}  // namespace
+
 Profile robotino_2019() {
   Profile p;
   p.name = "robotino-2019";
@@ -149,7 +167,9 @@ Profile robotino_2019() {
   // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
   // knocks the piece over, a failed put leaves it askew
   H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
-  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.30);
+  // conveyor put p 0.06 (was 0.15): with the askew bases below, whose puts fail as well, the
+  // conveyor actions fail 0.18-0.19 in all (0.16-0.18 with 0.15 and no askew grasps) [P7 ~15 %]
+  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.06, {0.55, 0.15, 0.30, 0.0}, 0.30);
   H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.40, {0.65, 0.20, 0.0, 0.15}, 0.03);
   H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.34, {0.60, 0.40, 0.0, 0.0}, 0.08);
   H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
@@ -159,6 +179,7 @@ Profile robotino_2019() {
   // FILL-RS to 0.50 on the generated setups [P7r: 22 % of retried plans still succeeded].
   p.decalibrated_for = Dist::uniform(30.0, 150.0);
   p.decalibrated_factor = 2.5;
+  askew_grasps(p);
   // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level: 0.04
   // cost products mid-way and, with the jammed dispense, put the score below 123 - 30]
   p.stuck_assembly_p = 0.02;
@@ -295,6 +316,9 @@ Profile read_profile(YamlMap& sim) {
     p.decalibrated_factor = g.get<double>("decalibrated_factor", p.decalibrated_factor);
     if (!(p.decalibrated_factor >= 1 && p.decalibrated_factor <= 100))
       g.fail("decalibrated_factor", "expected a factor 1..100 (a decalibrated action fails with 1 - (1 - p)^factor)");
+    p.askew_grasp_p = prob(g, "askew_grasp_p", p.askew_grasp_p);
+    p.askew_put_p = prob(g, "askew_put_p", p.askew_put_p);
+    p.askew_drop_p = prob(g, "askew_drop_p", p.askew_drop_p);
     g.finish();
   }
   {

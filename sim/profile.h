@@ -102,6 +102,9 @@ struct Profile {
   Dist decalibrated_for;            // how long a decalibrated gripper stays so, s
   double decalibrated_factor = 1;   // while decalibrated an action fails as if it had this many
                                     // chances to fail (>= 1): decalibrated_p(p, factor)
+  double askew_grasp_p = 0;         // per successful conveyor get: the piece sits askew in the gripper
+  double askew_put_p = 0;           // a conveyor put of an askew piece fails (it stays askew), 0..1
+  double askew_drop_p = 0;          // share of those failures in which the piece falls off, 0..1
 
   double stuck_assembly_p = 0;      // per ring / cap operation: the step gets stuck
   double stuck_conveyor_p = 0;      // per conveyor move (not a base dispense)

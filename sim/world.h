@@ -178,6 +178,7 @@ struct RobotState {
   };
   std::vector<Blocked> unreachable;  // positions this robot cannot reach for now
   double decal_until = -1;     // the gripper is decalibrated until then
+  int askew_wp = 0;            // profile: this piece sits askew in the gripper (while it is held)
   double run_s = 0, inop_at = 0;  // seconds of running skills; the next inoperability at that count
   enum class Health : int8_t { Ok, Inoperable, Maintenance, Out } health = Health::Ok;
   double health_until = 0;     // Inoperable: taken out then; Maintenance: reinserted then
@@ -248,7 +249,7 @@ class World {
   std::vector<std::vector<domain::Rng>> rng_;  // per robot, per ActionClass
   std::map<std::string, domain::Rng> stuck_rng_;
   // profile streams "sim/profile/<process>/<team>/<robot>" and "sim/profile/stuck/<machine>"
-  enum PStream { kDrive, kUnreachable, kRobotHealth, kGripper, kHandling0 };
+  enum PStream { kDrive, kUnreachable, kRobotHealth, kGripper, kAskew, kHandling0 };
   std::vector<std::vector<domain::Rng>> prng_;
   std::map<std::string, domain::Rng> pstuck_rng_;
   std::map<std::string, domain::Rng> ptilt_rng_;  // "sim/profile/tilt/<machine>"

@@ -39,7 +39,7 @@ std::string quiet(const std::string& handling = "", const std::string& drive = "
   for (const char* h : {"conveyor_get", "conveyor_put", "shelf_get", "slide_put", "discard"})
     if (handling.find(h) == std::string::npos) s += std::string("      ") + h + ": {p: 0}\n";
   s += handling;
-  if (!gripper.empty()) s += "    gripper: {" + gripper + "}\n";
+  s += "    gripper: " + with("askew_grasp_p: 0", gripper) + "\n";
   return s;
 }
 
@@ -126,6 +126,8 @@ TEST(Profile, BadParametersNameFileLineAndKey) {
   EXPECT_NE(m.find("sim.profile.drive.unreachable_p"), std::string::npos) << m;
   m = msg(head + "    gripper: {decalibrated_factor: 0.5}\n");
   EXPECT_NE(m.find("sim.profile.gripper.decalibrated_factor"), std::string::npos) << m;
+  m = msg(head + "    gripper: {askew_put_p: 1.2}\n");
+  EXPECT_NE(m.find("sim.profile.gripper.askew_put_p"), std::string::npos) << m;
   m = msg("  profile: robotino-2019\n  failures: {move: {p: 0.1}}\n");
   EXPECT_NE(m.find("key 'sim.failures'"), std::string::npos) << m;
   m = msg(head + "    bogus: 1\n");
@@ -259,6 +261,64 @@ TEST(Profile, MisalignedPutTheMachineCannotTake) {
   EXPECT_FALSE(m->busy());
   EXPECT_EQ(h.world.workpiece(id)->at, at::kDiscarded);
   expect_all_accounted(h.world);
+}
+
+// Tests that a base grasped askew at the BS makes every conveyor put of it fail with the piece
+// still in the gripper (the robot and the input sensor the refbox reads say so: holding, input
+// empty), that such a put can also drop it, and that a discard or a new grasp ends it; a piece
+// grasped at another machine's output is never askew.
+TEST(Profile, AskewGraspFailsItsPutsUntilGone) {
+  auto setup = [](const std::string& drop) {
+    return make_scenario(quiet("", "", "", "askew_grasp_p: 1, askew_put_p: 1, askew_drop_p: " + drop), 1);
+  };
+  Harness h(setup("0"));
+  int id = dispense(h);
+  SkillStatus s = h.skill(machine_skill(skill::kGetFromConveyor, "C-BS", 2), 200);
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  ASSERT_EQ(faults_of(h, "askew").size(), 1u);
+  EXPECT_EQ(faults_of(h, "askew")[0]["workpiece"], id);
+  const MachineState* rs = h.world.machine("C-RS1");
+  for (int k = 0; k < 3; ++k) {  // persistent: each put of that piece fails again
+    s = h.skill(machine_skill(skill::kPutOnConveyor, "C-RS1", 1), 200);
+    EXPECT_EQ(s.status, skill::kFailed);
+    EXPECT_TRUE(s.holding);
+    EXPECT_EQ(h.world.robots()[0].holding, id);
+    EXPECT_EQ(rs->wp[kSlotInput], 0);  // MPS_SENSOR: nothing reached the input
+    EXPECT_EQ(rs->askew, 0);
+    EXPECT_EQ(h.world.workpiece(id)->at, at::kGripper);
+    expect_all_accounted(h.world);
+  }
+  EXPECT_EQ(faults_of(h, "askew").size(), 4u);  // the grasp and three failed puts
+  SkillCommand d;
+  d.skill = skill::kDiscard;
+  s = h.skill(d, 60);  // a discard drops it into the bin whatever its seat
+  EXPECT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_FALSE(s.holding);
+  EXPECT_EQ(h.world.workpiece(id)->at, at::kDiscarded);
+  expect_all_accounted(h.world);
+
+  // a piece from a machine's output (here the RS's) sits as the conveyor left it: its put works
+  const int out = h.world.spawn_workpiece(BaseColor::Red, "C-RS1", kSlotOutput);
+  s = h.skill(machine_skill(skill::kGetFromConveyor, "C-RS1", 2), 200);
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_EQ(faults_of(h, "askew").size(), 4u);
+  s = h.skill(machine_skill(skill::kPutOnConveyor, "C-CS1", 1), 200);
+  EXPECT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_EQ(h.world.machine("C-CS1")->wp[kSlotInput], out);
+  expect_all_accounted(h.world);
+
+  // with askew_drop_p 1 the failed put drops it: on the floor, neither held nor on the input
+  Harness h2(setup("1"));
+  id = dispense(h2);
+  ASSERT_EQ(h2.skill(machine_skill(skill::kGetFromConveyor, "C-BS", 2), 200).status, skill::kSucceeded);
+  s = h2.skill(machine_skill(skill::kPutOnConveyor, "C-RS1", 1), 200);
+  EXPECT_EQ(s.status, skill::kFailed);
+  EXPECT_FALSE(s.holding);
+  EXPECT_EQ(h2.world.workpiece(id)->at, at::kFloor);
+  EXPECT_EQ(h2.world.machine("C-RS1")->wp[kSlotInput], 0);
+  ASSERT_EQ(faults_of(h2, "conveyor_put").size(), 1u);
+  EXPECT_EQ(faults_of(h2, "conveyor_put")[0]["effect"], "drop");
+  expect_all_accounted(h2.world);
 }
 
 // Tests that a failure can decalibrate the gripper: while it is, every action of the class fails
