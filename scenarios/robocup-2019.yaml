@@ -2,8 +2,8 @@
 # production 1020 s, both teams on the field running our agents, on a real 2019 game setup
 # (field, orders and ring colours of refbox report benchmark_007), with the robotino-2019
 # platform model (sim/profile.h: slower driving, alignment, localisation hiccups, unreachable
-# positions, handling durations and failures with their consequences, stuck machine steps,
-# inoperable robots and human maintenance) and the CX agent's own coordination latency
+# positions, handling durations and failures with their consequences, bases grasped askew,
+# stuck machine steps, inoperable robots and human maintenance) and the CX agent's own coordination latency
 # (agent.action_latency_s; the paper: ~23 % of goal time was not spent in actions).
 # Calibrated at the action level, validated against the paper's Figure 6: README "How real is it?".
 name: robocup-2019
@@ -21,5 +21,11 @@ field:
   layout: field-layouts/refbox-2019/benchmark_007.json
 sim:
   profile: robotino-2019
+  # the field crew refills an empty CS shelf (paper section 4: humans refill the cap station
+  # shelves); no time is given: 20 s assumed for a referee to notice and walk over. Our agent
+  # keeps REFILL-SHELF off (agent.refill_shelves, as in the ideal games), so it takes a refilled
+  # slot only if it never found it empty; its gets still find slots empty whose carrier an
+  # earlier failed get knocked down (~35 per 20 games)
+  shelf_refill_s: 20
 agent:
   action_latency_s: 0.6

@@ -1,5 +1,6 @@
 #include "sim/profile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
@@ -77,6 +78,10 @@ Dist read_dist(YamlMap& m, const std::string& key, const Dist& def) {
   return r;
 }
 
+double decalibrated_p(double p, double factor) {
+  return 1.0 - std::pow(1.0 - std::clamp(p, 0.0, 1.0), std::max(1.0, factor));
+}
+
 namespace {
 // Names by value, in the enums' order (the scenario keys and the log's words).
 constexpr const char* kHandlingNames[] = {"conveyor_get", "conveyor_put", "shelf_get", "slide_put", "discard"};
@@ -98,6 +103,24 @@ const char* to_string(Consequence c) { return domain::name_at(kConsequenceNames,
 //  [R]   rules digest: maintenance at most 120 s (+15 s grace), the 3rd maintenance disqualifies.
 //  [F]   fitted: chosen so that the ACTION-level times and rates match [P7] and the goal times
 //        land near [P6] on the twenty 2019 setups (scripts/fidelity-check); see README "How real is it?".
+namespace {
+void askew_grasps(Profile& p) {
+  // A base the BS pushed onto its conveyor is grasped off-centre now and then; the piece then sits
+  // askew in the gripper and its conveyor puts fail again and again (the put needs it centred)
+  // until one works, it falls off, or it is discarded [P7 "alignment issues"; F: the paper's
+  // failed MOUNT-FIRST-RING took 24 s [P6], the length of a goal that skips the get because the
+  // robot still holds its base: go-wait, lock, move, wp-put]. Measured (with conveyor put p 0.06;
+  // MOUNT-FIRST-RING / PRODUCE-C0 rates, classes on target, score on seeds 1-20 / generated
+  // 101-120 / 201-220): 0.12 / 0.85 / 0.10: 0.63 / 0.57, 0.58 / 0.48, 0.61 / 0.62; 8 / 8 / 8 of 9;
+  // 98 / 98 / 107 (without: 0.59 / 0.53, 0.49 / 0.48, 0.57 / 0.56; 9 / 5 / 5 of 9; 97 / 96 / 95).
+  // The held base stays bound to its order, so its repeated failures land in MOUNT-FIRST-RING
+  // and PRODUCE-C0 alike (a failed held MOUNT-FIRST-RING took 25-28 s, as in [P6]).
+  p.askew_grasp_p = 0.12;  // [F] per base grasped at a BS
+  p.askew_put_p = 0.85;    // [F] per conveyor put of an askew piece
+  p.askew_drop_p = 0.10;   // [F] share of those failures in which the piece falls off
+}
+}  // namespace
+
 Profile robotino_2019() {
   Profile p;
   p.name = "robotino-2019";
@@ -122,19 +145,33 @@ Profile robotino_2019() {
   auto H = [&](Handling h, Dist d, double fail, std::array<double, 4> w, double decal) {
     p.handling[static_cast<std::size_t>(h)] = HandlingModel{d, fail, w, decal};
   };
-  // shelf p 0.33: 0.30 gave a shelf rate of 0.35-0.39 once a get opens the gripper first
-  // (handling_model.cpp), at the paper's limit; 0.40 gave 0.48 but cost caps [P7: above 35 %].
+  // shelf p 0.40 [P7: above 35 %; F: FILL-CAP fails 0.51 in [P6] = shelf get, then a conveyor
+  // put]: measured shelf rate 0.47-0.50 (decalibration, undetected carriers and ~0.10 gets at
+  // slots whose carrier an earlier failed get knocked down included: the agent tries such a slot
+  // again until it finds it empty), FILL-CAP 0.53-0.57; p 0.33 gave a shelf
+  // rate of 0.42-0.44 and FILL-CAP 0.48-0.51 with the old p x 2.5 decalibration.
+  // slide p 0.34 [P6 / P7]: a FILL-RS is one slide put (no retry, cx-agent-2019.md), so its
+  // failure rate (0.33 in [P6]) bounds the slide's from above, while [P7] puts "CS shelf and RS
+  // slide operations" above 35 %: 0.34 is where both meet. Measured slide rate 0.30 on seeds
+  // 1-20, 0.42 on seeds 101-120 (the same per-seed draws in every round), FILL-RS 0.36 / 0.45;
+  // 0.38 (with the old p x 2.5 decalibration) gave FILL-RS 0.42 / 0.50.
   // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
   // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
   // knocks the piece over, a failed put leaves it askew
   H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
-  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.15, {0.55, 0.15, 0.30, 0.0}, 0.30);
-  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.33, {0.65, 0.20, 0.0, 0.15}, 0.03);
-  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.38, {0.60, 0.40, 0.0, 0.0}, 0.08);
+  // conveyor put p 0.06 (was 0.15): with the askew bases below, whose puts fail as well, the
+  // conveyor actions fail 0.18-0.19 in all (0.16-0.18 with 0.15 and no askew grasps) [P7 ~15 %]
+  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.06, {0.55, 0.15, 0.30, 0.0}, 0.30);
+  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.40, {0.65, 0.20, 0.0, 0.15}, 0.03);
+  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.34, {0.60, 0.40, 0.0, 0.0}, 0.08);
   H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
-  // [P7 "decalibrated gripper axes"]: until the next calibration run [F]
+  // [P7 "decalibrated gripper axes"]: until the next calibration run [F]; while decalibrated an
+  // action fails with 1 - (1 - p)^2.5 (decalibrated_p: conveyor get 0.17 -> 0.37, slide 0.34 ->
+  // 0.65). It was p x 2.5, which made shelf gets fail 0.83 and slide puts 0.95 and drove
+  // FILL-RS to 0.50 on the generated setups [P7r: 22 % of retried plans still succeeded].
   p.decalibrated_for = Dist::uniform(30.0, 150.0);
   p.decalibrated_factor = 2.5;
+  askew_grasps(p);
   // [P7s]: stuck assembly steps outnumber stuck conveyor moves about 5:1 (83 %) [F level: 0.04
   // cost products mid-way and, with the jammed dispense, put the score below 123 - 30]
   p.stuck_assembly_p = 0.02;
@@ -144,11 +181,17 @@ Profile robotino_2019() {
   // (the CX's exogenous bs-dispense, a machine step) jams [F level: MOUNT-FIRST-RING and
   // PRODUCE-C0, the goals that dispense, fail as in [P6]: 0.2 gave 0.49 / 0.48, 0.22 0.51 / 0.48,
   // 0.25 0.59 / 0.53, 0.3 0.62 / 0.54; with the 0.3 m/s slow-down 0.25 put the score below 123 - 30].
-  p.stuck_dispense_p = 0.25;  // with near_machine_speed 0.4 the score stays in 123 +- 30
+  // Measured again (tilt 0.30; the 0.30 row with tilt 0.25) with the shelf refill and the decalibration above (MOUNT-FIRST-RING /
+  // PRODUCE-C0 / score on seeds 1-20 and generated 101-120): 0.25 0.59 / 0.53 / 97 and 0.49 /
+  // 0.48 / 96; 0.28 0.62 / 0.54 / 93 and 0.57 / 0.51 / 88; 0.30 0.65 / 0.53 / 89 and 0.56 / 0.55 / 89.
+  // A jam costs a robot ~45 s (the agent's wait) plus the BS reset, far more than the 24 s a
+  // real failed MOUNT-FIRST-RING took [P6], so the level that fits its rate costs the score.
+  p.stuck_dispense_p = 0.25;  // the score stays in 123 +- 30
   // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
-  // (26 s failed vs 40 s finished: the first grasp fails for good); 0.30 gave 0.46, 0.25 0.40]
-  p.retrieve_tilt_p = 0.25;
+  // (26 s failed vs 40 s finished: the first grasp fails for good); 0.30 gave 0.46, 0.25 0.40;
+  // with the shelf refill 0.25 gave 0.43 / 0.35 on seeds 1-20 / 101-120, 0.30 0.45 / 0.42]
+  p.retrieve_tilt_p = 0.30;
   // [P7m] about one inoperable robot per team-game [F]; the team reacts within a minute and
   // maintenance takes at most the rules' 120 s [R]
   p.inoperable_per_h = 1.5;
@@ -264,7 +307,10 @@ Profile read_profile(YamlMap& sim) {
     p.decalibrated_for = read_dist(g, "decalibrated_for", p.decalibrated_for);
     p.decalibrated_factor = g.get<double>("decalibrated_factor", p.decalibrated_factor);
     if (!(p.decalibrated_factor >= 1 && p.decalibrated_factor <= 100))
-      g.fail("decalibrated_factor", "expected a failure multiplier 1..100");
+      g.fail("decalibrated_factor", "expected a factor 1..100 (a decalibrated action fails with 1 - (1 - p)^factor)");
+    p.askew_grasp_p = prob(g, "askew_grasp_p", p.askew_grasp_p);
+    p.askew_put_p = prob(g, "askew_put_p", p.askew_put_p);
+    p.askew_drop_p = prob(g, "askew_drop_p", p.askew_drop_p);
     g.finish();
   }
   {
