@@ -1,12 +1,16 @@
 #include "agent/executive.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iterator>
 #include <mutex>
-#include <nlohmann/json.hpp>
+
+#include "domain/enum_names.h"
+#include "domain/error.h"
 
 #include "agent/action_ctx.h"
 #include "agent/executive_detail.h"
@@ -15,8 +19,6 @@
 #include "agent/pddl/action_model.h"
 #include "agent/pddl_bridge.h"
 #include "agent/plan_library.h"
-#include "domain/enum_names.h"
-#include "domain/error.h"
 
 namespace rcll::agent {
 
@@ -25,17 +27,9 @@ using MS = domain::MachineState;
 
 namespace {
 // The names in declaration order (action.h): the CX's action states, in records and logs.
-constexpr const char* kActionStateNames[] = {"FORMULATED",
-                                             "PENDING",
-                                             "WAITING",
-                                             "RUNNING",
-                                             "EXECUTION-SUCCEEDED",
-                                             "EXECUTION-FAILED",
-                                             "SENSED-EFFECTS-WAIT",
-                                             "SENSED-EFFECTS-HOLD",
-                                             "EFFECTS-APPLIED",
-                                             "FINAL",
-                                             "FAILED"};
+constexpr const char* kActionStateNames[] = {
+    "FORMULATED",          "PENDING",          "WAITING",         "RUNNING", "EXECUTION-SUCCEEDED", "EXECUTION-FAILED",
+    "SENSED-EFFECTS-WAIT", "SENSED-EFFECTS-HOLD", "EFFECTS-APPLIED", "FINAL",   "FAILED"};
 static_assert(std::size(kActionStateNames) == static_cast<std::size_t>(ActionState::Failed) + 1);
 }  // namespace
 
@@ -61,10 +55,7 @@ std::shared_ptr<const pddl::ActionModel> action_model_for(const std::string& dom
 }
 
 Executive::Executive(ExecConfig cfg, std::unique_ptr<LockService> locks)
-    : cfg_(std::move(cfg)),
-      model_(action_model_for(cfg_.domain_file)),
-      locks_(std::move(locks)),
-      rng_(cfg_.seed, std::string("agent/") + domain::to_lower(cfg_.team) + "/" + std::to_string(cfg_.robot)) {
+    : cfg_(std::move(cfg)), model_(action_model_for(cfg_.domain_file)), locks_(std::move(locks)), rng_(cfg_.seed, std::string("agent/") + domain::to_lower(cfg_.team) + "/" + std::to_string(cfg_.robot)) {
   if (!locks_) {
     PeerLocks::Config lc;
     lc.team = static_cast<int8_t>(cfg_.team);
@@ -159,8 +150,7 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
     st_.geometry.update(list, cfg_.team);
   }
   for (const auto& rr : in.report_infos)
-    if (rr.team == team)
-      st_.refbox.reported = std::set<std::string>(rr.reported_machines.begin(), rr.reported_machines.end());
+    if (rr.team == team) st_.refbox.reported = std::set<std::string>(rr.reported_machines.begin(), rr.reported_machines.end());
   for (const auto& ri : in.ring_infos)
     for (int i = 0; i < ri.nrings; ++i) st_.refbox.ring_cost[ri.ring_colors[i]] = ri.raw_material[i];
   for (const auto& s : in.skill_status) {
@@ -175,8 +165,7 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
     st_.skill_error = s.error;
     st_.skill_seen.clear();
     const std::size_t n = std::min({s.seen_machine.size(), s.seen_zone.size(), s.seen_rotation.size()});
-    for (std::size_t k = 0; k < n; ++k)
-      st_.skill_seen.push_back({s.seen_machine[k], s.seen_zone[k], s.seen_rotation[k]});
+    for (std::size_t k = 0; k < n; ++k) st_.skill_seen.push_back({s.seen_machine[k], s.seen_zone[k], s.seen_rotation[k]});
   }
   for (auto& u : st_.wm.sync_step(now, in.wm_updates)) out.wm_updates.push_back(std::move(u));
   (void)out;
@@ -309,8 +298,7 @@ int Executive::send_skill(int8_t skill, const Action& a, Outputs& out) {
   c.machine = P(a.params, "m");
   const std::string side = P(a.params, "side");
   c.side = side == "OUTPUT" ? skill_command_t::SIDE_OUTPUT : skill_command_t::SIDE_INPUT;
-  if (skill == skill_command_t::PUT_ON_CONVEYOR || skill == skill_command_t::PUT_ON_SLIDE)
-    c.side = skill_command_t::SIDE_INPUT;
+  if (skill == skill_command_t::PUT_ON_CONVEYOR || skill == skill_command_t::PUT_ON_SLIDE) c.side = skill_command_t::SIDE_INPUT;
   c.slot = Pi(a.params, "slot");
   if (skill == skill_command_t::EXPLORE) {
     if (auto z = domain::zone_from_name(P(a.params, "zone"))) {
@@ -365,6 +353,7 @@ bool Executive::executable(const Goal& g, const Action& a, double now, std::stri
   return v.empty();
 }
 
+
 std::vector<pddl::Literal> Executive::unconfirmed(const Goal& g, const Action& a, double now) const {
   try {
     const PddlView v = view_of(g.id, a, now);
@@ -401,11 +390,8 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
       wm.retract_all(Pred::Delivered, order);
       wm.assert_fact({Pred::Delivered, {order, std::max(n, a.baseline + 1)}});
     }
-  } else if (a.name == "request-cs-mount-cap" || a.name == "request-cs-retrieve-cap" ||
-             a.name == "request-rs-mount-ring") {
-    const std::string op = a.name == "request-cs-mount-cap"      ? "MOUNT_CAP"
-                           : a.name == "request-cs-retrieve-cap" ? "RETRIEVE_CAP"
-                                                                 : "RING";
+  } else if (a.name == "request-cs-mount-cap" || a.name == "request-cs-retrieve-cap" || a.name == "request-rs-mount-ring") {
+    const std::string op = a.name == "request-cs-mount-cap" ? "MOUNT_CAP" : a.name == "request-cs-retrieve-cap" ? "RETRIEVE_CAP" : "RING";
     const Val pos = P(a.params, "ring-pos").empty() ? Val(0) : Val::number(P(a.params, "ring-pos"));
     const Val cost = P(a.params, "cost").empty() ? Val(0) : Val::number(P(a.params, "cost"));
     wm.assert_fact({Pred::MpsHandling, {m, op, Val::number(P(a.params, "color")), w, pos, cost}});
@@ -495,8 +481,7 @@ void Executive::run_actions(double now, Outputs& out) {
         st_.goals.finish(id, GoalOutcome::Failed, cur->name + " " + cur->error, now);
         break;
       }
-      const bool skill_active =
-          is_skill(*cur) && (cur->state == ActionState::Waiting || cur->state == ActionState::Running);
+      const bool skill_active = is_skill(*cur) && (cur->state == ActionState::Waiting || cur->state == ActionState::Running);
       if (g.meta.count("abort") && !skill_active) {
         if (cur->state != ActionState::Formulated) {
           cur->state = ActionState::Failed;
@@ -513,8 +498,7 @@ void Executive::run_actions(double now, Outputs& out) {
         cur->start = now;
       }
       // the 2019 agent's coordination latency between actions (off by default)
-      if (cfg_.action_latency_s > 0 && cur->state == ActionState::Pending &&
-          now - cur->start < cfg_.action_latency_s - 1e-9)
+      if (cfg_.action_latency_s > 0 && cur->state == ActionState::Pending && now - cur->start < cfg_.action_latency_s - 1e-9)
         break;
       const ActionState before = cur->state;
       const int skill_sent = static_cast<int>(out.skills.size());
@@ -532,7 +516,7 @@ Outputs Executive::step(const Inputs& in, double now) {
   if (!st_.started) {
     st_.started = true;
     st_.next_skill_id = static_cast<int>(now * 10) + 1;  // stays unique across restarts
-    st_.rejoining = now > 1.0;                           // started mid-game: rebuild from peers
+    st_.rejoining = now > 1.0;                             // started mid-game: rebuild from peers
     st_.wm.configure(static_cast<int>(cfg_.team), cfg_.robot, 0.1, st_.rejoining);
   }
   ingest(in, now, out);

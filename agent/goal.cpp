@@ -12,12 +12,11 @@ namespace rcll::agent {
 
 namespace {
 // The names in declaration order (goal.h): the strings of records and logs.
-constexpr const char* kModeNames[] = {"FORMULATED", "SELECTED", "EXPANDED",  "COMMITTED",
+constexpr const char* kModeNames[] = {"FORMULATED", "SELECTED", "EXPANDED", "COMMITTED",
                                       "DISPATCHED", "FINISHED", "EVALUATED", "RETRACTED"};
 constexpr const char* kOutcomeNames[] = {"UNKNOWN", "COMPLETED", "FAILED", "REJECTED"};
-constexpr const char* kSubTypeNames[] = {
-    "SIMPLE",        "RUN-ONE-OF-SUBGOALS", "RUN-ALL-OF-SUBGOALS", "TRY-ALL-OF-SUBGOALS",
-    "RETRY-SUBGOAL", "TIMEOUT-SUBGOAL",     "RUN-ENDLESS"};
+constexpr const char* kSubTypeNames[] = {"SIMPLE",        "RUN-ONE-OF-SUBGOALS", "RUN-ALL-OF-SUBGOALS", "TRY-ALL-OF-SUBGOALS",
+                                         "RETRY-SUBGOAL", "TIMEOUT-SUBGOAL",     "RUN-ENDLESS"};
 static_assert(std::size(kModeNames) == static_cast<std::size_t>(GoalMode::Retracted) + 1);
 static_assert(std::size(kOutcomeNames) == static_cast<std::size_t>(GoalOutcome::Rejected) + 1);
 static_assert(std::size(kSubTypeNames) == static_cast<std::size_t>(SubType::RunEndless) + 1);
@@ -173,22 +172,16 @@ void GoalTree::react_to_child(Goal& g, Goal& child, double now) {
   const GoalOutcome o = child.outcome;
   switch (g.sub) {
     case SubType::RunOne:
-      if (o == GoalOutcome::Rejected)
-        g.mode = GoalMode::Expanded;  // backtracking: next child
-      else
-        finish(g.id, o, child.error, now);
+      if (o == GoalOutcome::Rejected) g.mode = GoalMode::Expanded;  // backtracking: next child
+      else finish(g.id, o, child.error, now);
       break;
     case SubType::RunAll:
-      if (o == GoalOutcome::Completed)
-        g.mode = GoalMode::Expanded;
-      else
-        finish(g.id, o, child.error, now);
+      if (o == GoalOutcome::Completed) g.mode = GoalMode::Expanded;
+      else finish(g.id, o, child.error, now);
       break;
     case SubType::TryAll:
-      if (o == GoalOutcome::Completed)
-        finish(g.id, o, "", now);
-      else
-        g.mode = GoalMode::Expanded;
+      if (o == GoalOutcome::Completed) finish(g.id, o, "", now);
+      else g.mode = GoalMode::Expanded;
       break;
     case SubType::Retry: {
       const int tries = g.meta.count("num-tries") ? std::atoi(g.meta["num-tries"].c_str()) : 0;
@@ -211,10 +204,8 @@ void GoalTree::react_to_child(Goal& g, Goal& child, double now) {
       finish(g.id, o, child.error, now);
       break;
     case SubType::RunEndless:
-      if (o == GoalOutcome::Rejected)
-        finish(g.id, GoalOutcome::Failed, "ALL-SUBGOALS-REJECTED", now);
-      else
-        finish(g.id, o, child.error, now);
+      if (o == GoalOutcome::Rejected) finish(g.id, GoalOutcome::Failed, "ALL-SUBGOALS-REJECTED", now);
+      else finish(g.id, o, child.error, now);
       break;
     case SubType::Simple:
       break;
@@ -302,8 +293,7 @@ bool GoalTree::step_dispatched(Goal& g, double now) {
     g.mode = GoalMode::Expanded;
     return true;
   }
-  if (g.sub == SubType::Timeout && cg->mode < GoalMode::Finished &&
-      now - g.dispatched_at > param_num(g, "timeout", 0)) {
+  if (g.sub == SubType::Timeout && cg->mode < GoalMode::Finished && now - g.dispatched_at > param_num(g, "timeout", 0)) {
     finish(cg->id, GoalOutcome::Failed, "TIMEOUT", now);
     return true;
   }

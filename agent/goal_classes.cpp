@@ -23,9 +23,9 @@ std::string str(int v) { return std::to_string(v); }
 // Formulation adds d = 1 - dist/16.124 where the digest says "+d", and the listed bonuses.
 struct LeafPriority {
   const char* cls;
-  const char* node;  // default tree node
+  const char* node;   // default tree node
   double base;
-  const char* adjust;  // what formulation adds
+  const char* adjust; // what formulation adds
 };
 constexpr LeafPriority kLeafPriorities[] = {
     {"DELIVER", "DELIVER-PRODUCTS", 100, "-1 if competitive and LOW (URGENT if HIGH)"},
@@ -129,14 +129,12 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
       prio = base("CLEAR-MPS-BS");
       node = "URGENT";
     } else if (mv->type == MT::CS && w.side == "OUTPUT") {
-      if (w.cap == CapColor::None && w.base == BaseColor::Clear)
-        prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
+      if (w.cap == CapColor::None && w.base == BaseColor::Clear) prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
       else if (w.order != 0) {
         auto it = c.st.refbox.orders.find(w.order);
         if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time || !c.order_open(w.order))
           prio = base("CLEAR-MPS-CS");
-      } else if (w.cap == CapColor::None)
-        prio = base("CLEAR-MPS-CS");
+      } else if (w.cap == CapColor::None) prio = base("CLEAR-MPS-CS");
     } else if (mv->type == MT::RS && w.side == "OUTPUT") {
       if (w.cap == CapColor::None && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
       auto it = c.st.refbox.orders.find(w.order);
@@ -168,15 +166,9 @@ void f_deliver(const Ctx& c, std::vector<Candidate>& out) {
       const auto* mv = c.st.refbox.machine(w.machine);
       if (!mv || (mv->type != MT::CS && mv->type != MT::SS) || mv->state != MS::ReadyAtOutput) continue;
     }
-    Params p{{"robot", c.robot()},
-             {"mps", holding_it ? "" : w.machine},
-             {"order", str(o.id)},
-             {"wp", w.id},
-             {"ds", ds},
-             {"ds-gate", str(o.delivery_gate)},
-             {"base-color", str(o.base_color)},
-             {"ring-colors", rings_str(w.rings)},
-             {"cap-color", str(o.cap_color)}};
+    Params p{{"robot", c.robot()}, {"mps", holding_it ? "" : w.machine}, {"order", str(o.id)}, {"wp", w.id},
+             {"ds", ds}, {"ds-gate", str(o.delivery_gate)}, {"base-color", str(o.base_color)},
+             {"ring-colors", rings_str(w.rings)}, {"cap-color", str(o.cap_color)}};
     std::vector<std::string> req{"order-" + str(o.id), w.id};
     if (!holding_it) req.insert(req.begin(), w.machine + "-OUTPUT");
     const double prio = base("DELIVER") - (competitive_low(c, o) ? 1 : 0);
@@ -206,16 +198,9 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
     for (const auto& cs : c.machines_of(MT::CS)) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
       if (c.cs_buffered(cs) != cap_of(o)) continue;
-      Params p{{"robot", c.robot()},
-               {"bs", c.mname("BS")},
-               {"bs-side", bs_side(c)},
-               {"bs-color", str(o.base_color)},
-               {"mps", cs},
-               {"cs-color", str(o.cap_color)},
-               {"order", str(o.id)},
-               {"wp", wp}};
-      double prio = base("PRODUCE-C0") + c.d(holding ? cs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]) -
-                    (competitive_low(c, o) ? 1 : 0);
+      Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
+               {"mps", cs}, {"cs-color", str(o.cap_color)}, {"order", str(o.id)}, {"wp", wp}};
+      double prio = base("PRODUCE-C0") + c.d(holding ? cs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]) - (competitive_low(c, o) ? 1 : 0);
       out.push_back({leaf("PRODUCE-C0", prio, p, {cs + "-INPUT", "order-" + str(o.id), wp}),
                      competitive_high(c, o) ? "URGENT" : "INTERMEDEATE-STEPS"});
     }
@@ -259,18 +244,9 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     std::string wp;
     bool holding = false;
     if (!first_step_wp(c, o, wp, holding)) continue;
-    Params p{{"robot", c.robot()},
-             {"bs", c.mname("BS")},
-             {"bs-side", bs_side(c)},
-             {"bs-color", str(o.base_color)},
-             {"mps", rs},
-             {"ring-color", str(col)},
-             {"ring-pos", "1"},
-             {"rs-before", str(c.rs_filled(rs))},
-             {"rs-after", str(c.rs_filled(rs) - cost)},
-             {"rs-req", str(cost)},
-             {"order", str(o.id)},
-             {"wp", wp}};
+    Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
+             {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", "1"}, {"rs-before", str(c.rs_filled(rs))},
+             {"rs-after", str(c.rs_filled(rs) - cost)}, {"rs-req", str(cost)}, {"order", str(o.id)}, {"wp", wp}};
     double prio = base("MOUNT-FIRST-RING") + c.d(holding ? rs + "-INPUT" : c.mname("BS") + "-" + p["bs-side"]);
     out.push_back({leaf("MOUNT-FIRST-RING", prio, p, {rs + "-INPUT", "order-" + str(o.id), wp}), "INTERMEDEATE-STEPS"});
   }
@@ -293,17 +269,9 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     // The target's output may still hold another product: the put waits until that one is
     // taken (two products crossing between the two RS resolve this way).
     if (c.st.wm.has({Pred::KeepFree, {rs}}) && prev != rs) continue;
-    Params p{{"robot", c.robot()},
-             {"prev-rs", prev},
-             {"prev-rs-side", prev.empty() ? "" : "OUTPUT"},
-             {"wp", w.id},
-             {"mps", rs},
-             {"ring-color", str(col)},
-             {"ring-pos", str(k + 1)},
-             {"rs-before", str(c.rs_filled(rs))},
-             {"rs-after", str(c.rs_filled(rs) - cost)},
-             {"rs-req", str(cost)},
-             {"order", str(o.id)}};
+    Params p{{"robot", c.robot()}, {"prev-rs", prev}, {"prev-rs-side", prev.empty() ? "" : "OUTPUT"}, {"wp", w.id},
+             {"mps", rs}, {"ring-color", str(col)}, {"ring-pos", str(k + 1)}, {"rs-before", str(c.rs_filled(rs))},
+             {"rs-after", str(c.rs_filled(rs) - cost)}, {"rs-req", str(cost)}, {"order", str(o.id)}};
     std::vector<std::string> req{rs + "-INPUT", w.id};
     if (!prev.empty() && prev + "-OUTPUT" != rs + "-INPUT") req.insert(req.begin() + 1, prev + "-OUTPUT");
     out.push_back({leaf("MOUNT-NEXT-RING", base("MOUNT-NEXT-RING") + (k + 1), p, req), "INTERMEDEATE-STEPS"});
@@ -322,8 +290,8 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     for (const auto& cs : c.machines_of(MT::CS)) {
       if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
       if (c.cs_buffered(cs) != cap_of(o)) continue;
-      Params p{{"robot", c.robot()},           {"wp", w.id},        {"rs", rs}, {"mps", cs},
-               {"cs-color", str(o.cap_color)}, {"order", str(o.id)}};
+      Params p{{"robot", c.robot()}, {"wp", w.id}, {"rs", rs}, {"mps", cs}, {"cs-color", str(o.cap_color)},
+               {"order", str(o.id)}};
       std::vector<std::string> req{cs + "-INPUT", w.id};
       if (!rs.empty()) req.insert(req.begin() + 1, rs + "-OUTPUT");
       out.push_back({leaf("PRODUCE-CX", base("PRODUCE-CX") + o.complexity, p, req), "INTERMEDEATE-STEPS"});
@@ -338,8 +306,7 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
     auto w = c.wp(h);
     if (!w || w->base != BaseColor::Clear || w->cap == CapColor::None) return;
     for (const auto& cs : c.machines_of(MT::CS)) {
-      if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs) || c.cs_color(cs) != w->cap)
-        continue;
+      if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs) || c.cs_color(cs) != w->cap) continue;
       if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
       Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", h}, {"slot", ""}, {"cap-color", code(w->cap)}};
       out.push_back({leaf("FILL-CAP", base("FILL-CAP") + c.d(cs + "-INPUT"), p, {cs + "-INPUT", h}), "PREPARE-CAPS"});
@@ -354,8 +321,7 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
     const CapColor col = c.cs_color(cs);
     bool needed = false;
     for (const auto& [id, o] : c.st.refbox.orders) needed |= cap_of(o) == col && c.order_started(id);
-    const std::string cc =
-        "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
+    const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
     Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", code(col)}};
     double prio = base("FILL-CAP") + c.d(cs + "-INPUT") + (needed ? 1 : 0);
     out.push_back({leaf("FILL-CAP", prio, p, {cs + "-INPUT", cs + "-SHELF"}), "PREPARE-CAPS"});
@@ -374,10 +340,8 @@ bool ring_bases_needed(const Ctx& c, const std::string& rs, int& boost) {
       if (std::find(mv->ring_colors.begin(), mv->ring_colors.end(), col) == mv->ring_colors.end()) continue;
       if (c.ring_cost(col) == 0) continue;
       needed = true;
-      if (c.order_started(id) && c.rs_filled(rs) < c.ring_cost(col))
-        boost = std::max(boost, 2);
-      else if (i == 0 && !c.order_started(id))
-        boost = std::max(boost, 1);
+      if (c.order_started(id) && c.rs_filled(rs) < c.ring_cost(col)) boost = std::max(boost, 2);
+      else if (i == 0 && !c.order_started(id)) boost = std::max(boost, 1);
     }
   }
   return needed;
@@ -394,8 +358,7 @@ void f_get_base_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
     if (!c.st.refbox.orders.empty()) color = c.st.refbox.orders.begin()->second.base_color;
     const std::string side = bs_side(c);
     Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", side}, {"bs-color", str(color)}, {"wp", wp}};
-    out.push_back({leaf("GET-BASE-TO-FILL-RS", base("GET-BASE-TO-FILL-RS") + c.d(c.mname("BS") + "-" + side), p, {wp}),
-                   "PREPARE-RINGS"});
+    out.push_back({leaf("GET-BASE-TO-FILL-RS", base("GET-BASE-TO-FILL-RS") + c.d(c.mname("BS") + "-" + side), p, {wp}), "PREPARE-RINGS"});
     return;
   }
 }
@@ -413,16 +376,9 @@ void f_get_shelf_to_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
     if (!c.usable(cs)) continue;
     const int slot = c.shelf_slot(cs);
     if (slot < 0) continue;
-    const std::string cc =
-        "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
-    Params p{{"robot", c.robot()},
-             {"mps", cs},
-             {"cc", cc},
-             {"slot", std::to_string(slot)},
-             {"cap-color", code(c.cs_color(cs))}};
-    out.push_back(
-        {leaf("GET-SHELF-TO-FILL-RS", base("GET-SHELF-TO-FILL-RS") + c.d(cs + "-INPUT"), p, {cc, cs + "-SHELF"}),
-         "PREPARE-RINGS"});
+    const std::string cc = "CC-" + cs + "-" + std::to_string(slot) + "-" + std::to_string(static_cast<long long>(c.now * 10));
+    Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", cc}, {"slot", std::to_string(slot)}, {"cap-color", code(c.cs_color(cs))}};
+    out.push_back({leaf("GET-SHELF-TO-FILL-RS", base("GET-SHELF-TO-FILL-RS") + c.d(cs + "-INPUT"), p, {cc, cs + "-SHELF"}), "PREPARE-RINGS"});
   }
 }
 
@@ -436,10 +392,7 @@ void f_fill_rs(const Ctx& c, std::vector<Candidate>& out) {
     if (!s || *s == MS::Broken || c.rs_filled(rs) > 2) continue;
     int boost = 0;
     if (!ring_bases_needed(c, rs, boost)) continue;
-    Params p{{"robot", c.robot()},
-             {"mps", rs},
-             {"wp", h},
-             {"rs-before", str(c.rs_filled(rs))},
+    Params p{{"robot", c.robot()}, {"mps", rs}, {"wp", h}, {"rs-before", str(c.rs_filled(rs))},
              {"rs-after", str(c.rs_filled(rs) + 1)}};
     double prio = base("FILL-RS") + boost + c.d(rs + "-INPUT") - (*s == MS::Down ? 1 : 0);
     out.push_back({leaf("FILL-RS", prio, p, {rs, h}), "PREPARE-RINGS"});
@@ -457,8 +410,7 @@ void f_discard(const Ctx& c, std::vector<Candidate>& out) {
   const bool product = w && w->order && c.order_open(w->order) && (!w->rings.empty() || capped) && cap_ok;
   const bool capped_carrier = capped && w->base == BaseColor::Clear;
   if ((product || capped_carrier) && c.st.held_seen == h && c.now - c.st.held_since < kKeepProductS) return;
-  out.push_back(
-      {leaf("DISCARD-UNKNOWN", base("DISCARD-UNKNOWN"), {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
+  out.push_back({leaf("DISCARD-UNKNOWN", base("DISCARD-UNKNOWN"), {{"robot", c.robot()}, {"wp", h}}, {h}), "NO-PROGRESS"});
 }
 
 void f_wait_for_process(const Ctx& c, std::vector<Candidate>& out) {
@@ -468,8 +420,7 @@ void f_wait_for_process(const Ctx& c, std::vector<Candidate>& out) {
   std::string pos = zones[static_cast<std::size_t>(c.cfg.robot - 1) % zones.size()].name;
   for (const auto& z : zones)
     if (c.st.at_place.name() == z.name) pos = z.name;
-  out.push_back({leaf("WAIT-FOR-MPS-PROCESS", base("WAIT-FOR-MPS-PROCESS"), {{"robot", c.robot()}, {"pos", pos}},
-                      {"WAIT-PROCESS", pos}),
+  out.push_back({leaf("WAIT-FOR-MPS-PROCESS", base("WAIT-FOR-MPS-PROCESS"), {{"robot", c.robot()}, {"pos", pos}}, {"WAIT-PROCESS", pos}),
                  "WAIT-FOR-PROCESS"});
 }
 
@@ -484,8 +435,7 @@ void f_go_wait(const Ctx& c, std::vector<Candidate>& out) {
   for (std::size_t i = 0; i < zones.size(); ++i) {
     if (c.st.at_place.name() == zones[i].name) continue;
     // nearer zones first
-    out.push_back({leaf("GO-WAIT", base("GO-WAIT") + 0.01 * c.d(zones[i].name),
-                        {{"r", c.robot()}, {"point", zones[i].name}}, {zones[i].name}),
+    out.push_back({leaf("GO-WAIT", base("GO-WAIT") + 0.01 * c.d(zones[i].name), {{"r", c.robot()}, {"point", zones[i].name}}, {zones[i].name}),
                    "NO-PROGRESS"});
   }
 }
@@ -517,88 +467,35 @@ bool is_mounting_class(const std::string& cls) {
 const std::map<std::string, GoalClass>& goal_classes() {
   static const std::map<std::string, GoalClass> reg = [] {
     std::map<std::string, GoalClass> r;
-    auto add = [&](const char* n, const char* node, const char* doc,
-                   std::function<void(const Ctx&, std::vector<Candidate>&)> f, bool book = false) {
-      r[n] = GoalClass{n, doc, node, std::move(f), book};
-    };
+    auto add = [&](const char* n, const char* node, const char* doc, std::function<void(const Ctx&, std::vector<Candidate>&)> f,
+                   bool book = false) { r[n] = GoalClass{n, doc, node, std::move(f), book}; };
     // maintain roots (RUN-ENDLESS) and their children
     add("BEACON-MAINTAIN", "", "RUN-ENDLESS root, every 1 s: child SEND-BEACON.", nullptr, true);
-    add("LOCKEXPIRE-MAINTAIN", "", "RUN-ENDLESS root, every 5 s in EXPLORATION/PRODUCTION: child EXPIRE-LOCKS.",
-        nullptr, true);
-    add("WP-SPAWN-MAINTAIN", "",
-        "RUN-ENDLESS root, 1 s, retract-on REJECTED; resource wp-spawn (one spawn master): child SPAWN-WP.", nullptr,
-        true);
-    add("REFILL-SHELF-MAINTAIN", "",
-        "RUN-ENDLESS root, 1 s, retract-on REJECTED; resource refill-shelf (one master): child REFILL-SHELF.", nullptr,
-        true);
-    add("MPS-HANDLING-MAINTAIN", "", "RUN-ENDLESS root, 1 s, PRODUCTION and entered: child PROCESS-MPS.", nullptr,
-        true);
-    add("PRODUCTION-MAINTAIN", "",
-        "RUN-ENDLESS root, 1 s, PRODUCTION, RUNNING, entered, waitpoints known: the production tree.", nullptr, true);
+    add("LOCKEXPIRE-MAINTAIN", "", "RUN-ENDLESS root, every 5 s in EXPLORATION/PRODUCTION: child EXPIRE-LOCKS.", nullptr, true);
+    add("WP-SPAWN-MAINTAIN", "", "RUN-ENDLESS root, 1 s, retract-on REJECTED; resource wp-spawn (one spawn master): child SPAWN-WP.", nullptr, true);
+    add("REFILL-SHELF-MAINTAIN", "", "RUN-ENDLESS root, 1 s, retract-on REJECTED; resource refill-shelf (one master): child REFILL-SHELF.", nullptr, true);
+    add("MPS-HANDLING-MAINTAIN", "", "RUN-ENDLESS root, 1 s, PRODUCTION and entered: child PROCESS-MPS.", nullptr, true);
+    add("PRODUCTION-MAINTAIN", "", "RUN-ENDLESS root, 1 s, PRODUCTION, RUNNING, entered, waitpoints known: the production tree.", nullptr, true);
     add("SEND-BEACON", "", "Sends the beacon (send-beacon). No priority, no resources.", nullptr, true);
     add("EXPIRE-LOCKS", "", "Expires team locks older than 30 s (expire-locks).", nullptr, true);
     add("SPAWN-WP", "", "Reserves a fresh workpiece name for a robot without one (spawn-wp WP-<rand>).", nullptr, true);
-    add("REFILL-SHELF", "",
-        "A CS shelf is empty: lock, refill-shelf, unlock (world model only; the field crew refills).", nullptr, true);
-    add("PROCESS-MPS", "",
-        "A synced mps-handling request for an IDLE machine with a free output: lock m; prepare; process; unlock. "
-        "Priority 98; resources m, m-INPUT, m-OUTPUT.",
-        nullptr);
-    add("ENTER-FIELD", "",
-        "Root leaf while waiting in the insertion area and the game runs: enter-field (R-1/2/3 wait 0/10/20 s).",
-        nullptr);
-    add("EXPLORATION", "",
-        "Root leaf in EXPLORATION once entered: explore-zone over this robot's share of 24 look-outs covering the "
-        "field (snake order, cyan from +x, magenta from -x); own machines seen are synced (explored) and reported "
-        "every second; stops when every own machine is found.",
-        nullptr);
+    add("REFILL-SHELF", "", "A CS shelf is empty: lock, refill-shelf, unlock (world model only; the field crew refills).", nullptr, true);
+    add("PROCESS-MPS", "", "A synced mps-handling request for an IDLE machine with a free output: lock m; prepare; process; unlock. Priority 98; resources m, m-INPUT, m-OUTPUT.", nullptr);
+    add("ENTER-FIELD", "", "Root leaf while waiting in the insertion area and the game runs: enter-field (R-1/2/3 wait 0/10/20 s).", nullptr);
+    add("EXPLORATION", "", "Root leaf in EXPLORATION once entered: explore-zone over this robot's share of 24 look-outs covering the field (snake order, cyan from +x, magenta from -x); own machines seen are synced (explored) and reported every second; stops when every own machine is found.", nullptr);
     // production leaves
-    add("RESET-MPS", "URGENT", "An evaluation asked to reset machine m: reset-mps. Priority 98; resource m.",
-        f_reset_mps);
-    add("CLEAR-MPS", "CLEAR",
-        "Not holding. BS READY-AT-OUTPUT with a wp: 97 (URGENT). Capless carrier at a CS output: 70 (+1 if its input "
-        "is occupied); wp past its deadline at a CS output: 70; capless wp at an RS output: 55. Plan S; wp-get; L. "
-        "Resources <m>-<side>, wp.",
-        f_clear_mps);
-    add("DELIVER", "DELIVER-PRODUCTS",
-        "A wp bound to an open order, all colours matching, delivery begins within 60 s, at a CS/SS output or held. "
-        "Priority 100 (99 if competitive and LOW; URGENT if HIGH). Resources <mps>-OUTPUT, order, wp.",
-        f_deliver);
-    add("PRODUCE-C0", "INTERMEDEATE-STEPS",
-        "Allowed C0 order, window begin < now+150 and end > now+30, a CS buffered with its cap and a free input; "
-        "spawned wp + usable BS, or holding this order's base. Priority 90+d. Resources <cs>-INPUT, order, wp.",
-        f_produce_c0);
-    add("MOUNT-FIRST-RING", "INTERMEDEATE-STEPS",
-        "C1-C3 order not started, its first ring's RS usable with enough bases, free input and output, no keep-free. "
-        "Priority 91+d. Resources <rs>-INPUT, order, wp.",
-        f_mount_first_ring);
-    add("MOUNT-NEXT-RING", "INTERMEDEATE-STEPS",
-        "A C2/C3 wp lacking ring 2 or 3, at an RS output or held, the next RS has enough bases and a free input. "
-        "Priority 92+ring-pos. Resources <rs>-INPUT, <prev>-OUTPUT, wp.",
-        f_mount_next_ring);
-    add("PRODUCE-CX", "INTERMEDEATE-STEPS",
-        "A wp with all its rings, at an RS output or held, a CS buffered with its cap. Priority C1 94, C2 95, C3 96. "
-        "Resources <cs>-INPUT, <rs>-OUTPUT, wp.",
-        f_produce_cx);
-    add("FILL-CAP", "PREPARE-CAPS",
-        "Not holding; a CS without a buffered cap, free input and output, a cap carrier on its shelf. Priority 50+d "
-        "(+1 if a started order needs the colour). Resources <cs>-INPUT, <cs>-SHELF.",
-        f_fill_cap);
-    add("WAIT-FOR-MPS-PROCESS", "WAIT-FOR-PROCESS",
-        "Not holding: wait at a general wait zone while machines work. Priority 45; resources WAIT-PROCESS token, the "
-        "zone.",
-        f_wait_for_process);
-    add("GET-BASE-TO-FILL-RS", "PREPARE-RINGS",
-        "Not holding, spawned wp, usable BS, an RS with 0-2 bases that an open order needs a costly ring from. "
-        "Priority 40+d. Resource wp. Plan GB (keeps the base).",
-        f_get_base_to_fill_rs);
-    add("GET-SHELF-TO-FILL-RS", "PREPARE-RINGS",
-        "Not holding; an RS needs bases; a cap carrier on a shelf. Priority 30+d. Plan S(CS INPUT); wp-get-shelf; L.",
-        f_get_shelf_to_fill_rs);
-    add("FILL-RS", "PREPARE-RINGS",
-        "Holding an unbound bare base or carrier; an RS with 0-2 bases that an order needs. Priority 30+boost+d (-1 if "
-        "DOWN). Resources RS, wp. Plan S(RS INPUT); wp-put-slide-cc; L.",
-        f_fill_rs);
+    add("RESET-MPS", "URGENT", "An evaluation asked to reset machine m: reset-mps. Priority 98; resource m.", f_reset_mps);
+    add("CLEAR-MPS", "CLEAR", "Not holding. BS READY-AT-OUTPUT with a wp: 97 (URGENT). Capless carrier at a CS output: 70 (+1 if its input is occupied); wp past its deadline at a CS output: 70; capless wp at an RS output: 55. Plan S; wp-get; L. Resources <m>-<side>, wp.", f_clear_mps);
+    add("DELIVER", "DELIVER-PRODUCTS", "A wp bound to an open order, all colours matching, delivery begins within 60 s, at a CS/SS output or held. Priority 100 (99 if competitive and LOW; URGENT if HIGH). Resources <mps>-OUTPUT, order, wp.", f_deliver);
+    add("PRODUCE-C0", "INTERMEDEATE-STEPS", "Allowed C0 order, window begin < now+150 and end > now+30, a CS buffered with its cap and a free input; spawned wp + usable BS, or holding this order's base. Priority 90+d. Resources <cs>-INPUT, order, wp.", f_produce_c0);
+    add("MOUNT-FIRST-RING", "INTERMEDEATE-STEPS", "C1-C3 order not started, its first ring's RS usable with enough bases, free input and output, no keep-free. Priority 91+d. Resources <rs>-INPUT, order, wp.", f_mount_first_ring);
+    add("MOUNT-NEXT-RING", "INTERMEDEATE-STEPS", "A C2/C3 wp lacking ring 2 or 3, at an RS output or held, the next RS has enough bases and a free input. Priority 92+ring-pos. Resources <rs>-INPUT, <prev>-OUTPUT, wp.", f_mount_next_ring);
+    add("PRODUCE-CX", "INTERMEDEATE-STEPS", "A wp with all its rings, at an RS output or held, a CS buffered with its cap. Priority C1 94, C2 95, C3 96. Resources <cs>-INPUT, <rs>-OUTPUT, wp.", f_produce_cx);
+    add("FILL-CAP", "PREPARE-CAPS", "Not holding; a CS without a buffered cap, free input and output, a cap carrier on its shelf. Priority 50+d (+1 if a started order needs the colour). Resources <cs>-INPUT, <cs>-SHELF.", f_fill_cap);
+    add("WAIT-FOR-MPS-PROCESS", "WAIT-FOR-PROCESS", "Not holding: wait at a general wait zone while machines work. Priority 45; resources WAIT-PROCESS token, the zone.", f_wait_for_process);
+    add("GET-BASE-TO-FILL-RS", "PREPARE-RINGS", "Not holding, spawned wp, usable BS, an RS with 0-2 bases that an open order needs a costly ring from. Priority 40+d. Resource wp. Plan GB (keeps the base).", f_get_base_to_fill_rs);
+    add("GET-SHELF-TO-FILL-RS", "PREPARE-RINGS", "Not holding; an RS needs bases; a cap carrier on a shelf. Priority 30+d. Plan S(CS INPUT); wp-get-shelf; L.", f_get_shelf_to_fill_rs);
+    add("FILL-RS", "PREPARE-RINGS", "Holding an unbound bare base or carrier; an RS with 0-2 bases that an order needs. Priority 30+boost+d (-1 if DOWN). Resources RS, wp. Plan S(RS INPUT); wp-put-slide-cc; L.", f_fill_rs);
     add("DISCARD-UNKNOWN", "NO-PROGRESS", "Holding anything: wp-discard. Priority 10; resource wp.", f_discard);
     add("WAIT", "NO-PROGRESS", "At a wait zone: wait 5 s. Priority 2; resource the zone.", f_wait);
     add("GO-WAIT", "NO-PROGRESS", "Go to a general wait zone. Priority 1; resource the zone.", f_go_wait);
@@ -607,6 +504,8 @@ const std::map<std::string, GoalClass>& goal_classes() {
   return reg;
 }
 
-const GoalClass* find_goal_class(const std::string& name) { return find_ptr(goal_classes(), name); }
+const GoalClass* find_goal_class(const std::string& name) {
+  return find_ptr(goal_classes(), name);
+}
 
 }  // namespace rcll::agent

@@ -23,13 +23,13 @@ struct ExecState;
 
 /// A workpiece as the shared world model knows it.
 struct WorkpieceView {
-  std::string id;                                    // "WP-..." (bases) or "CC-..." (cap carriers)
+  std::string id;              // "WP-..." (bases) or "CC-..." (cap carriers)
   domain::BaseColor base = domain::BaseColor::None;  // CLEAR: a cap carrier
   Rings rings;                                       // mounted rings, first first
   domain::CapColor cap = domain::CapColor::None;
-  std::string machine, side;  // where it is ("" if held)
-  std::string held_by;        // robot name "R-2", "" if not held
-  int order = 0;              // bound order, 0 none
+  std::string machine, side;   // where it is ("" if held)
+  std::string held_by;         // robot name "R-2", "" if not held
+  int order = 0;               // bound order, 0 none
 };
 
 /// An order's colours in the domain's types (order_t keeps the refbox's codes).
@@ -52,33 +52,33 @@ struct Ctx {
   double now;        // simulated seconds
   double game_time;  // production seconds
 
-  std::string robot() const;                                               // "R-1"
-  std::string mname(const char* type, int index = 0) const;                // "C-BS", "C-CS1"
-  std::vector<std::string> machines_of(domain::MachineType type) const;    // known own machines of a type
+  std::string robot() const;                       // "R-1"
+  std::string mname(const char* type, int index = 0) const;  // "C-BS", "C-CS1"
+  std::vector<std::string> machines_of(domain::MachineType type) const;  // known own machines of a type
   std::optional<domain::MachineState> mstate(const std::string& m) const;  // refbox state, nullopt unknown
-  bool usable(const std::string& m) const;                                 // known and neither BROKEN nor DOWN
-  bool side_free(const std::string& m, const std::string& side) const;     // no wp there
-  bool handling_pending(const std::string& m) const;                       // an mps-handling request waits
-  domain::CapColor cs_buffered(const std::string& m) const;                // cap colour buffered, None none
-  domain::CapColor cs_color(const std::string& m) const;                   // cap colour on its shelf
-  int rs_filled(const std::string& m) const;                               // unused bases on the slide
-  int shelf_slot(const std::string& m) const;                              // a slot with a cap carrier, -1 none
-  int ring_cost(int color) const;                                          // additional bases, 0 if unknown
-  std::string rs_for_ring(int color) const;                                // own RS that mounts the colour, "" none
+  bool usable(const std::string& m) const;         // known and neither BROKEN nor DOWN
+  bool side_free(const std::string& m, const std::string& side) const;  // no wp there
+  bool handling_pending(const std::string& m) const;  // an mps-handling request waits
+  domain::CapColor cs_buffered(const std::string& m) const;  // cap colour buffered, None none
+  domain::CapColor cs_color(const std::string& m) const;     // cap colour on its shelf
+  int rs_filled(const std::string& m) const;       // unused bases on the slide
+  int shelf_slot(const std::string& m) const;      // a slot with a cap carrier, -1 none
+  int ring_cost(int color) const;                  // additional bases, 0 if unknown
+  std::string rs_for_ring(int color) const;        // own RS that mounts the colour, "" none
   std::vector<WorkpieceView> workpieces() const;
   std::optional<WorkpieceView> wp(const std::string& id) const;
-  std::string held() const;               // wp held by this robot, "" none
-  std::string spawned() const;            // wp spawned for this robot, "" none
-  bool order_started(int order) const;    // a wp is bound to it
-  int delivered(const order_t& o) const;  // by our team (refbox count or our own record)
-  bool order_open(int order) const;       // active and not yet delivered often enough
+  std::string held() const;                        // wp held by this robot, "" none
+  std::string spawned() const;                     // wp spawned for this robot, "" none
+  bool order_started(int order) const;             // a wp is bound to it
+  int delivered(const order_t& o) const;           // by our team (refbox count or our own record)
+  bool order_open(int order) const;                // active and not yet delivered often enough
   /// The uncapped workpieces bound to an open order, each with its order (workpieces() order).
   std::vector<std::pair<WorkpieceView, const order_t*>> open_products() const;
   bool order_allowed(const order_t& o) const;
   bool bs_usable() const;
   /// A cap of this colour can still be had: buffered in a CS or a carrier on a shelf of its colour.
   bool cap_available(domain::CapColor color) const;
-  double d(const std::string& place) const;  // distance factor (0, 1]
+  double d(const std::string& place) const;        // distance factor (0, 1]
 };
 
 /// One formulated goal and the tree node it goes under.
@@ -88,9 +88,9 @@ struct Candidate {
 };
 
 struct GoalClass {
-  std::string name;  // "DELIVER"
-  std::string doc;   // what it achieves, when it is formulated, its priority
-  std::string node;  // default tree node ("" for roots and maintain children)
+  std::string name;     // "DELIVER"
+  std::string doc;      // what it achieves, when it is formulated, its priority
+  std::string node;     // default tree node ("" for roots and maintain children)
   std::function<void(const Ctx&, std::vector<Candidate>&)> formulate;
   bool bookkeeping = false;  // periodic maintenance leaf, not recorded by default
 };

@@ -67,9 +67,7 @@ int Ctx::ring_cost(int color) const {
 
 std::string Ctx::rs_for_ring(int color) const {
   for (const auto& [n, m] : st.refbox.machines)
-    if (m.type == domain::MachineType::RS &&
-        std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end())
-      return n;
+    if (m.type == domain::MachineType::RS && std::find(m.ring_colors.begin(), m.ring_colors.end(), color) != m.ring_colors.end()) return n;
   return "";
 }
 

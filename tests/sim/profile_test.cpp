@@ -145,7 +145,9 @@ TEST(Profile, DistributionsArePositiveWithTheirMean) {
       lo = std::min(lo, v);
     }
     EXPECT_GE(lo, d.kind == Dist::Kind::LogNormal ? d.min : 0.0);
-    if (d.kind != Dist::Kind::Normal) EXPECT_NEAR(sum / 4000, d.mean, 0.05 * d.mean);
+    if (d.kind != Dist::Kind::Normal) {
+      EXPECT_NEAR(sum / 4000, d.mean, 0.05 * d.mean);
+    }
   }
 }
 
