@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <iterator>
 
 #include "domain/enum_names.h"
@@ -214,6 +215,14 @@ double prob(YamlMap& m, const std::string& key, double def) {
   if (!(v >= 0 && v <= 1)) m.fail(key, "expected a probability 0..1");
   return v;
 }
+/// Reads each listed probability of a section into its Profile field (in the order listed).
+struct ProbKey {
+  const char* key;
+  double Profile::*field;
+};
+void read_probs(YamlMap& m, Profile& p, std::initializer_list<ProbKey> keys) {
+  for (const ProbKey& k : keys) p.*k.field = prob(m, k.key, p.*k.field);
+}
 double nonneg(YamlMap& m, const std::string& key, double def) {
   double v = m.get<double>(key, def);
   if (!(v >= 0) || !std::isfinite(v)) m.fail(key, "expected a number >= 0");
@@ -308,17 +317,15 @@ Profile read_profile(YamlMap& sim) {
     p.decalibrated_factor = g.get<double>("decalibrated_factor", p.decalibrated_factor);
     if (!(p.decalibrated_factor >= 1 && p.decalibrated_factor <= 100))
       g.fail("decalibrated_factor", "expected a factor 1..100 (a decalibrated action fails with 1 - (1 - p)^factor)");
-    p.askew_grasp_p = prob(g, "askew_grasp_p", p.askew_grasp_p);
-    p.askew_put_p = prob(g, "askew_put_p", p.askew_put_p);
-    p.askew_drop_p = prob(g, "askew_drop_p", p.askew_drop_p);
+    read_probs(g, p, {{"askew_grasp_p", &Profile::askew_grasp_p}, {"askew_put_p", &Profile::askew_put_p},
+                      {"askew_drop_p", &Profile::askew_drop_p}});
     g.finish();
   }
   {
     YamlMap mc = m.map_or_empty("machines");
-    p.stuck_assembly_p = prob(mc, "stuck_assembly_p", p.stuck_assembly_p);
-    p.stuck_conveyor_p = prob(mc, "stuck_conveyor_p", p.stuck_conveyor_p);
-    p.stuck_dispense_p = prob(mc, "stuck_dispense_p", p.stuck_dispense_p);
-    p.retrieve_tilt_p = prob(mc, "retrieve_tilt_p", p.retrieve_tilt_p);
+    read_probs(mc, p,
+               {{"stuck_assembly_p", &Profile::stuck_assembly_p}, {"stuck_conveyor_p", &Profile::stuck_conveyor_p},
+                {"stuck_dispense_p", &Profile::stuck_dispense_p}, {"retrieve_tilt_p", &Profile::retrieve_tilt_p}});
     mc.finish();
   }
   {
