@@ -6,7 +6,10 @@
 #include <cstring>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+
+#include "domain/enum_names.h"
 
 namespace rcll::gateway {
 namespace {
@@ -82,18 +85,13 @@ static_assert(std::size(kFrameErrorNames) == static_cast<std::size_t>(FrameError
 }  // namespace
 
 bool cipher_from_name(const std::string& n, Cipher& out) {
-  for (Cipher c : {Cipher::Aes128Ecb, Cipher::Aes128Cbc, Cipher::Aes256Ecb, Cipher::Aes256Cbc})
-    if (n == cipher_name(c)) {
-      out = c;
-      return true;
-    }
-  return false;
+  const std::optional<Cipher> c = domain::value_at<Cipher>(kCipherNames, n);
+  if (!c || *c == Cipher::None) return false;  // "none" is no cipher one can choose
+  out = *c;
+  return true;
 }
 
-const char* cipher_name(Cipher c) {
-  const auto i = static_cast<std::size_t>(c);
-  return i < std::size(kCipherNames) ? kCipherNames[i] : "?";
-}
+const char* cipher_name(Cipher c) { return domain::name_at(kCipherNames, c); }
 
 std::vector<uint8_t> derive_key(const std::string& key_string, Cipher cipher) {
   const EVP_CIPHER* ev = evp_of(cipher);
@@ -145,10 +143,7 @@ std::vector<uint8_t> encode_frame(uint16_t comp, uint16_t type, const std::strin
   return out;
 }
 
-const char* to_string(FrameError e) {
-  const auto i = static_cast<std::size_t>(e);
-  return i < std::size(kFrameErrorNames) ? kFrameErrorNames[i] : "?";
-}
+const char* to_string(FrameError e) { return domain::name_at(kFrameErrorNames, e); }
 
 FrameError decode_datagram(const uint8_t* d, std::size_t len, Cipher expect, const std::string& key_string,
                            Frame& out) {

@@ -32,6 +32,23 @@ TEST(Crypto, KeyDerivationTestVector) {
 
 // Tests that a plain frame is byte for byte the one captured from rcll-refbox-instruct
 // sending SetGamePhase(PRODUCTION).
+// The cipher names of the protocol (refbox-protocol-2019.md), both ways; "none" names no cipher one
+// can choose, and names are exact.
+TEST(Crypto, CipherNames) {
+  for (Cipher c : {Cipher::Aes128Ecb, Cipher::Aes128Cbc, Cipher::Aes256Ecb, Cipher::Aes256Cbc}) {
+    Cipher back = Cipher::None;
+    EXPECT_TRUE(cipher_from_name(cipher_name(c), back)) << cipher_name(c);
+    EXPECT_EQ(back, c);
+  }
+  EXPECT_STREQ(cipher_name(Cipher::Aes256Cbc), "aes-256-cbc");
+  EXPECT_STREQ(cipher_name(static_cast<Cipher>(9)), "?");
+  Cipher out = Cipher::Aes128Ecb;
+  EXPECT_FALSE(cipher_from_name("none", out));
+  EXPECT_FALSE(cipher_from_name("AES-128-CBC", out));
+  EXPECT_FALSE(cipher_from_name("", out));
+  EXPECT_EQ(out, Cipher::Aes128Ecb);  // untouched on a refusal
+}
+
 TEST(Frame, PlainFrameMatchesTheCapture) {
   llsf_msgs::SetGamePhase p;
   p.set_phase(llsf_msgs::GameState::PRODUCTION);
