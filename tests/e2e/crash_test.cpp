@@ -46,7 +46,13 @@ TEST(Crash, SimCrashStopsGame) {
   killer.join();
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("sim died"), std::string::npos) << r.output;
+#if defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer the sim's SEGV handler is ASan's: it reports the signal and exits 1
+  // instead of dying by it (scripts/check-sanitizers), so the bench names that exit.
+  EXPECT_NE(r.output.find("rcll-sim exit 1"), std::string::npos) << r.output;
+#else
   EXPECT_NE(r.output.find("SIGSEGV"), std::string::npos) << r.output;
+#endif
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_EQ(count_procs(out + "/scenario.yaml"), 0) << "no component may be left behind";
   fs::remove_all(out);

@@ -79,7 +79,8 @@ TEST(Bus, InprocGameWithScriptedAgent) {
   EXPECT_EQ(script.last_status, skill::kSucceeded);
   EXPECT_LT(r.ticks, 600);
   EXPECT_GT(script.world_states, 10);
-  const auto& sp = test::Harness(scen).world.machine("C-BS")->side_pose[1];
+  test::Harness h(scen);  // (a reference into a temporary Harness read freed memory: found by ASan)
+  const auto sp = h.world.machine("C-BS")->side_pose[1];
   EXPECT_NEAR(script.final_x, sp.x, 0.03);
   EXPECT_NEAR(script.final_y, sp.y, 0.03);
 }
