@@ -68,6 +68,72 @@ std::vector<Atom> domain_atoms(const Fact& f) {
   return out;
 }
 
+namespace {
+// The last atom of `pred` whose argument `i` is `x`.
+const Atom* last_atom(const pddl::State& s, const char* pred, std::size_t i, const std::string& x) {
+  const Atom* found = nullptr;
+  for (const auto& a : s.atoms)
+    if (a.predicate == pred && a.args.size() > i && a.args[i] == x) found = &a;
+  return found;
+}
+std::string arg_or(const Atom* a, std::size_t i, const char* none) { return a && a->args.size() > i ? a->args[i] : none; }
+}  // namespace
+
+std::optional<Fact> domain_fact(const pddl::State& s, Pred p, const std::string& subject) {
+  const std::string& w = subject;
+  switch (p) {
+    case Pred::Wp:
+      if (s.holds(Atom{"wp-usable", {w}})) return Fact{Pred::Wp, {w}};
+      return std::nullopt;
+    case Pred::WpCol: {
+      Rings rings;
+      for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"})
+        for (const auto& a : s.atoms)
+          if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
+            rings.push_back(ring_of_pddl(a.args[1]).value_or(domain::RingColor::None));
+      const auto b = base_of_pddl(arg_or(last_atom(s, "wp-base-color", 0, w), 1, "BASE_NONE"));
+      const auto c = cap_of_pddl(arg_or(last_atom(s, "wp-cap-color", 0, w), 1, "CAP_NONE"));
+      return Fact{Pred::WpCol, {w, b.value_or(domain::BaseColor::None), rings, c.value_or(domain::CapColor::None)}};
+    }
+    case Pred::WpAt: {
+      const Atom* a = last_atom(s, "wp-at", 0, w);
+      if (!a || a->args.size() != 3) return std::nullopt;
+      const auto side = side_of_pddl(a->args[2]);
+      if (!side) throw std::logic_error("wp-at with side " + a->args[2]);
+      return Fact{Pred::WpAt, {w, a->args[1], *side}};
+    }
+    case Pred::WpHeld: {
+      const Atom* a = last_atom(s, "holding", 1, w);
+      if (!a || a->args.size() != 2) return std::nullopt;
+      return Fact{Pred::WpHeld, {w, a->args[0]}};
+    }
+    case Pred::SpawnedFor: {
+      const Atom* a = last_atom(s, "wp-spawned-for", 0, w);
+      if (!a || a->args.size() != 2) return std::nullopt;
+      return Fact{Pred::SpawnedFor, {w, a->args[1]}};
+    }
+    case Pred::CsBuffered: {
+      const Atom* a = last_atom(s, "cs-buffered", 0, w);
+      if (!a || a->args.size() != 2) return std::nullopt;
+      return Fact{Pred::CsBuffered, {w, cap_of_pddl(a->args[1]).value_or(domain::CapColor::None)}};
+    }
+    case Pred::RsFilled: {
+      const Atom* a = last_atom(s, "rs-filled-with", 0, w);
+      if (!a || a->args.size() != 2 || a->args[1] == "ZERO") return std::nullopt;
+      return Fact{Pred::RsFilled, {w, num_of_pddl(a->args[1]).value_or(0)}};
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+std::vector<Fact> domain_shelf(const pddl::State& s, const std::string& m) {
+  std::vector<Fact> out;
+  for (int n = 0; n < 3; ++n)
+    if (s.holds(Atom{"spot-free", {m, pddl_spot(n)}})) out.push_back(Fact{Pred::ShelfTaken, {m, n}});
+  return out;
+}
+
 std::string pddl_base(int c) { return name_of(c, kBase, "base colour"); }
 std::string pddl_ring(int c) { return name_of(c, kRing, "ring colour"); }
 std::string pddl_cap(int c) { return name_of(c, kCap, "cap colour"); }

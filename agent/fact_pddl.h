@@ -29,6 +29,15 @@ std::vector<pddl::Atom> domain_atoms(const Fact& f);
 /// Whether predicate `p` has a reading in the domain (the first group above).
 bool in_domain(Pred p);
 
+/// And back, the same table read the other way: the fact of predicate `p` (in_domain(p), not
+/// shelf-taken) about `subject` that domain state `s` holds, or nullopt. The last matching atom
+/// counts; wp-col is always a fact (a colour without its atom reads as none); wp-at, wp-held
+/// and spawned-for read their place, holder and robot; rs-filled is none at ZERO. Throws
+/// std::logic_error for a wp-at whose side is no machine side.
+std::optional<Fact> domain_fact(const pddl::State& s, Pred p, const std::string& subject);
+/// The taken shelf slots of machine `m` in `s` (shelf-taken per spot-free atom).
+std::vector<Fact> domain_shelf(const pddl::State& s, const std::string& m);
+
 // The domain's constants of the typed values; pddl_* of an int throw std::invalid_argument
 // out of range (the colour codes of the refbox messages, which are ints).
 std::string pddl_base(int c);   // 0 BASE_NONE, 1 BASE_RED .. 4 BASE_CLEAR

@@ -323,65 +323,32 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
 
 namespace {
 
-domain::Side side_of(const std::string& s) {
-  if (auto side = side_of_pddl(s)) return *side;
-  throw std::logic_error("wp-at with side " + s);
-}
-
-// Rewrites the facts of workpiece `w` from the state after the effects.
-void write_workpiece(const pddl::State& after, const std::string& w, PddlSink& sink) {
-  std::vector<std::string> loc;
-  bool held = false;
-  std::string base = "BASE_NONE", cap = "CAP_NONE";
-  Rings rings;
-  std::string spawned_for;
-  for (const auto& a : after.atoms) {
-    if (a.predicate == "holding" && a.args.size() == 2 && a.args[1] == w) {
-      held = true;
-      loc = {a.args[0]};
-    }
-    if (a.args.empty() || a.args[0] != w) continue;
-    if (a.predicate == "wp-at" && a.args.size() == 3 && !held) loc = {a.args[1], a.args[2]};
-    else if (a.predicate == "wp-base-color") base = a.args[1];
-    else if (a.predicate == "wp-cap-color") cap = a.args[1];
-    else if (a.predicate == "wp-spawned-for") spawned_for = a.args[1];
-  }
-  for (const char* k : {"wp-ring1-color", "wp-ring2-color", "wp-ring3-color"})
-    for (const auto& a : after.atoms)
-      if (a.predicate == k && a.args.size() == 2 && a.args[0] == w && a.args[1] != "RING_NONE")
-        rings.push_back(ring_of_pddl(a.args[1]).value_or(domain::RingColor::None));
-  const bool usable = after.holds(Atom{"wp-usable", {w}});
-  FactStore& wm = sink.wm;
-  wm.set_only(Pred::SpawnedFor, w, spawned_for.empty() ? std::nullopt : std::optional<Fact>(Fact{Pred::SpawnedFor, {w, spawned_for}}));
-  if (!usable || loc.empty()) {
+// Rewrites the facts of workpiece `w` from the state after the effects (held wins over a
+// place; a piece neither usable nor anywhere is forgotten).
+void write_workpiece(const pddl::State& after, const std::string& w, FactStore& wm) {
+  wm.set_only(Pred::SpawnedFor, w, domain_fact(after, Pred::SpawnedFor, w));
+  const auto held = domain_fact(after, Pred::WpHeld, w);
+  const auto at = held ? std::nullopt : domain_fact(after, Pred::WpAt, w);
+  if (!domain_fact(after, Pred::Wp, w) || (!held && !at)) {
     forget_workpiece(wm, w);
     return;
   }
   wm.set_only(Pred::Wp, w, Fact{Pred::Wp, {w}});
-  const auto b = base_of_pddl(base).value_or(domain::BaseColor::None);
-  wm.set_only(Pred::WpCol, w, Fact{Pred::WpCol, {w, b, rings, cap_of_pddl(cap).value_or(domain::CapColor::None)}});
-  wm.set_only(Pred::WpAt, w, held ? std::nullopt : std::optional<Fact>(Fact{Pred::WpAt, {w, loc[0], side_of(loc[1])}}));
-  wm.set_only(Pred::WpHeld, w, held ? std::optional<Fact>(Fact{Pred::WpHeld, {w, loc[0]}}) : std::nullopt);
+  wm.set_only(Pred::WpCol, w, domain_fact(after, Pred::WpCol, w));
+  wm.set_only(Pred::WpAt, w, at);
+  wm.set_only(Pred::WpHeld, w, held);
 }
 
-// Rewrites the buffered cap, the slide count and the shelf of machine `m`.
-void write_machine(const PddlView& view, const pddl::State& after, const std::string& m, PddlSink& sink) {
-  std::optional<Fact> buffered, filled;
-  for (const auto& a : after.atoms) {
-    if (a.args.empty() || a.args[0] != m) continue;
-    if (a.predicate == "cs-buffered") buffered = Fact{Pred::CsBuffered, {m, cap_of_pddl(a.args[1]).value_or(domain::CapColor::None)}};
-    if (a.predicate == "rs-filled-with" && a.args[1] != "ZERO") filled = Fact{Pred::RsFilled, {m, num_of_pddl(a.args[1]).value_or(0)}};
-  }
+// Rewrites the buffered cap (a CS), the slide count (an RS) and the shelf slots that changed.
+void write_machine(const PddlView& view, const pddl::State& after, const std::string& m, FactStore& wm) {
   if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
-    sink.wm.set_only(Pred::CsBuffered, m, buffered);
-  if (view.state.holds(Atom{"mps-type", {m, "RS"}})) sink.wm.set_only(Pred::RsFilled, m, filled);
-  for (int n = 0; n < 3; ++n) {
-    const bool was_free = view.state.holds(Atom{"spot-free", {m, pddl_spot(n)}});
-    const bool free = after.holds(Atom{"spot-free", {m, pddl_spot(n)}});
-    const Fact taken{Pred::ShelfTaken, {m, n}};
-    if (free && !was_free) sink.wm.assert_fact(taken);
-    if (!free && was_free) sink.wm.retract(taken);
-  }
+    wm.set_only(Pred::CsBuffered, m, domain_fact(after, Pred::CsBuffered, m));
+  if (view.state.holds(Atom{"mps-type", {m, "RS"}})) wm.set_only(Pred::RsFilled, m, domain_fact(after, Pred::RsFilled, m));
+  const auto before = domain_shelf(view.state, m), now = domain_shelf(after, m);
+  for (const auto& f : before)
+    if (std::find(now.begin(), now.end(), f) == now.end()) wm.retract(f);
+  for (const auto& f : now)
+    if (std::find(before.begin(), before.end(), f) == before.end()) wm.assert_fact(f);
 }
 
 }  // namespace
@@ -412,8 +379,8 @@ void write_back(const pddl::ActionModel& model, const PddlView& view, const pddl
     }
     if (a.predicate == "entered-field") sink.entered_field = true;
   }
-  for (const auto& w : wps) write_workpiece(after, w, sink);
-  for (const auto& m : machines) write_machine(view, after, m, sink);
+  for (const auto& w : wps) write_workpiece(after, w, sink.wm);
+  for (const auto& m : machines) write_machine(view, after, m, sink.wm);
 }
 
 }  // namespace rcll::agent

@@ -21,7 +21,8 @@
 //   private          the goal's own atoms: bs-prepared-*, cs-prepared-for, rs-prepared-color,
 //                    ds-prepared-order, order-fulfilled, ss-* (kept per goal, dropped with it)
 // Write-back: the facts of the workpieces and machines an effect touched are read back from
-// the state after it through the same names (gone when neither usable nor anywhere); at /
+// the state after it through the same table, read the other way (fact_pddl.h domain_fact(),
+// domain_shelf()); a piece neither usable nor anywhere is forgotten; at /
 // entered-field update the robot; private atoms stay with the goal. It stays because the shared
 // facts are the team's replica in their own wire form (their bytes are the logs' contract), not
 // the domain's atoms: a write-back is where a domain state becomes those facts again.

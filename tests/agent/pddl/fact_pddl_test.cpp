@@ -65,6 +65,37 @@ TEST(FactPddl, ReadingsSpeakTheShippedDomain) {
   }
 }
 
+// Tests that the table reads back the way it reads out: every shared fact of the domain, put
+// into a state as its atoms, is the fact domain_fact()/domain_shelf() read from that state.
+TEST(FactPddl, DomainReadingRoundTrips) {
+  for (const char* k : {"wp(WP-1)", "wp-col(WP-1,3,21,2)", "wp-col(WP-1,1,0,0)", "wp-col(WP-1,4,123,1)", "wp-at(WP-1,C-RS1,INPUT)",
+                        "wp-at(WP-1,M-CS2,OUTPUT)", "wp-held(WP-1,R-2)", "spawned-for(WP-1,R-1)", "cs-buffered(C-CS1,1)",
+                        "rs-filled(C-RS2,2)"}) {
+    const Fact f = F(k);
+    pddl::State s;
+    for (auto& a : domain_atoms(f)) s.atoms.insert(a);
+    EXPECT_EQ(domain_fact(s, f.pred, f.name(0)), std::optional<Fact>(f)) << k;
+    EXPECT_FALSE(domain_fact(s, f.pred, "WP-OTHER") && f.pred != Pred::WpCol) << k;  // about another object: none
+  }
+  // what reads as no atom reads back as no fact; wp-col reads none for colours without atoms
+  pddl::State empty;
+  EXPECT_FALSE(domain_fact(empty, Pred::RsFilled, "C-RS1"));
+  EXPECT_FALSE(domain_fact(empty, Pred::CsBuffered, "C-CS1"));
+  EXPECT_EQ(domain_fact(empty, Pred::WpCol, "W"), std::optional<Fact>(F("wp-col(W,0,0,0)")));
+  EXPECT_FALSE(domain_fact(empty, Pred::WpOrder, "W"));  // bookkeeping: never from the domain
+  pddl::State zero;
+  zero.atoms.insert(pddl::Atom{"rs-filled-with", {"C-RS1", "ZERO"}});
+  EXPECT_FALSE(domain_fact(zero, Pred::RsFilled, "C-RS1"));
+  pddl::State shelf;
+  for (const char* k : {"shelf-taken(C-CS2,0)", "shelf-taken(C-CS2,2)"})
+    for (auto& a : domain_atoms(F(k))) shelf.atoms.insert(a);
+  EXPECT_EQ(domain_shelf(shelf, "C-CS2"), (std::vector<Fact>{F("shelf-taken(C-CS2,0)"), F("shelf-taken(C-CS2,2)")}));
+  EXPECT_TRUE(domain_shelf(shelf, "C-CS1").empty());
+  pddl::State waiting;
+  waiting.atoms.insert(pddl::Atom{"wp-at", {"W", "C-BS", "WAIT"}});
+  EXPECT_THROW(domain_fact(waiting, Pred::WpAt, "W"), std::logic_error);
+}
+
 // Tests that the typed values and the domain's constants map both ways.
 TEST(FactPddl, ConstantsBothWays) {
   for (int c = 0; c <= 4; ++c) {
