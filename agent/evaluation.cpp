@@ -126,7 +126,7 @@ void Executive::evaluate_class(Goal& g, double now) {
 // World-model re-evaluation after a failed action.
 void Executive::reevaluate_failure(const Action& failed) {
   const std::string fm = P(failed.params, "m");
-  if ((failed.name == "wp-put" || failed.name == "wp-put-slide-cc") && !st_.holding_sensed)
+  if ((failed.name == "wp-put" || failed.name == "wp-put-slide-cc") && !st_.skill.holding)
     forget_workpiece(st_.wm, P(failed.params, "wp"));
   else if (failed.name == "wp-get" && failed.error.rfind("SKILL-FAILED", 0) == 0)
     st_.wm.assert_fact({Pred::ResetMps, {fm}});
@@ -144,7 +144,7 @@ void Executive::release_goal_locks(int id, double now) {
     // a robot out of order blocks the side it stands at: the side stays locked until it
     // is back and 0.5 m away (an active robot is released at once: the sim makes idle
     // robots yield, and holding the lock would keep peers out instead)
-    if (!st_.robot_active && lock.is_location()) {
+    if (!st_.skill.active && lock.is_location()) {
       auto sp = st_.geometry.side_pose(lock.machine, lock.side);
       if (sp && st_.pose_known && distance(*sp, st_.pose) <= kUnlockDistance) {
         st_.deferred_unlocks[name] = *sp;

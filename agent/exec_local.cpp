@@ -10,6 +10,7 @@
 #include "agent/executive.h"
 #include "agent/executive_detail.h"
 #include "agent/executors.h"
+#include "bus/pose_fields.h"
 
 namespace rcll::agent::exec {
 
@@ -33,9 +34,7 @@ void send_beacon(ActionCtx& c) {
   b.peer_name = c.ex.robot_name();
   b.seq = st.beacon_seq++;
   b.time = st.refbox.game_time_now(c.now);
-  b.x = st.pose.x;
-  b.y = st.pose.y;
-  b.ori = st.pose.ori;
+  bus::set_pose(b, st.pose);
   for (const auto& [gid, og] : st.goals.goals())
     if (og.sub == SubType::Simple && og.mode == GoalMode::Dispatched && og.cls != "SEND-BEACON" && og.cls != "EXPIRE-LOCKS" &&
         c.ex.goal_is_production(og))

@@ -33,21 +33,21 @@ enum class OnFailure { Fail, Retry, Accept };
 void follow(ActionCtx& c, OnFailure on_failure) {
   const ExecState& st = c.st();
   Action& a = c.a;
-  const bool mine = st.last_skill_status_id == a.skill_id;
-  if (mine && st.skill_status == skill_status_t::SUCCEEDED) {
+  const bool mine = st.skill.id == a.skill_id;
+  if (mine && st.skill.status == skill_status_t::SUCCEEDED) {
     c.finish(true);
-  } else if (mine && st.skill_status == skill_status_t::FAILED) {
+  } else if (mine && st.skill.status == skill_status_t::FAILED) {
     if (on_failure == OnFailure::Retry && a.retries < kMaxRetriesPick) {
       ++a.retries;  // MAX-RETRIES-PICK: back to PENDING
       c.set_state(ActionState::Pending);
     } else if (on_failure == OnFailure::Accept) {
-      a.error = "SKILL-FAILED " + st.skill_reason;
+      a.error = "SKILL-FAILED " + st.skill.reason;
       c.finish(true);
     } else {
-      a.skill_error = st.skill_error;
-      c.finish(false, "SKILL-FAILED " + st.skill_reason);
+      a.skill_error = st.skill.error;
+      c.finish(false, "SKILL-FAILED " + st.skill.reason);
     }
-  } else if (mine && st.skill_status == skill_status_t::RUNNING) {
+  } else if (mine && st.skill.status == skill_status_t::RUNNING) {
     if (a.state == ActionState::Waiting) c.set_state(ActionState::Running);
     else if (c.now - a.state_since > kSkillRunTimeout) {
       c.send_skill(skill_command_t::STOP);

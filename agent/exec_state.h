@@ -1,6 +1,8 @@
 #pragma once
 // Everything mutable of one robot's executive: goals, plans, the shared facts, the refbox's
 // view, and what the robot knows of itself.
+#include <rcll/skill_status_t.hpp>
+
 #include <cstdint>
 #include <map>
 #include <set>
@@ -16,6 +18,14 @@
 
 namespace rcll::agent {
 
+/// What the executive knows of its robot's skills before the sim says anything: no command,
+/// the robot active.
+inline rcll::skill_status_t no_skill_status() {
+  rcll::skill_status_t s{};
+  s.active = true;
+  return s;
+}
+
 /// Everything mutable of the executive, in one struct.
 struct ExecState {
   GoalTree goals;
@@ -26,19 +36,16 @@ struct ExecState {
   // self
   domain::Pose2 pose;
   bool pose_known = false;
-  bool holding_sensed = false;                   // gripper sensor
   double gripper_mismatch_since = -1;            // sensor and world model disagree since (s)
-  bool robot_active = true;
   bool entered_field = false;
-  int last_skill_status_id = 0;
-  int skill_status = 0;                          // skill_status_t::IDLE..FAILED of last_skill_status_id
-  std::string skill_reason;
-  int8_t skill_error = 0;                        // skill_status_t::ERR_* of last_skill_status_id
+  /// The sim's last skill_status_t about this robot: the command it is about (id; 0 before
+  /// any), its status and error, the gripper sensor (holding), whether the robot is active.
+  rcll::skill_status_t skill = no_skill_status();
   struct Seen {
     std::string machine;
     int zone = 0, rotation = 0;
   };
-  std::vector<Seen> skill_seen;                  // EXPLORE of last_skill_status_id: machines in sight
+  std::vector<Seen> skill_seen;                  // EXPLORE of skill.id: machines in sight
   bool exploration_done = false;                 // EXPLORATION goal finished (or every own machine found)
   double last_machine_report = -1;
   int next_skill_id = 1;

@@ -19,6 +19,7 @@
 #include "agent/pddl/action_model.h"
 #include "agent/pddl_bridge.h"
 #include "agent/plan_library.h"
+#include "bus/pose_fields.h"
 
 namespace rcll::agent {
 
@@ -155,14 +156,9 @@ void Executive::ingest(const Inputs& in, double now, Outputs& out) {
     for (int i = 0; i < ri.nrings; ++i) st_.refbox.ring_cost[ri.ring_colors[i]] = ri.raw_material[i];
   for (const auto& s : in.skill_status) {
     if (s.team != team || s.robot != cfg_.robot) continue;
-    st_.pose = domain::Pose2{s.x, s.y, s.ori};
+    st_.pose = bus::pose_of(s);
     st_.pose_known = true;
-    st_.holding_sensed = s.holding;
-    st_.robot_active = s.active;
-    st_.last_skill_status_id = s.id;
-    st_.skill_status = s.status;
-    st_.skill_reason = s.reason;
-    st_.skill_error = s.error;
+    st_.skill = s;
     st_.skill_seen.clear();
     const std::size_t n = std::min({s.seen_machine.size(), s.seen_zone.size(), s.seen_rotation.size()});
     for (std::size_t k = 0; k < n; ++k) st_.skill_seen.push_back({s.seen_machine[k], s.seen_zone[k], s.seen_rotation[k]});
@@ -308,11 +304,7 @@ int Executive::send_skill(int8_t skill, const Action& a, Outputs& out) {
   }
   if (skill == skill_command_t::MOVE_TO_POINT) {
     auto p = st_.geometry.place(P(a.params, "point"), cfg_.robot);
-    if (p) {
-      c.x = p->pose.x;
-      c.y = p->pose.y;
-      c.ori = p->pose.ori;
-    }
+    if (p) bus::set_pose(c, p->pose);
   }
   out.skills.push_back(c);
   return c.id;
@@ -397,7 +389,7 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
     wm.assert_fact({Pred::MpsHandling, {m, op, Val::number(P(a.params, "color")), w, pos, cost}});
   } else if (a.name == "refill-shelf") {
     for (int slot = 0; slot < 3; ++slot) wm.retract({Pred::ShelfTaken, {m, slot}});  // the whole shelf
-  } else if (a.name == "explore-zone" && st_.last_skill_status_id == a.skill_id) {
+  } else if (a.name == "explore-zone" && st_.skill.id == a.skill_id) {
     // exploration findings (synced): own machines in sight, with zone and rotation as seen
     for (const auto& x : st_.skill_seen) {
       if (x.machine.rfind(team_prefix() + "-", 0) != 0) continue;
@@ -520,7 +512,7 @@ Outputs Executive::step(const Inputs& in, double now) {
     st_.wm.configure(static_cast<int>(cfg_.team), cfg_.robot, 0.1, st_.rejoining);
   }
   ingest(in, now, out);
-  if (!st_.robot_active) abort_for_inactive_robot();
+  if (!st_.skill.active) abort_for_inactive_robot();
   locks_->step(in.mutexes, now, out.mutexes);
   adopt_unknown_outputs(now);
   reconcile_gripper(now);

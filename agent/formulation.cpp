@@ -103,7 +103,7 @@ void Executive::expand_roots(double now) {
     } else if (cls == "MPS-HANDLING-MAINTAIN") {
       build_mps_handling(id, now);
     } else if (cls == "PRODUCTION-MAINTAIN") {
-      if (st_.robot_active) build_production_tree(id, now);  // an inactive robot takes no production goals
+      if (st_.skill.active) build_production_tree(id, now);  // an inactive robot takes no production goals
     }
   }
 }

@@ -131,7 +131,7 @@ void Executive::report_machines(double now, Outputs& out) {
 void Executive::reconcile_gripper(double now) {
   constexpr double kMismatchS = 3;
   const std::string held = held_wp();
-  const bool mismatch = st_.pose_known && !skill_running(st_.plans) && st_.holding_sensed != !held.empty();
+  const bool mismatch = st_.pose_known && !skill_running(st_.plans) && st_.skill.holding != !held.empty();
   if (!mismatch) {
     st_.gripper_mismatch_since = -1;
     return;

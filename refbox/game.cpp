@@ -1,5 +1,6 @@
 #include "refbox/game.h"
 #include "bus/channels.h"
+#include "bus/pose_fields.h"
 
 #include <algorithm>
 #include <cmath>
@@ -313,9 +314,7 @@ rcll::robot_info_t Game::robot_info_msg() const {
     x.last_seen = r.last_seen;
     x.lost = r.lost;
     x.state = r.state;
-    x.x = r.x;
-    x.y = r.y;
-    x.ori = r.ori;
+    bus::set_pose(x, r.pose);
     x.maintenance_cycles = r.maint_cycles;
     x.maintenance_time_remaining =
         r.state == rcll::robot_t::MAINTENANCE ? std::max(0.0, cfg_.robot.maintenance_max_s - (st_.now - r.maint_start)) : 0;

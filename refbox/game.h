@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "domain/field.h"
 #include "domain/types.h"
 #include "refbox/config.h"
 #include "refbox/flows.h"
@@ -152,7 +153,7 @@ struct Robot {
   double maint_start = 0;              // run seconds
   int maint_cycles = 0;
   bool maint_warned = false;
-  double x = 0, y = 0, ori = 0;
+  domain::Pose2 pose;                  // from the last beacon
 };
 
 struct Delivery {

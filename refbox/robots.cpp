@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "refbox/game.h"
+#include "bus/pose_fields.h"
 
 namespace rcll::refbox {
 using domain::Phase;
@@ -29,9 +30,7 @@ void Game::on_beacon(const Inputs::FromTeam<rcll::beacon_t>& b) {
   if (r.lost) attention(key.first, "Robot " + r.name + " is back", 3);
   r.lost = false;
   r.last_seen = st_.now;
-  r.x = b.msg.x;
-  r.y = b.msg.y;
-  r.ori = b.msg.ori;
+  r.pose = bus::pose_of(b.msg);
 }
 
 // The field crew's SetRobotMaintenance: the same rules as a scheduled maintenance.

@@ -16,6 +16,7 @@
 #include "bus/channels.h"
 #include "domain/layout_rules.h"
 #include "sim/world.h"
+#include "bus/pose_fields.h"
 
 namespace rcll::sim {
 namespace {
@@ -176,9 +177,7 @@ class SimNode : public bus::Node {
       domain::Pose2 p = world_.robot_pose(i);
       double om = 0;
       Vec2 v = world_.robot_velocity(i, &om);
-      s.x = p.x;
-      s.y = p.y;
-      s.ori = p.ori;
+      bus::set_pose(s, p);
       s.vx = v.x;
       s.vy = v.y;
       s.omega = om;

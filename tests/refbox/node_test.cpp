@@ -140,7 +140,7 @@ TEST(Robots, BeaconsAndLost) {
   in.beacons.push_back({Team::Magenta, b});
   d.step(in);
   ASSERT_EQ(d.game.state().robots.size(), 1u);
-  EXPECT_EQ(d.game.state().robots.at({1, 2}).x, 1.5);
+  EXPECT_EQ(d.game.state().robots.at({1, 2}).pose.x, 1.5);
   d.run_until(5.05);
   EXPECT_FALSE(d.game.state().robots.at({1, 2}).lost);
   d.run_until(5.25);
