@@ -27,10 +27,10 @@ const std::map<std::string, ActionType>& action_types() {
     add("unlock", ActionKind::Lock, 0, exec::unlock, "release mutex <name>");
     add("location-lock", ActionKind::Lock, 0, exec::location_lock, "team mutex loc:<m>-<side>; retried every 2 s");
     add("location-unlock", ActionKind::Lock, 0, exec::location_unlock, "release loc:<m>-<side> once the robot is 0.5 m away");
-    add("prepare-bs", ActionKind::Refbox, 0, exec::prepare_bs, "PREPARE_MACHINE BS (side, base colour)");
-    add("prepare-cs", ActionKind::Refbox, 0, exec::prepare_cs, "PREPARE_MACHINE CS (RETRIEVE_CAP / MOUNT_CAP)");
-    add("prepare-rs", ActionKind::Refbox, 0, exec::prepare_rs, "PREPARE_MACHINE RS (ring colour)");
-    add("prepare-ds", ActionKind::Refbox, 0, exec::prepare_ds, "PREPARE_MACHINE DS (order id)");
+    add("prepare-bs", ActionKind::Refbox, 0, exec::prepare, "PREPARE_MACHINE BS (side, base colour)");
+    add("prepare-cs", ActionKind::Refbox, 0, exec::prepare, "PREPARE_MACHINE CS (RETRIEVE_CAP / MOUNT_CAP)");
+    add("prepare-rs", ActionKind::Refbox, 0, exec::prepare, "PREPARE_MACHINE RS (ring colour)");
+    add("prepare-ds", ActionKind::Refbox, 0, exec::prepare, "PREPARE_MACHINE DS (order id)");
     add("reset-mps", ActionKind::Refbox, 0, exec::reset_mps, "RESET_MACHINE m; waits (sensed) for BROKEN");
     add("bs-dispense", ActionKind::Exogenous, 0, exec::machine_process, "BS puts a base at side: READY-AT-OUTPUT");
     add("cs-retrieve-cap", ActionKind::Exogenous, 0, exec::machine_process, "CS takes the cap off cc: READY-AT-OUTPUT, cap buffered");

@@ -4,7 +4,6 @@
 #include <rcll/reset_machine_t.hpp>
 
 #include <algorithm>
-#include <functional>
 
 #include "agent/action_registry.h"
 #include "agent/exec_state.h"
@@ -44,8 +43,27 @@ bool start_prepare(ActionCtx& c) {
   return true;
 }
 
-/// Sends PREPARE_MACHINE (filled by `fill`) until the machine shows it is prepared.
-void prepare(ActionCtx& c, const std::function<void(prepare_machine_t&)>& fill) {
+/// What a prepare instruction carries besides the machine: per machine type, the plan's
+/// parameters the refbox needs (BS side and base colour, CS operation, RS ring colour, DS order).
+void fill_instruction(const ActionCtx& c, prepare_machine_t& p) {
+  switch (domain::machine_type(c.m())) {
+    case domain::MachineType::BS:
+      p.bs_side = c.p("side") == "OUTPUT" ? prepare_machine_t::SIDE_OUTPUT : prepare_machine_t::SIDE_INPUT;
+      p.bs_color = static_cast<int8_t>(c.pi("color"));
+      break;
+    case domain::MachineType::CS:
+      p.cs_operation = c.p("op") == "MOUNT_CAP" ? prepare_machine_t::CS_MOUNT_CAP : prepare_machine_t::CS_RETRIEVE_CAP;
+      break;
+    case domain::MachineType::RS: p.rs_ring_color = static_cast<int8_t>(c.pi("color")); break;
+    case domain::MachineType::DS: p.ds_order_id = c.pi("order"); break;
+    default: break;
+  }
+}
+
+}  // namespace
+
+/// Sends PREPARE_MACHINE until the machine shows it is prepared.
+void prepare(ActionCtx& c) {
   if (!start_prepare(c)) return;
   const auto ms = c.ms();
   Action& a = c.a;
@@ -69,12 +87,14 @@ void prepare(ActionCtx& c, const std::function<void(prepare_machine_t&)>& fill) 
     prepare_machine_t p{};
     p.team = static_cast<int8_t>(c.cfg().team);
     p.machine = c.m();
-    fill(p);
+    fill_instruction(c, p);
     c.out.prepares.push_back(p);
     a.last_send = c.now;
     a.infos_at_send = infos;
   }
 }
+
+namespace {
 
 /// The refbox's delivery count of the action's order (0 unknown).
 int delivered_now(ActionCtx& c) {
@@ -116,27 +136,6 @@ void process_done(ActionCtx& c, bool done) {
 }
 
 }  // namespace
-
-void prepare_bs(ActionCtx& c) {
-  prepare(c, [&](prepare_machine_t& p) {
-    p.bs_side = c.p("side") == "OUTPUT" ? prepare_machine_t::SIDE_OUTPUT : prepare_machine_t::SIDE_INPUT;
-    p.bs_color = static_cast<int8_t>(c.pi("color"));
-  });
-}
-
-void prepare_cs(ActionCtx& c) {
-  prepare(c, [&](prepare_machine_t& p) {
-    p.cs_operation = c.p("op") == "MOUNT_CAP" ? prepare_machine_t::CS_MOUNT_CAP : prepare_machine_t::CS_RETRIEVE_CAP;
-  });
-}
-
-void prepare_rs(ActionCtx& c) {
-  prepare(c, [&](prepare_machine_t& p) { p.rs_ring_color = static_cast<int8_t>(c.pi("color")); });
-}
-
-void prepare_ds(ActionCtx& c) {
-  prepare(c, [&](prepare_machine_t& p) { p.ds_order_id = c.pi("order"); });
-}
 
 void reset_mps(ActionCtx& c) {
   if (c.ms() != MS::Broken) {

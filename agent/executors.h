@@ -17,10 +17,7 @@ void location_lock(ActionCtx& c);  // at the BS: takes the other side if it is f
 void unlock(ActionCtx& c);
 void location_unlock(ActionCtx& c);  // deferred while the robot stands at the side
 // refbox messages (exec_refbox.cpp)
-void prepare_bs(ActionCtx& c);
-void prepare_cs(ActionCtx& c);
-void prepare_rs(ActionCtx& c);
-void prepare_ds(ActionCtx& c);
+void prepare(ActionCtx& c);  // the machine's type says what the instruction carries
 void reset_mps(ActionCtx& c);
 void resend_reset(ActionCtx& c);
 // the machines' own work (exec_refbox.cpp)
