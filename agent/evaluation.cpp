@@ -126,10 +126,19 @@ void Executive::evaluate_class(Goal& g, double now) {
 // World-model re-evaluation after a failed action.
 void Executive::reevaluate_failure(const Action& failed) {
   const std::string fm = P(failed.params, "m");
+  // The refbox says the machine's output was emptied (a piece taken goes READY-AT-OUTPUT ->
+  // WAIT-IDLE -> IDLE): a get that waited there for a piece we still believe in failed because
+  // the piece is gone (it fell, or is in a gripper that did not detect it).
+  auto output_gone = [&](const std::string& m) {
+    const auto s = st_.refbox.state_of(m);
+    return s && (*s == MS::Idle || *s == MS::WaitIdle);
+  };
   if ((failed.name == "wp-put" || failed.name == "wp-put-slide-cc") && !st_.skill.holding)
     forget_workpiece(st_.wm, P(failed.params, "wp"));
   else if (failed.name == "wp-get" && failed.error.rfind("SKILL-FAILED", 0) == 0)
     st_.wm.assert_fact({Pred::ResetMps, {fm}});
+  else if (failed.name == "wp-get" && output_gone(fm))
+    forget_workpiece(st_.wm, P(failed.params, "wp"));  // not there: the output is free again
   else if (failed.name == "wp-get-shelf" &&
            (cfg_.refill_shelves || failed.skill_error == skill_status_t::ERR_SHELF_EMPTY))
     st_.wm.assert_fact({Pred::ShelfTaken, {fm, Val::number(P(failed.params, "slot"))}});  // try another spot

@@ -138,6 +138,35 @@ TEST(Executive, WpGetExhaustedResetsMachine) {
   EXPECT_TRUE(has_goal(w, "RESET-MPS", "COMPLETED"));
 }
 
+// Tests that a get which failed for good because the piece left the output (the refbox shows
+// the machine emptied: READY-AT-OUTPUT -> WAIT-IDLE -> IDLE while the get is retried) makes the
+// team forget the piece instead of believing it there for the rest of the game: no reset, the
+// machine's output is free again and the machine is used again.
+TEST(Executive, GetOfAPieceThatLeftTheOutputForgetsIt) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  w.fail_next[skill_command_t::GET_FROM_CONVEYOR] = 1;
+  Executive ex(test::single_robot_config());
+  std::string cs;  // where the first get failed: its carrier falls off the conveyor
+  while (w.now < 400.0 && w.delivered(1) == 0) {
+    w.run(ex, w.now + 0.1);
+    if (cs.empty() && w.fail_next[skill_command_t::GET_FROM_CONVEYOR] == 0) {
+      for (const auto& c : w.skill_log)
+        if (c.skill == skill_command_t::GET_FROM_CONVEYOR) cs = c.machine;
+      ASSERT_EQ(cs.substr(0, 4), "C-CS");
+      test::FakeMachine& m = w.machines[cs];
+      m.wp_out = false;
+      m.state = "WAIT-IDLE";  // the refbox's view of an output emptied
+      m.t_state = w.now;
+    }
+  }
+  ASSERT_FALSE(cs.empty());
+  EXPECT_TRUE(has_goal(w, "CLEAR-MPS", "FAILED", "wp-get NOT-EXECUTABLE"));
+  EXPECT_TRUE(w.reset_log.empty());  // the machine is fine: only the belief was wrong
+  for (const auto& f : ex.state().wm.query(Pred::WpAt)) EXPECT_FALSE(f.is(1, cs) && f.is(2, domain::Side::Output)) << f.key();
+  EXPECT_EQ(w.delivered(1), 1);  // the cap station served the order after all
+}
+
 // Tests that a prepare the refbox ignores is resent every 3 s and aborted after 30 s.
 TEST(Executive, PrepareResentAndTimesOut) {
   FakeWorld w;
