@@ -64,8 +64,13 @@ void World::finish_put(std::size_t i, MachineState& m, HandlingFail f, const cha
     w.holder = m.name;
     w.slot = static_cast<int>(m.slide.size());
     m.slide.push_back(id);
-    m.slide_count += 1;
+    m.slide_count += 1;  // the slide's counter sees it: the refbox counts the base
   }
+  // Unseen (slide): the base went down the slide, but the skill did not see it leave the
+  // gripper and fails; the gripper is empty, so the agent forgets the piece without counting it
+  if (f == HandlingFail::Unseen)
+    return finish_skill(i, false, std::string(kind) + " failed, the base was not seen to leave the gripper (injected)",
+                        skill_error::kHandlingFailed);
   finish_skill(i, true);
 }
 

@@ -125,8 +125,10 @@ void World::profile_end_act(std::size_t i) {
   bool failed = rng.chance(pfail);
   Consequence cq = Consequence::Retry;
   if (failed) {
-    double u = rng.uniform() * (hm.w[0] + hm.w[1] + hm.w[2] + hm.w[3]), acc = 0;
-    for (int k = 0; k < 4; ++k) {
+    double sum = 0;
+    for (double x : hm.w) sum += x;
+    double u = rng.uniform() * sum, acc = 0;
+    for (int k = 0; k < kConsequences; ++k) {
       acc += hm.w[static_cast<std::size_t>(k)];
       if (u < acc) {
         cq = static_cast<Consequence>(k);
@@ -164,6 +166,7 @@ void World::profile_end_act(std::size_t i) {
                          : cq == Consequence::Retry    ? HandlingFail::Retry
                          : cq == Consequence::Drop     ? HandlingFail::Drop
                          : cq == Consequence::Misalign ? HandlingFail::Misalign
+                         : cq == Consequence::Unseen   ? HandlingFail::Unseen
                                                        : HandlingFail::Undetected;
   if (c.skill == skill::kGetFromConveyor || c.skill == skill::kGetFromShelf) {
     int* src = c.skill == skill::kGetFromShelf ? &m.shelf[c.slot] : &m.wp[c.side == 1 ? kSlotInput : kSlotOutput];

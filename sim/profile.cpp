@@ -86,9 +86,10 @@ double decalibrated_p(double p, double factor) {
 namespace {
 // Names by value, in the enums' order (the scenario keys and the log's words).
 constexpr const char* kHandlingNames[] = {"conveyor_get", "conveyor_put", "shelf_get", "slide_put", "discard"};
-constexpr const char* kConsequenceNames[] = {"retry", "drop", "misalign", "undetected"};
+constexpr const char* kConsequenceNames[] = {"retry", "drop", "misalign", "undetected", "unseen"};
 static_assert(std::size(kHandlingNames) == kHandlings);
-static_assert(std::size(kConsequenceNames) == static_cast<std::size_t>(Consequence::Undetected) + 1);
+static_assert(std::size(kConsequenceNames) == kConsequences);
+static_assert(static_cast<int>(Consequence::Unseen) + 1 == kConsequences);
 }  // namespace
 
 const char* to_string(Handling h) { return domain::name_at(kHandlingNames, h); }
@@ -105,6 +106,32 @@ const char* to_string(Consequence c) { return domain::name_at(kConsequenceNames,
 //  [F]   fitted: chosen so that the ACTION-level times and rates match [P7] and the goal times
 //        land near [P6] on the twenty 2019 setups (scripts/fidelity-check); see README "How real is it?".
 namespace {
+void handling_2019(Profile& p) {
+  auto H = [&](Handling h, Dist d, double fail, std::array<double, kConsequences> w, double decal) {
+    p.handling[static_cast<std::size_t>(h)] = HandlingModel{d, fail, w, decal};
+  };
+  // shelf p 0.40 [P7: above 35 %; F: FILL-CAP fails 0.51 in [P6] = shelf get, then a conveyor
+  // put]: measured shelf rate 0.47-0.50 (decalibration, undetected carriers and ~0.10 gets at
+  // slots whose carrier an earlier failed get knocked down included: the agent tries such a slot
+  // again until it finds it empty), FILL-CAP 0.53-0.57; p 0.33 gave a shelf
+  // rate of 0.42-0.44 and FILL-CAP 0.48-0.51 with the old p x 2.5 decalibration.
+  // slide p 0.34 [P6 / P7]: a FILL-RS is one slide put (no retry, cx-agent-2019.md), so its
+  // failure rate (0.33 in [P6]) bounds the slide's from above, while [P7] puts "CS shelf and RS
+  // slide operations" above 35 %: 0.34 is where both meet. Measured slide rate 0.30 on seeds
+  // 1-20, 0.42 on seeds 101-120 (the same per-seed draws in every round), FILL-RS 0.36 / 0.45;
+  // 0.38 (with the old p x 2.5 decalibration) gave FILL-RS 0.42 / 0.50.
+  // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
+  // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
+  // knocks the piece over, a failed put leaves it askew
+  H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
+  // conveyor put p 0.06 (was 0.15): with the askew bases below, whose puts fail as well, the
+  // conveyor actions fail 0.18-0.19 in all (0.16-0.18 with 0.15 and no askew grasps) [P7 ~15 %]
+  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.06, {0.55, 0.15, 0.30, 0.0}, 0.30);
+  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.40, {0.65, 0.20, 0.0, 0.15}, 0.03);
+  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.34, {0.60, 0.40, 0.0, 0.0}, 0.08);
+  H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
+}
+
 void askew_grasps(Profile& p) {
   // A base the BS pushed onto its conveyor is grasped off-centre now and then; the piece then sits
   // askew in the gripper and its conveyor puts fail again and again (the put needs it centred)
@@ -143,29 +170,7 @@ Profile robotino_2019() {
   p.unreachable_for = Dist::uniform(3.0, 12.0);
   p.unreachable_detect_s = 5.0;
 
-  auto H = [&](Handling h, Dist d, double fail, std::array<double, 4> w, double decal) {
-    p.handling[static_cast<std::size_t>(h)] = HandlingModel{d, fail, w, decal};
-  };
-  // shelf p 0.40 [P7: above 35 %; F: FILL-CAP fails 0.51 in [P6] = shelf get, then a conveyor
-  // put]: measured shelf rate 0.47-0.50 (decalibration, undetected carriers and ~0.10 gets at
-  // slots whose carrier an earlier failed get knocked down included: the agent tries such a slot
-  // again until it finds it empty), FILL-CAP 0.53-0.57; p 0.33 gave a shelf
-  // rate of 0.42-0.44 and FILL-CAP 0.48-0.51 with the old p x 2.5 decalibration.
-  // slide p 0.34 [P6 / P7]: a FILL-RS is one slide put (no retry, cx-agent-2019.md), so its
-  // failure rate (0.33 in [P6]) bounds the slide's from above, while [P7] puts "CS shelf and RS
-  // slide operations" above 35 %: 0.34 is where both meet. Measured slide rate 0.30 on seeds
-  // 1-20, 0.42 on seeds 101-120 (the same per-seed draws in every round), FILL-RS 0.36 / 0.45;
-  // 0.38 (with the old p x 2.5 decalibration) gave FILL-RS 0.42 / 0.50.
-  // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;
-  // DELIVER 79 s = two moves + get + put]; rates [P7]; weights [P7, P7r]: a failed grab often
-  // knocks the piece over, a failed put leaves it askew
-  H(Handling::ConveyorGet, Dist::lognormal(12.0, 3.5, 6.0), 0.17, {0.35, 0.45, 0.0, 0.20}, 0.30);
-  // conveyor put p 0.06 (was 0.15): with the askew bases below, whose puts fail as well, the
-  // conveyor actions fail 0.18-0.19 in all (0.16-0.18 with 0.15 and no askew grasps) [P7 ~15 %]
-  H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.06, {0.55, 0.15, 0.30, 0.0}, 0.30);
-  H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.40, {0.65, 0.20, 0.0, 0.15}, 0.03);
-  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.34, {0.60, 0.40, 0.0, 0.0}, 0.08);
-  H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
+  handling_2019(p);
   // [P7 "decalibrated gripper axes"]: until the next calibration run [F]; while decalibrated an
   // action fails with 1 - (1 - p)^2.5 (decalibrated_p: conveyor get 0.17 -> 0.37, slide 0.34 ->
   // 0.65). It was p x 2.5, which made shelf gets fail 0.83 and slide puts 0.95 and drove
@@ -265,7 +270,7 @@ void read_handling(YamlMap& m, Profile& p) {
     if (e.has("consequences")) {
       YamlMap c = e.map("consequences");
       double sum = 0;
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < kConsequences; ++k) {
         const char* ck = to_string(static_cast<Consequence>(k));
         hm.w[static_cast<std::size_t>(k)] = c.get<double>(ck, 0.0);
         if (!(hm.w[static_cast<std::size_t>(k)] >= 0 && hm.w[static_cast<std::size_t>(k)] <= 1))
@@ -273,7 +278,7 @@ void read_handling(YamlMap& m, Profile& p) {
         sum += hm.w[static_cast<std::size_t>(k)];
       }
       if (std::fabs(sum - 1.0) > 1e-6)
-        c.fail("retry", "expected shares retry + drop + misalign + undetected = 1, got " + std::to_string(sum));
+        c.fail("retry", "expected shares retry + drop + misalign + undetected + unseen = 1, got " + std::to_string(sum));
       if (i == static_cast<int>(Handling::Discard) && (hm.w[2] > 0 || hm.w[3] > 0))
         c.fail("misalign", "a discard can only be retried or dropped");
       const bool get = i == static_cast<int>(Handling::ConveyorGet) || i == static_cast<int>(Handling::ShelfGet);
@@ -281,6 +286,8 @@ void read_handling(YamlMap& m, Profile& p) {
         c.fail("misalign", "a base put askew on the slide falls off: use drop");
       if (get && hm.w[2] > 0) c.fail("misalign", "misalign applies to puts; a get can retry, drop or be undetected");
       if (!get && hm.w[3] > 0) c.fail("undetected", "undetected applies to gets (the gripper's object sensor)");
+      if (i != static_cast<int>(Handling::SlidePut) && hm.w[4] > 0)
+        c.fail("unseen", "unseen applies to slide puts (a base that slid down while the skill failed)");
       c.finish();
     }
     e.finish();

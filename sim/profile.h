@@ -18,6 +18,7 @@
 //       handling:
 //         conveyor_get: {duration: {dist: lognormal, mean: 18, sd: 5, min: 8}, p: 0.15,
 //                        consequences: {retry: 0.5, drop: 0.2, misalign: 0.1, undetected: 0.2},
+//                        # (unseen: slide puts only)
 //                        decalibrate_p: 0.1}
 //         ...                           # conveyor_put, shelf_get, slide_put, discard
 //       gripper: {decalibrated_for: {dist: uniform, min: 60, max: 180}, decalibrated_factor: 2.0}
@@ -73,13 +74,16 @@ enum class Consequence : int8_t {
   Misalign,    // puts: the piece sits askew on the input, the machine cannot take it (it never
                // reaches the input sensor, the prepared machine times out and breaks)
   Undetected,  // gets: the piece is in the gripper but the skill fails "object not detected"
+  Unseen,      // slide puts: the base left the gripper and slid down (the RS counts it), but the
+               // skill fails: it did not see the base go; the agent does not count it either
 };
-const char* to_string(Consequence c);  // "retry", "drop", "misalign", "undetected"
+constexpr int kConsequences = 5;
+const char* to_string(Consequence c);  // "retry", "drop", "misalign", "undetected", "unseen"
 
 struct HandlingModel {
   Dist duration;             // at the machine, after alignment, s
   double p = 0;              // failure probability per action (healthy gripper), 0..1
-  std::array<double, 4> w{1, 0, 0, 0};  // consequence weights retry, drop, misalign, undetected
+  std::array<double, kConsequences> w{1, 0, 0, 0, 0};  // weights retry, drop, misalign, undetected, unseen
   double decalibrate_p = 0;  // chance that a failure leaves the gripper decalibrated, 0..1
 };
 

@@ -295,8 +295,8 @@ class World {
   void finish_discard(std::size_t i, const char* kind, bool failed, bool retry, const std::string& retry_effect,
                       double fx, double fy);
   /// How a handling action at a machine failed (none: it worked). Misplace is the ideal model's
-  /// (the machine's next operation jams), Misalign and Undetected the profile's (sim/profile.h).
-  enum class HandlingFail : int8_t { None, Retry, Drop, Misplace, Misalign, Undetected };
+  /// (the machine's next operation jams), Misalign, Undetected and Unseen the profile's (sim/profile.h).
+  enum class HandlingFail : int8_t { None, Retry, Drop, Misplace, Misalign, Undetected, Unseen };
   /// The end of a get from `src` (a conveyor or shelf slot of m) and of a put on m's input
   /// conveyor or slide, for both robot models (handling.cpp); `effect` names the fault.
   void finish_get(std::size_t i, MachineState& m, int* src, HandlingFail f, const char* kind, const std::string& effect,

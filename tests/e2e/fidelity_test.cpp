@@ -122,3 +122,44 @@ TEST(Fidelity, BadInputIsRefused) {
   fs::remove_all(run);
   for (const auto& x : {f, g, ref}) fs::remove(x);
 }
+
+// Tests that slide puts whose bases went down unseen are the refbox's bases and not the agent's:
+// each is counted (an additional-base award) while the agent, which forgets a failed put's
+// piece, keeps filling, until the 4th unused base breaks the RS by the rules' slide limit.
+TEST(Fidelity, UnseenSlidePutsFillTheRefboxsSlide) {
+  std::string y = scenario("unseen",
+                           "      conveyor_get: {p: 0}\n      conveyor_put: {p: 0}\n      shelf_get: {p: 0}\n"
+                           "      slide_put: {p: 1, consequences: {unseen: 1}}\n      discard: {p: 0}\n",
+                           "{inoperable_per_h: 0}");
+  y.replace(y.find("production_s: 300"), 17, "production_s: 1020");  // time for four fills of one RS
+  std::string f = e2e::write_temp("unseen.yaml", y);
+  std::string out = e2e::temp_dir("fidelity-unseen");
+  auto r = e2e::bench("run " + f + " --inproc --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto rep = e2e::report(out);
+  std::map<std::string, std::vector<double>> unseen;  // RS -> times of its unseen puts
+  for (const auto& x : rep["faults"])
+    if (x["kind"] == "slide_put") {
+      EXPECT_EQ(x["effect"], "unseen");
+      unseen[x["detail"].get<std::string>()].push_back(x["t"].get<double>());
+    }
+  std::map<std::string, int> awards;
+  for (const auto& p : rep["points"])
+    if (p["kind"] == "additional-base") ++awards[p["machine"].get<std::string>()];
+  int broken = 0;
+  for (const auto& [m, ts] : unseen) {
+    double first_break = 1e9;
+    for (const auto& e : rep["machines"])
+      if (e["machine"] == m && e.value("event", "") == "broken" &&
+          e["reason"] == "more than 3 unused bases on the slide") first_break = std::min(first_break, e["t"].get<double>());
+    if (ts.size() < 4) continue;
+    ++broken;
+    EXPECT_LT(ts[3] - 1.0, first_break) << m;   // not before the 4th base
+    EXPECT_LT(first_break, ts[3] + 2.0) << m;   // but at once
+    EXPECT_GE(awards[m], 4) << m;               // every one of them counted
+  }
+  EXPECT_GE(broken, 1) << rep["faults"].dump();
+  EXPECT_TRUE(rep["audit"]["ok"].get<bool>()) << rep["audit"].dump();
+  fs::remove_all(out);
+  fs::remove(f);
+}

@@ -122,6 +122,9 @@ TEST(Profile, BadParametersNameFileLineAndKey) {
   EXPECT_NE(m.find("= 1"), std::string::npos) << m;
   m = msg(head + "    handling:\n      conveyor_get: {consequences: {misalign: 1}}\n");
   EXPECT_NE(m.find("misalign applies to puts"), std::string::npos) << m;
+  m = msg(head + "    handling:\n      conveyor_put: {consequences: {retry: 0.5, unseen: 0.5}}\n");
+  EXPECT_NE(m.find("key 'sim.profile.handling.conveyor_put.consequences.unseen'"), std::string::npos) << m;
+  EXPECT_NE(m.find("unseen applies to slide puts"), std::string::npos) << m;
   m = msg(head + "    drive: {unreachable_p: -0.1}\n");
   EXPECT_NE(m.find("sim.profile.drive.unreachable_p"), std::string::npos) << m;
   m = msg(head + "    gripper: {decalibrated_factor: 0.5}\n");
@@ -262,6 +265,39 @@ TEST(Profile, MisalignedPutTheMachineCannotTake) {
   EXPECT_EQ(m->askew, 0);
   EXPECT_FALSE(m->busy());
   EXPECT_EQ(h.world.workpiece(id)->at, at::kDiscarded);
+  expect_all_accounted(h.world);
+}
+
+// Tests that an unseen slide put fails the skill with the gripper empty while the base really
+// went down the slide: it is on the slide and in the slide counter the refbox reads (MPS_SENSOR
+// slide_count), so the refbox counts a base the agent does not (a 4th unused base breaks the RS:
+// refbox machines_test "4th unused base"); the RS consumes it like any other.
+TEST(Profile, UnseenSlidePutIsOnTheSlide) {
+  Harness h(make_scenario(quiet("      slide_put: {p: 1, consequences: {unseen: 1}}\n"), 1));
+  const MachineState* m = h.world.machine("C-RS1");
+  for (int k = 1; k <= 2; ++k) {
+    h.world.give_workpiece(Team::Cyan, 1, BaseColor::Red);
+    const int id = h.world.robots()[0].holding;
+    SkillStatus s = h.skill(machine_skill(skill::kPutOnSlide, "C-RS1", 1), 200);
+    EXPECT_EQ(s.status, skill::kFailed);
+    EXPECT_EQ(s.error, skill_error::kHandlingFailed);
+    EXPECT_NE(s.reason.find("not seen to leave the gripper"), std::string::npos) << s.reason;
+    EXPECT_FALSE(s.holding);  // the agent sees an empty gripper and forgets the base
+    EXPECT_EQ(h.world.workpiece(id)->at, at::kSlide);
+    EXPECT_EQ(h.world.workpiece(id)->holder, "C-RS1");
+    EXPECT_EQ(m->slide.size(), static_cast<std::size_t>(k));
+    EXPECT_EQ(m->slide_count, k);
+    expect_all_accounted(h.world);
+  }
+  auto f = faults_of(h, "slide_put");
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0]["effect"], "unseen");
+  const int first = m->slide.front();
+  h.world.spawn_workpiece(BaseColor::Black, "C-RS1", kSlotInput);
+  h.tick({}, {h.mps("C-RS1", mps::kMountRing, 1, static_cast<int>(domain::RingColor::Green), 1)});
+  h.run(25);
+  EXPECT_EQ(m->slide.size(), 1u);  // the ring used the oldest base
+  EXPECT_EQ(h.world.workpiece(first)->at, at::kDiscarded);
   expect_all_accounted(h.world);
 }
 
