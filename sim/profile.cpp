@@ -128,7 +128,17 @@ void handling_2019(Profile& p) {
   // conveyor actions fail 0.18-0.19 in all (0.16-0.18 with 0.15 and no askew grasps) [P7 ~15 %]
   H(Handling::ConveyorPut, Dist::lognormal(10.0, 3.0, 5.0), 0.06, {0.55, 0.15, 0.30, 0.0}, 0.30);
   H(Handling::ShelfGet, Dist::lognormal(13.0, 3.5, 7.0), 0.40, {0.65, 0.20, 0.0, 0.15}, 0.03);
-  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.34, {0.60, 0.40, 0.0, 0.0}, 0.08);
+  // slide consequences: a failed put that released the base (0.40 of the failures) either lost
+  // it beside the slide (drop) or the base went down the slide while the skill failed (unseen:
+  // the slide's counter, and so the refbox, counts it; the CX cleans the piece up without counting
+  // it, cx-agent-2019.md "Re-evaluating", so the agent's count falls behind the refbox's and a
+  // later FILL-RS can put the 4th unused base that breaks the RS, rules digest §3). The split
+  // 0.20 / 0.20 is assumed (no data on where a released base went). Tested as an RS-side cause
+  // of the paper's extra, quick MOUNT-FIRST-RING failures: 15-23 unseen puts and 1-5 RS broken by
+  // a 4th base per 20 games, MOUNT-FIRST-RING / PRODUCE-C0 rates unchanged within 0.01 on seeds
+  // 1-20, generated 101-120, 201-220, 301-320 (a MOUNT-FIRST-RING is in flight at its RS only
+  // 16 % of the RS's time, so an RS break rarely meets one): a true process, not the explanation.
+  H(Handling::SlidePut, Dist::lognormal(11.0, 3.0, 5.0), 0.34, {0.60, 0.20, 0.0, 0.0, 0.20}, 0.08);
   H(Handling::Discard, Dist::lognormal(6.5, 1.5, 3.0), 0.13, {1.0, 0.0, 0.0, 0.0}, 0.0);
 }
 
@@ -192,6 +202,12 @@ Profile robotino_2019() {
   // 0.48 / 96; 0.28 0.62 / 0.54 / 93 and 0.57 / 0.51 / 88; 0.30 0.65 / 0.53 / 89 and 0.56 / 0.55 / 89.
   // A jam costs a robot ~45 s (the agent's wait) plus the BS reset, far more than the 24 s a
   // real failed MOUNT-FIRST-RING took [P6], so the level that fits its rate costs the score.
+  // Issue 9 (with the unseen slide put; MOUNT-FIRST-RING / PRODUCE-C0 / score on seeds 1-20,
+  // generated 101-120, 201-220, 301-320): 0.10 gave 0.48 / 0.46 / 115, 0.48 / 0.50 / 103,
+  // 0.49 / 0.48 / 119, 0.46 / 0.49 / 115 (0.25: 0.63 / 0.57 / 98, 0.58 / 0.48 / 99, 0.59 / 0.62 /
+  // 107, 0.56 / 0.60 / 94). The paper's 66 RESET-MPS goals (the bench: 187-215 per 20 games, 149
+  // at 0.10; each failed bs-dispense asks for one) speak for a lower jam, the MOUNT-FIRST-RING
+  // rate against it: the jam trades one class for the other and does not make the gap.
   p.stuck_dispense_p = 0.25;  // the score stays in 123 +- 30
   // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
