@@ -53,7 +53,9 @@ TEST(Fidelity, MisalignedPutBreaksTheMachine) {
       }
   EXPECT_GE(broken_after, 2);
   for (const auto& p : rep["points"])
-    if (p.contains("workpiece")) EXPECT_EQ(pieces.count(p["workpiece"].get<int>()), 0u) << p.dump();
+    if (p.contains("workpiece")) {
+      EXPECT_EQ(pieces.count(p["workpiece"].get<int>()), 0u) << p.dump();
+    }
   fs::remove_all(out);
   fs::remove(f);
 }
