@@ -8,6 +8,7 @@
 #include "agent/executive_detail.h"
 #include "agent/goal_classes.h"
 #include "agent/lock_names.h"
+#include "domain/geometry2d.h"
 
 namespace rcll::agent {
 
@@ -146,7 +147,7 @@ void Executive::release_goal_locks(int id, double now) {
     // robots yield, and holding the lock would keep peers out instead)
     if (!st_.robot_active && lock.is_location()) {
       auto sp = st_.geometry.side_pose(lock.machine, lock.side);
-      if (sp && st_.pose_known && distance(*sp, st_.pose) <= kUnlockDistance) {
+      if (sp && st_.pose_known && domain::geom::distance(*sp, st_.pose) <= kUnlockDistance) {
         st_.deferred_unlocks[name] = *sp;
         continue;
       }
@@ -178,7 +179,7 @@ void Executive::release_retracted(double now) {
 
 void Executive::process_deferred_unlocks(double now) {
   for (auto it = st_.deferred_unlocks.begin(); it != st_.deferred_unlocks.end();) {
-    if (!st_.pose_known || distance(it->second, st_.pose) > kUnlockDistance) {
+    if (!st_.pose_known || domain::geom::distance(it->second, st_.pose) > kUnlockDistance) {
       locks_->release(it->first, now);
       it = st_.deferred_unlocks.erase(it);
     } else {

@@ -5,6 +5,7 @@
 #include "agent/executive_detail.h"
 #include "agent/executors.h"
 #include "agent/lock_names.h"
+#include "domain/geometry2d.h"
 
 namespace rcll::agent::exec {
 
@@ -77,7 +78,7 @@ void location_unlock(ActionCtx& c) {
   const std::string m = c.m();
   const std::string name = LockName::location(m, c.p("side")).name;
   auto sp = st.geometry.side_pose(m, c.p("side"));
-  if (sp && st.pose_known && distance(*sp, st.pose) <= kUnlockDistance) st.deferred_unlocks[name] = *sp;
+  if (sp && st.pose_known && domain::geom::distance(*sp, st.pose) <= kUnlockDistance) st.deferred_unlocks[name] = *sp;
   else c.locks().release(name, c.now);
   st.goal_locks[c.g.id].erase(name);
   c.finish(true);

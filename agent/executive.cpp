@@ -11,6 +11,7 @@
 
 #include "domain/enum_names.h"
 #include "domain/error.h"
+#include "domain/geometry2d.h"
 
 #include "agent/action_ctx.h"
 #include "agent/executive_detail.h"
@@ -74,7 +75,7 @@ std::string Executive::held_wp() const {
 double Executive::dist_factor(const std::string& place) const {
   auto p = st_.geometry.place(place, cfg_.robot);
   if (!p || !st_.pose_known) return 0.5;
-  const double d = 1.0 - distance(st_.pose, p->pose) / 16.124;
+  const double d = 1.0 - domain::geom::distance(st_.pose, p->pose) / 16.124;
   return std::clamp(d, 0.001, 1.0);
 }
 

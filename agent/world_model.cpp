@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "domain/geometry2d.h"
+
 namespace rcll::agent {
 
 struct FactStore::Impl {
@@ -95,17 +97,9 @@ void forget_workpiece(FactStore& wm, const Val& w) {
   for (Pred p : {Pred::Wp, Pred::WpCol, Pred::WpAt, Pred::WpHeld, Pred::WpOrder}) wm.retract_all(p, w);
 }
 
-double distance(const domain::Pose2& a, const domain::Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
 namespace {
+namespace geom = domain::geom;
 domain::Side side_of(const std::string& s) { return s == "OUTPUT" ? domain::Side::Output : domain::Side::Input; }
-domain::Pose2 facing(double x, double y, const domain::Pose2& target) {
-  domain::Pose2 p;
-  p.x = x;
-  p.y = y;
-  p.ori = std::atan2(target.y - y, target.x - x);
-  return p;
-}
 }  // namespace
 
 void Geometry::update(const std::vector<domain::MachinePlacement>& machines, domain::Team team) {
@@ -149,14 +143,14 @@ void Geometry::update(const std::vector<domain::MachinePlacement>& machines, dom
       domain::Pose2 sp = domain::machine_side_pose(m.zone, m.rotation, side_of(side));
       places_[n + "-" + side] = Place{n + "-" + side, sp};
       std::vector<std::pair<double, domain::Zone>> near;
-      for (const auto& z : free) near.emplace_back(std::hypot(z.cx() - sp.x, z.cy() - sp.y), z);
+      for (const auto& z : free) near.emplace_back(geom::distance(geom::centre(z), geom::xy(sp)), z);
       std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {
         if (a.first != b.first) return a.first < b.first;
         return a.second < b.second;
       });
       const std::string wn = "WAIT-" + n + "-" + side;
       for (std::size_t k = 0; k < near.size() && k < 3; ++k) {
-        Place pl{wn, facing(near[k].second.cx(), near[k].second.cy(), sp)};
+        Place pl{wn, geom::facing(geom::centre(near[k].second), geom::xy(sp))};
         if (k == 0) places_[wn] = pl;
         places_[wn + "#" + std::to_string(k + 1)] = pl;
       }
@@ -167,7 +161,7 @@ void Geometry::update(const std::vector<domain::MachinePlacement>& machines, dom
   for (const auto& z : free) {
     if (z.half != team) continue;
     double dmin = std::numeric_limits<double>::max();
-    for (const auto& c : centres) dmin = std::min(dmin, std::hypot(z.cx() - c.x, z.cy() - c.y));
+    for (const auto& c : centres) dmin = std::min(dmin, geom::distance(geom::centre(z), geom::xy(c)));
     scored.emplace_back(-dmin, z);
   }
   std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) {

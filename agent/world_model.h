@@ -140,6 +140,4 @@ class Geometry {
   std::size_t version_ = 0;
 };
 
-double distance(const domain::Pose2& a, const domain::Pose2& b);
-
 }  // namespace rcll::agent

@@ -11,6 +11,7 @@
 #include "agent/goal_classes.h"
 #include "agent/pddl/action_model.h"
 #include "agent/pddl_bridge.h"
+#include "domain/geometry2d.h"
 
 namespace rcll::agent {
 
@@ -143,7 +144,7 @@ void Executive::reconcile_gripper(double now) {
     // that finished while this agent was down): that one is in the gripper now
     for (const auto& a : st_.wm.query(Pred::WpAt)) {
       auto sp = st_.geometry.side_pose(a.name(1), domain::to_string(a.side(2)));
-      if (!sp || distance(*sp, st_.pose) > kUnlockDistance) continue;
+      if (!sp || domain::geom::distance(*sp, st_.pose) > kUnlockDistance) continue;
       st_.wm.retract(a);
       st_.wm.assert_fact({Pred::WpHeld, {a.obj(0), robot_name()}});
       st_.gripper_mismatch_since = -1;

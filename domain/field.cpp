@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "domain/geometry2d.h"
+
 namespace rcll::domain {
 
 int Zone::code() const { return (half == Team::Cyan ? 0 : 1000) + 10 * x + y; }
@@ -68,12 +70,10 @@ Pose2 machine_pose(const Zone& z, int rotation_deg) {
 }
 
 Pose2 machine_side_pose(const Zone& z, int rotation_deg, Side side, double distance) {
-  Pose2 m = machine_pose(z, rotation_deg);
-  double dir = m.ori + (side == Side::Input ? 0.0 : M_PI);
-  double d = kMachineDepth / 2 + distance;
-  Pose2 p{m.x + d * std::cos(dir), m.y + d * std::sin(dir), dir + M_PI};
-  p.ori = std::atan2(std::sin(p.ori), std::cos(p.ori));
-  return p;
+  const Pose2 m = machine_pose(z, rotation_deg);
+  const double out = m.ori + (side == Side::Input ? 0.0 : M_PI);  // out of the side's face
+  const double d = kMachineDepth / 2 + distance;
+  return geom::pose(geom::xy(m) + d * geom::heading(out), geom::normalize_angle(out + M_PI));
 }
 
 }  // namespace rcll::domain

@@ -4,11 +4,9 @@
 
 #include <algorithm>
 
-namespace rcll::sim::control {
+#include "sim/geometry.h"
 
-namespace {
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-}  // namespace
+namespace rcll::sim::control {
 
 std::size_t next_waypoint(const std::vector<Vec2>& path, std::size_t wp, Vec2 p, const ControllerParams& c) {
   while (wp + 1 < path.size() && std::hypot(path[wp].x - p.x, path[wp].y - p.y) < c.waypoint_reached_m) ++wp;
@@ -20,16 +18,14 @@ Blocker find_blocker(std::size_t self, Vec2 p, Vec2 u, double d, double speed, c
   Blocker b;
   if (!(d > c.heading_eps_m)) return b;
   const double look = std::min(d, c.look_base_m + c.look_brake_factor * speed * speed / (2 * robot.max_accel));
+  const Eigen::Vector2d at = geom::xy(p), dir = geom::xy(u);
   for (std::size_t j = 0; j < robots.size(); ++j) {
     if (j == self) continue;
-    const Vec2 q = robots[j].pos;
-    const double ox = q.x - p.x, oy = q.y - p.y;
-    const double along = ox * u.x + oy * u.y;
+    const Eigen::Vector2d o = geom::xy(robots[j].pos) - at;
+    const double along = o.dot(dir);
     if (along <= 0) continue;
-    const double ca = std::min(along, look);
-    const double ex = ox - ca * u.x, ey = oy - ca * u.y;
-    const double closest = std::hypot(ex, ey);
-    if (closest < 2 * robot.radius + c.blocker_gap_m && closest < std::hypot(ox, oy) - c.closing_min_m) {
+    const double closest = geom::length(o - std::min(along, look) * dir);  // nearest on the look-ahead
+    if (closest < 2 * robot.radius + c.blocker_gap_m && closest < geom::length(o) - c.closing_min_m) {
       if (!b.blocked) b.index = j;
       b.blocked = true;
       if (j < self || !robots[j].driving) b.yield = true;
@@ -44,8 +40,8 @@ Twist speed_profile(Vec2 p, Vec2 tgt, const Vec2* next, double d, Vec2 u, double
   if (!next) {
     vstop = std::min(std::sqrt(2 * robot.max_accel * c.brake_share * d), c.last_step_share * d / h);
   } else {
-    const double a1 = std::atan2(tgt.y - p.y, tgt.x - p.x), a2 = std::atan2(next->y - tgt.y, next->x - tgt.x);
-    const double turn = std::fabs(wrap(a2 - a1));
+    const double a1 = geom::bearing(geom::xy(p), geom::xy(tgt)), a2 = geom::bearing(geom::xy(tgt), geom::xy(*next));
+    const double turn = std::fabs(geom::normalize_angle(a2 - a1));
     const double vc =
         turn < c.straight_rad ? vmax : std::max(c.corner_min_speed, vmax * (1.0 - turn / c.corner_stop_rad));
     vstop = std::sqrt(vc * vc + 2 * robot.max_accel * c.brake_share * d);

@@ -11,7 +11,6 @@
 namespace rcll::sim {
 
 namespace {
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 std::string target_text(const domain::Pose2& g) {
   return "target (" + nlohmann::json(g.x).dump() + ", " + nlohmann::json(g.y).dump() + ")";
 }
@@ -49,7 +48,7 @@ control::Twist World::drive(std::size_t i, double h, double speed) {
   const Vec2 tgt = r.path[r.wp];
   const double dx = tgt.x - p.x, dy = tgt.y - p.y, d = std::hypot(dx, dy);
   const bool last = r.wp + 1 == r.path.size();
-  const double dth = wrap(r.goal.ori - p.ori);
+  const double dth = geom::normalize_angle(r.goal.ori - p.ori);
   if (r.detour && last && d < ctl_.detour_done_m) {  // out of the way: now head for the goal again
     r.detour = false;
     r.blocked_since = -1;

@@ -1,24 +1,16 @@
 #pragma once
-// 2-D pose maths of the sim with Eigen: points in a pose's frame, the point ahead of a robot.
-// The sums keep the order in which the golden game logs were made: (x + c lx) - s ly.
-#include <Eigen/Geometry>
-
-#include "domain/field.h"
+// The sim's 2-D geometry: the shared pose maths of domain/geometry2d.h as `geom::`, an overload
+// for the sim's own Vec2, and the sim's geometric constants.
+#include "domain/geometry2d.h"
+#include "sim/navigation.h"
 
 namespace rcll::sim::geom {
 
-inline Eigen::Vector2d xy(const domain::Pose2& p) { return Eigen::Vector2d(p.x, p.y); }
+using namespace domain::geom;
+using domain::geom::xy;  // (beside the Vec2 overload below)
 
-/// The point (lx ahead, ly to the left) of pose p, in field coordinates, m.
-inline Eigen::Vector2d to_field(const domain::Pose2& p, double lx, double ly) {
-  const Eigen::Matrix2d r = Eigen::Rotation2Dd(p.ori).toRotationMatrix();
-  return xy(p) + r.col(0) * lx + r.col(1) * ly;
-}
-
-/// The point d metres straight ahead of pose p.
-inline Eigen::Vector2d ahead(const domain::Pose2& p, double d) {
-  return xy(p) + d * Eigen::Vector2d(std::cos(p.ori), std::sin(p.ori));
-}
+/// A path point as an Eigen vector, m.
+inline Eigen::Vector2d xy(const Vec2& v) { return Eigen::Vector2d(v.x, v.y); }
 
 /// Where a piece lands that falls out of a robot's gripper: this far ahead of the robot centre
 /// (the 0.23 m radius plus the gripper, a rough measure of a Robotino with its gripper open).

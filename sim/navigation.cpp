@@ -6,12 +6,12 @@
 #include <functional>
 #include <queue>
 
-#include <Eigen/Geometry>
+#include "sim/geometry.h"
 
 namespace rcll::sim {
 
 double Obb::distance(double x, double y) const {
-  const Eigen::Vector2d local = Eigen::Rotation2Dd(ori).toRotationMatrix().transpose() * Eigen::Vector2d(x - cx, y - cy);
+  const Eigen::Vector2d local = geom::to_frame(domain::Pose2{cx, cy, ori}, Eigen::Vector2d(x, y));
   return (local.cwiseAbs() - Eigen::Vector2d(hx, hy)).cwiseMax(0.0).norm();
 }
 

@@ -194,7 +194,7 @@ void World::drive_for_skill(std::size_t i, const MachineState* m) {
 void World::start_drive(std::size_t i, domain::Pose2 goal) {
   RobotState& r = robots_[i];
   r.goal = goal;
-  r.goal.ori = std::atan2(std::sin(goal.ori), std::cos(goal.ori));
+  r.goal.ori = geom::normalize_angle(goal.ori);
   r.phase = RobotState::Phase::Drive;
   r.drive_start = now_;
   r.blocked_since = -1;
@@ -221,7 +221,7 @@ void World::look_around(std::size_t i) {
   const domain::Pose2 p = robot_pose(i);
   std::vector<std::pair<double, const MachineState*>> in_sight;
   for (const auto& [name, m] : machines_) {
-    const double d = std::hypot(m.pose.x - p.x, m.pose.y - p.y);
+    const double d = geom::distance(m.pose, p);
     if (d <= cfg_.nav.explore_range) in_sight.push_back({d, &m});
   }
   std::sort(in_sight.begin(), in_sight.end(),

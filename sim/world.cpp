@@ -12,8 +12,6 @@
 namespace rcll::sim {
 
 namespace {
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
 uint64_t fnv(uint64_t h, const void* p, std::size_t n) {
   const auto* b = static_cast<const unsigned char*>(p);
   for (std::size_t i = 0; i < n; ++i) {
@@ -205,7 +203,7 @@ const Workpiece* World::workpiece(int id) const {
 
 domain::Pose2 World::robot_pose(std::size_t i) const {
   const b2Body* b = bodies_[i];
-  return domain::Pose2{b->GetPosition().x, b->GetPosition().y, wrap(b->GetAngle())};
+  return domain::Pose2{b->GetPosition().x, b->GetPosition().y, geom::normalize_angle(b->GetAngle())};
 }
 
 Vec2 World::robot_velocity(std::size_t i, double* omega) const {
