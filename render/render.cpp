@@ -16,6 +16,7 @@
 
 #include "bus/channels.h"
 #include "domain/field.h"
+#include "domain/geometry2d.h"
 #include "render/canvas.h"
 #include "render/log_reader.h"
 #include "render/scene.h"
@@ -125,12 +126,11 @@ void Canvas::draw_field() {
 
 void Canvas::draw_machine(const domain::MachinePlacement& m, const rcll::mps_state_t* st, const Scene& sc) {
   const domain::Pose2 p = domain::machine_pose(m.zone, m.rotation);
-  const double ux = std::cos(p.ori), uy = std::sin(p.ori);  // towards the input face
-  const double vx = -uy, vy = ux;                            // across the machine
   const double d = domain::kMachineDepth / 2, w = domain::kMachineWidth / 2;
-  auto pt = [&](double a, double b, double* out) {
-    out[0] = p.x + a * ux + b * vx;
-    out[1] = p.y + a * uy + b * vy;
+  auto pt = [&](double a, double b, double* out) {  // a towards the input face, b across the machine
+    const Eigen::Vector2d q = domain::geom::to_field(p, a, b);
+    out[0] = q.x();
+    out[1] = q.y();
   };
   auto box = [&](double a0, double a1, double b0, double b1, double (&q)[8]) {
     pt(a0, b0, q);
@@ -205,14 +205,13 @@ void Canvas::draw_path(const rcll::robot_state_t& r, const rcll::robot_path_t& p
   // Start from the segment nearest to the robot: the part already driven is not drawn.
   int first = 0;
   double best = 1e18;
-  double px0 = r.x, py0 = r.y;
+  const Eigen::Vector2d at(r.x, r.y);
   for (int i = 0; i < n; ++i) {
-    const double ax = i == 0 ? px0 : p.x[i - 1], ay = i == 0 ? py0 : p.y[i - 1];
-    const double bx = p.x[i], by = p.y[i];
-    const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
-    double u = l2 > 0 ? ((r.x - ax) * dx + (r.y - ay) * dy) / l2 : 0;
-    u = std::clamp(u, 0.0, 1.0);
-    const double d = std::hypot(ax + u * dx - r.x, ay + u * dy - r.y);
+    const Eigen::Vector2d a = i == 0 ? at : Eigen::Vector2d(p.x[i - 1], p.y[i - 1]);
+    const Eigen::Vector2d ab = Eigen::Vector2d(p.x[i], p.y[i]) - a;
+    const double l2 = ab.squaredNorm();
+    const double u = l2 > 0 ? std::clamp((at - a).dot(ab) / l2, 0.0, 1.0) : 0;  // nearest point on the segment
+    const double d = domain::geom::distance(a + u * ab, at);
     if (d < best - 1e-9) {
       best = d;
       first = i;
@@ -234,24 +233,24 @@ void Canvas::draw_path(const rcll::robot_state_t& r, const rcll::robot_path_t& p
 
 void Canvas::draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* held, const Scene& sc) {
   const Rgb tc = team_color(r.team);
-  const double ux = std::cos(r.ori), uy = std::sin(r.ori);
+  const domain::Pose2 pose{r.x, r.y, r.ori};
+  const Eigen::Vector2d nose = domain::geom::ahead(pose, 0.09), front = domain::geom::ahead(pose, kRobotRadius);
+  const Eigen::Vector2d grip = domain::geom::ahead(pose, kRobotRadius + 0.03);  // a held piece
   auto ri = sc.robot_info.find({r.team, r.robot});
   const bool maintenance = ri != sc.robot_info.end() && ri->second.state != rcll::robot_t::ACTIVE;
   const bool out = !r.active || maintenance;
   disc_w(r.x, r.y, kRobotRadius + 0.02, r.active ? kOutline : tc);
   disc_w(r.x, r.y, kRobotRadius, r.active ? tc : kInactive);
-  thick_line_w(r.x + 0.09 * ux, r.y + 0.09 * uy, r.x + kRobotRadius * ux, r.y + kRobotRadius * uy, 0.035, kWhite);
+  thick_line_w(nose.x(), nose.y(), front.x(), front.y(), 0.035, kWhite);
   if (held) {
-    double d = kRobotRadius + 0.03;
-    draw_piece(*held, r.x + d * ux, r.y + d * uy);
+    draw_piece(*held, grip.x(), grip.y());
   } else if (r.holding != 0) {
     rcll::workpiece_t unknown{};
     unknown.id = r.holding;
     unknown.base_color = int8_t(domain::base_of_barcode(r.holding));
     unknown.nrings = 0;
     unknown.cap_color = 0;
-    double d = kRobotRadius + 0.03;
-    draw_piece(unknown, r.x + d * ux, r.y + d * uy);
+    draw_piece(unknown, grip.x(), grip.y());
   }
   if (out) {  // out of order: a red ring and a red cross
     ring_w(r.x, r.y, kRobotRadius + 0.03, kRobotRadius + 0.08, kOutOfOrder);
@@ -260,7 +259,8 @@ void Canvas::draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* h
     thick_line_w(r.x - k, r.y + k, r.x + k, r.y - k, 0.05, kOutOfOrder);
   }
   // The number sits behind the centre, so the heading line stays readable.
-  label(std::to_string(r.robot), v_.px(r.x - 0.07 * ux), v_.py(r.y - 0.07 * uy), label_px(15), kWhite, true);
+  const Eigen::Vector2d behind = domain::geom::ahead(pose, -0.07);
+  label(std::to_string(r.robot), v_.px(behind.x()), v_.py(behind.y()), label_px(15), kWhite, true);
   // Goal and action above the robot.
   const int sz = label_px(11);
   const double ly = v_.py(r.y + kRobotRadius + 0.08) - sz * 0.7;
