@@ -9,7 +9,7 @@
 namespace rcll::sim::control {
 
 std::size_t next_waypoint(const std::vector<Vec2>& path, std::size_t wp, Vec2 p, const ControllerParams& c) {
-  while (wp + 1 < path.size() && std::hypot(path[wp].x - p.x, path[wp].y - p.y) < c.waypoint_reached_m) ++wp;
+  while (wp + 1 < path.size() && geom::distance(path[wp], p) < c.waypoint_reached_m) ++wp;
   return wp;
 }
 

@@ -144,7 +144,7 @@ void World::retreat(std::size_t i, std::size_t j) {
   double len = 0;
   for (std::size_t k = o.wp; k < o.path.size() && len < 4.0; ++k) {
     Vec2 nx = o.path[k];
-    double seg = std::hypot(nx.x - prev.x, nx.y - prev.y);
+    double seg = geom::distance(nx, prev);
     for (double s = 0.15; s < seg; s += 0.15)
       keep.push_back(Vec2{prev.x + (nx.x - prev.x) * s / seg, prev.y + (nx.y - prev.y) * s / seg});
     keep.push_back(nx);

@@ -57,14 +57,14 @@ const std::vector<uint8_t>& GridPlanner::occupancy(const std::vector<Vec2>& disc
     for (int y = std::max(0, dy0 - r); y <= std::min(h_ - 1, dy0 + r); ++y)
       for (int x = std::max(0, dx0 - r); x <= std::min(w_ - 1, dx0 + r); ++x) {
         Vec2 c = centre(x, y);
-        if (std::hypot(c.x - d.x, c.y - d.y) < disc_r) occ_[static_cast<std::size_t>(index(x, y))] = 1;
+        if (geom::distance(c, d) < disc_r) occ_[static_cast<std::size_t>(index(x, y))] = 1;
       }
   }
   return occ_;
 }
 
 bool GridPlanner::line_free(Vec2 a, Vec2 b, const std::vector<uint8_t>& occ) const {
-  double len = std::hypot(b.x - a.x, b.y - a.y);
+  double len = geom::distance(b, a);
   int n = std::max(1, static_cast<int>(std::ceil(len / (cell_ * 0.5))));
   for (int i = 0; i <= n; ++i) {
     double t = static_cast<double>(i) / n;

@@ -249,7 +249,7 @@ bool World::plan_path(std::size_t i, bool around_robots) {
   r.path_len = 0;
   Vec2 prev{p.x, p.y};
   for (const auto& q : r.path) {
-    r.path_len += std::hypot(q.x - prev.x, q.y - prev.y);
+    r.path_len += geom::distance(q, prev);
     prev = q;
   }
   return true;
