@@ -58,15 +58,12 @@ Twist speed_profile(Vec2 p, Vec2 tgt, const Vec2* next, double d, Vec2 u, double
 
 VelocityCommand limit_acceleration(Twist now, Twist target, double h, const RobotParams& robot,
                                    const ControllerParams& c) {
-  double dvx = target.vx - now.vx, dvy = target.vy - now.vy;
-  const double dv = std::hypot(dvx, dvy), amax = robot.max_accel * h;
-  if (dv > amax) {
-    dvx *= amax / dv;
-    dvy *= amax / dv;
-  }
+  Eigen::Vector2d dv(target.vx - now.vx, target.vy - now.vy);
+  const double n = geom::length(dv), amax = robot.max_accel * h;
+  if (n > amax) dv *= amax / n;
   VelocityCommand cmd;
-  cmd.v.vx = now.vx + dvx;
-  cmd.v.vy = now.vy + dvy;
+  cmd.v.vx = now.vx + dv.x();
+  cmd.v.vy = now.vy + dv.y();
   const double dw = std::clamp(target.omega - now.omega, -robot.max_alpha * h, robot.max_alpha * h);
   cmd.v.omega = now.omega + dw;
   const bool moving =
