@@ -2,7 +2,7 @@
 # formulation, plan library, world rules, the typed facts, monitoring, teams, the node), the
 # PDDL layer in pddl/, the team coordination (locks, mutexes, world-model sync) in coord/.
 add_executable(agent_test fact_test.cpp goal_formulation_test.cpp world_rules_test.cpp goal_tree_test.cpp
-  executive_test.cpp plan_library_test.cpp team_test.cpp node_test.cpp
+  executive_test.cpp geometry_test.cpp plan_library_test.cpp team_test.cpp node_test.cpp
   pddl/pddl_mapping_test.cpp pddl/pddl_loop_test.cpp pddl/fact_pddl_test.cpp coord/locks_test.cpp)
 target_link_libraries(agent_test rcll::agent GTest::gtest_main)
 target_include_directories(agent_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # fake_world.h, fact_helper.h
