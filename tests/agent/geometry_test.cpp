@@ -55,8 +55,8 @@ TEST(Geometry, WaitingPointsFaceTheirSides) {
         continue;
       }
       ASSERT_TRUE(sp && w1) << m.name << " " << side;
-      const auto want = domain::machine_side_pose(m.zone, m.rotation,
-                                                  std::string(side) == "INPUT" ? domain::Side::Input : domain::Side::Output);
+      const domain::Side s = std::string(side) == "INPUT" ? domain::Side::Input : domain::Side::Output;
+      const auto want = domain::machine_side_pose(m.zone, m.rotation, s);
       EXPECT_EQ(sp->x, want.x);
       EXPECT_EQ(sp->y, want.y);
       EXPECT_EQ(sp->ori, want.ori);

@@ -21,7 +21,8 @@ const Pose2 kPoses[] = {{0, 0, 0}, {3.5, 4.5, M_PI / 2}, {-2.25, 7.0, -2.5}, {6.
 // Tests that a point of a pose's frame goes to the field and back, for headings all round.
 TEST(Geometry2d, FieldFrameRoundTrip) {
   for (const Pose2& p : kPoses)
-    for (const Eigen::Vector2d local : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.5, -0.25), Eigen::Vector2d(-1.2, 3.0)}) {
+    for (const Eigen::Vector2d& local :
+         {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.5, -0.25), Eigen::Vector2d(-1.2, 3.0)}) {
       const Eigen::Vector2d back = geom::to_frame(p, geom::to_field(p, local));
       EXPECT_NEAR(back.x(), local.x(), 1e-12) << p.ori;
       EXPECT_NEAR(back.y(), local.y(), 1e-12) << p.ori;
