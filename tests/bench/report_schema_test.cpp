@@ -131,8 +131,11 @@ TEST(ReportSchema, GameReportHasTheDocumentedKeys) {
   const auto documented = documented_keys();
   ASSERT_GT(documented.size(), 30u) << "the README's report.json table was not found";
   for (const auto& [k, v] : j.items()) EXPECT_TRUE(documented.count(k)) << "undocumented key '" << k << "'";
-  for (const auto& [k, always] : documented)
-    if (always) EXPECT_TRUE(j.contains(k)) << "missing key '" << k << "'";
+  for (const auto& [k, always] : documented) {
+    if (always) {
+      EXPECT_TRUE(j.contains(k)) << "missing key '" << k << "'";
+    }
+  }
   const Report r = report_from_json(j);
   EXPECT_FALSE(r.goals.empty());
   EXPECT_FALSE(r.actions.empty());

@@ -84,10 +84,10 @@ TEST(Bus, DeliversPreviousTickInCanonicalOrder) {
   for (std::size_t i = 0; i < got5.size(); ++i) {
     auto [tick, sender, sent, seq] = got5[i];
     EXPECT_EQ(sent, tick - 1);
-    if (i % 4 == 0) EXPECT_EQ(sender, 0);
-    else EXPECT_EQ(sender, 2);
-    if (i > 0 && std::get<0>(got5[i - 1]) == tick && std::get<1>(got5[i - 1]) == sender)
+    EXPECT_EQ(sender, i % 4 == 0 ? 0 : 2);
+    if (i > 0 && std::get<0>(got5[i - 1]) == tick && std::get<1>(got5[i - 1]) == sender) {
       EXPECT_LT(std::get<3>(got5[i - 1]), seq);
+    }
   }
   ASSERT_EQ(got2.size(), 9u * 3u);
 }
