@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "bench/report_schema.h"
 #include "bus/exit_codes.h"
@@ -150,29 +151,40 @@ bool is_failed(const std::string& o) { return o == to_string(GoalOutcome::Failed
 }  // namespace
 
 namespace {
-// section 7: moves well below 10 %, conveyor and discard about 15 %, shelf and slide above 35 %
-std::vector<Comparison::ActionRow> action_bands() {
-  return {{"move", 0, 0, 0, 0.0, 0.10}, {"conveyor", 0, 0, 0, 0.10, 0.20}, {"discard", 0, 0, 0, 0.10, 0.20},
-          {"shelf", 0, 0, 0, 0.35, 1.0}, {"slide", 0, 0, 0, 0.35, 1.0}};
+// section 7 "Action Level" distinguishes three task types: moves (well below 10 %), conveyor
+// belt operations and discards (around 15 %), CS shelf and RS slide operations (more than 35 %).
+std::vector<Comparison::ActionRow> task_types() {
+  return {{"move", 0, 0, 0, 0.0, 0.10}, {"conveyor+discard", 0, 0, 0, 0.10, 0.20}, {"shelf+slide", 0, 0, 0, 0.35, 1.0}};
+}
+std::vector<Comparison::ActionRow> task_skills() {
+  return {{"conveyor", 0, 0, 0, 0, 1}, {"discard", 0, 0, 0, 0, 1}, {"shelf", 0, 0, 0, 0, 1}, {"slide", 0, 0, 0, 0, 1}};
 }
 
-int action_group(const std::string& a) {
-  if (a == "move" || a == "go-wait") return 0;
-  if (a == "wp-get" || a == "wp-put") return 1;
-  if (a == "wp-discard") return 2;
-  if (a == "wp-get-shelf") return 3;
-  if (a == "wp-put-slide-cc") return 4;
-  return -1;
+// The task type (index into task_types()) and skill (index into task_skills(), -1 for a move)
+// of an action; task -1 for actions the paper does not count (locks, prepares, waits).
+std::pair<int, int> action_group(const std::string& a) {
+  if (a == "move" || a == "go-wait") return {0, -1};
+  if (a == "wp-get" || a == "wp-put") return {1, 0};
+  if (a == "wp-discard") return {1, 1};
+  if (a == "wp-get-shelf") return {2, 2};
+  if (a == "wp-put-slide-cc") return {2, 3};
+  return {-1, -1};
+}
+
+void add_action(Comparison::ActionRow& row, bool failed, double seconds) {
+  ++row.n;
+  row.failed += failed;
+  row.time += seconds;
 }
 
 void count_actions(const json& rep, Comparison& c) {
   for (const auto& a : rep.value("actions", json::array())) {
-    const int k = action_group(a.value("name", ""));
-    if (k < 0) continue;
-    auto& row = c.actions[static_cast<std::size_t>(k)];
-    ++row.n;
-    row.failed += a.value("outcome", "") == "FAILED";
-    row.time += a.value("end", 0.0) - a.value("start", 0.0);
+    const auto [task, skill] = action_group(a.value("name", ""));
+    if (task < 0) continue;
+    const bool failed = a.value("outcome", "") == "FAILED";
+    const double seconds = a.value("end", 0.0) - a.value("start", 0.0);
+    add_action(c.actions[static_cast<std::size_t>(task)], failed, seconds);
+    if (skill >= 0) add_action(c.action_skills[static_cast<std::size_t>(skill)], failed, seconds);
   }
 }
 
@@ -259,7 +271,8 @@ void game_figures(const Reference& ref, Comparison& c) {
 Comparison compare(const std::vector<json>& reports, const Reference& ref) {
   Comparison c;
   std::map<std::string, GoalStats> bench;
-  c.actions = action_bands();
+  c.actions = task_types();
+  c.action_skills = task_skills();
   for (const auto& rep : reports) {
     ++c.runs;
     count_actions(rep, c);
@@ -310,15 +323,19 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   std::snprintf(b, sizeof b, "goal classes on target: %d of %d\n\n", ok, targets);
   os << b;
 
-  os << "action level (skills: move = move + go-wait, conveyor = wp-get + wp-put)\n";
+  os << "action level, the paper's task types (move = move + go-wait, conveyor = wp-get + wp-put)\n";
   for (const auto& a : c.actions) {
-    std::snprintf(b, sizeof b, "  %-9s %5d actions, failure rate %.2f (paper: %s), mean %.1f s  %s\n", a.group.c_str(), a.n,
-                  a.rate(),
-                  a.lo <= 0 ? "well below 0.10" : a.hi >= 1 ? "above 0.35" : "about 0.15",
+    std::snprintf(b, sizeof b, "  %-16s %5d actions, failure rate %.2f (paper: %s), mean %.1f s  %s\n", a.group.c_str(),
+                  a.n, a.rate(), a.lo <= 0 ? "well below 0.10" : a.hi >= 1 ? "above 0.35" : "about 0.15",
                   a.n ? a.time / a.n : 0.0, a.ok() ? "ok" : "MISS");
     os << b;
   }
-  os << "\n";
+  os << "  of which (the paper gives no rate per skill):";
+  for (const auto& a : c.action_skills) {
+    std::snprintf(b, sizeof b, " %s %d, %.2f;", a.group.c_str(), a.n, a.rate());
+    os << b;
+  }
+  os << "\n\n";
   os << "game figures        bench        " << ref.name << "\n";
   std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s\n", c.score_mean, ref.score_mean,
                 std::fabs(c.score_mean - ref.score_mean) <= 30 ? "ok (within 30)" : "MISS (target within 30)");

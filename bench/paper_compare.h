@@ -65,14 +65,19 @@ struct Comparison {
   double score_mean = 0, score_median = 0, score_reldev = 0;
   std::map<std::string, int> deliveries;       // C0..C3, summed over the team-games
   struct ActionRow {
-    std::string group;      // move, conveyor, discard, shelf, slide
+    std::string group;      // a task type (move, conveyor+discard, shelf+slide) or one of its skills
     int n = 0, failed = 0;
     double time = 0;        // summed seconds
     double lo = 0, hi = 1;  // the paper's section 7 range for the failure rate
     double rate() const { return n ? static_cast<double>(failed) / n : 0.0; }
     bool ok() const { return n && rate() >= lo && rate() <= hi; }
   };
-  std::vector<ActionRow> actions;              // the paper's action groups (section 7)
+  /// The paper's three task types (section 7 "Action Level": moves, conveyor belt operations
+  /// and discards, CS shelf and RS slide operations), each with its range: what is judged.
+  std::vector<ActionRow> actions;
+  /// The skills inside them (conveyor, discard, shelf, slide), for reading, not judged: the paper
+  /// gives its rates per task type only.
+  std::vector<ActionRow> action_skills;
   std::vector<double> c0_times;                // production time of each delivered C0, s
   double c0_in_range = 0;                      // share of c0_times within the reference range
 };

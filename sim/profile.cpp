@@ -116,8 +116,10 @@ void handling_2019(Profile& p) {
   // again until it finds it empty), FILL-CAP 0.53-0.57; p 0.33 gave a shelf
   // rate of 0.42-0.44 and FILL-CAP 0.48-0.51 with the old p x 2.5 decalibration.
   // slide p 0.34 [P6 / P7]: a FILL-RS is one slide put (no retry, cx-agent-2019.md), so its
-  // failure rate (0.33 in [P6]) bounds the slide's from above, while [P7] puts "CS shelf and RS
-  // slide operations" above 35 %: 0.34 is where both meet. Measured slide rate 0.30 on seeds
+  // failure rate (0.33 in [P6]) bounds the slide's from above, while [P7] puts its task type
+  // "CS shelf and RS slide operations" (one rate for both) above 35 %: shelf and slide pooled fail
+  // 0.41-0.44 on the four seed sets (scripts/fidelity-check), the slide alone at 0.34 stays
+  // under the FILL-RS bound. Measured slide rate 0.30 on seeds
   // 1-20, 0.42 on seeds 101-120 (the same per-seed draws in every round), FILL-RS 0.36 / 0.45;
   // 0.38 (with the old p x 2.5 decalibration) gave FILL-RS 0.42 / 0.50.
   // durations [F: DISCARD goals 8.3 s finished [P6]; FILL-CAP 66 s = move + shelf get + put;

@@ -77,6 +77,15 @@ TEST(PaperCompare, OneRecordedRun) {
   EXPECT_EQ(c.actions[0].group, "move");
   EXPECT_EQ(c.actions[0].n, 272);
   EXPECT_EQ(c.actions[0].failed, 8);
+  // the paper's three task types judge pooled skills: conveyor+discard, shelf+slide
+  ASSERT_EQ(c.actions.size(), 3u);
+  ASSERT_EQ(c.action_skills.size(), 4u);
+  EXPECT_EQ(c.actions[1].group, "conveyor+discard");
+  EXPECT_EQ(c.actions[1].n, c.action_skills[0].n + c.action_skills[1].n);
+  EXPECT_EQ(c.actions[1].failed, c.action_skills[0].failed + c.action_skills[1].failed);
+  EXPECT_EQ(c.actions[2].group, "shelf+slide");
+  EXPECT_EQ(c.actions[2].n, c.action_skills[2].n + c.action_skills[3].n);
+  EXPECT_GT(c.action_skills[0].n, 0);
   std::string text = format_comparison(c, p);
   EXPECT_NE(text.find("MOUNT-CAP*"), std::string::npos);
   EXPECT_NE(text.find("score mean            151.0        123.0"), std::string::npos) << text;
