@@ -209,7 +209,10 @@ Profile robotino_2019() {
   // 0.49 / 0.48 / 119, 0.46 / 0.49 / 115 (0.25: 0.63 / 0.57 / 98, 0.58 / 0.48 / 99, 0.59 / 0.62 /
   // 107, 0.56 / 0.60 / 94). The paper's 66 RESET-MPS goals (the bench: 187-215 per 20 games, 149
   // at 0.10; each failed bs-dispense asks for one) speak for a lower jam, the MOUNT-FIRST-RING
-  // rate against it: the jam trades one class for the other and does not make the gap.
+  // rate against it: the jam trades one class for the other and does not make the gap. With the
+  // agent's forget fix (9dcb8b0), on the four sets: 0.21 gave 9 / 8 / 7 / 8 of 9 classes on target,
+  // 0.23 8 / 7 / 6 / 9, 0.25 8 / 8 / 7 / 7 (pooled MOUNT-FIRST-RING -0.13 / -0.11 / -0.09,
+  // PRODUCE-C0 +0.09 / +0.12 / +0.14): within the spread between sets, so 0.25 is kept.
   p.stuck_dispense_p = 0.25;  // the score stays in 123 +- 30
   // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
