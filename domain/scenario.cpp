@@ -65,6 +65,14 @@ TeamSpec read_team(YamlMap m) {
   return t;
 }
 
+// Where resolve_path looks, for the message when it finds nothing.
+std::string looked_in(const std::string& p, const std::string& base_dir) {
+  if (fs::path(p).is_absolute()) return "";
+  std::string dir = base_dir.empty() ? std::string(".") : base_dir;
+  return " (a relative path is looked up beside the scenario in " + dir + ", in the working directory, and in " +
+         (fs::path(dir) / "..").lexically_normal().string() + ")";
+}
+
 std::string resolve_path(const std::string& p, const std::string& base_dir) {
   if (p.empty() || fs::path(p).is_absolute()) return p;
   fs::path rel = fs::path(base_dir) / p;
@@ -230,7 +238,7 @@ void read_field(YamlMap& root, Scenario& s, const std::string& name, const std::
   if (field.has("layout")) {
     std::string lf = field.get<std::string>("layout");
     s.layout_file = resolve_path(lf, base_dir);
-    if (!fs::exists(s.layout_file)) field.fail("layout", "layout file '" + lf + "' not found");
+    if (!fs::exists(s.layout_file)) field.fail("layout", "layout file '" + lf + "' not found" + looked_in(lf, base_dir));
     s.setup = load_game_setup(s.layout_file);
   } else if (field.has("machines")) {
     YamlMap ms = field.map("machines");
@@ -330,7 +338,7 @@ void read_sections(YamlMap& root, Scenario& s, const std::string& name, const st
     const std::string p = resolve_path(given, base_dir);
     if (!given.empty() && !fs::exists(p))
       throw InputError(format_location(name, d.Mark().line + 1, d.Mark().column + 1, "agent.domain",
-                                       "PDDL domain file '" + given + "' not found"));
+                                       "PDDL domain file '" + given + "' not found" + looked_in(given, base_dir)));
     if (!given.empty()) s.agent["domain"] = fs::absolute(p).lexically_normal().string();
   }
 }

@@ -115,8 +115,9 @@ TEST(Scenario, StrictKeysAndDefaults) {
   EXPECT_NE(expect_error(kOk + "bus: {tick_ms: 5}\n").find("expected 10..1000"), std::string::npos);
   EXPECT_NE(expect_error("teams: {cyan: {name: A, robots: 4}}\nfield: {generate: true}\n").find("teams.cyan.robots"),
             std::string::npos);
-  EXPECT_NE(expect_error("teams: {cyan: {name: A}}\nfield: {layout: nope.yaml}\n").find("'nope.yaml' not found"),
-            std::string::npos);
+  const std::string missing = expect_error("teams: {cyan: {name: A}}\nfield: {layout: nope.yaml}\n");
+  EXPECT_NE(missing.find("'nope.yaml' not found"), std::string::npos);
+  EXPECT_NE(missing.find("looked up beside the scenario"), std::string::npos) << missing;  // says where it looked
   EXPECT_NE(expect_error(kOk + "restarts: [{node: sim, kill_at_s: 3}]\n").find("agent node"), std::string::npos);
 }
 
