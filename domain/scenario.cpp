@@ -238,7 +238,8 @@ void read_field(YamlMap& root, Scenario& s, const std::string& name, const std::
   if (field.has("layout")) {
     std::string lf = field.get<std::string>("layout");
     s.layout_file = resolve_path(lf, base_dir);
-    if (!fs::exists(s.layout_file)) field.fail("layout", "layout file '" + lf + "' not found" + looked_in(lf, base_dir));
+    if (!fs::exists(s.layout_file))
+      field.fail("layout", "layout file '" + lf + "' not found" + looked_in(lf, base_dir));
     s.setup = load_game_setup(s.layout_file);
   } else if (field.has("machines")) {
     YamlMap ms = field.map("machines");
