@@ -218,8 +218,8 @@ Profile robotino_2019() {
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
   // (26 s failed vs 40 s finished: the first grasp fails for good); 0.30 gave 0.46, 0.25 0.40;
   // with the shelf refill 0.25 gave 0.43 / 0.35 on seeds 1-20 / 101-120, 0.30 0.45 / 0.42;
-  // after the forget fix 0.30 gives 0.44 / 0.39 / 0.35 (and 201-220), 0.36 gave 0.46 / 0.40 / 0.39
-  // with 9 / 5 / 7 of 9 classes on target against 8 / 8 / 7: kept]
+  // after the forget fix (seeds 1-20 / 101-120 / 201-220) 0.30 gives 0.44 / 0.39 / 0.35, 0.36
+  // gave 0.46 / 0.40 / 0.39 with 9 / 5 / 7 of 9 classes on target against 8 / 8 / 7: kept]
   p.retrieve_tilt_p = 0.30;
   // [P7m] about one inoperable robot per team-game [F]; the team reacts within a minute and
   // maintenance takes at most the rules' 120 s [R]
