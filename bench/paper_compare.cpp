@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "bench/report_schema.h"
@@ -234,7 +236,10 @@ void c0_times(const json& goals, const std::string& t, std::vector<double>& out)
   }
 }
 
-void goal_rows(const Reference& ref, const std::map<std::string, GoalStats>& bench, Comparison& c) {
+using PerRun = std::vector<std::map<std::string, GoalStats>>;
+
+void goal_rows(const Reference& ref, const std::map<std::string, GoalStats>& bench, const PerRun& per_run,
+               Comparison& c) {
   for (const auto& cls : ref.order) {
     Comparison::Row row;
     row.cls = cls;
@@ -245,6 +250,9 @@ void goal_rows(const Reference& ref, const std::map<std::string, GoalStats>& ben
     row.time_ratio = row.ref.mean_finished() > 0 && row.bench.finished ? row.bench.mean_finished() / row.ref.mean_finished() : 0;
     row.rate_delta = row.bench.failure_rate() - row.ref.failure_rate();
     row.ok = row.time_ratio >= 0.75 && row.time_ratio <= 1.33 && std::fabs(row.rate_delta) <= 0.12 + 1e-12;
+    std::vector<GoalStats> runs;
+    for (const auto& r : per_run) runs.push_back(r.count(bench_class(cls)) ? r.at(bench_class(cls)) : GoalStats{});
+    std::tie(row.rate_lo, row.rate_hi) = rate_interval(runs);
     c.rows.push_back(row);
   }
 }
@@ -268,9 +276,36 @@ void game_figures(const Reference& ref, Comparison& c) {
 }
 }  // namespace
 
+std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, int resamples) {
+  const std::size_t n = per_run.size();
+  int total = 0;
+  for (const auto& g : per_run) total += g.n();
+  if (n < 2 || total == 0 || resamples < 1) return {-1, -1};
+  std::mt19937_64 rng(2019);  // fixed: the same runs give the same interval
+  std::vector<double> rates;
+  rates.reserve(static_cast<std::size_t>(resamples));
+  for (int b = 0; b < resamples; ++b) {
+    int failed = 0, goals = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const GoalStats& g = per_run[static_cast<std::size_t>(rng() % n)];
+      failed += g.failed;
+      goals += g.n();
+    }
+    if (goals > 0) rates.push_back(static_cast<double>(failed) / goals);
+  }
+  if (rates.empty()) return {-1, -1};
+  std::sort(rates.begin(), rates.end());
+  const auto at = [&](double q) {
+    const auto i = static_cast<std::size_t>(std::floor(q * static_cast<double>(rates.size() - 1) + 0.5));
+    return rates[std::min(i, rates.size() - 1)];
+  };
+  return {at(0.025), at(0.975)};
+}
+
 Comparison compare(const std::vector<json>& reports, const Reference& ref) {
   Comparison c;
   std::map<std::string, GoalStats> bench;
+  PerRun per_run;
   c.actions = task_types();
   c.action_skills = task_skills();
   for (const auto& rep : reports) {
@@ -278,7 +313,15 @@ Comparison compare(const std::vector<json>& reports, const Reference& ref) {
     count_actions(rep, c);
     std::set<std::string> teams;
     const json goals = rep.value("goals", json::array());
-    count_goals(goals, bench, teams);
+    auto& run = per_run.emplace_back();
+    count_goals(goals, run, teams);
+    for (const auto& [cls, g] : run) {
+      GoalStats& all = bench[cls];
+      all.finished += g.finished;
+      all.failed += g.failed;
+      all.time_finished += g.time_finished;
+      all.time_failed += g.time_failed;
+    }
     count_deliveries(rep, c, teams);
     for (const auto& t : teams) {
       ++c.team_games;
@@ -286,7 +329,7 @@ Comparison compare(const std::vector<json>& reports, const Reference& ref) {
       c0_times(goals, t, c.c0_times);
     }
   }
-  goal_rows(ref, bench, c);
+  goal_rows(ref, bench, per_run, c);
   game_figures(ref, c);
   return c;
 }
@@ -296,9 +339,9 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   char b[512];
   std::snprintf(b, sizeof b, "bench: %d run(s), %d team-games   reference: %s\n\n", c.runs, c.team_games, ref.name.c_str());
   os << b;
-  std::snprintf(b, sizeof b, "%-17s | %5s %5s %5s %7s %7s | %5s %5s %5s %7s %7s | %6s %6s %s\n", "goal class", "fin",
-                "fail", "rate", "t(fin)", "t(all)", "fin", "fail", "rate", "t(fin)", "t(all)", "t-ratio", "d-rate",
-                "target");
+  std::snprintf(b, sizeof b, "%-17s | %5s %5s %5s %7s %7s | %5s %5s %5s %7s %7s | %6s %6s %-6s %s\n", "goal class",
+                "fin", "fail", "rate", "t(fin)", "t(all)", "fin", "fail", "rate", "t(fin)", "t(all)", "t-ratio", "d-rate",
+                "target", "bench rate, 95 % over games");
   os << b;
   std::snprintf(b, sizeof b, "%-17s | %-33s | %-33s |\n", "", "bench", ref.name.c_str());
   os << b;
@@ -312,14 +355,17 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
     }
     std::string name = r.cls;
     if (bench_class(r.cls) != r.cls) name += "*";
-    std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %s\n",
+    char interval[48] = "";
+    if (r.rate_lo >= 0) std::snprintf(interval, sizeof interval, "%.2f..%.2f", r.rate_lo, r.rate_hi);
+    std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %-5s %s\n",
                   name.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
                   r.bench.mean_all(), r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(),
-                  r.ref.mean_all(), r.time_ratio, r.rate_delta, mark.c_str());
+                  r.ref.mean_all(), r.time_ratio, r.rate_delta, mark.c_str(), interval);
     os << b;
   }
   os << "(* bench class: MOUNT-CAP = PRODUCE-CX, DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS;\n"
-        " target: t-ratio of finished goals in 0.75..1.33 and |d-rate| <= 0.12)\n";
+        " target: t-ratio of finished goals in 0.75..1.33 and |d-rate| <= 0.12;\n"
+        " 95 % over games: the bench rate's 2.5..97.5 % range when the runs are drawn again with replacement)\n";
   std::snprintf(b, sizeof b, "goal classes on target: %d of %d\n\n", ok, targets);
   os << b;
 

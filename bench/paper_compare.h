@@ -17,6 +17,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rcll::bench {
@@ -58,6 +59,9 @@ struct Comparison {
     double time_ratio = 0;  // bench / reference mean time of finished goals (0: no data)
     double rate_delta = 0;  // bench - reference failure rate
     bool ok = false;        // target class: ratio in [0.75, 1.33] and |delta| <= 0.12
+    // The bench failure rate's 95 % interval over the runs (games resampled with replacement,
+    // rate_interval()); both -1 with fewer than two runs or no goal of the class.
+    double rate_lo = -1, rate_hi = -1;
   };
   std::vector<Row> rows;
   int runs = 0, team_games = 0;
@@ -81,6 +85,12 @@ struct Comparison {
   std::vector<double> c0_times;                // production time of each delivered C0, s
   double c0_in_range = 0;                      // share of c0_times within the reference range
 };
+
+/// The 95 % percentile bootstrap interval of a pooled failure rate, resampling whole runs
+/// (games) with replacement: a game's goals are correlated (one broken machine fails several), so
+/// the spread between sets of games is wider than a binomial interval says. Deterministic (a
+/// fixed seed, `resamples` draws); {-1, -1} with fewer than two runs or no goals at all.
+std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, int resamples = 2000);
 
 /// Aggregates report.json objects (teams that scored or acted count as team-games).
 Comparison compare(const std::vector<nlohmann::json>& reports, const Reference& ref);

@@ -92,6 +92,35 @@ TEST(PaperCompare, OneRecordedRun) {
   EXPECT_NE(text.find("goal classes on target:"), std::string::npos);
 }
 
+// Tests the bootstrap interval of a pooled failure rate: none for one run, a point for identical
+// runs, inside the per-run extremes and around the pooled rate for unlike runs, the same twice.
+TEST(PaperCompare, RateIntervalOverGames) {
+  GoalStats low, high, empty;
+  low.finished = 8, low.failed = 2;    // 0.2
+  high.finished = 2, high.failed = 8;  // 0.8
+  EXPECT_EQ(rate_interval({low}), std::make_pair(-1.0, -1.0));
+  EXPECT_EQ(rate_interval({empty, empty}), std::make_pair(-1.0, -1.0));
+  const auto same = rate_interval({low, low, low});
+  EXPECT_DOUBLE_EQ(same.first, 0.2);
+  EXPECT_DOUBLE_EQ(same.second, 0.2);
+  std::vector<GoalStats> mixed;
+  for (int i = 0; i < 10; ++i) mixed.push_back(i % 2 ? high : low);
+  const auto [lo, hi] = rate_interval(mixed);
+  EXPECT_GE(lo, 0.2);
+  EXPECT_LE(hi, 0.8);
+  EXPECT_LT(lo, 0.45);  // the pooled rate 0.5 inside, with room: 10 runs of 0.2 and 0.8 spread wide
+  EXPECT_GT(hi, 0.55);
+  EXPECT_EQ(rate_interval(mixed), std::make_pair(lo, hi));
+  // one run's goals do not make an interval; two runs do
+  const Reference p = paper_reference();
+  const Comparison one_run = compare({fixture()}, p);
+  EXPECT_LT(row(one_run, "FILL-CAP").rate_lo, 0);
+  const Comparison two_runs = compare({fixture(), fixture()}, p);
+  const auto& two = row(two_runs, "FILL-CAP");
+  EXPECT_DOUBLE_EQ(two.rate_lo, two.bench.failure_rate());
+  EXPECT_DOUBLE_EQ(two.rate_hi, two.bench.failure_rate());
+}
+
 // Tests that many runs pool their goals and count one team-game per team and run.
 TEST(PaperCompare, ManyRunsPool) {
   Comparison one = compare({fixture()}, paper_reference());
