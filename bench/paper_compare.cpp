@@ -276,36 +276,47 @@ void game_figures(const Reference& ref, Comparison& c) {
 }
 }  // namespace
 
-std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, int resamples) {
-  const std::size_t n = per_run.size();
-  int total = 0;
-  for (const auto& g : per_run) total += g.n();
-  if (n < 2 || total == 0 || resamples < 1) return {-1, -1};
+namespace {
+// The 95 % percentile bootstrap interval of sum(num) / sum(den) over items drawn with
+// replacement (fixed seed); {-1, -1} with fewer than two items or nothing in den.
+std::pair<double, double> ratio_interval(const std::vector<std::pair<double, double>>& items, int resamples) {
+  const std::size_t n = items.size();
+  double total = 0;
+  for (const auto& it : items) total += it.second;
+  if (n < 2 || total <= 0 || resamples < 1) return {-1, -1};
   std::mt19937_64 rng(2019);  // fixed: the same runs give the same interval
-  std::vector<double> rates;
-  rates.reserve(static_cast<std::size_t>(resamples));
+  std::vector<double> ratios;
+  ratios.reserve(static_cast<std::size_t>(resamples));
   for (int b = 0; b < resamples; ++b) {
-    int failed = 0, goals = 0;
+    double num = 0, den = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const GoalStats& g = per_run[static_cast<std::size_t>(rng() % n)];
-      failed += g.failed;
-      goals += g.n();
+      const auto& it = items[static_cast<std::size_t>(rng() % n)];
+      num += it.first;
+      den += it.second;
     }
-    if (goals > 0) rates.push_back(static_cast<double>(failed) / goals);
+    if (den > 0) ratios.push_back(num / den);
   }
-  if (rates.empty()) return {-1, -1};
-  std::sort(rates.begin(), rates.end());
+  if (ratios.empty()) return {-1, -1};
+  std::sort(ratios.begin(), ratios.end());
   const auto at = [&](double q) {
-    const auto i = static_cast<std::size_t>(std::floor(q * static_cast<double>(rates.size() - 1) + 0.5));
-    return rates[std::min(i, rates.size() - 1)];
+    const auto i = static_cast<std::size_t>(std::floor(q * static_cast<double>(ratios.size() - 1) + 0.5));
+    return ratios[std::min(i, ratios.size() - 1)];
   };
   return {at(0.025), at(0.975)};
+}
+}  // namespace
+
+std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, int resamples) {
+  std::vector<std::pair<double, double>> items;
+  for (const auto& g : per_run) items.emplace_back(g.failed, g.n());
+  return ratio_interval(items, resamples);
 }
 
 Comparison compare(const std::vector<json>& reports, const Reference& ref) {
   Comparison c;
   std::map<std::string, GoalStats> bench;
   PerRun per_run;
+  std::vector<std::pair<double, double>> run_scores;
   c.actions = task_types();
   c.action_skills = task_skills();
   for (const auto& rep : reports) {
@@ -323,14 +334,18 @@ Comparison compare(const std::vector<json>& reports, const Reference& ref) {
       all.time_failed += g.time_failed;
     }
     count_deliveries(rep, c, teams);
+    auto& run_score = run_scores.emplace_back(0.0, 0.0);  // this run's points and team-games
     for (const auto& t : teams) {
       ++c.team_games;
       c.scores.push_back(rep.contains("score") ? rep["score"].value(t, 0) : 0);
+      run_score.first += c.scores.back();
+      run_score.second += 1;
       c0_times(goals, t, c.c0_times);
     }
   }
   goal_rows(ref, bench, per_run, c);
   game_figures(ref, c);
+  std::tie(c.score_lo, c.score_hi) = ratio_interval(run_scores, 2000);
   return c;
 }
 
@@ -340,8 +355,8 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   std::snprintf(b, sizeof b, "bench: %d run(s), %d team-games   reference: %s\n\n", c.runs, c.team_games, ref.name.c_str());
   os << b;
   std::snprintf(b, sizeof b, "%-17s | %5s %5s %5s %7s %7s | %5s %5s %5s %7s %7s | %6s %6s %-6s %s\n", "goal class",
-                "fin", "fail", "rate", "t(fin)", "t(all)", "fin", "fail", "rate", "t(fin)", "t(all)", "t-ratio", "d-rate",
-                "target", "bench rate, 95 % over games");
+                "fin", "fail", "rate", "t(fin)", "t(all)", "fin", "fail", "rate", "t(fin)", "t(all)", "t-ratio",
+                "d-rate", "target", "bench rate, 95 % over games");
   os << b;
   std::snprintf(b, sizeof b, "%-17s | %-33s | %-33s |\n", "", "bench", ref.name.c_str());
   os << b;
@@ -357,7 +372,8 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
     if (bench_class(r.cls) != r.cls) name += "*";
     char interval[48] = "";
     if (r.rate_lo >= 0) std::snprintf(interval, sizeof interval, "%.2f..%.2f", r.rate_lo, r.rate_hi);
-    std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %-5s %s\n",
+    std::snprintf(b, sizeof b,
+                  "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %-5s %s\n",
                   name.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
                   r.bench.mean_all(), r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(),
                   r.ref.mean_all(), r.time_ratio, r.rate_delta, mark.c_str(), interval);
@@ -383,9 +399,14 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   }
   os << "\n\n";
   os << "game figures        bench        " << ref.name << "\n";
-  std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s\n", c.score_mean, ref.score_mean,
+  std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s", c.score_mean, ref.score_mean,
                 std::fabs(c.score_mean - ref.score_mean) <= 30 ? "ok (within 30)" : "MISS (target within 30)");
   os << b;
+  if (c.score_lo >= 0) {
+    std::snprintf(b, sizeof b, "   bench 95 %% over games %.1f..%.1f", c.score_lo, c.score_hi);
+    os << b;
+  }
+  os << "\n";
   std::snprintf(b, sizeof b, "score median        %7.1f      %7.1f\n", c.score_median, ref.score_median);
   os << b;
   std::snprintf(b, sizeof b, "relative deviation  %6.0f %%     %6.0f %%   %s\n", 100 * c.score_reldev, 100 * ref.score_reldev,

@@ -67,6 +67,7 @@ struct Comparison {
   int runs = 0, team_games = 0;
   std::vector<double> scores;                  // per team and game
   double score_mean = 0, score_median = 0, score_reldev = 0;
+  double score_lo = -1, score_hi = -1;         // the score mean's 95 % interval over the runs (as rate_lo)
   std::map<std::string, int> deliveries;       // C0..C3, summed over the team-games
   struct ActionRow {
     std::string group;      // a task type (move, conveyor+discard, shelf+slide) or one of its skills

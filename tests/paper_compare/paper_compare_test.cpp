@@ -119,6 +119,11 @@ TEST(PaperCompare, RateIntervalOverGames) {
   const auto& two = row(two_runs, "FILL-CAP");
   EXPECT_DOUBLE_EQ(two.rate_lo, two.bench.failure_rate());
   EXPECT_DOUBLE_EQ(two.rate_hi, two.bench.failure_rate());
+  // the score mean's interval: none for one run, the mean itself for identical runs
+  EXPECT_LT(one_run.score_lo, 0);
+  EXPECT_DOUBLE_EQ(two_runs.score_lo, 151);
+  EXPECT_DOUBLE_EQ(two_runs.score_hi, 151);
+  EXPECT_NE(format_comparison(two_runs, p).find("95 % over games 151.0..151.0"), std::string::npos);
 }
 
 // Tests that many runs pool their goals and count one team-game per team and run.
