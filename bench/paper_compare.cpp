@@ -148,8 +148,6 @@ std::string team_of_robot(const std::string& robot) {
   if (robot.rfind("M-", 0) == 0) return "magenta";
   return "";
 }
-bool is_completed(const std::string& o) { return o == to_string(GoalOutcome::Completed); }
-bool is_failed(const std::string& o) { return o == to_string(GoalOutcome::Failed); }
 }  // namespace
 
 namespace {
@@ -179,60 +177,63 @@ void add_action(Comparison::ActionRow& row, bool failed, double seconds) {
   row.time += seconds;
 }
 
-void count_actions(const json& rep, Comparison& c) {
-  for (const auto& a : rep.value("actions", json::array())) {
-    const auto [task, skill] = action_group(a.value("name", ""));
+void count_actions(const Report& rep, Comparison& c) {
+  for (const auto& a : rep.actions) {
+    const auto [task, skill] = action_group(a.name);
     if (task < 0) continue;
-    const bool failed = a.value("outcome", "") == "FAILED";
-    const double seconds = a.value("end", 0.0) - a.value("start", 0.0);
-    add_action(c.actions[static_cast<std::size_t>(task)], failed, seconds);
-    if (skill >= 0) add_action(c.action_skills[static_cast<std::size_t>(skill)], failed, seconds);
+    const bool failed = a.outcome == ActionOutcome::Failed;
+    add_action(c.actions[static_cast<std::size_t>(task)], failed, a.end - a.start);
+    if (skill >= 0) add_action(c.action_skills[static_cast<std::size_t>(skill)], failed, a.end - a.start);
   }
 }
 
-void count_goals(const json& goals, std::map<std::string, GoalStats>& bench, std::set<std::string>& teams) {
+std::string robot_team(const GoalRecord& g) { return team_of_robot(g.robot.value_or("")); }
+std::string order_param(const GoalRecord& g) {
+  if (!g.params) return "";
+  auto it = g.params->find("order");
+  return it == g.params->end() ? "" : it->second;
+}
+
+void count_goals(const std::vector<GoalRecord>& goals, std::map<std::string, GoalStats>& bench,
+                 std::set<std::string>& teams) {
   for (const auto& g : goals) {
-    const std::string t = team_of_robot(g.value("robot", ""));
+    const std::string t = robot_team(g);
     if (!t.empty()) teams.insert(t);
-    const std::string o = g.value("outcome", "");
-    const double d = g.value("end", 0.0) - g.value("start", 0.0);
-    GoalStats& s = bench[g.value("class", "?")];
-    if (is_completed(o)) {
+    const double d = g.end - g.start;
+    GoalStats& s = bench[g.cls];
+    if (g.outcome == GoalOutcome::Completed) {
       ++s.finished;
       s.time_finished += d;
-    } else if (is_failed(o)) {
+    } else if (g.outcome == GoalOutcome::Failed) {
       ++s.failed;
       s.time_failed += d;
     }
   }
 }
 
-void count_deliveries(const json& rep, Comparison& c, std::set<std::string>& teams) {
-  for (const auto& p : rep.value("points", json::array()))
-    if (p.value("kind", "") == "delivery") {
-      std::string t = p.value("team", "");
+void count_deliveries(const Report& rep, Comparison& c, std::set<std::string>& teams) {
+  for (const auto& p : rep.points)
+    if (p.kind == "delivery") {
+      std::string t = p.team;
       std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return std::tolower(ch); });
       teams.insert(t);
-      ++c.deliveries[p.value("complexity", "?")];
+      const auto cx = p.extra.find("complexity");
+      ++c.deliveries[cx != p.extra.end() && cx->is_string() ? cx->get<std::string>() : "?"];
     }
 }
 
 // C0 production: the PRODUCE-C0 that made the piece (the last completed one of that order by the
 // team before the delivery) to the completed DELIVER of the order
-void c0_times(const json& goals, const std::string& t, std::vector<double>& out) {
+void c0_times(const std::vector<GoalRecord>& goals, const std::string& t, std::vector<double>& out) {
   for (const auto& d : goals) {
-    if (d.value("class", "") != "DELIVER" || !is_completed(d.value("outcome", "")) ||
-        team_of_robot(d.value("robot", "")) != t)
-      continue;
-    const std::string order = d.contains("params") ? d["params"].value("order", "") : "";
-    const double end = d.value("end", 0.0);
+    if (d.cls != "DELIVER" || d.outcome != GoalOutcome::Completed || robot_team(d) != t) continue;
+    const std::string order = order_param(d);
     double start = -1;
     for (const auto& p : goals)
-      if (p.value("class", "") == "PRODUCE-C0" && is_completed(p.value("outcome", "")) &&
-          team_of_robot(p.value("robot", "")) == t && p.contains("params") && p["params"].value("order", "") == order &&
-          p.value("start", 0.0) < end)
-        start = std::max(start, p.value("start", 0.0));
-    if (start >= 0) out.push_back(end - start);
+      if (p.cls == "PRODUCE-C0" && p.outcome == GoalOutcome::Completed && robot_team(p) == t && p.params &&
+          order_param(p) == order && p.start < d.end)
+        start = std::max(start, p.start);
+    if (start >= 0) out.push_back(d.end - start);
   }
 }
 
@@ -312,7 +313,7 @@ std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, i
   return ratio_interval(items, resamples);
 }
 
-Comparison compare(const std::vector<json>& reports, const Reference& ref) {
+Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   Comparison c;
   std::map<std::string, GoalStats> bench;
   PerRun per_run;
@@ -323,7 +324,7 @@ Comparison compare(const std::vector<json>& reports, const Reference& ref) {
     ++c.runs;
     count_actions(rep, c);
     std::set<std::string> teams;
-    const json goals = rep.value("goals", json::array());
+    const auto& goals = rep.goals;
     auto& run = per_run.emplace_back();
     count_goals(goals, run, teams);
     for (const auto& [cls, g] : run) {
@@ -337,7 +338,7 @@ Comparison compare(const std::vector<json>& reports, const Reference& ref) {
     auto& run_score = run_scores.emplace_back(0.0, 0.0);  // this run's points and team-games
     for (const auto& t : teams) {
       ++c.team_games;
-      c.scores.push_back(rep.contains("score") ? rep["score"].value(t, 0) : 0);
+      c.scores.push_back(t == "cyan" ? rep.score.cyan : t == "magenta" ? rep.score.magenta : 0);
       run_score.first += c.scores.back();
       run_score.second += 1;
       c0_times(goals, t, c.c0_times);
@@ -456,7 +457,7 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
     std::sort(inside.begin(), inside.end());
     runs.insert(runs.end(), inside.begin(), inside.end());
   }
-  std::vector<json> reports;
+  std::vector<Report> reports;
   for (const auto& d : runs) {
     const fs::path p = fs::path(d) / "report.json";
     std::ifstream in(p);
@@ -466,12 +467,11 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
       return kExitBadInput;
     }
     try {
-      records_from_json(rep);  // the records it counts fit the report schema (one outcome spelling)
+      reports.push_back(records_from_json(rep));  // the records it counts, typed (one outcome spelling)
     } catch (const SchemaError& e) {
       std::fprintf(stderr, "rcll-bench: %s: %s\n", p.string().c_str(), e.what());
       return kExitBadInput;
     }
-    reports.push_back(std::move(rep));
   }
   std::fputs(format_comparison(compare(reports, ref), ref).c_str(), stdout);
   return kExitOk;

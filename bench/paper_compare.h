@@ -20,6 +20,8 @@
 #include <utility>
 #include <vector>
 
+#include "bench/report_schema.h"
+
 namespace rcll::bench {
 
 struct GoalStats {
@@ -94,7 +96,7 @@ struct Comparison {
 std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, int resamples = 2000);
 
 /// Aggregates report.json objects (teams that scored or acted count as team-games).
-Comparison compare(const std::vector<nlohmann::json>& reports, const Reference& ref);
+Comparison compare(const std::vector<Report>& reports, const Reference& ref);
 std::string format_comparison(const Comparison& c, const Reference& ref);
 
 /// CLI: `report RUN_DIR... --against WHAT` (WHAT = paper or a reference file). RUN_DIRs

@@ -14,9 +14,9 @@
 namespace rcll::bench {
 namespace {
 
-nlohmann::json fixture() {
+Report fixture() {
   std::ifstream in(std::string(RCLL_FIXTURES) + "/robocup-2019-seed1.json");
-  return nlohmann::json::parse(in);
+  return records_from_json(nlohmann::json::parse(in));
 }
 
 const Comparison::Row& row(const Comparison& c, const std::string& cls) {
