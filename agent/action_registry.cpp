@@ -42,7 +42,7 @@ const std::map<std::string, ActionType>& action_types() {
     add("request-rs-mount-ring", ActionKind::Local, 0, exec::local, "asserts mps-handling RING");
     add("send-beacon", ActionKind::Local, 0, exec::send_beacon, "publish the beacon");
     add("expire-locks", ActionKind::Local, 0, exec::expire_locks, "expire team locks older than 30 s");
-    add("spawn-wp", ActionKind::Local, 0, exec::local, "assert spawned-for(wp, robot)");
+    add("spawn-wp", ActionKind::Local, 0, exec::local, "assert wp-spawned-for(wp, robot)");
     add("refill-shelf", ActionKind::Local, 0, exec::local, "mark the shelf of m full again");
     add("wait", ActionKind::Local, 0, exec::wait, "wait duration seconds (default 5)");
     r["reset-mps"].while_sensed = exec::resend_reset;

@@ -92,7 +92,7 @@ void Executive::evaluate_simple(Goal& g, double now, Outputs& out) {
 // The goal classes' own evaluation rules (cx-agent-2019.md section 5).
 void Executive::evaluate_class(Goal& g, double now) {
   const std::string m = P(g.params, "m").empty() ? P(g.params, "mps") : P(g.params, "m");
-  if ((g.cls == "PRODUCE-C0" || g.cls == "MOUNT-FIRST-RING") && g.started && st_.wm.has({Pred::Wp, {P(g.params, "wp")}})) {
+  if ((g.cls == "PRODUCE-C0" || g.cls == "MOUNT-FIRST-RING") && g.started && st_.wm.has({Pred::WpUsable, {P(g.params, "wp")}})) {
     if (!st_.wm.find(Pred::WpOrder, 0, P(g.params, "wp")))
       st_.wm.assert_fact({Pred::WpOrder, {P(g.params, "wp"), Val::number(P(g.params, "order"))}});
   }
@@ -142,7 +142,7 @@ void Executive::reevaluate_failure(const Action& failed) {
     forget_workpiece(st_.wm, P(failed.params, "wp"));  // not there: the output is free again
   else if (failed.name == "wp-get-shelf" &&
            (cfg_.refill_shelves || failed.skill_error == skill_status_t::ERR_SHELF_EMPTY))
-    st_.wm.assert_fact({Pred::ShelfTaken, {fm, Val::number(P(failed.params, "slot"))}});  // try another spot
+    st_.wm.assert_fact({Pred::SpotFree, {fm, Val::spot(Val::number(P(failed.params, "slot")).v)}});  // try another spot
   else if (find_action_type(failed.name) && find_action_type(failed.name)->kind == ActionKind::Exogenous &&
            st_.refbox.state_of(fm) != MS::Broken && failed.name != "fulfill-order")
     st_.wm.assert_fact({Pred::ResetMps, {fm}});

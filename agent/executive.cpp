@@ -69,8 +69,8 @@ Executive::Executive(ExecConfig cfg, std::unique_ptr<LockService> locks)
 }
 
 std::string Executive::held_wp() const {
-  auto f = st_.wm.find(Pred::WpHeld, 1, robot_name());
-  return f ? f->name(0) : "";
+  auto f = st_.wm.find(Pred::Holding, 0, robot_name());
+  return f ? f->name(1) : "";
 }
 
 double Executive::dist_factor(const std::string& place) const {
@@ -389,7 +389,7 @@ std::vector<pddl::Literal> Executive::apply_effects(const Goal& g, const Action&
     const Val cost = P(a.params, "cost").empty() ? Val(0) : Val::number(P(a.params, "cost"));
     wm.assert_fact({Pred::MpsHandling, {m, op, Val::number(P(a.params, "color")), w, pos, cost}});
   } else if (a.name == "refill-shelf") {
-    for (int slot = 0; slot < 3; ++slot) wm.retract({Pred::ShelfTaken, {m, slot}});  // the whole shelf
+    for (int slot = 0; slot < 3; ++slot) wm.retract({Pred::SpotFree, {m, Val::spot(slot)}});  // the whole shelf
   } else if (a.name == "explore-zone" && st_.skill.id == a.skill_id) {
     // exploration findings (synced): own machines in sight, with zone and rotation as seen
     for (const auto& x : st_.skill_seen) {

@@ -11,23 +11,48 @@ struct PredInfo {
   int arity;
   std::array<ArgKind, kMaxArity> kinds;
 };
-// The schema of the shared facts: names, arities and argument kinds.
+// The schema of the shared facts: names, arities and argument kinds (the domain's where the
+// domain has the predicate: agent/pddl/rcll-domain.pddl).
 const PredInfo kPreds[kPredCount] = {
-    {"wp", 1, {K::Object}},
-    {"wp-col", 4, {K::Object, K::Base, K::Rings, K::Cap}},
+    {"wp-usable", 1, {K::Object}},
+    {"wp-base-color", 2, {K::Object, K::Base}},
+    {"wp-ring1-color", 2, {K::Object, K::Ring}},
+    {"wp-ring2-color", 2, {K::Object, K::Ring}},
+    {"wp-ring3-color", 2, {K::Object, K::Ring}},
+    {"wp-cap-color", 2, {K::Object, K::Cap}},
     {"wp-at", 3, {K::Object, K::Object, K::Side}},
-    {"wp-held", 2, {K::Object, K::Object}},
-    {"wp-order", 2, {K::Object, K::Int}},
-    {"spawned-for", 2, {K::Object, K::Object}},
+    {"holding", 2, {K::Object, K::Object}},
+    {"wp-spawned-for", 2, {K::Object, K::Object}},
     {"cs-buffered", 2, {K::Object, K::Cap}},
-    {"rs-filled", 2, {K::Object, K::Int}},
-    {"shelf-taken", 2, {K::Object, K::Int}},
+    {"rs-filled-with", 2, {K::Object, K::Count}},
+    {"spot-free", 2, {K::Object, K::Spot}},
+    {"wp-order", 2, {K::Object, K::Int}},
     {"mps-handling", 6, {K::Object, K::Object, K::Int, K::Object, K::Int, K::Int}},
     {"reset-mps", 1, {K::Object}},
     {"keep-free", 1, {K::Object}},
     {"delivered", 2, {K::Int, K::Int}},
     {"explored", 3, {K::Object, K::Int, K::Int}},
 };
+
+// The domain's constants of the typed kinds, by value.
+const std::vector<std::string>& constants(ArgKind k) {
+  static const std::vector<std::string> base{"BASE_NONE", "BASE_RED", "BASE_BLACK", "BASE_SILVER", "BASE_CLEAR"};
+  static const std::vector<std::string> ring{"RING_NONE", "RING_BLUE", "RING_GREEN", "RING_ORANGE", "RING_YELLOW"};
+  static const std::vector<std::string> cap{"CAP_NONE", "CAP_BLACK", "CAP_GREY"};
+  static const std::vector<std::string> side{"", "INPUT", "OUTPUT"};  // domain::Side's values: no 0
+  static const std::vector<std::string> count{"ZERO", "ONE", "TWO", "THREE"};
+  static const std::vector<std::string> spot{"LEFT", "MIDDLE", "RIGHT"};
+  static const std::vector<std::string> none;
+  switch (k) {
+    case K::Base: return base;
+    case K::Ring: return ring;
+    case K::Cap: return cap;
+    case K::Side: return side;
+    case K::Count: return count;
+    case K::Spot: return spot;
+    default: return none;
+  }
+}
 
 // A canonical decimal ("0", "12", "-3"; no sign-only, no leading zeros, fits 9 digits).
 std::optional<int32_t> parse_int(const std::string& s) {
@@ -41,34 +66,39 @@ std::optional<int32_t> parse_int(const std::string& s) {
 
 std::optional<int32_t> parse_arg(ArgKind k, const std::string& s) {
   if (k == K::Object) return static_cast<int32_t>(Obj(s).id());
-  if (k == K::Side) {
-    if (s == "INPUT") return static_cast<int32_t>(domain::Side::Input);
-    if (s == "OUTPUT") return static_cast<int32_t>(domain::Side::Output);
-    return std::nullopt;
-  }
-  auto n = parse_int(s);
-  if (!n) return std::nullopt;
-  if (k == K::Base && (*n < 0 || *n > 4)) return std::nullopt;
-  if (k == K::Cap && (*n < 0 || *n > 2)) return std::nullopt;
-  if (k == K::Rings) {
-    if (*n == 0) return 0;
-    if (s.size() > 3) return std::nullopt;
-    for (char ch : s)
-      if (ch < '1' || ch > '4') return std::nullopt;
-  }
-  return n;
+  if (k == K::Int) return parse_int(s);
+  return constant_value(k, s);
 }
 
 std::string format_arg(ArgKind k, int32_t v) {
   if (k == K::Object) return Obj::from_id(static_cast<uint32_t>(v)).name();
-  if (k == K::Side) return domain::to_string(static_cast<domain::Side>(v));
-  return std::to_string(v);
+  if (k == K::Int) return std::to_string(v);
+  return constant_name(k, v);
 }
+
+const char* const kKindNames[] = {"object", "number", "base colour", "ring colour", "cap colour", "side", "ring count", "shelf spot"};
 }  // namespace
 
 const char* to_string(Pred p) { return kPreds[static_cast<int>(p)].name; }
 int arity(Pred p) { return kPreds[static_cast<int>(p)].arity; }
 ArgKind arg_kind(Pred p, int i) { return kPreds[static_cast<int>(p)].kinds[static_cast<std::size_t>(i)]; }
+int subject_arg(Pred p) { return p == Pred::Holding ? 1 : 0; }
+
+bool functional(Pred p) {
+  switch (p) {
+    case Pred::WpBaseColor: case Pred::WpRing1Color: case Pred::WpRing2Color: case Pred::WpRing3Color:
+    case Pred::WpCapColor: case Pred::WpAt: case Pred::Holding: case Pred::WpSpawnedFor: case Pred::CsBuffered:
+    case Pred::RsFilledWith:
+      return true;
+    default:
+      return false;
+  }
+}
+
+Pred ring_pred(int i) {
+  if (i < 0 || i > 2) throw std::logic_error("no ring " + std::to_string(i + 1));
+  return static_cast<Pred>(static_cast<int>(Pred::WpRing1Color) + i);
+}
 
 std::optional<Pred> pred_from_string(const std::string& name) {
   for (int i = 0; i < kPredCount; ++i)
@@ -76,12 +106,28 @@ std::optional<Pred> pred_from_string(const std::string& name) {
   return std::nullopt;
 }
 
-Val::Val(const Rings& r) : kind(ArgKind::Rings) {
-  if (r.size() > 3) throw std::logic_error("more than three rings");
-  for (auto c : r) {
-    if (c == domain::RingColor::None) throw std::logic_error("a mounted ring without a colour");
-    v = v * 10 + static_cast<int32_t>(c);
-  }
+std::string constant_name(ArgKind k, int32_t v) {
+  const auto& names = constants(k);
+  if (v < 0 || v >= static_cast<int32_t>(names.size()) || names[static_cast<std::size_t>(v)].empty())
+    throw std::invalid_argument(std::string("no PDDL constant for ") + kKindNames[static_cast<int>(k)] + " " + std::to_string(v));
+  return names[static_cast<std::size_t>(v)];
+}
+
+std::optional<int32_t> constant_value(ArgKind k, const std::string& name) {
+  const auto& names = constants(k);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (!name.empty() && names[i] == name) return static_cast<int32_t>(i);
+  return std::nullopt;
+}
+
+Val Val::count(int n) {
+  if (n < 0 || n > 3) throw std::logic_error("ring count " + std::to_string(n) + " out of 0..3");
+  return raw(ArgKind::Count, n);
+}
+
+Val Val::spot(int slot) {
+  if (slot < 0 || slot > 2) throw std::logic_error("shelf spot " + std::to_string(slot) + " out of 0..2");
+  return raw(ArgKind::Spot, slot);
 }
 
 Val Val::number(const std::string& text) {
@@ -107,26 +153,31 @@ Obj Fact::obj(int i) const {
 }
 int Fact::num(int i) const { return v[static_cast<std::size_t>(i)]; }
 domain::BaseColor Fact::base(int i) const { return static_cast<domain::BaseColor>(v[static_cast<std::size_t>(i)]); }
+domain::RingColor Fact::ring(int i) const { return static_cast<domain::RingColor>(v[static_cast<std::size_t>(i)]); }
 domain::CapColor Fact::cap(int i) const { return static_cast<domain::CapColor>(v[static_cast<std::size_t>(i)]); }
 domain::Side Fact::side(int i) const { return static_cast<domain::Side>(v[static_cast<std::size_t>(i)]); }
 
-Rings Fact::rings(int i) const {
-  Rings out;
-  for (int32_t n = v[static_cast<std::size_t>(i)]; n > 0; n /= 10) out.insert(out.begin(), static_cast<domain::RingColor>(n % 10));
-  return out;
-}
+std::string Fact::arg_text(int i) const { return format_arg(arg_kind(pred, i), v[static_cast<std::size_t>(i)]); }
 
 std::string Fact::key() const {
   std::string s = std::string(to_string(pred)) + "(";
-  for (int i = 0; i < size(); ++i) s += (i ? "," : "") + format_arg(arg_kind(pred, i), v[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < size(); ++i) s += (i ? "," : "") + arg_text(i);
   return s + ")";
+}
+
+bool Fact::kept() const {
+  switch (pred) {
+    case Pred::WpBaseColor: case Pred::WpRing1Color: case Pred::WpRing2Color: case Pred::WpRing3Color:
+    case Pred::WpCapColor: case Pred::RsFilledWith: case Pred::CsBuffered:
+      return v[1] != 0;  // BASE_NONE, RING_NONE, CAP_NONE, ZERO
+    default:
+      return true;
+  }
 }
 
 std::optional<Fact> Fact::parse(const std::string& key) {
   const auto open = key.find('(');
   if (open == std::string::npos || key.back() != ')') return std::nullopt;
-  const auto p = pred_from_string(key.substr(0, open));
-  if (!p) return std::nullopt;
   std::vector<std::string> parts;
   const std::string inner = key.substr(open + 1, key.size() - open - 2);
   for (std::size_t start = 0; !inner.empty();) {
@@ -135,7 +186,12 @@ std::optional<Fact> Fact::parse(const std::string& key) {
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  if (static_cast<int>(parts.size()) != arity(*p)) return std::nullopt;
+  return parse(key.substr(0, open), parts);
+}
+
+std::optional<Fact> Fact::parse(const std::string& pred, const std::vector<std::string>& args) {
+  const auto p = pred_from_string(pred);
+  if (!p || static_cast<int>(args.size()) != arity(*p)) return std::nullopt;
   Fact f;
   f.pred = *p;
   // values first, names last: a rejected key interns nothing
@@ -143,11 +199,23 @@ std::optional<Fact> Fact::parse(const std::string& key) {
     for (int i = 0; i < arity(*p); ++i) {
       const ArgKind k = arg_kind(*p, i);
       if ((k == ArgKind::Object) != (pass == 1)) continue;
-      auto x = parse_arg(k, parts[static_cast<std::size_t>(i)]);
+      auto x = parse_arg(k, args[static_cast<std::size_t>(i)]);
       if (!x) return std::nullopt;
       f.v[static_cast<std::size_t>(i)] = *x;
     }
   return f;
+}
+
+std::vector<Fact> colour_facts(const Val& w, domain::BaseColor b, const Rings& rings, domain::CapColor c) {
+  if (rings.size() > 3) throw std::logic_error("more than three rings");
+  std::vector<Fact> out;
+  if (b != domain::BaseColor::None) out.push_back(Fact{Pred::WpBaseColor, {w, b}});
+  for (std::size_t i = 0; i < rings.size(); ++i) {
+    if (rings[i] == domain::RingColor::None) throw std::logic_error("a mounted ring without a colour");
+    out.push_back(Fact{ring_pred(static_cast<int>(i)), {w, rings[i]}});
+  }
+  if (c != domain::CapColor::None) out.push_back(Fact{Pred::WpCapColor, {w, c}});
+  return out;
 }
 
 }  // namespace rcll::agent

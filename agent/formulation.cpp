@@ -87,7 +87,7 @@ void Executive::expand_roots(double now) {
     else if (cls == "WP-SPAWN-MAINTAIN") {
       for (int r = 1; r <= cfg_.team_size; ++r) {
         const std::string rn = "R-" + std::to_string(r);
-        if (st_.wm.find(Pred::SpawnedFor, 1, rn)) continue;
+        if (st_.wm.find(Pred::WpSpawnedFor, 1, rn)) continue;
         char buf[32];
         std::snprintf(buf, sizeof buf, "WP-%c%d-%06llx", team_prefix()[0], r,
                       static_cast<unsigned long long>(rng_.next() & 0xffffff));

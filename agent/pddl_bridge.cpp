@@ -36,9 +36,18 @@ struct Projector {
   std::set<std::string> done;  // objects projected
 
   void add(const std::string& pred, std::vector<std::string> args) { s.atoms.insert(Atom{pred, std::move(args)}); }
-  // a shared fact, read in the domain's terms (fact_pddl.h)
+  // a shared fact: the domain's atom itself (fact_pddl.h)
   void add(const Fact& f) {
-    for (auto& a : domain_atoms(f)) s.atoms.insert(std::move(a));
+    if (auto a = domain_atom(f)) s.atoms.insert(std::move(*a));
+  }
+  // a workpiece's five colours, *_NONE where it has none (closed world)
+  void colours(const std::string& w, const std::vector<Fact>& have) {
+    for (Pred p : kColourPreds) {
+      std::string value = constant_name(arg_kind(p, 1), 0);
+      for (const auto& f : have)
+        if (f.pred == p) value = f.arg_text(1);
+      add(to_string(p), {w, value});
+    }
   }
 
   // The robot's place as (location, side).
@@ -61,8 +70,8 @@ struct Projector {
     }
     bool holds = false;
     const Obj ro(r);
-    for (const auto& h : c.st.wm.query(Pred::WpHeld))
-      if (h.obj(1) == ro) {
+    for (const auto& h : c.st.wm.query(Pred::Holding))
+      if (h.obj(0) == ro) {
         add(h);
         holds = true;
       }
@@ -93,7 +102,7 @@ struct Projector {
       if (v)
         for (int col : v->ring_colors)
           if (col > 0 && col <= static_cast<int>(domain::RingColor::Yellow)) add("rs-ring-spec", {m, pddl_ring(col), pddl_num(c.ring_cost(col))});
-      if (auto f = c.st.wm.find(Pred::RsFilled, 0, m)) add(*f);
+      if (auto f = c.st.wm.find(Pred::RsFilledWith, 0, m)) add(*f);
       else add("rs-filled-with", {m, "ZERO"});
     }
   }
@@ -102,41 +111,48 @@ struct Projector {
   void shelf(const std::string& m, int slot, const std::string& cc) {
     for (int n = 0; n < 3; ++n) {
       const std::string spot = pddl_spot(n);
-      if (const Fact taken{Pred::ShelfTaken, {m, n}}; c.st.wm.has(taken)) {
-        add(taken);
+      if (const Fact gone{Pred::SpotFree, {m, Val::spot(n)}}; c.st.wm.has(gone)) {
+        add(gone);
         continue;
       }
       const std::string w = n == slot && !cc.empty() ? cc : "CC-" + m + "-" + std::to_string(n);
       s.add_object(w, "cap-carrier");
       add("wp-on-shelf", {w, m, spot});
-      add(Fact{Pred::WpCol, {w, domain::BaseColor::Clear, Rings{}, c.cs_color(m)}});
+      colours(w, colour_facts(w, domain::BaseColor::Clear, {}, c.cs_color(m)));
     }
   }
 
-  // A usable workpiece (wp) with its place (held wins) and colours (none without wp-col); the
-  // last fact of each kind counts, as in Ctx::workpieces(). Else a spawned one (spawned-for).
+  // A usable workpiece (wp-usable) with its place (held wins) and colours (*_NONE without an
+  // atom); the last fact of each kind counts, as in Ctx::workpieces(). Else a spawned one
+  // (wp-spawned-for), not yet usable: wp-unused and no colours.
   void workpiece(const std::string& w) {
     if (!done.insert(w).second) return;
     const Obj wo(w);
-    std::optional<Fact> usable, col, at, held;
-    for (Pred p : {Pred::Wp, Pred::WpCol, Pred::WpAt, Pred::WpHeld})
+    std::optional<Fact> at, held;
+    std::vector<Fact> col;
+    for (Pred p : kColourPreds)
       for (const auto& f : c.st.wm.query(p))
-        if (f.obj(0) == wo) (p == Pred::Wp ? usable : p == Pred::WpCol ? col : p == Pred::WpAt ? at : held) = f;
-    if (usable) {
-      if (!col) col = Fact{Pred::WpCol, {w, domain::BaseColor::None, Rings{}, domain::CapColor::None}};
-      const bool carrier = col->base(1) == domain::BaseColor::Clear || w.rfind("CC-", 0) == 0;
-      s.add_object(w, carrier ? "cap-carrier" : "workpiece");
-      add(*usable);
-      if (held && !held->obj(1).empty()) add(*held);
+        if (f.obj(0) == wo) col.push_back(f);
+    for (const auto& f : c.st.wm.query(Pred::WpAt))
+      if (f.obj(0) == wo) at = f;
+    for (const auto& f : c.st.wm.query(Pred::Holding))
+      if (f.obj(1) == wo) held = f;
+    if (c.st.wm.has({Pred::WpUsable, {w}})) {
+      const bool carrier = std::any_of(col.begin(), col.end(), [](const Fact& f) { return f.pred == Pred::WpBaseColor && f.base(1) == domain::BaseColor::Clear; });
+      s.add_object(w, carrier || w.rfind("CC-", 0) == 0 ? "cap-carrier" : "workpiece");
+      add("wp-usable", {w});
+      if (held && !held->obj(0).empty()) add(*held);
       else if (at && !at->obj(1).empty()) add(*at);
-      add(*col);
+      colours(w, col);
       return;
     }
     s.add_object(w, w.rfind("CC-", 0) == 0 ? "cap-carrier" : "workpiece");
-    for (const auto& a : c.st.wm.query(Pred::SpawnedFor))
+    for (const auto& a : c.st.wm.query(Pred::WpSpawnedFor))
       if (a.obj(0) == wo) {
         s.add_object(a.name(1), "robot");
         add(a);
+        add("wp-unused", {w});
+        colours(w, {});
       }
   }
 
@@ -281,7 +297,7 @@ struct Grounding {
       args = {w, P(a.params, "robot")};
     } else if (op == "refill-shelf") {
       int spot = 0;
-      while (spot < 2 && !c.st.wm.has({Pred::ShelfTaken, {m, spot}})) ++spot;
+      while (spot < 2 && !c.st.wm.has({Pred::SpotFree, {m, Val::spot(spot)}})) ++spot;
       pr.shelf(m, -1, "");
       const std::string cc = "CC-" + m + "-" + std::to_string(spot);
       pr.s.add_object(cc, "cap-carrier");
@@ -323,28 +339,36 @@ PddlView pddl_view(const pddl::ActionModel& model, const Action& a, const Ctx& c
 
 namespace {
 
-// Rewrites the facts of workpiece `w` from the state after the effects (held wins over a
-// place; a piece neither usable nor anywhere is forgotten).
+// Rewrites the facts of workpiece `w` from the state after the effects: its atoms there, but a
+// place only when not held, and no *_NONE colour; a piece neither usable nor anywhere is
+// forgotten (a base reserved by wp-spawned-for stays reserved).
 void write_workpiece(const pddl::State& after, const std::string& w, FactStore& wm) {
-  wm.set_only(Pred::SpawnedFor, w, domain_fact(after, Pred::SpawnedFor, w));
-  const auto held = domain_fact(after, Pred::WpHeld, w);
-  const auto at = held ? std::nullopt : domain_fact(after, Pred::WpAt, w);
-  if (!domain_fact(after, Pred::Wp, w) || (!held && !at)) {
+  wm.set_only(Pred::WpSpawnedFor, w, last_state_fact(after, Pred::WpSpawnedFor, w));
+  const auto held = last_state_fact(after, Pred::Holding, w);
+  const auto at = held ? std::nullopt : last_state_fact(after, Pred::WpAt, w);
+  if (!last_state_fact(after, Pred::WpUsable, w) || (!held && !at)) {
     forget_workpiece(wm, w);
     return;
   }
-  wm.set_only(Pred::Wp, w, Fact{Pred::Wp, {w}});
-  wm.set_only(Pred::WpCol, w, domain_fact(after, Pred::WpCol, w));
+  wm.set_only(Pred::WpUsable, w, Fact{Pred::WpUsable, {w}});
+  for (Pred p : kColourPreds) {
+    auto f = last_state_fact(after, p, w);
+    wm.set_only(p, w, f && f->kept() ? f : std::nullopt);
+  }
   wm.set_only(Pred::WpAt, w, at);
-  wm.set_only(Pred::WpHeld, w, held);
+  wm.set_only(Pred::Holding, w, held);
 }
 
-// Rewrites the buffered cap (a CS), the slide count (an RS) and the shelf slots that changed.
+// Rewrites the buffered cap (a CS), the slide count (an RS) and the shelf spots that changed.
 void write_machine(const PddlView& view, const pddl::State& after, const std::string& m, FactStore& wm) {
+  auto kept = [&](Pred p) {
+    auto f = last_state_fact(after, p, m);
+    return f && f->kept() ? f : std::nullopt;
+  };
   if (view.state.holds(Atom{"cs-can-perform", {m, "RETRIEVE_CAP"}}) || view.state.holds(Atom{"cs-can-perform", {m, "MOUNT_CAP"}}))
-    wm.set_only(Pred::CsBuffered, m, domain_fact(after, Pred::CsBuffered, m));
-  if (view.state.holds(Atom{"mps-type", {m, "RS"}})) wm.set_only(Pred::RsFilled, m, domain_fact(after, Pred::RsFilled, m));
-  const auto before = domain_shelf(view.state, m), now = domain_shelf(after, m);
+    wm.set_only(Pred::CsBuffered, m, kept(Pred::CsBuffered));
+  if (view.state.holds(Atom{"mps-type", {m, "RS"}})) wm.set_only(Pred::RsFilledWith, m, kept(Pred::RsFilledWith));
+  const auto before = state_facts(view.state, Pred::SpotFree, m), now = state_facts(after, Pred::SpotFree, m);
   for (const auto& f : before)
     if (std::find(now.begin(), now.end(), f) == now.end()) wm.retract(f);
   for (const auto& f : now)

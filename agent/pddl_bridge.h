@@ -6,26 +6,23 @@
 // shared facts. See agent/README.md "PDDL in the loop".
 //
 // Projection (per action, only the objects among its arguments plus the robot itself). The
-// shared facts are not translated here: the facts about those objects are selected and read
-// through the one table of fact_pddl.h (domain_atoms()); what is added here is what the shared
-// facts do not hold:
-//   from the facts   holding (the robot's and the piece's wp-held), wp-usable, wp-at (unless
-//                    held), colours (wp-col, none without one), wp-spawned-for / wp-unused (a
-//                    piece not yet usable), cs-buffered, rs-filled-with, spot-free
-//   closed world     can-hold (no holding), mps-side-free (no wp-at there), rs-filled-with ZERO,
-//                    the shelf's carriers (wp-on-shelf on every spot not free)
+// shared facts are the domain's atoms (fact.h, fact_pddl.h): the facts about those objects are
+// selected and added as they are; what is added here is what the shared facts do not hold:
+//   from the facts   holding (the robot's and the piece's), wp-usable, wp-at (unless held),
+//                    colours, wp-spawned-for, cs-buffered, rs-filled-with, spot-free
+//   closed world     the colours a piece has no atom of (*_NONE), wp-unused (a spawned piece
+//                    not yet usable), can-hold (no holding), mps-side-free (no wp-at there),
+//                    rs-filled-with ZERO, the shelf's carriers (wp-on-shelf on every spot not free)
 //   refbox           mps-type, mps-team, mps-state (sensed), rs-ring-spec (RingInfo), order-*
 //   game setup       cs-color (the shelves), cs-can-perform (from the buffered cap)
 //   robot / locks    self, at (the last place reached; START before any), entered-field /
 //                    robot-waiting, locked, location-locked (sensed: the lock service)
 //   private          the goal's own atoms: bs-prepared-*, cs-prepared-for, rs-prepared-color,
 //                    ds-prepared-order, order-fulfilled, ss-* (kept per goal, dropped with it)
-// Write-back: the facts of the workpieces and machines an effect touched are read back from
-// the state after it through the same table, read the other way (fact_pddl.h domain_fact(),
-// domain_shelf()); a piece neither usable nor anywhere is forgotten; at /
-// entered-field update the robot; private atoms stay with the goal. It stays because the shared
-// facts are the team's replica in their own wire form (their bytes are the logs' contract), not
-// the domain's atoms: a write-back is where a domain state becomes those facts again.
+// Write-back: the facts of the workpieces and machines an effect touched become their atoms in
+// the state after it (parsed back, fact_pddl.h state_facts()), less the closed world (no place
+// for a held piece, no *_NONE colour, no ZERO slide); a piece neither usable nor anywhere is
+// forgotten; at / entered-field update the robot; private atoms stay with the goal.
 #include <set>
 #include <string>
 

@@ -58,12 +58,12 @@ std::optional<Fact> FactStore::find(Pred p, int i, const Val& v) const {
 
 void FactStore::retract_all(Pred p, const Val& subject) {
   for (const auto& f : query(p))
-    if (f.is(0, subject)) retract(f);
+    if (f.is(subject_arg(p), subject)) retract(f);
 }
 
 void FactStore::set_only(Pred p, const Val& subject, const std::optional<Fact>& want) {
   for (const auto& f : query(p))
-    if (f.is(0, subject) && (!want || f != *want)) retract(f);
+    if (f.is(subject_arg(p), subject) && (!want || f != *want)) retract(f);
   if (want && !has(*want)) assert_fact(*want);
 }
 
@@ -94,7 +94,18 @@ void FactStore::clear() {
 }
 
 void forget_workpiece(FactStore& wm, const Val& w) {
-  for (Pred p : {Pred::Wp, Pred::WpCol, Pred::WpAt, Pred::WpHeld, Pred::WpOrder}) wm.retract_all(p, w);
+  for (Pred p : kColourPreds) wm.retract_all(p, w);
+  for (Pred p : {Pred::WpUsable, Pred::WpAt, Pred::Holding, Pred::WpOrder}) wm.retract_all(p, w);
+}
+
+void set_colours(FactStore& wm, const Val& w, domain::BaseColor b, const Rings& rings, domain::CapColor c) {
+  const auto want = colour_facts(w, b, rings, c);
+  for (Pred p : kColourPreds) {
+    std::optional<Fact> f;
+    for (const auto& x : want)
+      if (x.pred == p) f = x;
+    wm.set_only(p, w, f);
+  }
 }
 
 namespace {

@@ -24,8 +24,10 @@
 namespace rcll::agent {
 
 class FactStore;
-/// Forgets a workpiece: its wp, wp-col, wp-at, wp-held and wp-order facts.
+/// Forgets a workpiece: its wp-usable, colour, wp-at, holding and wp-order facts.
 void forget_workpiece(FactStore& wm, const Val& w);
+/// Makes workpiece `w`'s colour facts exactly these (colour_facts(): none kept for *_NONE).
+void set_colours(FactStore& wm, const Val& w, domain::BaseColor b, const Rings& rings, domain::CapColor c);
 
 /// Facts shared by the team's agents, as typed atoms (fact.h). A local view over the team
 /// replica (agent/coord WmSync: last writer wins by stamp, full dumps for rejoining agents):
@@ -47,10 +49,10 @@ class FactStore {
   std::vector<Fact> query(Pred p) const;
   /// The first present fact of `p` whose argument `i` is `v`, or nullopt.
   std::optional<Fact> find(Pred p, int i, const Val& v) const;
-  /// Retracts every fact of `p` whose first argument is `subject`.
+  /// Retracts every fact of `p` about `subject` (its argument subject_arg(p)).
   void retract_all(Pred p, const Val& subject);
-  /// Makes the facts of `p` about `subject` (first argument) exactly `want` (none if nullopt),
-  /// touching nothing that is already right.
+  /// Makes the facts of `p` about `subject` (argument subject_arg(p)) exactly `want` (none if
+  /// nullopt), touching nothing that is already right.
   void set_only(Pred p, const Val& subject, const std::optional<Fact>& want);
   /// Applies peers' updates and returns what to publish (deltas, dumps, sync requests).
   std::vector<wm_update_t> sync_step(double now, const std::vector<wm_update_t>& received);

@@ -1,6 +1,8 @@
 // Ctx (goal_classes.h): the world-model queries formulation, plans and executors read, over the
 // typed shared facts and the refbox view.
 #include <algorithm>
+#include <array>
+#include <map>
 
 #include "agent/executive.h"
 #include "agent/goal_classes.h"
@@ -50,13 +52,13 @@ domain::CapColor Ctx::cs_color(const std::string& m) const {
 }
 
 int Ctx::rs_filled(const std::string& m) const {
-  auto f = st.wm.find(Pred::RsFilled, 0, m);
+  auto f = st.wm.find(Pred::RsFilledWith, 0, m);
   return f ? f->num(1) : 0;
 }
 
 int Ctx::shelf_slot(const std::string& m) const {
   for (int s = 0; s < 3; ++s)
-    if (!st.wm.has({Pred::ShelfTaken, {m, s}})) return s;
+    if (!st.wm.has({Pred::SpotFree, {m, Val::spot(s)}})) return s;
   return -1;
 }
 
@@ -73,22 +75,25 @@ std::string Ctx::rs_for_ring(int color) const {
 
 std::vector<WorkpieceView> Ctx::workpieces() const {
   std::map<Obj, WorkpieceView> w;  // by name, as the facts are
-  for (const auto& a : st.wm.query(Pred::Wp)) w[a.obj(0)].id = a.name(0);
-  for (const auto& a : st.wm.query(Pred::WpCol)) {
-    auto it = w.find(a.obj(0));
-    if (it == w.end()) continue;
-    auto& v = it->second;
-    v.base = a.base(1);
-    v.rings = a.rings(2);
-    v.cap = a.cap(3);
-  }
+  for (const auto& a : st.wm.query(Pred::WpUsable)) w[a.obj(0)].id = a.name(0);
+  for (const auto& a : st.wm.query(Pred::WpBaseColor))
+    if (auto it = w.find(a.obj(0)); it != w.end()) it->second.base = a.base(1);
+  std::map<Obj, std::array<domain::RingColor, 3>> rings;  // a colour without its atom is none
+  for (int i = 0; i < 3; ++i)
+    for (const auto& a : st.wm.query(ring_pred(i))) rings[a.obj(0)][static_cast<std::size_t>(i)] = a.ring(1);
+  for (const auto& [o, rs] : rings)
+    if (auto it = w.find(o); it != w.end())
+      for (auto r : rs)
+        if (r != domain::RingColor::None) it->second.rings.push_back(r);
+  for (const auto& a : st.wm.query(Pred::WpCapColor))
+    if (auto it = w.find(a.obj(0)); it != w.end()) it->second.cap = a.cap(1);
   for (const auto& a : st.wm.query(Pred::WpAt))
     if (auto it = w.find(a.obj(0)); it != w.end()) {
       it->second.machine = a.name(1);
       it->second.side = domain::to_string(a.side(2));
     }
-  for (const auto& a : st.wm.query(Pred::WpHeld))
-    if (auto it = w.find(a.obj(0)); it != w.end()) it->second.held_by = a.name(1);
+  for (const auto& a : st.wm.query(Pred::Holding))
+    if (auto it = w.find(a.obj(1)); it != w.end()) it->second.held_by = a.name(0);
   for (const auto& a : st.wm.query(Pred::WpOrder))
     if (auto it = w.find(a.obj(0)); it != w.end()) it->second.order = a.num(1);
   std::vector<WorkpieceView> out;
@@ -105,7 +110,7 @@ std::optional<WorkpieceView> Ctx::wp(const std::string& id) const {
 std::string Ctx::held() const { return ex.held_wp(); }
 
 std::string Ctx::spawned() const {
-  auto f = st.wm.find(Pred::SpawnedFor, 1, robot());
+  auto f = st.wm.find(Pred::WpSpawnedFor, 1, robot());
   return f ? f->name(0) : "";
 }
 

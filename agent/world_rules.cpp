@@ -43,15 +43,14 @@ void Executive::adopt_unknown_outputs(double now) {
   for (const auto& [m, v] : st_.refbox.machines) {
     const std::string w = "WP-UNK-" + m;
     if (v.state != MS::ReadyAtOutput) {
-      if (st_.wm.has({Pred::Wp, {w}}) && st_.wm.has({Pred::WpAt, {w, m, domain::Side::Output}})) forget_workpiece(st_.wm, w);
+      if (st_.wm.has({Pred::WpUsable, {w}}) && st_.wm.has({Pred::WpAt, {w, m, domain::Side::Output}})) forget_workpiece(st_.wm, w);
       continue;
     }
     if (v.type == domain::MachineType::DS || now - v.state_since < kUnknownAfterS || lock_taken(m)) continue;
     // the name is in use (e.g. held by the robot that just took it while the refbox still
     // says READY-AT-OUTPUT): adopting it again would make the model forget it is held
-    if (st_.wm.has({Pred::Wp, {w}}) || st_.wm.find(Pred::WpAt, 1, m)) continue;
-    st_.wm.assert_fact({Pred::Wp, {w}});
-    st_.wm.assert_fact({Pred::WpCol, {w, domain::BaseColor::None, Rings{}, domain::CapColor::None}});
+    if (st_.wm.has({Pred::WpUsable, {w}}) || st_.wm.find(Pred::WpAt, 1, m)) continue;
+    st_.wm.assert_fact({Pred::WpUsable, {w}});
     st_.wm.assert_fact({Pred::WpAt, {w, m, domain::Side::Output}});
   }
 }
@@ -146,14 +145,13 @@ void Executive::reconcile_gripper(double now) {
       auto sp = st_.geometry.side_pose(a.name(1), domain::to_string(a.side(2)));
       if (!sp || domain::geom::distance(*sp, st_.pose) > kUnlockDistance) continue;
       st_.wm.retract(a);
-      st_.wm.assert_fact({Pred::WpHeld, {a.obj(0), robot_name()}});
+      st_.wm.assert_fact({Pred::Holding, {robot_name(), a.obj(0)}});
       st_.gripper_mismatch_since = -1;
       return;
     }
     const std::string w = "WP-UNK-" + robot_name();
-    st_.wm.assert_fact({Pred::Wp, {w}});
-    st_.wm.assert_fact({Pred::WpCol, {w, domain::BaseColor::None, Rings{}, domain::CapColor::None}});
-    st_.wm.assert_fact({Pred::WpHeld, {w, robot_name()}});
+    st_.wm.assert_fact({Pred::WpUsable, {w}});
+    st_.wm.assert_fact({Pred::Holding, {robot_name(), w}});  // no colours: none known
   } else {
     forget_workpiece(st_.wm, held);
   }
@@ -178,7 +176,7 @@ void Executive::on_machine_broken(const std::string& m, double now) {
     }
   }
   // the refbox resets the machine: whatever was there is gone
-  for (Pred p : {Pred::MpsHandling, Pred::CsBuffered, Pred::RsFilled}) st_.wm.retract_all(p, m);
+  for (Pred p : {Pred::MpsHandling, Pred::CsBuffered, Pred::RsFilledWith}) st_.wm.retract_all(p, m);
   st_.wm.retract({Pred::ResetMps, {m}});
   st_.wm.retract({Pred::KeepFree, {m}});
   std::vector<Obj> gone;

@@ -245,12 +245,13 @@ TEST(Executive, PendingActionTimesOut) {
   ExecState& st = ex.mutable_state();
   w.run(ex, 3.0);
   // the robot holds a workpiece and the DS input is occupied: DISCARD is fine, put is not
-  st.wm.assert_fact(test::F("wp(WPX)"));
-  st.wm.assert_fact(test::F("wp-col(WPX,1,0,2)"));
-  st.wm.assert_fact(test::F("wp-held(WPX,R-1)"));
+  st.wm.assert_fact(test::F("wp-usable(WPX)"));
+  st.wm.assert_fact(test::F("wp-base-color(WPX,BASE_RED)"));
+  st.wm.assert_fact(test::F("wp-cap-color(WPX,CAP_GREY)"));
+  st.wm.assert_fact(test::F("holding(R-1,WPX)"));
   st.wm.assert_fact(test::F("wp-order(WPX,1)"));
   st.wm.assert_fact(test::F("wp-at(WPY,C-DS,INPUT)"));
-  st.wm.assert_fact(test::F("wp(WPY)"));
+  st.wm.assert_fact(test::F("wp-usable(WPY)"));
   w.add_order(1, 0, 1, 2);
   w.machines["C-DS"].state = "IDLE";
   w.run(ex, 80.0);
@@ -293,9 +294,10 @@ TEST(Executive, KeepsHeldProductBeforeDiscarding) {
   Executive ex(test::single_robot_config());
   w.run(ex, 3.0);
   ExecState& st = ex.mutable_state();
-  st.wm.assert_fact(test::F("wp(WPX)"));
-  st.wm.assert_fact(test::F("wp-col(WPX,1,1,0)"));
-  st.wm.assert_fact(test::F("wp-held(WPX,R-1)"));
+  st.wm.assert_fact(test::F("wp-usable(WPX)"));
+  st.wm.assert_fact(test::F("wp-base-color(WPX,BASE_RED)"));
+  st.wm.assert_fact(test::F("wp-ring1-color(WPX,RING_BLUE)"));
+  st.wm.assert_fact(test::F("holding(R-1,WPX)"));
   st.wm.assert_fact(test::F("wp-order(WPX,4)"));
   w.set_holding(1, true);
   w.machines["C-RS2"].state = "BROKEN";  // the RS of ring 2 cannot take it
@@ -342,14 +344,14 @@ TEST(Executive, GripperSensorReconcilesWorldModel) {
     c.enable_bot = false;  // nothing but NO-PROGRESS: the robot fetches nothing itself
     Executive ex(c);
     w.run(ex, 3.0);
-    ex.mutable_state().wm.assert_fact(test::F("wp(WPY)"));
-    ex.mutable_state().wm.assert_fact(test::F("wp-col(WPY,1,0,0)"));
-    ex.mutable_state().wm.assert_fact(test::F("wp-held(WPY,R-1)"));
+    ex.mutable_state().wm.assert_fact(test::F("wp-usable(WPY)"));
+    ex.mutable_state().wm.assert_fact(test::F("wp-base-color(WPY,BASE_RED)"));
+    ex.mutable_state().wm.assert_fact(test::F("holding(R-1,WPY)"));
     w.run(ex, 4.0);
     EXPECT_EQ(ex.held_wp(), "WPY");  // not yet: the sensor gets 3 s
     w.run(ex, 8.0);
     EXPECT_EQ(ex.held_wp(), "");
-    EXPECT_FALSE(ex.state().wm.has(test::F("wp(WPY)")));
+    EXPECT_FALSE(ex.state().wm.has(test::F("wp-usable(WPY)")));
   }
 }
 

@@ -56,8 +56,9 @@ TEST(Fact, KeyRoundTrip) {
   EXPECT_EQ(*p, f);
   EXPECT_EQ(p->obj(1), Obj("C-BS"));
   EXPECT_EQ(p->side(2), Side::Output);
-  for (const char* key : {"mps-handling(C-RS1,RING,2,WP-3,1,0)", "wp-col(WP-2,1,0,0)", "wp-col(WP-2,3,124,2)",
-                          "delivered(3,2)", "explored(C-RS2,-15,270)", "shelf-taken(C-CS1,0)", "cs-buffered(C-CS2,1)"}) {
+  for (const char* key : {"mps-handling(C-RS1,RING,2,WP-3,1,0)", "wp-base-color(WP-2,BASE_RED)", "wp-ring3-color(WP-2,RING_YELLOW)",
+                          "delivered(3,2)", "explored(C-RS2,-15,270)", "spot-free(C-CS1,LEFT)", "cs-buffered(C-CS2,CAP_BLACK)",
+                          "rs-filled-with(C-RS1,THREE)", "holding(R-1,WP-2)"}) {
     auto k = Fact::parse(key);
     ASSERT_TRUE(k) << key;
     EXPECT_EQ(k->key(), key);
@@ -65,16 +66,27 @@ TEST(Fact, KeyRoundTrip) {
   EXPECT_EQ(Fact::parse("mps-handling(C-RS1,RING,2,WP-3,1,0)")->pred, Pred::MpsHandling);
 }
 
-// Tests that colours, rings and numbers are typed values of domain/, not text.
+// Tests that colours, counts, spots and numbers are typed values of domain/, written as the
+// domain's constants, and that a workpiece's colours are one atom per colour, none for *_NONE.
 TEST(Fact, TypedValues) {
-  const Fact col{Pred::WpCol, {"WP-7", BaseColor::Silver, Rings{RingColor::Blue, RingColor::Yellow}, CapColor::Grey}};
-  EXPECT_EQ(col.key(), "wp-col(WP-7,3,14,2)");
-  EXPECT_EQ(col.base(1), BaseColor::Silver);
-  EXPECT_EQ(col.rings(2), (Rings{RingColor::Blue, RingColor::Yellow}));
-  EXPECT_EQ(col.cap(3), CapColor::Grey);
-  const Fact none{Pred::WpCol, {"WP-8", BaseColor::None, Rings{}, CapColor::None}};
-  EXPECT_EQ(none.key(), "wp-col(WP-8,0,0,0)");
-  EXPECT_TRUE(none.rings(2).empty());
+  const auto col = colour_facts("WP-7", BaseColor::Silver, Rings{RingColor::Blue, RingColor::Yellow}, CapColor::Grey);
+  std::vector<std::string> keys;
+  for (const auto& f : col) keys.push_back(f.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"wp-base-color(WP-7,BASE_SILVER)", "wp-ring1-color(WP-7,RING_BLUE)",
+                                            "wp-ring2-color(WP-7,RING_YELLOW)", "wp-cap-color(WP-7,CAP_GREY)"}));
+  EXPECT_EQ(col[0].base(1), BaseColor::Silver);
+  EXPECT_EQ(col[2].ring(1), RingColor::Yellow);
+  EXPECT_EQ(col[3].cap(1), CapColor::Grey);
+  EXPECT_TRUE(colour_facts("WP-8", BaseColor::None, Rings{}, CapColor::None).empty());
+  EXPECT_FALSE((Fact{Pred::WpCapColor, {"WP-8", CapColor::None}}.kept()));
+  EXPECT_FALSE((Fact{Pred::RsFilledWith, {"C-RS1", Val::count(0)}}.kept()));
+  EXPECT_TRUE((Fact{Pred::RsFilledWith, {"C-RS1", Val::count(1)}}.kept()));
+  EXPECT_EQ((Fact{Pred::SpotFree, {"C-CS1", Val::spot(2)}}.key()), "spot-free(C-CS1,RIGHT)");
+  EXPECT_THROW(Val::count(4), std::logic_error);
+  EXPECT_THROW(Val::spot(-1), std::logic_error);
+  EXPECT_EQ(Fact::parse("holding(R-2,WP-7)")->subject(), Obj("WP-7"));  // a holding is about the piece
+  EXPECT_TRUE(functional(Pred::Holding));
+  EXPECT_FALSE(functional(Pred::SpotFree));
   const Fact d{Pred::Delivered, {4, 2}};
   EXPECT_EQ(d.num(0), 4);
   EXPECT_TRUE(d.is(1, 2));
@@ -83,8 +95,8 @@ TEST(Fact, TypedValues) {
   EXPECT_THROW(Val::number(""), std::logic_error);
   EXPECT_THROW(Val::number("07"), std::logic_error);
   EXPECT_THROW(Val::number("1a"), std::logic_error);
-  EXPECT_THROW(Val(Rings{RingColor::Blue, RingColor::None}), std::logic_error);
-  EXPECT_THROW(Val(Rings(4, RingColor::Blue)), std::logic_error);
+  EXPECT_THROW(colour_facts("W", BaseColor::Red, Rings{RingColor::Blue, RingColor::None}, CapColor::None), std::logic_error);
+  EXPECT_THROW(colour_facts("W", BaseColor::Red, Rings(4, RingColor::Blue), CapColor::None), std::logic_error);
 }
 
 // Tests that a fact of the wrong arity or with an argument of the wrong kind cannot be built.
@@ -93,20 +105,24 @@ TEST(Fact, BuildChecksArityAndKinds) {
   EXPECT_THROW((Fact{Pred::WpAt, {"WP-2", "C-BS", "OUTPUT"}}), std::logic_error);  // a side, not a name
   EXPECT_THROW((Fact{Pred::Delivered, {"3", 2}}), std::logic_error);             // a number, not a name
   EXPECT_THROW((Fact{Pred::CsBuffered, {"C-CS1", 1}}), std::logic_error);        // a cap colour, not a number
+  EXPECT_THROW((Fact{Pred::RsFilledWith, {"C-RS1", 1}}), std::logic_error);      // a count, not a number
   EXPECT_THROW((Fact{Pred::Delivered, {3, 2}}.obj(0)), std::logic_error);
 }
 
 // Tests that keys with an unknown predicate, a wrong arity or an out-of-kind value are rejected.
 TEST(Fact, RejectsUnknownPredicateAndWrongArity) {
-  EXPECT_FALSE(Fact::parse("wp-usable(WP-1)"));          // a PDDL atom we do not share
+  EXPECT_FALSE(Fact::parse("wp-unused(WP-1)"));          // a PDDL atom we do not share
+  EXPECT_FALSE(Fact::parse("wp-col(WP-1,1,0,0)"));        // the old wire form: no predicate of ours
   EXPECT_FALSE(Fact::parse("wp-at(WP-1,C-BS)"));          // wp-at has three arguments
   EXPECT_FALSE(Fact::parse("wp-at(WP-1,C-BS,INPUT"));     // no closing parenthesis
   EXPECT_FALSE(Fact::parse("reset-mps()"));
   EXPECT_FALSE(Fact::parse("wp-at(WP-1,C-BS,WAIT)"));     // no machine side
-  EXPECT_FALSE(Fact::parse("wp-col(WP-1,5,0,0)"));        // base colour codes are 0..4
-  EXPECT_FALSE(Fact::parse("wp-col(WP-1,1,15,0)"));       // ring colour codes are 1..4
-  EXPECT_FALSE(Fact::parse("wp-col(WP-1,1,1234,0)"));     // at most three rings
-  EXPECT_FALSE(Fact::parse("cs-buffered(C-CS1,3)"));      // cap colour codes are 0..2
+  EXPECT_FALSE(Fact::parse("wp-base-color(WP-1,1)"));     // a colour is the domain's constant
+  EXPECT_FALSE(Fact::parse("wp-ring1-color(WP-1,RED)"));  // no ring colour
+  EXPECT_FALSE(Fact::parse("wp-ring4-color(WP-1,RING_BLUE)"));  // three rings at most
+  EXPECT_FALSE(Fact::parse("cs-buffered(C-CS1,BASE_RED)"));  // a base colour is no cap colour
+  EXPECT_FALSE(Fact::parse("rs-filled-with(C-RS1,FOUR)"));  // counts are ZERO..THREE
+  EXPECT_FALSE(Fact::parse("spot-free(C-CS1,3)"));
   EXPECT_FALSE(Fact::parse("delivered(x,1)"));
   EXPECT_FALSE(Fact::parse("delivered(01,1)"));           // not the canonical form: the key would change
   const std::size_t n = Obj::table_size();
@@ -125,7 +141,9 @@ TEST(FactStore, QueryInKeyOrderAndSetOnly) {
   FactStore wm;
   wm.assert_fact({Pred::WpAt, {"WP-10", "C-CS1", Side::Input}});
   wm.assert_fact({Pred::WpAt, {"WP-1", "C-BS", Side::Output}});
-  wm.assert_fact({Pred::Wp, {"WP-1"}});
+  wm.assert_fact({Pred::WpUsable, {"WP-1"}});
+  wm.assert_fact({Pred::Holding, {"R-2", "WP-1"}});
+  wm.assert_fact({Pred::Holding, {"R-1", "WP-10"}});
   auto at = wm.query(Pred::WpAt);
   ASSERT_EQ(at.size(), 2u);
   EXPECT_EQ(at[0].name(0), "WP-1");  // the replica's key order
@@ -135,8 +153,17 @@ TEST(FactStore, QueryInKeyOrderAndSetOnly) {
   wm.set_only(Pred::WpAt, "WP-1", Fact{Pred::WpAt, {"WP-1", "C-DS", Side::Input}});
   EXPECT_FALSE(wm.has({Pred::WpAt, {"WP-1", "C-BS", Side::Output}}));
   EXPECT_TRUE(wm.has({Pred::WpAt, {"WP-1", "C-DS", Side::Input}}));
+  wm.set_only(Pred::Holding, "WP-1", Fact{Pred::Holding, {"R-3", "WP-1"}});  // about the piece, not the robot
+  EXPECT_TRUE(wm.has({Pred::Holding, {"R-1", "WP-10"}}));
+  EXPECT_FALSE(wm.has({Pred::Holding, {"R-2", "WP-1"}}));
+  set_colours(wm, "WP-1", BaseColor::Red, Rings{RingColor::Green}, CapColor::None);
+  set_colours(wm, "WP-1", BaseColor::Red, Rings{RingColor::Green, RingColor::Blue}, CapColor::Black);
+  forget_workpiece(wm, "WP-10");
+  EXPECT_EQ(wm.keys(), (std::set<std::string>{"holding(R-3,WP-1)", "wp-at(WP-1,C-DS,INPUT)", "wp-base-color(WP-1,BASE_RED)",
+                                              "wp-cap-color(WP-1,CAP_BLACK)", "wp-ring1-color(WP-1,RING_GREEN)",
+                                              "wp-ring2-color(WP-1,RING_BLUE)", "wp-usable(WP-1)"}));
   forget_workpiece(wm, "WP-1");
-  EXPECT_EQ(wm.keys(), (std::set<std::string>{"wp-at(WP-10,C-CS1,INPUT)"}));
+  EXPECT_TRUE(wm.keys().empty());
 }
 
 TEST(FactStore, PeerKeysParsedAtIngest) {

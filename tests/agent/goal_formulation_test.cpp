@@ -45,10 +45,12 @@ TEST(MachineTypes, ParsedAtIngest) {
 // Tests that the workpiece view reads the typed facts: colours as domain/ enums, place, holder
 // and order, in name order, and that a piece without wp(w) is no workpiece.
 TEST_F(Formulation, WorkpieceViewIsTyped) {
-  for (const char* k : {"wp(WP-B)", "wp-col(WP-B,2,31,1)", "wp-at(WP-B,C-RS1,OUTPUT)", "wp-order(WP-B,4)", "wp(WP-A)",
-                        "wp-col(WP-A,4,0,2)", "wp-held(WP-A,R-1)", "wp-col(WP-GHOST,1,0,0)"})
+  for (const char* k : {"wp-usable(WP-B)", "wp-base-color(WP-B,BASE_BLACK)", "wp-ring1-color(WP-B,RING_ORANGE)",
+                        "wp-ring2-color(WP-B,RING_BLUE)", "wp-cap-color(WP-B,CAP_BLACK)", "wp-at(WP-B,C-RS1,OUTPUT)",
+                        "wp-order(WP-B,4)", "wp-usable(WP-A)", "wp-base-color(WP-A,BASE_CLEAR)", "wp-cap-color(WP-A,CAP_GREY)",
+                        "holding(R-1,WP-A)", "wp-base-color(WP-GHOST,BASE_RED)"})
     st().wm.assert_fact(F(k));
-  st().wm.assert_fact(F("cs-buffered(C-CS2,2)"));
+  st().wm.assert_fact(F("cs-buffered(C-CS2,CAP_GREY)"));
   const Ctx c = ex.ctx(100);
   const auto ws = c.workpieces();
   ASSERT_EQ(ws.size(), 2u);
@@ -83,8 +85,8 @@ TEST_F(Formulation, ResetMpsFromTheSyncedRequest) {
 }
 
 TEST_F(Formulation, ClearMpsOnlyAtAMachineReadyAtOutput) {
-  st().wm.assert_fact(F("wp(CC-1)"));
-  st().wm.assert_fact(F("wp-col(CC-1,4,0,0)"));  // a carrier whose cap was retrieved
+  st().wm.assert_fact(F("wp-usable(CC-1)"));
+  st().wm.assert_fact(F("wp-base-color(CC-1,BASE_CLEAR)"));  // a carrier whose cap was retrieved
   st().wm.assert_fact(F("wp-at(CC-1,C-CS1,OUTPUT)"));
   machine("C-CS1", "CS", domain::MachineState::Processing);
   EXPECT_TRUE(formulate("CLEAR-MPS").empty());
@@ -97,15 +99,15 @@ TEST_F(Formulation, ClearMpsOnlyAtAMachineReadyAtOutput) {
   EXPECT_EQ(c[0].goal.required, (std::vector<std::string>{"C-CS1-OUTPUT", "CC-1"}));
   st().wm.assert_fact(F("wp-at(WP-9,C-CS1,INPUT)"));  // the input is occupied: one more
   EXPECT_DOUBLE_EQ(formulate("CLEAR-MPS")[0].goal.priority, 71);
-  st().wm.assert_fact(F("wp(WP-H)"));
-  st().wm.assert_fact(F("wp-held(WP-H,R-1)"));  // a robot with something in the gripper clears nothing
+  st().wm.assert_fact(F("wp-usable(WP-H)"));
+  st().wm.assert_fact(F("holding(R-1,WP-H)"));  // a robot with something in the gripper clears nothing
   EXPECT_TRUE(formulate("CLEAR-MPS").empty());
 }
 
 TEST_F(Formulation, FillRsSkipsBrokenAndFullRingStations) {
-  st().wm.assert_fact(F("wp(WP-B)"));
-  st().wm.assert_fact(F("wp-col(WP-B,1,0,0)"));
-  st().wm.assert_fact(F("wp-held(WP-B,R-1)"));
+  st().wm.assert_fact(F("wp-usable(WP-B)"));
+  st().wm.assert_fact(F("wp-base-color(WP-B,BASE_RED)"));
+  st().wm.assert_fact(F("holding(R-1,WP-B)"));
   machine("C-RS1", "RS", domain::MachineState::Broken);
   st().refbox.machines["C-RS1"].ring_colors = {1, 2};
   st().refbox.ring_cost = {{1, 2}, {2, 0}};
@@ -123,7 +125,7 @@ TEST_F(Formulation, FillRsSkipsBrokenAndFullRingStations) {
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].goal.params.at("mps"), "C-RS1");
   EXPECT_EQ(c[0].goal.params.at("rs-before"), "0");
-  st().wm.assert_fact(F("rs-filled(C-RS1,3)"));
+  st().wm.assert_fact(F("rs-filled-with(C-RS1,THREE)"));
   EXPECT_TRUE(formulate("FILL-RS").empty());
 }
 

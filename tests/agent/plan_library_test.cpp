@@ -44,8 +44,8 @@ TEST_F(PlanFixture, DeliverFromMachine) {
 
 // Tests that DELIVER skips the pick-up prefix when the robot already holds the workpiece.
 TEST_F(PlanFixture, DeliverWhenHoldingSkipsPrefix) {
-  ex.mutable_state().wm.assert_fact(test::F("wp(WP1)"));
-  ex.mutable_state().wm.assert_fact(test::F("wp-held(WP1,R-1)"));
+  ex.mutable_state().wm.assert_fact(test::F("wp-usable(WP1)"));
+  ex.mutable_state().wm.assert_fact(test::F("holding(R-1,WP1)"));
   auto plan = expand_plan(goal("DELIVER", {{"mps", "C-CS1"}, {"ds", "C-DS"}, {"order", "3"}, {"wp", "WP1"}}), ctx());
   std::vector<std::string> want{"go-wait", "location-lock", "move", "lock", "wp-put", "prepare-ds", "fulfill-order", "unlock",
                                 "location-unlock", "go-wait"};
@@ -85,9 +85,10 @@ TEST_F(PlanFixture, OtherPlans) {
 
 // Tests that FILL-CAP with a held cap carrier (after a failed put) skips the shelf.
 TEST_F(PlanFixture, FillCapWhenHoldingCarrier) {
-  ex.mutable_state().wm.assert_fact(test::F("wp(CC1)"));
-  ex.mutable_state().wm.assert_fact(test::F("wp-col(CC1,4,0,1)"));
-  ex.mutable_state().wm.assert_fact(test::F("wp-held(CC1,R-1)"));
+  ex.mutable_state().wm.assert_fact(test::F("wp-usable(CC1)"));
+  ex.mutable_state().wm.assert_fact(test::F("wp-base-color(CC1,BASE_CLEAR)"));
+  ex.mutable_state().wm.assert_fact(test::F("wp-cap-color(CC1,CAP_BLACK)"));
+  ex.mutable_state().wm.assert_fact(test::F("holding(R-1,CC1)"));
   EXPECT_EQ(names(expand_plan(goal("FILL-CAP", {{"mps", "C-CS2"}, {"cc", "CC1"}, {"slot", ""}, {"cap-color", "1"}}), ctx())),
             (std::vector<std::string>{"go-wait", "location-lock", "move", "wp-put", "request-cs-retrieve-cap",
                                       "location-unlock", "go-wait"}));

@@ -48,8 +48,8 @@ struct Loop : ::testing::Test {
 
 // Tests that a wp-get is judged on the projected state: robot place, workpiece, machine state.
 TEST_F(Loop, WpGetDecidedByDomain) {
-  st().wm.assert_fact(test::F("wp(WP-1)"));
-  st().wm.assert_fact(test::F("wp-col(WP-1,1,0,0)"));
+  st().wm.assert_fact(test::F("wp-usable(WP-1)"));
+  st().wm.assert_fact(test::F("wp-base-color(WP-1,BASE_RED)"));
   st().wm.assert_fact(test::F("wp-at(WP-1,C-BS,OUTPUT)"));
   st().refbox.machines["C-BS"].state = domain::MachineState::ReadyAtOutput;
   st().at_place = RobotPlace{"C-BS", "OUTPUT"};
@@ -72,14 +72,14 @@ TEST_F(Loop, WpGetDecidedByDomain) {
   st().at_place = RobotPlace{"C-BS", "OUTPUT"};
   std::set<pddl::Atom> priv;
   apply(get, priv);
-  EXPECT_TRUE(st().wm.has(test::F("wp-held(WP-1,R-1)")));
+  EXPECT_TRUE(st().wm.has(test::F("holding(R-1,WP-1)")));
   EXPECT_FALSE(st().wm.has(test::F("wp-at(WP-1,C-BS,OUTPUT)")));
-  EXPECT_TRUE(st().wm.has(test::F("wp-col(WP-1,1,0,0)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-base-color(WP-1,BASE_RED)")));
   EXPECT_EQ(ex.held_wp(), "WP-1");
   // holding now: a second get is refused for want of a free gripper
   st().refbox.machines["C-BS"].state = domain::MachineState::ReadyAtOutput;
-  st().wm.assert_fact(test::F("wp(WP-2)"));
-  st().wm.assert_fact(test::F("wp-col(WP-2,1,0,0)"));
+  st().wm.assert_fact(test::F("wp-usable(WP-2)"));
+  st().wm.assert_fact(test::F("wp-base-color(WP-2,BASE_RED)"));
   st().wm.assert_fact(test::F("wp-at(WP-2,C-BS,OUTPUT)"));
   EXPECT_EQ(ex.not_executable(0, make("wp-get", {{"m", "C-BS"}, {"side", "OUTPUT"}, {"wp", "WP-2"}}), t),
             (Strings{"can-hold(R-1)"}));
@@ -88,10 +88,11 @@ TEST_F(Loop, WpGetDecidedByDomain) {
 // Tests a ring mount: the goal's private rs-prepared-color is needed, and the effects move the
 // workpiece to the output with its second ring and take the bases off the slide.
 TEST_F(Loop, RingMountNeedsPreparedColourAndUpdatesSlide) {
-  st().wm.assert_fact(test::F("wp(WP-2)"));
-  st().wm.assert_fact(test::F("wp-col(WP-2,2,2,0)"));  // BLACK base, GREEN first ring
+  st().wm.assert_fact(test::F("wp-usable(WP-2)"));
+  st().wm.assert_fact(test::F("wp-base-color(WP-2,BASE_BLACK)"));  // BLACK base, GREEN first ring
+  st().wm.assert_fact(test::F("wp-ring1-color(WP-2,RING_GREEN)"));
   st().wm.assert_fact(test::F("wp-at(WP-2,C-RS1,INPUT)"));
-  st().wm.assert_fact(test::F("rs-filled(C-RS1,2)"));
+  st().wm.assert_fact(test::F("rs-filled-with(C-RS1,TWO)"));
   st().refbox.machines["C-RS1"].state = domain::MachineState::ReadyAtOutput;
   ASSERT_EQ(ex.locks().request("C-RS1", t), LockState::Acquired);  // no peers: granted at once
   // BLUE costs one base in the fake world
@@ -102,14 +103,16 @@ TEST_F(Loop, RingMountNeedsPreparedColourAndUpdatesSlide) {
   EXPECT_EQ(view(mount).action.str(), "rs-mount-ring2(C-RS1,WP-2,RING_BLUE,RING_GREEN,TWO,ONE,ONE)");
 
   apply(mount, st().goal_atoms[7]);
-  EXPECT_TRUE(st().wm.has(test::F("wp-col(WP-2,2,21,0)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-base-color(WP-2,BASE_BLACK)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-ring1-color(WP-2,RING_GREEN)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-ring2-color(WP-2,RING_BLUE)")));
   EXPECT_TRUE(st().wm.has(test::F("wp-at(WP-2,C-RS1,OUTPUT)")));
   EXPECT_FALSE(st().wm.has(test::F("wp-at(WP-2,C-RS1,INPUT)")));
-  EXPECT_TRUE(st().wm.has(test::F("rs-filled(C-RS1,1)")));
-  EXPECT_FALSE(st().wm.has(test::F("rs-filled(C-RS1,2)")));
+  EXPECT_TRUE(st().wm.has(test::F("rs-filled-with(C-RS1,ONE)")));
+  EXPECT_FALSE(st().wm.has(test::F("rs-filled-with(C-RS1,TWO)")));
   EXPECT_TRUE(st().goal_atoms[7].empty());  // the prepared colour is used up
   // a third ring on a product whose slide has no base for it
-  st().wm.retract(test::F("rs-filled(C-RS1,1)"));
+  st().wm.retract(test::F("rs-filled-with(C-RS1,ONE)"));
   st().goal_atoms[8] = {pddl::Atom{"rs-prepared-color", {"C-RS1", "RING_BLUE"}}};
   st().wm.retract(test::F("wp-at(WP-2,C-RS1,OUTPUT)"));
   st().wm.assert_fact(test::F("wp-at(WP-2,C-RS1,INPUT)"));
@@ -119,22 +122,22 @@ TEST_F(Loop, RingMountNeedsPreparedColourAndUpdatesSlide) {
 
 // Tests the slide: a base goes onto it (the workpiece is used up) until it holds three.
 TEST_F(Loop, SlideCountsToThree) {
-  st().wm.assert_fact(test::F("wp(WP-3)"));
-  st().wm.assert_fact(test::F("wp-col(WP-3,3,0,0)"));
-  st().wm.assert_fact(test::F("wp-held(WP-3,R-1)"));
+  st().wm.assert_fact(test::F("wp-usable(WP-3)"));
+  st().wm.assert_fact(test::F("wp-base-color(WP-3,BASE_SILVER)"));
+  st().wm.assert_fact(test::F("holding(R-1,WP-3)"));
   st().at_place = RobotPlace{"C-RS2", "INPUT"};
   const Action slide = make("wp-put-slide-cc", {{"m", "C-RS2"}, {"wp", "WP-3"}});
   EXPECT_EQ(view(slide).action.str(), "wp-put-slide-cc(R-1,WP-3,C-RS2,ZERO,ONE)");
   std::set<pddl::Atom> priv;
   apply(slide, priv);
-  EXPECT_FALSE(st().wm.has(test::F("wp(WP-3)")));
-  EXPECT_FALSE(st().wm.has(test::F("wp-held(WP-3,R-1)")));
-  EXPECT_FALSE(st().wm.has(test::F("wp-col(WP-3,3,0,0)")));
-  EXPECT_TRUE(st().wm.has(test::F("rs-filled(C-RS2,1)")));
-  st().wm.retract(test::F("rs-filled(C-RS2,1)"));
-  st().wm.assert_fact(test::F("rs-filled(C-RS2,3)"));
-  st().wm.assert_fact(test::F("wp(WP-4)"));
-  st().wm.assert_fact(test::F("wp-held(WP-4,R-1)"));
+  EXPECT_FALSE(st().wm.has(test::F("wp-usable(WP-3)")));
+  EXPECT_FALSE(st().wm.has(test::F("holding(R-1,WP-3)")));
+  EXPECT_FALSE(st().wm.has(test::F("wp-base-color(WP-3,BASE_SILVER)")));
+  EXPECT_TRUE(st().wm.has(test::F("rs-filled-with(C-RS2,ONE)")));
+  st().wm.retract(test::F("rs-filled-with(C-RS2,ONE)"));
+  st().wm.assert_fact(test::F("rs-filled-with(C-RS2,THREE)"));
+  st().wm.assert_fact(test::F("wp-usable(WP-4)"));
+  st().wm.assert_fact(test::F("holding(R-1,WP-4)"));
   EXPECT_EQ(ex.not_executable(0, make("wp-put-slide-cc", {{"m", "C-RS2"}, {"wp", "WP-4"}}), t), (Strings{"rs-inc(THREE,NA)"}));
   st().refbox.machines["C-RS2"].state = domain::MachineState::Broken;
   EXPECT_EQ(ex.not_executable(0, make("wp-put-slide-cc", {{"m", "C-RS2"}, {"wp", "WP-4"}}), t),
@@ -153,10 +156,11 @@ TEST_F(Loop, ShelfPickTakesTheSlot) {
   EXPECT_TRUE(ex.not_executable(0, pick, t).empty());
   std::set<pddl::Atom> priv;
   apply(pick, priv);
-  EXPECT_TRUE(st().wm.has(test::F("shelf-taken(C-CS1,1)")));
-  EXPECT_FALSE(st().wm.has(test::F("shelf-taken(C-CS1,0)")));
-  EXPECT_TRUE(st().wm.has(test::F("wp-held(CC-X,R-1)")));
-  EXPECT_TRUE(st().wm.has(test::F("wp-col(CC-X,4,0,2)")));
+  EXPECT_TRUE(st().wm.has(test::F("spot-free(C-CS1,MIDDLE)")));
+  EXPECT_FALSE(st().wm.has(test::F("spot-free(C-CS1,LEFT)")));
+  EXPECT_TRUE(st().wm.has(test::F("holding(R-1,CC-X)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-base-color(CC-X,BASE_CLEAR)")));
+  EXPECT_TRUE(st().wm.has(test::F("wp-cap-color(CC-X,CAP_GREY)")));
   EXPECT_EQ(ex.not_executable(0, make("wp-get-shelf", {{"m", "C-CS1"}, {"slot", "1"}, {"wp", "CC-Y"}, {"color", "2"}}), t),
             (Strings{"can-hold(R-1)", "wp-on-shelf(CC-Y,C-CS1,MIDDLE)"}));
 }
