@@ -40,7 +40,7 @@ Reference paper_reference() {
   };
   for (const auto& x : rows) {
     r.order.push_back(x.cls);
-    r.goals[x.cls] = GoalStats{x.fin, x.fail, x.tf, x.tl};
+    r.goals[x.cls] = GoalTally{x.fin, x.fail, x.tf, x.tl};
   }
   r.targets = {"FILL-CAP", "CLEAR-MPS", "MOUNT-FIRST-RING", "MOUNT-NEXT-RING", "MOUNT-CAP",
                "PRODUCE-C0", "DELIVER", "FILL-RS", "DISCARD"};
@@ -71,15 +71,15 @@ Reference load_reference(const std::string& file) {
   YamlMap goals = root.map("goals");
   for (const auto& k : goals.keys()) {
     YamlMap g = goals.map(k);
-    GoalStats s;
+    GoalTally s;
     s.finished = g.get<int>("finished");
     s.failed = g.get<int>("failed", 0);
-    s.time_finished = g.get<double>("time_finished");
-    s.time_failed = g.get<double>("time_failed", 0.0);
+    s.t_finished = g.get<double>("time_finished");
+    s.t_failed = g.get<double>("time_failed", 0.0);
     if (s.finished < 0) g.fail("finished", "expected a count >= 0");
     if (s.failed < 0) g.fail("failed", "expected a count >= 0");
-    if (!(s.time_finished >= 0)) g.fail("time_finished", "expected summed seconds >= 0");
-    if (!(s.time_failed >= 0)) g.fail("time_failed", "expected summed seconds >= 0");
+    if (!(s.t_finished >= 0)) g.fail("time_finished", "expected summed seconds >= 0");
+    if (!(s.t_failed >= 0)) g.fail("time_failed", "expected summed seconds >= 0");
     g.finish();
     r.order.push_back(k);
     r.goals[k] = s;
@@ -116,9 +116,9 @@ std::string reference_yaml(const Reference& r) {
   char b[256];
   os << "# reference numbers for rcll-bench report --against FILE (" << r.name << ")\n# times: summed seconds per class\ngoals:\n";
   for (const auto& c : r.order) {
-    const GoalStats& g = r.goals.at(c);
+    const GoalTally& g = r.goals.at(c);
     std::snprintf(b, sizeof b, "  %s: {finished: %d, failed: %d, time_finished: %.2f, time_failed: %.2f}\n", c.c_str(),
-                  g.finished, g.failed, g.time_finished, g.time_failed);
+                  g.finished, g.failed, g.t_finished, g.t_failed);
     os << b;
   }
   os << "game:\n";
@@ -194,20 +194,12 @@ std::string order_param(const GoalRecord& g) {
   return it == g.params->end() ? "" : it->second;
 }
 
-void count_goals(const std::vector<GoalRecord>& goals, std::map<std::string, GoalStats>& bench,
+void count_goals(const std::vector<GoalRecord>& goals, std::map<std::string, GoalTally>& bench,
                  std::set<std::string>& teams) {
   for (const auto& g : goals) {
     const std::string t = robot_team(g);
     if (!t.empty()) teams.insert(t);
-    const double d = g.end - g.start;
-    GoalStats& s = bench[g.cls];
-    if (g.outcome == GoalOutcome::Completed) {
-      ++s.finished;
-      s.time_finished += d;
-    } else if (g.outcome == GoalOutcome::Failed) {
-      ++s.failed;
-      s.time_failed += d;
-    }
+    bench[g.cls].add(g);
   }
 }
 
@@ -237,9 +229,9 @@ void c0_times(const std::vector<GoalRecord>& goals, const std::string& t, std::v
   }
 }
 
-using PerRun = std::vector<std::map<std::string, GoalStats>>;
+using PerRun = std::vector<std::map<std::string, GoalTally>>;
 
-void goal_rows(const Reference& ref, const std::map<std::string, GoalStats>& bench, const PerRun& per_run,
+void goal_rows(const Reference& ref, const std::map<std::string, GoalTally>& bench, const PerRun& per_run,
                Comparison& c) {
   for (const auto& cls : ref.order) {
     Comparison::Row row;
@@ -251,8 +243,8 @@ void goal_rows(const Reference& ref, const std::map<std::string, GoalStats>& ben
     row.time_ratio = row.ref.mean_finished() > 0 && row.bench.finished ? row.bench.mean_finished() / row.ref.mean_finished() : 0;
     row.rate_delta = row.bench.failure_rate() - row.ref.failure_rate();
     row.ok = row.time_ratio >= 0.75 && row.time_ratio <= 1.33 && std::fabs(row.rate_delta) <= 0.12 + 1e-12;
-    std::vector<GoalStats> runs;
-    for (const auto& r : per_run) runs.push_back(r.count(bench_class(cls)) ? r.at(bench_class(cls)) : GoalStats{});
+    std::vector<GoalTally> runs;
+    for (const auto& r : per_run) runs.push_back(r.count(bench_class(cls)) ? r.at(bench_class(cls)) : GoalTally{});
     std::tie(row.rate_lo, row.rate_hi) = rate_interval(runs);
     c.rows.push_back(row);
   }
@@ -307,7 +299,7 @@ std::pair<double, double> ratio_interval(const std::vector<std::pair<double, dou
 }
 }  // namespace
 
-std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, int resamples) {
+std::pair<double, double> rate_interval(const std::vector<GoalTally>& per_run, int resamples) {
   std::vector<std::pair<double, double>> items;
   for (const auto& g : per_run) items.emplace_back(g.failed, g.n());
   return ratio_interval(items, resamples);
@@ -315,7 +307,7 @@ std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, i
 
 Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   Comparison c;
-  std::map<std::string, GoalStats> bench;
+  std::map<std::string, GoalTally> bench;
   PerRun per_run;
   std::vector<std::pair<double, double>> run_scores;
   c.actions = task_types();
@@ -327,13 +319,7 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
     const auto& goals = rep.goals;
     auto& run = per_run.emplace_back();
     count_goals(goals, run, teams);
-    for (const auto& [cls, g] : run) {
-      GoalStats& all = bench[cls];
-      all.finished += g.finished;
-      all.failed += g.failed;
-      all.time_finished += g.time_finished;
-      all.time_failed += g.time_failed;
-    }
+    for (const auto& [cls, g] : run) bench[cls] += g;
     count_deliveries(rep, c, teams);
     auto& run_score = run_scores.emplace_back(0.0, 0.0);  // this run's points and team-games
     for (const auto& t : teams) {

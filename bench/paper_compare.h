@@ -24,19 +24,10 @@
 
 namespace rcll::bench {
 
-struct GoalStats {
-  int finished = 0, failed = 0;
-  double time_finished = 0, time_failed = 0;  // summed seconds
-  int n() const { return finished + failed; }
-  double failure_rate() const { return n() ? static_cast<double>(failed) / n() : 0.0; }
-  double mean_finished() const { return finished ? time_finished / finished : 0.0; }
-  double mean_all() const { return n() ? (time_finished + time_failed) / n() : 0.0; }
-};
-
 struct Reference {
   std::string name;                            // "paper" or the file
   std::vector<std::string> order;              // goal classes in table order
-  std::map<std::string, GoalStats> goals;      // by reference class name
+  std::map<std::string, GoalTally> goals;      // by reference class name
   std::vector<std::string> targets;            // classes with the fidelity targets
   double score_mean = 0, score_median = 0, score_reldev = 0;
   std::map<std::string, int> deliveries;       // C0..C3 over all games
@@ -56,7 +47,7 @@ std::string bench_class(const std::string& reference_class);
 struct Comparison {
   struct Row {
     std::string cls;
-    GoalStats bench, ref;
+    GoalTally bench, ref;
     bool target = false;
     double time_ratio = 0;  // bench / reference mean time of finished goals (0: no data)
     double rate_delta = 0;  // bench - reference failure rate
@@ -93,7 +84,7 @@ struct Comparison {
 /// (games) with replacement: a game's goals are correlated (one broken machine fails several), so
 /// the spread between sets of games is wider than a binomial interval says. Deterministic (a
 /// fixed seed, `resamples` draws); {-1, -1} with fewer than two runs or no goals at all.
-std::pair<double, double> rate_interval(const std::vector<GoalStats>& per_run, int resamples = 2000);
+std::pair<double, double> rate_interval(const std::vector<GoalTally>& per_run, int resamples = 2000);
 
 /// Aggregates report.json objects (teams that scored or acted count as team-games).
 Comparison compare(const std::vector<Report>& reports, const Reference& ref);

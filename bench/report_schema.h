@@ -151,11 +151,16 @@ struct Report {
   std::optional<ExpectationsRecord> expectations;
 };
 
-/// Finished and failed goals of one class, with their summed durations (end - start, seconds).
+/// Finished and failed goals of one class, with their summed durations (end - start, seconds):
+/// of one game, of many (+=), or of a reference such as the paper's Figure 6 (paper_compare.h).
 struct GoalTally {
   int finished = 0, failed = 0;
   double t_finished = 0, t_failed = 0;
   void add(const GoalRecord& g);  // COMPLETED counts as finished, FAILED as failed, the rest not
+  int n() const { return finished + failed; }
+  double failure_rate() const { return n() ? static_cast<double>(failed) / n() : 0.0; }
+  double mean_finished() const { return finished ? t_finished / finished : 0.0; }
+  double mean_all() const { return n() ? (t_finished + t_failed) / n() : 0.0; }
   GoalTally& operator+=(const GoalTally& o) {
     finished += o.finished;
     failed += o.failed;

@@ -95,7 +95,7 @@ TEST(PaperCompare, OneRecordedRun) {
 // Tests the bootstrap interval of a pooled failure rate: none for one run, a point for identical
 // runs, inside the per-run extremes and around the pooled rate for unlike runs, the same twice.
 TEST(PaperCompare, RateIntervalOverGames) {
-  GoalStats low, high, empty;
+  GoalTally low, high, empty;
   low.finished = 8, low.failed = 2;    // 0.2
   high.finished = 2, high.failed = 8;  // 0.8
   EXPECT_EQ(rate_interval({low}), std::make_pair(-1.0, -1.0));
@@ -103,7 +103,7 @@ TEST(PaperCompare, RateIntervalOverGames) {
   const auto same = rate_interval({low, low, low});
   EXPECT_DOUBLE_EQ(same.first, 0.2);
   EXPECT_DOUBLE_EQ(same.second, 0.2);
-  std::vector<GoalStats> mixed;
+  std::vector<GoalTally> mixed;
   for (int i = 0; i < 10; ++i) mixed.push_back(i % 2 ? high : low);
   const auto [lo, hi] = rate_interval(mixed);
   EXPECT_GE(lo, 0.2);
@@ -147,7 +147,7 @@ TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
   Reference r = load_reference(f);
   EXPECT_EQ(r.order, paper_reference().order);
   EXPECT_EQ(r.goals.at("FILL-RS").failed, 88);
-  EXPECT_NEAR(r.goals.at("FILL-RS").time_finished, 8576.59, 1e-9);
+  EXPECT_NEAR(r.goals.at("FILL-RS").t_finished, 8576.59, 1e-9);
   EXPECT_DOUBLE_EQ(r.score_median, 135);
   EXPECT_DOUBLE_EQ(r.c0_hi, 240);
   EXPECT_EQ(r.targets.size(), 9u);
