@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 
+#include "bench/figure_data.h"
 #include "bench/render_cmd.h"
 #include "bench/report_schema.h"
 #include "bus/exit_codes.h"
@@ -45,22 +45,22 @@ int cmd_figures(const FiguresArgs& a) {
                  a.input.c_str());
     return kExitBadInput;
   }
-  std::vector<std::unique_ptr<nlohmann::json>> reports;
+  std::vector<Report> reports;
   for (const auto& r : runs) {
     const fs::path p = r / "report.json";
     std::ifstream in(p);
-    auto j = std::make_unique<nlohmann::json>(nlohmann::json::parse(in, nullptr, false));
+    const auto j = nlohmann::json::parse(in, nullptr, false);
     try {
-      if (j->is_discarded()) throw SchemaError("not valid JSON");
-      report_from_json(*j);  // the figures read its records: they must fit the schema
+      if (j.is_discarded()) throw SchemaError("not valid JSON");
+      reports.push_back(report_from_json(j));  // the figures read its typed records
     } catch (const SchemaError& e) {
       std::fprintf(stderr, "rcll-bench: figures: %s: %s\n", p.string().c_str(), e.what());
       return kExitBadInput;
     }
-    reports.push_back(std::move(j));
   }
-  std::vector<const nlohmann::json*> all;
-  for (const auto& r : reports) all.push_back(r.get());
+  std::vector<render::ProductionTime> times;
+  for (const auto& r : reports)
+    for (const auto& t : production_times(r)) times.push_back(t);
   const fs::path out = a.out.empty() ? fs::path(a.input) / "figures" : fs::path(a.out);
   try {
     fs::create_directories(out);
@@ -70,13 +70,13 @@ int cmd_figures(const FiguresArgs& a) {
       std::printf("%s\n", (out / name).string().c_str());
       ++n;
     };
-    write(render::figure_production_times(all, a.width * 3 / 4), "figure5_production_times.png");
-    write(render::figure_goal_stats(all, a.width), "figure6_goal_stats.png");
+    write(render::figure_production_times(times, reports.size(), a.width * 3 / 4), "figure5_production_times.png");
+    write(render::figure_goal_stats(class_totals(reports), reports.size(), a.width), "figure6_goal_stats.png");
     if (runs.size() == 1) {
-      write(render::figure_goal_schedule(*all[0], a.width), "figure7_goal_schedule.png");
+      write(render::figure_goal_schedule(goal_schedule(reports[0]), a.width), "figure7_goal_schedule.png");
     } else {
       for (size_t i = 0; i < runs.size(); ++i)
-        write(render::figure_goal_schedule(*all[i], a.width),
+        write(render::figure_goal_schedule(goal_schedule(reports[i]), a.width),
               "figure7_goal_schedule_" + runs[i].filename().string() + ".png");
     }
     std::fprintf(stderr, "%d figures from %zu run%s in %s\n", n, runs.size(), runs.size() == 1 ? "" : "s",

@@ -10,8 +10,6 @@
 namespace rcll::render {
 namespace {
 
-using json = nlohmann::json;
-
 constexpr Rgb kBg{255, 255, 255};
 constexpr Rgb kInk{30, 30, 34};
 constexpr Rgb kAxis{60, 60, 66};
@@ -90,25 +88,6 @@ std::string num(double v) {
   return b;
 }
 
-double d(const json& j, const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : 0.0; }
-std::string s(const json& j, const char* k) {
-  return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string();
-}
-std::string param(const json& g, const char* k) {
-  if (!g.contains("params") || !g["params"].is_object()) return "";
-  const json& p = g["params"];
-  if (!p.contains(k)) return "";
-  return p[k].is_string() ? p[k].get<std::string>() : p[k].dump();
-}
-bool dispatched(const json& g) {
-  const std::string o = s(g, "outcome");
-  return o == "COMPLETED" || o == "FAILED";
-}
-const json& arr(const json& r, const char* k) {
-  static const json empty = json::array();
-  return r.contains(k) && r[k].is_array() ? r[k] : empty;
-}
-
 }  // namespace
 
 ClassColor goal_class_color(const std::string& cls) {
@@ -130,62 +109,15 @@ ClassColor goal_class_color(const std::string& cls) {
   return ClassColor{uint8_t(60 + h % 160), uint8_t(60 + (h >> 8) % 160), uint8_t(60 + (h >> 16) % 160)};
 }
 
-std::vector<ProductionTime> production_times(const json& report) {
-  std::map<std::string, int> complexity;  // order id -> complexity
-  for (const auto& o : arr(report, "orders")) {
-    const std::string c = s(o, "complexity");
-    if (o.contains("id") && c.size() == 2 && c[0] == 'C')
-      complexity[o["id"].is_number() ? std::to_string(o["id"].get<int>()) : s(o, "id")] = c[1] - '0';
-  }
-  // Goals by team (robot "C-R1" -> "C") and workpiece.
-  std::map<std::pair<std::string, std::string>, double> first_start;
-  for (const auto& g : arr(report, "goals")) {
-    const std::string wp = param(g, "wp");
-    if (wp.empty() || !dispatched(g)) continue;
-    const auto key = std::make_pair(s(g, "robot").substr(0, 1), wp);
-    auto it = first_start.find(key);
-    if (it == first_start.end() || d(g, "start") < it->second) first_start[key] = d(g, "start");
-  }
-  std::vector<ProductionTime> out;
-  for (const auto& g : arr(report, "goals")) {
-    if (s(g, "class") != "DELIVER" || s(g, "outcome") != "COMPLETED") continue;
-    auto c = complexity.find(param(g, "order"));
-    auto f = first_start.find({s(g, "robot").substr(0, 1), param(g, "wp")});
-    if (c == complexity.end() || f == first_start.end()) continue;
-    out.push_back({c->second, d(g, "end") - f->second});
-  }
-  return out;
-}
-
-std::map<std::string, GoalStats> goal_stats(const std::vector<const json*>& reports) {
-  std::map<std::string, GoalStats> m;
-  for (const json* r : reports)
-    for (const auto& g : arr(*r, "goals")) {
-      const std::string o = s(g, "outcome");
-      const double dur = d(g, "end") - d(g, "start");
-      GoalStats& st = m[s(g, "class")];
-      if (o == "COMPLETED") {
-        ++st.finished;
-        st.t_finished += dur;
-      } else if (o == "FAILED") {
-        ++st.failed;
-        st.t_failed += dur;
-      }
-    }
-  for (auto it = m.begin(); it != m.end();) it = it->second.finished + it->second.failed == 0 ? m.erase(it) : ++it;
-  return m;
-}
-
 // ------------------------------------------------------------------------------------------
 // Figure 5: production time per complexity, box plots (minutes).
 
-Image figure_production_times(const std::vector<const json*>& reports, int width) {
+Image figure_production_times(const std::vector<ProductionTime>& times, std::size_t games, int width) {
   const int W = std::max(480, width), H = int(W * 0.62);
   Raster R(W, H);
   std::vector<double> per[4];
-  for (const json* r : reports)
-    for (const auto& p : production_times(*r))
-      if (p.complexity >= 0 && p.complexity <= 3) per[p.complexity].push_back(p.seconds / 60.0);
+  for (const auto& p : times)
+    if (p.complexity >= 0 && p.complexity <= 3) per[p.complexity].push_back(p.seconds / 60.0);
   int total = 0;
   double hi = 1;
   for (auto& v : per) {
@@ -195,8 +127,7 @@ Image figure_production_times(const std::vector<const json*>& reports, int width
   }
   const double L = 80, Rr = W - 30, T = 60, B = H - 70;
   R.text("Production time of delivered products", W / 2.0, 24, 18, kInk, Face::Bold, Align::Centre);
-  R.text(std::to_string(total) + " deliveries from " + std::to_string(reports.size()) +
-             (reports.size() == 1 ? " game" : " games"),
+  R.text(std::to_string(total) + " deliveries from " + std::to_string(games) + (games == 1 ? " game" : " games"),
          W / 2.0, 44, 12, kMuted, Face::Regular, Align::Centre);
   const auto ticks = nice_ticks(hi * 1.05);
   const double top = ticks.back();
@@ -246,12 +177,14 @@ Image figure_production_times(const std::vector<const json*>& reports, int width
 // ------------------------------------------------------------------------------------------
 // Figure 6: per-goal-class statistics: counts and total times, completed vs failed.
 
-Image figure_goal_stats(const std::vector<const json*>& reports, int width) {
-  const auto st = goal_stats(reports);
+Image figure_goal_stats(const std::map<std::string, ClassTotals>& classes, std::size_t games, int width) {
+  std::map<std::string, ClassTotals> st;  // the classes with dispatched goals
+  for (const auto& [k, v] : classes)
+    if (v.finished + v.failed > 0) st[k] = v;
   const int rows = std::max<int>(1, int(st.size()));
   const int W = std::max(640, width), row_h = 26, H = 110 + rows * row_h + 60;
   Raster R(W, H);
-  GoalStats tot;
+  ClassTotals tot;
   double max_n = 1, max_t = 1;
   for (const auto& [k, v] : st) {
     tot.finished += v.finished;
@@ -264,7 +197,7 @@ Image figure_goal_stats(const std::vector<const json*>& reports, int width) {
   char sub[160];
   const double tsum = tot.t_finished + tot.t_failed;
   std::snprintf(sub, sizeof sub, "%d completed, %d failed goals in %zu %s; %.0f %% of the goal time on goals that failed",
-                tot.finished, tot.failed, reports.size(), reports.size() == 1 ? "game" : "games",
+                tot.finished, tot.failed, games, games == 1 ? "game" : "games",
                 tsum > 0 ? 100.0 * tot.t_failed / tsum : 0.0);
   R.text("Dispatched simple goals per class", W / 2.0, 22, 18, kInk, Face::Bold, Align::Centre);
   R.text(sub, W / 2.0, 42, 12, kMuted, Face::Regular, Align::Centre);
@@ -320,17 +253,16 @@ Image figure_goal_stats(const std::vector<const json*>& reports, int width) {
 // ------------------------------------------------------------------------------------------
 // Figure 7: the goal schedule of one game.
 
-Image figure_goal_schedule(const json& report, int width) {
-  std::map<std::string, std::vector<const json*>> by_robot;
+Image figure_goal_schedule(const Schedule& game, int width) {
+  std::map<std::string, std::vector<const GoalBar*>> by_robot;
   std::set<std::string> classes;
   double t_end = 60;
-  for (const auto& g : arr(report, "goals")) {
-    if (!dispatched(g)) continue;
-    by_robot[s(g, "robot")].push_back(&g);
-    classes.insert(s(g, "class"));
-    t_end = std::max(t_end, d(g, "end"));
+  for (const auto& g : game.goals) {
+    by_robot[g.robot].push_back(&g);
+    classes.insert(g.cls);
+    t_end = std::max(t_end, g.end);
   }
-  t_end = std::max(t_end, d(report, "sim_seconds"));
+  t_end = std::max(t_end, game.sim_seconds);
   const int rows = std::max<int>(1, int(by_robot.size()));
   const int W = std::max(640, width), lane = 28, strip = 7, row_h = lane + strip + 18;
   const double L = 80, Rr = W - 24, T = 64;
@@ -341,7 +273,7 @@ Image figure_goal_schedule(const json& report, int width) {
   Raster R(W, H);
   char sub[200];
   std::snprintf(sub, sizeof sub, "%s, seed %s: %zu dispatched goals; bottom strip: black completed, red failed",
-                s(report, "scenario").c_str(), report.contains("seed") ? report["seed"].dump().c_str() : "?",
+                game.scenario.c_str(), std::to_string(game.seed).c_str(),
                 [&] {
                   size_t n = 0;
                   for (auto& [k, v] : by_robot) n += v.size();
@@ -365,11 +297,11 @@ Image figure_goal_schedule(const json& report, int width) {
     const double y = T + i * row_h;
     R.text(robot, L - 10, y + lane / 2.0, 13, kInk, Face::Bold, Align::Right);
     R.fill(L, y, Rr, y + lane, Rgb{244, 245, 247});
-    for (const json* g : goals) {
-      const double x0 = X(d(*g, "start")), x1 = std::max(X(d(*g, "end")), x0 + 1);
-      const ClassColor c = goal_class_color(s(*g, "class"));
+    for (const GoalBar* g : goals) {
+      const double x0 = X(g->start), x1 = std::max(X(g->end), x0 + 1);
+      const ClassColor c = goal_class_color(g->cls);
       R.fill(x0, y, x1, y + lane, Rgb{c.r, c.g, c.b});
-      R.fill(x0, y + lane + 1, x1, y + lane + 1 + strip, s(*g, "outcome") == "FAILED" ? kFail : kInk);
+      R.fill(x0, y + lane + 1, x1, y + lane + 1 + strip, g->failed ? kFail : kInk);
     }
     ++i;
   }

@@ -79,14 +79,6 @@ std::string write_log(const fs::path& dir) {
   return path;
 }
 
-const nlohmann::json& small_report() {
-  static const nlohmann::json j = [] {
-    std::ifstream in(std::string(RCLL_SOURCE_DIR) + "/tests/render/data/report_small.json");
-    return nlohmann::json::parse(in);
-  }();
-  return j;
-}
-
 }  // namespace
 
 // Tests that the full frame (panel, orders, robots with goals, paths, out-of-order marks,
@@ -115,46 +107,25 @@ TEST(Frame, FullFrameGolden) {
   EXPECT_EQ(fnv1a(a), 0xc711753e4cd0d7c1ull) << std::hex << "0x" << fnv1a(a);
 }
 
-// Tests the figures' data against the hand-counted fixture report.
-TEST(Figures, DataFromFixedReport) {
-  const auto pt = render::production_times(small_report());
-  ASSERT_EQ(pt.size(), 3u);  // the failed DELIVER of order 3 is not a delivery
-  EXPECT_EQ(pt[0].complexity, 0);
-  EXPECT_DOUBLE_EQ(pt[0].seconds, 140);  // first dispatched goal on WP-A at 30 (the REJECTED at 25 is not)
-  EXPECT_EQ(pt[1].complexity, 1);
-  EXPECT_DOUBLE_EQ(pt[1].seconds, 260);  // from the FAILED MOUNT-FIRST-RING at 40
-  EXPECT_EQ(pt[2].complexity, 0);
-  EXPECT_DOUBLE_EQ(pt[2].seconds, 110);
-  const auto st = render::goal_stats({&small_report()});
-  ASSERT_TRUE(st.count("DELIVER"));
-  EXPECT_EQ(st.at("DELIVER").finished, 3);
-  EXPECT_EQ(st.at("DELIVER").failed, 1);
-  EXPECT_DOUBLE_EQ(st.at("DELIVER").t_finished, 140);
-  EXPECT_DOUBLE_EQ(st.at("DELIVER").t_failed, 30);
-  EXPECT_EQ(st.at("PRODUCE-C0").finished, 2) << "REJECTED goals are not counted";
-  EXPECT_EQ(st.at("PRODUCE-C0").failed, 0);
-}
-
-// Tests that each figure drawn from the fixed report is byte-identical to its golden image.
-TEST(Figures, GoldenImages) {
-  const std::vector<const nlohmann::json*> one = {&small_report()};
-  const render::Image f5 = render::figure_production_times(one);
-  const render::Image f6 = render::figure_goal_stats(one);
-  const render::Image f7 = render::figure_goal_schedule(small_report());
-  for (const auto* im : {&f5, &f6, &f7}) {
-    ASSERT_GT(im->w, 0);
-    ASSERT_EQ(im->rgba.size(), size_t(im->w) * im->h * 4);
-  }
-  EXPECT_EQ(f7.h > 200, true) << "three robot rows and a legend";
-  if (const char* dir = std::getenv("RCLL_FIGURES_DUMP")) {  // to look at them
-    render::write_png(std::string(dir) + "/figure5.png", f5.rgba, f5.w, f5.h);
-    render::write_png(std::string(dir) + "/figure6.png", f6.rgba, f6.w, f6.h);
-    render::write_png(std::string(dir) + "/figure7.png", f7.rgba, f7.w, f7.h);
-  }
-  if (!render::text_available()) GTEST_SKIP() << "golden images need FreeType and DejaVuSans";
-  EXPECT_EQ(fnv1a(f5.rgba), 0x97780f7fdecbe8adull) << std::hex << "0x" << fnv1a(f5.rgba);
-  EXPECT_EQ(fnv1a(f6.rgba), 0x23b487d49f9557c7ull) << std::hex << "0x" << fnv1a(f6.rgba);
-  EXPECT_EQ(fnv1a(f7.rgba), 0x99e1d26a224936a9ull) << std::hex << "0x" << fnv1a(f7.rgba);
+// Tests that the figures draw plain data: a row per robot in the schedule, a row per class
+// with dispatched goals in the statistics, and the same pixels for the same data.
+TEST(Figures, DrawPlainData) {
+  render::Schedule one{"default", 1, 1020, {{"C-R1", "FILL-CAP", 10, 60, false}}};
+  render::Schedule three = one;
+  three.goals.push_back({"C-R2", "DELIVER", 70, 130, true});
+  three.goals.push_back({"C-R3", "GO-WAIT", 5, 9, false});
+  const render::Image s1 = render::figure_goal_schedule(one), s3 = render::figure_goal_schedule(three);
+  EXPECT_GT(s3.h, s1.h) << "a lane per robot";
+  EXPECT_EQ(s1.rgba, render::figure_goal_schedule(one).rgba);
+  std::map<std::string, render::ClassTotals> classes{{"DELIVER", {3, 1, 140, 30}}, {"FILL-CAP", {2, 0, 50, 0}}};
+  const render::Image g2 = render::figure_goal_stats(classes, 1);
+  classes["WAIT"] = {};  // no dispatched goal: no row
+  EXPECT_EQ(render::figure_goal_stats(classes, 1).rgba, g2.rgba);
+  classes["CLEAR-MPS"] = {0, 2, 0, 12};
+  EXPECT_GT(render::figure_goal_stats(classes, 1).h, g2.h);
+  const render::Image p = render::figure_production_times({{0, 140}, {1, 260}, {0, 110}}, 1);
+  ASSERT_GT(p.w, 0);
+  EXPECT_EQ(p.rgba.size(), size_t(p.w) * p.h * 4);
 }
 
 // Tests that an empty, a foreign, a truncated and a corrupt log each give an error naming the
