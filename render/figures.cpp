@@ -10,13 +10,9 @@
 namespace rcll::render {
 namespace {
 
-constexpr Rgb kBg{255, 255, 255};
-constexpr Rgb kInk{30, 30, 34};
-constexpr Rgb kAxis{60, 60, 66};
-constexpr Rgb kGridLine{226, 228, 232};
-constexpr Rgb kMuted{110, 112, 120};
-constexpr Rgb kFin{60, 64, 72};
-constexpr Rgb kFail{210, 40, 40};
+// The figures' colours (on white): text and axes, grid lines, secondary text; completed and failed.
+constexpr Rgb kInk{30, 30, 34}, kAxis{60, 60, 66}, kGridLine{226, 228, 232}, kMuted{110, 112, 120};
+constexpr Rgb kFin{60, 64, 72}, kFail{210, 40, 40};
 
 // A white canvas with filled rectangles, discs and text (integer pixel coordinates).
 class Raster {
