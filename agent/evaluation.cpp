@@ -9,6 +9,7 @@
 #include "agent/goal_classes.h"
 #include "agent/lock_names.h"
 #include "domain/geometry2d.h"
+#include "domain/report_records.h"
 
 namespace rcll::agent {
 
@@ -17,40 +18,39 @@ using MS = domain::MachineState;
 
 namespace {
 
-/// One REPORT record of a goal or an action (section "goals" / "actions").
-report_event_t record(const char* section, nlohmann::json j, const Params& params, double now) {
-  nlohmann::json p = nlohmann::json::object();
-  for (const auto& [k, v] : params) p[k] = v;
-  j["params"] = p;
-  j["end"] = now;
+/// One REPORT record of a goal or an action (section "goals" / "actions", domain/report_records.h).
+template <class R>
+report_event_t record(const char* section, R rec, const Params& params, double now) {
+  rec.params = domain::RecordParams(params.begin(), params.end());
+  rec.end = now;
   report_event_t r;
   r.section = section;
   r.t = now;
-  r.json = j.dump();
+  r.json = domain::to_json(rec).dump();
   return r;
 }
 
 }  // namespace
 
 void Executive::record_goal(const Goal& g, double now, Outputs& out) {
-  nlohmann::json j;
-  j["robot"] = team_prefix() + "-R" + std::to_string(cfg_.robot);
-  j["class"] = g.cls;
-  j["start"] = g.dispatched_at >= 0 ? g.dispatched_at : g.formulated_at;
-  j["outcome"] = to_string(g.outcome);
-  j["reason"] = g.error;
-  out.reports.push_back(record("goals", std::move(j), g.params, now));
+  domain::GoalRecord r;
+  r.robot = team_prefix() + "-R" + std::to_string(cfg_.robot);
+  r.cls = g.cls;
+  r.start = g.dispatched_at >= 0 ? g.dispatched_at : g.formulated_at;
+  r.outcome = g.outcome;
+  r.reason = g.error;
+  out.reports.push_back(record("goals", std::move(r), g.params, now));
 }
 
 void Executive::record_action(const Action& a, double now, Outputs& out) {
   if ((a.name == "send-beacon" || a.name == "expire-locks") && !cfg_.report_bookkeeping) return;
-  nlohmann::json j;
-  j["robot"] = team_prefix() + "-R" + std::to_string(cfg_.robot);
-  j["name"] = a.name;
-  j["start"] = a.start >= 0 ? a.start : now;
-  j["outcome"] = a.state == ActionState::Final ? "FINAL" : "FAILED";
-  j["reason"] = a.error;
-  out.reports.push_back(record("actions", std::move(j), a.params, now));
+  domain::ActionRecord r;
+  r.robot = team_prefix() + "-R" + std::to_string(cfg_.robot);
+  r.name = a.name;
+  r.start = a.start >= 0 ? a.start : now;
+  r.outcome = a.state == ActionState::Final ? domain::ActionOutcome::Final : domain::ActionOutcome::Failed;
+  r.reason = a.error;
+  out.reports.push_back(record("actions", std::move(r), a.params, now));
 }
 
 void Executive::evaluate(double now, Outputs& out) {

@@ -14,16 +14,13 @@ namespace {
 // The names in declaration order (goal.h): the strings of records and logs.
 constexpr const char* kModeNames[] = {"FORMULATED", "SELECTED", "EXPANDED", "COMMITTED",
                                       "DISPATCHED", "FINISHED", "EVALUATED", "RETRACTED"};
-constexpr const char* kOutcomeNames[] = {"UNKNOWN", "COMPLETED", "FAILED", "REJECTED"};
 constexpr const char* kSubTypeNames[] = {"SIMPLE",        "RUN-ONE-OF-SUBGOALS", "RUN-ALL-OF-SUBGOALS", "TRY-ALL-OF-SUBGOALS",
                                          "RETRY-SUBGOAL", "TIMEOUT-SUBGOAL",     "RUN-ENDLESS"};
 static_assert(std::size(kModeNames) == static_cast<std::size_t>(GoalMode::Retracted) + 1);
-static_assert(std::size(kOutcomeNames) == static_cast<std::size_t>(GoalOutcome::Rejected) + 1);
 static_assert(std::size(kSubTypeNames) == static_cast<std::size_t>(SubType::RunEndless) + 1);
 }  // namespace
 
 const char* to_string(GoalMode m) { return domain::name_at(kModeNames, m); }
-const char* to_string(GoalOutcome o) { return domain::name_at(kOutcomeNames, o); }
 const char* to_string(SubType s) { return domain::name_at(kSubTypeNames, s); }
 
 int GoalTree::add(Goal g, double now) {

@@ -11,16 +11,17 @@
 #include <utility>
 #include <vector>
 
+#include "domain/report_records.h"
+
 namespace rcll::agent {
 
 enum class GoalMode { Formulated, Selected, Expanded, Committed, Dispatched, Finished, Evaluated, Retracted };
-enum class GoalOutcome { Unknown, Completed, Failed, Rejected };
+using domain::GoalOutcome;  // COMPLETED, FAILED, REJECTED, UNKNOWN: the outcome its record reports
 enum class GoalType { Achieve, Maintain };
 /// How a goal's children are run. Simple goals are leaves and get a plan.
 enum class SubType { Simple, RunOne, RunAll, TryAll, Retry, Timeout, RunEndless };
 
 const char* to_string(GoalMode m);
-const char* to_string(GoalOutcome o);
 const char* to_string(SubType s);
 
 using Params = std::map<std::string, std::string>;  // parameter name -> value (ordered)

@@ -12,95 +12,27 @@
 #include <vector>
 
 #include "bench/game.h"
-#include "domain/error.h"
+#include "domain/report_records.h"
 
 namespace rcll::bench {
 
-/// report.json (or one of its records) does not fit the schema. The message names the key path
-/// and what was expected: "key 'goals[3].outcome': expected one of COMPLETED, ... (got "done")";
-/// the readers of files put the file in front.
-class SchemaError : public domain::InputError {
- public:
-  using domain::InputError::InputError;
-};
+/// report.json (or one of its records) does not fit the schema (record_io.h); the readers of
+/// files put the file in front.
+using domain::SchemaError;
 
-/// How a goal ended (agent/goal.h GoalOutcome; written "COMPLETED", "FAILED", "REJECTED", "UNKNOWN").
-enum class GoalOutcome { Completed, Failed, Rejected, Unknown };
-/// How an action ended ("FINAL", "FAILED").
-enum class ActionOutcome { Final, Failed };
-const char* to_string(GoalOutcome o);
-const char* to_string(ActionOutcome o);
-
-using RecordParams = std::map<std::string, std::string>;  // goal/action parameter -> value
-
-/// "goals": one per evaluated goal, written by the agent when it evaluates it.
-struct GoalRecord {
-  std::string cls;                     // key "class": the goal class, "DELIVER"
-  std::optional<std::string> robot;    // "C-R1" (team prefix C/M and robot number)
-  double start = 0, end = 0;           // game seconds: dispatched (or formulated), evaluated
-  GoalOutcome outcome = GoalOutcome::Unknown;
-  std::optional<std::string> reason;   // why it failed ("wp-put NOT-EXECUTABLE"), "" if it did not
-  std::optional<RecordParams> params;  // the goal's parameters ("order": "1")
-  std::optional<double> t;             // game seconds of the record
-  nlohmann::json extra = nlohmann::json::object();
-};
-
-/// "actions": one per finished action of a plan.
-struct ActionRecord {
-  std::string name;                    // "move", "wp-get"
-  std::optional<std::string> robot;
-  double start = 0, end = 0;           // game seconds
-  ActionOutcome outcome = ActionOutcome::Final;
-  std::optional<std::string> reason;
-  std::optional<RecordParams> params;
-  std::optional<double> t;
-  nlohmann::json extra = nlohmann::json::object();
-};
-
-/// "points": one per point award of the refbox (extra: the award's details, e.g. order, complexity).
-struct PointAward {
-  std::string team;                    // "CYAN" / "MAGENTA"
-  std::string kind;                    // "delivery", "cap-mounted", ...
-  long long points = 0;                // may be negative (penalties)
-  std::optional<std::string> phase;    // "PRODUCTION"
-  std::optional<double> t;             // game seconds
-  nlohmann::json extra = nlohmann::json::object();
-};
-
-/// "deliveries": one per delivery the refbox recorded (extra: by_referee).
-struct DeliveryRecord {
-  double t = 0;                        // game seconds
-  int id = 0;                          // delivery id
-  std::string team;                    // "CYAN" / "MAGENTA"
-  int order = 0;                       // order id
-  int workpiece = 0;                   // 0: unknown (a referee's delivery)
-  nlohmann::json extra = nlohmann::json::object();
-};
-
-/// "orders": one per order at the end of the game (extra: base, rings, cap, times, deliveries, ...).
-struct OrderRecord {
-  int id = 0;
-  std::string complexity;              // "C0" .. "C3"
-  int delivered_cyan = 0, delivered_magenta = 0;  // counted deliveries per team
-  nlohmann::json extra = nlohmann::json::object();
-};
-
-/// "faults": one per injected fault of the sim (extra: robot or machine, detail).
-struct FaultRecord {
-  double t = 0;                        // game seconds
-  std::string kind;                    // "move", "shelf_get", "hiccup", ...
-  std::string effect;                  // "drop", "retry", ...
-  std::optional<int> workpiece;        // the piece it concerned
-  nlohmann::json extra = nlohmann::json::object();
-};
-
-/// "phase_totals": one per team at the end of the game.
-struct PhaseTotal {
-  std::string team;                           // "CYAN" / "MAGENTA"
-  std::map<std::string, long long> phases;    // phase name -> points of the phase
-  long long total = 0;                        // final score (each phase floored at 0)
-  nlohmann::json extra = nlohmann::json::object();
-};
+// The REPORT channel's records (domain/report_records.h), as report.json holds them.
+using domain::ActionOutcome;
+using domain::ActionRecord;
+using domain::DeliveryRecord;
+using domain::FaultRecord;
+using domain::GoalOutcome;
+using domain::GoalRecord;
+using domain::OrderRecord;
+using domain::PhaseTotal;
+using domain::PointAward;
+using domain::RecordParams;
+using domain::to_json;
+using domain::to_string;
 
 /// "audit" (bench/audit.h): ok, broken, and the details (workpieces, score, mutexes).
 struct AuditRecord {
@@ -172,14 +104,7 @@ struct GoalTally {
 /// Per goal class.
 std::map<std::string, GoalTally> tally_goals(const std::vector<GoalRecord>& goals);
 
-/// Each record as report.json holds it (the typed keys and `extra`).
-nlohmann::json to_json(const GoalRecord& g);
-nlohmann::json to_json(const ActionRecord& a);
-nlohmann::json to_json(const PointAward& p);
-nlohmann::json to_json(const DeliveryRecord& d);
-nlohmann::json to_json(const OrderRecord& o);
-nlohmann::json to_json(const FaultRecord& f);
-nlohmann::json to_json(const PhaseTotal& p);
+/// report.json's own records and the whole report (the REPORT records: domain::to_json).
 nlohmann::json to_json(const ProcessRecord& p);
 nlohmann::json to_json(const Report& r);
 /// Reads a report (throws SchemaError naming the key). Keys the schema types are checked; every

@@ -1,6 +1,7 @@
 #include "refbox/game.h"
 #include "bus/channels.h"
 #include "bus/pose_fields.h"
+#include "domain/report_records.h"
 
 #include <algorithm>
 #include <cmath>
@@ -347,12 +348,14 @@ void Game::report(const std::string& section, const json& j) {
 
 void Game::award(Team t, int pts, const std::string& kind, json extra) {
   st_.phase_points[{static_cast<int>(t), static_cast<int>(st_.phase)}] += pts;
-  extra["t"] = st_.game_time;
-  extra["phase"] = domain::to_string(st_.phase);
-  extra["team"] = domain::to_string(t);
-  extra["points"] = pts;
-  extra["kind"] = kind;
-  report("points", extra);
+  domain::PointAward p;  // the REPORT record (domain/report_records.h); `extra`: the award's details
+  p.t = st_.game_time;
+  p.phase = domain::to_string(st_.phase);
+  p.team = domain::to_string(t);
+  p.points = pts;
+  p.kind = kind;
+  p.extra = std::move(extra);
+  report("points", domain::to_json(p));
 }
 
 int Game::send(const std::string& machine, int8_t command, int a1, int a2, int a3) {
@@ -464,29 +467,33 @@ void Game::end_game() {
         dl.push_back(json{{"team", domain::to_string(d.team)}, {"t", d.t}, {"confirmed", d.confirmed}, {"points", d.points}});
     json rings = json::array();
     for (auto r : o.rings) rings.push_back(domain::to_string(r));
-    report("orders", json{{"id", o.id},
-                          {"complexity", "C" + std::to_string(o.complexity)},
-                          {"base", domain::to_string(o.base)},
-                          {"rings", rings},
-                          {"cap", domain::to_string(o.cap)},
-                          {"quantity", o.quantity},
-                          {"delivery_begin", o.delivery_begin},
-                          {"delivery_end", o.delivery_end},
-                          {"gate", o.gate},
-                          {"activate_at", o.activate_at},
-                          {"competitive", o.competitive},
-                          {"allow_overtime", o.allow_overtime},
-                          {"delivered_cyan", delivered_count(Team::Cyan, o.id)},
-                          {"delivered_magenta", delivered_count(Team::Magenta, o.id)},
-                          {"deliveries", dl}});
+    domain::OrderRecord r;  // the REPORT record (domain/report_records.h)
+    r.id = o.id;
+    r.complexity = "C" + std::to_string(o.complexity);
+    r.delivered_cyan = delivered_count(Team::Cyan, o.id);
+    r.delivered_magenta = delivered_count(Team::Magenta, o.id);
+    r.extra = json{{"base", domain::to_string(o.base)},
+                   {"rings", rings},
+                   {"cap", domain::to_string(o.cap)},
+                   {"quantity", o.quantity},
+                   {"delivery_begin", o.delivery_begin},
+                   {"delivery_end", o.delivery_end},
+                   {"gate", o.gate},
+                   {"activate_at", o.activate_at},
+                   {"competitive", o.competitive},
+                   {"allow_overtime", o.allow_overtime},
+                   {"deliveries", dl}};
+    report("orders", domain::to_json(r));
   }
   for (Team t : {Team::Cyan, Team::Magenta}) {
-    json ph = json::object();
+    domain::PhaseTotal r;  // the REPORT record (domain/report_records.h)
+    r.team = domain::to_string(t);
     for (Phase p : {Phase::Setup, Phase::Exploration, Phase::Production}) {
       auto it = st_.phase_points.find({static_cast<int>(t), static_cast<int>(p)});
-      ph[domain::to_string(p)] = it == st_.phase_points.end() ? 0 : it->second;
+      r.phases[domain::to_string(p)] = it == st_.phase_points.end() ? 0 : it->second;
     }
-    report("phase_totals", json{{"team", domain::to_string(t)}, {"phases", ph}, {"total", points(t)}});
+    r.total = points(t);
+    report("phase_totals", domain::to_json(r));
   }
 }
 

@@ -165,6 +165,8 @@ struct Delivery {
   bool confirmed = false, scored = false;
   int points = 0;                      // delivery points awarded
 };
+/// Its REPORT record (section "deliveries", domain/report_records.h), `extra` beside the typed keys.
+nlohmann::json delivery_record(const Delivery& d, nlohmann::json extra = nlohmann::json::object());
 
 /// Mutable state of a game (one struct: snapshots and tests are cheap).
 struct GameState {

@@ -128,8 +128,7 @@ void Game::referee_delivered(const rcll::referee_command_t& c) {
   d.t = st_.game_time;
   d.confirmed = true;
   st_.deliveries.push_back(d);
-  report("deliveries", json{{"t", d.t}, {"id", d.id}, {"team", domain::to_string(d.team)}, {"order", d.order},
-                            {"workpiece", 0}, {"by_referee", true}});
+  report("deliveries", delivery_record(d, json{{"by_referee", true}}));
   score_delivery(st_.deliveries.back());
   return ok(json{{"team", domain::to_string(d.team)}, {"order", c.value}, {"delivery", d.id}});
 }

@@ -2,8 +2,20 @@
 #include <algorithm>
 
 #include "refbox/game.h"
+#include "domain/report_records.h"
 
 namespace rcll::refbox {
+
+nlohmann::json delivery_record(const Delivery& d, nlohmann::json extra) {
+  domain::DeliveryRecord r;
+  r.t = d.t;
+  r.id = d.id;
+  r.team = domain::to_string(d.team);
+  r.order = d.order;
+  r.workpiece = d.wp;
+  r.extra = std::move(extra);
+  return domain::to_json(r);
+}
 using domain::MachineType;
 using nlohmann::json;
 
@@ -153,7 +165,7 @@ void Game::record_delivery(Machine& m) {
   st_.deliveries.push_back(d);
   attention(static_cast<int>(m.team), "Delivery of order " + std::to_string(d.order) + " by " + domain::to_string(m.team) +
                                           (cfg_.auto_confirm ? "" : ": awaiting referee confirmation"));
-  report("deliveries", json{{"t", d.t}, {"id", d.id}, {"team", domain::to_string(d.team)}, {"order", d.order}, {"workpiece", d.wp}});
+  report("deliveries", delivery_record(d));
   m.wp = 0;
 }
 

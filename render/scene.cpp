@@ -13,6 +13,7 @@
 
 #include "bus/channels.h"
 #include "domain/field.h"
+#include "domain/report_records.h"
 
 namespace rcll::render {
 namespace {
@@ -54,31 +55,57 @@ constexpr Rgb kTickerBad{200, 30, 30};
 constexpr Rgb kTickerGood{20, 130, 50};
 constexpr Rgb kTickerWarn{190, 110, 0};
 
-// One ticker line from a REPORT entry, or false if the entry is not worth a line.
-bool ticker_line(const std::string& section, const nlohmann::json& j, TickerLine& out) {
-  auto s = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string(); };
-  auto n = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : 0.0; };
+std::string str(const nlohmann::json& j, const char* k) {
+  return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string();
+}
+
+// A ticker line from one of the typed REPORT records (domain/report_records.h); false if the
+// section is not one of them or the record does not fit its description (no line for it).
+bool typed_ticker_line(const std::string& section, const nlohmann::json& j, TickerLine& out) try {
+  using namespace domain;
   if (section == "points") {
-    const int pts = int(n("points"));
-    std::string what = s("kind");
-    if (!s("machine").empty()) what += " " + s("machine");
-    if (j.contains("order")) what += " order " + (j["order"].is_number() ? std::to_string(int(n("order"))) : s("order"));
-    out.text = s("team") + (pts >= 0 ? " +" : " ") + std::to_string(pts) + " " + what;
+    const auto p = record_from_json<PointAward>(j, section);
+    const int pts = int(p.points);
+    std::string what = p.kind;
+    if (!str(p.extra, "machine").empty()) what += " " + str(p.extra, "machine");
+    if (p.extra.contains("order"))
+      what += " order " + (p.extra["order"].is_number() ? std::to_string(p.extra["order"].get<int>()) : str(p.extra, "order"));
+    out.text = p.team + (pts >= 0 ? " +" : " ") + std::to_string(pts) + " " + what;
     out.color = pts >= 0 ? kTickerGood : kTickerBad;
     return true;
   }
   if (section == "deliveries") {
-    out.text = s("team") + " delivered order " + std::to_string(int(n("order")));
+    const auto d = record_from_json<DeliveryRecord>(j, section);
+    out.text = d.team + " delivered order " + std::to_string(d.order);
     out.color = kTickerGood;
     return true;
   }
   if (section == "faults") {
-    std::string who = s("who").empty() ? s("robot") : s("who");
-    if (who.empty()) who = s("machine");
-    out.text = "fault " + who + ": " + s("kind") + (s("effect").empty() ? "" : " (" + s("effect") + ")");
+    const auto f = record_from_json<FaultRecord>(j, section);
+    std::string who = str(f.extra, "who").empty() ? str(f.extra, "robot") : str(f.extra, "who");
+    if (who.empty()) who = str(f.extra, "machine");
+    out.text = "fault " + who + ": " + f.kind + (f.effect.empty() ? "" : " (" + f.effect + ")");
     out.color = kTickerBad;
     return true;
   }
+  if (section == "goals") {
+    const auto g = record_from_json<GoalRecord>(j, section);
+    if (g.outcome != GoalOutcome::Failed) return false;
+    const std::string reason = g.reason.value_or("");
+    out.text = g.robot.value_or("") + " " + g.cls + " failed" + (reason.empty() ? "" : ": " + reason);
+    out.color = kTickerWarn;
+    return true;
+  }
+  return false;
+} catch (const domain::SchemaError&) {
+  return false;
+}
+
+// One ticker line from a REPORT entry, or false if the entry is not worth a line.
+bool ticker_line(const std::string& section, const nlohmann::json& j, TickerLine& out) {
+  if (section == "points" || section == "deliveries" || section == "faults" || section == "goals")
+    return typed_ticker_line(section, j, out);
+  auto s = [&](const char* k) { return str(j, k); };
   if (section == "machines" && s("event") == "broken") {
     out.text = s("machine") + " BROKEN" + (s("reason").empty() ? "" : ": " + s("reason"));
     out.color = kTickerBad;
@@ -86,11 +113,6 @@ bool ticker_line(const std::string& section, const nlohmann::json& j, TickerLine
   }
   if (section == "machines" && s("to") == "DOWN") {
     out.text = s("machine") + " DOWN";
-    out.color = kTickerWarn;
-    return true;
-  }
-  if (section == "goals" && s("outcome") == "FAILED") {
-    out.text = s("robot") + " " + s("class") + " failed" + (s("reason").empty() ? "" : ": " + s("reason"));
     out.color = kTickerWarn;
     return true;
   }

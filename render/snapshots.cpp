@@ -13,6 +13,7 @@
 
 #include "bus/channels.h"
 #include "domain/error.h"
+#include "domain/report_records.h"
 #include "render/log_reader.h"
 #include "render/scene.h"
 
@@ -92,7 +93,13 @@ std::string kind_of(const LogRecord& r) {
   auto str = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string(); };
   if (e.section == "machines" && str("event") == "broken") return "broken";
   if (e.section == "game" && str("event") == "phase") return "phase";
-  if (e.section == "goals" && str("outcome") == "FAILED") return "goal-failed";
+  if (e.section == "goals") {  // a typed record (domain/report_records.h)
+    try {
+      return domain::record_from_json<domain::GoalRecord>(j, "goals").outcome == domain::GoalOutcome::Failed ? "goal-failed" : "";
+    } catch (const domain::SchemaError&) {
+      return "";
+    }
+  }
   return "";
 }
 

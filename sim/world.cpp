@@ -9,6 +9,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "domain/report_records.h"
+
 namespace rcll::sim {
 
 namespace {
@@ -234,14 +236,14 @@ SkillStatus World::status(std::size_t i) const {
 
 void World::fault(const std::string& who_key, const std::string& who, const std::string& kind,
                   const std::string& effect, int workpiece, const std::string& detail) {
-  nlohmann::json j;
-  j["t"] = now_;
-  j[who_key] = who;
-  j["kind"] = kind;
-  j["effect"] = effect;
-  if (workpiece) j["workpiece"] = workpiece;
-  if (!detail.empty()) j["detail"] = detail;
-  if (out_) out_->faults.push_back(FaultEvent{now_, j.dump()});
+  domain::FaultRecord f;  // the REPORT record (domain/report_records.h)
+  f.t = now_;
+  f.kind = kind;
+  f.effect = effect;
+  if (workpiece) f.workpiece = workpiece;
+  f.extra[who_key] = who;
+  if (!detail.empty()) f.extra["detail"] = detail;
+  if (out_) out_->faults.push_back(FaultEvent{now_, domain::to_json(f).dump()});
 }
 
 World::StepResult World::step(double dt, const std::vector<SkillCommand>& skills,
