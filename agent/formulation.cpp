@@ -112,7 +112,7 @@ void Executive::build_mps_handling(int root, double now) {
   Ctx c = ctx(now);
   for (const auto& a : st_.wm.query(Pred::MpsHandling)) {
     const std::string& m = a.name(0);
-    if (c.mstate(m) != MS::Idle || !c.side_free(m, "OUTPUT")) continue;
+    if (c.mstate(m) != MS::Idle || !c.side_free(m, domain::Side::Output)) continue;
     if (a.name(1) == "RING" && c.rs_filled(m) < a.num(5)) continue;
     Goal g;
     g.cls = "PROCESS-MPS";

@@ -103,8 +103,8 @@ bool holds_base_for(const Ctx& c, const order_t& o, std::string& wp) {
 // The BS side to fetch from: OUTPUT unless only INPUT is free.
 std::string bs_side(const Ctx& c) {
   const std::string bs = c.mname("BS");
-  if (c.ex.state().refbox.machine(bs) && c.side_free(bs, "OUTPUT")) return "OUTPUT";
-  return c.side_free(bs, "INPUT") ? "INPUT" : "OUTPUT";
+  if (c.ex.state().refbox.machine(bs) && c.side_free(bs, domain::Side::Output)) return "OUTPUT";
+  return c.side_free(bs, domain::Side::Input) ? "INPUT" : "OUTPUT";
 }
 
 bool competitive_high(const Ctx& c, const order_t& o) { return o.competitive && c.cfg.competitive_priority == "HIGH"; }
@@ -118,7 +118,7 @@ void f_reset_mps(const Ctx& c, std::vector<Candidate>& out) {
 void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
   if (!c.held().empty()) return;
   for (const auto& w : c.workpieces()) {
-    if (w.machine.empty() || w.side.empty()) continue;
+    if (w.machine.empty() || !w.side) continue;
     const std::string& m = w.machine;
     const auto* mv = c.st.refbox.machine(m);
     if (!mv || mv->state != MS::ReadyAtOutput) continue;
@@ -128,22 +128,22 @@ void f_clear_mps(const Ctx& c, std::vector<Candidate>& out) {
       if (c.ex.lock_taken(m)) continue;  // a robot is fetching its base there
       prio = base("CLEAR-MPS-BS");
       node = "URGENT";
-    } else if (mv->type == MT::CS && w.side == "OUTPUT") {
-      if (w.cap == CapColor::None && w.base == BaseColor::Clear) prio = base("CLEAR-MPS-CS") + (c.side_free(m, "INPUT") ? 0 : 1);
+    } else if (mv->type == MT::CS && w.side == domain::Side::Output) {
+      if (w.cap == CapColor::None && w.base == BaseColor::Clear) prio = base("CLEAR-MPS-CS") + (c.side_free(m, domain::Side::Input) ? 0 : 1);
       else if (w.order != 0) {
         auto it = c.st.refbox.orders.find(w.order);
         if (it == c.st.refbox.orders.end() || it->second.delivery_period_end < c.game_time || !c.order_open(w.order))
           prio = base("CLEAR-MPS-CS");
       } else if (w.cap == CapColor::None) prio = base("CLEAR-MPS-CS");
-    } else if (mv->type == MT::RS && w.side == "OUTPUT") {
+    } else if (mv->type == MT::RS && w.side == domain::Side::Output) {
       if (w.cap == CapColor::None && (w.order == 0 || !c.order_open(w.order))) prio = base("CLEAR-MPS-RS");
       auto it = c.st.refbox.orders.find(w.order);
       if (w.cap == CapColor::None && w.order && it != c.st.refbox.orders.end() && !c.cap_available(cap_of(it->second)))
         prio = base("CLEAR-MPS-RS");  // its ring points are earned; free the RS
     }
     if (prio < 0) continue;
-    out.push_back({leaf("CLEAR-MPS", prio, {{"robot", c.robot()}, {"mps", m}, {"wp", w.id}, {"side", w.side}},
-                        {m + "-" + w.side, w.id}),
+    const std::string side = domain::to_string(*w.side);
+    out.push_back({leaf("CLEAR-MPS", prio, {{"robot", c.robot()}, {"mps", m}, {"wp", w.id}, {"side", side}}, {m + "-" + side, w.id}),
                    node});
   }
 }
@@ -162,7 +162,7 @@ void f_deliver(const Ctx& c, std::vector<Candidate>& out) {
     if (!(o.delivery_period_begin < c.game_time + 60)) continue;
     const bool holding_it = w.id == held;
     if (!holding_it) {
-      if (!held.empty() || w.machine.empty() || w.side != "OUTPUT") continue;
+      if (!held.empty() || w.machine.empty() || w.side != domain::Side::Output) continue;
       const auto* mv = c.st.refbox.machine(w.machine);
       if (!mv || (mv->type != MT::CS && mv->type != MT::SS) || mv->state != MS::ReadyAtOutput) continue;
     }
@@ -196,7 +196,7 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
     bool holding = false;
     if (!first_step_wp(c, o, wp, holding)) continue;
     for (const auto& cs : c.machines_of(MT::CS)) {
-      if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
+      if (!c.usable(cs) || !c.side_free(cs, domain::Side::Input) || !c.side_free(cs, domain::Side::Output) || c.handling_pending(cs)) continue;
       if (c.cs_buffered(cs) != cap_of(o)) continue;
       Params p{{"robot", c.robot()}, {"bs", c.mname("BS")}, {"bs-side", bs_side(c)}, {"bs-color", str(o.base_color)},
                {"mps", cs}, {"cs-color", str(o.cap_color)}, {"order", str(o.id)}, {"wp", wp}};
@@ -211,7 +211,7 @@ void f_produce_c0(const Ctx& c, std::vector<Candidate>& out) {
 // output it is ready (with the gripper free); nullopt when it cannot get it.
 std::optional<std::string> fetch_from(const Ctx& c, const WorkpieceView& w, const std::string& held) {
   if (w.id == held) return std::string();
-  if (!held.empty() || w.side != "OUTPUT") return std::nullopt;
+  if (!held.empty() || w.side != domain::Side::Output) return std::nullopt;
   const auto* mv = c.st.refbox.machine(w.machine);
   if (!mv || mv->type != MT::RS || mv->state != MS::ReadyAtOutput) return std::nullopt;
   return w.machine;
@@ -235,11 +235,11 @@ void f_mount_first_ring(const Ctx& c, std::vector<Candidate>& out) {
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
     const int cost = c.ring_cost(col);
     if (c.rs_filled(rs) < cost) continue;
-    if (!c.side_free(rs, "INPUT") || !c.side_free(rs, "OUTPUT")) continue;
+    if (!c.side_free(rs, domain::Side::Input) || !c.side_free(rs, domain::Side::Output)) continue;
     if (c.st.wm.has({Pred::KeepFree, {rs}})) continue;
     // deadlock guard: another RS keeps a free output for products moving on
     bool other_free = false;
-    for (const auto& r2 : c.machines_of(MT::RS)) other_free |= r2 != rs && c.side_free(r2, "OUTPUT");
+    for (const auto& r2 : c.machines_of(MT::RS)) other_free |= r2 != rs && c.side_free(r2, domain::Side::Output);
     if (!other_free) continue;
     std::string wp;
     bool holding = false;
@@ -265,7 +265,7 @@ void f_mount_next_ring(const Ctx& c, std::vector<Candidate>& out) {
     const std::string rs = c.rs_for_ring(col);
     if (rs.empty() || !c.usable(rs) || c.handling_pending(rs)) continue;
     const int cost = c.ring_cost(col);
-    if (c.rs_filled(rs) < cost || !c.side_free(rs, "INPUT")) continue;
+    if (c.rs_filled(rs) < cost || !c.side_free(rs, domain::Side::Input)) continue;
     // The target's output may still hold another product: the put waits until that one is
     // taken (two products crossing between the two RS resolve this way).
     if (c.st.wm.has({Pred::KeepFree, {rs}}) && prev != rs) continue;
@@ -288,7 +288,7 @@ void f_produce_cx(const Ctx& c, std::vector<Candidate>& out) {
     const std::string rs = *source;
     if (!(o.delivery_period_begin < c.game_time + kCapLead)) continue;  // do not park products at a CS output
     for (const auto& cs : c.machines_of(MT::CS)) {
-      if (!c.usable(cs) || !c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT") || c.handling_pending(cs)) continue;
+      if (!c.usable(cs) || !c.side_free(cs, domain::Side::Input) || !c.side_free(cs, domain::Side::Output) || c.handling_pending(cs)) continue;
       if (c.cs_buffered(cs) != cap_of(o)) continue;
       Params p{{"robot", c.robot()}, {"wp", w.id}, {"rs", rs}, {"mps", cs}, {"cs-color", str(o.cap_color)},
                {"order", str(o.id)}};
@@ -307,7 +307,7 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
     if (!w || w->base != BaseColor::Clear || w->cap == CapColor::None) return;
     for (const auto& cs : c.machines_of(MT::CS)) {
       if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs) || c.cs_color(cs) != w->cap) continue;
-      if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
+      if (!c.side_free(cs, domain::Side::Input) || !c.side_free(cs, domain::Side::Output)) continue;
       Params p{{"robot", c.robot()}, {"mps", cs}, {"cc", h}, {"slot", ""}, {"cap-color", code(w->cap)}};
       out.push_back({leaf("FILL-CAP", base("FILL-CAP") + c.d(cs + "-INPUT"), p, {cs + "-INPUT", h}), "PREPARE-CAPS"});
     }
@@ -315,7 +315,7 @@ void f_fill_cap(const Ctx& c, std::vector<Candidate>& out) {
   }
   for (const auto& cs : c.machines_of(MT::CS)) {
     if (!c.usable(cs) || c.cs_buffered(cs) != CapColor::None || c.handling_pending(cs)) continue;
-    if (!c.side_free(cs, "INPUT") || !c.side_free(cs, "OUTPUT")) continue;
+    if (!c.side_free(cs, domain::Side::Input) || !c.side_free(cs, domain::Side::Output)) continue;
     const int slot = c.shelf_slot(cs);
     if (slot < 0) continue;
     const CapColor col = c.cs_color(cs);

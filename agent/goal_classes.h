@@ -27,7 +27,8 @@ struct WorkpieceView {
   domain::BaseColor base = domain::BaseColor::None;  // CLEAR: a cap carrier
   Rings rings;                                       // mounted rings, first first
   domain::CapColor cap = domain::CapColor::None;
-  std::string machine, side;   // where it is ("" if held)
+  std::string machine;         // where it is ("" if held)
+  std::optional<domain::Side> side;  // the machine's side it is at (none if held)
   std::string held_by;         // robot name "R-2", "" if not held
   int order = 0;               // bound order, 0 none
 };
@@ -57,7 +58,7 @@ struct Ctx {
   std::vector<std::string> machines_of(domain::MachineType type) const;  // known own machines of a type
   std::optional<domain::MachineState> mstate(const std::string& m) const;  // refbox state, nullopt unknown
   bool usable(const std::string& m) const;         // known and neither BROKEN nor DOWN
-  bool side_free(const std::string& m, const std::string& side) const;  // no wp there
+  bool side_free(const std::string& m, domain::Side side) const;  // no wp there
   bool handling_pending(const std::string& m) const;  // an mps-handling request waits
   domain::CapColor cs_buffered(const std::string& m) const;  // cap colour buffered, None none
   domain::CapColor cs_color(const std::string& m) const;     // cap colour on its shelf

@@ -88,8 +88,8 @@ struct Projector {
     if (known) add("mps-type", {m, domain::to_string(type)});
     if (!m.empty()) add("mps-team", {m, m[0] == 'M' ? "MAGENTA" : "CYAN"});
     if (v && v->state) add("mps-state", {m, domain::to_string(*v->state)});
-    for (const char* side : {"INPUT", "OUTPUT"})
-      if (c.side_free(m, side)) add("mps-side-free", {m, side});
+    for (const auto side : {domain::Side::Input, domain::Side::Output})
+      if (c.side_free(m, side)) add("mps-side-free", {m, domain::to_string(side)});
     if (locks.state(m) == LockState::Acquired) add("locked", {m});
     for (const char* side : {"INPUT", "OUTPUT", "WAIT"})
       if (locks.state(LockName::location(m, side).name) == LockState::Acquired) add("location-locked", {m, side});

@@ -33,10 +33,10 @@ bool Ctx::usable(const std::string& m) const {
   return s && *s != MS::Broken && *s != MS::Down;
 }
 
-bool Ctx::side_free(const std::string& m, const std::string& side) const {
+bool Ctx::side_free(const std::string& m, domain::Side side) const {
   const Obj mo(m);
   for (const auto& a : st.wm.query(Pred::WpAt))
-    if (a.obj(1) == mo && domain::to_string(a.side(2)) == side) return false;
+    if (a.obj(1) == mo && a.side(2) == side) return false;
   return true;
 }
 
@@ -90,7 +90,7 @@ std::vector<WorkpieceView> Ctx::workpieces() const {
   for (const auto& a : st.wm.query(Pred::WpAt))
     if (auto it = w.find(a.obj(0)); it != w.end()) {
       it->second.machine = a.name(1);
-      it->second.side = domain::to_string(a.side(2));
+      it->second.side = a.side(2);
     }
   for (const auto& a : st.wm.query(Pred::Holding))
     if (auto it = w.find(a.obj(1)); it != w.end()) it->second.held_by = a.name(0);

@@ -63,7 +63,7 @@ TEST_F(Formulation, WorkpieceViewIsTyped) {
   EXPECT_EQ(ws[1].rings, (Rings{domain::RingColor::Orange, domain::RingColor::Blue}));
   EXPECT_EQ(ws[1].cap, domain::CapColor::Black);
   EXPECT_EQ(ws[1].machine, "C-RS1");
-  EXPECT_EQ(ws[1].side, "OUTPUT");
+  EXPECT_EQ(ws[1].side, domain::Side::Output);
   EXPECT_EQ(ws[1].order, 4);
   EXPECT_FALSE(c.wp("WP-GHOST"));
   EXPECT_EQ(c.cs_buffered("C-CS2"), domain::CapColor::Grey);
