@@ -212,7 +212,12 @@ Profile robotino_2019() {
   // rate against it: the jam trades one class for the other and does not make the gap. With the
   // agent's forget fix (9dcb8b0), on the four sets: 0.21 gave 9 / 8 / 7 / 8 of 9 classes on target,
   // 0.23 8 / 7 / 6 / 9, 0.25 8 / 8 / 7 / 7 (pooled MOUNT-FIRST-RING -0.13 / -0.11 / -0.09,
-  // PRODUCE-C0 +0.09 / +0.12 / +0.14): within the spread between sets, so 0.25 is kept.
+  // PRODUCE-C0 +0.09 / +0.12 / +0.14): within the spread between sets, so 0.25 is kept. [P6]'s
+  // times split MOUNT-FIRST-RING's failures into the CX agent's quick ones (~59 %: 23.7 s per
+  // failed goal against PRODUCE-C0's 57.3 s, quick failures as GO-WAIT's 0.6 s) and the rest, which
+  // fail 0.38-0.47 of the goals left, as PRODUCE-C0: fitted to that, 0.10 gave PRODUCE-C0 on target
+  // on six sets but MOUNT-FIRST-RING -0.15..-0.28 and MOUNT-CAP 0.19-0.39, 43 classes on target of
+  // 54 against 46 at 0.25 (README "What is left").
   p.stuck_dispense_p = 0.25;  // the score stays in 123 +- 30
   // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
