@@ -372,6 +372,17 @@ bool Scenario::external_referee() const {
   return r.IsDefined() && r.IsScalar() && r.Scalar() == "external";
 }
 
+double Scenario::post_game_s() const {
+  if (!has_gateway()) return 0;
+  constexpr double kDefault = 5;  // >= 4 GameStates at the refbox's 1 s period
+  if (!gateway.IsMap()) return kDefault;
+  const YAML::Node p = gateway["post_game_s"];
+  if (!p.IsDefined() || !p.IsScalar()) return kDefault;
+  double v = kDefault;
+  if (!YAML::convert<double>::decode(p, v) || !(v >= 0 && v <= 600)) return kDefault;  // refused by gateway/config
+  return v;
+}
+
 Scenario load_scenario(const std::string& file, const std::vector<Override>& overrides) {
   return load_scenario_string(read_bounded_file(file, "scenario file"), file, fs::path(file).parent_path().string(),
                               overrides);

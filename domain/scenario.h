@@ -67,6 +67,10 @@ struct Scenario {
   bool has_gateway() const { return gateway.IsDefined() && !gateway.IsNull(); }
   /// `gateway.referee: external`: an outside controller drives teams, phases and states.
   bool external_referee() const;
+  /// Run seconds the game stays in POST_GAME before the run ends: `gateway.post_game_s` (default
+  /// 5 s with a gateway, so outside software sees the POST_GAME GameState as from the real refbox,
+  /// which stays in POST_GAME; 0 without one: the run ends at POST_GAME). Validated by gateway/.
+  double post_game_s() const;
 
   /// Game seconds of the whole run (phases plus possible overtime), for progress output.
   double max_game_seconds() const { return setup_s + exploration_s + production_s + overtime_s; }

@@ -13,6 +13,7 @@
 //     crypto_keys: {Carologistics: randomkey}
 //     referee: internal          # or external: wait in PRE_GAME for a controller (SetTeamName, phases, states)
 //     realtime: true             # pace the game with the wall clock (false: lockstep, for tests)
+//     post_game_s: 5             # the run stays in POST_GAME this long (GameState POST_GAME goes out), 0..600
 //     limits: {max_connections: 8, max_datagrams_per_s: 200, max_frames_per_s: 200}
 #include <map>
 #include <string>
@@ -45,6 +46,7 @@ struct Config {
   std::map<std::string, std::string> crypto_keys;  // team name -> key string
   bool referee_external = false;
   bool realtime = true;
+  double post_game_s = 5;  // read here strictly; the refbox takes it through domain::Scenario::post_game_s()
   Limits limits;
   // from the scenario
   std::string team_cyan, team_magenta;

@@ -23,6 +23,7 @@ Config read_config(const domain::Scenario& s) {
   c.layout = domain::game_layout(s);
   c.gateway = s.has_gateway();
   c.external_referee = s.external_referee();
+  c.post_game_s = s.post_game_s();
 
   domain::YamlMap m = s.section(s.refbox, "refbox");
   std::string rules = m.get<std::string>("rules", "code");

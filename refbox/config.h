@@ -60,6 +60,7 @@ struct Config {
   std::vector<BreakSpec> breaks;
   bool gateway = false;             // the scenario has `gateway:`: MACHINE_INFO_ALL is published
   bool external_referee = false;    // `gateway.referee: external`: PRE_GAME until a controller starts the game
+  double post_game_s = 0;           // run seconds in POST_GAME before the stop (gateway games: outside software sees it)
 
   bool plays(domain::Team t) const;  // team has a name (or nobody has: training, both listed)
 };

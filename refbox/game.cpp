@@ -84,8 +84,11 @@ Outputs Game::step(const Inputs& in, double now_s) {
   }
   for (auto& [n, m] : st_.machines) update_lights(m);
   publish_periodic();
-  if (st_.phase == Phase::PostGame && !st_.ended) end_game();
-  out.stop = st_.phase == Phase::PostGame;
+  if (st_.phase == Phase::PostGame && !st_.ended) {
+    end_game();
+    st_.post_game_at = now_s;
+  }
+  out.stop = st_.phase == Phase::PostGame && now_s - st_.post_game_at >= cfg_.post_game_s - 1e-9;
   out_ = nullptr;
   return out;
 }

@@ -206,6 +206,7 @@ struct GameState {
   rcll::game_state_t last_gs{};
   bool gs_sent = false;
   bool ended = false;
+  double post_game_at = 0;             // run seconds when POST_GAME began (end_game)
 };
 
 class Game {

@@ -47,6 +47,23 @@ TEST(GatewayConfig, Defaults) {
   EXPECT_EQ(c.key_of("Carologistics"), "randomkey");
 }
 
+// Tests post_game_s: 5 s by default with a gateway (the refbox stays in POST_GAME so outside
+// software sees it), 0 without one (the default games end at POST_GAME), and bad values refused.
+TEST(GatewayConfig, PostGameLinger) {
+  EXPECT_DOUBLE_EQ(read_config(scenario("  referee: external\n")).post_game_s, 5.0);
+  EXPECT_DOUBLE_EQ(scenario("  referee: external\n").post_game_s(), 5.0);
+  EXPECT_DOUBLE_EQ(scenario("  post_game_s: 0\n").post_game_s(), 0.0);
+  EXPECT_DOUBLE_EQ(read_config(scenario("  post_game_s: 12.5\n")).post_game_s, 12.5);
+  domain::Scenario none = domain::load_scenario_string("name: t\nfield: {layout: field-layouts/default.yaml}\n", "t.yaml",
+                                                       std::string(RCLL_SOURCE_DIR) + "/scenarios");
+  EXPECT_DOUBLE_EQ(none.post_game_s(), 0.0);
+  for (const char* v : {"-1", "601", "soon"}) {
+    std::string e = error_of(scenario(std::string("  post_game_s: ") + v + "\n"));
+    EXPECT_NE(e.find("gateway.post_game_s"), std::string::npos) << v << ": " << e;
+    EXPECT_NE(e.find("t.yaml:"), std::string::npos) << e;
+  }
+}
+
 // Tests that anything but a loopback address is refused, naming the key and what was expected.
 TEST(GatewayConfig, NonLoopbackRefused) {
   for (const char* a : {"0.0.0.0", "192.168.1.5", "10.0.0.1", "example.org"}) {

@@ -44,6 +44,30 @@ TEST(Clock, ZeroPhasesSkippedNoOvertime) {
   EXPECT_FALSE(d.game.state().overtime);
 }
 
+// Tests that with post_game_s (gateway games) the game stays in POST_GAME, still publishing
+// GAME_STATE POST_GAME every second, and asks for the stop only after that many run seconds.
+TEST(Clock, PostGameLingersBeforeStop) {
+  Config c = base_config(0, 0, 10);
+  c.overtime_s = 0;
+  c.post_game_s = 3;
+  Driver d(c);
+  d.run_until(10.0);
+  bool stopped = false;
+  int post_game_states = 0;
+  double stop_at = -1;
+  for (int i = 0; i < 100 && !stopped; ++i) {
+    auto& o = d.step();
+    for (const auto& g : o.all<rcll::game_state_t>("GAME_STATE"))
+      if (g.phase == rcll::game_state_t::PHASE_POST_GAME) ++post_game_states;
+    stopped = o.stop;
+    if (stopped) stop_at = d.game.state().now;
+  }
+  ASSERT_TRUE(stopped);
+  EXPECT_EQ(d.game.state().phase, Phase::PostGame);
+  EXPECT_NEAR(stop_at, 10.0 + 3.0, 0.15) << "stops post_game_s after POST_GAME began";
+  EXPECT_GE(post_game_states, 3) << "GAME_STATE POST_GAME at once and every second";
+}
+
 // Tests that GAME_STATE goes out every second and game_time restarts at each phase.
 TEST(Clock, GameStateEverySecond) {
   Driver d(base_config(5, 0, 1020));
