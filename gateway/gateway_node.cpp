@@ -162,12 +162,14 @@ void GatewayNode::refused(const std::string& via, const std::string& kind, const
 void GatewayNode::publish_stats(bool final) {
   if (!stats_dirty_ && !final) return;
   if (!final && sim() < next_stats_) return;
-  json rec = json::object(), rej = json::object();
+  json rec = json::object(), rej = json::object(), warned = json::object();
   for (const auto& [k, v] : counts_) {
     if (k.rfind("received.", 0) == 0) rec[k.substr(9)] = v;
     if (k.rfind("rejected.", 0) == 0) rej[k.substr(9)] = v;
+    if (k.rfind("warned.", 0) == 0) warned[k.substr(7)] = v;
   }
   json j{{"t", sim()}, {"received", rec}, {"rejected", rej}, {"connections", connections_}};
+  if (!warned.empty()) j["warned"] = warned;  // absent until a first warning: older reports read the same
   if (final)
     j["sent"] = json{{"tcp_frames", tcp_->frames_sent()}, {"udp_datagrams", writer_->datagrams_sent()}, {"final", true}};
   report("gateway_stats", j);

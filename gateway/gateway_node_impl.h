@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bus/node.h"
@@ -77,6 +78,8 @@ class GatewayNode : public bus::Node, private IoSink {
   void greet(int client_id);
   // ---- inbound (inbound.cpp) ----
   void on_beacon(const std::string& via, int chan_team, const llsf_msgs::BeaconSignal& b);
+  void beacon_warnings(const std::string& via, int team, const llsf_msgs::BeaconSignal& b);
+  void warn(const std::string& via, const std::string& kind, int team, int number, const std::string& text);
   void on_report(const std::string& via, int chan_team, const llsf_msgs::MachineReport& r);
   void on_controller(const std::string& via, const google::protobuf::Message& m);
 
@@ -96,6 +99,7 @@ class GatewayNode : public bus::Node, private IoSink {
   Bytes machines_frame_, robots_frame_;  // cached TCP frames (empty: encode again)
   std::map<std::pair<int, int>, std::array<double, 3>> poses_;
   std::set<std::pair<int, int>> known_robots_;
+  std::map<std::tuple<std::string, int, int>, double> next_warning_;  // (kind, team, number) -> sim s
   bool crypto_on_[2] = {false, false};
   std::string key_[2];
   Bytes key_bytes_[2];

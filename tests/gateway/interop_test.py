@@ -4,7 +4,7 @@ speaks the 2019 refbox protocol as written in shared/spec/refbox-protocol-2019.m
 struct, AES-128-CBC team peers with python3-cryptography, protobuf text <-> binary through
 `protoc --encode/--decode` over the .proto files the build writes). It plays a realtime game as
 the referee (TCP) and as an external team (public and encrypted cyan peer): team name, phases,
-beacons, a machine report in EXPLORATION, a prepare in PRODUCTION, bad frames on every channel,
+beacons (and the refbox's beacon warnings), a machine report in EXPLORATION, a prepare in PRODUCTION, bad frames on every channel,
 POST_GAME; then checks the game's report.json.
 
 Usage: interop_test.py RCLL_BENCH PROTO_DIR SOURCE_DIR   (ctest: GatewayInterop.IndependentClient)
@@ -100,6 +100,7 @@ class Tcp:
         self.s = socket.create_connection((HOST, port), timeout=5)
         self.buf = b""
         self.closed = False
+        self.attention = []  # every AttentionMessage text seen
 
     def send(self, name, txt):
         self.s.sendall(frame(name, txt))
@@ -128,6 +129,8 @@ class Tcp:
                 name = BY_TYPE.get((comp, mt))
                 assert name, "unknown (comp %d, type %d) on TCP" % (comp, mt)
                 out.append((name, decode(name, pl[4:])))
+                if name == "AttentionMessage":
+                    self.attention.append(out[-1][1])
         return out
 
 
@@ -230,6 +233,13 @@ def play(tcp):
     for _ in range(3):
         beacons()
         time.sleep(0.5)
+    # the refbox's beacon warnings: a robot clock 10 s ahead, a beacon without colour, another refbox
+    cyan.send("BeaconSignal", 'time { sec: %d nsec: 0 } seq: 1 number: 3 team_name: "Carologistics" '
+              'peer_name: "R-3" team_color: CYAN' % (int(time.time()) + 10))
+    cyan.send("BeaconSignal", 'time { sec: %d nsec: 0 } seq: 1 number: 2 team_name: "Carologistics" '
+              'peer_name: "R-2"' % int(time.time()))
+    pub.send("BeaconSignal", 'time { sec: %d nsec: 0 } seq: 1 number: 0 team_name: "LLSF" peer_name: "RefBox"'
+             % int(time.time()))
     cyan.send("MachineReport", 'team_color: CYAN machines { name: "C-BS" zone: C_Z11 rotation: 90 }')
     t_end, team = time.time() + 3, []
     while time.time() < t_end:
@@ -239,6 +249,13 @@ def play(tcp):
     check(len(mri) > 0, "encrypted MachineReportInfo on the cyan peer (%d)" % len(mri))
     check(any('"C-BS"' in t for t in mri), "MachineReportInfo lists the reported C-BS")
     robots = [t for n, t in tcp.read(1.0) if n == "RobotInfo"]
+    att = " | ".join(tcp.attention).replace("\n", " ")
+    m = re.search(r"R-3 of Carologistics has a clock offset of ([0-9.]+) s", att)
+    check(m is not None and 8.5 < float(m.group(1)) < 10.5, "attention: R-3's clock about 10 s ahead (%s)"
+          % (m.group(1) if m else None))
+    check("R-2 of Carologistics sends beacons without team colour" in att, "attention: R-2's beacon without colour")
+    check("Another refbox" in att, "attention: another refbox's beacon")
+    check(att.count("clock offset") == 1, "the clock warning once, not per beacon (%d)" % att.count("clock offset"))
     check(any(t.count("number:") >= 3 and "Carologistics" in t for t in robots), "RobotInfo over TCP has our 3 robots")
 
     tcp.send("SetGamePhase", "phase: PRODUCTION")
@@ -283,6 +300,9 @@ def check_report(run_dir):
     rej, rec = st.get("rejected", {}), st.get("received", {})
     for reason in ("unknown message type", "bad protobuf", "wrong cipher", "bad frame version", "wrong channel"):
         check(rej.get(reason, 0) >= 1, "report: refusal counted as '%s' (%s)" % (reason, rej.get(reason)))
+    warned = st.get("warned", {})
+    for kind in ("clock offset", "no team colour", "another refbox"):
+        check(warned.get(kind) == 1, "report: warning '%s' counted once (%s)" % (kind, warned.get(kind)))
     for msg, n in (("SetTeamName", 1), ("SetGamePhase", 3), ("MachineReport", 1), ("PrepareMachine", 1), ("BeaconSignal", 9)):
         check(rec.get(msg, 0) >= n, "report: %s received %s time(s), expected >= %d" % (msg, rec.get(msg), n))
 
