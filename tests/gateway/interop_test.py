@@ -95,6 +95,16 @@ def unframe_dgram(d, key=None):
     return name, decode(name, pl[4:])
 
 
+def arrivals(sock, timeout, recv):
+    """What recv(sock) returns each time sock is readable, for timeout seconds."""
+    end = time.time() + timeout
+    while time.time() < end:
+        r, _, _ = select.select([sock], [], [], max(0, end - time.time()))
+        if not r:
+            return
+        yield recv(sock)
+
+
 class Tcp:
     def __init__(self, port=BASE):
         self.s = socket.create_connection((HOST, port), timeout=5)
@@ -107,18 +117,12 @@ class Tcp:
 
     def read(self, timeout):
         """All complete frames that arrive within timeout seconds: [(name, text)]."""
-        out, end = [], time.time() + timeout
-        while time.time() < end:
-            r, _, _ = select.select([self.s], [], [], max(0, end - time.time()))
-            if not r:
-                break
-            chunk = self.s.recv(65536)
+        out = []
+        for chunk in arrivals(self.s, timeout, lambda s: s.recv(65536)):
             if not chunk:
                 self.closed = True
                 break
             self.buf += chunk
-            if self.closed:
-                break
             while len(self.buf) >= 8:
                 ver, cipher, _, _, size = struct.unpack(">BBBBI", self.buf[:8])
                 assert ver == 2 and cipher == 0, "TCP frame header %r" % self.buf[:8]
@@ -146,14 +150,7 @@ class Peer:
         self.s.sendto(d, (HOST, self.send_port))
 
     def read(self, timeout):
-        out, end = [], time.time() + timeout
-        while time.time() < end:
-            r, _, _ = select.select([self.s], [], [], max(0, end - time.time()))
-            if not r:
-                break
-            d, _ = self.s.recvfrom(65536)
-            out.append(unframe_dgram(d, self.key))
-        return out
+        return [unframe_dgram(d, self.key) for d in arrivals(self.s, timeout, lambda s: s.recvfrom(65536)[0])]
 
 
 def names(msgs):
