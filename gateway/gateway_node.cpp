@@ -35,13 +35,13 @@ GatewayNode::GatewayNode(Config c, Sockets s) : cfg_(std::move(c)), sock_(s), ve
   if (sock_.tcp < 0) sock_ = open_sockets(cfg_);
   IoSink& sink = *this;
   writer_ = std::make_unique<SocketWriter>(kMaxClientBacklog);
-  tcp_ = std::make_unique<TcpServer>(sock_.tcp, cfg_.limits, sink, *writer_);
+  tcp_ = std::make_unique<TcpServer>(sock_.listeners(), cfg_.limits, sink, *writer_);
   udp_ = std::make_unique<UdpPeers>(cfg_, sock_, sink);
   wall_offset_ = wall_now();
   gs_.phase = rcll::game_state_t::PHASE_PRE_GAME;
   gs_.state = rcll::game_state_t::STATE_WAIT_START;
-  std::fprintf(stderr, "gateway: TCP %s:%d, public peer %d->%d, cyan %d->%d, magenta %d->%d (%s)\n",
-               cfg_.address.c_str(), cfg_.server_port, cfg_.public_peer.recv_port, cfg_.public_peer.send_port,
+  std::fprintf(stderr, "gateway: TCP %s:%d%s, public peer %d->%d, cyan %d->%d, magenta %d->%d (%s)\n",
+               cfg_.address.c_str(), cfg_.server_port, sock_.tcp6 >= 0 ? " and [::1]" : "", cfg_.public_peer.recv_port, cfg_.public_peer.send_port,
                cfg_.cyan_peer.recv_port, cfg_.cyan_peer.send_port, cfg_.magenta_peer.recv_port,
                cfg_.magenta_peer.send_port, cfg_.host_loopback ? "host loopback" : "this network namespace");
 }

@@ -15,8 +15,8 @@ constexpr int kAcceptsPerTurn = 16;
 std::string via_of(int id) { return "tcp#" + std::to_string(id); }
 }  // namespace
 
-TcpServer::TcpServer(int listen_fd, const Limits& limits, IoSink& sink, SocketWriter& writer)
-    : listen_fd_(listen_fd), limits_(limits), sink_(sink), writer_(writer) {}
+TcpServer::TcpServer(std::vector<int> listen_fds, const Limits& limits, IoSink& sink, SocketWriter& writer)
+    : listen_fds_(std::move(listen_fds)), limits_(limits), sink_(sink), writer_(writer) {}
 
 TcpServer::~TcpServer() {
   for (auto& [id, c] : clients_) ::close(c.fd);
@@ -37,28 +37,31 @@ void TcpServer::send_to(int id, const std::vector<uint8_t>& f) {
 }
 
 void TcpServer::add_pollfds(std::vector<pollfd>& fds) const {
-  fds.push_back({listen_fd_, POLLIN, 0});
+  for (int l : listen_fds_) fds.push_back({l, POLLIN, 0});
   for (const auto& [id, c] : clients_) fds.push_back({c.fd, POLLIN, 0});
 }
 
 void TcpServer::handle(const std::vector<pollfd>& fds, std::size_t first) {
   if (first >= fds.size()) return;
-  const bool incoming = fds[first].revents & POLLIN;
+  const std::size_t clients_first = first + listen_fds_.size();
+  std::vector<int> incoming;
+  for (std::size_t i = first; i < clients_first && i < fds.size(); ++i)
+    if (fds[i].revents & POLLIN) incoming.push_back(fds[i].fd);
   std::vector<int> gone;
-  for (std::size_t i = first + 1; i < fds.size(); ++i) {
+  for (std::size_t i = clients_first; i < fds.size(); ++i) {
     if (!fds[i].revents) continue;
     for (auto& [id, c] : clients_)
       if (c.fd == fds[i].fd && !read(c)) gone.push_back(id);
   }
   for (int id : gone) drop(id);
-  if (incoming) accept_all();  // after the reads: the new clients are not in `fds`
+  for (int l : incoming) accept_all(l);  // after the reads: the new clients are not in `fds`
 }
 
-void TcpServer::accept_all() {
+void TcpServer::accept_all(int listen_fd) {
   for (int k = 0; k < kAcceptsPerTurn; ++k) {
-    sockaddr_in from{};
+    sockaddr_storage from{};
     socklen_t len = sizeof from;
-    int fd = ::accept4(listen_fd_, reinterpret_cast<sockaddr*>(&from), &len, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    int fd = ::accept4(listen_fd, reinterpret_cast<sockaddr*>(&from), &len, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;
     const int id = ++next_id_;
     if (static_cast<int>(clients_.size()) >= limits_.max_connections) {

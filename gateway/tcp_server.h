@@ -19,9 +19,9 @@ namespace rcll::gateway {
 
 class TcpServer {
  public:
-  /// `listen_fd`: bound, listening, non-blocking (owned by the caller). `writer` outlives the
-  /// server's use of it (the node stops it before destroying the server).
-  TcpServer(int listen_fd, const Limits& limits, IoSink& sink, SocketWriter& writer);
+  /// `listen_fds`: bound, listening, non-blocking (owned by the caller; 127.0.0.1 and maybe
+  /// [::1]). `writer` outlives the server's use of it (the node stops it before destroying the server).
+  TcpServer(std::vector<int> listen_fds, const Limits& limits, IoSink& sink, SocketWriter& writer);
   ~TcpServer();  // closes the clients' sockets
   TcpServer(const TcpServer&) = delete;
   TcpServer& operator=(const TcpServer&) = delete;
@@ -32,7 +32,7 @@ class TcpServer {
   void broadcast(const std::vector<uint8_t>& frame);
   void send_to(int client_id, const std::vector<uint8_t>& frame);
 
-  /// Appends the listener and every client to `fds` (POLLIN).
+  /// Appends the listeners and every client to `fds` (POLLIN).
   void add_pollfds(std::vector<pollfd>& fds) const;
   /// Handles what poll() reported for the entries add_pollfds() appended, from `fds[first]` on.
   void handle(const std::vector<pollfd>& fds, std::size_t first);
@@ -51,12 +51,12 @@ class TcpServer {
     double window = 0;  // wall second of the rate window
     int frames = 0;
   };
-  void accept_all();
+  void accept_all(int listen_fd);
   bool read(Client& c);  // false: close the connection
   void deliver(Client& c, const std::string& via);
   void drop(int id);
 
-  int listen_fd_;
+  std::vector<int> listen_fds_;
   Limits limits_;
   IoSink& sink_;
   SocketWriter& writer_;

@@ -8,6 +8,7 @@
 
 #include "domain/error.h"
 #include "gateway/config.h"
+#include "gateway/sockets.h"
 
 namespace rcll::gateway {
 namespace {
@@ -62,6 +63,29 @@ TEST(GatewayConfig, PostGameLinger) {
     EXPECT_NE(e.find("gateway.post_game_s"), std::string::npos) << v << ": " << e;
     EXPECT_NE(e.find("t.yaml:"), std::string::npos) << e;
   }
+}
+
+// Tests the --fds hand-over: four descriptors, or five with the [::1] listener; anything else
+// (trailing text, a missing or a closed descriptor, stdin/stdout/stderr) is refused.
+TEST(GatewaySockets, FdsArgument) {
+  int fds[5];
+  for (int& f : fds) f = ::socket(AF_INET, SOCK_DGRAM, 0);
+  Sockets s;
+  s.tcp = fds[0], s.pub = fds[1], s.cyan = fds[2], s.magenta = fds[3];
+  Sockets back;
+  ASSERT_TRUE(from_arg(to_arg(s), back));
+  EXPECT_EQ(back.tcp6, -1);
+  EXPECT_EQ(back.listeners(), std::vector<int>{fds[0]});
+  s.tcp6 = fds[4];
+  ASSERT_TRUE(from_arg(to_arg(s), back));
+  EXPECT_EQ(back.tcp6, fds[4]);
+  EXPECT_EQ(back.listeners(), (std::vector<int>{fds[0], fds[4]}));
+  EXPECT_EQ(back.all().size(), 5u);
+  const std::string four = to_arg(Sockets{fds[0], fds[1], fds[2], fds[3]});
+  for (const std::string& bad : {four + "x", four + ",", four + ",2", std::string("1,2,3,4"), four + ",9999",
+                                 std::string("3,4,5"), std::string("")})
+    EXPECT_FALSE(from_arg(bad, back)) << bad;
+  for (int f : fds) ::close(f);
 }
 
 // Tests that anything but a loopback address is refused, naming the key and what was expected.

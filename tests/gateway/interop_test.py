@@ -105,9 +105,18 @@ def arrivals(sock, timeout, recv):
         yield recv(sock)
 
 
+def has_ipv6_loopback():
+    try:
+        with socket.socket(socket.AF_INET6, socket.SOCK_STREAM) as t:
+            t.bind(("::1", 0))
+        return True
+    except OSError:
+        return False
+
+
 class Tcp:
-    def __init__(self, port=BASE):
-        self.s = socket.create_connection((HOST, port), timeout=5)
+    def __init__(self, port=BASE, host=HOST):
+        self.s = socket.create_connection((host, port), timeout=5)
         self.buf = b""
         self.closed = False
         self.attention = []  # every AttentionMessage text seen
@@ -204,6 +213,12 @@ def play(tcp):
     check("version_major: 2019" in v, "VersionInfo 2019 (%s)" % v.replace("\n", " ").strip())
     check("PRE_GAME" in (first(hello, "GameState") or ""), "PRE_GAME until the referee acts")
     check('"Carologistics"' in (first(hello, "GameInfo") or ""), "GameInfo knows Carologistics")
+    if has_ipv6_loopback():  # the 2019 refbox listens dual-stack: "localhost" may resolve to ::1 first
+        v6 = Tcp(BASE, "::1")
+        check(names(v6.read(1.5))[:3] == ["VersionInfo", "GameInfo", "GameState"], "TCP on [::1] greets as on 127.0.0.1")
+        v6.s.close()
+    else:
+        print("note  this machine has no IPv6 loopback: [::1] not checked")
 
     pub = Peer(BASE + 1, BASE + 2)
     cyan = Peer(BASE + 3, BASE + 4)  # plain until the public GameState names the team
