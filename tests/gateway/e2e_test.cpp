@@ -35,7 +35,9 @@ using namespace rcll::gateway;
 using e2e::bench;
 using e2e::Result;
 
-int base_port(int salt) { return 40000 + static_cast<int>((getpid() * 7 + salt * 131) % 2000) * 10; }
+// Below the ephemeral ports (32768-60999), where a client socket of another test could hold one;
+// 10000-19999 (tests/gateway/interop_test.py uses 20000-29999).
+int base_port(int salt) { return 10000 + static_cast<int>((getpid() * 7 + salt * 131) % 1000) * 10; }
 
 std::string scenario(const std::string& name, int base, const std::string& teams, const std::string& extra) {
   std::string y = "name: " + name + "\nseed: 3\nbus: {tick_ms: 100}\ngame: {setup_s: 0, exploration_s: 0, production_s: " +

@@ -23,7 +23,7 @@ BENCH, PROTO_DIR, SOURCE_DIR = sys.argv[1:4]
 if not shutil.which("protoc"):
     sys.exit("interop_test: protoc is missing (scripts/setup installs protobuf-compiler)")
 HOST = "127.0.0.1"
-BASE = 30000 + (os.getpid() * 7 % 2000) * 10  # TCP BASE, public BASE+1/+2, cyan +3/+4, magenta +5/+6
+BASE = 20000 + (os.getpid() * 7 % 1000) * 10  # below the ephemeral ports (32768-); TCP BASE, public BASE+1/+2, cyan +3/+4, magenta +5/+6
 
 # message name -> (file, msg_type); msg_type -> name
 TYPES, BY_TYPE = {}, {}
