@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -299,6 +300,16 @@ std::pair<double, double> ratio_interval(const std::vector<std::pair<double, dou
 }
 }  // namespace
 
+std::pair<double, double> wilson_interval(int failed, int finished) {
+  const double n = static_cast<double>(failed) + static_cast<double>(finished);
+  if (failed < 0 || finished < 0 || n <= 0) return {-1, -1};
+  constexpr double z = 1.959964;  // the normal 97.5 % quantile
+  const double p = static_cast<double>(failed) / n, z2n = z * z / n;
+  const double centre = (p + z2n / 2) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4 * n)) / (1 + z2n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 std::pair<double, double> rate_interval(const std::vector<GoalTally>& per_run, int resamples) {
   std::vector<std::pair<double, double>> items;
   for (const auto& g : per_run) items.emplace_back(g.failed, g.n());
@@ -343,7 +354,7 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   os << b;
   std::snprintf(b, sizeof b, "%-17s | %5s %5s %5s %7s %7s | %5s %5s %5s %7s %7s | %6s %6s %-6s %s\n", "goal class",
                 "fin", "fail", "rate", "t(fin)", "t(all)", "fin", "fail", "rate", "t(fin)", "t(all)", "t-ratio",
-                "d-rate", "target", "bench rate, 95 % over games");
+                "d-rate", "target", "bench rate 95 %, reference 95 %");
   os << b;
   std::snprintf(b, sizeof b, "%-17s | %-33s | %-33s |\n", "", "bench", ref.name.c_str());
   os << b;
@@ -357,8 +368,12 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
     }
     std::string name = r.cls;
     if (bench_class(r.cls) != r.cls) name += "*";
-    char interval[48] = "";
+    char interval[64] = "";
+    const auto [ref_lo, ref_hi] = wilson_interval(r.ref.failed, r.ref.finished);
     if (r.rate_lo >= 0) std::snprintf(interval, sizeof interval, "%.2f..%.2f", r.rate_lo, r.rate_hi);
+    else std::snprintf(interval, sizeof interval, "%10s", "");
+    if (ref_lo >= 0) std::snprintf(interval + std::strlen(interval), sizeof interval - std::strlen(interval),
+                                   "   %.2f..%.2f", ref_lo, ref_hi);
     std::snprintf(b, sizeof b,
                   "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %-5s %s\n",
                   name.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
@@ -368,7 +383,8 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   }
   os << "(* bench class: MOUNT-CAP = PRODUCE-CX, DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS;\n"
         " target: t-ratio of finished goals in 0.75..1.33 and |d-rate| <= 0.12;\n"
-        " 95 % over games: the bench rate's 2.5..97.5 % range when the runs are drawn again with replacement)\n";
+        " bench rate 95 %: its 2.5..97.5 % range when the runs are drawn again with replacement;\n"
+        " reference 95 %: the Wilson interval of the reference's own rate for its goal count, how sure that rate is)\n";
   std::snprintf(b, sizeof b, "goal classes on target: %d of %d\n\n", ok, targets);
   os << b;
 

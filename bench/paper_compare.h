@@ -85,6 +85,10 @@ struct Comparison {
 /// the spread between sets of games is wider than a binomial interval says. Deterministic (a
 /// fixed seed, `resamples` draws); {-1, -1} with fewer than two runs or no goals at all.
 std::pair<double, double> rate_interval(const std::vector<GoalTally>& per_run, int resamples = 2000);
+/// The Wilson score 95 % interval of a rate of `failed` in `failed + finished` goals: how sure a
+/// reference's own rate is for its goal count (the paper's MOUNT-CAP: 12 of 29, 0.26..0.59);
+/// {-1, -1} without goals.
+std::pair<double, double> wilson_interval(int failed, int finished);
 
 /// Aggregates report.json objects (teams that scored or acted count as team-games).
 Comparison compare(const std::vector<Report>& reports, const Reference& ref);

@@ -90,6 +90,11 @@ TEST(PaperCompare, OneRecordedRun) {
   EXPECT_NE(text.find("MOUNT-CAP*"), std::string::npos);
   EXPECT_NE(text.find("score mean            151.0        123.0"), std::string::npos) << text;
   EXPECT_NE(text.find("goal classes on target:"), std::string::npos);
+  // the paper's own uncertainty beside each class: MOUNT-CAP 12 failed of 29 -> Wilson 0.26..0.59
+  const std::size_t mc = text.find("MOUNT-CAP*");
+  ASSERT_NE(mc, std::string::npos);
+  const std::string mc_row = text.substr(mc, text.find('\n', mc) - mc);
+  EXPECT_NE(mc_row.find("0.26..0.59"), std::string::npos) << mc_row;
 }
 
 // Tests the bootstrap interval of a pooled failure rate: none for one run, a point for identical
@@ -127,6 +132,21 @@ TEST(PaperCompare, RateIntervalOverGames) {
 }
 
 // Tests that many runs pool their goals and count one team-game per team and run.
+// Tests the Wilson interval against hand-computed values: 12 of 29 (the paper's MOUNT-CAP),
+// 0 of 10 (lower bound 0, not negative), 10 of 10 (upper bound 1), and no goals.
+TEST(PaperCompare, WilsonIntervalOfReferenceRates) {
+  auto [lo, hi] = wilson_interval(12, 17);
+  EXPECT_NEAR(lo, 0.2550, 0.001);
+  EXPECT_NEAR(hi, 0.5926, 0.001);
+  std::tie(lo, hi) = wilson_interval(0, 10);
+  EXPECT_DOUBLE_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 0.2775, 0.001);
+  std::tie(lo, hi) = wilson_interval(10, 0);
+  EXPECT_NEAR(lo, 0.7225, 0.001);
+  EXPECT_DOUBLE_EQ(hi, 1.0);
+  EXPECT_EQ(wilson_interval(0, 0), std::make_pair(-1.0, -1.0));
+}
+
 TEST(PaperCompare, ManyRunsPool) {
   Comparison one = compare({fixture()}, paper_reference());
   Comparison two = compare({fixture(), fixture()}, paper_reference());
