@@ -347,6 +347,28 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   return c;
 }
 
+namespace {
+// One goal class's line of the table: counts, rates and times of bench and reference, the
+// deltas and verdict, the bench's over-games interval and the reference's Wilson interval.
+std::string goal_row(const Comparison::Row& r) {
+  const char* mark = r.target ? (r.ok ? "ok" : "MISS") : "";
+  std::string name = r.cls;
+  if (bench_class(r.cls) != r.cls) name += "*";
+  char interval[64] = "";
+  const auto [ref_lo, ref_hi] = wilson_interval(r.ref.failed, r.ref.finished);
+  if (r.rate_lo >= 0) std::snprintf(interval, sizeof interval, "%.2f..%.2f", r.rate_lo, r.rate_hi);
+  else std::snprintf(interval, sizeof interval, "%10s", "");
+  if (ref_lo >= 0)
+    std::snprintf(interval + std::strlen(interval), sizeof interval - std::strlen(interval), "   %.2f..%.2f", ref_lo, ref_hi);
+  char b[512];
+  std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %-5s %s\n",
+                name.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
+                r.bench.mean_all(), r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(),
+                r.ref.mean_all(), r.time_ratio, r.rate_delta, mark, interval);
+  return b;
+}
+}  // namespace
+
 std::string format_comparison(const Comparison& c, const Reference& ref) {
   std::ostringstream os;
   char b[512];
@@ -360,26 +382,11 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   os << b;
   int ok = 0, targets = 0;
   for (const auto& r : c.rows) {
-    std::string mark = "";
     if (r.target) {
       ++targets;
       ok += r.ok;
-      mark = r.ok ? "ok" : "MISS";
     }
-    std::string name = r.cls;
-    if (bench_class(r.cls) != r.cls) name += "*";
-    char interval[64] = "";
-    const auto [ref_lo, ref_hi] = wilson_interval(r.ref.failed, r.ref.finished);
-    if (r.rate_lo >= 0) std::snprintf(interval, sizeof interval, "%.2f..%.2f", r.rate_lo, r.rate_hi);
-    else std::snprintf(interval, sizeof interval, "%10s", "");
-    if (ref_lo >= 0) std::snprintf(interval + std::strlen(interval), sizeof interval - std::strlen(interval),
-                                   "   %.2f..%.2f", ref_lo, ref_hi);
-    std::snprintf(b, sizeof b,
-                  "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %-5s %s\n",
-                  name.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
-                  r.bench.mean_all(), r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(),
-                  r.ref.mean_all(), r.time_ratio, r.rate_delta, mark.c_str(), interval);
-    os << b;
+    os << goal_row(r);
   }
   os << "(* bench class: MOUNT-CAP = PRODUCE-CX, DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS;\n"
         " target: t-ratio of finished goals in 0.75..1.33 and |d-rate| <= 0.12;\n"
