@@ -122,7 +122,7 @@ void GatewayNode::report(const std::string& section, const json& j) {
   rcll::report_event_t r{};
   r.section = section;
   r.t = sim();
-  r.json = j.dump();
+  r.json = j.dump(-1, ' ', false, json::error_handler_t::replace);  // text from outside: never a throw
   out_->publish(bus::channel::kReport, r);
 }
 

@@ -87,7 +87,7 @@ void GatewayNode::on_beacon(const std::string& via, int chan_team, const llsf_ms
 // the game's epoch is the run's start plus simulated seconds, which no outside clock follows).
 void GatewayNode::beacon_warnings(const std::string& via, int team, const llsf_msgs::BeaconSignal& b) {
   const int number = static_cast<int>(std::min<uint32_t>(b.number(), 1000000));
-  const std::string who = "Robot " + b.peer_name().substr(0, 64) + " of " + b.team_name().substr(0, 64);
+  const std::string who = "Robot " + clean_text(b.peer_name(), 64) + " of " + clean_text(b.team_name(), 64);
   if (!b.has_team_color()) warn(via, "no team colour", team, number, who + " sends beacons without team colour");
   if (!cfg_.realtime) return;
   const double offset = static_cast<double>(b.time().sec()) + b.time().nsec() * 1e-9 - now_wall();

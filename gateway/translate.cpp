@@ -1,5 +1,6 @@
 #include "gateway/translate.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "domain/types.h"
@@ -12,6 +13,31 @@ void set_time(llsf_msgs::Time* t, double s) {
   t->set_sec(static_cast<int64_t>(sec));
   t->set_nsec(static_cast<int64_t>(std::llround((s - sec) * 1e9)) % 1000000000);
 }
+std::string clean_text(const std::string& s, std::size_t max) {
+  std::string out;
+  out.reserve(std::min(s.size(), max));
+  const auto* u = reinterpret_cast<const unsigned char*>(s.data());
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = u[i];
+    // the length of a valid sequence starting at i (1 for ASCII), 0 if none starts here
+    std::size_t n = c < 0x80 ? 1 : c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    if (n > 1) {
+      if (i + n > s.size()) n = 0;
+      for (std::size_t k = 1; k < n; ++k)
+        if ((u[i + k] & 0xC0) != 0x80) n = 0;
+      if (n == 3 && ((c == 0xE0 && u[i + 1] < 0xA0) || (c == 0xED && u[i + 1] >= 0xA0))) n = 0;  // overlong, surrogate
+      if (n == 4 && ((c == 0xF0 && u[i + 1] < 0x90) || (c == 0xF4 && u[i + 1] >= 0x90))) n = 0;  // overlong, > U+10FFFF
+    }
+    const bool bad = n == 0 || (n == 1 && (c < 0x20 || c == 0x7F));  // not UTF-8, or a control character
+    const std::size_t len = bad ? 1 : n;
+    if (out.size() + len > max) break;
+    if (bad) out.push_back('?');
+    else out.append(s, i, n);
+    i += len;
+  }
+  return out;
+}
+
 double time_of(const llsf_msgs::Time& t) { return static_cast<double>(t.sec()) + static_cast<double>(t.nsec()) * 1e-9; }
 
 llsf_msgs::GameState to_pb(const rcll::game_state_t& g) {
@@ -129,8 +155,8 @@ bool from_pb(const llsf_msgs::BeaconSignal& b, int team, double sim_s, rcll::bea
   out = rcll::beacon_t{};
   out.team = static_cast<int8_t>(team);
   out.number = static_cast<int32_t>(std::min<uint32_t>(b.number(), 1000000));
-  out.team_name = b.team_name().substr(0, 64);
-  out.peer_name = b.peer_name().substr(0, 64);
+  out.team_name = clean_text(b.team_name(), 64);
+  out.peer_name = clean_text(b.peer_name(), 64);
   out.seq = static_cast<int64_t>(b.seq() & 0x7fffffffffffffffULL);
   out.time = sim_s;
   if (b.has_pose() && std::isfinite(b.pose().x()) && std::isfinite(b.pose().y()) && std::isfinite(b.pose().ori())) {
@@ -145,7 +171,7 @@ bool from_pb(const llsf_msgs::BeaconSignal& b, int team, double sim_s, rcll::bea
 bool from_pb(const llsf_msgs::PrepareMachine& p, rcll::prepare_machine_t& out, std::string& err) {
   out = rcll::prepare_machine_t{};
   out.team = static_cast<int8_t>(p.team_color());
-  out.machine = p.machine().substr(0, 32);
+  out.machine = clean_text(p.machine(), 32);
   if (p.has_instruction_bs()) {
     out.bs_side = static_cast<int8_t>(p.instruction_bs().side());
     out.bs_color = static_cast<int8_t>(p.instruction_bs().color());
@@ -160,7 +186,7 @@ bool from_pb(const llsf_msgs::PrepareMachine& p, rcll::prepare_machine_t& out, s
 bool from_pb(const llsf_msgs::ResetMachine& r, rcll::reset_machine_t& out, std::string& err) {
   out = rcll::reset_machine_t{};
   out.team = static_cast<int8_t>(r.team_color());
-  out.machine = r.machine().substr(0, 32);
+  out.machine = clean_text(r.machine(), 32);
   return true;
 }
 
@@ -172,7 +198,7 @@ bool from_pb(const llsf_msgs::MachineReport& r, rcll::machine_report_t& out, std
     return false;
   }
   for (const auto& e : r.machines()) {
-    out.machine.push_back(e.name().substr(0, 32));
+    out.machine.push_back(clean_text(e.name(), 32));
     out.zone.push_back(e.has_zone() ? static_cast<int32_t>(e.zone()) : 0);
     out.rotation.push_back(e.has_rotation() ? static_cast<int32_t>(std::min<uint32_t>(e.rotation(), 100000)) : -1);
   }
@@ -187,7 +213,7 @@ bool controller_command(const google::protobuf::Message& m, rcll::referee_comman
   if (const auto* x = dynamic_cast<const SetTeamName*>(&m)) {
     c.command = c.SET_TEAM_NAME;
     c.team = static_cast<int8_t>(x->team_color());
-    c.name = x->team_name().substr(0, 64);
+    c.name = clean_text(x->team_name(), 64);
   } else if (const auto* x = dynamic_cast<const SetGamePhase*>(&m)) {
     c.command = c.SET_GAME_PHASE;
     c.value = x->phase();
@@ -198,14 +224,14 @@ bool controller_command(const google::protobuf::Message& m, rcll::referee_comman
     c.command = c.RANDOMIZE_FIELD;
   } else if (const auto* x = dynamic_cast<const SetMachineState*>(&m)) {
     c.command = c.SET_MACHINE_STATE;
-    c.name = x->machine_name().substr(0, 32);
+    c.name = clean_text(x->machine_name(), 32);
     c.value = x->state();
   } else if (const auto* x = dynamic_cast<const MachineAddBase*>(&m)) {
     c.command = c.MACHINE_ADD_BASE;
-    c.name = x->machine_name().substr(0, 32);
+    c.name = clean_text(x->machine_name(), 32);
   } else if (const auto* x = dynamic_cast<const SetMachineLights*>(&m)) {
     c.command = c.SET_MACHINE_LIGHTS;
-    c.name = x->machine_name().substr(0, 32);
+    c.name = clean_text(x->machine_name(), 32);
     for (const auto& l : x->lights()) c.lights[static_cast<int>(l.color())] = static_cast<int8_t>(l.state());
   } else if (const auto* x = dynamic_cast<const SetOrderDelivered*>(&m)) {
     c.command = c.SET_ORDER_DELIVERED;

@@ -49,6 +49,10 @@ llsf_msgs::RobotInfo to_pb(const rcll::robot_info_t& r, bool with_pose, const rc
                            const std::function<double(double)>& wall_of);
 
 /// Inbound: false and `err` set if the message cannot be a refbox input (e.g. unknown machine type).
+/// Text from outside made safe for the game log, JSON and the bus: at most `max` bytes, cut at a
+/// character boundary; bytes that are not valid UTF-8 and control characters become '?'.
+std::string clean_text(const std::string& s, std::size_t max);
+
 bool from_pb(const llsf_msgs::BeaconSignal& b, int team, double sim_s, rcll::beacon_t& out, std::string& err);
 bool from_pb(const llsf_msgs::PrepareMachine& p, rcll::prepare_machine_t& out, std::string& err);
 bool from_pb(const llsf_msgs::ResetMachine& r, rcll::reset_machine_t& out, std::string& err);

@@ -9,6 +9,7 @@
 #include "gateway/client.h"
 #include "gateway/frame.h"
 #include "gateway/protocol.h"
+#include "gateway/translate.h"
 
 namespace rcll::gateway {
 namespace {
@@ -164,5 +165,27 @@ TEST(Protocol, RegistryAndChannels) {
   EXPECT_NE(channel_refusal("llsf_msgs.GameState", Channel::Stream), "");
 }
 
+}  // namespace
+}  // namespace rcll::gateway
+
+namespace rcll::gateway {
+namespace {
+// Tests clean_text, the filter on every string from outside (names in beacons, prepares, reports,
+// referee commands): valid UTF-8 stays, bad bytes (a stray continuation, a lone lead, an overlong
+// form, a surrogate, above U+10FFFF) and control characters become '?', and the cut at `max`
+// bytes never splits a character.
+TEST(CleanText, Utf8AndControls) {
+  EXPECT_EQ(clean_text("R-1 Carologistics", 64), "R-1 Carologistics");
+  EXPECT_EQ(clean_text("R-\xff\xfe", 64), "R-??");
+  EXPECT_EQ(clean_text("a\x80" "b\xc3", 64), "a?b?");
+  EXPECT_EQ(clean_text("\xc0\xaf\xe0\x80\xaf", 64), "?????");       // overlong '/'
+  EXPECT_EQ(clean_text("\xed\xa0\x80", 64), "???");                  // U+D800
+  EXPECT_EQ(clean_text("\xf4\x90\x80\x80", 64), "????");            // U+110000
+  EXPECT_EQ(clean_text("tab\there\nnul", 64), "tab?here?nul");
+  EXPECT_EQ(clean_text(std::string("a\0b", 3), 64), "a?b");
+  EXPECT_EQ(clean_text("M\xc3\xbcller \xe2\x82\xac \xf0\x9f\xa4\x96", 64), "M\xc3\xbcller \xe2\x82\xac \xf0\x9f\xa4\x96");
+  EXPECT_EQ(clean_text("ab\xe2\x82\xac", 4), "ab");  // the euro sign would not fit whole
+  EXPECT_EQ(clean_text(std::string(100, 'x'), 32).size(), 32u);
+}
 }  // namespace
 }  // namespace rcll::gateway

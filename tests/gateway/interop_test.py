@@ -249,7 +249,8 @@ def play(tcp):
     cyan.send("BeaconSignal", 'time { sec: %d nsec: 0 } seq: 1 number: 3 team_name: "Carologistics" '
               'peer_name: "R-3" team_color: CYAN' % (int(time.time()) + 10))
     cyan.send("BeaconSignal", 'time { sec: %d nsec: 0 } seq: 1 number: 2 team_name: "Carologistics" '
-              'peer_name: "R-2"' % int(time.time()))
+              'peer_name: "R-2\\377"' % int(time.time()))  # and a byte that is not UTF-8
+    cyan.send("MachineReport", 'team_color: CYAN machines { name: "C-\\377\\n" zone: C_Z12 }')
     pub.send("BeaconSignal", 'time { sec: %d nsec: 0 } seq: 1 number: 0 team_name: "LLSF" peer_name: "RefBox"'
              % int(time.time()))
     cyan.send("MachineReport", 'team_color: CYAN machines { name: "C-BS" zone: C_Z11 rotation: 90 }')
@@ -265,7 +266,8 @@ def play(tcp):
     m = re.search(r"R-3 of Carologistics has a clock offset of ([0-9.]+) s", att)
     check(m is not None and 8.5 < float(m.group(1)) < 10.5, "attention: R-3's clock about 10 s ahead (%s)"
           % (m.group(1) if m else None))
-    check("R-2 of Carologistics sends beacons without team colour" in att, "attention: R-2's beacon without colour")
+    check("R-2? of Carologistics sends beacons without team colour" in att,
+          "attention: R-2's beacon without colour, its bad byte shown as '?'")
     check("Another refbox" in att, "attention: another refbox's beacon")
     check(att.count("clock offset") == 1, "the clock warning once, not per beacon (%d)" % att.count("clock offset"))
     check(any(t.count("number:") >= 3 and "Carologistics" in t for t in robots), "RobotInfo over TCP has our 3 robots")
