@@ -449,7 +449,7 @@ void finish_run(const RunOptions& opts, const PreparedRun& p, const bus::MasterR
   {
     const std::string path = (fs::path(res.out_dir) / "report.json").string();
     std::ofstream f(path);
-    f << to_json(ra.report).dump(2) << "\n";
+    f << to_json(ra.report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";  // never lose a report to a bad byte
     f.flush();
     if (!f) {
       res = failed(res, kExitBadInput, "cannot write " + path);
