@@ -1,9 +1,11 @@
 // Fuzzes what rcll-gateway takes from outside: UDP datagrams (plain, or encrypted under the
 // team key), the TCP byte stream in arbitrary chunks, and, behind a valid encryption, arbitrary
 // message headers and protobuf bytes; every frame that decodes is made into its 2019 message,
-// parsed and translated as gateway/inbound.cpp does. The first input byte picks the mode.
+// parsed and translated as gateway/inbound.cpp does, and every translated name must be
+// loggable (valid UTF-8). The first input byte picks the mode.
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "gateway/frame.h"
@@ -13,6 +15,9 @@
 namespace {
 using namespace rcll::gateway;
 
+// What the gateway puts on the bus and into its log must be valid UTF-8: dump() throws otherwise.
+void loggable(const std::string& s) { (void)nlohmann::json(s).dump(); }
+
 void take(const Frame& f) {
   auto msg = Registry::instance().make(f.comp_id, f.msg_type);
   if (!msg || !msg->ParsePartialFromString(f.protobuf) || !msg->IsInitialized()) return;
@@ -20,18 +25,23 @@ void take(const Frame& f) {
   if (const auto* b = dynamic_cast<const llsf_msgs::BeaconSignal*>(msg.get())) {
     rcll::beacon_t out;
     from_pb(*b, 0, 1.0, out, err);
+    loggable(out.team_name);
+    loggable(out.peer_name);
   } else if (const auto* p = dynamic_cast<const llsf_msgs::PrepareMachine*>(msg.get())) {
     rcll::prepare_machine_t out;
     from_pb(*p, out, err);
+    loggable(out.machine);
   } else if (const auto* r = dynamic_cast<const llsf_msgs::ResetMachine*>(msg.get())) {
     rcll::reset_machine_t out;
     from_pb(*r, out, err);
   } else if (const auto* m = dynamic_cast<const llsf_msgs::MachineReport*>(msg.get())) {
     rcll::machine_report_t out;
     from_pb(*m, out, err);
+    for (const auto& n : out.machine) loggable(n);
   } else {
     rcll::referee_command_t out;
     controller_command(*msg, out, err);
+    loggable(out.name);
   }
   (void)channel_refusal(msg->GetDescriptor()->full_name(), Channel::Public);
 }
