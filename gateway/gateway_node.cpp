@@ -6,6 +6,7 @@
 #include "domain/error.h"
 #include "bus/channels.h"
 #include "gateway/gateway_node_impl.h"
+#include "gateway/translate.h"
 #include "rcll/report_event_t.hpp"
 
 namespace rcll::gateway {
@@ -25,9 +26,8 @@ double wall_now() {
 }
 
 std::string short_text(const pb::Message& m) {
-  std::string s = m.ShortDebugString();
-  if (s.size() > 300) s = s.substr(0, 300) + "...";
-  return s;
+  const std::string s = m.ShortDebugString();
+  return s.size() > 300 ? clean_text(s, 300) + "..." : clean_text(s, 300);  // never cut inside a character
 }
 }  // namespace
 
