@@ -8,7 +8,8 @@ beacons (and the refbox's beacon warnings), a machine report in EXPLORATION, a p
 POST_GAME; then checks the game's report.json.
 
 Usage: interop_test.py RCLL_BENCH PROTO_DIR SOURCE_DIR   (ctest: GatewayInterop.IndependentClient)
-Sockets: 127.0.0.1 only; the game runs --inproc (memq bus), so no multicast is used."""
+Sockets: loopback only (127.0.0.1, and [::1] for the dual-stack check); the game runs --inproc
+(memq bus), so no multicast is used."""
 import glob, hashlib, json, os, re, select, shutil, socket, struct, subprocess, sys, tempfile, time
 
 try:
