@@ -374,12 +374,12 @@ bool Scenario::external_referee() const {
 
 double Scenario::post_game_s() const {
   if (!has_gateway()) return 0;
-  constexpr double kDefault = 5;  // >= 4 GameStates at the refbox's 1 s period
+  constexpr double kDefault = kGatewayPostGameS;
   if (!gateway.IsMap()) return kDefault;
   const YAML::Node p = gateway["post_game_s"];
   if (!p.IsDefined() || !p.IsScalar()) return kDefault;
   double v = kDefault;
-  if (!YAML::convert<double>::decode(p, v) || !(v >= 0 && v <= 600)) return kDefault;  // refused by gateway/config
+  if (!YAML::convert<double>::decode(p, v) || !(v >= 0 && v <= kMaxGatewayPostGameS)) return kDefault;  // refused by gateway/config
   return v;
 }
 

@@ -40,6 +40,11 @@ struct Expectations {
 /// Longest game a scenario may ask for (sum of the phases plus overtime), simulated seconds.
 constexpr double kMaxGameSeconds = 24 * 3600.0;
 
+/// `gateway.post_game_s`: its default (>= 4 GameStates at the refbox's 1 s period) and upper
+/// bound, shared by Scenario::post_game_s() (the refbox's view) and gateway/config (the strict read).
+constexpr double kGatewayPostGameS = 5;
+constexpr double kMaxGatewayPostGameS = 600;
+
 struct Scenario {
   std::string file;            // where it was read from
   std::string name;
@@ -68,7 +73,7 @@ struct Scenario {
   /// `gateway.referee: external`: an outside controller drives teams, phases and states.
   bool external_referee() const;
   /// Run seconds the game stays in POST_GAME before the run ends: `gateway.post_game_s` (default
-  /// 5 s with a gateway, so outside software sees the POST_GAME GameState as from the real refbox,
+  /// kGatewayPostGameS with a gateway, so outside software sees the POST_GAME GameState as from the real refbox,
   /// which stays in POST_GAME; 0 without one: the run ends at POST_GAME). Validated by gateway/.
   double post_game_s() const;
 

@@ -100,7 +100,7 @@ Config read_config(const domain::Scenario& s) {
     m.fail("referee", "expected 'internal' (the scenario's phases) or 'external' (a controller over TCP), got '" + referee + "'");
   c.realtime = m.get<bool>("realtime", true);
   c.post_game_s = m.get<double>("post_game_s", c.post_game_s);
-  if (!(c.post_game_s >= 0 && c.post_game_s <= 600))
+  if (!(c.post_game_s >= 0 && c.post_game_s <= domain::kMaxGatewayPostGameS))
     m.fail("post_game_s", "expected seconds 0..600 (how long the run stays in POST_GAME)");
   domain::YamlMap l = m.map_or_empty("limits");
   c.limits.max_connections = l.get<int>("max_connections", c.limits.max_connections);

@@ -46,7 +46,7 @@ struct Config {
   std::map<std::string, std::string> crypto_keys;  // team name -> key string
   bool referee_external = false;
   bool realtime = true;
-  double post_game_s = 5;  // read here strictly; the refbox takes it through domain::Scenario::post_game_s()
+  double post_game_s = domain::kGatewayPostGameS;  // read here strictly; the refbox takes it through domain::Scenario::post_game_s()
   Limits limits;
   // from the scenario
   std::string team_cyan, team_magenta;
