@@ -14,6 +14,7 @@
 #include "rcll/game_state_t.hpp"
 #include "rcll/mutex_t.hpp"
 #include "rcll/world_state_t.hpp"
+#include "tests/common/scratch.h"
 
 using namespace rcll::bench;
 using nlohmann::json;
@@ -22,7 +23,7 @@ namespace {
 class LogWriter {
  public:
   explicit LogWriter(const std::string& name)
-      : path_((std::filesystem::temp_directory_path() / ("rcll-audit-" + std::to_string(getpid()) + "-" + name)).string()) {
+      : path_(rcll_test::scratch("audit-" + name).string()) {
     std::filesystem::remove(path_);
     f_ = std::make_unique<lcm::LogFile>(path_, "w");
   }

@@ -7,6 +7,7 @@
 #include "bench/game.h"
 #include "domain/error.h"
 #include "domain/scenario.h"
+#include "tests/common/scratch.h"
 
 namespace d = rcll::domain;
 
@@ -70,7 +71,7 @@ TEST(Overrides, ErrorsNameTheArgument) {
 // Tests that component sections (read by sim, refbox, agent) check overridden values too and
 // name the argument.
 TEST(Overrides, ComponentSectionsChecked) {
-  std::string f = ::testing::TempDir() + "/ov.yaml";
+  std::string f = rcll_test::scratch("ov.yaml").string();
   { std::ofstream(f) << kScenario; }
   try {
     rcll::bench::load_and_validate(f, -1, {"sim.failures.shelf_get.p=high"});

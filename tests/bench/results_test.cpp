@@ -4,6 +4,7 @@
 
 #include "bench/batch.h"
 #include "domain/error.h"
+#include "tests/common/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -14,12 +15,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-fs::path fresh(const std::string& name) {
-  fs::path d = fs::path(::testing::TempDir()) / ("rcll-results-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh(const std::string& name) { return rcll_test::scratch_dir("results-" + name); }
 
 void game(const fs::path& dir, const std::string& label, long long seed, int score, int exit_code = 0) {
   fs::create_directories(dir);

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "bench/run_dir.h"
+#include "tests/common/scratch.h"
 
 namespace fs = std::filesystem;
 using rcll::bench::kRunMarker;
@@ -14,7 +15,7 @@ using rcll::bench::prepare_run_dir;
 
 namespace {
 fs::path tmp(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("rcll-rundir-" + std::to_string(getpid()) + "-" + name);
+  fs::path p = rcll_test::scratch("rundir-" + name);
   fs::remove_all(p);
   return p;
 }

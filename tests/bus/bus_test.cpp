@@ -14,6 +14,7 @@
 #include "rcll/attention_t.hpp"
 #include "rcll/bus_join_t.hpp"
 #include "rcll/bus_tick_t.hpp"
+#include "tests/common/scratch.h"
 
 using namespace rcll;
 using namespace rcll::bus;
@@ -49,7 +50,7 @@ struct PingNode : Node {
 };
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()))).string();
+  return rcll_test::scratch(name).string();
 }
 
 std::string slurp(const std::string& p) {

@@ -15,12 +15,13 @@
 #include "rcll/game_state_t.hpp"
 #include "rcll/report_event_t.hpp"
 #include "rcll/world_state_t.hpp"
+#include "tests/common/scratch.h"
 
 using namespace rcll::bus;
 
 namespace {
 std::string tmp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("rcll-logreader-" + std::to_string(getpid()) + "-" + name)).string();
+  return rcll_test::scratch("logreader-" + name).string();
 }
 
 rcll::world_state_t world(int64_t t_us, int wps) {

@@ -11,6 +11,7 @@
 #include "domain/game_setup.h"
 #include "domain/random.h"
 #include "domain/scenario.h"
+#include "tests/common/scratch.h"
 
 using namespace rcll::domain;
 namespace fs = std::filesystem;
@@ -82,7 +83,7 @@ TEST(GameSetup, ImportsRealRefboxReports) {
 // Tests that layout errors name the file, line, machine and rule.
 TEST(GameSetup, LayoutErrors) {
   auto check = [](const std::string& text) {
-    std::string p = (fs::temp_directory_path() / "rcll-domain-layout.yaml").string();
+    std::string p = rcll_test::scratch("domain-layout.yaml").string();
     std::ofstream(p) << text;
     try {
       load_layout_yaml(p);

@@ -12,6 +12,7 @@
 #include "domain/error.h"
 #include "domain/scenario.h"
 #include "domain/yaml_reader.h"
+#include "tests/common/scratch.h"
 
 using namespace rcll::domain;
 
@@ -29,7 +30,7 @@ std::string error_of(const std::string& text) {
 }
 
 std::string tmp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("rcll-limits-" + std::to_string(getpid()) + "-" + name)).string();
+  return rcll_test::scratch("limits-" + name).string();
 }
 }  // namespace
 

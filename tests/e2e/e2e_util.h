@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/common/scratch.h"
+
 namespace e2e {
 
 struct Result {
@@ -30,8 +32,9 @@ inline Result bench(const std::string& args) {
   return r;
 }
 
+/// A path for a run directory in the test's scratch folder (tests/common/scratch.h); not created.
 inline std::string temp_dir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("rcll-e2e-" + name + "-" + std::to_string(getpid()));
+  auto d = rcll_test::scratch("e2e-" + name);
   std::filesystem::remove_all(d);
   return d.string();
 }
@@ -42,7 +45,7 @@ inline nlohmann::json report(const std::string& dir) {
 }
 
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  auto p = std::filesystem::temp_directory_path() / ("rcll-e2e-" + std::to_string(getpid()) + "-" + name);
+  auto p = rcll_test::scratch(name);
   std::ofstream(p) << text;
   return p.string();
 }

@@ -47,7 +47,7 @@ std::string scenario(const std::string& name, int base, const std::string& teams
                   "}\n  cyan_peer: {send_port: " + std::to_string(base + 3) + ", recv_port: " + std::to_string(base + 4) +
                   "}\n  magenta_peer: {send_port: " + std::to_string(base + 5) + ", recv_port: " + std::to_string(base + 6) +
                   "}\n  crypto_keys: {Carologistics: randomkey}\n" + extra;
-  auto p = fs::temp_directory_path() / ("rcll-gw-" + std::to_string(getpid()) + "-" + name + ".yaml");
+  auto p = rcll_test::scratch(name + ".yaml");
   std::ofstream(p) << y;
   return p.string();
 }
@@ -84,7 +84,7 @@ void referee_start(TcpClient& ref) {
 // carries GameState, OrderInfo and RobotInfo; the game log records what came in.
 TEST(GatewayE2E, ExternalTeamRealtime) {
   int base = base_port(1);
-  std::string dir = (fs::temp_directory_path() / ("rcll-gw-e2e-rt-" + std::to_string(getpid()))).string();
+  std::string dir = rcll_test::scratch("gw-e2e-rt").string();
   std::string file = set_prod(scenario("gw-rt", base, "  cyan: {name: Carologistics, external: true}\n", "  realtime: true\n"), 10);
   auto game = std::async(std::launch::async, [&] { return bench("run " + file + " --inproc --quiet --out " + dir); });
   std::unique_ptr<TcpClient> ref;
@@ -179,7 +179,7 @@ TEST(GatewayE2E, ExternalTeamRealtime) {
 // in PRE_GAME until the referee starts it, then plays to its end.
 TEST(GatewayE2E, LockstepHostLoopbackReferee) {
   int base = base_port(2);
-  std::string dir = (fs::temp_directory_path() / ("rcll-gw-e2e-ls-" + std::to_string(getpid()))).string();
+  std::string dir = rcll_test::scratch("gw-e2e-ls").string();
   std::string file = set_prod(scenario("gw-ls", base, "  cyan: {name: Carologistics, robots: 1}\n",
                                        "  realtime: false\n  bind: host-loopback\n"), 60);
   auto game = std::async(std::launch::async, [&] { return bench("run " + file + " --quiet --out " + dir); });
@@ -219,7 +219,8 @@ TEST(GatewayE2E, LockstepHostLoopbackReferee) {
 TEST(GatewayE2E, BadInputRefusedBeforeStart) {
   int base = base_port(3);
   std::string f1 = set_prod(scenario("gw-bad1", base, "  cyan: {name: Carologistics, robots: 1}\n", "  address: 0.0.0.0\n"), 60);
-  Result r1 = bench("run " + f1 + " --inproc --quiet --out /tmp/rcll-gw-bad-" + std::to_string(getpid()));
+  const std::string out = rcll_test::scratch("gw-bad").string();
+  Result r1 = bench("run " + f1 + " --inproc --quiet --out " + out);
   EXPECT_EQ(r1.code, 2) << r1.output;
   EXPECT_NE(r1.output.find("gateway.address"), std::string::npos) << r1.output;
   std::string f2 = set_prod(scenario("gw-bad2", base, "  cyan: {name: Other, external: true}\n", ""), 60);
@@ -235,12 +236,11 @@ TEST(GatewayE2E, BadInputRefusedBeforeStart) {
   listen(fd, 1);
   std::string f3 = set_prod(scenario("gw-bad3", base, "  cyan: {name: Carologistics, robots: 1}\n", "  bind: host-loopback\n"), 60);
   auto t0 = std::chrono::steady_clock::now();
-  Result r3 = bench("run " + f3 + " --quiet --out /tmp/rcll-gw-bad-" + std::to_string(getpid()));
+  Result r3 = bench("run " + f3 + " --quiet --out " + out);
   close(fd);
   EXPECT_EQ(r3.code, 2) << r3.output;
   EXPECT_NE(r3.output.find("gateway.server_port"), std::string::npos) << r3.output;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << "refused before any process starts";
-  fs::remove_all("/tmp/rcll-gw-bad-" + std::to_string(getpid()));
 }
 
 }  // namespace

@@ -344,7 +344,7 @@ def main():
                 time.sleep(0.2)
         if tcp is None:
             out = game.communicate(timeout=30)[0] if game.poll() is not None else ""
-            print("FAIL  no TCP server on %d: %s" % (BASE, out))
+            print("FAIL  no TCP server on %d: %s (test files kept in %s)" % (BASE, out, tmp))
             return 1
         play(tcp)
         try:
@@ -366,6 +366,8 @@ def main():
     print("%d check(s) failed" % check.failed)
     if not check.failed:
         shutil.rmtree(tmp, ignore_errors=True)
+    else:
+        print("test files kept in %s" % tmp)
     return 1 if check.failed else 0
 
 

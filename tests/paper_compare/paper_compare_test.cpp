@@ -10,6 +10,7 @@
 
 #include "bench/paper_compare.h"
 #include "domain/error.h"
+#include "tests/common/scratch.h"
 
 namespace rcll::bench {
 namespace {
@@ -161,7 +162,7 @@ TEST(PaperCompare, ManyRunsPool) {
 // Tests that a team's own numbers in the reference format load back as written, and that a
 // bad file names file, line and key.
 TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
-  const auto dir = std::filesystem::temp_directory_path();
+  const auto dir = rcll_test::scratch_root();
   const std::string f = (dir / "rcll-paper-ref-test.yaml").string();
   std::ofstream(f) << reference_yaml(paper_reference());
   Reference r = load_reference(f);

@@ -19,6 +19,7 @@
 #include "render/scene.h"
 #include "render/snapshots.h"
 #include "tests/render/fixture.h"
+#include "tests/common/scratch.h"
 
 namespace fs = std::filesystem;
 using namespace rcll;
@@ -38,12 +39,7 @@ render::Rgb at(const std::vector<uint8_t>& px, int w, int x, int y) {
 
 bool eq(render::Rgb a, render::Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("rcll_frame_test_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return rcll_test::scratch_dir("frame_test_" + name); }
 
 template <class Msg>
 void write_msg(lcm::LogFile& log, const std::string& ch, int64_t t_us, const Msg& m) {

@@ -11,6 +11,7 @@
 
 #include "domain/field.h"
 #include "tests/common/lcm_messages.h"
+#include "tests/common/scratch.h"
 
 namespace fs = std::filesystem;
 using namespace rcll;
@@ -80,12 +81,7 @@ uint64_t fnv1a(const std::vector<uint8_t>& v) {
   return h;
 }
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("rcll_render_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return rcll_test::scratch_dir("render_test_" + name); }
 
 std::vector<uint8_t> read_png(const std::string& path, int& w, int& h) {
   png_image img{};
@@ -233,7 +229,7 @@ TEST(Render, WritePngErrorNamesPath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.png"), std::string::npos);
   }
-  EXPECT_THROW(render::write_png("/tmp/x.png", px, 5, 4), std::runtime_error);
+  EXPECT_THROW(render::write_png(rcll_test::scratch("x.png").string(), px, 5, 4), std::runtime_error);
 }
 
 // Tests that render_log writes one frame per requested time from the last state at or before it.
@@ -288,7 +284,7 @@ TEST(Render, RenderReplayEverySeconds) {
 // Tests that a missing log throws naming the file.
 TEST(Render, MissingLogNamesFile) {
   try {
-    render::render_log("/nonexistent/game.lcmlog", test_layout(), {1}, "/tmp", {});
+    render::render_log("/nonexistent/game.lcmlog", test_layout(), {1}, rcll_test::scratch_root().string(), {});
     FAIL() << "no throw";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/game.lcmlog"), std::string::npos);
