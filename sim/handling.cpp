@@ -46,6 +46,12 @@ void World::finish_put(std::size_t i, MachineState& m, HandlingFail f, const cha
     drop_to_floor(id, fx, fy);
     return finish_skill(i, false, "workpiece dropped (injected)", skill_error::kDropped);
   }
+  if (f == HandlingFail::Misalign && !conveyor) {
+    // slide: the put missed the slide (its position was detected off); the skill believes it
+    // worked, the base falls beside the RS, and the slide's counter never sees it
+    drop_to_floor(id, fx, fy);
+    return finish_skill(i, true);
+  }
   if (f == HandlingFail::Misalign && conveyor) {
     // the skill believes it worked; the piece sits askew where the input sensor cannot see it
     m.askew = id;

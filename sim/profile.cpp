@@ -310,8 +310,6 @@ void read_handling(YamlMap& m, Profile& p) {
       if (i == static_cast<int>(Handling::Discard) && (hm.w[2] > 0 || hm.w[3] > 0))
         c.fail("misalign", "a discard can only be retried or dropped");
       const bool get = i == static_cast<int>(Handling::ConveyorGet) || i == static_cast<int>(Handling::ShelfGet);
-      if (i == static_cast<int>(Handling::SlidePut) && hm.w[2] > 0)
-        c.fail("misalign", "a base put askew on the slide falls off: use drop");
       if (get && hm.w[2] > 0) c.fail("misalign", "misalign applies to puts; a get can retry, drop or be undetected");
       if (!get && hm.w[3] > 0) c.fail("undetected", "undetected applies to gets (the gripper's object sensor)");
       if (i != static_cast<int>(Handling::SlidePut) && hm.w[4] > 0)

@@ -71,8 +71,10 @@ const char* to_string(Handling h);  // "conveyor_get", ...
 enum class Consequence : int8_t {
   Retry,       // the action fails, nothing changed: a retry may work
   Drop,        // the workpiece falls to the floor and is lost
-  Misalign,    // puts: the piece sits askew on the input, the machine cannot take it (it never
-               // reaches the input sensor, the prepared machine times out and breaks)
+  Misalign,    // conveyor puts: the piece sits askew on the input, the machine cannot take it (it
+               // never reaches the input sensor, the prepared machine times out and breaks);
+               // slide puts: the put missed the slide, the skill succeeds, the base lies on the
+               // floor beside the RS and the slide's counter never saw it
   Undetected,  // gets: the piece is in the gripper but the skill fails "object not detected"
   Unseen,      // slide puts: the base left the gripper and slid down (the RS counts it), but the
                // skill fails: it did not see the base go; the agent does not count it either

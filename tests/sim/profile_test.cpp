@@ -301,6 +301,28 @@ TEST(Profile, UnseenSlidePutIsOnTheSlide) {
   expect_all_accounted(h.world);
 }
 
+// Tests that a slide put that missed the slide ("misalign" on slide_put) reports success with
+// the gripper empty while the base lies on the floor beside the RS: the slide and its counter
+// (MPS_SENSOR slide_count, what the refbox counts) never saw it, so the agent counts one base
+// more than the refbox, and a prepare that needs it breaks the RS (refbox: "ring colour needs N
+// bases, slide holds M": refbox machines_test Broken.RingTooFewBases).
+TEST(Profile, MissedSlidePutIsOnTheFloor) {
+  Harness h(make_scenario(quiet("      slide_put: {p: 1, consequences: {misalign: 1}}\n"), 1));
+  const MachineState* m = h.world.machine("C-RS1");
+  h.world.give_workpiece(Team::Cyan, 1, BaseColor::Red);
+  const int id = h.world.robots()[0].holding;
+  SkillStatus s = h.skill(machine_skill(skill::kPutOnSlide, "C-RS1", 1), 200);
+  EXPECT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_FALSE(s.holding);
+  EXPECT_EQ(h.world.workpiece(id)->at, at::kFloor);
+  EXPECT_TRUE(m->slide.empty());
+  EXPECT_EQ(m->slide_count, 0);
+  auto f = faults_of(h, "slide_put");
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0]["effect"], "misalign");
+  expect_all_accounted(h.world);
+}
+
 // Tests that a base grasped askew at the BS makes every conveyor put of it fail with the piece
 // still in the gripper (the robot and the input sensor the refbox reads say so: holding, input
 // empty), that such a put can also drop it, and that a discard or a new grasp ends it; a piece
