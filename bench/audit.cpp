@@ -218,8 +218,9 @@ void audit_workpieces(const AuditLog& L, const Report& report, Audit& a) {
       if (!final_by_id.emplace(w.id, &w).second)
         a.broken.push_back("workpiece " + std::to_string(w.id) + " is in two places at the end");
     std::map<int, const FaultRecord*> drop_fault;  // workpiece -> the fault that dropped it
-    for (const auto& f : report.faults)
-      if (f.effect == "drop" && f.workpiece) drop_fault[*f.workpiece] = &f;
+    for (const auto& f : report.faults)  // a drop, or a slide put that missed the slide (sim/profile.h)
+      if ((f.effect == "drop" || (f.effect == "misalign" && f.kind == "slide_put")) && f.workpiece)
+        drop_fault[*f.workpiece] = &f;
     std::map<std::string, int> holding;  // robot label -> workpiece held
     for (const auto& r : L.last_ws.robots)
       if (r.holding) holding[robot_label(r.team, r.robot)] = r.holding;

@@ -142,6 +142,26 @@ TEST(Audit, DroppedPieceIsLostWithItsCause) {
   EXPECT_EQ(a.details["workpieces"]["lost"][0]["cause"]["kind"], "move");
 }
 
+// Tests that a slide put that missed the slide (effect misalign on slide_put) accounts for a
+// piece on the floor, and that a misaligned conveyor put (the piece stays on the input) does not.
+TEST(Audit, MissedSlidePutIsLostWithItsCause) {
+  LogWriter w("missed");
+  w.add("WORLD_STATE", 0.4, world({wp(1002, rcll::workpiece_t::AT_FLOOR, ""), wp(1003, rcll::workpiece_t::AT_FLOOR, "")}));
+  w.add("GAME_STATE", 0.4, game(0));
+  Report r = points({});
+  for (auto [kind, id] : {std::pair<const char*, int>{"slide_put", 1002}, {"conveyor_put", 1003}}) {
+    FaultRecord f;
+    f.kind = kind;
+    f.effect = "misalign";
+    f.workpiece = id;
+    r.faults.push_back(f);
+  }
+  Audit a = audit_game(scenario(), w.close(), r);
+  EXPECT_FALSE(mentions(a, "workpiece 1002 lies on the floor")) << a.summary();
+  EXPECT_TRUE(mentions(a, "workpiece 1003 lies on the floor without a fault")) << a.summary();
+  EXPECT_EQ(a.details["workpieces"]["lost"][0]["cause"]["kind"], "slide_put");
+}
+
 // Tests that the score must equal the awards summed per phase, each phase floored at 0.
 TEST(Audit, ScoreEqualsAwardsPerPhase) {
   LogWriter w("score");
