@@ -1,4 +1,5 @@
-# Generate one C++ header per LCM struct into build/lcmtypes/rcll/.
+# Generate one C++ header per LCM struct into build/lcmtypes/rcll/, its string decoding hardened
+# (harden.cmake).
 file(GLOB LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
 set(LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR})
 set(LCM_HEADERS)
@@ -9,7 +10,8 @@ endforeach()
 add_custom_command(
   OUTPUT ${LCM_HEADERS}
   COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${LCM_GEN_DIR} ${LCM_FILES}
-  DEPENDS ${LCM_FILES}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${LCM_GEN_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/harden.cmake
+  DEPENDS ${LCM_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/harden.cmake
   COMMENT "lcm-gen: generating C++ message types"
   VERBATIM)
 add_custom_target(rcll_lcmtypes_gen DEPENDS ${LCM_HEADERS})

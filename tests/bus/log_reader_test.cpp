@@ -1,5 +1,6 @@
 // Tests of the bounded game-log reader: clean logs, truncation and corruption with byte offsets,
 // foreign files, and message decoding that cannot be made to crash or allocate without bound.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -259,6 +260,24 @@ TEST(LogReader, DecodeRejectsCorruptPayloads) {
   rb = encode(re);
   for (int i = 8; i < 12; ++i) rb[static_cast<std::size_t>(i)] = 0;  // section length 0
   EXPECT_FALSE(decode_message(out, rb));
+  // section length INT_MIN: lcm-gen's L - 1 overflowed to INT_MAX and read 2 GB past the buffer
+  // (scripts/fuzz game_log); lcmtypes/harden.cmake refuses every length below 1
+  rb = encode(re);
+  rb[8] = 0x80;
+  for (int i = 9; i < 12; ++i) rb[static_cast<std::size_t>(i)] = 0;
+  EXPECT_FALSE(decode_message(out, rb));
+  // the same inside a nested struct and an array element: a machine's name in a world state
+  rcll::world_state_t wm = world(0, 0);
+  wm.nmachines = 1;
+  wm.machines.resize(1);
+  wm.machines[0].name = "C-BS";
+  auto mb = encode(wm);
+  ASSERT_TRUE(decode_message(w, mb));
+  const std::string needle = std::string("\0\0\0\5C-BS", 8);
+  const auto at = std::search(mb.begin(), mb.end(), needle.begin(), needle.end());
+  ASSERT_NE(at, mb.end());
+  *at = 0x80;
+  EXPECT_FALSE(decode_message(w, mb));
   // every single-byte corruption of a world state decodes or is refused, never crashes
   for (std::size_t i = 0; i < good.size(); ++i)
     for (uint8_t v : {uint8_t{0}, uint8_t{0x7f}, uint8_t{0x80}, uint8_t{0xff}}) {
