@@ -215,6 +215,12 @@ int main_cli(int argc, char** argv) {
     return bad_input(e);
   } catch (const bus::LogReadError& e) {
     return bad_input(e);
+  } catch (const fs::filesystem_error& e) {
+    // a path given on the command line or in an input file that the system refused (too long, no
+    // permission, not a folder): the user's to fix, not a bug
+    std::fprintf(stderr, "rcll-bench: %s%s%s: %s\n", e.path1().c_str(), e.path2().empty() ? "" : " -> ",
+                 e.path2().c_str(), e.code().message().c_str());
+    return kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "rcll-bench: out of memory\n");
     return kExitInternal;

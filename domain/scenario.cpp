@@ -73,14 +73,21 @@ std::string looked_in(const std::string& p, const std::string& base_dir) {
          (fs::path(dir) / "..").lexically_normal().string() + ")";
 }
 
+// Whether a file exists; a path the system cannot even look up (a name too long, a loop of
+// links) counts as missing, so the caller reports it as not found with the key's position.
+bool file_exists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec) && !ec;
+}
+
 std::string resolve_path(const std::string& p, const std::string& base_dir) {
   if (p.empty() || fs::path(p).is_absolute()) return p;
   fs::path rel = fs::path(base_dir) / p;
-  if (!base_dir.empty() && fs::exists(rel)) return rel.lexically_normal().string();
-  if (fs::exists(p)) return p;
+  if (!base_dir.empty() && file_exists(rel)) return rel.lexically_normal().string();
+  if (file_exists(p)) return p;
   // Scenarios live in scenarios/; layouts are named relative to the project root.
   fs::path up = fs::path(base_dir) / ".." / p;
-  if (!base_dir.empty() && fs::exists(up)) return up.lexically_normal().string();
+  if (!base_dir.empty() && file_exists(up)) return up.lexically_normal().string();
   return p;
 }
 
@@ -238,7 +245,7 @@ void read_field(YamlMap& root, Scenario& s, const std::string& name, const std::
   if (field.has("layout")) {
     std::string lf = field.get<std::string>("layout");
     s.layout_file = resolve_path(lf, base_dir);
-    if (!fs::exists(s.layout_file))
+    if (!file_exists(s.layout_file))
       field.fail("layout", "layout file '" + lf + "' not found" + looked_in(lf, base_dir));
     s.setup = load_game_setup(s.layout_file);
   } else if (field.has("machines")) {
@@ -337,7 +344,7 @@ void read_sections(YamlMap& root, Scenario& s, const std::string& name, const st
     YAML::Node d = s.agent["domain"];
     const std::string given = d.as<std::string>();
     const std::string p = resolve_path(given, base_dir);
-    if (!given.empty() && !fs::exists(p))
+    if (!given.empty() && !file_exists(p))
       throw InputError(format_location(name, d.Mark().line + 1, d.Mark().column + 1, "agent.domain",
                                        "PDDL domain file '" + given + "' not found" + looked_in(given, base_dir)));
     if (!given.empty()) s.agent["domain"] = fs::absolute(p).lexically_normal().string();

@@ -119,6 +119,11 @@ TEST(Scenario, StrictKeysAndDefaults) {
   const std::string missing = expect_error("teams: {cyan: {name: A}}\nfield: {layout: nope.yaml}\n");
   EXPECT_NE(missing.find("'nope.yaml' not found"), std::string::npos);
   EXPECT_NE(missing.find("looked up beside the scenario"), std::string::npos) << missing;  // says where it looked
+  // a name the system cannot look up (over NAME_MAX) is not found either, not a filesystem_error
+  // (found by scripts/fuzz scenario)
+  const std::string too_long = expect_error("teams: {cyan: {name: A}}\nfield: {layout: " + std::string(300, 'x') + ".json}\n");
+  EXPECT_NE(too_long.find("2:17: key 'field.layout'"), std::string::npos) << too_long;
+  EXPECT_NE(too_long.find("not found"), std::string::npos) << too_long;
   EXPECT_NE(expect_error(kOk + "restarts: [{node: sim, kill_at_s: 3}]\n").find("agent node"), std::string::npos);
 }
 

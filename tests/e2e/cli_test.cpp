@@ -72,6 +72,14 @@ TEST(Cli, BadArguments) {
   EXPECT_EQ(r.code, 2) << r.output;
   auto r2 = e2e::bench("frobnicate");
   EXPECT_EQ(r2.code, 2) << r2.output;
+  // a path the system refuses (a name over NAME_MAX) is the user's to fix: exit 2 naming it
+  const std::string too_long = "/tmp/" + std::string(300, 'y');
+  for (const std::string cmd : {"figures ", "render --at 1 ", "report "}) {
+    auto rl = e2e::bench(cmd + too_long);
+    EXPECT_EQ(rl.code, 2) << cmd << rl.output;
+    EXPECT_NE(rl.output.find("File name too long"), std::string::npos) << cmd << rl.output;
+    EXPECT_EQ(rl.output.find("internal error"), std::string::npos) << cmd << rl.output;
+  }
   auto r3 = e2e::bench("--help");
   EXPECT_EQ(r3.code, 0);
   EXPECT_NE(r3.output.find("Exit codes"), std::string::npos);
