@@ -1,6 +1,6 @@
 #pragma once
 // The test processes' scratch space: every file and folder a test writes lives in one folder per
-// test process, $TMPDIR/rcll-test-<pid>/ (std::filesystem::temp_directory_path()). When the
+// test process, $TMPDIR/rcll-test-XXXXXX/ (std::filesystem::temp_directory_path()). When the
 // process ends with all its tests passed the folder is removed, so a test run leaves nothing
 // behind; when a test failed it is kept, and named on stderr, for the post-mortem. Set
 // RCLL_KEEP_TEST_FILES=1 to keep it in any case.
@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -17,11 +18,10 @@ namespace rcll_test {
 
 class ScratchRoot {
  public:
-  ScratchRoot()
-      : owner_(getpid()),
-        root_(std::filesystem::temp_directory_path() / ("rcll-test-" + std::to_string(owner_))) {
-    std::filesystem::remove_all(root_);  // a folder left by an earlier process of the same pid
-    std::filesystem::create_directories(root_);
+  ScratchRoot() : owner_(getpid()) {
+    std::string t = (std::filesystem::temp_directory_path() / "rcll-test-XXXXXX").string();
+    if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a scratch folder " + t);
+    root_ = t;  // a fresh name: a folder kept from an earlier failed test is never reused
   }
   ~ScratchRoot() {
     if (getpid() != owner_) return;  // a forked child never removes its parent's files
