@@ -26,7 +26,7 @@ report_event_t record(const char* section, R rec, const Params& params, double n
   report_event_t r;
   r.section = section;
   r.t = now;
-  r.json = domain::to_json(rec).dump();
+  r.json = domain::dump_report(domain::to_json(rec));
   return r;
 }
 

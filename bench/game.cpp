@@ -31,6 +31,7 @@
 #include "bus/master.h"
 #include "bus/participant.h"
 #include "domain/error.h"
+#include "domain/report_records.h"
 #include "domain/layout_rules.h"
 #include "gateway/gateway_node.h"
 #include "refbox/refbox_node.h"
@@ -449,7 +450,7 @@ void finish_run(const RunOptions& opts, const PreparedRun& p, const bus::MasterR
   {
     const std::string path = (fs::path(res.out_dir) / "report.json").string();
     std::ofstream f(path);
-    f << to_json(ra.report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";  // never lose a report to a bad byte
+    f << domain::dump_report(to_json(ra.report), 2) << "\n";  // never lose a report to a bad byte
     f.flush();
     if (!f) {
       res = failed(res, kExitBadInput, "cannot write " + path);

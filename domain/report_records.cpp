@@ -36,4 +36,8 @@ template OrderRecord record_from_json<OrderRecord>(const nlohmann::json&, const 
 template FaultRecord record_from_json<FaultRecord>(const nlohmann::json&, const std::string&);
 template PhaseTotal record_from_json<PhaseTotal>(const nlohmann::json&, const std::string&);
 
+std::string dump_report(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 }  // namespace rcll::domain

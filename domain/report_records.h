@@ -96,6 +96,11 @@ struct PhaseTotal {
 };
 
 /// Each record as written on the REPORT channel and in report.json (its typed keys and `extra`).
+/// The text of a REPORT line or of report.json (indent -1: one line). Never throws on a string
+/// that is not UTF-8 (a name from an outside program): such bytes become U+FFFD, and valid text
+/// is written byte for byte as json::dump writes it.
+std::string dump_report(const nlohmann::json& j, int indent = -1);
+
 nlohmann::json to_json(const GoalRecord& g);
 nlohmann::json to_json(const ActionRecord& a);
 nlohmann::json to_json(const PointAward& p);

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "domain/error.h"
+#include "domain/report_records.h"
 #include "bus/channels.h"
 #include "gateway/gateway_node_impl.h"
 #include "gateway/translate.h"
@@ -27,7 +28,7 @@ double wall_now() {
 
 std::string short_text(const pb::Message& m) {
   const std::string s = m.ShortDebugString();
-  return s.size() > 300 ? clean_text(s, 300) + "..." : clean_text(s, 300);  // never cut inside a character
+  return clean_text(s, 300) + (s.size() > 300 ? "..." : "");  // never cut inside a character
 }
 }  // namespace
 
@@ -122,7 +123,7 @@ void GatewayNode::report(const std::string& section, const json& j) {
   rcll::report_event_t r{};
   r.section = section;
   r.t = sim();
-  r.json = j.dump(-1, ' ', false, json::error_handler_t::replace);  // text from outside: never a throw
+  r.json = domain::dump_report(j);  // text from outside: never a throw
   out_->publish(bus::channel::kReport, r);
 }
 

@@ -345,7 +345,7 @@ void Game::report(const std::string& section, const json& j) {
   rcll::report_event_t r{};
   r.section = section;
   r.t = st_.now;
-  r.json = j.dump(-1, ' ', false, json::error_handler_t::replace);  // names may come from outside (gateway)
+  r.json = domain::dump_report(j);  // names may come from outside (gateway)
   out_->pubs.push_back({bus::channel::kReport.name, r});
 }
 

@@ -86,3 +86,14 @@ TEST(ReportRecords, ProducersDetailsStayInExtra) {
 
 }  // namespace
 }  // namespace rcll::domain
+
+// Tests that a REPORT text never throws on a name that is not UTF-8 (the bad byte becomes
+// U+FFFD) and writes valid text exactly as json::dump does.
+TEST(ReportRecords, DumpReportReplacesBadBytes) {
+  const nlohmann::json ok = {{"robot", "R-1 \xc3\xa4"}, {"n", 2}};
+  EXPECT_EQ(rcll::domain::dump_report(ok), ok.dump());
+  EXPECT_EQ(rcll::domain::dump_report(ok, 2), ok.dump(2));
+  const nlohmann::json bad = {{"robot", "R-2\xff"}};
+  EXPECT_THROW((void)bad.dump(), nlohmann::json::type_error);
+  EXPECT_EQ(rcll::domain::dump_report(bad), "{\"robot\":\"R-2\xef\xbf\xbd\"}");
+}
