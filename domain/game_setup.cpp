@@ -1,8 +1,10 @@
 #include "domain/game_setup.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -104,12 +106,40 @@ const json& jget(const json& j, const std::string& key, const std::string& file,
   return j.at(key);
 }
 
+// An integer as a refbox report holds it: a JSON integer, or what mongoexport writes for a BSON
+// integer in MongoDB Extended JSON ({"$numberLong": "90"}, {"$numberInt": "90"}; canonical mode
+// and the legacy exporter), or an integral double (a float in a hand-edited report). Anything
+// else, or a magnitude above 1e6, is refused with the key path.
+std::optional<long long> report_integer(const json& v) {
+  if (v.is_number_integer()) return v.get<long long>();
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
+    if (std::isfinite(d) && std::fabs(d) <= 1e6 && d == std::floor(d)) return static_cast<long long>(d);
+    return std::nullopt;
+  }
+  if (v.is_object() && v.size() == 1) {
+    const auto it = v.begin();
+    if ((it.key() == "$numberLong" || it.key() == "$numberInt") && it.value().is_string()) {
+      const std::string& t = it.value().get_ref<const std::string&>();
+      std::size_t i = (!t.empty() && t[0] == '-') ? 1 : 0;
+      if (i == t.size() || t.size() - i > 7) return std::nullopt;
+      for (std::size_t k = i; k < t.size(); ++k)
+        if (t[k] < '0' || t[k] > '9') return std::nullopt;
+      return std::stoll(t);
+    }
+  }
+  return std::nullopt;
+}
+
+int jint_value(const json& v, const std::string& file, const std::string& where) {
+  const auto x = report_integer(v);
+  if (!x) jfail(file, where, "expected an integer (a JSON integer or {\"$numberLong\": \"N\"})");
+  if (*x < -1000000 || *x > 1000000) jfail(file, where, "expected an integer of magnitude <= 1000000");
+  return static_cast<int>(*x);
+}
+
 int jint(const json& j, const std::string& key, const std::string& file, const std::string& path) {
-  const json& v = jget(j, key, file, path);
-  if (!v.is_number_integer()) jfail(file, path + "." + key, "expected an integer");
-  const long long x = v.get<long long>();
-  if (x < -1000000 || x > 1000000) jfail(file, path + "." + key, "expected an integer of magnitude <= 1000000");
-  return static_cast<int>(x);
+  return jint_value(jget(j, key, file, path), file, path + "." + key);
 }
 
 const json& jarray(const json& j, const std::string& key, const std::string& file, const std::string& path) {
@@ -153,8 +183,25 @@ json parse_report(const std::string& file) {
       return true;
     });
   } catch (const json::exception& e) {
+    // mongoexport writes one document per line: name that case instead of a syntax error at line 2
+    std::size_t docs = 0;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (!json::accept(line)) { docs = 0; break; }
+      ++docs;
+    }
+    if (docs > 1)
+      throw InputError(format_location(file, 0, 0, "", "holds " + std::to_string(docs) +
+                                                           " documents, one per line (a mongoexport of several game reports): "
+                                                           "expected one game report; keep the line of the game to play"));
     throw InputError(format_location(file, 0, 0, "", std::string("JSON syntax: ") + e.what()));
   }
+  // mongoexport --jsonArray of a single game report
+  if (root.is_array() && root.size() == 1 && root[0].is_object()) return root[0];
+  if (root.is_array())
+    throw InputError(format_location(file, 0, 0, "", "holds an array of " + std::to_string(root.size()) +
+                                                         " elements (mongoexport --jsonArray?): expected one game report"));
   if (!root.is_object()) throw InputError(format_location(file, 0, 0, "", "expected a JSON object at the top level"));
   return root;
 }
@@ -197,11 +244,15 @@ Order read_report_order(const json& o, const std::string& file, const std::strin
   ord.cap = *c;
   ord.quantity = jint(o, "quantity-requested", file, p);
   const json& dp = jget(o, "delivery-period", file, p);
-  if (!dp.is_array() || dp.size() != 2 || !dp[0].is_number_integer() || !dp[1].is_number_integer() ||
-      dp[0].get<long long>() < 0 || dp[1].get<long long>() < dp[0].get<long long>() || dp[1].get<long long>() > 100000)
-    jfail(file, p + ".delivery-period", "expected [begin, end], integer seconds 0 <= begin <= end");
-  ord.delivery_begin = dp[0].get<int>();
-  ord.delivery_end = dp[1].get<int>();
+  long long begin = -1, end = -1;
+  if (dp.is_array() && dp.size() == 2) {
+    begin = report_integer(dp[0]).value_or(-1);
+    end = report_integer(dp[1]).value_or(-1);
+  }
+  if (begin < 0 || end < begin || end > 100000)
+    jfail(file, p + ".delivery-period", "expected [begin, end], integer seconds 0 <= begin <= end <= 100000");
+  ord.delivery_begin = static_cast<int>(begin);
+  ord.delivery_end = static_cast<int>(end);
   ord.gate = jint(o, "delivery-gate", file, p);
   ord.activate_at = jint(o, "activate-at", file, p);
   ord.competitive = jbool(o, "competitive", file, p);

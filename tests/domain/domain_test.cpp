@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "domain/error.h"
@@ -78,6 +79,82 @@ TEST(GameSetup, ImportsRealRefboxReports) {
     ++n;
   }
   EXPECT_EQ(n, 20);
+}
+
+namespace {
+// every JSON integer of a report in the form mongoexport writes for a BSON int64 in canonical mode
+nlohmann::json as_number_long(const nlohmann::json& j) {
+  if (j.is_number_integer()) return {{"$numberLong", std::to_string(j.get<long long>())}};
+  nlohmann::json out = j;
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it) out[it.key()] = as_number_long(it.value());
+  if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i) out[i] = as_number_long(j[i]);
+  return out;
+}
+std::string load_error(const std::string& path) {
+  try {
+    load_refbox_report(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// Tests that a game report as mongoexport writes it (Extended JSON integers, _id and dates, a
+// one-element --jsonArray) imports as the same game, and that an export of several reports or a
+// malformed $numberLong is refused with the file and key path.
+TEST(GameSetup, ImportsMongoExportForms) {
+  const std::string src = std::string(RCLL_SOURCE_DIR) + "/field-layouts/refbox-2019/benchmark_003.json";
+  const GameSetup want = load_refbox_report(src);
+  nlohmann::json doc = nlohmann::json::parse(std::ifstream(src));
+  nlohmann::json ext = as_number_long(doc);
+  ext["_id"] = {{"$oid", "5d2f0c3e8c1a4b0001a2b3c4"}};
+  ext["start-time"] = {{"$date", {{"$numberLong", "1562515200000"}}}};
+  ASSERT_TRUE(ext["machines"][0]["rotation"].is_object());  // the conversion reached nested keys
+  ext["machines"][1]["rotation"] = 180.0;                    // an integral double is an integer too
+  const std::string ext_path = rcll_test::scratch("report-extjson.json").string();
+  std::ofstream(ext_path) << ext.dump();
+  const std::string arr_path = rcll_test::scratch("report-array.json").string();
+  std::ofstream(arr_path) << nlohmann::json::array({doc}).dump(1);
+  for (const std::string& path : {ext_path, arr_path}) {
+    SCOPED_TRACE(path);
+    const GameSetup got = load_refbox_report(path);
+    ASSERT_EQ(got.layout.machines.size(), want.layout.machines.size());
+    for (std::size_t i = 0; i < want.layout.machines.size(); ++i) {
+      EXPECT_EQ(got.layout.machines[i].name, want.layout.machines[i].name);
+      EXPECT_EQ(got.layout.machines[i].zone.name(), want.layout.machines[i].zone.name());
+      EXPECT_EQ(got.layout.machines[i].rotation, want.layout.machines[i].rotation);
+    }
+    EXPECT_EQ(got.ring_cost, want.ring_cost);
+    EXPECT_EQ(got.rs_rings, want.rs_rings);
+    ASSERT_EQ(got.orders.size(), want.orders.size());
+    for (std::size_t i = 0; i < want.orders.size(); ++i) {
+      EXPECT_EQ(got.orders[i].id, want.orders[i].id);
+      EXPECT_EQ(got.orders[i].quantity, want.orders[i].quantity);
+      EXPECT_EQ(got.orders[i].delivery_begin, want.orders[i].delivery_begin);
+      EXPECT_EQ(got.orders[i].delivery_end, want.orders[i].delivery_end);
+      EXPECT_EQ(got.orders[i].gate, want.orders[i].gate);
+      EXPECT_EQ(got.orders[i].activate_at, want.orders[i].activate_at);
+    }
+  }
+  const std::string lines_path = rcll_test::scratch("report-lines.json").string();
+  std::ofstream(lines_path) << doc.dump() << "\n" << doc.dump() << "\n";
+  EXPECT_NE(load_error(lines_path).find("holds 2 documents, one per line"), std::string::npos) << load_error(lines_path);
+  const std::string two_path = rcll_test::scratch("report-array2.json").string();
+  std::ofstream(two_path) << nlohmann::json::array({doc, doc}).dump();
+  EXPECT_NE(load_error(two_path).find("array of 2 elements"), std::string::npos) << load_error(two_path);
+  for (const nlohmann::json& bad : {nlohmann::json{{"$numberLong", "9x"}}, nlohmann::json{{"$numberLong", "99999999999"}},
+                                    nlohmann::json(90.5), nlohmann::json{{"$numberDecimal", "90"}}}) {
+    nlohmann::json b = doc;
+    b["machines"][2]["rotation"] = bad;
+    const std::string bad_path = rcll_test::scratch("report-bad.json").string();
+    std::ofstream(bad_path) << b.dump();
+    const std::string err = load_error(bad_path);
+    EXPECT_NE(err.find("report-bad.json"), std::string::npos) << err;
+    EXPECT_NE(err.find("machines[2].rotation"), std::string::npos) << bad.dump() << ": " << err;
+  }
 }
 
 // Tests that layout errors name the file, line, machine and rule.
