@@ -47,10 +47,14 @@ void Master::on_join(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   if (alive_.count(j.node) || admit_at_.count(j.node)) return;  // repeated join
   joined_.insert(j.node);
   if (stage_ == Stage::Running) {
-    // A restart: scheduled ones are admitted at their tick; others two ticks from now.
+    // A restart: scheduled ones are admitted at their tick (the outage the node is in now: a
+    // node may be down several times, one outage after the other); others two ticks from now.
     int64_t at = tick_ + 2;
     for (const auto& o : opts_.outages)
-      if (o.node == j.node && o.restart_tick > tick_) at = std::max<int64_t>(o.restart_tick, tick_ + 2);
+      if (o.node == j.node && o.kill_tick <= tick_ + 1 && o.restart_tick > tick_) {
+        at = std::max<int64_t>(o.restart_tick, tick_ + 2);
+        break;
+      }
     admit_at_[j.node] = at;
   }
 }
@@ -160,7 +164,8 @@ void Master::finish_tick() {
 
   const int64_t next = k + 1;
   std::vector<int> killed;
-  for (const auto& o : opts_.outages) {
+  for (std::size_t oi = 0; oi < opts_.outages.size(); ++oi) {
+    const auto& o = opts_.outages[oi];
     if (o.kill_tick == next && alive_.count(o.node)) {
       alive_.erase(o.node);
       last_counts_.erase(o.node);
@@ -169,8 +174,8 @@ void Master::finish_tick() {
     }
     // Start the process early so it has joined when its tick comes.
     if (o.restart_tick > 0 && next >= std::max(o.kill_tick + 1, o.restart_tick - opts_.restart_lead_ticks) &&
-        !restart_called_.count(o.node) && next > o.kill_tick) {
-      restart_called_.insert(o.node);
+        !restart_called_.count(oi) && next > o.kill_tick) {
+      restart_called_.insert(oi);
       if (on_restart) on_restart(o.node);
     }
     // The restarted node must have joined before tick restart_tick-1 goes out, so that it

@@ -94,7 +94,7 @@ class Master {
   std::set<int> joined_;            // join received and not consumed
   std::set<int> alive_;             // take part in the current tick
   std::map<int, int64_t> admit_at_; // node -> tick it becomes alive
-  std::set<int> restart_called_;
+  std::set<std::size_t> restart_called_;  // outages (index into opts_.outages) whose restart was started
   int64_t tick_ = -1;               // current tick (published, waiting for done)
   std::map<int, std::map<int, rcll::bus_packet_t>> packets_;  // current tick: sender -> index -> packet
   std::map<int, int32_t> last_counts_;  // packets per node of the previous tick

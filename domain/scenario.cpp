@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <tuple>
 
 #include "domain/bounded_file.h"
@@ -310,6 +312,27 @@ void read_restarts(YamlMap& root, Scenario& s) {
       r.fail("kill_at_s", "expected a time inside the game (at most " +
                               std::to_string(static_cast<long long>(s.max_game_seconds())) + " s)");
     rs.restart_after_s = r.get<double>("restart_after_s", -1.0);
+    // An agent may be down several times, one outage after the other: it is back (the bus admits
+    // it no earlier than 3 ticks after the kill) and has taken part for a moment (the larger of
+    // 1 s and 2 ticks) before the next kill. One that is never restarted stays down.
+    const double tick_s = s.tick_ms / 1000.0, gap_s = std::max(1.0, 2 * tick_s);
+    auto back_s = [&](const RestartSpec& x) {
+      return x.restart_after_s < 0 ? 1e300 : x.kill_at_s + std::max(x.restart_after_s, 3 * tick_s);
+    };
+    for (std::size_t j = 0; j < s.restarts.size(); ++j) {
+      const RestartSpec& o = s.restarts[j];
+      if (o.node != rs.node || rs.kill_at_s >= back_s(o) + gap_s || o.kill_at_s >= back_s(rs) + gap_s) continue;
+      const auto secs = [](double v) {
+        std::ostringstream os;
+        os << std::setprecision(6) << v << " s";
+        return os.str();
+      };
+      r.fail("kill_at_s", rs.node + " is down from " + secs(o.kill_at_s) + " (restarts[" + std::to_string(j) + "]) " +
+                              (o.restart_after_s < 0 ? std::string("for the rest of the game")
+                                                     : "until " + secs(back_s(o))) +
+                              ": expected its outages one after the other, each kill at least " + secs(gap_s) +
+                              " after the agent is back");
+    }
     r.finish();
     s.restarts.push_back(rs);
   }

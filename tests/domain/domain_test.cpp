@@ -202,6 +202,24 @@ TEST(Scenario, StrictKeysAndDefaults) {
   EXPECT_NE(too_long.find("2:17: key 'field.layout'"), std::string::npos) << too_long;
   EXPECT_NE(too_long.find("not found"), std::string::npos) << too_long;
   EXPECT_NE(expect_error(kOk + "restarts: [{node: sim, kill_at_s: 3}]\n").find("agent node"), std::string::npos);
+  // one agent's outages come one after the other (the bus restarts a node once per outage)
+  const std::string overlap = expect_error(kOk + "restarts:\n  - {node: agent-cyan-1, kill_at_s: 100, restart_after_s: 60}\n"
+                                                 "  - {node: agent-cyan-1, kill_at_s: 120, restart_after_s: 10}\n");
+  EXPECT_NE(overlap.find("s.yaml:5:37: key 'restarts[1].kill_at_s': agent-cyan-1 is down from 100 s (restarts[0]) until 160 s"),
+            std::string::npos)
+      << overlap;
+  const std::string stays = expect_error(kOk + "restarts:\n  - {node: agent-cyan-1, kill_at_s: 100}\n"
+                                               "  - {node: agent-cyan-1, kill_at_s: 300, restart_after_s: 10}\n");
+  EXPECT_NE(stays.find("down from 100 s (restarts[0]) for the rest of the game"), std::string::npos) << stays;
+  EXPECT_NE(expect_error(kOk + "restarts:\n  - {node: agent-cyan-1, kill_at_s: 100, restart_after_s: 60}\n"
+                                 "  - {node: agent-cyan-1, kill_at_s: 160.5}\n")
+                .find("at least 1 s after the agent is back"),
+            std::string::npos);
+  Scenario seq = load_scenario_string(kOk + "restarts:\n  - {node: agent-cyan-1, kill_at_s: 100, restart_after_s: 60}\n"
+                                            "  - {node: agent-cyan-1, kill_at_s: 161}\n  - {node: agent-cyan-1, kill_at_s: 40, restart_after_s: 5}\n"
+                                            "  - {node: agent-cyan-2, kill_at_s: 120}\n",
+                                      "s.yaml", RCLL_SOURCE_DIR "/scenarios");
+  EXPECT_EQ(seq.restarts.size(), 4u);
 }
 
 // Tests that the resolved scenario loads again to the same game.

@@ -1,6 +1,8 @@
 // End-to-end: the default 17-minute game, multi-process and in-process, and determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <map>
 #include <set>
 #include <string>
@@ -103,6 +105,49 @@ TEST(Game, ScheduledAgentRestart) {
       EXPECT_EQ(p["starts"], 2);
     }
   EXPECT_TRUE(found);
+  EXPECT_EQ(ja["log_sha256"], e2e::report(b)["log_sha256"]);
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove(scen);
+}
+
+// Tests that one agent can be down several times in a game, one outage after the other (listed
+// out of order): each restart starts a new process that enters the field again, the last outage
+// keeps it down, and both runners play the same game.
+TEST(Game, RepeatedAgentRestarts) {
+  std::string scen = e2e::write_temp("restart2.yaml",
+                                     "name: restart2\nseed: 3\ngame: {setup_s: 0, exploration_s: 0, production_s: 120, overtime_s: 0}\n"
+                                     "teams: {cyan: {name: Carologistics, robots: 3}}\n"
+                                     "field: {layout: " RCLL_SOURCE_DIR "/field-layouts/default.yaml}\n"
+                                     "restarts: [{node: agent-cyan-2, kill_at_s: 60, restart_after_s: 10},\n"
+                                     "           {node: agent-cyan-2, kill_at_s: 25, restart_after_s: 20},\n"
+                                     "           {node: agent-cyan-2, kill_at_s: 100}]\n");
+  std::string a = e2e::temp_dir("restart2-a"), b = e2e::temp_dir("restart2-b");
+  auto ra = e2e::bench("run " + scen + " --quiet --out " + a);
+  auto rb = e2e::bench("run " + scen + " --quiet --inproc --out " + b);
+  ASSERT_EQ(ra.code, 0) << ra.output;
+  ASSERT_EQ(rb.code, 0) << rb.output;
+  auto ja = e2e::report(a);
+  int starts = 0;
+  for (const auto& p : ja["processes"])
+    if (p["name"] == "agent-cyan-2") starts = p["starts"].get<int>();
+  EXPECT_EQ(starts, 3);
+  std::vector<double> entered;  // ENTER-FIELD goals of robot 2: at the start and after each restart
+  double last_start = 0;
+  for (const auto& g : ja["goals"])
+    if (g["robot"] == "C-R2") {
+      if (g["class"] == "ENTER-FIELD") entered.push_back(g["start"].get<double>());
+      last_start = std::max(last_start, g["start"].get<double>());
+    }
+  ASSERT_EQ(entered.size(), 3u);
+  std::sort(entered.begin(), entered.end());
+  EXPECT_LT(entered[0], 25);
+  EXPECT_GE(entered[1], 45);
+  EXPECT_LT(entered[1], 60);
+  EXPECT_GE(entered[2], 70);
+  EXPECT_LT(entered[2], 100);
+  EXPECT_LT(last_start, 100) << "the last outage keeps the agent down";
+  EXPECT_TRUE(ja["audit"]["ok"].get<bool>()) << ja["audit"].dump();
   EXPECT_EQ(ja["log_sha256"], e2e::report(b)["log_sha256"]);
   fs::remove_all(a);
   fs::remove_all(b);
