@@ -50,6 +50,37 @@ TEST(Config, StrictRefboxSection) {
   EXPECT_THROW(validate_config(scenario("refbox: {breaks: [{machine: C-XX, at_s: 3}]}\n")), domain::InputError);
   EXPECT_THROW(validate_config(scenario("refbox: {breaks: [{machine: C-BS, at: 3}]}\n")), domain::InputError);
   EXPECT_EQ(read_config(scenario("refbox: {breaks: [{machine: M-CS2, at_s: 30}]}\n")).breaks.at(0).machine, "M-CS2");
+  // scheduled events that would silently never happen are refused, naming the key
+  auto error = [](const std::string& extra, const std::string& teams = "") {
+    try {
+      std::string text = "name: t\ngame: {setup_s: 0, exploration_s: 0, production_s: 30, overtime_s: 10}\nteams:\n" +
+                         (teams.empty() ? std::string("  cyan: {name: A, robots: 2}\n") : teams) +
+                         "field:\n  generate: true\n" + extra;
+      validate_config(domain::load_scenario_string(text, "t.yaml", RCLL_SOURCE_DIR));
+    } catch (const domain::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("refbox: {maintenance: [{team: cyan, robot: 3, at_s: 5}]}\n")
+                .find("key 'refbox.maintenance[0].robot': team cyan has 2 robots, got robot 3"),
+            std::string::npos);
+  EXPECT_NE(error("refbox: {maintenance: [{team: magenta, robot: 1, at_s: 5}]}\n")
+                .find("key 'refbox.maintenance[0].team': team magenta does not play"),
+            std::string::npos);
+  EXPECT_NE(error("refbox: {maintenance: [{team: cyan, robot: 1, at_s: 41}]}\n")
+                .find("key 'refbox.maintenance[0].at_s': expected production seconds inside the game (at most 40 s"),
+            std::string::npos);
+  EXPECT_NE(error("refbox: {maintenance: [{team: cyan, robot: 1, at_s: 5, duration_s: -1}]}\n")
+                .find("key 'refbox.maintenance[0].duration_s'"),
+            std::string::npos);
+  EXPECT_NE(error("refbox: {breaks: [{machine: C-BS, at_s: 3}, {machine: C-RS1, at_s: 40.5}]}\n")
+                .find("key 'refbox.breaks[1].at_s': expected production seconds inside the game"),
+            std::string::npos);
+  // an outside team's robots are those that send beacons: any of 1..3
+  EXPECT_EQ(error("refbox: {maintenance: [{team: cyan, robot: 3, at_s: 40}]}\n",
+                  "  cyan: {name: A, external: true}\n  magenta: {name: B, robots: 1}\n"),
+            "");
 }
 
 // Tests that the options take effect: rulebook prepare timeout 30 s, explicit overrides, switches.
@@ -57,12 +88,15 @@ TEST(Config, Options) {
   EXPECT_EQ(read_config(scenario("")).machine.prepare_timeout_s, 45);
   EXPECT_EQ(read_config(scenario("refbox: {rules: rulebook}\n")).machine.prepare_timeout_s, 30);
   Config c = read_config(scenario("refbox: {processing_timeout_s: 20, fail_safe: false, down_times: false, "
-                                  "maintenance: [{team: cyan, robot: 2, at_s: 100, duration_s: 30}]}\n"));
+                                  "maintenance: [{team: magenta, robot: 1, at_s: 20, duration_s: 30}]}\n"));
   EXPECT_EQ(c.machine.processing_timeout_s, 20);
   EXPECT_FALSE(c.fail_safe);
   EXPECT_FALSE(c.down_times);
   ASSERT_EQ(c.maintenance.size(), 1u);
-  EXPECT_EQ(c.maintenance[0].robot, 2);
+  EXPECT_EQ(c.maintenance[0].team, domain::Team::Magenta);
+  EXPECT_EQ(c.maintenance[0].robot, 1);
+  EXPECT_EQ(c.maintenance[0].at_s, 20);
+  EXPECT_EQ(c.maintenance[0].duration_s, 30);
   EXPECT_EQ(c.layout.machines.size(), 14u);  // field.generate: the seed's layout
   EXPECT_TRUE(domain::check_layout_rules(c.layout).empty());
 }
