@@ -377,6 +377,11 @@ void read_sections(YamlMap& root, Scenario& s, const std::string& name, const st
 Scenario load_scenario_root(YamlMap& root, const std::string& name, const std::string& base_dir,
                             const std::vector<Override>& overrides) {
   Scenario s;
+  // a regress suite (scenarios/suites/) given where a scenario is expected: say so, instead of
+  // the first scenario key it lacks
+  if (root.has("scenarios") && root.has("metrics") && !root.has("teams"))
+    root.fail("scenarios", "this is a regress suite (scenarios, seeds, metrics), not a scenario: play it with "
+                           "`rcll-bench regress FILE --baseline BASELINE`; `run` and `check` take a scenario");
   for (const auto& o : overrides) s.overrides.push_back(o.arg);
   s.file = name;
   s.name = root.get<std::string>("name", fs::path(name).stem().string());

@@ -202,6 +202,10 @@ TEST(Scenario, StrictKeysAndDefaults) {
   EXPECT_NE(too_long.find("2:17: key 'field.layout'"), std::string::npos) << too_long;
   EXPECT_NE(too_long.find("not found"), std::string::npos) << too_long;
   EXPECT_NE(expect_error(kOk + "restarts: [{node: sim, kill_at_s: 3}]\n").find("agent node"), std::string::npos);
+  // a regress suite where a scenario is expected is named as such
+  EXPECT_NE(expect_error("name: ci\nseeds: 1-6\nscenarios:\n  - file: ../default.yaml\nmetrics:\n  score_cyan: {tolerance: 10}\n")
+                .find("s.yaml:4:3: key 'scenarios': this is a regress suite"),
+            std::string::npos);
   // one agent's outages come one after the other (the bus restarts a node once per outage)
   const std::string overlap = expect_error(kOk + "restarts:\n  - {node: agent-cyan-1, kill_at_s: 100, restart_after_s: 60}\n"
                                                  "  - {node: agent-cyan-1, kill_at_s: 120, restart_after_s: 10}\n");
