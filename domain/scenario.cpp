@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -98,11 +99,39 @@ void positive(YamlMap& m, const std::string& key, double v, bool allow_zero) {
 }
 }  // namespace
 
+namespace {
+// A key path as the error messages write it (restarts[1].kill_at_s) in the dotted form of
+// --set (restarts.1.kill_at_s); nullopt if a bracket is not [digits] after a key
+std::optional<std::string> dotted_path(const std::string& path) {
+  std::string out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i] == ']') return std::nullopt;
+    if (path[i] != '[') {
+      out += path[i];
+      continue;
+    }
+    const std::size_t close = path.find(']', i);
+    if (i == 0 || out.empty() || out.back() == '.' || close == std::string::npos || close == i + 1) return std::nullopt;
+    const std::string idx = path.substr(i + 1, close - i - 1);
+    if (!std::all_of(idx.begin(), idx.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
+    if (close + 1 < path.size() && path[close + 1] != '.' && path[close + 1] != '[') return std::nullopt;
+    out += "." + idx;
+    i = close;
+  }
+  return out;
+}
+}  // namespace
+
 Override parse_override(const std::string& arg) {
   auto eq = arg.find('=');
   Override o{arg, arg.substr(0, eq == std::string::npos ? arg.size() : eq), eq == std::string::npos ? "" : arg.substr(eq + 1)};
   auto bad = [&](const std::string& why) { throw InputError("--set " + arg + ": " + why); };
   if (eq == std::string::npos) bad("expected key.path=value");
+  if (o.path.find_first_of("[]") != std::string::npos) {  // restarts[1].kill_at_s, as errors name keys
+    auto d = dotted_path(o.path);
+    if (!d) bad("expected an index in brackets after a key, such as restarts[0].kill_at_s");
+    o.path = *d;
+  }
   if (o.path.empty() || o.path.front() == '.' || o.path.back() == '.' || o.path.find("..") != std::string::npos)
     bad("expected a dotted key path before '=' such as sim.failures.shelf_get.p");
   for (char c : o.path)
@@ -122,11 +151,10 @@ std::string attribute_to_override(const std::string& message, const std::vector<
   if (k == std::string::npos) return message;
   auto e = message.find('\'', k + 5);
   if (e == std::string::npos) return message;
-  const std::string key = message.substr(k + 5, e - k - 5);
+  const std::string key = dotted_path(message.substr(k + 5, e - k - 5)).value_or(message.substr(k + 5, e - k - 5));
   for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
     const std::string& p = it->path;
-    bool inside = key == p || (key.size() > p.size() && key.compare(0, p.size(), p) == 0 &&
-                               (key[p.size()] == '.' || key[p.size()] == '['));
+    bool inside = key == p || (key.size() > p.size() && key.compare(0, p.size(), p) == 0 && key[p.size()] == '.');
     // an unknown key on the override's way (a mistyped segment) is the override's too
     bool on_way = message.find("unknown key", e) != std::string::npos && p.size() > key.size() &&
                   p.compare(0, key.size(), key) == 0 && p[key.size()] == '.';

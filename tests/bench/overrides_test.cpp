@@ -58,6 +58,17 @@ TEST(Overrides, ErrorsNameTheArgument) {
   EXPECT_NE(e.find("--set seed.x=1: key 'seed' holds a value"), std::string::npos) << e;
   e = error_of({"restarts.5.kill_at_s=1"});
   EXPECT_NE(e.find("--set restarts.5.kill_at_s=1: key 'restarts' has 1 elements"), std::string::npos) << e;
+  // a key as the errors name it (restarts[0].kill_at_s) works as the dotted one, and an error
+  // inside a list element names the argument either way
+  EXPECT_EQ(load({"restarts[0].kill_at_s=150"}).restarts.at(0).kill_at_s, 150);
+  e = error_of({"restarts[0].kill_at_s=-4"});
+  EXPECT_NE(e.find("--set restarts[0].kill_at_s=-4: key 'restarts[0].kill_at_s': expected a number > 0"), std::string::npos) << e;
+  e = error_of({"restarts.0.kill_at_s=-4"});
+  EXPECT_NE(e.find("--set restarts.0.kill_at_s=-4: key 'restarts[0].kill_at_s'"), std::string::npos) << e;
+  for (const char* bad : {"restarts[x].kill_at_s=1", "restarts[0]x=1", "[0]=1", "restarts[]=1", "restarts]0[=1"}) {
+    e = error_of({bad});
+    EXPECT_NE(e.find(std::string("--set ") + bad + ": expected an index in brackets after a key"), std::string::npos) << e;
+  }
   e = error_of({"network.partitions.0.from_s=1"});
   EXPECT_NE(e.find("--set network.partitions.0.from_s=1: key 'network.partitions' is not in the scenario"), std::string::npos) << e;
   e = error_of({"nokey"});
