@@ -21,11 +21,21 @@ int FaultConfig::fate(int sender, int receiver, int64_t sent_tick, int32_t seq, 
 }
 
 namespace {
-std::set<int> read_nodes(domain::YamlMap& m, const std::string& key) {
+// a node named in a fault that is not in the game would silently never be affected
+bool in_game(const domain::Scenario& s, int id) {
+  if (id == domain::kNodeSim || id == domain::kNodeRefbox) return true;
+  if (id == domain::kNodeGateway) return s.has_gateway();
+  const bool cyan = id <= 4;
+  const domain::TeamSpec& t = cyan ? s.cyan : s.magenta;
+  return !t.external && (cyan ? id - 1 : id - 4) <= t.robots;
+}
+
+std::set<int> read_nodes(const domain::Scenario& s, domain::YamlMap& m, const std::string& key) {
   std::set<int> out;
   for (const auto& n : m.list<std::string>(key)) {
     int id = domain::node_id_from_name(n);
     if (id < 0) m.fail(key, "unknown node '" + n + "' (expected sim, refbox, agent-cyan-1..3, agent-magenta-1..3)");
+    if (!in_game(s, id)) m.fail(key, "node '" + n + "' is not in this game");
     out.insert(id);
   }
   return out;
@@ -43,7 +53,7 @@ FaultConfig parse_faults(const domain::Scenario& s) {
   f.delay_rate = m.get<double>("delay_rate", f.delay_ticks > 0 ? 1.0 : 0.0);
   if (f.delay_rate < 0 || f.delay_rate > 1) m.fail("delay_rate", "expected a probability 0..1");
   if (m.has("nodes")) {
-    f.nodes = read_nodes(m, "nodes");
+    f.nodes = read_nodes(s, m, "nodes");
   } else {
     m.touch("nodes");
     for (int i = 1; i <= 7; ++i) f.nodes.insert(i);
@@ -53,9 +63,11 @@ FaultConfig parse_faults(const domain::Scenario& s) {
     p.from_s = pm.get<double>("from_s");
     p.to_s = pm.get<double>("to_s");
     if (p.to_s <= p.from_s) pm.fail("to_s", "expected to_s > from_s");
-    p.a = read_nodes(pm, "a");
-    p.b = read_nodes(pm, "b");
+    p.a = read_nodes(s, pm, "a");
+    p.b = read_nodes(s, pm, "b");
     if (p.a.empty() || p.b.empty()) pm.fail("a", "a partition needs nodes on both sides (a and b)");
+    for (int id : p.a)
+      if (p.b.count(id)) pm.fail("b", "node '" + domain::node_name(id) + "' is on both sides of the partition");
     pm.finish();
     f.partitions.push_back(p);
   }

@@ -123,4 +123,27 @@ TEST(Faults, ParsesNetworkSection) {
     EXPECT_NE(std::string(e.what()).find("t.yaml:3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("network.los"), std::string::npos) << e.what();
   }
+  // a node that is not in the game, or on both sides, would make a fault that never happens
+  auto error = [](const std::string& network) {
+    try {
+      parse_faults(domain::load_scenario_string(
+          "teams: {cyan: {name: A, robots: 2}}\nfield: {machines: {C-BS: {zone: C_Z44, rotation: 90}}}\nnetwork: " + network + "\n",
+          "t.yaml", ""));
+    } catch (const domain::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("{partitions: [{from_s: 1, to_s: 2, a: [agent-cyan-3], b: [refbox]}]}")
+                .find("key 'network.partitions[0].a': node 'agent-cyan-3' is not in this game"),
+            std::string::npos);
+  EXPECT_NE(error("{partitions: [{from_s: 1, to_s: 2, a: [agent-cyan-1], b: [agent-magenta-1]}]}")
+                .find("node 'agent-magenta-1' is not in this game"),
+            std::string::npos);
+  EXPECT_NE(error("{loss: 0.1, nodes: [refbox, gateway]}").find("key 'network.nodes': node 'gateway' is not in this game"),
+            std::string::npos);
+  EXPECT_NE(error("{partitions: [{from_s: 1, to_s: 2, a: [agent-cyan-1, refbox], b: [refbox]}]}")
+                .find("key 'network.partitions[0].b': node 'refbox' is on both sides"),
+            std::string::npos);
+  EXPECT_EQ(error("{partitions: [{from_s: 1, to_s: 2, a: [agent-cyan-1, sim], b: [agent-cyan-2, refbox]}]}"), "");
 }
