@@ -69,6 +69,9 @@ ExecConfig read_config(const domain::Scenario& s, const Identity* id) {
   m.get<bool>("peer_locks", false);
   c.special_role_robot = m.get<int>("special_role_robot", 0);
   if (c.special_role_robot < 0 || c.special_role_robot > 3) m.fail("special_role_robot", "expected 0 (off) or a robot 1..3");
+  if (c.special_role_robot > std::max(s.cyan.robots, s.magenta.robots))  // no agent would take the role
+    m.fail("special_role_robot", "no team of this game has a robot " + std::to_string(c.special_role_robot) + " (cyan " +
+                                     std::to_string(s.cyan.robots) + ", magenta " + std::to_string(s.magenta.robots) + ")");
   c.action_latency_s = m.get<double>("action_latency_s", 0.0);
   if (!(c.action_latency_s >= 0 && c.action_latency_s <= 30))
     m.fail("action_latency_s", "expected seconds 0..30 (0: off)");

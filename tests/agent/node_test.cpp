@@ -35,6 +35,17 @@ TEST(AgentNode, ValidateConfig) {
   EXPECT_NO_THROW(validate_config(scenario("agent: {special_role_robot: 3}\n")));
   EXPECT_THROW(validate_config(scenario("agent: {special_role_robot: 4}\n")), domain::InputError);
   EXPECT_THROW(validate_config(scenario("agent: {special_role_robot: yes}\n")), domain::InputError);
+  try {  // a robot number no team has: no agent would take the role
+    validate_config(domain::load_scenario_string(
+        "teams: {cyan: {name: A, robots: 2}}\nfield: {machines: {C-BS: {zone: C_Z44, rotation: 90}}}\n"
+        "agent: {special_role_robot: 3}\n",
+        "t.yaml", "."));
+    ADD_FAILURE() << "special_role_robot 3 accepted with two robots";
+  } catch (const domain::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'agent.special_role_robot': no team of this game has a robot 3 (cyan 2, magenta 0)"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(make_node(scenario(""), 1), domain::InputError);  // node 1 is the refbox
 }
 
