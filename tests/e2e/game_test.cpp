@@ -85,53 +85,51 @@ TEST(Game, DeterministicAcrossRunsAndModes) {
   for (const auto& d : {a, b, c, other}) fs::remove_all(d);
 }
 
-// Tests that a scheduled agent outage kills and restarts the process and the game goes on.
-TEST(Game, ScheduledAgentRestart) {
-  std::string scen = e2e::write_temp("restart.yaml",
-                                     "name: restart\nseed: 3\ngame: {setup_s: 0, exploration_s: 0, production_s: 120, overtime_s: 0}\n"
+namespace {
+// Plays a 120 s game with the given restarts multi-process and in-process; both must end well
+// and agree on the log. Returns the multi-process run's report.
+nlohmann::json play_restarts(const std::string& tag, const std::string& restarts) {
+  std::string scen = e2e::write_temp(tag + ".yaml",
+                                     "name: " + tag + "\nseed: 3\ngame: {setup_s: 0, exploration_s: 0, production_s: 120, overtime_s: 0}\n"
                                      "teams: {cyan: {name: Carologistics, robots: 3}}\n"
                                      "field: {layout: " RCLL_SOURCE_DIR "/field-layouts/default.yaml}\n"
-                                     "restarts: [{node: agent-cyan-2, kill_at_s: 30, restart_after_s: 20}]\n");
-  std::string a = e2e::temp_dir("restart-a"), b = e2e::temp_dir("restart-b");
+                                     "restarts: " + restarts + "\n");
+  std::string a = e2e::temp_dir(tag + "-a"), b = e2e::temp_dir(tag + "-b");
   auto ra = e2e::bench("run " + scen + " --quiet --out " + a);
   auto rb = e2e::bench("run " + scen + " --quiet --inproc --out " + b);
-  ASSERT_EQ(ra.code, 0) << ra.output;
-  ASSERT_EQ(rb.code, 0) << rb.output;
-  auto ja = e2e::report(a);
-  bool found = false;
-  for (const auto& p : ja["processes"])
-    if (p["name"] == "agent-cyan-2") {
-      found = true;
-      EXPECT_EQ(p["starts"], 2);
-    }
-  EXPECT_TRUE(found);
-  EXPECT_EQ(ja["log_sha256"], e2e::report(b)["log_sha256"]);
+  EXPECT_EQ(ra.code, 0) << ra.output;
+  EXPECT_EQ(rb.code, 0) << rb.output;
+  nlohmann::json ja = ra.code == 0 ? e2e::report(a) : nlohmann::json::object();
+  if (ra.code == 0 && rb.code == 0) EXPECT_EQ(ja["log_sha256"], e2e::report(b)["log_sha256"]);
   fs::remove_all(a);
   fs::remove_all(b);
   fs::remove(scen);
+  return ja;
+}
+
+int starts_of(const nlohmann::json& report, const std::string& process) {
+  for (const auto& p : report.value("processes", nlohmann::json::array()))
+    if (p["name"] == process) return p["starts"].get<int>();
+  return 0;
+}
+}  // namespace
+
+// Tests that a scheduled agent outage kills and restarts the process and the game goes on.
+TEST(Game, ScheduledAgentRestart) {
+  auto ja = play_restarts("restart", "[{node: agent-cyan-2, kill_at_s: 30, restart_after_s: 20}]");
+  EXPECT_EQ(starts_of(ja, "agent-cyan-2"), 2);
 }
 
 // Tests that one agent can be down several times in a game, one outage after the other (listed
 // out of order): each restart starts a new process that enters the field again, the last outage
 // keeps it down, and both runners play the same game.
 TEST(Game, RepeatedAgentRestarts) {
-  std::string scen = e2e::write_temp("restart2.yaml",
-                                     "name: restart2\nseed: 3\ngame: {setup_s: 0, exploration_s: 0, production_s: 120, overtime_s: 0}\n"
-                                     "teams: {cyan: {name: Carologistics, robots: 3}}\n"
-                                     "field: {layout: " RCLL_SOURCE_DIR "/field-layouts/default.yaml}\n"
-                                     "restarts: [{node: agent-cyan-2, kill_at_s: 60, restart_after_s: 10},\n"
-                                     "           {node: agent-cyan-2, kill_at_s: 25, restart_after_s: 20},\n"
-                                     "           {node: agent-cyan-2, kill_at_s: 100}]\n");
-  std::string a = e2e::temp_dir("restart2-a"), b = e2e::temp_dir("restart2-b");
-  auto ra = e2e::bench("run " + scen + " --quiet --out " + a);
-  auto rb = e2e::bench("run " + scen + " --quiet --inproc --out " + b);
-  ASSERT_EQ(ra.code, 0) << ra.output;
-  ASSERT_EQ(rb.code, 0) << rb.output;
-  auto ja = e2e::report(a);
-  int starts = 0;
-  for (const auto& p : ja["processes"])
-    if (p["name"] == "agent-cyan-2") starts = p["starts"].get<int>();
-  EXPECT_EQ(starts, 3);
+  auto ja = play_restarts("restart2",
+                          "[{node: agent-cyan-2, kill_at_s: 60, restart_after_s: 10},\n"
+                          "           {node: agent-cyan-2, kill_at_s: 25, restart_after_s: 20},\n"
+                          "           {node: agent-cyan-2, kill_at_s: 100}]");
+  ASSERT_TRUE(ja.contains("goals"));
+  EXPECT_EQ(starts_of(ja, "agent-cyan-2"), 3);
   std::vector<double> entered;  // ENTER-FIELD goals of robot 2: at the start and after each restart
   double last_start = 0;
   for (const auto& g : ja["goals"])
@@ -148,8 +146,4 @@ TEST(Game, RepeatedAgentRestarts) {
   EXPECT_LT(entered[2], 100);
   EXPECT_LT(last_start, 100) << "the last outage keeps the agent down";
   EXPECT_TRUE(ja["audit"]["ok"].get<bool>()) << ja["audit"].dump();
-  EXPECT_EQ(ja["log_sha256"], e2e::report(b)["log_sha256"]);
-  fs::remove_all(a);
-  fs::remove_all(b);
-  fs::remove(scen);
 }
