@@ -62,21 +62,18 @@ TEST(Config, StrictRefboxSection) {
     }
     return std::string();
   };
-  EXPECT_NE(error("refbox: {maintenance: [{team: cyan, robot: 3, at_s: 5}]}\n")
-                .find("key 'refbox.maintenance[0].robot': team cyan has 2 robots, got robot 3"),
-            std::string::npos);
-  EXPECT_NE(error("refbox: {maintenance: [{team: magenta, robot: 1, at_s: 5}]}\n")
-                .find("key 'refbox.maintenance[0].team': team magenta does not play"),
-            std::string::npos);
-  EXPECT_NE(error("refbox: {maintenance: [{team: cyan, robot: 1, at_s: 41}]}\n")
-                .find("key 'refbox.maintenance[0].at_s': expected production seconds inside the game (at most 40 s"),
-            std::string::npos);
-  EXPECT_NE(error("refbox: {maintenance: [{team: cyan, robot: 1, at_s: 5, duration_s: -1}]}\n")
-                .find("key 'refbox.maintenance[0].duration_s'"),
-            std::string::npos);
-  EXPECT_NE(error("refbox: {breaks: [{machine: C-BS, at_s: 3}, {machine: C-RS1, at_s: 40.5}]}\n")
-                .find("key 'refbox.breaks[1].at_s': expected production seconds inside the game"),
-            std::string::npos);
+  const std::pair<const char*, const char*> refused[] = {
+      {"{maintenance: [{team: cyan, robot: 3, at_s: 5}]}", "key 'refbox.maintenance[0].robot': team cyan has 2 robots, got robot 3"},
+      {"{maintenance: [{team: magenta, robot: 1, at_s: 5}]}", "key 'refbox.maintenance[0].team': team magenta does not play"},
+      {"{maintenance: [{team: cyan, robot: 1, at_s: 41}]}",
+       "key 'refbox.maintenance[0].at_s': expected production seconds inside the game (at most 40 s"},
+      {"{maintenance: [{team: cyan, robot: 1, at_s: 5, duration_s: -1}]}", "key 'refbox.maintenance[0].duration_s'"},
+      {"{breaks: [{machine: C-BS, at_s: 3}, {machine: C-RS1, at_s: 40.5}]}",
+       "key 'refbox.breaks[1].at_s': expected production seconds inside the game"}};
+  for (const auto& [section, want] : refused) {
+    const std::string e = error(std::string("refbox: ") + section + "\n");
+    EXPECT_NE(e.find(want), std::string::npos) << section << ": " << e;
+  }
   // an outside team's robots are those that send beacons: any of 1..3
   EXPECT_EQ(error("refbox: {maintenance: [{team: cyan, robot: 3, at_s: 40}]}\n",
                   "  cyan: {name: A, external: true}\n  magenta: {name: B, robots: 1}\n"),
