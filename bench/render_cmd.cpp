@@ -209,21 +209,11 @@ int check_log_range(const RenderArgs& a, const fs::path& log) {
 domain::FieldLayout layout_for(bool bare, const fs::path& base, const fs::path& log) {
   domain::FieldLayout layout;
   const fs::path scen = base / "scenario.yaml";
-  bool from_scenario = !bare && fs::exists(scen);
-  if (from_scenario) {
-    try {
-      domain::Scenario s = domain::load_scenario(scen.string());
-      layout = s.setup.layout;
-      if (s.layout_generate) layout = domain::generate_layout(s.seed);
-    } catch (const domain::InputError& e) {
-      // e.g. a run directory of an older bench whose scenario a stricter reader now refuses:
-      // the game is in the log, so draw it from there
-      std::fprintf(stderr, "rcll-bench: render: %s does not load (%s); the field comes from the log\n",
-                   scen.string().c_str(), e.what());
-      from_scenario = false;
-    }
-  }
-  if (!from_scenario) {
+  if (!bare && fs::exists(scen)) {
+    domain::Scenario s = domain::load_scenario(scen.string());
+    layout = s.setup.layout;
+    if (s.layout_generate) layout = domain::generate_layout(s.seed);
+  } else {
     layout = render::layout_from_log(log.string());
     if (layout.machines.empty())
       std::fprintf(stderr, "rcll-bench: render: %s names no machine zones (MACHINE_INFO); drawing without machines\n",

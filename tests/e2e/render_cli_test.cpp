@@ -90,23 +90,6 @@ TEST(RenderCli, TruncatedLogNamesOffset) {
   EXPECT_GT(count_png(fs::path(d) / "frames", "replay_"), 0) << "frames before the damage";
 }
 
-// Tests that a run directory whose scenario.yaml no longer loads (an older bench's, refused by a
-// stricter reader) is still drawn, from the log's field, with a warning naming the file.
-TEST(RenderCli, RunWhoseScenarioNoLongerLoads) {
-  const std::string d = e2e::temp_dir("render-oldscen");
-  fs::create_directories(d);
-  for (const char* f : {"game.lcmlog", "report.json"}) fs::copy_file(fs::path(short_run()) / f, fs::path(d) / f);
-  std::ifstream in(fs::path(short_run()) / "scenario.yaml");
-  std::string scen((std::istreambuf_iterator<char>(in)), {});
-  std::ofstream(fs::path(d) / "scenario.yaml") << scen << "restarts: [{node: agent-cyan-1, kill_at_s: 5, restart_after_s: 20},\n"
-                                                        "           {node: agent-cyan-1, kill_at_s: 10}]\n";
-  auto r = e2e::bench("render " + d + " --at 20");
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find(d + "/scenario.yaml does not load ("), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("the field comes from the log"), std::string::npos) << r.output;
-  EXPECT_EQ(count_png(fs::path(d) / "frames", "frame_"), 1);
-}
-
 // Tests that figures are drawn from the run directory.
 TEST(RenderCli, FiguresFromRun) {
   const std::string out = e2e::temp_dir("render-figures");
