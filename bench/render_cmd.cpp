@@ -210,7 +210,13 @@ domain::FieldLayout layout_for(bool bare, const fs::path& base, const fs::path& 
   domain::FieldLayout layout;
   const fs::path scen = base / "scenario.yaml";
   if (!bare && fs::exists(scen)) {
-    domain::Scenario s = domain::load_scenario(scen.string());
+    domain::Scenario s;
+    try {
+      s = domain::load_scenario(scen.string());
+    } catch (const domain::InputError& e) {  // e.g. an older bench's run that a stricter reader refuses
+      throw domain::InputError(std::string(e.what()) + " (the game log alone can be drawn: rcll-bench render " +
+                               log.string() + ")");
+    }
     layout = s.setup.layout;
     if (s.layout_generate) layout = domain::generate_layout(s.seed);
   } else {

@@ -226,6 +226,10 @@ TEST(Hostile, ReplaysVerifyTheirLog) {
   // a broken resolved scenario in the run directory
   std::ofstream(fs::path(d) / "scenario.yaml", std::ios::app) << "seed: 5\n";
   expect_bad_input(run({"render", d, "--at", "10", "--force"}), "key 'seed': key given twice", "render broken scenario");
+  // ... names the way to draw the game from its log alone
+  expect_bad_input(run({"render", d, "--at", "10", "--force"}),
+                   "(the game log alone can be drawn: rcll-bench render " + (fs::path(d) / "game.lcmlog").string() + ")",
+                   "render broken scenario: the hint");
   // random bytes instead of a log
   std::ofstream(log, std::ios::trunc) << std::string(4096, 'z');
   r = run({"render", d, "--at", "10", "--force"});
