@@ -154,7 +154,13 @@ void read_failures(YamlMap& m, SimConfig& c) {
   f.finish();
 }
 
-void read_faults(YamlMap& m, SimConfig& c) {
+// sim faults are simulated seconds since the start of the run: one after the game never happens
+std::string in_game(double game_s) {
+  return "expected simulated seconds inside the game (at most " + std::to_string(static_cast<long long>(game_s)) +
+         " s: every phase plus overtime)";
+}
+
+void read_faults(YamlMap& m, SimConfig& c, double game_s) {
   c.stuck_p = m.get<double>("stuck_p", 0.0);
   if (!(c.stuck_p >= 0 && c.stuck_p <= 1)) m.fail("stuck_p", "expected a probability 0..1");
   c.shelf_refill_s = m.get<double>("shelf_refill_s", 0.0);
@@ -164,6 +170,7 @@ void read_faults(YamlMap& m, SimConfig& c) {
     spec.machine = mf.get<std::string>("machine");
     if (!domain::is_machine_name(spec.machine)) mf.fail("machine", "unknown machine '" + spec.machine + "'");
     spec.at_s = non_negative(mf, "at_s", 0.0);
+    if (spec.at_s > game_s) mf.fail("at_s", in_game(game_s));
     std::string kind = mf.get<std::string>("kind", "stuck");
     if (kind != "stuck") mf.fail("kind", "expected 'stuck'");
     mf.finish();
@@ -173,6 +180,7 @@ void read_faults(YamlMap& m, SimConfig& c) {
     OutageSpec spec;
     read_robot_ref(o, "robot", spec.team, spec.robot, c);
     spec.at_s = non_negative(o, "at_s", 0.0);
+    if (spec.at_s > game_s) o.fail("at_s", in_game(game_s));
     spec.for_s = o.get<double>("for_s", -1.0);
     o.finish();
     c.outages.push_back(spec);
@@ -201,7 +209,7 @@ SimConfig read_config(const domain::Scenario& s) {
   read_durations(m, c.dur);
   read_ss_piece(m, c.ss_piece);
   read_failures(m, c);
-  read_faults(m, c);
+  read_faults(m, c, s.max_game_seconds());
   m.finish();
   return c;
 }

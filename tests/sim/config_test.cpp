@@ -78,6 +78,14 @@ TEST(Config, StrictErrors) {
   EXPECT_NE(e.find("ds_gates"), std::string::npos) << e;
   e = error_of("  machine_faults: [{machine: C-XX, at_s: 1}]\n");
   EXPECT_NE(e.find("unknown machine"), std::string::npos) << e;
+  // a fault after the game would silently never happen (the default game: 300 + 180 + 1020 + 300 s)
+  e = error_of("  machine_faults: [{machine: C-RS1, at_s: 1800.5}]\n");
+  EXPECT_NE(e.find("key 'sim.machine_faults[0].at_s': expected simulated seconds inside the game (at most 1800 s"),
+            std::string::npos)
+      << e;
+  e = error_of("  outages: [{robot: C-R1, at_s: 10}, {robot: C-R2, at_s: 5000}]\n");
+  EXPECT_NE(e.find("key 'sim.outages[1].at_s': expected simulated seconds inside the game"), std::string::npos) << e;
+  EXPECT_EQ(error_of("  outages: [{robot: C-R2, at_s: 1800}]\n  machine_faults: [{machine: C-RS1, at_s: 1800}]\n"), "");
   e = error_of("  shelf_refill_s: -1\n");
   EXPECT_NE(e.find("sim.shelf_refill_s"), std::string::npos) << e;
   e = error_of("  nav: {clearance: 0.05, tight_clearance: 0.06}\n");
