@@ -10,6 +10,61 @@ bool Config::plays(domain::Team t) const {
   return !(t == domain::Team::Cyan ? team_cyan : team_magenta).empty();
 }
 
+namespace {
+// refbox.maintenance and refbox.breaks: scheduled events in production seconds
+void read_scheduled(domain::YamlMap& m, const domain::Scenario& s, Config& c) {
+  // scheduled events are production seconds: one after production and overtime never happens
+  const double last_s = s.production_s + s.overtime_s;
+  const std::string inside_game = "expected production seconds inside the game (at most " +
+                                  std::to_string(static_cast<long long>(last_s)) + " s: production plus overtime)";
+  for (auto& e : m.maps("maintenance")) {
+    MaintenanceSpec ms;
+    std::string team = e.get<std::string>("team");
+    auto t = domain::team_from_string(team);
+    if (!t) e.fail("team", "expected cyan or magenta, got '" + team + "'");
+    ms.team = *t;
+    // a maintenance of a robot that is not in the game would silently never happen
+    const domain::TeamSpec& ts = ms.team == domain::Team::Cyan ? s.cyan : s.magenta;
+    if (ts.name.empty() || (!ts.external && ts.robots == 0))
+      e.fail("team", "team " + team + " does not play in this game");
+    ms.robot = e.get<int>("robot");
+    if (ms.robot < 1 || ms.robot > 3) e.fail("robot", "expected a robot number 1..3");
+    if (!ts.external && ms.robot > ts.robots)
+      e.fail("robot", "team " + team + " has " + std::to_string(ts.robots) + " robot" + (ts.robots == 1 ? "" : "s") +
+                          ", got robot " + std::to_string(ms.robot));
+    ms.at_s = e.get<double>("at_s");
+    if (ms.at_s < 0) e.fail("at_s", "expected non-negative seconds");
+    if (ms.at_s > last_s) e.fail("at_s", inside_game);
+    ms.duration_s = e.get<double>("duration_s", 60.0);
+    if (ms.duration_s < 0) e.fail("duration_s", "expected non-negative seconds");
+    // one robot's maintenances come one after the other: one inside another would be a second
+    // cycle (−5 points) of a robot that is already out
+    for (std::size_t j = 0; j < c.maintenance.size(); ++j) {
+      const MaintenanceSpec& x = c.maintenance[j];
+      if (x.team != ms.team || x.robot != ms.robot || ms.at_s >= x.at_s + x.duration_s + 1.0 ||
+          x.at_s >= ms.at_s + ms.duration_s + 1.0)
+        continue;
+      e.fail("at_s", "robot " + std::to_string(ms.robot) + " of team " + team + " is in maintenance from " +
+                         std::to_string(static_cast<long long>(x.at_s)) + " s (maintenance[" + std::to_string(j) +
+                         "]) until " + std::to_string(static_cast<long long>(x.at_s + x.duration_s)) +
+                         " s: expected one robot's maintenances one after the other, each at least 1 s after the last ended");
+    }
+    e.finish();
+    c.maintenance.push_back(ms);
+  }
+  for (auto& e : m.maps("breaks")) {
+    BreakSpec b;
+    b.machine = e.get<std::string>("machine");
+    if (!domain::is_machine_name(b.machine)) e.fail("machine", "unknown machine '" + b.machine + "' (expected C-BS ... M-SS)");
+    b.at_s = e.get<double>("at_s");
+    if (b.at_s < 0) e.fail("at_s", "expected non-negative seconds");
+    if (b.at_s > last_s) e.fail("at_s", inside_game);
+    e.finish();
+    c.breaks.push_back(b);
+  }
+}
+}  // namespace
+
 Config read_config(const domain::Scenario& s) {
   Config c;
   c.seed = s.seed;
@@ -43,43 +98,7 @@ Config read_config(const domain::Scenario& s) {
   c.tracking = m.get<bool>("workpiece_tracking", true);
   c.fail_safe = m.get<bool>("fail_safe", true);
   c.auto_confirm = m.get<bool>("auto_confirm", true);
-  // scheduled events are production seconds: one after production and overtime never happens
-  const double last_s = s.production_s + s.overtime_s;
-  const std::string inside_game = "expected production seconds inside the game (at most " +
-                                  std::to_string(static_cast<long long>(last_s)) + " s: production plus overtime)";
-  for (auto& e : m.maps("maintenance")) {
-    MaintenanceSpec ms;
-    std::string team = e.get<std::string>("team");
-    auto t = domain::team_from_string(team);
-    if (!t) e.fail("team", "expected cyan or magenta, got '" + team + "'");
-    ms.team = *t;
-    // a maintenance of a robot that is not in the game would silently never happen
-    const domain::TeamSpec& ts = ms.team == domain::Team::Cyan ? s.cyan : s.magenta;
-    if (ts.name.empty() || (!ts.external && ts.robots == 0))
-      e.fail("team", "team " + team + " does not play in this game");
-    ms.robot = e.get<int>("robot");
-    if (ms.robot < 1 || ms.robot > 3) e.fail("robot", "expected a robot number 1..3");
-    if (!ts.external && ms.robot > ts.robots)
-      e.fail("robot", "team " + team + " has " + std::to_string(ts.robots) + " robot" + (ts.robots == 1 ? "" : "s") +
-                          ", got robot " + std::to_string(ms.robot));
-    ms.at_s = e.get<double>("at_s");
-    if (ms.at_s < 0) e.fail("at_s", "expected non-negative seconds");
-    if (ms.at_s > last_s) e.fail("at_s", inside_game);
-    ms.duration_s = e.get<double>("duration_s", 60.0);
-    if (ms.duration_s < 0) e.fail("duration_s", "expected non-negative seconds");
-    e.finish();
-    c.maintenance.push_back(ms);
-  }
-  for (auto& e : m.maps("breaks")) {
-    BreakSpec b;
-    b.machine = e.get<std::string>("machine");
-    if (!domain::is_machine_name(b.machine)) e.fail("machine", "unknown machine '" + b.machine + "' (expected C-BS ... M-SS)");
-    b.at_s = e.get<double>("at_s");
-    if (b.at_s < 0) e.fail("at_s", "expected non-negative seconds");
-    if (b.at_s > last_s) e.fail("at_s", inside_game);
-    e.finish();
-    c.breaks.push_back(b);
-  }
+  read_scheduled(m, s, c);
   m.finish();
   return c;
 }

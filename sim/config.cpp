@@ -2,6 +2,7 @@
 
 #include <initializer_list>
 #include <iterator>
+#include <sstream>
 #include <utility>
 
 #include "domain/field.h"
@@ -182,6 +183,19 @@ void read_faults(YamlMap& m, SimConfig& c, double game_s) {
     spec.at_s = non_negative(o, "at_s", 0.0);
     if (spec.at_s > game_s) o.fail("at_s", in_game(game_s));
     spec.for_s = o.get<double>("for_s", -1.0);
+    // one robot's outages come one after the other (a later one inside an earlier one would cut
+    // it short); one without for_s (or < 0) is for good
+    auto end_s = [](const OutageSpec& x) { return x.for_s < 0 ? 1e300 : x.at_s + x.for_s; };
+    for (std::size_t j = 0; j < c.outages.size(); ++j) {
+      const OutageSpec& x = c.outages[j];
+      if (x.team != spec.team || x.robot != spec.robot || spec.at_s >= end_s(x) + 1.0 || x.at_s >= end_s(spec) + 1.0)
+        continue;
+      std::ostringstream why;
+      why << o.get<std::string>("robot") << " is out from " << x.at_s << " s (outages[" << j << "]) "
+          << (x.for_s < 0 ? std::string("for good") : "until " + std::to_string(static_cast<long long>(end_s(x))) + " s")
+          << ": expected one robot's outages one after the other, each at least 1 s after the last ended";
+      o.fail("at_s", why.str());
+    }
     o.finish();
     c.outages.push_back(spec);
   }

@@ -69,11 +69,16 @@ TEST(Config, StrictRefboxSection) {
        "key 'refbox.maintenance[0].at_s': expected production seconds inside the game (at most 40 s"},
       {"{maintenance: [{team: cyan, robot: 1, at_s: 5, duration_s: -1}]}", "key 'refbox.maintenance[0].duration_s'"},
       {"{breaks: [{machine: C-BS, at_s: 3}, {machine: C-RS1, at_s: 40.5}]}",
-       "key 'refbox.breaks[1].at_s': expected production seconds inside the game"}};
+       "key 'refbox.breaks[1].at_s': expected production seconds inside the game"},
+      {"{maintenance: [{team: cyan, robot: 1, at_s: 5, duration_s: 20}, {team: cyan, robot: 2, at_s: 6},"
+       " {team: cyan, robot: 1, at_s: 20, duration_s: 5}]}",
+       "key 'refbox.maintenance[2].at_s': robot 1 of team cyan is in maintenance from 5 s (maintenance[0]) until 25 s"}};
   for (const auto& [section, want] : refused) {
     const std::string e = error(std::string("refbox: ") + section + "\n");
     EXPECT_NE(e.find(want), std::string::npos) << section << ": " << e;
   }
+  EXPECT_EQ(error("refbox: {maintenance: [{team: cyan, robot: 1, at_s: 5, duration_s: 20}, {team: cyan, robot: 1, at_s: 26}]}\n"),
+            "");
   // an outside team's robots are those that send beacons: any of 1..3
   EXPECT_EQ(error("refbox: {maintenance: [{team: cyan, robot: 3, at_s: 40}]}\n",
                   "  cyan: {name: A, external: true}\n  magenta: {name: B, robots: 1}\n"),

@@ -86,6 +86,14 @@ TEST(Config, StrictErrors) {
   e = error_of("  outages: [{robot: C-R1, at_s: 10}, {robot: C-R2, at_s: 5000}]\n");
   EXPECT_NE(e.find("key 'sim.outages[1].at_s': expected simulated seconds inside the game"), std::string::npos) << e;
   EXPECT_EQ(error_of("  outages: [{robot: C-R2, at_s: 1800}]\n  machine_faults: [{machine: C-RS1, at_s: 1800}]\n"), "");
+  // one robot's outages one after the other
+  e = error_of("  outages: [{robot: C-R2, at_s: 10, for_s: 100}, {robot: C-R2, at_s: 50, for_s: 10}]\n");
+  EXPECT_NE(e.find("key 'sim.outages[1].at_s': C-R2 is out from 10 s (outages[0]) until 110 s"), std::string::npos) << e;
+  e = error_of("  outages: [{robot: C-R2, at_s: 300}, {robot: C-R2, at_s: 100, for_s: 250}]\n");
+  EXPECT_NE(e.find("key 'sim.outages[1].at_s': C-R2 is out from 300 s (outages[0]) for good"), std::string::npos) << e;
+  EXPECT_EQ(error_of("  outages: [{robot: C-R2, at_s: 10, for_s: 100}, {robot: C-R2, at_s: 111, for_s: 10},\n"
+                     "            {robot: C-R1, at_s: 50}, {robot: C-R2, at_s: 200}]\n"),
+            "");
   e = error_of("  shelf_refill_s: -1\n");
   EXPECT_NE(e.find("sim.shelf_refill_s"), std::string::npos) << e;
   e = error_of("  nav: {clearance: 0.05, tight_clearance: 0.06}\n");
