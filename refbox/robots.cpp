@@ -93,6 +93,13 @@ void Game::update_robots() {
     if (!st_.maint_done.count(2 * i) && pt >= ms.at_s) {
       st_.maint_done.insert(2 * i);
       if (r.state == rcll::robot_t::DISQUALIFIED) continue;
+      if (r.state == rcll::robot_t::MAINTENANCE) {
+        // already out (the field crew's or the referee's maintenance): not another cycle, and
+        // its end is not this schedule's either (as the referee's SetRobotMaintenance)
+        st_.maint_done.insert(2 * i + 1);
+        attention(static_cast<int>(r.team), "Robot " + r.name + ": scheduled maintenance skipped, already in maintenance");
+        continue;
+      }
       if (!start_maintenance(r)) continue;
     }
     if (st_.maint_done.count(2 * i) && !st_.maint_done.count(2 * i + 1) && r.state == rcll::robot_t::MAINTENANCE &&

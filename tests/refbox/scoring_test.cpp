@@ -362,6 +362,42 @@ TEST(Robots, Maintenance) {
   EXPECT_EQ(g.game.state().robots.at({0, 1}).state, rcll::robot_t::DISQUALIFIED);
 }
 
+// Tests that a scheduled maintenance of a robot the field crew already took out is skipped with
+// an attention message: no second cycle (no -5 points), and the schedule's end does not end the
+// field crew's maintenance.
+TEST(Robots, ScheduledMaintenanceOfARobotAlreadyOut) {
+  Config c = fixed_config();
+  c.maintenance = {{Team::Cyan, 1, 20, 10}};
+  Loop g(c);
+  rcll::beacon_t b{};
+  b.team = 0;
+  b.number = 1;
+  b.peer_name = "R-1";
+  auto crew = [&](bool out) {
+    rcll::robot_maintenance_t m{};
+    m.team = 0;
+    m.robot = 1;
+    m.maintenance = out ? 1 : 0;
+    g.next.maintenance.push_back(m);
+  };
+  bool skipped = false;
+  int state_at_35 = -1;
+  for (int i = 0; i < 700; ++i) {
+    if (i % 10 == 0) g.next.beacons.push_back({Team::Cyan, b});
+    if (i == 100) crew(true);   // 10 s
+    if (i == 600) crew(false);  // 60 s
+    for (const auto& a : g.tick().all<rcll::attention_t>("ATTENTION"))
+      skipped |= a.message.find("scheduled maintenance skipped, already in maintenance") != std::string::npos;
+    if (i == 350) state_at_35 = g.game.state().robots.at({0, 1}).state;
+  }
+  EXPECT_TRUE(skipped);
+  auto m = g.points("maintenance");
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0]["points"], 0);
+  EXPECT_EQ(state_at_35, rcll::robot_t::MAINTENANCE) << "the schedule's end (30 s) is not the crew's";
+  EXPECT_EQ(g.game.state().robots.at({0, 1}).state, rcll::robot_t::ACTIVE);
+}
+
 // Tests that at game end each order is reported (section "orders") and the phase totals (section "phase_totals").
 TEST(Report, OrdersAndTotalsAtEnd) {
   Config c = fixed_config();
