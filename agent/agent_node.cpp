@@ -3,6 +3,7 @@
 #include <rcll/beacon_t.hpp>
 #include <rcll/robot_view_t.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
