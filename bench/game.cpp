@@ -52,17 +52,10 @@ struct Interrupted {
 
 const char* const kUdpmUrl = bus::kDefaultBusUrl;
 
-std::vector<int> game_nodes(const domain::Scenario& s) {
-  std::vector<int> nodes = {domain::kNodeSim, domain::kNodeRefbox};
-  for (int r = 1; r <= s.cyan.robots; ++r) nodes.push_back(domain::agent_node_id(domain::Team::Cyan, r));
-  for (int r = 1; r <= s.magenta.robots; ++r) nodes.push_back(domain::agent_node_id(domain::Team::Magenta, r));
-  if (s.has_gateway()) nodes.push_back(domain::kNodeGateway);
-  return nodes;
-}
 
 bus::MasterOptions master_options(const domain::Scenario& s, const std::string& log_path, bool realtime) {
   bus::MasterOptions o;
-  o.nodes = game_nodes(s);
+  o.nodes = domain::game_nodes(s);
   o.critical = {domain::kNodeSim, domain::kNodeRefbox};
   if (s.has_gateway()) o.critical.insert(domain::kNodeGateway);  // the refbox of the outside world
   o.tick_us = s.tick_ms * 1000;

@@ -1,5 +1,7 @@
 #include "bus/faults.h"
 
+#include <algorithm>
+
 #include "domain/random.h"
 
 namespace rcll::bus {
@@ -21,21 +23,13 @@ int FaultConfig::fate(int sender, int receiver, int64_t sent_tick, int32_t seq, 
 }
 
 namespace {
-// a node named in a fault that is not in the game would silently never be affected
-bool in_game(const domain::Scenario& s, int id) {
-  if (id == domain::kNodeSim || id == domain::kNodeRefbox) return true;
-  if (id == domain::kNodeGateway) return s.has_gateway();
-  const bool cyan = id <= 4;
-  const domain::TeamSpec& t = cyan ? s.cyan : s.magenta;
-  return !t.external && (cyan ? id - 1 : id - 4) <= t.robots;
-}
-
 std::set<int> read_nodes(const domain::Scenario& s, domain::YamlMap& m, const std::string& key) {
+  const std::vector<int> in_game = domain::game_nodes(s);  // a node outside it would never be affected
   std::set<int> out;
   for (const auto& n : m.list<std::string>(key)) {
     int id = domain::node_id_from_name(n);
     if (id < 0) m.fail(key, "unknown node '" + n + "' (expected sim, refbox, agent-cyan-1..3, agent-magenta-1..3)");
-    if (!in_game(s, id)) m.fail(key, "node '" + n + "' is not in this game");
+    if (std::find(in_game.begin(), in_game.end(), id) == in_game.end()) m.fail(key, "node '" + n + "' is not in this game");
     out.insert(id);
   }
   return out;

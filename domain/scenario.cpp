@@ -15,6 +15,18 @@ namespace rcll::domain {
 namespace fs = std::filesystem;
 
 int agent_node_id(Team t, int robot) { return (t == Team::Cyan ? 1 : 4) + robot; }
+
+std::vector<int> game_nodes(const Scenario& s) {
+  std::vector<int> nodes = {kNodeSim, kNodeRefbox};
+  for (int r = 1; r <= s.cyan.robots; ++r) nodes.push_back(agent_node_id(Team::Cyan, r));
+  for (int r = 1; r <= s.magenta.robots; ++r) nodes.push_back(agent_node_id(Team::Magenta, r));
+  if (s.has_gateway()) nodes.push_back(kNodeGateway);
+  return nodes;
+}
+
+bool spells_too_close(double from_a, double to_a, double from_b, double to_b, double gap_s) {
+  return from_b < to_a + gap_s && from_a < to_b + gap_s;
+}
 std::string node_name(int id) {
   if (id == kNodeSim) return "sim";
   if (id == kNodeRefbox) return "refbox";
@@ -349,7 +361,7 @@ void read_restarts(YamlMap& root, Scenario& s) {
     };
     for (std::size_t j = 0; j < s.restarts.size(); ++j) {
       const RestartSpec& o = s.restarts[j];
-      if (o.node != rs.node || rs.kill_at_s >= back_s(o) + gap_s || o.kill_at_s >= back_s(rs) + gap_s) continue;
+      if (o.node != rs.node || !spells_too_close(o.kill_at_s, back_s(o), rs.kill_at_s, back_s(rs), gap_s)) continue;
       const auto secs = [](double v) {
         std::ostringstream os;
         os << std::setprecision(6) << v << " s";

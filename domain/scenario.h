@@ -118,5 +118,11 @@ constexpr int kNodeGateway = 8;               // rcll-gateway (scenarios with `g
 int agent_node_id(Team t, int robot);          // cyan 2..4, magenta 5..7
 std::string node_name(int node_id);            // "sim", "refbox", "agent-cyan-1", ..., "gateway"
 int node_id_from_name(const std::string& name);  // -1 if unknown
+/// The nodes of a game, ascending: sim, refbox, our agents of each team, the gateway if any.
+std::vector<int> game_nodes(const Scenario& s);
+
+/// Two spells of one robot's or agent's downtime, [from, to] in seconds (to 1e300: for good), that
+/// overlap or lie less than gap_s apart: a scenario refuses them (restarts, sim outages, maintenance).
+bool spells_too_close(double from_a, double to_a, double from_b, double to_b, double gap_s);
 
 }  // namespace rcll::domain

@@ -41,8 +41,8 @@ void read_scheduled(domain::YamlMap& m, const domain::Scenario& s, Config& c) {
     // cycle (−5 points) of a robot that is already out
     for (std::size_t j = 0; j < c.maintenance.size(); ++j) {
       const MaintenanceSpec& x = c.maintenance[j];
-      if (x.team != ms.team || x.robot != ms.robot || ms.at_s >= x.at_s + x.duration_s + 1.0 ||
-          x.at_s >= ms.at_s + ms.duration_s + 1.0)
+      if (x.team != ms.team || x.robot != ms.robot ||
+          !domain::spells_too_close(x.at_s, x.at_s + x.duration_s, ms.at_s, ms.at_s + ms.duration_s, 1.0))
         continue;
       e.fail("at_s", "robot " + std::to_string(ms.robot) + " of team " + team + " is in maintenance from " +
                          std::to_string(static_cast<long long>(x.at_s)) + " s (maintenance[" + std::to_string(j) +

@@ -188,7 +188,7 @@ void read_faults(YamlMap& m, SimConfig& c, double game_s) {
     auto end_s = [](const OutageSpec& x) { return x.for_s < 0 ? 1e300 : x.at_s + x.for_s; };
     for (std::size_t j = 0; j < c.outages.size(); ++j) {
       const OutageSpec& x = c.outages[j];
-      if (x.team != spec.team || x.robot != spec.robot || spec.at_s >= end_s(x) + 1.0 || x.at_s >= end_s(spec) + 1.0)
+      if (x.team != spec.team || x.robot != spec.robot || !domain::spells_too_close(x.at_s, end_s(x), spec.at_s, end_s(spec), 1.0))
         continue;
       std::ostringstream why;
       why << o.get<std::string>("robot") << " is out from " << x.at_s << " s (outages[" << j << "]) "
