@@ -15,6 +15,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "bench/cli_checks.h"
 #include "bench/game.h"
 #include "bench/process.h"
 #include "bench/proto_cmd.h"
@@ -296,12 +297,21 @@ void add_layout_commands(CLI::App& app, Selected& selected) {
   auto* lcheck = layout->add_subcommand("check", "check layouts against the refbox placement rules (exit 0 if valid)");
   lcheck->add_option("files", *files, "YAML layouts or refbox game report JSON files")->required();
   lcheck->callback([&selected, files] { selected = [files] { return cmd_layout_check(*files); }; });
-  auto seed = std::make_shared<long long>(0);
+  auto seed = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto* lgen = layout->add_subcommand("generate", "generate a layout from a seed under the refbox's constraints");
-  lgen->add_option("--seed", *seed, "seed")->required()->check(CLI::NonNegativeNumber);
+  lgen->add_option("--seed", *seed, "seed (0 .. 2^63-1)")->required();
   lgen->add_option("--out", *out, "output YAML file (default: standard output)");
-  lgen->callback([&selected, seed, out] { selected = [seed, out] { return cmd_layout_generate(*seed, *out); }; });
+  lgen->callback([&selected, seed, out] {
+    selected = [seed, out] {
+      long long s = 0;
+      if (std::string why = seed_problem(*seed, s); !why.empty()) {
+        std::fprintf(stderr, "rcll-bench: %s\n", why.c_str());
+        return int(kExitBadInput);
+      }
+      return cmd_layout_generate(s, *out);
+    };
+  });
 }
 
 struct ReportArgs {
@@ -339,7 +349,7 @@ void add_bench_command(CLI::App& app, Selected& selected) {
   auto* bench = app.add_subcommand("bench", "speed benchmark: N games multi-process and in-process; prints median "
                                             "wall time, real-time factor, peak RSS per process");
   bench->add_option("scenario", *scen, "scenario YAML (default scenarios/default.yaml)");
-  bench->add_option("-n,--runs", *n, "runs per mode (default 3)")->check(CLI::PositiveNumber);
+  bench->add_option("-n,--runs", *n, "runs per mode (default 3)")->check(whole_at_least(1));
   bench->add_option("--out", *out, "folder for the run directories (default runs/bench)");
   bench->callback([&selected, scen, n, out] { selected = [scen, n, out] { return cmd_bench(*scen, *n, *out); }; });
 }

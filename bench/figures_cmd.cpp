@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "bench/cli_checks.h"
 #include "bench/figure_data.h"
 #include "bench/render_cmd.h"
 #include "bench/report_schema.h"
@@ -22,7 +23,7 @@ CLI::App* add_figures_command(CLI::App& app, FiguresArgs& a) {
                                "statistics (Fig. 6)");
   f->add_option("input", a.input, "run directory (with report.json) or batch directory")->required();
   f->add_option("--out", a.out, "output folder (default INPUT/figures)");
-  f->add_option("--width", a.width, "width of the figures, pixels (default 1200)")->check(CLI::Range(640, 4000));
+  f->add_option("--width", a.width, "width of the figures, pixels (default 1200)")->check(whole_within(640, 4000));
   return f;
 }
 

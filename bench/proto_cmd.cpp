@@ -15,6 +15,7 @@
 #include "MachineReport.pb.h"
 #include "OrderInfo.pb.h"
 #include "RobotCommands.pb.h"
+#include "bench/cli_checks.h"
 #include "bus/exit_codes.h"
 #include "gateway/client.h"
 #include "gateway/translate.h"
@@ -411,33 +412,33 @@ CLI::App* add_proto_command(CLI::App& app) {
   p->add_option("--host", g_opt.host, "refbox / gateway address (default 127.0.0.1)");
   g_observe = p->add_subcommand("observe", "print decoded messages (GameState, OrderInfo, MachineInfo, ...)");
   g_observe->add_option("--via", g_opt.via, "tcp (default), public, cyan or magenta");
-  g_observe->add_option("--port", g_opt.port, "TCP port (default 4444)")->check(CLI::Range(1, 65535));
+  g_observe->add_option("--port", g_opt.port, "TCP port (default 4444)")->check(whole_within(1, 65535));
   g_observe->add_option("--key", g_opt.key, "team key for an encrypted team peer (aes-128-cbc)");
-  g_observe->add_option("--duration", g_opt.duration, "seconds to listen (default 5)");
-  g_observe->add_option("--count", g_opt.count, "stop after N messages");
+  g_observe->add_option("--duration", g_opt.duration, "seconds to listen (default 5)")->check(positive_number());
+  g_observe->add_option("--count", g_opt.count, "stop after N messages")->check(whole_at_least(1));
   g_observe->add_option("--type", g_opt.types, "only these message types (e.g. GameState); repeatable");
   g_observe->add_flag("--summary", g_opt.summary, "only count messages per type");
-  g_observe->add_option("--public-ports", g_opt.public_ports, "public peer: bind and send port (default 4444 4445)")->expected(2)->check(CLI::Range(1, 65535));
-  g_observe->add_option("--team-ports", g_opt.team_ports, "team peer: bind and send port (default 4441 4446 / 4442 4447)")->expected(2)->check(CLI::Range(1, 65535));
+  g_observe->add_option("--public-ports", g_opt.public_ports, "public peer: bind and send port (default 4444 4445)")->expected(2)->check(whole_within(1, 65535));
+  g_observe->add_option("--team-ports", g_opt.team_ports, "team peer: bind and send port (default 4441 4446 / 4442 4447)")->expected(2)->check(whole_within(1, 65535));
   g_send = p->add_subcommand("send", "send controller messages over TCP (the referee's tools)");
-  g_send->add_option("--port", g_opt.port, "TCP port (default 4444)")->check(CLI::Range(1, 65535));
+  g_send->add_option("--port", g_opt.port, "TCP port (default 4444)")->check(whole_within(1, 65535));
   g_send->add_option("-c,--command", g_opt.commands,
                      "'team-name cyan NAME', 'phase PRODUCTION', 'state RUNNING', 'machine-state C-BS RESET', "
                      "'add-base C-RS1', 'lights C-BS ON OFF BLINK', 'delivered cyan 3', 'confirm 1 yes', "
                      "'maintenance cyan 2 on', 'randomize', 'raw HEX'; repeatable, sent in order")
       ->required();
-  g_send->add_option("--wait", g_opt.wait, "seconds to print answers (AttentionMessage, GameState) after sending (default 0.3)");
+  g_send->add_option("--wait", g_opt.wait, "seconds to print answers (AttentionMessage, GameState) after sending (default 0.3)")->check(nonnegative_number());
   g_team = p->add_subcommand("team", "a minimal external team: beacons, reports in EXPLORATION, prepares in PRODUCTION");
   g_team->add_option("--team", g_opt.team, "cyan (default) or magenta");
   g_team->add_option("--name", g_opt.name, "team name (default Carologistics)");
   g_team->add_option("--key", g_opt.key, "team key (aes-128-cbc once the public GameState names the team)");
   g_team->add_flag("--plain", g_opt.plain, "never encrypt the team peer");
-  g_team->add_option("--robots", g_opt.robots, "robots sending beacons, 1..3 (default 1)")->check(CLI::Range(1, 3));
-  g_team->add_option("--duration", g_opt.duration, "seconds to play (default 5)");
+  g_team->add_option("--robots", g_opt.robots, "robots sending beacons, 1..3 (default 1)")->check(whole_within(1, 3));
+  g_team->add_option("--duration", g_opt.duration, "seconds to play (default 5)")->check(positive_number());
   g_team->add_option("--prepare", g_opt.prepares, "prepare once the machine is IDLE in PRODUCTION: 'C-BS INPUT BASE_RED'; repeatable");
   g_team->add_option("--report", g_opt.reports, "exploration report entry 'C-BS C_Z11 90'; repeatable");
-  g_team->add_option("--public-ports", g_opt.public_ports, "public peer: bind and send port (default 4444 4445)")->expected(2)->check(CLI::Range(1, 65535));
-  g_team->add_option("--team-ports", g_opt.team_ports, "team peer: bind and send port (default 4441 4446 / 4442 4447)")->expected(2)->check(CLI::Range(1, 65535));
+  g_team->add_option("--public-ports", g_opt.public_ports, "public peer: bind and send port (default 4444 4445)")->expected(2)->check(whole_within(1, 65535));
+  g_team->add_option("--team-ports", g_opt.team_ports, "team peer: bind and send port (default 4441 4446 / 4442 4447)")->expected(2)->check(whole_within(1, 65535));
   return p;
 }
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "bench/cli_checks.h"
 #include "bench/compare.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
@@ -394,7 +395,7 @@ void add_regress_command(CLI::App& app, std::function<int()>& selected) {
   r->add_option("--junit", ro->junit, "write JUnit XML (one test case per scenario and metric) to FILE");
   r->add_flag("--exact", ro->exact, "also fail on any changed game log hash (names the first differing game)");
   r->add_option("--out", ro->out, "batch directory (default runs/regress/<suite name>; replaced on every run)");
-  r->add_option("-j,--jobs", ro->jobs, "games at a time (default: the number of cores)")->check(CLI::PositiveNumber);
+  r->add_option("-j,--jobs", ro->jobs, "games at a time (default: the number of cores)")->check(whole_at_least(1));
   r->callback([&selected, ro] { selected = [ro] { return cmd_regress(*ro); }; });
 }
 

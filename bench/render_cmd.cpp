@@ -14,6 +14,7 @@
 #include <filesystem>
 
 #include "bench/cli.h"
+#include "bench/cli_checks.h"
 #include "bench/report.h"
 #include "bus/log_reader.h"
 #include "bus/exit_codes.h"
@@ -122,17 +123,18 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
       "draw PNG frames of a game from its log (run directory or bare game.lcmlog): snapshots (--at), a replay "
       "(--every), a video (--video, needs ffmpeg)");
   r->add_option("input", a.input, "run directory, or a game.lcmlog file")->required();
-  r->add_option("--at", a.at, "simulated seconds to draw (several allowed): frame_TTTT.T.png");
+  r->add_option("--at", a.at, "simulated seconds to draw (several allowed): frame_TTTT.T.png")
+      ->check(nonnegative_number());
   r->add_option("--every", a.every, "a replay: one frame every S simulated seconds: replay_NNNNN.png")
-      ->check(CLI::PositiveNumber);
-  r->add_option("--from", a.from, "replay window start, simulated seconds (default 0)")->check(CLI::NonNegativeNumber);
+      ->check(positive_number());
+  r->add_option("--from", a.from, "replay window start, simulated seconds (default 0)")->check(nonnegative_number());
   r->add_option("--to", a.to, "replay window end, simulated seconds (default: the end of the log)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonnegative_number());
   r->add_option("--video", a.video, "encode the replay as this video file (H.264 MP4 through ffmpeg; --every defaults to 1)");
-  r->add_option("--fps", a.fps, "video frames per second (default 10)")->check(CLI::Range(0.1, 240.0));
+  r->add_option("--fps", a.fps, "video frames per second (default 10)")->check(number_within(0.1, 240));
   r->add_option("--out", a.out, "output folder (default RUN_DIR/frames, or frames/ next to a bare log)");
-  r->add_option("--width", a.width, "pixels (default 1280)")->check(CLI::Range(320, 7680));
-  r->add_option("--height", a.height, "pixels (default 720)")->check(CLI::Range(200, 4320));
+  r->add_option("--width", a.width, "pixels (default 1280)")->check(whole_within(320, 7680));
+  r->add_option("--height", a.height, "pixels (default 720)")->check(whole_within(200, 4320));
   r->add_flag("--no-panel", a.no_panel, "the field alone: no order/robot panel, no event ticker");
   r->add_flag("--force", a.force, "draw even when game.lcmlog does not match the report's log_sha256");
   return r;

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "bench/batch.h"
+#include "bench/cli_checks.h"
 #include "bench/stats.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
@@ -196,7 +197,7 @@ void add_sweep_command(CLI::App& app, std::function<int()>& selected) {
   s->add_option("--layouts", so->layouts, "also over every layout in DIR");
   s->add_option("--set", so->overrides, "fixed overrides for every grid point (repeatable)")->allow_extra_args(false);
   s->add_option("--metric", so->metric, "the metric to plot (default score_cyan)");
-  s->add_option("-j,--jobs", so->jobs, "games at a time (default: the number of cores)")->check(CLI::PositiveNumber);
+  s->add_option("-j,--jobs", so->jobs, "games at a time (default: the number of cores)")->check(whole_at_least(1));
   s->add_option("--out", so->out, "output directory (the batch, sweep.csv, sweep.png)")->required();
   s->add_flag("--frames", so->frames, "write each game's end-of-game PNG");
   s->add_flag("--multi-process", so->multi_process, "one process per component per game");

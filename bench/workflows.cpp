@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "bench/batch.h"
+#include "bench/cli_checks.h"
 #include "bench/compare.h"
 #include "bench/regress.h"
 #include "bench/results.h"
@@ -20,7 +21,7 @@ void add_workflow_commands(CLI::App& app, std::function<int()>& selected) {
   batch->add_option("--seeds", bc->spec.seeds, "seeds, e.g. 1-100 or 1,5,9 (default: each scenario's own)");
   batch->add_option("--layouts", bc->spec.layouts_dir,
                     "play every layout in DIR (*.json refbox game reports, *.yaml layouts) instead of the scenario's field");
-  batch->add_option("-j,--jobs", bc->spec.jobs, "games at a time (default: the number of cores)")->check(CLI::PositiveNumber);
+  batch->add_option("-j,--jobs", bc->spec.jobs, "games at a time (default: the number of cores)")->check(whole_at_least(1));
   batch->add_option("--set", bc->overrides, "override a scenario key, e.g. --set sim.failures.shelf_get.p=0.35 (repeatable)")->allow_extra_args(false);
   batch->add_option("--out", bc->spec.out, "batch directory")->required();
   batch->add_flag("--multi-process", bc->spec.multi_process,
@@ -55,7 +56,7 @@ void add_workflow_commands(CLI::App& app, std::function<int()>& selected) {
                                             "both share them) and a verdict; exit 1 if some metric got worse");
   cmp->add_option("a", ca->a, "batch directory, results.csv or summary.json (the reference)")->required();
   cmp->add_option("b", ca->b, "batch directory, results.csv or summary.json (the candidate)")->required();
-  cmp->add_option("--alpha", ca->o.alpha, "significance level (default 0.05)")->check(CLI::Range(1e-9, 0.5));
+  cmp->add_option("--alpha", ca->o.alpha, "significance level (default 0.05)")->check(number_within(1e-9, 0.5));
   cmp->add_option("--json", ca->json_out, "also write the comparison as JSON to FILE");
   cmp->add_flag("--all", ca->o.all_metrics, "every metric (also points per kind and faults per kind)");
   cmp->add_option("--metrics", ca->metrics, "only these metrics, comma-separated (e.g. score_cyan,deliveries_cyan)");

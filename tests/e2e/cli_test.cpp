@@ -86,6 +86,37 @@ TEST(Cli, BadArguments) {
   EXPECT_NE(r3.output.find("run"), std::string::npos);
 }
 
+// Tests that a numeric option out of its range or not a number is refused with exit 2 naming the
+// option, what it expects and what it got (CLI11's own checks printed "not in range 0.000000 to
+// 1.79769e+308", and layout generate clamped a seed over 2^63-1 and read hex), before anything runs.
+TEST(Cli, NumericOptionsSayWhatTheyExpect) {
+  const std::string scen = RCLL_SOURCE_DIR "/scenarios/default.yaml";
+  const std::string out = e2e::temp_dir("numeric");
+  struct Case {
+    std::string args, expect;
+  };
+  for (const Case& c : {Case{"batch " + scen + " -j 0 --out " + out, "--jobs: out of range: expected a whole number >= 1, got '0'"},
+                        Case{"batch " + scen + " -j 1.5 --out " + out, "--jobs: expected a whole number >= 1, got '1.5'"},
+                        Case{"bench -n -3", "--runs: out of range: expected a whole number >= 1, got '-3'"},
+                        Case{"render " + out + " --every 0", "--every: out of range: expected a number > 0, got '0'"},
+                        Case{"render " + out + " --at nan", "--at: expected a number >= 0, got 'nan'"},
+                        Case{"render " + out + " --width 10", "--width: out of range: expected a whole number 320..7680, got '10'"},
+                        Case{"compare " + out + " " + out + " --alpha 2", "--alpha: out of range: expected a number 1e-09..0.5"},
+                        Case{"proto observe --port 70000", "--port: out of range: expected a whole number 1..65535"},
+                        Case{"proto observe --duration -1", "--duration: out of range: expected a number > 0"},
+                        Case{"layout generate --seed 99999999999999999999", "--seed 99999999999999999999: out of range"},
+                        Case{"layout generate --seed 0x10", "--seed 0x10: expected an integer"}}) {
+    auto r = e2e::bench(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << ": " << r.output;
+    EXPECT_EQ(r.output.find("179769"), std::string::npos) << c.args << ": " << r.output;
+  }
+  EXPECT_FALSE(fs::exists(out + "/batch.json")) << "no batch may start on bad input";
+  auto ok = e2e::bench("layout generate --seed 16");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("--seed 16"), std::string::npos) << ok.output;
+}
+
 // Tests that every real refbox layout passes the layout checker.
 TEST(Cli, RealLayoutsPass) {
   std::string dir = std::string(RCLL_SOURCE_DIR) + "/field-layouts/refbox-2019";
