@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -18,7 +19,7 @@ namespace rcll::bus {
 namespace {
 // A node program's command line.
 struct NodeArgs {
-  std::string scenario_file, url = kDefaultBusUrl, team;
+  std::string scenario_file, url = kDefaultBusUrl, team, seed_text;
   long long seed = -1;
   int node = 0, robot = 0;
   double loss_timeout = 5, master_timeout = 30;
@@ -31,19 +32,37 @@ std::optional<int> parse_node_args(int argc, char** argv, const NodeProgram& pro
   a.node = program.default_node;
   app.add_option("--scenario", a.scenario_file, "resolved scenario YAML (rcll-bench writes it to the run directory)")
       ->required();
-  app.add_option("--seed", a.seed, "override the scenario seed");
+  app.add_option("--seed", a.seed_text, "override the scenario seed (0 .. 2^63-1)");
   app.add_option("--bus", a.url, "LCM URL of the bus (udpm://... only inside rcll-bench's private network namespace)");
   app.add_option("--node", a.node, "bus node id (0 sim, 1 refbox, 2-4 cyan agents, 5-7 magenta agents, 8 gateway)");
   app.add_option("--team", a.team, "agents: cyan or magenta (with --robot, instead of --node)");
   app.add_option("--robot", a.robot, "agents: robot number 1..3");
-  app.add_option("--loss-timeout", a.loss_timeout, "wall seconds to wait for a missing bus packet before failing");
-  app.add_option("--master-timeout", a.master_timeout, "wall seconds without a tick before giving up");
+  auto wall_seconds = CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0;
+        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !(v > 0 && v <= 86400))
+          return "expected wall seconds > 0 and <= 86400, got '" + s + "'";
+        return "";
+      },
+      "0<S<=86400");
+  app.add_option("--loss-timeout", a.loss_timeout, "wall seconds to wait for a missing bus packet before failing")
+      ->check(wall_seconds);
+  app.add_option("--master-timeout", a.master_timeout, "wall seconds without a tick before giving up")->check(wall_seconds);
   app.add_flag("--host-network", a.host_network,
                "allow udpm:// outside a private network namespace (never on a machine with a real network)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  }
+  if (!a.seed_text.empty()) {
+    const std::string& t = a.seed_text;
+    auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), a.seed);
+    if (ec != std::errc() || p != t.data() + t.size() || a.seed < 0) {
+      std::cerr << program.name << ": --seed " << t << ": expected an integer 0..9223372036854775807\n";
+      return kExitBadInput;
+    }
   }
   if (!a.team.empty() || a.robot != 0) {
     auto t = domain::team_from_string(a.team);

@@ -117,6 +117,26 @@ TEST(Cli, NumericOptionsSayWhatTheyExpect) {
   EXPECT_NE(ok.output.find("--seed 16"), std::string::npos) << ok.output;
 }
 
+// Tests that the node programs (started by rcll-bench, or by hand) refuse a seed that is no seed
+// (a negative one was taken as "none", one over 2^63-1 clamped) and a timeout that is not a
+// positive number of seconds, with exit 2 before they touch the bus.
+TEST(Cli, NodeProgramsRefuseBadNumbers) {
+  const std::string sim = (fs::path(RCLL_BENCH_EXE).parent_path() / "rcll-sim").string();
+  const std::string base = "--scenario scenarios/default.yaml --bus memq:// ";
+  struct Case {
+    std::string args, expect;
+  };
+  for (const Case& c : {Case{"--seed -1", "--seed -1: expected an integer 0..9223372036854775807"},
+                        Case{"--seed 99999999999999999999", "--seed 99999999999999999999: expected an integer"},
+                        Case{"--seed 1x", "--seed 1x: expected an integer"},
+                        Case{"--loss-timeout -1", "--loss-timeout: expected wall seconds > 0"},
+                        Case{"--master-timeout nan", "--master-timeout: expected wall seconds > 0"}}) {
+    auto r = e2e::program(sim, base + c.args);
+    EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << ": " << r.output;
+  }
+}
+
 // Tests that every real refbox layout passes the layout checker.
 TEST(Cli, RealLayoutsPass) {
   std::string dir = std::string(RCLL_SOURCE_DIR) + "/field-layouts/refbox-2019";

@@ -20,8 +20,9 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-inline Result bench(const std::string& args) {
-  std::string cmd = std::string("cd ") + RCLL_SOURCE_DIR + " && " + RCLL_BENCH_EXE + " " + args + " 2>&1";
+/// Runs `exe args` from the source folder, stdout and stderr together.
+inline Result program(const std::string& exe, const std::string& args) {
+  std::string cmd = std::string("cd ") + RCLL_SOURCE_DIR + " && " + exe + " " + args + " 2>&1";
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -31,6 +32,8 @@ inline Result bench(const std::string& args) {
   r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
 }
+
+inline Result bench(const std::string& args) { return program(RCLL_BENCH_EXE, args); }
 
 /// A path for a run directory in the test's scratch folder (tests/common/scratch.h); not created.
 inline std::string temp_dir(const std::string& name) {
