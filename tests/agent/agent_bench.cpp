@@ -10,13 +10,14 @@
 #include <vector>
 
 #include "tests/agent/fake_world.h"
+#include "tests/common/bench_args.h"
 
 using namespace rcll::agent;
 using rcll::skill_command_t;
 
 int main(int argc, char** argv) {
-  const int games = argc > 1 ? std::atoi(argv[1]) : 3;
-  const double seconds = argc > 2 ? std::atof(argv[2]) : 1020.0;
+  const int games = static_cast<int>(rcll_test::bench_arg(argc, argv, 1, 3, 1, 1000, true, "games"));
+  const double seconds = rcll_test::bench_arg(argc, argv, 2, 1020, 1, 1e5, false, "seconds");
   std::vector<double> us;
   int delivered = 0;
   for (int game = 0; game < games; ++game) {

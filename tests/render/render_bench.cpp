@@ -12,6 +12,7 @@
 
 #include "render/render.h"
 #include "render/scene.h"
+#include "tests/common/bench_args.h"
 #include "tests/render/fixture.h"
 
 using namespace rcll;
@@ -33,7 +34,7 @@ double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 64 << 20);  // as rcll-bench render does
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  const int n = argc > 1 ? std::max(1, std::atoi(argv[1])) : 60;
+  const int n = static_cast<int>(rcll_test::bench_arg(argc, argv, 1, 60, 1, 100000, true, "frames"));
   const auto layout = render::fixture::full_layout();
   render::Scene sc = render::fixture::full_scene();
   render::FrameOptions o;  // 1280 x 720, panel and labels on
