@@ -275,9 +275,24 @@ std::pair<int, bool> play(const BatchSpec& spec, const std::vector<const Job*>& 
   int played = 0;
   bool interrupted = false;
   fs::path root(spec.out);
+  // games whose gateway binds the host's loopback ports wait for one another (the same ports);
+  // the others go on meanwhile, in the plan's order
+  std::vector<bool> started(todo.size(), false);
+  auto host_busy = [&running] {
+    return std::any_of(running.begin(), running.end(), [](const auto& r) { return r.second.job->host_ports; });
+  };
+  auto next_startable = [&]() -> std::size_t {
+    for (std::size_t i = next; i < todo.size(); ++i)
+      if (!started[i] && (!todo[i]->host_ports || !host_busy())) return i;
+    return todo.size();
+  };
   while (next < todo.size() || !running.empty()) {
-    while (!g_stop && next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      const Job* j = todo[next++];
+    while (!g_stop && static_cast<int>(running.size()) < jobs) {
+      const std::size_t i = next_startable();
+      if (i == todo.size()) break;
+      started[i] = true;
+      while (next < todo.size() && started[next]) ++next;
+      const Job* j = todo[i];
       pid_t pid = start_game(spec, *j, root, signals);
       if (pid < 0) {
         g_stop = SIGTERM;
@@ -427,6 +442,10 @@ BatchOutcome run_batch(const BatchSpec& spec, const std::vector<Job>& jobs) {
   if (spec.progress)
     std::fprintf(stderr, "rcll-bench batch: %zu games (%d already finished), %d at a time, %s -> %s\n", jobs.size(),
                  out.skipped, jn, spec.multi_process ? "multi-process" : "in-process", spec.out.c_str());
+  const auto hosted = std::count_if(todo.begin(), todo.end(), [](const Job* j) { return j->host_ports; });
+  if (spec.progress && jn > 1 && hosted > 1)
+    std::fprintf(stderr, "rcll-bench batch: %ld games with a gateway on the host's loopback ports: one at a time%s\n",
+                 static_cast<long>(hosted), spec.multi_process ? "" : " (--multi-process gives each its own network namespace)");
   int done = out.skipped, failed = 0;
   std::vector<long> rss;
   std::vector<double> walls;

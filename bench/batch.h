@@ -43,6 +43,7 @@ struct Job {
   std::vector<std::string> overrides;  // the scenario's plus the layout's
   long long seed = 0;
   std::string resolved;                // the resolved scenario.yaml it will write (a changed one is replayed)
+  bool host_ports = false;             // its gateway binds ports on the host's loopback: one such game at a time
 };
 
 /// "1-100" -> 1..100; throws domain::InputError naming `what` (e.g. "--seeds 1-x").

@@ -10,6 +10,7 @@
 
 #include "bench/batch.h"
 #include "bench/game.h"
+#include "bench/gateway_launch.h"
 #include "domain/error.h"
 #include "domain/layout_rules.h"
 #include "domain/scenario.h"
@@ -115,6 +116,10 @@ std::vector<Job> plan_batch(const BatchSpec& spec) {
                              : !base.layout_file.empty() ? fs::path(base.layout_file).stem().string()
                                                          : "inline";
       std::vector<long long> ss = seeds.empty() ? std::vector<long long>{static_cast<long long>(base.seed)} : seeds;
+      // a gateway's sockets live on the host's loopback in-process and with bind: host-loopback
+      // (elsewhere in the game's own network namespace): two such games would want the same ports
+      const GatewayPlan gw = gateway_plan(base);
+      const bool host_ports = gw.enabled && (gw.host_loopback || !spec.multi_process);
       for (long long seed : ss) {
         Job j;
         j.label = label;
@@ -122,6 +127,7 @@ std::vector<Job> plan_batch(const BatchSpec& spec) {
         j.layout = lay_name;
         j.overrides = ov;
         j.seed = seed;
+        j.host_ports = host_ports;
         j.dir = sanitize(label) + "/" + (lay.empty() ? "" : sanitize(lay_name) + "/") + seed_dir(seed);
         domain::Scenario s = base;
         s.seed = static_cast<uint64_t>(seed);

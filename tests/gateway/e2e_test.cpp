@@ -214,6 +214,41 @@ TEST(GatewayE2E, LockstepHostLoopbackReferee) {
   fs::remove_all(dir);
 }
 
+// Tests that a batch of gateway games whose sockets live on the host's loopback (in-process,
+// several at a time) plays them one after the other, beside games without a gateway: every game
+// ends ok. Each used to fail but the first, "TCP port ... cannot be bound (Address already in use)".
+TEST(GatewayE2E, BatchPlaysHostLoopbackGamesOneAtATime) {
+  int base = base_port(3);
+  std::string file = set_prod(scenario("gw-batch", base, "  cyan: {name: Carologistics, robots: 1}\n",
+                                       "  referee: internal\n  realtime: false\n  post_game_s: 0\n"), 30);
+  {  // the helper writes an external referee; this batch plays the scenario's own phases
+    std::ifstream in(file);
+    std::string s((std::istreambuf_iterator<char>(in)), {});
+    s.replace(s.find("  referee: external\n"), 20, "");
+    std::ofstream(file) << s;
+  }
+  std::string other = rcll_test::scratch("no-gw.yaml").string();
+  std::ofstream(other) << "name: no-gw\nbus: {tick_ms: 100}\ngame: {setup_s: 0, exploration_s: 0, production_s: 30}\n"
+                          "teams: {cyan: {name: Carologistics, robots: 1}}\nfield: {layout: " RCLL_SOURCE_DIR
+                          "/field-layouts/default.yaml}\n";
+  std::string dir = rcll_test::scratch("gw-batch-out").string();
+  Result r = bench("batch " + file + " " + other + " --seeds 1-3 -j 2 --no-logs --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("3 games with a gateway on the host's loopback ports: one at a time"), std::string::npos)
+      << r.output;
+  std::ifstream csv(dir + "/results.csv");
+  std::string line;
+  int ok = 0, rows = 0;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) {
+    ++rows;
+    if (line.find(",0,ok,") != std::string::npos) ++ok;
+  }
+  EXPECT_EQ(rows, 6);
+  EXPECT_EQ(ok, 6) << r.output;
+  fs::remove_all(dir);
+}
+
 // Tests that bad gateway sections are refused before the game starts (exit 2) with the key path
 // and what was expected: a non-loopback address, a missing key, a port in use.
 TEST(GatewayE2E, BadInputRefusedBeforeStart) {
