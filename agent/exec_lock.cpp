@@ -50,8 +50,11 @@ void acquire(ActionCtx& c, const LockName& lock, bool bs_switch) {
   if (locks.state(name) == LockState::Rejected) locks.release(name, c.now);
   const LockState s = locks.request(name, c.now);
   if (s != LockState::Pending) a.last_send = c.now;
+  // the goal's from the request on: a goal that fails while the request is pending (its machine
+  // broke, the robot went out of order) withdraws it; a grant arriving after the goal ended was
+  // held and renewed by nobody's plan, keeping the team off that side for the rest of the game
+  c.st().goal_locks[c.g.id].emplace(name, lock);
   if (s == LockState::Acquired) {
-    c.st().goal_locks[c.g.id].emplace(name, lock);
     c.finish(true);
     return;
   }

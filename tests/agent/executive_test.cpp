@@ -204,6 +204,76 @@ TEST(Executive, BrokenMachineAbortsGoal) {
   EXPECT_TRUE(has_goal(w, "FILL-CAP", "FAILED", "MACHINE-BROKEN " + cs));
 }
 
+// A team mutex service that grants nothing but "C-" resources and plain locks until told to,
+// and records what was released: a location lock stays pending for as long as the test likes.
+class PendingLocationLocks : public LockService {
+ public:
+  LockState request(const std::string& name, double) override {
+    auto& s = st_[name];
+    if (s == LockState::None) s = name.rfind("loc:", 0) == 0 && !grant_locations ? LockState::Pending : LockState::Acquired;
+    return s;
+  }
+  LockState state(const std::string& name) const override {
+    auto it = st_.find(name);
+    return it == st_.end() ? LockState::None : it->second;
+  }
+  void release(const std::string& name, double) override {
+    released.push_back(name);
+    st_.erase(name);
+  }
+  bool held_by_other(const std::string&) const override { return false; }
+  void expire(double, double) override {}
+  void step(const std::vector<mutex_t>&, double, std::vector<mutex_t>&) override {
+    if (grant_locations)
+      for (auto& [n, s] : st_)
+        if (s == LockState::Pending) s = LockState::Acquired;
+  }
+  void flush() override { st_.clear(); }
+  bool grant_locations = false;  // pending location locks are granted at the next step
+  std::vector<std::string> released;
+
+ private:
+  std::map<std::string, LockState> st_;
+};
+
+// Tests that a goal failing while its location lock is still being asked for (the machine broke
+// meanwhile) withdraws the request: a grant that came later used to be held, and renewed, by no
+// plan at all, keeping every teammate off that machine side for the rest of the game (seen on the
+// bench: two robots waited 7 and 9 minutes at a base station side).
+TEST(Executive, FailedGoalWithdrawsItsPendingLocationLock) {
+  FakeWorld w;
+  w.add_order(1, 0, 1, 2);
+  auto owned = std::make_unique<PendingLocationLocks>();
+  PendingLocationLocks* locks = owned.get();
+  Executive ex(test::single_robot_config(), std::move(owned));
+  std::string m, side;
+  int goal = 0;
+  for (int i = 0; i < 1200 && m.empty(); ++i) {
+    w.run(ex, w.now + 0.1);
+    for (const auto& [id, g] : ex.state().goals.goals()) {
+      if (g.mode != GoalMode::Dispatched) continue;
+      auto pit = ex.state().plans.find(id);
+      if (pit == ex.state().plans.end()) continue;
+      for (const auto& a : pit->second)
+        if (a.name == "location-lock" && a.state == ActionState::Running && a.params.at("m").rfind("C-", 0) == 0 &&
+            domain::is_machine_name(a.params.at("m"))) {
+          m = a.params.at("m");
+          side = a.params.at("side");
+          goal = id;
+        }
+    }
+  }
+  ASSERT_FALSE(m.empty()) << "no location lock was asked for";
+  const std::string name = "loc:" + m + "-" + side;
+  w.machines[m].state = "BROKEN";
+  w.machines[m].t_state = w.now;
+  w.run(ex, w.now + 3.0);
+  const Goal* g = ex.state().goals.find(goal);
+  ASSERT_TRUE(g == nullptr || g->outcome == GoalOutcome::Failed) << "the goal did not fail";
+  EXPECT_NE(std::find(locks->released.begin(), locks->released.end(), name), locks->released.end())
+      << name << " was not withdrawn when its goal failed";
+}
+
 // Tests that no new action starts while the game is paused, and work resumes afterwards.
 TEST(Executive, PauseStopsNewActions) {
   FakeWorld w;
