@@ -100,7 +100,9 @@ nlohmann::json play_restarts(const std::string& tag, const std::string& restarts
   EXPECT_EQ(ra.code, 0) << ra.output;
   EXPECT_EQ(rb.code, 0) << rb.output;
   nlohmann::json ja = ra.code == 0 ? e2e::report(a) : nlohmann::json::object();
-  if (ra.code == 0 && rb.code == 0) EXPECT_EQ(ja["log_sha256"], e2e::report(b)["log_sha256"]);
+  if (ra.code == 0 && rb.code == 0) {
+    EXPECT_EQ(ja["log_sha256"], e2e::report(b)["log_sha256"]);
+  }
   fs::remove_all(a);
   fs::remove_all(b);
   fs::remove(scen);
