@@ -497,6 +497,12 @@ int cmd_batch(BatchCli& cli) {
     fs::create_directories(spec.out);
     std::ofstream(fs::path(spec.out) / "batch.json") << plan_json(spec, jobs).dump(1) << "\n";
     std::fputs(emit_script(cli, jobs.size()).c_str(), stdout);
+    const auto hosted = std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return j.host_ports; });
+    if (hosted > 1)
+      std::fprintf(stderr,
+                   "rcll-bench batch: note: %ld games open a gateway on the host's loopback ports; two of them on one "
+                   "machine at a time collide (give them one job per machine, or --multi-process with bind: namespace)\n",
+                   static_cast<long>(hosted));
     return kExitOk;
   }
   if (!cli.job.empty()) {

@@ -247,6 +247,11 @@ TEST(GatewayE2E, BatchPlaysHostLoopbackGamesOneAtATime) {
   EXPECT_EQ(rows, 6);
   EXPECT_EQ(ok, 6) << r.output;
   fs::remove_all(dir);
+  // a GNU parallel plan cannot keep them apart: it says so
+  Result e = bench("batch " + file + " " + other + " --seeds 1-3 --emit parallel --out " + dir);
+  ASSERT_EQ(e.code, 0) << e.output;
+  EXPECT_NE(e.output.find("note: 3 games open a gateway on the host's loopback ports"), std::string::npos) << e.output;
+  fs::remove_all(dir);
 }
 
 // Tests that bad gateway sections are refused before the game starts (exit 2) with the key path
