@@ -12,6 +12,7 @@
 #include <tuple>
 #include <utility>
 
+#include "agent/goal_classes.h"
 #include "bench/report_schema.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
@@ -71,6 +72,14 @@ Reference load_reference(const std::string& file) {
   const Reference paper = paper_reference();
   YamlMap goals = root.map("goals");
   for (const auto& k : goals.keys()) {
+    // a class the bench has no goal of would be compared with nothing: a typo, or another agent's name
+    if (!agent::find_goal_class(bench_class(k))) {
+      std::string known;
+      for (const auto& [name, gc] : agent::goal_classes())
+        if (!gc.bookkeeping) known += (known.empty() ? "" : ", ") + name;
+      goals.fail(k, "no goal class of the bench is called that (paper names MOUNT-CAP, DISCARD and WAIT-FOR-MPS "
+                    "stand for PRODUCE-CX, DISCARD-UNKNOWN and WAIT-FOR-MPS-PROCESS; the bench's: " + known + ")");
+    }
     YamlMap g = goals.map(k);
     GoalTally s;
     s.finished = g.get<int>("finished");
