@@ -57,6 +57,14 @@ TEST(Workflow, BatchResultsAndResume) {
   EXPECT_EQ(c.code, 0) << c.output;
   EXPECT_NE(c.output.find("paired by layout and seed"), std::string::npos) << c.output;
   EXPECT_NE(c.output.find("no significant change"), std::string::npos) << c.output;
+  // a metric by name: that one only; a name neither side has is refused (it printed an empty table)
+  auto cm = e2e::bench("compare " + out + " " + out + " --metrics deliveries_cyan");
+  EXPECT_EQ(cm.code, 0) << cm.output;
+  EXPECT_NE(cm.output.find("deliveries_cyan"), std::string::npos) << cm.output;
+  EXPECT_EQ(cm.output.find("score_cyan"), std::string::npos) << cm.output;
+  auto ct = e2e::bench("compare " + out + " " + out + " --metrics score_cyna");
+  EXPECT_EQ(ct.code, 2) << ct.output;
+  EXPECT_NE(ct.output.find("--metrics score_cyna: no such metric on both sides"), std::string::npos) << ct.output;
   // merge: a deleted run directory is a named gap, the rest is merged
   fs::remove_all(fs::path(out) / "default/seed0003");
   auto m = e2e::bench("merge " + out);
