@@ -224,8 +224,7 @@ std::vector<MetricComparison> compare_sides(const Side& a, const Side& b, const 
   for (const auto& m : o.metrics)
     if (std::none_of(out.begin(), out.end(), [&m](const MetricComparison& c) { return c.metric == m; }))
       throw std::runtime_error("--metrics " + m + ": no such metric on both sides (" + a.path + ", " + b.path +
-                               "); expected score_<team>, deliveries_<team>[_C0..C3], goal_failures, "
-                               "action_failures, points_<team>.<kind> or faults.<kind> as in their results.csv");
+                               "); expected " + kMetricNames + " as in their results.csv");
   return out;
 }
 

@@ -21,18 +21,6 @@ using nlohmann::json;
 
 namespace {
 
-bool known_metric(const std::string& m) {
-  for (const char* team : {"cyan", "magenta"}) {
-    std::string t = team;
-    if (m == "score_" + t || m == "deliveries_" + t) return true;
-    for (const char* c : {"C0", "C1", "C2", "C3"})
-      if (m == "deliveries_" + t + "_" + c) return true;
-    if (m.rfind("points_" + t + ".", 0) == 0 && m.size() > t.size() + 8) return true;
-  }
-  if (m == "goal_failures" || m == "action_failures") return true;
-  return m.rfind("faults.", 0) == 0 && m.size() > 7;
-}
-
 std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -98,8 +86,7 @@ Suite load_suite(const std::string& file) {
     SuiteMetric sm;
     sm.name = k;
     if (!known_metric(k))
-      metrics.fail(k, "unknown metric (expected score_<team>, deliveries_<team>[_C0..C3], goal_failures, "
-                      "action_failures, points_<team>.<kind> or faults.<kind>)");
+      metrics.fail(k, std::string("unknown metric (expected ") + kMetricNames + ")");
     sm.tolerance = m.get<double>("tolerance", -1.0);
     sm.tolerance_pct = m.get<double>("tolerance_pct", -1.0);
     sm.alpha = m.get<double>("alpha", -1.0);

@@ -137,6 +137,21 @@ const std::vector<std::string> kFixedColumns = {"scenario", "layout", "seed", "e
 
 }  // namespace
 
+bool known_metric(const std::string& m) {
+  for (const char* team : {"cyan", "magenta"}) {
+    std::string t = team;
+    if (m == "score_" + t || m == "deliveries_" + t) return true;
+    for (const char* c : {"C0", "C1", "C2", "C3"})
+      if (m == "deliveries_" + t + "_" + c) return true;
+    if (m.rfind("points_" + t + ".", 0) == 0 && m.size() > t.size() + 8) return true;
+  }
+  if (m == "goal_failures" || m == "action_failures") return true;
+  return m.rfind("faults.", 0) == 0 && m.size() > 7;
+}
+
+const char* const kMetricNames =
+    "score_<team>, deliveries_<team>[_C0..C3], goal_failures, action_failures, points_<team>.<kind> or faults.<kind>";
+
 int metric_direction(const std::string& m) {
   if (m.rfind("score_", 0) == 0 || m.rfind("deliveries_", 0) == 0 || m.rfind("points_", 0) == 0) return 1;
   if (m == "goal_failures" || m == "action_failures") return -1;

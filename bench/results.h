@@ -53,6 +53,11 @@ void collect(const std::vector<std::string>& paths, std::vector<GameRow>& rows, 
 /// Metric orientation: +1 higher is better (scores, deliveries, points), -1 lower is better
 /// (goal and action failures), 0 neutral (injected faults).
 int metric_direction(const std::string& metric);
+/// A name results.csv can have as a metric: score_<team>, deliveries_<team>[_C0..C3],
+/// goal_failures, action_failures, points_<team>.<kind>, faults.<kind> (team cyan or magenta).
+bool known_metric(const std::string& metric);
+/// What known_metric accepts, for refusals ("expected ...").
+extern const char* const kMetricNames;
 
 void write_results_csv(const std::string& path, const std::vector<GameRow>& rows);
 /// Reads a results.csv written by write_results_csv (throws std::runtime_error naming file:line).

@@ -29,6 +29,8 @@ SweepParam parse_sweep_param(const std::string& arg) {
     if (e == std::string::npos) e = v.size();
     std::string x = v.substr(s, e - s);
     if (x.empty()) throw domain::InputError("--param " + arg + ": an empty value in the list");
+    if (std::find(p.values.begin(), p.values.end(), x) != p.values.end())
+      throw domain::InputError("--param " + arg + ": value " + x + " given twice");
     p.values.push_back(x);
   }
   return p;
@@ -152,6 +154,8 @@ void write_sweep_table(const SweepPlan& p, const std::string& metric, const Batc
 int cmd_sweep(const SweepOptions& o) {
   SweepPlan p;
   try {
+    if (!o.metric.empty() && !known_metric(o.metric))
+      throw domain::InputError("--metric " + o.metric + ": unknown metric (expected " + kMetricNames + ")");
     plan_sweep(o, p);
   } catch (const domain::InputError& e) {
     std::fprintf(stderr, "rcll-bench sweep: %s\n", e.what());

@@ -156,3 +156,30 @@ TEST(Workflow, GnuParallel) {
   fs::remove_all(out);
   fs::remove(script);
 }
+
+// Tests sweep: one batch game per grid point and seed, sweep.csv with a row per value (n, mean
+// of the metric) and the chart; a metric results.csv cannot have and a value given twice are
+// refused before any game (the first plotted zeros for every point, the second played it twice).
+TEST(Workflow, Sweep) {
+  std::string out = e2e::temp_dir("sweep");
+  auto r = e2e::bench("sweep scenarios/paper-failures.yaml --param sim.failures.shelf_get.p=0,0.9 --seeds 1-2 -j 2 " +
+                      kShort + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string csv = slurp(fs::path(out) / "sweep.csv");
+  EXPECT_EQ(lines(csv), 3) << csv;  // header and the two values
+  EXPECT_NE(csv.find("\n0,score_cyan,2,0,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0.9,score_cyan,2,0,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "sweep.png"));
+  fs::remove_all(out);
+  struct Case {
+    std::string args, expect;
+  };
+  for (const Case& c : {Case{"--param sim.failures.shelf_get.p=0,0.9 --metric score_cyna",
+                             "--metric score_cyna: unknown metric (expected score_<team>"},
+                        Case{"--param sim.failures.shelf_get.p=0,0,0.9", "value 0 given twice"}}) {
+    auto b = e2e::bench("sweep scenarios/paper-failures.yaml " + c.args + " --seeds 1 --out " + out);
+    EXPECT_EQ(b.code, 2) << c.args << ": " << b.output;
+    EXPECT_NE(b.output.find(c.expect), std::string::npos) << c.args << ": " << b.output;
+    EXPECT_FALSE(fs::exists(out)) << c.args << ": no game may start on bad input";
+  }
+}
