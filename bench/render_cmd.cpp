@@ -201,6 +201,11 @@ int check_log_range(const RenderArgs& a, const fs::path& log) {
                      last, sum.problem.empty() ? "" : " (the log is damaged, see above)");
         return kExitFailure;
       }
+    if (a.every > 0 && a.from > last + 1e-9) {
+      std::fprintf(stderr, "rcll-bench: --from %g: beyond the end of what the log shows (%.1f s .. %.1f s)%s\n", a.from,
+                   first, last, sum.problem.empty() ? "" : " (the log is damaged, see above)");
+      return kExitFailure;
+    }
   } catch (const std::exception& e) {
     return bad_input(e);
   }

@@ -218,6 +218,9 @@ TEST(Hostile, ReplaysVerifyTheirLog) {
   EXPECT_NE(r.output.find("truncated at byte"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("; the game can be drawn from 0.0 s to"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--at 1000: beyond the end of what the log shows"), std::string::npos) << r.output;
+  r = run({"render", d, "--every", "10", "--from", "1000", "--force", "--out", d + "/f"});  // said "no frame drawn"
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("--from 1000: beyond the end of what the log shows (0.0 s .. "), std::string::npos) << r.output;
   r = run({"render", d, "--at", "10", "--force", "--out", d + "/f"});
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(fs::path(d) / "f" / "frame_0010.0.png")) << r.output;
