@@ -85,7 +85,17 @@ llsf_msgs::Team team_arg(const std::string& v) {
   throw BadArg("expected cyan or magenta, got '" + v + "'");
 }
 
+// `yes` (or "true") -> true, `no` (or "false") -> false, anything else refused
+bool flag_arg(const std::string& v, const char* yes, const char* no, const char* what) {
+  if (v == yes || v == "true") return true;
+  if (v == no || v == "false") return false;
+  throw BadArg(std::string(what) + ": expected " + yes + " or " + no + ", got '" + v + "'");
+}
+
 std::vector<uint8_t> hex_bytes(const std::string& h) {
+  // an even number of hex digits (an odd last digit was dropped, a non-hex one threw stoul's "stoul")
+  if (h.empty() || h.size() % 2 != 0 || h.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    throw BadArg("raw: expected an even number of hex digits, got '" + h + "'");
   std::vector<uint8_t> b;
   for (std::size_t i = 0; i + 1 < h.size(); i += 2) b.push_back(static_cast<uint8_t>(std::stoul(h.substr(i, 2), nullptr, 16)));
   return b;
@@ -152,7 +162,7 @@ std::unique_ptr<pb::Message> controller_message(const std::vector<std::string>& 
     need(3, "confirm DELIVERY_ID yes|no");
     auto m = std::make_unique<llsf_msgs::ConfirmDelivery>();
     m->set_delivery_id(number_arg(w[1], "DELIVERY_ID"));
-    m->set_correct(w[2] == "yes" || w[2] == "true");
+    m->set_correct(flag_arg(w[2], "yes", "no", "confirm"));
     return m;
   }
   if (c == "maintenance") {
@@ -160,7 +170,7 @@ std::unique_ptr<pb::Message> controller_message(const std::vector<std::string>& 
     auto m = std::make_unique<llsf_msgs::SetRobotMaintenance>();
     m->set_team_color(team_arg(w[1]));
     m->set_robot_number(number_arg(w[2], "NUMBER"));
-    m->set_maintenance(w[3] == "on");
+    m->set_maintenance(flag_arg(w[3], "on", "off", "maintenance"));
     return m;
   }
   if (c == "raw") {
@@ -237,18 +247,31 @@ int cmd_observe() {
 }
 
 int cmd_send() {
-  TcpClient c(g_opt.host, g_opt.port, 5);
+  // every command is read before anything is sent: a bad one sends none of them
+  struct Out {
+    std::unique_ptr<google::protobuf::Message> msg;
+    std::vector<uint8_t> raw;
+  };
+  std::vector<Out> outs;
   for (const auto& cmd : g_opt.commands) {
     auto w = words(cmd);
     if (w.empty()) continue;
-    std::vector<uint8_t> raw;
-    auto m = controller_message(w, raw);
-    if (m) {
-      c.send(*m);
-      std::printf("sent %s %s\n", m->GetDescriptor()->name().c_str(), m->ShortDebugString().c_str());
+    Out o;
+    try {
+      o.msg = controller_message(w, o.raw);
+    } catch (const BadArg& e) {
+      throw BadArg("-c '" + cmd + "': " + e.what());
+    }
+    outs.push_back(std::move(o));
+  }
+  TcpClient c(g_opt.host, g_opt.port, 5);
+  for (const auto& o : outs) {
+    if (o.msg) {
+      c.send(*o.msg);
+      std::printf("sent %s %s\n", o.msg->GetDescriptor()->name().c_str(), o.msg->ShortDebugString().c_str());
     } else {
-      c.send_raw(raw);
-      std::printf("sent %zu raw bytes\n", raw.size());
+      c.send_raw(o.raw);
+      std::printf("sent %zu raw bytes\n", o.raw.size());
     }
   }
   std::vector<Received> rs;

@@ -137,6 +137,26 @@ TEST(Cli, NodeProgramsRefuseBadNumbers) {
   }
 }
 
+// Tests that proto send reads every command before it connects: a bad one is refused with exit 2
+// naming it, and nothing is sent (it used to connect first and send the commands before it;
+// 'confirm 1 maybe' was sent as "no", 'maintenance ... xyz' as "off", 'raw ZZ' died in stoul).
+TEST(Cli, ProtoSendReadsEveryCommandFirst) {
+  struct Case {
+    std::string cmd, expect;
+  };
+  for (const Case& c : {Case{"phase FOO", "-c 'phase FOO': unknown phase 'FOO'"},
+                        Case{"confirm 1 maybe", "confirm: expected yes or no, got 'maybe'"},
+                        Case{"maintenance cyan 2 xyz", "maintenance: expected on or off, got 'xyz'"},
+                        Case{"raw ZZ", "raw: expected an even number of hex digits, got 'ZZ'"},
+                        Case{"raw 0", "raw: expected an even number of hex digits"}}) {
+    // port 1: nothing listens there, so reaching the connect would say "cannot connect"
+    auto r = e2e::bench("proto send --port 1 -c 'state RUNNING' -c '" + c.cmd + "'");
+    EXPECT_EQ(r.code, 2) << c.cmd << ": " << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.cmd << ": " << r.output;
+    EXPECT_EQ(r.output.find("cannot connect"), std::string::npos) << c.cmd << ": " << r.output;
+  }
+}
+
 // Tests that every real refbox layout passes the layout checker.
 TEST(Cli, RealLayoutsPass) {
   std::string dir = std::string(RCLL_SOURCE_DIR) + "/field-layouts/refbox-2019";
