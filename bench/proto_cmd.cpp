@@ -315,17 +315,27 @@ void send_beacons(TeamPlay& tp, PeerClient& team) {
   }
 }
 
-void send_report(const TeamPlay& tp, PeerClient& team, double t) {
+// The --report entries as one MachineReport (read at the start: a bad entry is refused before the game).
+llsf_msgs::MachineReport report_message(llsf_msgs::Team color) {
   llsf_msgs::MachineReport rep;
-  rep.set_team_color(tp.color);
+  rep.set_team_color(color);
   for (const auto& spec : g_opt.reports) {
     auto w = words(spec);
     if (w.empty()) continue;
+    if (w.size() > 3) throw BadArg("--report '" + spec + "': expected 'MACHINE [ZONE [ROTATION]]', e.g. 'C-BS C_Z11 90'");
     auto* e = rep.add_machines();
     e->set_name(w[0]);
-    if (w.size() > 1) e->set_zone(enum_arg<llsf_msgs::Zone>(w[1], llsf_msgs::Zone_Parse, "zone"));
-    if (w.size() > 2) e->set_rotation(number_arg(w[2], "rotation"));
+    try {
+      if (w.size() > 1) e->set_zone(enum_arg<llsf_msgs::Zone>(w[1], llsf_msgs::Zone_Parse, "zone"));
+      if (w.size() > 2) e->set_rotation(number_arg(w[2], "rotation"));
+    } catch (const BadArg& x) {
+      throw BadArg("--report '" + spec + "': " + x.what());
+    }
   }
+  return rep;
+}
+
+void send_report(const llsf_msgs::MachineReport& rep, PeerClient& team, double t) {
   team.send(rep);
   std::printf("%8.3f sent MachineReport %s\n", t, rep.ShortDebugString().c_str());
 }
@@ -355,15 +365,29 @@ llsf_msgs::PrepareMachine prepare_message(const std::string& spec, const std::ve
   return p;
 }
 
+// The --prepare entries (read at the start: a bad entry is refused before the game).
+std::vector<llsf_msgs::PrepareMachine> prepare_messages(llsf_msgs::Team color) {
+  std::vector<llsf_msgs::PrepareMachine> v;
+  for (const auto& spec : g_opt.prepares) {
+    auto w = words(spec);
+    if (w.empty()) throw BadArg("--prepare '': expected 'C-BS INPUT BASE_RED', 'C-RS1 RING_BLUE', ...");
+    try {
+      v.push_back(prepare_message(spec, w, color));
+    } catch (const BadArg& x) {
+      const std::string m = x.what();
+      throw BadArg(m.rfind("--prepare", 0) == 0 ? m : "--prepare '" + spec + "': " + m);
+    }
+  }
+  return v;
+}
+
 // Each --prepare once, when its machine is IDLE in PRODUCTION/RUNNING.
-void send_prepares(TeamPlay& tp, PeerClient& team, double t) {
-  for (std::size_t i = 0; i < g_opt.prepares.size(); ++i) {
+void send_prepares(TeamPlay& tp, const std::vector<llsf_msgs::PrepareMachine>& preps, PeerClient& team, double t) {
+  for (std::size_t i = 0; i < preps.size(); ++i) {
     if (tp.prepared[i]) continue;
-    auto w = words(g_opt.prepares[i]);
-    if (w.empty()) continue;
-    auto st = tp.mstate.find(w[0]);
+    auto st = tp.mstate.find(preps[i].machine());
     if (st == tp.mstate.end() || st->second != "IDLE") continue;
-    llsf_msgs::PrepareMachine p = prepare_message(g_opt.prepares[i], w, tp.color);
+    const llsf_msgs::PrepareMachine& p = preps[i];
     team.send(p);
     tp.prepared[i] = true;
     std::printf("%8.3f sent PrepareMachine %s\n", t, p.ShortDebugString().c_str());
@@ -398,7 +422,9 @@ void on_team_received(TeamPlay& tp, PeerClient& team, const Received& r) {
 int cmd_team() {
   TeamPlay tp;
   tp.color = team_arg(g_opt.team);
-  tp.prepared.assign(g_opt.prepares.size(), false);
+  const llsf_msgs::MachineReport report = report_message(tp.color);
+  const std::vector<llsf_msgs::PrepareMachine> preps = prepare_messages(tp.color);
+  tp.prepared.assign(preps.size(), false);
   std::vector<int> ports = team_ports(g_opt.team);
   PeerClient pub(g_opt.host, g_opt.public_ports.at(0), g_opt.public_ports.at(1));
   PeerClient team(g_opt.host, ports.at(0), ports.at(1));
@@ -412,10 +438,10 @@ int cmd_team() {
     }
     if (tp.gs.phase() == llsf_msgs::GameState::EXPLORATION && !g_opt.reports.empty() && t >= tp.next_report) {
       tp.next_report = t + 2.0;
-      send_report(tp, team, t);
+      send_report(report, team, t);
     }
     if (tp.gs.phase() == llsf_msgs::GameState::PRODUCTION && tp.gs.state() == llsf_msgs::GameState::RUNNING)
-      send_prepares(tp, team, t);
+      send_prepares(tp, preps, team, t);
     pub.poll(0.02, rs);
     team.poll(0.02, rs);
     for (auto& r : rs) on_team_received(tp, team, r);

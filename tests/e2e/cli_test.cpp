@@ -137,10 +137,10 @@ TEST(Cli, NodeProgramsRefuseBadNumbers) {
   }
 }
 
-// Tests that proto send reads every command before it connects: a bad one is refused with exit 2
+// Tests that proto send reads every command before it connects (and proto team its entries): a bad one is refused with exit 2
 // naming it, and nothing is sent (it used to connect first and send the commands before it;
 // 'confirm 1 maybe' was sent as "no", 'maintenance ... xyz' as "off", 'raw ZZ' died in stoul).
-TEST(Cli, ProtoSendReadsEveryCommandFirst) {
+TEST(Cli, ProtoClientsReadTheirArgumentsFirst) {
   struct Case {
     std::string cmd, expect;
   };
@@ -154,6 +154,14 @@ TEST(Cli, ProtoSendReadsEveryCommandFirst) {
     EXPECT_EQ(r.code, 2) << c.cmd << ": " << r.output;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.cmd << ": " << r.output;
     EXPECT_EQ(r.output.find("cannot connect"), std::string::npos) << c.cmd << ": " << r.output;
+  }
+  // proto team's --report and --prepare entries are read before it plays (they were read when
+  // their phase came, and a bad one ended the team mid-game, or never)
+  for (const Case& c : {Case{"--report 'C-BS C_Z99 90'", "--report 'C-BS C_Z99 90': unknown zone 'C_Z99'"},
+                        Case{"--prepare 'C-BS INPUT BASE_PINK'", "--prepare 'C-BS INPUT BASE_PINK': unknown base colour"}}) {
+    auto r = e2e::bench("proto team " + c.cmd + " --duration 30 --public-ports 1 2 --team-ports 3 4");
+    EXPECT_EQ(r.code, 2) << c.cmd << ": " << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.cmd << ": " << r.output;
   }
 }
 
