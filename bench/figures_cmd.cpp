@@ -1,6 +1,7 @@
 // rcll-bench figures: the paper's Figures 5-7 from one run or a batch of runs.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -32,13 +33,19 @@ int cmd_figures(const FiguresArgs& a) {
     std::fprintf(stderr, "rcll-bench: figures: %s: no such directory\n", a.input.c_str());
     return kExitBadInput;
   }
-  // The runs: the input itself, or its subfolders that hold a report.json (sorted by name).
+  // The runs: the input itself, or the folders below it that hold a report.json, at any depth (a
+  // batch keeps them at OUT/<scenario>[/<layout>]/seedNNNN), sorted by path.
   std::vector<fs::path> runs;
   if (fs::exists(fs::path(a.input) / "report.json")) {
     runs.push_back(a.input);
   } else {
-    for (const auto& e : fs::directory_iterator(a.input))
-      if (e.is_directory() && fs::exists(e.path() / "report.json")) runs.push_back(e.path());
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(a.input, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+      if (it->is_directory() && fs::exists(it->path() / "report.json")) {
+        runs.push_back(it->path());
+        it.disable_recursion_pending();  // a run directory's own folders (frames/) hold no runs
+      }
     std::sort(runs.begin(), runs.end());
   }
   if (runs.empty()) {
@@ -76,9 +83,13 @@ int cmd_figures(const FiguresArgs& a) {
     if (runs.size() == 1) {
       write(render::figure_goal_schedule(goal_schedule(reports[0]), a.width), "figure7_goal_schedule.png");
     } else {
-      for (size_t i = 0; i < runs.size(); ++i)
-        write(render::figure_goal_schedule(goal_schedule(reports[i]), a.width),
-              "figure7_goal_schedule_" + runs[i].filename().string() + ".png");
+      // named by the run's path below the input ("robocup-2019_benchmark_001_seed0001"): seeds
+      // repeat across scenarios and layouts
+      for (size_t i = 0; i < runs.size(); ++i) {
+        std::string name = fs::relative(runs[i], a.input).generic_string();
+        std::replace(name.begin(), name.end(), '/', '_');
+        write(render::figure_goal_schedule(goal_schedule(reports[i]), a.width), "figure7_goal_schedule_" + name + ".png");
+      }
     }
     std::fprintf(stderr, "%d figures from %zu run%s in %s\n", n, runs.size(), runs.size() == 1 ? "" : "s",
                  out.string().c_str());

@@ -100,3 +100,24 @@ TEST(RenderCli, FiguresFromRun) {
   r = e2e::bench("figures " + out);
   EXPECT_EQ(r.code, 2) << "a folder without report.json: " << r.output;
 }
+
+// Tests that figures finds the runs of a batch directory at their depth (OUT/<scenario>/<layout>/
+// seedNNNN: it looked one level down only and refused every batch directory) and names each
+// Figure 7 by its path, as seeds repeat across layouts.
+TEST(RenderCli, FiguresFromBatchDirectory) {
+  const fs::path batch = e2e::temp_dir("render-figures-batch");
+  for (const char* lay : {"benchmark_001", "benchmark_002"}) {
+    fs::create_directories(batch / "render-short" / lay);
+    fs::copy(short_run(), batch / "render-short" / lay / "seed0003", fs::copy_options::recursive);
+  }
+  const std::string out = e2e::temp_dir("render-figures-batch-out");
+  auto r = e2e::bench("figures " + batch.string() + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("from 2 runs"), std::string::npos) << r.output;
+  for (const char* f : {"figure5_production_times.png", "figure6_goal_stats.png",
+                        "figure7_goal_schedule_render-short_benchmark_001_seed0003.png",
+                        "figure7_goal_schedule_render-short_benchmark_002_seed0003.png"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f << " in " << r.output;
+  fs::remove_all(batch);
+  fs::remove_all(out);
+}
