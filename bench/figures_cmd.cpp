@@ -10,6 +10,7 @@
 #include "bench/figure_data.h"
 #include "bench/render_cmd.h"
 #include "bench/report_schema.h"
+#include "bench/run_dir.h"
 #include "bus/exit_codes.h"
 #include "render/figures.h"
 #include "render/render.h"
@@ -35,19 +36,7 @@ int cmd_figures(const FiguresArgs& a) {
   }
   // The runs: the input itself, or the folders below it that hold a report.json, at any depth (a
   // batch keeps them at OUT/<scenario>[/<layout>]/seedNNNN), sorted by path.
-  std::vector<fs::path> runs;
-  if (fs::exists(fs::path(a.input) / "report.json")) {
-    runs.push_back(a.input);
-  } else {
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(a.input, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec))
-      if (it->is_directory() && fs::exists(it->path() / "report.json")) {
-        runs.push_back(it->path());
-        it.disable_recursion_pending();  // a run directory's own folders (frames/) hold no runs
-      }
-    std::sort(runs.begin(), runs.end());
-  }
+  const std::vector<fs::path> runs = find_report_dirs(a.input);
   if (runs.empty()) {
     std::fprintf(stderr, "rcll-bench: figures: %s: no report.json in it or in its subfolders (a run or batch directory?)\n",
                  a.input.c_str());

@@ -14,6 +14,7 @@
 
 #include "agent/goal_classes.h"
 #include "bench/report_schema.h"
+#include "bench/run_dir.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
 #include "domain/yaml_reader.h"
@@ -463,17 +464,12 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
       runs.push_back(d);
       continue;
     }
-    std::vector<std::string> inside;
-    std::error_code ec;
-    if (fs::is_directory(d, ec))
-      for (const auto& e : fs::directory_iterator(d, ec))
-        if (fs::exists(e.path() / "report.json")) inside.push_back(e.path().string());
+    const std::vector<fs::path> inside = find_report_dirs(d);  // a batch's runs, at their depth
     if (inside.empty()) {
-      std::fprintf(stderr, "rcll-bench: %s: no report.json (is this a run directory?)\n", d.c_str());
+      std::fprintf(stderr, "rcll-bench: %s: no report.json in it or below it (a run or batch directory?)\n", d.c_str());
       return kExitBadInput;
     }
-    std::sort(inside.begin(), inside.end());
-    runs.insert(runs.end(), inside.begin(), inside.end());
+    for (const auto& p : inside) runs.push_back(p.string());
   }
   std::vector<Report> reports;
   for (const auto& d : runs) {

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -49,6 +50,21 @@ std::string prepare_run_dir(const std::string& dir) {
   m.flush();
   if (!m) return "cannot write the run directory " + dir + ": cannot create " + marker.string();
   return "";
+}
+
+std::vector<fs::path> find_report_dirs(const fs::path& root) {
+  std::vector<fs::path> runs;
+  std::error_code ec;
+  if (fs::exists(root / "report.json", ec)) return {root};
+  if (!fs::is_directory(root, ec)) return runs;
+  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (it->is_directory(ec) && fs::exists(it->path() / "report.json", ec)) {
+      runs.push_back(it->path());
+      it.disable_recursion_pending();  // a run's own folders (frames/, snapshots/) hold no runs
+    }
+  std::sort(runs.begin(), runs.end());
+  return runs;
 }
 
 }  // namespace rcll::bench

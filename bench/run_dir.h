@@ -1,7 +1,9 @@
 #pragma once
 // Run directories: created by the bench and marked as its own, so that it reuses (and clears
 // the files of) a directory only when an earlier run made it, and never touches anything else.
+#include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rcll::bench {
 
@@ -15,5 +17,10 @@ constexpr const char* kRunMarker = ".rcll-bench-run";
 /// Returns "" on success, else why not (a non-empty directory without the marker, not a
 /// directory, not writable).
 std::string prepare_run_dir(const std::string& dir);
+
+/// The games' reports below `root`: root itself when it holds a report.json, else every folder
+/// below it, at any depth, that holds one (a batch keeps them at OUT/<scenario>[/<layout>]/seedNNNN),
+/// without looking inside those; sorted by path. Empty when there is none.
+std::vector<std::filesystem::path> find_report_dirs(const std::filesystem::path& root);
 
 }  // namespace rcll::bench

@@ -101,7 +101,7 @@ TEST(RenderCli, FiguresFromRun) {
   EXPECT_EQ(r.code, 2) << "a folder without report.json: " << r.output;
 }
 
-// Tests that figures finds the runs of a batch directory at their depth (OUT/<scenario>/<layout>/
+// Tests that figures (and report --against) find the runs of a batch directory at their depth (OUT/<scenario>/<layout>/
 // seedNNNN: it looked one level down only and refused every batch directory) and names each
 // Figure 7 by its path, as seeds repeat across layouts.
 TEST(RenderCli, FiguresFromBatchDirectory) {
@@ -118,6 +118,10 @@ TEST(RenderCli, FiguresFromBatchDirectory) {
                         "figure7_goal_schedule_render-short_benchmark_001_seed0003.png",
                         "figure7_goal_schedule_render-short_benchmark_002_seed0003.png"})
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f << " in " << r.output;
+  // report --against reads the same runs (it too looked one level down only)
+  r = e2e::bench("report " + batch.string() + " --against paper");
+  EXPECT_EQ(r.code == 0 || r.code == 1, true) << r.output;  // 1: a class off target
+  EXPECT_NE(r.output.find("bench: 2 run(s), 2 team-games"), std::string::npos) << r.output;
   fs::remove_all(batch);
   fs::remove_all(out);
 }
