@@ -10,6 +10,16 @@ namespace fs = std::filesystem;
 namespace {
 const std::string kTeams = "teams: {cyan: {name: Carologistics, robots: 3}}\n";
 const std::string kField = "field: {layout: " RCLL_SOURCE_DIR "/field-layouts/default.yaml}\n";
+// A command line (or its arguments) and what its refusal must say.
+struct Refusal {
+  std::string args, expect;
+};
+
+// Expects a refused command line: exit 2 and `expect` in what it printed.
+void expect_refused(const e2e::Result& r, const std::string& expect, const std::string& what) {
+  EXPECT_EQ(r.code, 2) << what << ": " << r.output;
+  EXPECT_NE(r.output.find(expect), std::string::npos) << what << ": " << r.output;
+}
 }  // namespace
 
 // Tests that an unknown scenario key is named with its file, line and key path.
@@ -92,23 +102,19 @@ TEST(Cli, BadArguments) {
 TEST(Cli, NumericOptionsSayWhatTheyExpect) {
   const std::string scen = RCLL_SOURCE_DIR "/scenarios/default.yaml";
   const std::string out = e2e::temp_dir("numeric");
-  struct Case {
-    std::string args, expect;
-  };
-  for (const Case& c : {Case{"batch " + scen + " -j 0 --out " + out, "--jobs: out of range: expected a whole number >= 1, got '0'"},
-                        Case{"batch " + scen + " -j 1.5 --out " + out, "--jobs: expected a whole number >= 1, got '1.5'"},
-                        Case{"bench -n -3", "--runs: out of range: expected a whole number >= 1, got '-3'"},
-                        Case{"render " + out + " --every 0", "--every: out of range: expected a number > 0, got '0'"},
-                        Case{"render " + out + " --at nan", "--at: expected a number >= 0, got 'nan'"},
-                        Case{"render " + out + " --width 10", "--width: out of range: expected a whole number 320..7680, got '10'"},
-                        Case{"compare " + out + " " + out + " --alpha 2", "--alpha: out of range: expected a number 1e-09..0.5"},
-                        Case{"proto observe --port 70000", "--port: out of range: expected a whole number 1..65535"},
-                        Case{"proto observe --duration -1", "--duration: out of range: expected a number > 0"},
-                        Case{"layout generate --seed 99999999999999999999", "--seed 99999999999999999999: out of range"},
-                        Case{"layout generate --seed 0x10", "--seed 0x10: expected an integer"}}) {
+  for (const Refusal& c : {Refusal{"batch " + scen + " -j 0 --out " + out, "--jobs: out of range: expected a whole number >= 1, got '0'"},
+                        Refusal{"batch " + scen + " -j 1.5 --out " + out, "--jobs: expected a whole number >= 1, got '1.5'"},
+                        Refusal{"bench -n -3", "--runs: out of range: expected a whole number >= 1, got '-3'"},
+                        Refusal{"render " + out + " --every 0", "--every: out of range: expected a number > 0, got '0'"},
+                        Refusal{"render " + out + " --at nan", "--at: expected a number >= 0, got 'nan'"},
+                        Refusal{"render " + out + " --width 10", "--width: out of range: expected a whole number 320..7680, got '10'"},
+                        Refusal{"compare " + out + " " + out + " --alpha 2", "--alpha: out of range: expected a number 1e-09..0.5"},
+                        Refusal{"proto observe --port 70000", "--port: out of range: expected a whole number 1..65535"},
+                        Refusal{"proto observe --duration -1", "--duration: out of range: expected a number > 0"},
+                        Refusal{"layout generate --seed 99999999999999999999", "--seed 99999999999999999999: out of range"},
+                        Refusal{"layout generate --seed 0x10", "--seed 0x10: expected an integer"}}) {
     auto r = e2e::bench(c.args);
-    EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << ": " << r.output;
+    expect_refused(r, c.expect, c.args);
     EXPECT_EQ(r.output.find("179769"), std::string::npos) << c.args << ": " << r.output;
   }
   EXPECT_FALSE(fs::exists(out + "/batch.json")) << "no batch may start on bad input";
@@ -123,45 +129,34 @@ TEST(Cli, NumericOptionsSayWhatTheyExpect) {
 TEST(Cli, NodeProgramsRefuseBadNumbers) {
   const std::string sim = (fs::path(RCLL_BENCH_EXE).parent_path() / "rcll-sim").string();
   const std::string base = "--scenario scenarios/default.yaml --bus memq:// ";
-  struct Case {
-    std::string args, expect;
-  };
-  for (const Case& c : {Case{"--seed -1", "--seed -1: expected an integer 0..9223372036854775807"},
-                        Case{"--seed 99999999999999999999", "--seed 99999999999999999999: expected an integer"},
-                        Case{"--seed 1x", "--seed 1x: expected an integer"},
-                        Case{"--loss-timeout -1", "--loss-timeout: expected wall seconds > 0"},
-                        Case{"--master-timeout nan", "--master-timeout: expected wall seconds > 0"}}) {
-    auto r = e2e::program(sim, base + c.args);
-    EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << ": " << r.output;
+  for (const Refusal& c : {Refusal{"--seed -1", "--seed -1: expected an integer 0..9223372036854775807"},
+                        Refusal{"--seed 99999999999999999999", "--seed 99999999999999999999: expected an integer"},
+                        Refusal{"--seed 1x", "--seed 1x: expected an integer"},
+                        Refusal{"--loss-timeout -1", "--loss-timeout: expected wall seconds > 0"},
+                        Refusal{"--master-timeout nan", "--master-timeout: expected wall seconds > 0"}}) {
+    expect_refused(e2e::program(sim, base + c.args), c.expect, c.args);
   }
 }
 
-// Tests that proto send reads every command before it connects (and proto team its entries): a bad one is refused with exit 2
-// naming it, and nothing is sent (it used to connect first and send the commands before it;
+// Tests that proto send reads every command before it connects (and proto team its entries): a
+// bad one is refused with exit 2 naming it, and nothing is sent (it used to connect first and send the commands before it;
 // 'confirm 1 maybe' was sent as "no", 'maintenance ... xyz' as "off", 'raw ZZ' died in stoul).
 TEST(Cli, ProtoClientsReadTheirArgumentsFirst) {
-  struct Case {
-    std::string cmd, expect;
-  };
-  for (const Case& c : {Case{"phase FOO", "-c 'phase FOO': unknown phase 'FOO'"},
-                        Case{"confirm 1 maybe", "confirm: expected yes or no, got 'maybe'"},
-                        Case{"maintenance cyan 2 xyz", "maintenance: expected on or off, got 'xyz'"},
-                        Case{"raw ZZ", "raw: expected an even number of hex digits, got 'ZZ'"},
-                        Case{"raw 0", "raw: expected an even number of hex digits"}}) {
+  for (const Refusal& c : {Refusal{"phase FOO", "-c 'phase FOO': unknown phase 'FOO'"},
+                        Refusal{"confirm 1 maybe", "confirm: expected yes or no, got 'maybe'"},
+                        Refusal{"maintenance cyan 2 xyz", "maintenance: expected on or off, got 'xyz'"},
+                        Refusal{"raw ZZ", "raw: expected an even number of hex digits, got 'ZZ'"},
+                        Refusal{"raw 0", "raw: expected an even number of hex digits"}}) {
     // port 1: nothing listens there, so reaching the connect would say "cannot connect"
-    auto r = e2e::bench("proto send --port 1 -c 'state RUNNING' -c '" + c.cmd + "'");
-    EXPECT_EQ(r.code, 2) << c.cmd << ": " << r.output;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.cmd << ": " << r.output;
-    EXPECT_EQ(r.output.find("cannot connect"), std::string::npos) << c.cmd << ": " << r.output;
+    auto r = e2e::bench("proto send --port 1 -c 'state RUNNING' -c '" + c.args + "'");
+    expect_refused(r, c.expect, c.args);
+    EXPECT_EQ(r.output.find("cannot connect"), std::string::npos) << c.args << ": " << r.output;
   }
   // proto team's --report and --prepare entries are read before it plays (they were read when
   // their phase came, and a bad one ended the team mid-game, or never)
-  for (const Case& c : {Case{"--report 'C-BS C_Z99 90'", "--report 'C-BS C_Z99 90': unknown zone 'C_Z99'"},
-                        Case{"--prepare 'C-BS INPUT BASE_PINK'", "--prepare 'C-BS INPUT BASE_PINK': unknown base colour"}}) {
-    auto r = e2e::bench("proto team " + c.cmd + " --duration 30 --public-ports 1 2 --team-ports 3 4");
-    EXPECT_EQ(r.code, 2) << c.cmd << ": " << r.output;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.cmd << ": " << r.output;
+  for (const Refusal& c : {Refusal{"--report 'C-BS C_Z99 90'", "--report 'C-BS C_Z99 90': unknown zone 'C_Z99'"},
+                        Refusal{"--prepare 'C-BS INPUT BASE_PINK'", "--prepare 'C-BS INPUT BASE_PINK': unknown base colour"}}) {
+    expect_refused(e2e::bench("proto team " + c.args + " --duration 30 --public-ports 1 2 --team-ports 3 4"), c.expect, c.args);
   }
 }
 

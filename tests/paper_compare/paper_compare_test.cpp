@@ -173,26 +173,23 @@ TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
   EXPECT_DOUBLE_EQ(r.c0_hi, 240);
   EXPECT_EQ(r.targets.size(), 9u);
   const std::string bad = (dir / "rcll-paper-ref-bad.yaml").string();
-  std::ofstream(bad) << "goals:\n  FILL-CAP: {finished: -3, time_finished: 10}\n";
-  try {
-    load_reference(bad);
-    FAIL() << "accepted a negative count";
-  } catch (const domain::InputError& e) {
-    std::string m = e.what();
-    EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:2:"), std::string::npos) << m;
-    EXPECT_NE(m.find("goals.FILL-CAP.finished"), std::string::npos) << m;
-  }
+  auto refusal = [&bad](const std::string& text) -> std::string {  // "" when it loaded
+    std::ofstream(bad) << text;
+    try {
+      load_reference(bad);
+    } catch (const domain::InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string m = refusal("goals:\n  FILL-CAP: {finished: -3, time_finished: 10}\n");
+  EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:2:"), std::string::npos) << "a negative count: " << m;
+  EXPECT_NE(m.find("goals.FILL-CAP.finished"), std::string::npos) << m;
   // a class the bench has none of (a typo here) was taken and compared with nothing
-  std::ofstream(bad) << "goals:\n  FILL-CAP: {finished: 3, time_finished: 10}\n  PRODUCE-CO: {finished: 1, time_finished: 9}\n";
-  try {
-    load_reference(bad);
-    FAIL() << "accepted a class the bench does not have";
-  } catch (const domain::InputError& e) {
-    std::string m = e.what();
-    EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:3:"), std::string::npos) << m;
-    EXPECT_NE(m.find("key 'goals.PRODUCE-CO': no goal class of the bench is called that"), std::string::npos) << m;
-    EXPECT_NE(m.find("PRODUCE-C0"), std::string::npos) << "names the known classes: " << m;
-  }
+  m = refusal("goals:\n  FILL-CAP: {finished: 3, time_finished: 10}\n  PRODUCE-CO: {finished: 1, time_finished: 9}\n");
+  EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'goals.PRODUCE-CO': no goal class of the bench is called that"), std::string::npos) << m;
+  EXPECT_NE(m.find("PRODUCE-C0"), std::string::npos) << "names the known classes: " << m;
   std::ofstream(bad) << "goals:\n  MOUNT-CAP: {finished: 3, time_finished: 10}\n  DISCARD: {finished: 1, time_finished: 9}\n";
   EXPECT_EQ(load_reference(bad).goals.size(), 2u) << "the paper's names of bench classes are taken";
   std::remove(f.c_str());
