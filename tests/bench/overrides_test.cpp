@@ -7,6 +7,7 @@
 #include "bench/game.h"
 #include "domain/error.h"
 #include "domain/scenario.h"
+#include "tests/common/refusal.h"
 #include "tests/common/scratch.h"
 
 namespace d = rcll::domain;
@@ -22,12 +23,7 @@ d::Scenario load(const std::vector<std::string>& sets) {
 }
 
 std::string error_of(const std::vector<std::string>& sets) {
-  try {
-    load(sets);
-  } catch (const d::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return rcll_test::refusal_of([&] { load(sets); });
 }
 }  // namespace
 

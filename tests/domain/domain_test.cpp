@@ -12,6 +12,7 @@
 #include "domain/game_setup.h"
 #include "domain/random.h"
 #include "domain/scenario.h"
+#include "tests/common/refusal.h"
 #include "tests/common/scratch.h"
 
 using namespace rcll::domain;
@@ -19,12 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string expect_error(const std::string& yaml) {
-  try {
-    load_scenario_string(yaml, "s.yaml", RCLL_SOURCE_DIR "/scenarios");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return rcll_test::refusal_of([&] { load_scenario_string(yaml, "s.yaml", RCLL_SOURCE_DIR "/scenarios"); });
 }
 const std::string kOk = "teams: {cyan: {name: A, robots: 3}}\nfield: {layout: field-layouts/default.yaml}\n";
 }  // namespace
@@ -93,12 +89,7 @@ nlohmann::json as_number_long(const nlohmann::json& j) {
   return out;
 }
 std::string load_error(const std::string& path) {
-  try {
-    load_refbox_report(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return rcll_test::refusal_of([&] { load_refbox_report(path); });
 }
 }  // namespace
 

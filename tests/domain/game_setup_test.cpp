@@ -4,6 +4,7 @@
 #include "domain/error.h"
 #include "domain/game_setup.h"
 #include "domain/scenario.h"
+#include "tests/common/refusal.h"
 
 using namespace rcll::domain;
 
@@ -13,12 +14,7 @@ Scenario load(const std::string& field_and_more) {
   return load_scenario_string(kTeams + field_and_more, "s.yaml", RCLL_SOURCE_DIR "/scenarios");
 }
 std::string error_of(const std::string& field_and_more) {
-  try {
-    load(field_and_more);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return rcll_test::refusal_of([&] { load(field_and_more); });
 }
 }  // namespace
 

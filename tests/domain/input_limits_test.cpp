@@ -12,6 +12,7 @@
 #include "domain/error.h"
 #include "domain/scenario.h"
 #include "domain/yaml_reader.h"
+#include "tests/common/refusal.h"
 #include "tests/common/scratch.h"
 
 using namespace rcll::domain;
@@ -21,12 +22,7 @@ const std::string kBase =
     "teams: {cyan: {name: A, robots: 3}}\nfield: {machines: {C-BS: {zone: C_Z44, rotation: 90}}}\n";
 
 std::string error_of(const std::string& text) {
-  try {
-    load_scenario_string(text, "s.yaml", "");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return rcll_test::refusal_of([&] { load_scenario_string(text, "s.yaml", ""); });
 }
 
 std::string tmp(const std::string& name) {

@@ -3,17 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "domain/report_records.h"
+#include "tests/common/refusal.h"
 
 namespace rcll::domain {
 namespace {
 
 std::string refusal(const nlohmann::json& j) {
-  try {
-    record_from_json<GoalRecord>(j, "goals[2]");
-  } catch (const SchemaError& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  const std::string e = rcll_test::refusal_of<SchemaError>([&] { record_from_json<GoalRecord>(j, "goals[2]"); });
+  return e.empty() ? "(accepted)" : e;
 }
 
 // Tests that a goal record is written with its typed keys (an unset optional is left out) and

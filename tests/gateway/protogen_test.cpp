@@ -7,6 +7,7 @@
 #include "domain/bounded_file.h"
 #include "domain/error.h"
 #include "gateway/protogen/protogen.h"
+#include "tests/common/refusal.h"
 
 namespace rcll::gateway::protogen {
 namespace {
@@ -66,12 +67,8 @@ TEST(Protogen, ShippedTable) {
 }
 
 std::string error_of(const std::string& yaml) {
-  try {
-    generate(yaml, "t.yaml");
-  } catch (const domain::InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  const std::string e = rcll_test::refusal_of([&] { generate(yaml, "t.yaml"); });
+  return e.empty() ? "(no error)" : e;
 }
 
 // Tests that a table of another shape is refused with the file, line and key.

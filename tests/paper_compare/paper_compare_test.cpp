@@ -10,6 +10,7 @@
 
 #include "bench/paper_compare.h"
 #include "domain/error.h"
+#include "tests/common/refusal.h"
 #include "tests/common/scratch.h"
 
 namespace rcll::bench {
@@ -173,14 +174,9 @@ TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
   EXPECT_DOUBLE_EQ(r.c0_hi, 240);
   EXPECT_EQ(r.targets.size(), 9u);
   const std::string bad = (dir / "rcll-paper-ref-bad.yaml").string();
-  auto refusal = [&bad](const std::string& text) -> std::string {  // "" when it loaded
+  auto refusal = [&bad](const std::string& text) {  // "" when it loaded
     std::ofstream(bad) << text;
-    try {
-      load_reference(bad);
-    } catch (const domain::InputError& e) {
-      return e.what();
-    }
-    return "";
+    return rcll_test::refusal_of([&] { load_reference(bad); });
   };
   std::string m = refusal("goals:\n  FILL-CAP: {finished: -3, time_finished: 10}\n");
   EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:2:"), std::string::npos) << "a negative count: " << m;

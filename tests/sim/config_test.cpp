@@ -3,18 +3,14 @@
 #include "domain/error.h"
 #include "sim/sim_node.h"
 #include "sim_test_util.h"
+#include "tests/common/refusal.h"
 
 namespace rcll::sim {
 namespace {
 using namespace test;
 
 std::string error_of(const std::string& sim_yaml, int cyan = 3) {
-  try {
-    make_config(sim_yaml, cyan);
-  } catch (const domain::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return rcll_test::refusal_of([&] { make_config(sim_yaml, cyan); });
 }
 
 // Tests that an empty sim section gives the documented defaults.

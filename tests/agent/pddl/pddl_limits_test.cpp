@@ -5,17 +5,13 @@
 
 #include "agent/pddl/pddl_domain.h"
 #include "domain/error.h"
+#include "tests/common/refusal.h"
 
 using namespace rcll::agent::pddl;
 
 namespace {
 std::string error_of(const std::string& text) {
-  try {
-    parse_domain(text, "deep.pddl");
-  } catch (const rcll::domain::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return rcll_test::refusal_of([&] { parse_domain(text, "deep.pddl"); });
 }
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include "agent/pddl/action_model.h"
 #include "agent/pddl/pddl_domain.h"
 #include "domain/error.h"
+#include "tests/common/refusal.h"
 
 using namespace rcll::agent::pddl;
 using rcll::domain::InputError;
@@ -26,12 +27,7 @@ const char* kMini = R"((define (domain mini)
 
 // Returns the message of the InputError thrown by parsing `text`, or "" if none.
 std::string parse_error(const std::string& text) {
-  try {
-    parse_domain(text, "t.pddl");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return rcll_test::refusal_of([&] { parse_domain(text, "t.pddl"); });
 }
 
 State mini_state() {
