@@ -195,17 +195,15 @@ int check_log_range(const RenderArgs& a, const fs::path& log) {
     if (!sum.problem.empty())
       std::fprintf(stderr, "rcll-bench: %s: %s; the game can be drawn from %.1f s to %.1f s\n", log.string().c_str(),
                    sum.problem.c_str(), first, last);
-    for (double t : a.at)
-      if (t > last + 1e-9) {
-        std::fprintf(stderr, "rcll-bench: --at %g: beyond the end of what the log shows (%.1f s .. %.1f s)%s\n", t, first,
-                     last, sum.problem.empty() ? "" : " (the log is damaged, see above)");
-        return kExitFailure;
-      }
-    if (a.every > 0 && a.from > last + 1e-9) {
-      std::fprintf(stderr, "rcll-bench: --from %g: beyond the end of what the log shows (%.1f s .. %.1f s)%s\n", a.from,
+    auto beyond = [&](const char* option, double t) {  // a time the log does not reach
+      if (!(t > last + 1e-9)) return false;
+      std::fprintf(stderr, "rcll-bench: %s %g: beyond the end of what the log shows (%.1f s .. %.1f s)%s\n", option, t,
                    first, last, sum.problem.empty() ? "" : " (the log is damaged, see above)");
-      return kExitFailure;
-    }
+      return true;
+    };
+    for (double t : a.at)
+      if (beyond("--at", t)) return kExitFailure;
+    if (a.every > 0 && beyond("--from", a.from)) return kExitFailure;
   } catch (const std::exception& e) {
     return bad_input(e);
   }

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "bench/report_schema.h"
+#include "bench/run_dir.h"
 #include "bench/stats.h"
 #include "bus/exit_codes.h"
 
@@ -265,17 +266,8 @@ void collect(const std::vector<std::string>& paths, std::vector<GameRow>& rows, 
       gaps.push_back({p, "neither a run directory nor a folder of run directories"});
       continue;
     }
-    std::vector<fs::path> found;
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(root, ec); it != fs::recursive_directory_iterator(); it.increment(ec)) {
-      if (ec) break;
-      if (it->is_directory() && is_run_dir(it->path())) {
-        found.push_back(it->path());
-        it.disable_recursion_pending();
-      }
-    }
+    const std::vector<fs::path> found = find_dirs_with(root, {"report.json", "status.json"});  // as is_run_dir
     if (found.empty()) gaps.push_back({p, "no run directories (report.json / status.json) below it"});
-    std::sort(found.begin(), found.end());
     for (const auto& d : found) add(d);
   }
   std::stable_sort(rows.begin(), rows.end(), [](const GameRow& a, const GameRow& b) {

@@ -52,19 +52,30 @@ std::string prepare_run_dir(const std::string& dir) {
   return "";
 }
 
-std::vector<fs::path> find_report_dirs(const fs::path& root) {
-  std::vector<fs::path> runs;
+std::vector<fs::path> find_dirs_with(const fs::path& root, std::initializer_list<const char*> files) {
+  std::vector<fs::path> found;
   std::error_code ec;
-  if (fs::exists(root / "report.json", ec)) return {root};
-  if (!fs::is_directory(root, ec)) return runs;
+  if (!fs::is_directory(root, ec)) return found;
+  auto holds = [&files](const fs::path& d) {
+    std::error_code e;
+    for (const char* f : files)
+      if (fs::exists(d / f, e)) return true;
+    return false;
+  };
   for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec))
-    if (it->is_directory(ec) && fs::exists(it->path() / "report.json", ec)) {
-      runs.push_back(it->path());
+    if (it->is_directory(ec) && holds(it->path())) {
+      found.push_back(it->path());
       it.disable_recursion_pending();  // a run's own folders (frames/, snapshots/) hold no runs
     }
-  std::sort(runs.begin(), runs.end());
-  return runs;
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+std::vector<fs::path> find_report_dirs(const fs::path& root) {
+  std::error_code ec;
+  if (fs::exists(root / "report.json", ec)) return {root};
+  return find_dirs_with(root, {"report.json"});
 }
 
 }  // namespace rcll::bench

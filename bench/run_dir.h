@@ -2,6 +2,7 @@
 // Run directories: created by the bench and marked as its own, so that it reuses (and clears
 // the files of) a directory only when an earlier run made it, and never touches anything else.
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,12 @@ constexpr const char* kRunMarker = ".rcll-bench-run";
 /// directory, not writable).
 std::string prepare_run_dir(const std::string& dir);
 
-/// The games' reports below `root`: root itself when it holds a report.json, else every folder
-/// below it, at any depth, that holds one (a batch keeps them at OUT/<scenario>[/<layout>]/seedNNNN),
-/// without looking inside those; sorted by path. Empty when there is none.
+/// Every folder below `root`, at any depth, that holds one of `files` (a batch keeps its runs at
+/// OUT/<scenario>[/<layout>]/seedNNNN), without looking inside those; sorted by path.
+std::vector<std::filesystem::path> find_dirs_with(const std::filesystem::path& root,
+                                                  std::initializer_list<const char*> files);
+/// The games' reports: root itself when it holds a report.json, else find_dirs_with(root,
+/// {"report.json"}). Empty when there is none.
 std::vector<std::filesystem::path> find_report_dirs(const std::filesystem::path& root);
 
 }  // namespace rcll::bench
