@@ -117,14 +117,5 @@ void Canvas::thick_line_w(double xa, double ya, double xb, double yb, double wid
   quad_w(q, c);
 }
 
-void Canvas::boxed_label(const std::string& text, double cx, double cy, int size, Rgb fg, Rgb bg, bool bold) {
-  if (!opts_.labels || text.empty()) return;
-  const double w = text_width(text, size, bold ? Face::Bold : Face::Regular);
-  if (w <= 0) return;
-  const double x0 = std::floor(cx - w / 2 - 3), y0 = std::floor(cy - size * 0.62);
-  rect(x0, y0, x0 + std::ceil(w) + 6, y0 + std::ceil(size * 1.24), bg);
-  label(text, cx, cy, size, fg, bold);
-}
-
 }  // namespace detail
 }  // namespace rcll::render

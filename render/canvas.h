@@ -1,6 +1,7 @@
 #pragma once
 // Internal to render/: the OSMesa canvas that draws a frame (render.cpp: field, machines,
-// workpieces, robots; frame_panel.cpp: side panel, ticker, robot labels, paths).
+// workpieces, robots; frame_panel.cpp: side panel, ticker, robot labels, paths; frame_labels.cpp:
+// where the field's labels go).
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/label_layout.h"
 #include "render/render.h"
 #include "render/scene.h"
 #include "render/text.h"
@@ -41,6 +43,8 @@ class Canvas {
 
   /// The frame, RGBA top row first (valid until the next draw).
   const std::vector<uint8_t>& draw(const domain::FieldLayout& layout, const Scene& scene);
+  /// Where the last frame's field labels went (label_layout.h), in the order placed.
+  const std::vector<LabelBox>& placed_labels() const { return placed_labels_; }
 
  private:
   // Pixel-space primitives (top-down pixel coordinates).
@@ -83,8 +87,19 @@ class Canvas {
   void label(const std::string& text, double x, double y, int size, Rgb c, bool bold, Align a = Align::Centre) {
     if (opts_.labels) labels_.push_back({text, x, y, size, c, bold, a});
   }
-  // A label on a filled box (box drawn with GL now, text after read-back).
-  void boxed_label(const std::string& text, double cx, double cy, int size, Rgb fg, Rgb bg, bool bold);
+  // A robot's label on a filled box (box drawn with GL now, text after read-back): above the
+  // robot, or below, beside it or further out where that covers less (layout_, frame_labels.cpp).
+  void robot_label(const rcll::robot_state_t& r, const std::string& text, int size, Rgb fg, Rgb bg, bool bold);
+  // A machine's name and its state line (empty: none) below the machine at pixel (mx, my), or
+  // above it where that covers another machine's labels (frame_labels.cpp).
+  void machine_labels(const std::string& name, const std::string& state, Rgb state_color, bool bold, double mx,
+                      double my);
+  // A label for `text` is at b: later labels keep clear of it (layout_), placed_labels_ has it.
+  void add_label(const std::string& text, const Box& b);
+  // Starts the frame's label layout: the field's bounds, machine bodies blocked.
+  void start_label_layout(const domain::FieldLayout& layout);
+  void block_robots(const rcll::world_state_t& ws);
+  std::vector<Spot> robot_label_spots(const rcll::robot_state_t& r, double w, double h) const;
 
   void draw_field();
   void draw_machine(const domain::MachinePlacement& m, const rcll::mps_state_t* st, const Scene& sc);
@@ -109,6 +124,8 @@ class Canvas {
   std::vector<uint8_t> buf_, out_;
   OSMesaContext ctx_ = nullptr;
   std::vector<Label> labels_;
+  LabelLayout layout_;
+  std::vector<LabelBox> placed_labels_;
 };
 
 }  // namespace rcll::render::detail

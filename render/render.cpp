@@ -173,14 +173,10 @@ void Canvas::draw_machine(const domain::MachinePlacement& m, const rcll::mps_sta
       if (states[i] == 2) disc_w(c[0], c[1], 0.015, kWhite);  // blinking
     }
   }
-  const double lx = v_.px(p.x), ly = v_.py(p.y) + 0.44 * v_.scale;
-  label(m.name, lx, ly, label_px(13), kLabelText, true);
-  if (!state.empty()) {
-    std::string text = state;
-    auto pi = sc.prepared.find(m.name);
-    if (pi != sc.prepared.end() && (state == "PREPARED" || state == "PROCESSING")) text += " " + pi->second;
-    label(text, lx, ly + label_px(13) * 1.05, label_px(11), state_rgb(state), state == "BROKEN");
-  }
+  std::string text = state;
+  auto pi = sc.prepared.find(m.name);
+  if (pi != sc.prepared.end() && (state == "PREPARED" || state == "PROCESSING")) text += " " + pi->second;
+  machine_labels(m.name, text, state_rgb(state), state == "BROKEN", v_.px(p.x), v_.py(p.y));
 }
 
 void Canvas::draw_piece(const rcll::workpiece_t& wp, double x, double y) {
@@ -261,18 +257,17 @@ void Canvas::draw_robot(const rcll::robot_state_t& r, const rcll::workpiece_t* h
   // The number sits behind the centre, so the heading line stays readable.
   const Eigen::Vector2d behind = domain::geom::ahead(pose, -0.07);
   label(std::to_string(r.robot), v_.px(behind.x()), v_.py(behind.y()), label_px(15), kWhite, true);
-  // Goal and action above the robot.
+  // Goal and action above the robot (or below or beside it, where another label is).
   const int sz = label_px(11);
-  const double ly = v_.py(r.y + kRobotRadius + 0.08) - sz * 0.7;
   if (out) {
-    boxed_label(maintenance ? "OUT: MAINTENANCE" : "OUT OF ORDER", v_.px(r.x), ly, sz, kWhite, kOutOfOrder, true);
+    robot_label(r, maintenance ? "OUT: MAINTENANCE" : "OUT OF ORDER", sz, kWhite, kOutOfOrder, true);
     return;
   }
   auto vi = sc.views.find({r.team, r.robot});
   if (vi != sc.views.end() && !vi->second.goal_class.empty()) {
     std::string t = vi->second.goal_class;
     if (!vi->second.action.empty()) t += ": " + vi->second.action;
-    boxed_label(t, v_.px(r.x), ly, sz, kWhite, darker(tc, 0.6), false);
+    robot_label(r, t, sz, kWhite, darker(tc, 0.6), false);
   }
 }
 
@@ -301,6 +296,7 @@ const std::vector<uint8_t>& Canvas::draw(const domain::FieldLayout& layout, cons
   const rcll::world_state_t& ws = sc.ws;
   draw_field();
 
+  start_label_layout(layout);
   std::map<std::string, const rcll::mps_state_t*> states;
   for (const auto& m : ws.machines) states[m.name] = &m;
   for (const auto& m : layout.machines) {
@@ -320,6 +316,7 @@ const std::vector<uint8_t>& Canvas::draw(const domain::FieldLayout& layout, cons
     auto pit = sc.paths.find({r.team, r.robot});
     if (pit != sc.paths.end() && r.active) draw_path(r, pit->second);
   }
+  block_robots(ws);
   for (const auto& r : ws.robots) {
     auto it = r.holding ? pieces.find(r.holding) : pieces.end();
     draw_robot(r, it == pieces.end() ? nullptr : it->second, sc);
@@ -443,6 +440,7 @@ std::vector<uint8_t> draw_scene(const domain::FieldLayout& layout, const Scene& 
 
 FrameRenderer::FrameRenderer(const FrameOptions& opts) : opts_(opts), canvas_(std::make_unique<Canvas>(opts)) {}
 FrameRenderer::~FrameRenderer() = default;
+const std::vector<LabelBox>& FrameRenderer::labels() const { return canvas_->placed_labels(); }
 const std::vector<uint8_t>& FrameRenderer::draw(const domain::FieldLayout& layout, const Scene& scene) {
   return canvas_->draw(layout, scene);
 }

@@ -82,6 +82,14 @@ std::vector<uint8_t> draw_frame(const domain::FieldLayout& layout, const rcll::w
 
 struct Scene;  // scene.h: everything a frame shows, accumulated from a log
 
+/// Where a frame put one of its field labels, pixels (top row 0): a machine's name and state
+/// (text: the machine's name) or a robot's goal box (text: what it says). Labels are placed so
+/// that they cover no other label where the candidate places allow it (render/label_layout.h).
+struct LabelBox {
+  std::string text;
+  double x0, y0, x1, y1;
+};
+
 /// Draws one frame of everything in `scene` (field, machines with state and prepared
 /// operation, robots with goal, action, path and held workpiece, side panel, ticker).
 std::vector<uint8_t> draw_scene(const domain::FieldLayout& layout, const Scene& scene, const FrameOptions& opts);
@@ -96,6 +104,9 @@ class FrameRenderer {
   /// The frame, RGBA top row first; valid until the next draw.
   const std::vector<uint8_t>& draw(const domain::FieldLayout& layout, const Scene& scene);
   const FrameOptions& options() const { return opts_; }
+  /// The last frame's field labels, machines first (in layout order), then robots; empty when
+  /// the frame has no text (FrameOptions::labels off, or no FreeType).
+  const std::vector<LabelBox>& labels() const;
 
  private:
   FrameOptions opts_;

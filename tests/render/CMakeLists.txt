@@ -1,4 +1,4 @@
-add_executable(render_test render_test.cpp frame_test.cpp)
+add_executable(render_test render_test.cpp frame_test.cpp label_layout_test.cpp)
 target_link_libraries(render_test rcll::render GTest::gtest_main)
 target_include_directories(render_test PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(render_test PRIVATE RCLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,113 @@
+// Where a frame's labels go (render/label_layout.h): the first free candidate place, clear of
+// placed labels and of what is blocked, kept inside the field; the least covering place when
+// none is free; and, on a drawn frame, robots' goal boxes and machines' labels that cover no
+// other label even when robots crowd around a machine.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "render/label_layout.h"
+#include "render/render.h"
+#include "render/scene.h"
+#include "tests/render/fixture.h"
+
+using rcll::render::detail::Box;
+using rcll::render::detail::box_at;
+using rcll::render::detail::LabelLayout;
+
+namespace {
+LabelLayout field() {
+  LabelLayout l;
+  l.reset(Box{0, 0, 400, 200});
+  return l;
+}
+}  // namespace
+
+// Tests that a label goes to its first candidate place when nothing is there.
+TEST(LabelLayout, FirstFreeSpotWins) {
+  LabelLayout l = field();
+  const Box b = l.place(40, 10, {{100, 50}, {100, 80}});
+  EXPECT_DOUBLE_EQ(b.cx(), 100);
+  EXPECT_DOUBLE_EQ(b.cy(), 50);
+  EXPECT_DOUBLE_EQ(b.width(), 40);
+  ASSERT_EQ(l.placed().size(), 1u);
+}
+
+// Tests that a second label does not cover the first (it takes its next candidate), and that a
+// blocked box (a machine's body, a robot) is avoided the same way.
+TEST(LabelLayout, AvoidsPlacedLabelsAndBlockedBoxes) {
+  LabelLayout l = field();
+  const Box a = l.place(60, 12, {{100, 50}});
+  const Box b = l.place(60, 12, {{110, 52}, {110, 70}});
+  EXPECT_DOUBLE_EQ(b.overlap(a), 0.0);
+  EXPECT_DOUBLE_EQ(b.cy(), 70);
+  l.block(box_at(300, 100, 30, 30), 0.5);
+  const Box c = l.place(20, 10, {{300, 100}, {300, 130}});
+  EXPECT_DOUBLE_EQ(c.cy(), 130);
+}
+
+// Tests that a label near the edge is moved inside the field, and one wider than it starts at
+// its left edge.
+TEST(LabelLayout, KeptInsideTheBounds) {
+  LabelLayout l = field();
+  const Box b = l.place(40, 10, {{5, 198}});
+  EXPECT_DOUBLE_EQ(b.x0, 0);
+  EXPECT_DOUBLE_EQ(b.y1, 200);
+  const Box wide = l.place(500, 10, {{300, 20}});
+  EXPECT_DOUBLE_EQ(wide.x0, 0);
+}
+
+// Tests that when every place covers something, the least covered one wins (weights count:
+// covering a machine at weight 0.5 beats covering a label), and that no candidate is an error.
+TEST(LabelLayout, LeastCoveringPlaceWhenNoneIsFree) {
+  LabelLayout l = field();
+  l.place(40, 10, {{100, 50}});          // a label at (80..120, 45..55)
+  l.block(box_at(100, 80, 40, 10), 0.5);  // a machine, same size
+  const Box b = l.place(40, 10, {{100, 50}, {100, 80}});
+  EXPECT_DOUBLE_EQ(b.cy(), 80) << "half the weight of covering a label";
+  l.reset(Box{0, 0, 400, 200});
+  EXPECT_TRUE(l.placed().empty());
+  EXPECT_THROW(l.place(10, 10, {}), std::logic_error);
+}
+
+// Tests a drawn frame: three robots wait in a row, 0.6 m apart, beside C-BS (where every goal
+// box used to go above its robot, over its neighbours'): each goal box covers no other label and
+// no machine's labels, every label stays on the field, and machine labels come first.
+TEST(LabelLayout, CrowdedFrameLabelsDoNotOverlap) {
+  if (!rcll::render::text_available()) GTEST_SKIP() << "labels need FreeType and DejaVuSans";
+  const auto layout = rcll::render::fixture::full_layout();
+  rcll::render::Scene sc = rcll::render::fixture::full_scene();
+  using rcll::render::fixture::robot;
+  // C-BS stands in C_Z33 (2.5, 2.5), turned 90 degrees
+  sc.ws.robots = {robot(0, 1, 1.9, 1.7, 0), robot(0, 2, 2.5, 1.7, 0), robot(0, 3, 3.1, 1.7, 0)};
+  sc.ws.nrobots = 3;
+  sc.robot_info.clear();
+  sc.views.clear();
+  for (int i = 1; i <= 3; ++i) {
+    rcll::robot_view_t v{};
+    v.team = 0;
+    v.robot = i;
+    v.goal_class = "WAIT-FOR-MPS-PROCESS";
+    v.action = "go-wait";
+    sc.views[{0, i}] = v;
+  }
+  rcll::render::FrameOptions o;
+  rcll::render::FrameRenderer fr(o);
+  fr.draw(layout, sc);
+  const auto& ls = fr.labels();
+  ASSERT_EQ(ls.size(), layout.machines.size() + 3) << "a label per machine, a goal box per robot";
+  for (std::size_t i = 0; i < layout.machines.size(); ++i) EXPECT_EQ(ls[i].text, layout.machines[i].name);
+  const rcll::render::FieldView v = rcll::render::field_view(o);
+  for (std::size_t i = 0; i < ls.size(); ++i) {
+    const Box a{ls[i].x0, ls[i].y0, ls[i].x1, ls[i].y1};
+    EXPECT_GE(a.x0, v.px(-7.0) - 1e-9) << ls[i].text;
+    EXPECT_LE(a.x1, v.px(7.0) + 1e-9) << ls[i].text;
+    EXPECT_GE(a.y0, v.py(8.0) - 1e-9) << ls[i].text;
+    for (std::size_t j = layout.machines.size(); j < ls.size(); ++j) {
+      if (j == i) continue;
+      const Box b{ls[j].x0, ls[j].y0, ls[j].x1, ls[j].y1};
+      EXPECT_DOUBLE_EQ(a.overlap(b), 0.0) << "'" << ls[i].text << "' #" << i << " and '" << ls[j].text << "' #" << j;
+    }
+  }
+}
