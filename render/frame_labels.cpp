@@ -47,15 +47,16 @@ void Canvas::add_label(const std::string& text, const Box& b) {
 void Canvas::machine_labels(const std::string& name, const std::string& state, Rgb state_color, bool bold, double mx,
                             double my) {
   if (!opts_.labels) return;
-  // Where they go is chosen with the widest state line, so that a label does not jump from
-  // below to above its machine during a replay as the state changes.
+  // Where they go is chosen with a state line as wide as "READY-AT-OUTPUT" (the widest that
+  // lasts; a prepared operation is longer but brief), not with the state shown, so that a
+  // machine's labels do not jump from below to above it during a replay.
   const int nsz = label_px(13), ssz = label_px(11);
   const Face sf = bold ? Face::Bold : Face::Regular;
   const double nw = text_width(name, nsz, Face::Bold), sw = state.empty() ? 0 : text_width(state, ssz, sf);
-  const double widest = std::max(nw, text_width("PROCESSING RETRIEVE CAP", ssz));
-  if (widest <= 0) return;  // no text (built without FreeType)
+  const double room = std::max(nw, text_width("READY-AT-OUTPUT", ssz));
+  if (room <= 0) return;  // no text (built without FreeType)
   const double bh = nsz * (0.62 + 1.05) + ssz * 0.62, gap = 0.44 * v_.scale - nsz * 0.62;
-  const Box at = layout_.choose(widest, bh, {{mx, my + gap + bh / 2}, {mx, my - gap - bh / 2}});
+  const Box at = layout_.choose(room, bh, {{mx, my + gap + bh / 2}, {mx, my - gap - bh / 2}});
   // Each line centred on the machine, moved in only as far as its own text needs.
   const double fx0 = v_.px(-domain::kFieldHalfWidth), fx1 = v_.px(domain::kFieldHalfWidth);
   auto centre = [&](double tw) { return tw >= fx1 - fx0 ? fx0 + tw / 2 : std::clamp(mx, fx0 + tw / 2, fx1 - tw / 2); };
