@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -186,16 +185,11 @@ int cmd_bench(const std::string& scenario, int n, const std::string& out_root) {
   return kExitOk;
 }
 
-// --seed: 0 .. 2^63-1, the range a scenario's seed has; anything else is refused, never clamped.
+// --seed: 0 .. 2^63-1, the range a scenario's seed has (domain::seed_text_problem, as the node
+// programs read theirs).
 std::string seed_problem(const std::string& text, long long& out) {
-  const char* b = text.data();
-  const char* e = b + text.size();
-  auto [ptr, ec] = std::from_chars(b, e, out);
-  if (text.empty() || ec == std::errc::invalid_argument || ptr != e || text[0] == '+')
-    return "--seed " + text + ": expected an integer 0..9223372036854775807";
-  if (ec == std::errc::result_out_of_range || out < 0)
-    return "--seed " + text + ": out of range (expected 0..9223372036854775807)";
-  return "";
+  const std::string why = domain::seed_text_problem(text, out);
+  return why.empty() ? why : "--seed " + text + ": " + why;
 }
 
 int dispatch(int argc, char** argv);

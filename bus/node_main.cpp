@@ -13,6 +13,7 @@
 #include "bus/faults.h"
 #include "bus/participant.h"
 #include "domain/error.h"
+#include "domain/scenario.h"
 
 namespace rcll::bus {
 
@@ -57,10 +58,8 @@ std::optional<int> parse_node_args(int argc, char** argv, const NodeProgram& pro
     return app.exit(e) == 0 ? kExitOk : kExitBadInput;
   }
   if (!a.seed_text.empty()) {
-    const std::string& t = a.seed_text;
-    auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), a.seed);
-    if (ec != std::errc() || p != t.data() + t.size() || a.seed < 0) {
-      std::cerr << program.name << ": --seed " << t << ": expected an integer 0..9223372036854775807\n";
+    if (std::string why = domain::seed_text_problem(a.seed_text, a.seed); !why.empty()) {
+      std::cerr << program.name << ": --seed " << a.seed_text << ": " << why << "\n";
       return kExitBadInput;
     }
   }

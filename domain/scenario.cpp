@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <filesystem>
 #include <iomanip>
 #include <optional>
@@ -45,6 +46,15 @@ bool Expectations::any() const {
   for (int t = 0; t < 2; ++t)
     if (min_score[t] >= 0 || max_score[t] >= 0 || min_deliveries[t] >= 0) return true;
   return false;
+}
+
+std::string seed_text_problem(const std::string& text, long long& out) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto [ptr, ec] = std::from_chars(b, e, out);
+  if (text.empty() || ec == std::errc::invalid_argument || ptr != e) return "expected an integer 0..9223372036854775807";
+  if (ec == std::errc::result_out_of_range || out < 0) return "out of range (expected 0..9223372036854775807)";
+  return "";
 }
 
 std::string run_name_problem(const std::string& name) {

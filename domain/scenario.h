@@ -107,6 +107,12 @@ Scenario load_scenario(const std::string& file, const std::vector<Override>& ove
 Scenario load_scenario_string(const std::string& text, const std::string& name, const std::string& base_dir,
                               const std::vector<Override>& overrides = {});
 
+/// Reads a seed given as text (a command line's --seed) into out: a decimal integer
+/// 0 .. 2^63-1, the range of a scenario's seed; anything else is refused, never clamped.
+/// "" if it is one, else why not ("expected an integer 0..9223372036854775807", "out of range
+/// (expected 0..9223372036854775807)"), for the caller to put after the option's name.
+std::string seed_text_problem(const std::string& text, long long& out);
+
 /// "" if name may name a run directory (runs/<name>-seed<N>), else why not: no path
 /// separators, no "..", no control characters, 1..100 bytes.
 std::string run_name_problem(const std::string& name);

@@ -122,6 +122,20 @@ TEST(Scenario, RunNameIsValidated) {
   EXPECT_NE(run_name_problem(std::string("a\nb")), "");
 }
 
+// Tests the one reader of a seed given as text (rcll-bench's and the node programs' --seed):
+// 0 .. 2^63-1 in decimal, never clamped, never read as hex or with a sign.
+TEST(Scenario, SeedTextIsReadWhole) {
+  long long s = -1;
+  EXPECT_EQ(seed_text_problem("0", s), "");
+  EXPECT_EQ(s, 0);
+  EXPECT_EQ(seed_text_problem("9223372036854775807", s), "");
+  EXPECT_EQ(s, 9223372036854775807LL);
+  for (const char* bad : {"", "1x", "0x10", "+5", " 5", "5 ", "1e3", "abc"})
+    EXPECT_EQ(seed_text_problem(bad, s), "expected an integer 0..9223372036854775807") << "'" << bad << "'";
+  for (const char* far : {"-1", "9223372036854775808", "99999999999999999999"})
+    EXPECT_EQ(seed_text_problem(far, s), "out of range (expected 0..9223372036854775807)") << far;
+}
+
 // Tests that restarts must name an agent of the game, at a time inside the game.
 TEST(Scenario, RestartsAreValidatedAgainstTheTeams) {
   std::string e = error_of(kBase + "restarts: [{node: agent-magenta-1, kill_at_s: 10}]\n");

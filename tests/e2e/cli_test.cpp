@@ -129,8 +129,8 @@ TEST(Cli, NumericOptionsSayWhatTheyExpect) {
 TEST(Cli, NodeProgramsRefuseBadNumbers) {
   const std::string sim = (fs::path(RCLL_BENCH_EXE).parent_path() / "rcll-sim").string();
   const std::string base = "--scenario scenarios/default.yaml --bus memq:// ";
-  for (const Refusal& c : {Refusal{"--seed -1", "--seed -1: expected an integer 0..9223372036854775807"},
-                        Refusal{"--seed 99999999999999999999", "--seed 99999999999999999999: expected an integer"},
+  for (const Refusal& c : {Refusal{"--seed -1", "--seed -1: out of range (expected 0..9223372036854775807)"},
+                        Refusal{"--seed 99999999999999999999", "--seed 99999999999999999999: out of range"},
                         Refusal{"--seed 1x", "--seed 1x: expected an integer"},
                         Refusal{"--loss-timeout -1", "--loss-timeout: expected wall seconds > 0"},
                         Refusal{"--master-timeout nan", "--master-timeout: expected wall seconds > 0"}}) {
