@@ -54,4 +54,11 @@ render::Schedule goal_schedule(const Report& r) {
   return s;
 }
 
+std::vector<render::ActionTime> action_times(const Report& r) {
+  std::vector<render::ActionTime> out;
+  for (const auto& a : r.actions)
+    if (a.outcome == ActionOutcome::Final) out.push_back({a.name, a.end - a.start});
+  return out;
+}
+
 }  // namespace rcll::bench

@@ -1,7 +1,8 @@
 #pragma once
 // What the paper's figures (render/figures.h) draw, worked out from typed reports
 // (report_schema.h): production times of the delivered products (Figure 5), the dispatched
-// goals per class (Figure 6) and one game's goal schedule (Figure 7).
+// goals per class (Figure 6), one game's goal schedule (Figure 7) and the durations of the
+// successfully executed actions (Figure 8).
 #include <map>
 #include <string>
 #include <vector>
@@ -19,5 +20,7 @@ std::vector<render::ProductionTime> production_times(const Report& r);
 std::map<std::string, render::ClassTotals> class_totals(const std::vector<Report>& reports);
 /// The dispatched goals of one game.
 render::Schedule goal_schedule(const Report& r);
+/// Every action of the game that ended FINAL (executed successfully), with its duration.
+std::vector<render::ActionTime> action_times(const Report& r);
 
 }  // namespace rcll::bench

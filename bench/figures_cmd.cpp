@@ -1,4 +1,4 @@
-// rcll-bench figures: the paper's Figures 5-7 from one run or a batch of runs.
+// rcll-bench figures: the paper's Figures 5-8 from one run or a batch of runs.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -22,7 +22,7 @@ CLI::App* add_figures_command(CLI::App& app, FiguresArgs& a) {
   auto* f = app.add_subcommand("figures",
                                "draw the paper's figures as PNG from a run directory or a batch directory (a folder "
                                "of run directories): goal schedule (Fig. 7), production times (Fig. 5), goal-class "
-                               "statistics (Fig. 6)");
+                               "statistics (Fig. 6), action durations (Fig. 8)");
   f->add_option("input", a.input, "run directory (with report.json) or batch directory")->required();
   f->add_option("--out", a.out, "output folder (default INPUT/figures)");
   f->add_option("--width", a.width, "width of the figures, pixels (default 1200)")->check(whole_within(640, 4000));
@@ -69,6 +69,10 @@ int cmd_figures(const FiguresArgs& a) {
     };
     write(render::figure_production_times(times, reports.size(), a.width * 3 / 4), "figure5_production_times.png");
     write(render::figure_goal_stats(class_totals(reports), reports.size(), a.width), "figure6_goal_stats.png");
+    std::vector<render::ActionTime> actions;
+    for (const auto& r : reports)
+      for (auto& t : action_times(r)) actions.push_back(std::move(t));
+    write(render::figure_action_times(actions, reports.size(), a.width), "figure8_action_times.png");
     if (runs.size() == 1) {
       write(render::figure_goal_schedule(goal_schedule(reports[0]), a.width), "figure7_goal_schedule.png");
     } else {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "render/text.h"
@@ -84,6 +85,57 @@ std::string num(double v) {
   return b;
 }
 
+// The vertical value axis of a box-plot figure over the plot area [L, Rr] x [T, B] from 0 to
+// at least hi: grid lines, ticks, numbers, the axis title; returns the axis' top value.
+double value_axis(Raster& R, double L, double Rr, double T, double B, double hi, const std::string& title) {
+  const auto ticks = nice_ticks(hi);
+  const double top = ticks.back();
+  for (double t : ticks) {
+    const double y = B - (B - T) * t / top;
+    R.hline(L, Rr, y, kGridLine);
+    R.hline(L - 5, L, y, kAxis);
+    R.text(num(t), L - 8, y, 12, kInk, Face::Regular, Align::Right);
+  }
+  R.vline(L, T, B + 1, kAxis);
+  R.hline(L, Rr, B, kAxis);
+  R.vtext(title, 22, (T + B) / 2, 13, kInk);
+  return top;
+}
+
+// One box plot of sorted values v at column cx, bw wide, on the value axis Y: the box from the
+// first to the third quartile with the median, whiskers to the last values within 1.5 IQR,
+// dots beyond them; dots above the pixel row y_top are not drawn: returns how many.
+template <class Axis>
+int box_plot(Raster& R, const std::vector<double>& v, double cx, double bw, Axis Y, Rgb fill, double y_top = -1e18) {
+  if (v.empty()) return 0;
+  auto q = [&](double p) {  // linear interpolation between order statistics
+    const double i = p * (v.size() - 1);
+    const size_t a = size_t(std::floor(i));
+    const size_t b = std::min(v.size() - 1, a + 1);
+    return v[a] + (v[b] - v[a]) * (i - a);
+  };
+  const double q1 = q(0.25), med = q(0.5), q3 = q(0.75), iqr = q3 - q1;
+  double lo = v.front(), up = v.back();
+  for (double x : v)
+    if (x >= q1 - 1.5 * iqr) { lo = x; break; }
+  for (auto it = v.rbegin(); it != v.rend(); ++it)
+    if (*it <= q3 + 1.5 * iqr) { up = *it; break; }
+  R.vline(cx, Y(up), Y(q3), kAxis);
+  R.vline(cx, Y(q1), Y(lo), kAxis);
+  R.hline(cx - bw / 4, cx + bw / 4, Y(up), kAxis);
+  R.hline(cx - bw / 4, cx + bw / 4, Y(lo), kAxis);
+  R.fill(cx - bw / 2, Y(q3), cx + bw / 2, Y(q1) + 1, fill);
+  R.box(cx - bw / 2, Y(q3), cx + bw / 2, Y(q1), kAxis);
+  R.hline(cx - bw / 2, cx + bw / 2 + 1, Y(med), kInk, 3);
+  int above = 0;
+  for (double x : v) {
+    if (x >= lo && x <= up) continue;
+    if (Y(x) < y_top) ++above;
+    else R.disc(cx, Y(x), 3.5, kInk);
+  }
+  return above;
+}
+
 }  // namespace
 
 ClassColor goal_class_color(const std::string& cls) {
@@ -125,17 +177,8 @@ Image figure_production_times(const std::vector<ProductionTime>& times, std::siz
   R.text("Production time of delivered products", W / 2.0, 24, 18, kInk, Face::Bold, Align::Centre);
   R.text(std::to_string(total) + " deliveries from " + std::to_string(games) + (games == 1 ? " game" : " games"),
          W / 2.0, 44, 12, kMuted, Face::Regular, Align::Centre);
-  const auto ticks = nice_ticks(hi * 1.05);
-  const double top = ticks.back();
+  const double top = value_axis(R, L, Rr, T, B, hi * 1.05, "production time [min]");
   auto Y = [&](double v) { return B - (B - T) * v / top; };
-  for (double t : ticks) {
-    R.hline(L, Rr, Y(t), kGridLine);
-    R.hline(L - 5, L, Y(t), kAxis);
-    R.text(num(t), L - 8, Y(t), 12, kInk, Face::Regular, Align::Right);
-  }
-  R.vline(L, T, B + 1, kAxis);
-  R.hline(L, Rr, B, kAxis);
-  R.vtext("production time [min]", 22, (T + B) / 2, 13, kInk);
   const double slot = (Rr - L) / 4;
   for (int c = 0; c < 4; ++c) {
     const double cx = L + slot * (c + 0.5), bw = std::min(90.0, slot * 0.45);
@@ -144,28 +187,8 @@ Image figure_production_times(const std::vector<ProductionTime>& times, std::siz
     const auto& v = per[c];
     R.text("n = " + std::to_string(v.size()), cx, B + 38, 12, kMuted, Face::Regular, Align::Centre);
     if (v.empty()) continue;
-    auto q = [&](double p) {  // linear interpolation between order statistics
-      const double i = p * (v.size() - 1);
-      const size_t a = size_t(std::floor(i));
-      const size_t b = std::min(v.size() - 1, a + 1);
-      return v[a] + (v[b] - v[a]) * (i - a);
-    };
-    const double q1 = q(0.25), med = q(0.5), q3 = q(0.75), iqr = q3 - q1;
-    double lo = v.front(), up = v.back();
-    for (double x : v)
-      if (x >= q1 - 1.5 * iqr) { lo = x; break; }
-    for (auto it = v.rbegin(); it != v.rend(); ++it)
-      if (*it <= q3 + 1.5 * iqr) { up = *it; break; }
     const ClassColor cc = goal_class_color(c == 0 ? "PRODUCE-C0" : c == 1 ? "MOUNT-FIRST-RING" : c == 2 ? "MOUNT-NEXT-RING" : "PRODUCE-CX");
-    R.vline(cx, Y(up), Y(q3), kAxis);
-    R.vline(cx, Y(q1), Y(lo), kAxis);
-    R.hline(cx - bw / 4, cx + bw / 4, Y(up), kAxis);
-    R.hline(cx - bw / 4, cx + bw / 4, Y(lo), kAxis);
-    R.fill(cx - bw / 2, Y(q3), cx + bw / 2, Y(q1) + 1, Rgb{cc.r, cc.g, cc.b});
-    R.box(cx - bw / 2, Y(q3), cx + bw / 2, Y(q1), kAxis);
-    R.hline(cx - bw / 2, cx + bw / 2 + 1, Y(med), kInk, 3);
-    for (double x : v)
-      if (x < lo || x > up) R.disc(cx, Y(x), 3.5, kInk);
+    box_plot(R, v, cx, bw, Y, Rgb{cc.r, cc.g, cc.b});
   }
   return R.take();
 }
@@ -309,6 +332,84 @@ Image figure_goal_schedule(const Schedule& game, int width) {
     R.fill(lx, ly - 6, lx + 14, ly + 6, Rgb{c.r, c.g, c.b});
     R.text(TextPainter::fit(cls, 178, 12), lx + 20, ly, 12, kInk);
     ++k;
+  }
+  return R.take();
+}
+
+// ------------------------------------------------------------------------------------------
+// Figure 8: durations of successfully executed actions, a box plot per action (seconds).
+
+namespace {
+// The robot's skills first (by the paper's task types), then machine steps and lock waits.
+constexpr const char* kActionOrder[] = {"move", "go-wait", "explore-zone", "enter-field", "wp-get", "wp-put",
+                                        "wp-discard", "wp-get-shelf", "wp-put-slide-cc", "bs-dispense",
+                                        "cs-retrieve-cap", "cs-mount-cap", "rs-mount-ring", "fulfill-order",
+                                        "location-lock", "lock", "wait"};
+constexpr std::size_t kMaxActionBoxes = 16;
+
+Rgb task_type_rgb(const std::string& a) {  // the paper's section 7 task types
+  if (a == "move" || a == "go-wait" || a == "explore-zone" || a == "enter-field") return {120, 160, 215};
+  if (a == "wp-get" || a == "wp-put" || a == "wp-discard") return {245, 170, 90};
+  if (a == "wp-get-shelf" || a == "wp-put-slide-cc") return {225, 100, 100};
+  if (a.find("lock") != std::string::npos || a == "wait") return {200, 200, 200};
+  return {130, 195, 130};  // machine steps
+}
+
+// The actions to show: in kActionOrder, then the others by name; bookkeeping actions that
+// take no time (90 % under 1.5 s: unlock, request-*, spawn-wp, ...) left out; at most 16.
+std::vector<std::pair<std::string, std::vector<double>>> action_boxes(const std::vector<ActionTime>& times) {
+  std::map<std::string, std::vector<double>> by;
+  for (const auto& t : times) by[t.action].push_back(t.seconds);
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  auto take = [&](const std::string& name) {
+    auto it = by.find(name);
+    if (it == by.end()) return;
+    std::vector<double> v = std::move(it->second);
+    by.erase(it);
+    std::sort(v.begin(), v.end());
+    if (v[std::min(v.size() - 1, size_t(0.9 * (v.size() - 1) + 0.5))] >= 1.5 && out.size() < kMaxActionBoxes)
+      out.emplace_back(name, std::move(v));
+  };
+  for (const char* a : kActionOrder) take(a);
+  std::vector<std::string> rest;
+  for (const auto& kv : by) rest.push_back(kv.first);
+  for (const auto& a : rest) take(a);
+  return out;
+}
+}  // namespace
+
+Image figure_action_times(const std::vector<ActionTime>& times, std::size_t games, int width) {
+  const auto boxes = action_boxes(times);
+  const int W = std::max(640, width), H = int(W * 0.5);
+  Raster R(W, H);
+  std::size_t n = 0;
+  double hi = 1;  // the axis reaches the highest upper whisker, not the rare far outlier
+  for (const auto& [a, v] : boxes) {
+    n += v.size();
+    const double q1 = v[v.size() / 4], q3 = v[(3 * v.size()) / 4];
+    for (auto it = v.rbegin(); it != v.rend(); ++it)
+      if (*it <= q3 + 1.5 * (q3 - q1)) { hi = std::max(hi, *it); break; }
+  }
+  R.text("Durations of successfully executed actions", W / 2.0, 24, 18, kInk, Face::Bold, Align::Centre);
+  R.text(std::to_string(n) + " actions from " + std::to_string(games) + (games == 1 ? " game" : " games") +
+             " (the paper's Figure 8); blue moves, orange conveyor and discard, red shelf and slide, green machine steps",
+         W / 2.0, 44, 12, kMuted, Face::Regular, Align::Centre);
+  const double L = 80, Rr = W - 30, T = 64, B = H - 70;
+  const double top = value_axis(R, L, Rr, T, B, hi * 1.1, "duration [s]");
+  auto Y = [&](double v) { return B - (B - T) * v / top; };
+  if (boxes.empty()) R.text("no completed actions", (L + Rr) / 2, (T + B) / 2, 14, kMuted, Face::Regular, Align::Centre);
+  const double slot = (Rr - L) / std::max<std::size_t>(1, boxes.size());
+  bool crowded = false;  // then the names alternate between two rows
+  for (const auto& b : boxes) crowded = crowded || text_width(b.first, 11, Face::Bold) > slot * 0.95;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const auto& [a, v] = boxes[i];
+    const double cx = L + slot * (i + 0.5), bw = std::min(60.0, slot * 0.5);
+    R.vline(cx, B, B + 5, kAxis);
+    const double row = crowded && i % 2 == 1 ? 14 : 0;
+    R.text(a, cx, B + 16 + row, 11, kInk, Face::Bold, Align::Centre);
+    R.text("n = " + std::to_string(v.size()), cx, B + 46, 11, kMuted, Face::Regular, Align::Centre);
+    const int above = box_plot(R, v, cx, bw, Y, task_type_rgb(a), T);
+    if (above > 0) R.text("+" + std::to_string(above) + " above", cx, T - 6, 10, kMuted, Face::Regular, Align::Centre);
   }
   return R.take();
 }

@@ -1,5 +1,5 @@
 // The figures' data worked out from a typed report (bench/figure_data.h), checked against the
-// hand-counted fixture report, and the figures drawn from it against their golden images.
+// hand-counted fixture report, and the figures drawn from it (5-8) against their golden images.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -52,6 +52,12 @@ TEST(FigureData, FromFixedReport) {
   for (const auto& g : small_report().goals)
     dispatched += g.outcome == GoalOutcome::Completed || g.outcome == GoalOutcome::Failed;
   EXPECT_EQ(s.goals.size(), dispatched) << "only dispatched goals are drawn";
+  const auto at = action_times(small_report());
+  ASSERT_EQ(at.size(), 5u) << "the FAILED wp-put is not a successfully executed action";
+  EXPECT_EQ(at[0].action, "move");
+  EXPECT_DOUBLE_EQ(at[0].seconds, 8.5);
+  EXPECT_EQ(at[2].action, "wp-put");
+  EXPECT_DOUBLE_EQ(at[2].seconds, 14.0);
 }
 
 // Tests that each figure drawn from the fixed report is byte-identical to its golden image.
@@ -60,7 +66,8 @@ TEST(FigureData, GoldenImages) {
   const render::Image f5 = render::figure_production_times(production_times(r), 1);
   const render::Image f6 = render::figure_goal_stats(class_totals({r}), 1);
   const render::Image f7 = render::figure_goal_schedule(goal_schedule(r));
-  for (const auto* im : {&f5, &f6, &f7}) {
+  const render::Image f8 = render::figure_action_times(action_times(r), 1);
+  for (const auto* im : {&f5, &f6, &f7, &f8}) {
     ASSERT_GT(im->w, 0);
     ASSERT_EQ(im->rgba.size(), size_t(im->w) * im->h * 4);
   }
@@ -69,11 +76,13 @@ TEST(FigureData, GoldenImages) {
     render::write_png(std::string(dir) + "/figure5.png", f5.rgba, f5.w, f5.h);
     render::write_png(std::string(dir) + "/figure6.png", f6.rgba, f6.w, f6.h);
     render::write_png(std::string(dir) + "/figure7.png", f7.rgba, f7.w, f7.h);
+    render::write_png(std::string(dir) + "/figure8.png", f8.rgba, f8.w, f8.h);
   }
   if (!render::text_available()) GTEST_SKIP() << "golden images need FreeType and DejaVuSans";
   EXPECT_EQ(fnv1a(f5.rgba), 0x97780f7fdecbe8adull) << std::hex << "0x" << fnv1a(f5.rgba);
   EXPECT_EQ(fnv1a(f6.rgba), 0x23b487d49f9557c7ull) << std::hex << "0x" << fnv1a(f6.rgba);
   EXPECT_EQ(fnv1a(f7.rgba), 0x99e1d26a224936a9ull) << std::hex << "0x" << fnv1a(f7.rgba);
+  EXPECT_EQ(fnv1a(f8.rgba), 0xc47d3ded56b7633cull) << std::hex << "0x" << fnv1a(f8.rgba);
 }
 
 }  // namespace

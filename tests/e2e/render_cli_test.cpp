@@ -95,7 +95,8 @@ TEST(RenderCli, FiguresFromRun) {
   const std::string out = e2e::temp_dir("render-figures");
   auto r = e2e::bench("figures " + short_run() + " --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* f : {"figure5_production_times.png", "figure6_goal_stats.png", "figure7_goal_schedule.png"})
+  for (const char* f : {"figure5_production_times.png", "figure6_goal_stats.png", "figure7_goal_schedule.png",
+                        "figure8_action_times.png"})
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   r = e2e::bench("figures " + out);
   EXPECT_EQ(r.code, 2) << "a folder without report.json: " << r.output;

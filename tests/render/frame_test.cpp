@@ -104,7 +104,8 @@ TEST(Frame, FullFrameGolden) {
 }
 
 // Tests that the figures draw plain data: a row per robot in the schedule, a row per class
-// with dispatched goals in the statistics, and the same pixels for the same data.
+// with dispatched goals in the statistics, a box per action that takes time (at most 16), and
+// the same pixels for the same data.
 TEST(Figures, DrawPlainData) {
   render::Schedule one{"default", 1, 1020, {{"C-R1", "FILL-CAP", 10, 60, false}}};
   render::Schedule three = one;
@@ -122,6 +123,23 @@ TEST(Figures, DrawPlainData) {
   const render::Image p = render::figure_production_times({{0, 140}, {1, 260}, {0, 110}}, 1);
   ASSERT_GT(p.w, 0);
   EXPECT_EQ(p.rgba.size(), size_t(p.w) * p.h * 4);
+  // Figure 8: actions that take no time (unlock, request-*) get no box, at most 16 boxes (the
+  // known actions first, then the others by name), and a box per action otherwise
+  const render::Image none = render::figure_action_times({}, 1);
+  EXPECT_EQ(render::figure_action_times({{"unlock", 0.6}, {"request-cs-mount-cap", 0.6}}, 1).rgba, none.rgba);
+  const render::Image moves = render::figure_action_times({{"move", 4.5}, {"move", 6}, {"unlock", 0.6}}, 1);
+  EXPECT_NE(moves.rgba, none.rgba);
+  EXPECT_EQ(render::figure_action_times({{"move", 4.5}, {"move", 6}}, 1).rgba, moves.rgba);
+  std::vector<render::ActionTime> many, first16;
+  for (int i = 19; i >= 0; --i) {
+    char name[8];
+    std::snprintf(name, sizeof name, "a%02d", i);
+    many.push_back({name, 2.0 + i});
+    if (i < 16) first16.push_back({name, 2.0 + i});
+  }
+  EXPECT_EQ(render::figure_action_times(many, 1).rgba, render::figure_action_times(first16, 1).rgba);
+  EXPECT_NE(render::figure_action_times(first16, 1).rgba,
+            render::figure_action_times(std::vector<render::ActionTime>(first16.begin() + 1, first16.end()), 1).rgba);
 }
 
 // Tests that an empty, a foreign, a truncated and a corrupt log each give an error naming the
