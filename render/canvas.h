@@ -17,6 +17,8 @@
 namespace rcll::render::detail {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kRobotRadius = 0.23;  // metres, as a robot is drawn
+constexpr Rgb kLabelText{30, 30, 34};  // machine names
 
 inline Rgb darker(Rgb c, double f = 0.55) { return Rgb{uint8_t(c.r * f), uint8_t(c.g * f), uint8_t(c.b * f)}; }
 inline Rgb lighter(Rgb c, double f = 0.5) {

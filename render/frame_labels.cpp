@@ -9,7 +9,6 @@
 
 namespace rcll::render::detail {
 namespace {
-constexpr double kRobotRadius = 0.23;  // metres, as render.cpp draws robots
 // Covering a machine's body hides its lights and pieces, but less than covering a label hides
 // the label: half the weight.
 constexpr double kMachineWeight = 0.5;
@@ -61,7 +60,7 @@ void Canvas::machine_labels(const std::string& name, const std::string& state, R
   const double fx0 = v_.px(-domain::kFieldHalfWidth), fx1 = v_.px(domain::kFieldHalfWidth);
   auto centre = [&](double tw) { return tw >= fx1 - fx0 ? fx0 + tw / 2 : std::clamp(mx, fx0 + tw / 2, fx1 - tw / 2); };
   const double ly = at.y0 + nsz * 0.62, nx = centre(nw), sx = centre(sw);
-  label(name, nx, ly, nsz, Rgb{30, 30, 34}, true);
+  label(name, nx, ly, nsz, kLabelText, true);
   if (!state.empty()) label(state, sx, ly + nsz * 1.05, ssz, state_color, bold);
   Box used{nx - nw / 2, at.y0, nx + nw / 2, at.y0 + nsz * 1.24};  // what the text covers
   if (!state.empty()) used = Box{std::min(used.x0, sx - sw / 2), at.y0, std::max(used.x1, sx + sw / 2), at.y1};

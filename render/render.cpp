@@ -29,7 +29,6 @@ using namespace detail;
 
 namespace {
 
-constexpr double kRobotRadius = 0.23;    // metres
 constexpr double kPieceRadius = 0.085;   // metres (drawn larger than life to stay visible)
 
 constexpr Rgb kGrid{196, 202, 208};
@@ -40,7 +39,6 @@ constexpr Rgb kOutline{20, 20, 24};
 constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kInactive{150, 150, 150};
 constexpr Rgb kHeaderText{240, 240, 240};
-constexpr Rgb kLabelText{30, 30, 34};
 constexpr Rgb kOutOfOrder{230, 20, 20};
 
 Rgb light_rgb(int which, int state) {  // which: 0 red, 1 yellow, 2 green
