@@ -65,6 +65,20 @@ std::string bench_class(const std::string& c) {
   return c;
 }
 
+GoalTally read_tally(domain::YamlMap& m) {
+  GoalTally s;
+  s.finished = m.get<int>("finished");
+  s.failed = m.get<int>("failed", 0);
+  s.t_finished = m.get<double>("time_finished");
+  s.t_failed = m.get<double>("time_failed", 0.0);
+  if (s.finished < 0) m.fail("finished", "expected a count >= 0");
+  if (s.failed < 0) m.fail("failed", "expected a count >= 0");
+  if (!(s.t_finished >= 0)) m.fail("time_finished", "expected summed seconds >= 0");
+  if (!(s.t_failed >= 0)) m.fail("time_failed", "expected summed seconds >= 0");
+  m.finish();
+  return s;
+}
+
 Reference load_reference(const std::string& file) {
   using domain::YamlMap;
   YamlMap root = YamlMap::load_file(file);
@@ -82,18 +96,8 @@ Reference load_reference(const std::string& file) {
                     "stand for PRODUCE-CX, DISCARD-UNKNOWN and WAIT-FOR-MPS-PROCESS; the bench's: " + known + ")");
     }
     YamlMap g = goals.map(k);
-    GoalTally s;
-    s.finished = g.get<int>("finished");
-    s.failed = g.get<int>("failed", 0);
-    s.t_finished = g.get<double>("time_finished");
-    s.t_failed = g.get<double>("time_failed", 0.0);
-    if (s.finished < 0) g.fail("finished", "expected a count >= 0");
-    if (s.failed < 0) g.fail("failed", "expected a count >= 0");
-    if (!(s.t_finished >= 0)) g.fail("time_finished", "expected summed seconds >= 0");
-    if (!(s.t_failed >= 0)) g.fail("time_failed", "expected summed seconds >= 0");
-    g.finish();
     r.order.push_back(k);
-    r.goals[k] = s;
+    r.goals[k] = read_tally(g);
     if (std::find(paper.targets.begin(), paper.targets.end(), k) != paper.targets.end()) r.targets.push_back(k);
   }
   YamlMap game = root.map_or_empty("game");
@@ -118,6 +122,7 @@ Reference load_reference(const std::string& file) {
     r.c0_hi = v[1];
   }
   game.finish();
+  read_reference_actions(root, r);
   root.finish();
   return r;
 }
@@ -144,7 +149,7 @@ std::string reference_yaml(const Reference& r) {
   }
   os << "}\n";
   std::snprintf(b, sizeof b, "  c0_production_s: [%g, %g]\n", r.c0_lo, r.c0_hi);
-  os << b;
+  os << b << reference_actions_yaml(r);
   return os.str();
 }
 
@@ -353,6 +358,7 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   }
   goal_rows(ref, bench, per_run, c);
   game_figures(ref, c);
+  c.action_refs = action_ref_rows(reports, ref);
   std::tie(c.score_lo, c.score_hi) = ratio_interval(run_scores, 2000);
   return c;
 }
@@ -417,7 +423,7 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
     std::snprintf(b, sizeof b, " %s %d, %.2f;", a.group.c_str(), a.n, a.rate());
     os << b;
   }
-  os << "\n\n";
+  os << "\n\n" << format_action_refs(c, ref);
   os << "game figures        bench        " << ref.name << "\n";
   std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s", c.score_mean, ref.score_mean,
                 std::fabs(c.score_mean - ref.score_mean) <= 30 ? "ok (within 30)" : "MISS (target within 30)");

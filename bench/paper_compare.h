@@ -12,6 +12,9 @@
 //     score_reldev: 0.43       # standard deviation / mean of the score per game
 //     deliveries: {C0: 33, C1: 3, C2: 6, C3: 0}   # over all games (shares are compared)
 //     c0_production_s: [150, 240]                 # where most C0 productions lie, s
+//   actions:                   # optional, a team's own skill logs: per action of the bench
+//     wp-get: {finished: 480, failed: 90, time_finished: 8100, time_failed: 1400}
+//     ...                      # (finished = executed successfully; times: summed seconds)
 //
 // `rcll-bench report --print-reference` writes the paper's numbers in that format.
 #include <map>
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "bench/report_schema.h"
+#include "domain/yaml_reader.h"
 
 namespace rcll::bench {
 
@@ -32,6 +36,8 @@ struct Reference {
   double score_mean = 0, score_median = 0, score_reldev = 0;
   std::map<std::string, int> deliveries;       // C0..C3 over all games
   double c0_lo = 0, c0_hi = 0;                 // most C0 productions lie in [lo, hi] s
+  std::vector<std::string> action_order;       // the reference's own actions (none in the paper's)
+  std::map<std::string, GoalTally> actions;    // by action name: finished = executed successfully
 };
 
 /// The paper's Figure 6 and section 7 (Carologistics, RoboCup 2019).
@@ -78,6 +84,16 @@ struct Comparison {
   std::vector<ActionRow> action_skills;
   std::vector<double> c0_times;                // production time of each delivered C0, s
   double c0_in_range = 0;                      // share of c0_times within the reference range
+  /// Per action of the reference's own `actions:` (a team's skill logs): the bench's successful
+  /// (FINAL) and failed ones beside the reference's; marked as a goal class would be (t-ratio of
+  /// the successful ones in 0.75..1.33, |d-rate| <= 0.12), not part of the verdict.
+  struct ActionRefRow {
+    std::string action;
+    GoalTally bench, ref;
+    double time_ratio = 0, rate_delta = 0;
+    bool ok = false;
+  };
+  std::vector<ActionRefRow> action_refs;
 };
 
 /// The 95 % percentile bootstrap interval of a pooled failure rate, resampling whole runs
@@ -89,6 +105,17 @@ std::pair<double, double> rate_interval(const std::vector<GoalTally>& per_run, i
 /// reference's own rate is for its goal count (the paper's MOUNT-CAP: 12 of 29, 0.26..0.59);
 /// {-1, -1} without goals.
 std::pair<double, double> wilson_interval(int failed, int finished);
+
+/// A reference file's {finished, failed, time_finished, time_failed} (failed and time_failed
+/// default to 0), checked (counts and seconds >= 0, no other key).
+GoalTally read_tally(domain::YamlMap& m);
+/// The reference's own action numbers (action_reference.cpp): reads `actions:` of a reference
+/// file (refusing an action the bench does not have, with the list of its actions); the rows of
+/// the bench's actions beside them; their table; their lines in the file format.
+void read_reference_actions(domain::YamlMap& root, Reference& r);
+std::vector<Comparison::ActionRefRow> action_ref_rows(const std::vector<Report>& reports, const Reference& ref);
+std::string format_action_refs(const Comparison& c, const Reference& ref);
+std::string reference_actions_yaml(const Reference& r);
 
 /// Aggregates report.json objects (teams that scored or acted count as team-games).
 Comparison compare(const std::vector<Report>& reports, const Reference& ref);

@@ -192,5 +192,56 @@ TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
   std::remove(bad.c_str());
 }
 
+// Tests a team's own action numbers (`actions:`): each compared with the bench's successful and
+// failed actions of that name (counted from the fixture independently: wp-get 35 / 1 in 711.0 s,
+// move 81 / 8 in 450.6 s), written back by reference_yaml, an unknown action refused with the
+// list of the bench's, and no action table against the paper (it has no numbers per action).
+TEST(PaperCompare, ReferenceActionsFromATeamsLogs) {
+  const auto dir = rcll_test::scratch_root();
+  const std::string f = (dir / "rcll-ref-actions.yaml").string();
+  std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 10, failed: 10, time_finished: 600, time_failed: 300}\n"
+                      "actions:\n  wp-get: {finished: 40, failed: 10, time_finished: 800}\n"
+                      "  move: {finished: 100, failed: 2, time_finished: 500, time_failed: 9}\n";
+  const Reference ref = load_reference(f);
+  ASSERT_EQ(ref.action_order, (std::vector<std::string>{"wp-get", "move"}));
+  EXPECT_DOUBLE_EQ(ref.actions.at("move").t_failed, 9);
+  const Comparison c = compare({fixture()}, ref);
+  ASSERT_EQ(c.action_refs.size(), 2u);
+  const auto& get = c.action_refs[0];
+  EXPECT_EQ(get.bench.finished, 35);
+  EXPECT_EQ(get.bench.failed, 1);
+  EXPECT_NEAR(get.time_ratio, (711.0 / 35) / 20.0, 1e-9);
+  EXPECT_NEAR(get.rate_delta, 1.0 / 36 - 0.2, 1e-9);
+  EXPECT_FALSE(get.ok) << "the bench's wp-get fails 0.17 less than the team's";
+  const auto& move = c.action_refs[1];
+  EXPECT_EQ(move.bench.finished, 81);
+  EXPECT_EQ(move.bench.failed, 8);
+  EXPECT_NEAR(move.time_ratio, (450.6 / 81) / 5.0, 1e-9);
+  EXPECT_TRUE(move.ok);
+  const std::string text = format_comparison(c, ref);
+  EXPECT_NE(text.find("actions beside " + f), std::string::npos) << text;
+  EXPECT_NE(text.find("wp-get            |    35     1  0.03   20.3s |    40    10  0.20   20.0s |   1.02  -0.17  off"),
+            std::string::npos) << text;
+  // the file format keeps them
+  const std::string back = (dir / "rcll-ref-actions-back.yaml").string();
+  std::ofstream(back) << reference_yaml(ref);
+  EXPECT_EQ(load_reference(back).actions.at("wp-get").failed, 10);
+  // the paper has none: no table, and its file has no actions section
+  EXPECT_EQ(format_comparison(compare({fixture()}, paper_reference()), paper_reference()).find("actions beside"),
+            std::string::npos);
+  EXPECT_EQ(reference_yaml(paper_reference()).find("actions:"), std::string::npos);
+  // an action the bench does not have, and a negative count, are refused with file, line, key
+  std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 1, time_finished: 6}\nactions:\n  wp-grab: {finished: 4, time_finished: 40}\n";
+  std::string m = rcll_test::refusal_of([&] { load_reference(f); });
+  EXPECT_NE(m.find("rcll-ref-actions.yaml:4:"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'actions.wp-grab': no action of the bench is called that"), std::string::npos) << m;
+  EXPECT_NE(m.find("wp-get-shelf"), std::string::npos) << "names the bench's actions: " << m;
+  std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 1, time_finished: 6}\nactions:\n  move: {finished: 4, failed: -1, time_finished: 40}\n";
+  m = rcll_test::refusal_of([&] { load_reference(f); });
+  EXPECT_NE(m.find("key 'actions.move.failed': expected a count >= 0"), std::string::npos) << m;
+  std::remove(f.c_str());
+  std::remove(back.c_str());
+}
+
 }  // namespace
 }  // namespace rcll::bench
