@@ -98,8 +98,9 @@ class Canvas {
                       double my);
   // A label for `text` is at b: later labels keep clear of it (layout_), placed_labels_ has it.
   void add_label(const std::string& text, const Box& b);
-  // Starts the frame's label layout: the field's bounds, machine bodies blocked.
+  // Starts the frame's label layout: the field's bounds, machine bodies blocked (frame_labels.cpp).
   void start_label_layout(const domain::FieldLayout& layout);
+  // After the machine labels: what they cover, the bodies and the robots, for the robots' labels.
   void block_robots(const rcll::world_state_t& ws);
   std::vector<Spot> robot_label_spots(const rcll::robot_state_t& r, double w, double h) const;
 
@@ -128,6 +129,7 @@ class Canvas {
   std::vector<Label> labels_;
   LabelLayout layout_;
   std::vector<LabelBox> placed_labels_;
+  std::vector<Box> machine_boxes_;  // this frame's machine bodies (their bounding boxes, pixels)
 };
 
 }  // namespace rcll::render::detail

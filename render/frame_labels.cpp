@@ -15,10 +15,15 @@ constexpr double kMachineWeight = 0.5;
 constexpr double kRobotWeight = 1.0;
 }  // namespace
 
+// Machine labels are placed first, against the machines' bodies and the fixed-width blocks of
+// the machine labels before them only: so where they go depends on the layout alone, never on
+// the states shown (a replay does not see them jump). Robot labels are then placed against
+// what the machine labels really cover, the bodies and the robots.
 void Canvas::start_label_layout(const domain::FieldLayout& layout) {
   const double H = domain::kFieldHalfWidth, Y = domain::kFieldHeight;
   layout_.reset(Box{v_.px(-H), v_.py(Y), v_.px(H), v_.py(0)});
   placed_labels_.clear();
+  machine_boxes_.clear();
   const double d = domain::kMachineDepth / 2, w = domain::kMachineWidth / 2;
   for (const auto& m : layout.machines) {  // each machine's bounding box
     const domain::Pose2 p = domain::machine_pose(m.zone, m.rotation);
@@ -29,11 +34,16 @@ void Canvas::start_label_layout(const domain::FieldLayout& layout) {
         b = Box{std::min(b.x0, v_.px(q.x())), std::min(b.y0, v_.py(q.y())), std::max(b.x1, v_.px(q.x())),
                 std::max(b.y1, v_.py(q.y()))};
       }
+    machine_boxes_.push_back(b);
     layout_.block(b, kMachineWeight);
   }
 }
 
 void Canvas::block_robots(const rcll::world_state_t& ws) {
+  const double H = domain::kFieldHalfWidth, Y = domain::kFieldHeight;
+  layout_.reset(Box{v_.px(-H), v_.py(Y), v_.px(H), v_.py(0)});
+  for (const Box& b : machine_boxes_) layout_.block(b, kMachineWeight);
+  for (const LabelBox& l : placed_labels_) layout_.add(Box{l.x0, l.y0, l.x1, l.y1});
   const double R = (kRobotRadius + 0.02) * v_.scale;
   for (const auto& r : ws.robots) layout_.block(box_at(v_.px(r.x), v_.py(r.y), 2 * R, 2 * R), kRobotWeight);
 }
@@ -64,7 +74,8 @@ void Canvas::machine_labels(const std::string& name, const std::string& state, R
   if (!state.empty()) label(state, sx, ly + nsz * 1.05, ssz, state_color, bold);
   Box used{nx - nw / 2, at.y0, nx + nw / 2, at.y0 + nsz * 1.24};  // what the text covers
   if (!state.empty()) used = Box{std::min(used.x0, sx - sw / 2), at.y0, std::max(used.x1, sx + sw / 2), at.y1};
-  add_label(name, used);
+  layout_.add(at);  // later machines keep clear of the fixed-width block (block_robots swaps in `used`)
+  placed_labels_.push_back(LabelBox{name, used.x0, used.y0, used.x1, used.y1});
 }
 
 std::vector<Spot> Canvas::robot_label_spots(const rcll::robot_state_t& r, double w, double h) const {

@@ -111,3 +111,40 @@ TEST(LabelLayout, CrowdedFrameLabelsDoNotOverlap) {
     }
   }
 }
+
+// Tests that two machines side by side get labels that do not cover each other (the second one's
+// go above it), and that a machine's labels stay where they are when its state line grows from
+// IDLE to PROCESSING RETRIEVE CAP (they are placed with a fixed width, so a replay does not see
+// them jump).
+TEST(LabelLayout, NeighbouringMachinesAndStableMachineLabels) {
+  if (!rcll::render::text_available()) GTEST_SKIP() << "labels need FreeType and DejaVuSans";
+  rcll::domain::FieldLayout layout;  // C_Z12 and M_Z12: 1 m apart across the centre line
+  layout.machines.push_back({"C-CS1", *rcll::domain::zone_from_name("C_Z12"), 90, 0});
+  layout.machines.push_back({"M-CS1", *rcll::domain::zone_from_name("M_Z12"), 90, 0});
+  rcll::render::Scene sc = rcll::render::fixture::full_scene();
+  sc.ws.robots.clear();
+  sc.ws.nrobots = 0;
+  sc.machines.clear();
+  for (const char* n : {"C-CS1", "M-CS1"}) {
+    rcll::machine_t m{};
+    m.name = n;
+    m.state = "IDLE";
+    sc.machines[n] = m;
+  }
+  rcll::render::FrameOptions o;
+  rcll::render::FrameRenderer fr(o);
+  fr.draw(layout, sc);
+  const std::vector<rcll::render::LabelBox> idle = fr.labels();
+  ASSERT_EQ(idle.size(), 2u);
+  const Box a{idle[0].x0, idle[0].y0, idle[0].x1, idle[0].y1}, b{idle[1].x0, idle[1].y0, idle[1].x1, idle[1].y1};
+  EXPECT_DOUBLE_EQ(a.overlap(b), 0.0);
+  EXPECT_LT(b.y1, a.y0) << "M-CS1's labels go above its machine, C-CS1's stay below";
+  sc.machines["C-CS1"].state = "PROCESSING";
+  sc.prepared["C-CS1"] = "RETRIEVE CAP";
+  fr.draw(layout, sc);
+  const std::vector<rcll::render::LabelBox> busy = fr.labels();
+  ASSERT_EQ(busy.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_DOUBLE_EQ(busy[i].y0, idle[i].y0) << busy[i].text;
+  EXPECT_GT(busy[0].x1 - busy[0].x0, idle[0].x1 - idle[0].x0) << "the longer state line is wider";
+}
+
