@@ -130,6 +130,8 @@ int cmd_report(const std::string& dir, bool force) {
   }
   std::printf("\n");
   std::fputs(goal_table(rep).c_str(), stdout);
+  std::printf("\n");
+  std::fputs(action_table(rep).c_str(), stdout);
   return kExitOk;
 }
 
@@ -326,7 +328,8 @@ int cmd_report_args(const ReportArgs& r) {
 
 void add_report_command(CLI::App& app, Selected& selected) {
   auto r = std::make_shared<ReportArgs>();
-  auto* report = app.add_subcommand("report", "print a run's summary and the per-goal-class table (paper Figure 6)");
+  auto* report = app.add_subcommand("report", "print a run's summary, the per-goal-class table (paper Figure 6) and "
+                                               "the per-action table (done, failed, times)");
   report->add_option("run_dir", r->dirs, "run directory (several, or folders of run directories, with --against)");
   report->add_option("--against", r->against,
                      "'paper' (Figure 6 and section 7 of the 2019 CX paper) or a reference YAML of a team's own "

@@ -2,12 +2,15 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "bench/cli.h"
 #include "bus/exit_codes.h"
@@ -171,6 +174,37 @@ std::string goal_table(const Report& report) {
     total += r;
   }
   row("total", total);
+  return os.str();
+}
+
+std::string action_table(const Report& report) {
+  struct Tally {
+    int failed = 0;
+    std::vector<double> done;  // seconds of each successful one
+  };
+  std::map<std::string, Tally> by;
+  for (const auto& a : report.actions) {
+    Tally& t = by[a.name];
+    if (a.outcome == ActionOutcome::Final) t.done.push_back(a.end - a.start);
+    else ++t.failed;
+  }
+  std::ostringstream os;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-26s %8s %8s %9s %10s %10s %10s\n", "action", "done", "failed", "fail rate",
+                "mean time", "median", "90 %");
+  os << line;
+  for (auto& [name, t] : by) {
+    std::sort(t.done.begin(), t.done.end());
+    const std::size_t n = t.done.size();
+    double sum = 0;
+    for (double d : t.done) sum += d;
+    auto at = [&](double q) {  // nearest rank: the smallest time with at least q of them at or below it
+      return n ? t.done[std::min(n, static_cast<std::size_t>(std::max(1.0, std::ceil(q * n)))) - 1] : 0.0;
+    };
+    std::snprintf(line, sizeof line, "%-26s %8zu %8d %8.1f%% %9.1fs %9.1fs %9.1fs\n", name.c_str(), n, t.failed,
+                  n + t.failed ? 100.0 * t.failed / (n + t.failed) : 0.0, n ? sum / n : 0.0, at(0.5), at(0.9));
+    os << line;
+  }
   return os.str();
 }
 

@@ -53,5 +53,9 @@ ReportAndAudit report_and_audit(const domain::Scenario& scenario, const std::str
 int load_run_report(const std::string& dir, bool force, Report& rep);
 /// The paper's Figure 6 table (per goal class: finished, failed, times, failure rate, mean time).
 std::string goal_table(const Report& report);
+/// Per action (by name): done (FINAL) and failed, failure rate, and the mean, median and 90th
+/// percentile time of the done ones: the numbers to set beside a team's skill logs (the
+/// `actions:` of a reference file) and what Figure 8 draws.
+std::string action_table(const Report& report);
 
 }  // namespace rcll::bench

@@ -2,10 +2,12 @@
 // hand-counted fixture report, and the figures drawn from it (5-8) against their golden images.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 
 #include "bench/figure_data.h"
+#include "bench/report.h"
 #include "render/render.h"
 
 namespace rcll::bench {
@@ -58,6 +60,21 @@ TEST(FigureData, FromFixedReport) {
   EXPECT_DOUBLE_EQ(at[0].seconds, 8.5);
   EXPECT_EQ(at[2].action, "wp-put");
   EXPECT_DOUBLE_EQ(at[2].seconds, 14.0);
+}
+
+// Tests `rcll-bench report`'s action table on the fixed report: a row per action name, done
+// and failed counted apart, the failure rate, and mean, median and 90th percentile (nearest rank)
+// of the done ones.
+TEST(FigureData, ActionTableOfFixedReport) {
+  const std::string t = action_table(small_report());
+  EXPECT_NE(t.find("action                         done   failed fail rate  mean time     median       90 %"),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("move                              2        0      0.0%       7.2s       6.0s       8.5s"),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("wp-put                            1        1     50.0%      14.0s      14.0s      14.0s"),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("unlock                            1        0"), std::string::npos) << t;
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 5) << "a header and four actions: " << t;
 }
 
 // Tests that each figure drawn from the fixed report is byte-identical to its golden image.
