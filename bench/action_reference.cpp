@@ -47,11 +47,9 @@ std::vector<Comparison::ActionRefRow> action_ref_rows(const std::vector<Report>&
   std::vector<Comparison::ActionRefRow> rows;
   for (const auto& name : ref.action_order) {
     Comparison::ActionRefRow row{name, bench[name], ref.actions.at(name)};
-    if (row.ref.mean_finished() > 0 && row.bench.finished > 0)
-      row.time_ratio = row.bench.mean_finished() / row.ref.mean_finished();
+    row.time_ratio = time_ratio(row.bench, row.ref);
     row.rate_delta = row.bench.failure_rate() - row.ref.failure_rate();
-    row.ok = row.bench.n() > 0 && row.ref.n() > 0 && row.time_ratio >= 0.75 && row.time_ratio <= 1.33 &&
-             row.rate_delta >= -0.12 && row.rate_delta <= 0.12;
+    row.ok = row.bench.n() > 0 && row.ref.n() > 0 && on_target(row.time_ratio, row.rate_delta);
     rows.push_back(row);
   }
   return rows;

@@ -58,6 +58,14 @@ Reference paper_reference() {
   return r;
 }
 
+bool on_target(double time_ratio, double rate_delta) {
+  return time_ratio >= 0.75 && time_ratio <= 1.33 && std::fabs(rate_delta) <= 0.12 + 1e-12;
+}
+
+double time_ratio(const GoalTally& bench, const GoalTally& ref) {
+  return ref.mean_finished() > 0 && bench.finished ? bench.mean_finished() / ref.mean_finished() : 0;
+}
+
 std::string bench_class(const std::string& c) {
   if (c == "MOUNT-CAP") return "PRODUCE-CX";
   if (c == "DISCARD") return "DISCARD-UNKNOWN";
@@ -256,9 +264,9 @@ void goal_rows(const Reference& ref, const std::map<std::string, GoalTally>& ben
     auto it = bench.find(bench_class(cls));
     if (it != bench.end()) row.bench = it->second;
     row.target = std::find(ref.targets.begin(), ref.targets.end(), cls) != ref.targets.end();
-    row.time_ratio = row.ref.mean_finished() > 0 && row.bench.finished ? row.bench.mean_finished() / row.ref.mean_finished() : 0;
+    row.time_ratio = time_ratio(row.bench, row.ref);
     row.rate_delta = row.bench.failure_rate() - row.ref.failure_rate();
-    row.ok = row.time_ratio >= 0.75 && row.time_ratio <= 1.33 && std::fabs(row.rate_delta) <= 0.12 + 1e-12;
+    row.ok = on_target(row.time_ratio, row.rate_delta);
     std::vector<GoalTally> runs;
     for (const auto& r : per_run) runs.push_back(r.count(bench_class(cls)) ? r.at(bench_class(cls)) : GoalTally{});
     std::tie(row.rate_lo, row.rate_hi) = rate_interval(runs);

@@ -47,6 +47,12 @@ Reference load_reference(const std::string& file);
 /// The paper's reference in the file format.
 std::string reference_yaml(const Reference& r);
 
+/// The target for a goal class (and the mark of an action row): the bench's mean time of
+/// finished ones within 0.75..1.33 of the reference's and its failure rate within 0.12.
+bool on_target(double time_ratio, double rate_delta);
+/// bench / reference mean time of the finished ones (0 when either has none).
+double time_ratio(const GoalTally& bench, const GoalTally& ref);
+
 /// The bench class a reference class is measured on (MOUNT-CAP -> PRODUCE-CX, ...).
 std::string bench_class(const std::string& reference_class);
 

@@ -102,24 +102,36 @@ double value_axis(Raster& R, double L, double Rr, double T, double B, double hi,
   return top;
 }
 
-// One box plot of sorted values v at column cx, bw wide, on the value axis Y: the box from the
-// first to the third quartile with the median, whiskers to the last values within 1.5 IQR,
-// dots beyond them; dots above the pixel row y_top are not drawn: returns how many.
+// The p-quantile of sorted, non-empty values: linear interpolation between order statistics.
+double quantile(const std::vector<double>& v, double p) {
+  const double i = p * (v.size() - 1);
+  const size_t a = size_t(std::floor(i));
+  const size_t b = std::min(v.size() - 1, a + 1);
+  return v[a] + (v[b] - v[a]) * (i - a);
+}
+
+// What a box plot of sorted, non-empty values shows: quartiles, median, and the whiskers' ends
+// (the last values within 1.5 IQR of the box).
+struct BoxStats {
+  double q1, med, q3, lo, up;
+};
+BoxStats box_stats(const std::vector<double>& v) {
+  const double q1 = quantile(v, 0.25), q3 = quantile(v, 0.75), iqr = q3 - q1;
+  BoxStats s{q1, quantile(v, 0.5), q3, v.front(), v.back()};
+  for (double x : v)
+    if (x >= q1 - 1.5 * iqr) { s.lo = x; break; }
+  for (auto it = v.rbegin(); it != v.rend(); ++it)
+    if (*it <= q3 + 1.5 * iqr) { s.up = *it; break; }
+  return s;
+}
+
+// One box plot of sorted values v at column cx, bw wide, on the value axis Y (box_stats):
+// the box from the first to the third quartile with the median, the whiskers, dots beyond
+// them; dots above the pixel row y_top are not drawn: returns how many.
 template <class Axis>
 int box_plot(Raster& R, const std::vector<double>& v, double cx, double bw, Axis Y, Rgb fill, double y_top = -1e18) {
   if (v.empty()) return 0;
-  auto q = [&](double p) {  // linear interpolation between order statistics
-    const double i = p * (v.size() - 1);
-    const size_t a = size_t(std::floor(i));
-    const size_t b = std::min(v.size() - 1, a + 1);
-    return v[a] + (v[b] - v[a]) * (i - a);
-  };
-  const double q1 = q(0.25), med = q(0.5), q3 = q(0.75), iqr = q3 - q1;
-  double lo = v.front(), up = v.back();
-  for (double x : v)
-    if (x >= q1 - 1.5 * iqr) { lo = x; break; }
-  for (auto it = v.rbegin(); it != v.rend(); ++it)
-    if (*it <= q3 + 1.5 * iqr) { up = *it; break; }
+  const auto [q1, med, q3, lo, up] = box_stats(v);
   R.vline(cx, Y(up), Y(q3), kAxis);
   R.vline(cx, Y(q1), Y(lo), kAxis);
   R.hline(cx - bw / 4, cx + bw / 4, Y(up), kAxis);
@@ -367,7 +379,7 @@ std::vector<std::pair<std::string, std::vector<double>>> action_boxes(const std:
     std::vector<double> v = std::move(it->second);
     by.erase(it);
     std::sort(v.begin(), v.end());
-    if (v[std::min(v.size() - 1, size_t(0.9 * (v.size() - 1) + 0.5))] >= 1.5 && out.size() < kMaxActionBoxes)
+    if (quantile(v, 0.9) >= 1.5 && out.size() < kMaxActionBoxes)
       out.emplace_back(name, std::move(v));
   };
   for (const char* a : kActionOrder) take(a);
@@ -386,9 +398,7 @@ Image figure_action_times(const std::vector<ActionTime>& times, std::size_t game
   double hi = 1;  // the axis reaches the highest upper whisker, not the rare far outlier
   for (const auto& [a, v] : boxes) {
     n += v.size();
-    const double q1 = v[v.size() / 4], q3 = v[(3 * v.size()) / 4];
-    for (auto it = v.rbegin(); it != v.rend(); ++it)
-      if (*it <= q3 + 1.5 * (q3 - q1)) { hi = std::max(hi, *it); break; }
+    hi = std::max(hi, box_stats(v).up);
   }
   R.text("Durations of successfully executed actions", W / 2.0, 24, 18, kInk, Face::Bold, Align::Centre);
   R.text(std::to_string(n) + " actions from " + std::to_string(games) + (games == 1 ? " game" : " games") +
