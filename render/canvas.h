@@ -98,6 +98,8 @@ class Canvas {
                       double my);
   // A label for `text` is at b: later labels keep clear of it (layout_), placed_labels_ has it.
   void add_label(const std::string& text, const Box& b);
+  // The field's rectangle in pixels (where labels must stay).
+  Box field_box() const;
   // Starts the frame's label layout: the field's bounds, machine bodies blocked (frame_labels.cpp).
   void start_label_layout(const domain::FieldLayout& layout);
   // After the machine labels: what they cover, the bodies and the robots, for the robots' labels.

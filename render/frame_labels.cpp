@@ -19,9 +19,13 @@ constexpr double kRobotWeight = 1.0;
 // the machine labels before them only: so where they go depends on the layout alone, never on
 // the states shown (a replay does not see them jump). Robot labels are then placed against
 // what the machine labels really cover, the bodies and the robots.
-void Canvas::start_label_layout(const domain::FieldLayout& layout) {
+Box Canvas::field_box() const {
   const double H = domain::kFieldHalfWidth, Y = domain::kFieldHeight;
-  layout_.reset(Box{v_.px(-H), v_.py(Y), v_.px(H), v_.py(0)});
+  return Box{v_.px(-H), v_.py(Y), v_.px(H), v_.py(0)};
+}
+
+void Canvas::start_label_layout(const domain::FieldLayout& layout) {
+  layout_.reset(field_box());
   placed_labels_.clear();
   machine_boxes_.clear();
   const double d = domain::kMachineDepth / 2, w = domain::kMachineWidth / 2;
@@ -40,8 +44,7 @@ void Canvas::start_label_layout(const domain::FieldLayout& layout) {
 }
 
 void Canvas::block_robots(const rcll::world_state_t& ws) {
-  const double H = domain::kFieldHalfWidth, Y = domain::kFieldHeight;
-  layout_.reset(Box{v_.px(-H), v_.py(Y), v_.px(H), v_.py(0)});
+  layout_.reset(field_box());
   for (const Box& b : machine_boxes_) layout_.block(b, kMachineWeight);
   for (const LabelBox& l : placed_labels_) layout_.add(Box{l.x0, l.y0, l.x1, l.y1});
   const double R = (kRobotRadius + 0.02) * v_.scale;
@@ -67,7 +70,7 @@ void Canvas::machine_labels(const std::string& name, const std::string& state, R
   const double bh = nsz * (0.62 + 1.05) + ssz * 0.62, gap = 0.44 * v_.scale - nsz * 0.62;
   const Box at = layout_.choose(room, bh, {{mx, my + gap + bh / 2}, {mx, my - gap - bh / 2}});
   // Each line centred on the machine, moved in only as far as its own text needs.
-  const double fx0 = v_.px(-domain::kFieldHalfWidth), fx1 = v_.px(domain::kFieldHalfWidth);
+  const double fx0 = field_box().x0, fx1 = field_box().x1;
   auto centre = [&](double tw) { return tw >= fx1 - fx0 ? fx0 + tw / 2 : std::clamp(mx, fx0 + tw / 2, fx1 - tw / 2); };
   const double ly = at.y0 + nsz * 0.62, nx = centre(nw), sx = centre(sw);
   label(name, nx, ly, nsz, kLabelText, true);
