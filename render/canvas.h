@@ -6,7 +6,9 @@
 #include <GL/osmesa.h>
 
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/label_layout.h"
@@ -132,6 +134,9 @@ class Canvas {
   LabelLayout layout_;
   std::vector<LabelBox> placed_labels_;
   std::vector<Box> machine_boxes_;  // this frame's machine bodies (their bounding boxes, pixels)
+  // FrameOptions::steady_labels: the spot (robot_label_spots index) each robot's goal box took
+  // in the frame before, keyed by (team, robot); robots without a box in a frame are dropped.
+  std::map<std::pair<int, int>, std::size_t> robot_spot_, robot_spot_next_;
 };
 
 }  // namespace rcll::render::detail

@@ -49,6 +49,8 @@ void Canvas::block_robots(const rcll::world_state_t& ws) {
   for (const LabelBox& l : placed_labels_) layout_.add(Box{l.x0, l.y0, l.x1, l.y1});
   const double R = (kRobotRadius + 0.02) * v_.scale;
   for (const auto& r : ws.robots) layout_.block(box_at(v_.px(r.x), v_.py(r.y), 2 * R, 2 * R), kRobotWeight);
+  robot_spot_.swap(robot_spot_next_);  // the frame before's places (steady_labels)
+  robot_spot_next_.clear();
 }
 
 void Canvas::add_label(const std::string& text, const Box& b) {
@@ -97,7 +99,13 @@ void Canvas::robot_label(const rcll::robot_state_t& r, const std::string& text, 
   const double tw = text_width(text, size, bold ? Face::Bold : Face::Regular);
   if (tw <= 0) return;
   const double w = std::ceil(tw) + 6, h = std::ceil(size * 1.24);
-  const Box b = layout_.choose(w, h, robot_label_spots(r, w, h));
+  const std::pair<int, int> key{r.team, r.robot};
+  int keep = -1;
+  if (opts_.steady_labels)
+    if (auto it = robot_spot_.find(key); it != robot_spot_.end()) keep = static_cast<int>(it->second);
+  std::size_t chosen = 0;
+  const Box b = layout_.choose(w, h, robot_label_spots(r, w, h), keep, &chosen);
+  if (opts_.steady_labels) robot_spot_next_[key] = chosen;
   add_label(text, b);
   const double x0 = std::floor(b.x0), y0 = std::floor(b.y0);
   // A box a line further out gets a leader line from the robot's edge to the box's nearest point.

@@ -35,19 +35,30 @@ double LabelLayout::cost(const Box& b) const {
   return c;
 }
 
-Box LabelLayout::choose(double w, double h, const std::vector<Spot>& spots) const {
+Box LabelLayout::choose(double w, double h, const std::vector<Spot>& spots, int keep, std::size_t* chosen) const {
   if (spots.empty()) throw std::logic_error("LabelLayout::choose: no candidate spot");
+  auto at = [&](std::size_t i) { return inside(box_at(spots[i].cx, spots[i].cy, w, h)); };
+  if (keep >= 0 && static_cast<std::size_t>(keep) < spots.size()) {
+    const Box b = at(static_cast<std::size_t>(keep));
+    if (cost(b) <= 0) {
+      if (chosen) *chosen = static_cast<std::size_t>(keep);
+      return b;
+    }
+  }
   Box best{};
   double best_cost = 0;
+  std::size_t best_i = 0;
   for (std::size_t i = 0; i < spots.size(); ++i) {
-    const Box b = inside(box_at(spots[i].cx, spots[i].cy, w, h));
+    const Box b = at(i);
     const double c = cost(b);
     if (i == 0 || c < best_cost) {
       best = b;
       best_cost = c;
+      best_i = i;
     }
     if (c <= 0) break;
   }
+  if (chosen) *chosen = best_i;
   return best;
 }
 

@@ -7,6 +7,7 @@
 // covers least. Pure arithmetic in pixels (no GL, no text): the canvas measures the text and
 // blocks what labels should keep clear of (machine bodies, robots). Deterministic: the result
 // depends only on the order of the calls.
+#include <cstddef>
 #include <vector>
 
 namespace rcll::render::detail {
@@ -40,7 +41,11 @@ class LabelLayout {
   /// Where a w x h label goes: at the first spot (shifted into the bounds) that covers
   /// nothing, else at the spot that covers the least weighted area (the first of equals).
   /// `spots` must not be empty. Places nothing.
-  Box choose(double w, double h, const std::vector<Spot>& spots) const;
+  Box choose(double w, double h, const std::vector<Spot>& spots) const { return choose(w, h, spots, -1, nullptr); }
+  /// choose(), except that spot `keep` (an index into spots; -1 none) wins whenever it covers
+  /// nothing: a label that stays where it was in the frame before. *chosen (if given) is the
+  /// index of the spot that won.
+  Box choose(double w, double h, const std::vector<Spot>& spots, int keep, std::size_t* chosen) const;
   /// A placed label: it blocks later labels with weight 1.
   void add(const Box& b);
   /// choose() and add() in one.

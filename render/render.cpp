@@ -515,7 +515,9 @@ int render_replay(const std::string& log_path, const domain::FieldLayout& layout
   if (!(w.from_s >= 0) || !(w.to_s >= w.from_s))
     throw std::runtime_error("render: replay window must have 0 <= from <= to");
   ensure_dir(out_dir);
-  Canvas canvas(opts);
+  FrameOptions steady = opts;
+  steady.steady_labels = true;  // a replay is one sequence: goal boxes stay where they were
+  Canvas canvas(steady);
   int index = 0;
   const size_t n = w.to_s >= 1e15 ? size_t(-1) : size_t(std::floor((w.to_s - w.from_s) / w.every_s + 1e-9)) + 1;
   return walk_log(

@@ -46,6 +46,10 @@ struct FrameOptions {
   int height = 720;     // pixels; the top header_px rows hold the header line
   bool labels = true;   // all text: names, states, goals, header, panel (needs FreeType)
   bool panel = true;    // side panel (orders, robots) and event ticker; off: the field alone
+  // Frames of one sequence (a replay): a robot's goal box stays at the place it had in the frame
+  // before as long as that place covers nothing, so boxes do not hop between places while robots
+  // crowd. Off (snapshots): each frame's places depend on that frame alone.
+  bool steady_labels = false;
 };
 
 /// Height of the header band at the top of every frame, pixels.
@@ -132,7 +136,8 @@ int render_log(const std::string& log_path, const domain::FieldLayout& layout,
 
 /// Replay: a frame every `every_s` simulated seconds, t = 0, every_s, 2*every_s, ... up to the
 /// last WORLD_STATE of the log, written as out_dir/replay_00000.png, replay_00001.png, ...
-/// (consecutive numbers, as ffmpeg's image2 demuxer wants). Returns the number of frames.
+/// (consecutive numbers, as ffmpeg's image2 demuxer wants), with steady_labels on (robots' goal
+/// boxes keep their place from frame to frame while it stays clear). Returns the number of frames.
 /// Throws std::runtime_error if every_s <= 0.
 int render_replay(const std::string& log_path, const domain::FieldLayout& layout, double every_s,
                   const std::string& out_dir, const FrameOptions& opts);

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "render/label_layout.h"
 #include "render/render.h"
@@ -69,6 +70,89 @@ TEST(LabelLayout, LeastCoveringPlaceWhenNoneIsFree) {
   l.reset(Box{0, 0, 400, 200});
   EXPECT_TRUE(l.placed().empty());
   EXPECT_THROW(l.place(10, 10, {}), std::logic_error);
+}
+
+// Tests that a kept spot wins while it covers nothing, even when an earlier spot is free, and that
+// it loses as soon as it covers something; `chosen` names the spot that won.
+TEST(LabelLayout, KeptSpotWinsWhileFree) {
+  LabelLayout l = field();
+  std::size_t chosen = 9;
+  Box b = l.choose(40, 10, {{100, 50}, {100, 80}}, 1, &chosen);
+  EXPECT_EQ(chosen, 1u);
+  EXPECT_DOUBLE_EQ(b.cy(), 80);
+  l.block(box_at(100, 80, 20, 20), 0.5);  // something on the kept spot: the first free one again
+  b = l.choose(40, 10, {{100, 50}, {100, 80}}, 1, &chosen);
+  EXPECT_EQ(chosen, 0u);
+  EXPECT_DOUBLE_EQ(b.cy(), 50);
+  b = l.choose(40, 10, {{100, 50}, {100, 80}}, 7, &chosen);  // out of range: no kept spot
+  EXPECT_EQ(chosen, 0u);
+}
+
+namespace {
+// Robot 1 stands still; robot 2 drives past it at 0.5 m above, then at 0.5 m below (each time
+// covering one of robot 1's goal-box places for a while). Returns, per frame, whether robot 1's
+// goal box is above it (true) or below it (false), and checks it covers no other label.
+std::vector<bool> pass_by(bool steady) {
+  const auto layout = rcll::render::fixture::full_layout();
+  rcll::render::Scene sc = rcll::render::fixture::full_scene();
+  using rcll::render::fixture::robot;
+  sc.robot_info.clear();
+  sc.views.clear();
+  for (int i = 1; i <= 2; ++i) {
+    rcll::robot_view_t v{};
+    v.team = 0;
+    v.robot = i;
+    v.goal_class = "FILL-CAP";
+    v.action = "move";
+    sc.views[{0, i}] = v;
+  }
+  rcll::render::FrameOptions o;
+  o.steady_labels = steady;
+  rcll::render::FrameRenderer fr(o);
+  const rcll::render::FieldView v = rcll::render::field_view(o);
+  std::vector<bool> above;
+  const double x1 = 4.5, y1 = 4.0;  // C_Z55: free floor in the fixture's layout
+  for (double dy : {0.5, -0.5})
+    for (int k = 0; k <= 20; ++k) {
+      sc.ws.robots = {robot(0, 1, x1, y1, 0), robot(0, 2, x1 - 2.0 + 0.2 * k, y1 + dy, 0)};
+      sc.ws.nrobots = 2;
+      fr.draw(layout, sc);
+      const auto& ls = fr.labels();
+      const auto& me = ls[ls.size() - 2];  // robot 1's goal box (robot 2's is last)
+      above.push_back((me.y0 + me.y1) / 2 < v.py(y1));
+      for (std::size_t j = 0; j < ls.size(); ++j) {
+        if (j == ls.size() - 2) continue;
+        const Box a{me.x0, me.y0, me.x1, me.y1}, b{ls[j].x0, ls[j].y0, ls[j].x1, ls[j].y1};
+        EXPECT_DOUBLE_EQ(a.overlap(b), 0.0) << "frame " << above.size() << " '" << ls[j].text << "'";
+      }
+    }
+  return above;
+}
+int changes(const std::vector<bool>& v, std::size_t from, std::size_t to) {
+  int n = 0;
+  for (std::size_t i = from + 1; i < to; ++i) n += v[i] != v[i - 1];
+  return n;
+}
+}  // namespace
+
+// Tests FrameOptions::steady_labels on a replay-like sequence. While robot 2 passes above robot 1,
+// robot 1's goal box goes below; without steady labels it hops back above once robot 2 has
+// passed (2 hops), with them it stays below (1 hop). When robot 2 then passes below, the
+// stateless box never moves, the steady one moves once, because its place is covered. Neither
+// ever covers another label.
+TEST(LabelLayout, SteadyGoalBoxesMoveOnlyWhenCovered) {
+  if (!rcll::render::text_available()) GTEST_SKIP() << "labels need FreeType and DejaVuSans";
+  const std::vector<bool> free = pass_by(false), steady = pass_by(true);
+  ASSERT_EQ(free.size(), 42u);
+  ASSERT_EQ(steady.size(), 42u);
+  EXPECT_TRUE(free.front() && steady.front()) << "above it, where nothing is";
+  EXPECT_EQ(changes(free, 0, 21), 2);
+  EXPECT_EQ(changes(steady, 0, 21), 1);
+  EXPECT_TRUE(free[20]) << "a frame on its own puts it above again";
+  EXPECT_FALSE(steady[20]) << "after the pass above the steady box stays below";
+  EXPECT_EQ(changes(free, 20, 42), 0);
+  EXPECT_EQ(changes(steady, 20, 42), 1);
+  EXPECT_TRUE(steady.back()) << "the pass below moved it back above";
 }
 
 // Tests a drawn frame: three robots wait in a row, 0.6 m apart, beside C-BS (where every goal
