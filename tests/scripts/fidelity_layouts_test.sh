@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Tests `scripts/fidelity-check --layouts DIR`: seed k plays the ((k-1) mod n)-th refbox game
+# report of DIR in name order (a path with a space, a quote and '#' included), every game on its
+# setup, then the comparison with the paper; and that a missing or empty DIR is refused (exit 2)
+# before any game.
+#   fidelity_layouts_test.sh SOURCE_DIR BIN_DIR
+set -euo pipefail
+src="$1"; export RCLL_BENCH_BIN="$2"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+dir="$tmp/my setups #'1"; mkdir -p "$dir" "$tmp/empty"
+cp "$src/field-layouts/refbox-2019/benchmark_012.json" "$dir/b.json"
+cp "$src/field-layouts/refbox-2019/benchmark_005.json" "$dir/a.json"
+cd "$src"
+scripts/fidelity-check scenarios/robocup-2019.yaml 3 --layouts "$dir" --jobs 2 --out "$tmp/out" > "$tmp/report.txt" 2> "$tmp/err.txt" \
+  || { cat "$tmp/err.txt" >&2; fail "fidelity-check exited $?"; }
+grep -q "failed" "$tmp/err.txt" && { cat "$tmp/err.txt" >&2; fail "a game failed"; }
+for k in 1 2 3; do
+  want=$([ $k -eq 2 ] && echo b.json || echo a.json)  # a.json, b.json, a.json: name order, wrapped
+  got=$(sed -n 's/^ *layout: *//p' "$tmp/out/runs/seed$k/scenario.yaml")
+  case "$got" in *"/my setups #'1/$want"*) ;; *) fail "seed $k played '$got', expected $want" ;; esac
+done
+grep -q "^bench: 3 run(s), 6 team-games   reference: paper" "$tmp/report.txt" || fail "no comparison printed"
+grep -q "^PRODUCE-C0 " "$tmp/report.txt" || fail "no goal-class table"
+set +e
+scripts/fidelity-check --layouts "$tmp/nothing" --out "$tmp/o2" 2> "$tmp/e2"; rc1=$?
+scripts/fidelity-check --layouts "$tmp/empty" --out "$tmp/o3" 2> "$tmp/e3"; rc2=$?
+set -e
+[ $rc1 -eq 2 ] && grep -q "no such directory" "$tmp/e2" || fail "missing DIR: exit $rc1, $(cat "$tmp/e2")"
+[ $rc2 -eq 2 ] && grep -q "no refbox game report" "$tmp/e3" || fail "empty DIR: exit $rc2, $(cat "$tmp/e3")"
+[ ! -e "$tmp/o2" ] && [ ! -e "$tmp/o3" ] || fail "a refused run made its output folder"
+echo "ok"
