@@ -464,6 +464,46 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   return os.str();
 }
 
+namespace {
+// The reports of every run_dir argument (a run, or a folder of runs), in order; set_end[i] is
+// where dirs[i]'s end. Exit code (bad input names the file).
+int load_sets(const std::vector<std::string>& dirs, std::vector<Report>& reports, std::vector<std::size_t>& set_end) {
+  std::vector<std::vector<std::string>> runs(dirs.size());  // per argument: its run directories
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const std::string& d = dirs[i];
+    if (fs::exists(fs::path(d) / "report.json")) {
+      runs[i].push_back(d);
+      continue;
+    }
+    const std::vector<fs::path> inside = find_report_dirs(d);  // a batch's runs, at their depth
+    if (inside.empty()) {
+      std::fprintf(stderr, "rcll-bench: %s: no report.json in it or below it (a run or batch directory?)\n", d.c_str());
+      return kExitBadInput;
+    }
+    for (const auto& p : inside) runs[i].push_back(p.string());
+  }
+  for (const auto& set : runs) {
+    for (const auto& d : set) {
+      const fs::path p = fs::path(d) / "report.json";
+      std::ifstream in(p);
+      json rep = json::parse(in, nullptr, false);
+      if (rep.is_discarded() || !rep.is_object()) {
+        std::fprintf(stderr, "rcll-bench: %s: not valid JSON\n", p.string().c_str());
+        return kExitBadInput;
+      }
+      try {
+        reports.push_back(records_from_json(rep));  // the records it counts, typed (one outcome spelling)
+      } catch (const SchemaError& e) {
+        std::fprintf(stderr, "rcll-bench: %s: %s\n", p.string().c_str(), e.what());
+        return kExitBadInput;
+      }
+    }
+    set_end.push_back(reports.size());
+  }
+  return kExitOk;
+}
+}  // namespace
+
 int report_against(const std::vector<std::string>& dirs, const std::string& against) {
   Reference ref;
   try {
@@ -472,36 +512,21 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
     std::fprintf(stderr, "rcll-bench: %s\n", e.what());
     return kExitBadInput;
   }
-  std::vector<std::string> runs;
-  for (const auto& d : dirs) {
-    if (fs::exists(fs::path(d) / "report.json")) {
-      runs.push_back(d);
-      continue;
-    }
-    const std::vector<fs::path> inside = find_report_dirs(d);  // a batch's runs, at their depth
-    if (inside.empty()) {
-      std::fprintf(stderr, "rcll-bench: %s: no report.json in it or below it (a run or batch directory?)\n", d.c_str());
-      return kExitBadInput;
-    }
-    for (const auto& p : inside) runs.push_back(p.string());
-  }
   std::vector<Report> reports;
-  for (const auto& d : runs) {
-    const fs::path p = fs::path(d) / "report.json";
-    std::ifstream in(p);
-    json rep = json::parse(in, nullptr, false);
-    if (rep.is_discarded() || !rep.is_object()) {
-      std::fprintf(stderr, "rcll-bench: %s: not valid JSON\n", p.string().c_str());
-      return kExitBadInput;
-    }
-    try {
-      reports.push_back(records_from_json(rep));  // the records it counts, typed (one outcome spelling)
-    } catch (const SchemaError& e) {
-      std::fprintf(stderr, "rcll-bench: %s: %s\n", p.string().c_str(), e.what());
-      return kExitBadInput;
-    }
-  }
+  std::vector<std::size_t> set_end;  // reports[set_end[i-1], set_end[i]) came from dirs[i]
+  if (int rc = load_sets(dirs, reports, set_end); rc != kExitOk) return rc;
   std::fputs(format_comparison(compare(reports, ref), ref).c_str(), stdout);
+  if (dirs.size() > 1) {  // several sets: each on its own too
+    std::vector<SetColumn> sets;
+    std::size_t from = 0;
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
+      const std::vector<Report> part(reports.begin() + static_cast<std::ptrdiff_t>(from),
+                                     reports.begin() + static_cast<std::ptrdiff_t>(set_end[i]));
+      sets.push_back({dirs[i], compare(part, ref)});
+      from = set_end[i];
+    }
+    std::fputs(("\n" + format_per_set(sets)).c_str(), stdout);
+  }
   return kExitOk;
 }
 

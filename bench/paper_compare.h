@@ -127,6 +127,16 @@ std::string reference_actions_yaml(const Reference& r);
 Comparison compare(const std::vector<Report>& reports, const Reference& ref);
 std::string format_comparison(const Comparison& c, const Reference& ref);
 
+/// One set of games of `report --against` (a run_dir argument) and its own comparison.
+struct SetColumn {
+  std::string name;
+  Comparison c;
+};
+/// The per-set table (bench/per_set.cpp): per target class the d-rate on each set, a miss marked,
+/// and the spread of the rate between sets; then classes on target and score mean per set.
+/// Every set must be compared with the same reference. "" for no set.
+std::string format_per_set(const std::vector<SetColumn>& sets);
+
 /// CLI: `report RUN_DIR... --against WHAT` (WHAT = paper or a reference file). RUN_DIRs
 /// without a report.json but with run directories inside are expanded. Exit code.
 int report_against(const std::vector<std::string>& dirs, const std::string& against);

@@ -245,3 +245,60 @@ TEST(PaperCompare, ReferenceActionsFromATeamsLogs) {
 
 }  // namespace
 }  // namespace rcll::bench
+
+namespace rcll::bench {
+namespace {
+// Tests the per-set table of `report --against` with several run_dirs: set 1 is the fixture,
+// set 2 the fixture twice with every FILL-CAP failed and no PRODUCE-CX goal. Each column is that set's own comparison
+// (FILL-CAP -0.07 on target, then +0.49 a miss), the spread is the difference of the two sets'
+// rates (1 - 7/16), a class without goals in a set shows '-' (and no spread: one set has it), and the on-target counts and score
+// means are per set.
+TEST(PaperCompare, PerSetColumns) {
+  std::ifstream in(std::string(RCLL_FIXTURES) + "/robocup-2019-seed1.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  nlohmann::json all_failed = j;
+  nlohmann::json kept = nlohmann::json::array();
+  for (auto g : all_failed["goals"]) {
+    if (g["class"] == "PRODUCE-CX") continue;  // set 2 has no MOUNT-CAP goal at all
+    if (g["class"] == "FILL-CAP") g["outcome"] = "FAILED";
+    kept.push_back(g);
+  }
+  all_failed["goals"] = kept;
+  const Reference p = paper_reference();
+  const Comparison one = compare({records_from_json(j)}, p);
+  const Comparison two = compare({records_from_json(all_failed), records_from_json(all_failed)}, p);
+  const std::string t = format_per_set({{"set-a", one}, {"set-b", two}});
+  auto line = [&t](const std::string& head) {
+    const auto at = t.find("\n" + head);
+    return at == std::string::npos ? std::string() : t.substr(at + 1, t.find('\n', at + 1) - at - 1);
+  };
+  EXPECT_NE(line("goal class").find("S1"), std::string::npos) << t;
+  const std::string fc = line("FILL-CAP");
+  EXPECT_NE(fc.find("-0.07 "), std::string::npos) << fc;
+  EXPECT_NE(fc.find("+0.49*"), std::string::npos) << fc;
+  char spread[16];
+  std::snprintf(spread, sizeof spread, "| %5.2f", 1.0 - 7.0 / 16);
+  EXPECT_NE(fc.find(spread), std::string::npos) << fc;
+  const std::string cap = line("MOUNT-CAP");
+  EXPECT_NE(cap.find("      - "), std::string::npos) << "set 2 has none: " << cap;
+  EXPECT_EQ(cap.back(), '|') << "no spread over one set: " << cap;
+  int ok_one = 0, ok_two = 0, n = 0;
+  for (std::size_t k = 0; k < one.rows.size(); ++k)
+    if (one.rows[k].target) {
+      ++n;
+      ok_one += one.rows[k].ok;
+      ok_two += two.rows[k].ok;
+    }
+  EXPECT_LT(ok_two, ok_one);
+  const std::string on = line("on target");
+  EXPECT_NE(on.find(std::to_string(ok_one) + "/" + std::to_string(n)), std::string::npos) << on;
+  EXPECT_NE(on.find(std::to_string(ok_two) + "/" + std::to_string(n)), std::string::npos) << on;
+  char score[32];
+  std::snprintf(score, sizeof score, "%.1f", one.score_mean);
+  EXPECT_NE(line("score mean").find(score), std::string::npos) << t;
+  EXPECT_NE(t.find("S1 = set-a: 1 run(s)"), std::string::npos) << t;
+  EXPECT_NE(t.find("S2 = set-b: 2 run(s)"), std::string::npos) << t;
+  EXPECT_EQ(format_per_set({}), "");
+}
+}  // namespace
+}  // namespace rcll::bench
