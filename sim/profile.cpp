@@ -48,6 +48,16 @@ Dist read_dist(YamlMap& m, const std::string& key, const Dist& def) {
   }
   YamlMap d = m.map(key);
   const std::string kind = d.get<std::string>("dist");
+  // a key of another distribution (lo/hi for min/max, sd of a uniform) is named before a missing one
+  const std::vector<std::string> allowed = kind == "fixed"     ? std::vector<std::string>{"dist", "value"}
+                                           : kind == "uniform" ? std::vector<std::string>{"dist", "max", "min"}
+                                                               : std::vector<std::string>{"dist", "mean", "min", "sd"};
+  std::string known;
+  for (const auto& k : allowed) known += (known.empty() ? "" : ", ") + k;
+  if (kind == "fixed" || kind == "uniform" || kind == "lognormal" || kind == "normal")
+    for (const auto& k : d.keys())
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+        d.fail(k, "unknown key for a " + kind + " distribution (known here: " + known + ")");
   Dist r;
   if (kind == "fixed") {
     r = Dist::fixed(d.get<double>("value"));

@@ -116,6 +116,12 @@ TEST(Profile, BadParametersNameFileLineAndKey) {
   EXPECT_NE(m.find("negative times"), std::string::npos) << m;
   m = msg(head + "    drive: {hiccup: {dist: uniform, min: -2, max: 3}}\n");
   EXPECT_NE(m.find("sim.profile.drive.hiccup.min"), std::string::npos) << m;
+  // another distribution's keys (lo/hi for min/max) are named, not "min: required key is missing"
+  m = msg(head + "    drive: {hiccup: {dist: uniform, lo: 1, hi: 3}}\n");
+  EXPECT_NE(m.find("key 'sim.profile.drive.hiccup.lo': unknown key for a uniform distribution (known here: dist, max, min)"),
+            std::string::npos) << m;
+  m = msg(head + "    drive: {align: {dist: lognormal, mean: 5, sd: 1, max: 9}}\n");
+  EXPECT_NE(m.find("key 'sim.profile.drive.align.max': unknown key for a lognormal distribution"), std::string::npos) << m;
   m = msg(head + "    robots: {maintenance: {dist: lognormal, mean: 1, sd: 1, min: 2}}\n");
   EXPECT_NE(m.find("sim.profile.robots.maintenance.mean"), std::string::npos) << m;
   m = msg(head + "    handling:\n      conveyor_put: {consequences: {retry: 0.5, drop: 0.2}}\n");
