@@ -89,6 +89,20 @@ TEST(LabelLayout, KeptSpotWinsWhileFree) {
 }
 
 namespace {
+// Cyan robots 1..n get the goal `cls` running `action` (and no robot info).
+void with_goals(rcll::render::Scene& sc, int n, const char* cls, const char* action) {
+  sc.robot_info.clear();
+  sc.views.clear();
+  for (int i = 1; i <= n; ++i) {
+    rcll::robot_view_t v{};
+    v.team = 0;
+    v.robot = i;
+    v.goal_class = cls;
+    v.action = action;
+    sc.views[{0, i}] = v;
+  }
+}
+
 // Robot 1 stands still; robot 2 drives past it at 0.5 m above, then at 0.5 m below (each time
 // covering one of robot 1's goal-box places for a while). Returns, per frame, whether robot 1's
 // goal box is above it (true) or below it (false), and checks it covers no other label.
@@ -96,16 +110,7 @@ std::vector<bool> pass_by(bool steady) {
   const auto layout = rcll::render::fixture::full_layout();
   rcll::render::Scene sc = rcll::render::fixture::full_scene();
   using rcll::render::fixture::robot;
-  sc.robot_info.clear();
-  sc.views.clear();
-  for (int i = 1; i <= 2; ++i) {
-    rcll::robot_view_t v{};
-    v.team = 0;
-    v.robot = i;
-    v.goal_class = "FILL-CAP";
-    v.action = "move";
-    sc.views[{0, i}] = v;
-  }
+  with_goals(sc, 2, "FILL-CAP", "move");
   rcll::render::FrameOptions o;
   o.steady_labels = steady;
   rcll::render::FrameRenderer fr(o);
@@ -166,16 +171,7 @@ TEST(LabelLayout, CrowdedFrameLabelsDoNotOverlap) {
   // C-BS stands in C_Z33 (2.5, 2.5), turned 90 degrees
   sc.ws.robots = {robot(0, 1, 1.9, 1.7, 0), robot(0, 2, 2.5, 1.7, 0), robot(0, 3, 3.1, 1.7, 0)};
   sc.ws.nrobots = 3;
-  sc.robot_info.clear();
-  sc.views.clear();
-  for (int i = 1; i <= 3; ++i) {
-    rcll::robot_view_t v{};
-    v.team = 0;
-    v.robot = i;
-    v.goal_class = "WAIT-FOR-MPS-PROCESS";
-    v.action = "go-wait";
-    sc.views[{0, i}] = v;
-  }
+  with_goals(sc, 3, "WAIT-FOR-MPS-PROCESS", "go-wait");
   rcll::render::FrameOptions o;
   rcll::render::FrameRenderer fr(o);
   fr.draw(layout, sc);
