@@ -12,8 +12,9 @@ dir="$tmp/my setups #'1"; mkdir -p "$dir" "$tmp/empty"
 cp "$src/field-layouts/refbox-2019/benchmark_012.json" "$dir/b.json"
 cp "$src/field-layouts/refbox-2019/benchmark_005.json" "$dir/a.json"
 cd "$src"
-scripts/fidelity-check scenarios/robocup-2019.yaml 3 --layouts "$dir" --jobs 2 --out "$tmp/out" > "$tmp/report.txt" 2> "$tmp/err.txt" \
-  || { cat "$tmp/err.txt" >&2; fail "fidelity-check exited $?"; }
+rc=0
+scripts/fidelity-check scenarios/robocup-2019.yaml 3 --layouts "$dir" --jobs 2 --out "$tmp/out" > "$tmp/report.txt" 2> "$tmp/err.txt" || rc=$?
+[ $rc -eq 0 ] || { cat "$tmp/err.txt" >&2; fail "fidelity-check exited $rc"; }
 grep -q "failed" "$tmp/err.txt" && { cat "$tmp/err.txt" >&2; fail "a game failed"; }
 for k in 1 2 3; do
   want=$([ $k -eq 2 ] && echo b.json || echo a.json)  # a.json, b.json, a.json: name order, wrapped
