@@ -330,7 +330,7 @@ void add_report_command(CLI::App& app, Selected& selected) {
   auto r = std::make_shared<ReportArgs>();
   auto* report = app.add_subcommand("report", "print a run's summary, the per-goal-class table (paper Figure 6) and "
                                                "the per-action table (done, failed, times)");
-  report->add_option("run_dir", r->dirs, "run directory (several, or folders of run directories, with --against)");
+  report->add_option("run_dir", r->dirs, "run directory (several, or folders of run directories, with --against: pooled, then each on its own)");
   report->add_option("--against", r->against,
                      "'paper' (Figure 6 and section 7 of the 2019 CX paper) or a reference YAML of a team's own "
                      "numbers: goal classes and game figures side by side with deltas");
