@@ -1,4 +1,4 @@
 # The experiment scripts' own arguments, checked with the real scripts and binaries (few games).
-add_test(NAME Scripts.FidelityCheckOwnLayouts
+add_test(NAME Scripts.FidelityCheckLayoutsAndSets
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_layouts_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:rcll-bench>)
-set_tests_properties(Scripts.FidelityCheckOwnLayouts PROPERTIES TIMEOUT 300)
+set_tests_properties(Scripts.FidelityCheckLayoutsAndSets PROPERTIES TIMEOUT 300)

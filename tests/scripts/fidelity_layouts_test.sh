@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Tests `scripts/fidelity-check --layouts DIR`: seed k plays the ((k-1) mod n)-th refbox game
 # report of DIR in name order (a path with a space, a quote and '#' included), every game on its
-# setup, then the comparison with the paper; and that a missing or empty DIR is refused (exit 2)
-# before any game.
+# setup, then the comparison with the paper; --sets S (S sets, each on its own in the report); and
+# that a missing or empty DIR is refused (exit 2) before any game.
 #   fidelity_layouts_test.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
 src="$1"; export RCLL_BENCH_BIN="$2"
@@ -23,6 +23,16 @@ for k in 1 2 3; do
 done
 grep -q "^bench: 3 run(s), 6 team-games   reference: paper" "$tmp/report.txt" || fail "no comparison printed"
 grep -q "^PRODUCE-C0 " "$tmp/report.txt" || fail "no goal-class table"
+# --sets: two sets of one seed each, into runs/set1 and runs/set2 (an output path with a space),
+# reported pooled and then each on its own
+rc=0
+scripts/fidelity-check scenarios/robocup-2019.yaml 1 --sets 2 --layouts "$dir" --jobs 2 --out "$tmp/two sets" \
+  > "$tmp/sets.txt" 2> "$tmp/sets_err.txt" || rc=$?
+[ $rc -eq 0 ] || { cat "$tmp/sets_err.txt" >&2; fail "--sets: exit $rc"; }
+[ -f "$tmp/two sets/runs/set1/seed1/report.json" ] && [ -f "$tmp/two sets/runs/set2/seed2/report.json" ] \
+  || fail "--sets: runs not in runs/set1/seed1 and runs/set2/seed2"
+grep -q "^bench: 2 run(s)" "$tmp/sets.txt" || fail "--sets: no pooled comparison"
+grep -q "^S2 = $tmp/two sets/runs/set2: 1 run(s)" "$tmp/sets.txt" || fail "--sets: no per-set table"
 set +e
 scripts/fidelity-check --layouts "$tmp/nothing" --out "$tmp/o2" 2> "$tmp/e2"; rc1=$?
 scripts/fidelity-check --layouts "$tmp/empty" --out "$tmp/o3" 2> "$tmp/e3"; rc2=$?
