@@ -371,6 +371,16 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   return c;
 }
 
+std::pair<int, int> classes_on_target(const Comparison& c) {
+  int ok = 0, targets = 0;
+  for (const auto& r : c.rows)
+    if (r.target) {
+      ++targets;
+      ok += r.ok;
+    }
+  return {ok, targets};
+}
+
 namespace {
 // One goal class's line of the table: counts, rates and times of bench and reference, the
 // deltas and verdict, the bench's over-games interval and the reference's Wilson interval.
@@ -404,18 +414,12 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   os << b;
   std::snprintf(b, sizeof b, "%-17s | %-33s | %-33s |\n", "", "bench", ref.name.c_str());
   os << b;
-  int ok = 0, targets = 0;
-  for (const auto& r : c.rows) {
-    if (r.target) {
-      ++targets;
-      ok += r.ok;
-    }
-    os << goal_row(r);
-  }
+  for (const auto& r : c.rows) os << goal_row(r);
   os << "(* bench class: MOUNT-CAP = PRODUCE-CX, DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS;\n"
         " target: t-ratio of finished goals in 0.75..1.33 and |d-rate| <= 0.12;\n"
         " bench rate 95 %: its 2.5..97.5 % range when the runs are drawn again with replacement;\n"
         " reference 95 %: the Wilson interval of the reference's own rate for its goal count, how sure that rate is)\n";
+  const auto [ok, targets] = classes_on_target(c);
   std::snprintf(b, sizeof b, "goal classes on target: %d of %d\n\n", ok, targets);
   os << b;
 

@@ -125,6 +125,8 @@ std::string reference_actions_yaml(const Reference& r);
 
 /// Aggregates report.json objects (teams that scored or acted count as team-games).
 Comparison compare(const std::vector<Report>& reports, const Reference& ref);
+/// The target classes of a comparison and how many of them are on target: {on target, targets}.
+std::pair<int, int> classes_on_target(const Comparison& c);
 std::string format_comparison(const Comparison& c, const Reference& ref);
 
 /// One set of games of `report --against` (a run_dir argument) and its own comparison.

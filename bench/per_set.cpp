@@ -49,12 +49,7 @@ std::string format_per_set(const std::vector<SetColumn>& sets) {
   std::snprintf(b, sizeof b, "%-17s |", "on target");
   os << b;
   for (const auto& s : sets) {
-    int ok = 0, n = 0;
-    for (const auto& r : s.c.rows)
-      if (r.target) {
-        ++n;
-        ok += r.ok;
-      }
+    const auto [ok, n] = classes_on_target(s.c);
     std::snprintf(b, sizeof b, " %6s ", (std::to_string(ok) + "/" + std::to_string(n)).c_str());
     os << b;
   }
