@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/cli_checks.h"
+#include "bench/failure_causes.h"
 #include "bench/game.h"
 #include "bench/process.h"
 #include "bench/proto_cmd.h"
@@ -117,7 +118,7 @@ int cmd_layout_generate(long long seed, const std::string& out) {
 }  // namespace
 
 namespace {
-int cmd_report(const std::string& dir, bool force) {
+int cmd_report(const std::string& dir, bool force, bool causes) {
   Report rep;
   if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
   std::printf("%s (seed %llu): cyan %d, magenta %d; %zu point awards, %zu goals, %zu actions, %zu faults\n",
@@ -132,6 +133,7 @@ int cmd_report(const std::string& dir, bool force) {
   std::fputs(goal_table(rep).c_str(), stdout);
   std::printf("\n");
   std::fputs(action_table(rep).c_str(), stdout);
+  if (causes) std::fputs(("\n" + format_failure_causes(failure_causes({rep}), 1)).c_str(), stdout);
   return kExitOk;
 }
 
@@ -313,29 +315,36 @@ void add_layout_commands(CLI::App& app, Selected& selected) {
 struct ReportArgs {
   std::vector<std::string> dirs;
   std::string against;
-  bool print_reference = false, force = false;
+  bool print_reference = false, force = false, causes = false;
 };
 
 int cmd_report_args(const ReportArgs& r) {
   if (r.print_reference) return std::fputs(reference_yaml(paper_reference()).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
-  if (!r.against.empty()) return report_against(r.dirs, r.against);
+  if (!r.against.empty()) return report_against(r.dirs, r.against, r.causes);
+  // several runs, or a folder of them: only the causes, pooled
+  if (r.causes && (r.dirs.size() != 1 || !fs::exists(fs::path(r.dirs[0]) / "report.json"))) return report_causes(r.dirs);
   if (r.dirs.size() != 1) {
-    std::fprintf(stderr, "rcll-bench report: expected one run directory (several only with --against)\n");
+    std::fprintf(stderr, "rcll-bench report: expected one run directory (several only with --against or --causes)\n");
     return kExitBadInput;
   }
-  return cmd_report(r.dirs[0], r.force);
+  return cmd_report(r.dirs[0], r.force, r.causes);
 }
 
 void add_report_command(CLI::App& app, Selected& selected) {
   auto r = std::make_shared<ReportArgs>();
   auto* report = app.add_subcommand("report", "print a run's summary, the per-goal-class table (paper Figure 6) and "
                                                "the per-action table (done, failed, times)");
-  report->add_option("run_dir", r->dirs, "run directory (several, or folders of run directories, with --against: pooled, then each on its own)");
+  report->add_option("run_dir", r->dirs, "run directory (several, or folders of run directories, with --against: pooled, then each on its own; "
+                     "with --causes alone: pooled)");
   report->add_option("--against", r->against,
                      "'paper' (Figure 6 and section 7 of the 2019 CX paper) or a reference YAML of a team's own "
                      "numbers: goal classes and game figures side by side with deltas");
   report->add_flag("--print-reference", r->print_reference, "print the paper's numbers in the reference-file format");
   report->add_flag("--force", r->force, "go on when game.lcmlog does not match the report's log_sha256");
+  report->add_flag("--causes", r->causes,
+                   "then why the goals of each class failed: per cause (the failed action and its error, or the "
+                   "abort) its goals, share of the class and mean time; several run directories (or folders of "
+                   "them) are pooled");
   report->callback([&selected, r] { selected = [r] { return cmd_report_args(*r); }; });
 }
 

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "agent/goal_classes.h"
+#include "bench/failure_causes.h"
 #include "bench/report_schema.h"
 #include "bench/run_dir.h"
 #include "bus/exit_codes.h"
@@ -468,10 +469,7 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   return os.str();
 }
 
-namespace {
-// The reports of every run_dir argument (a run, or a folder of runs), in order; set_end[i] is
-// where dirs[i]'s end. Exit code (bad input names the file).
-int load_sets(const std::vector<std::string>& dirs, std::vector<Report>& reports, std::vector<std::size_t>& set_end) {
+int load_report_sets(const std::vector<std::string>& dirs, std::vector<Report>& reports, std::vector<std::size_t>& set_end) {
   std::vector<std::vector<std::string>> runs(dirs.size());  // per argument: its run directories
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const std::string& d = dirs[i];
@@ -506,9 +504,8 @@ int load_sets(const std::vector<std::string>& dirs, std::vector<Report>& reports
   }
   return kExitOk;
 }
-}  // namespace
 
-int report_against(const std::vector<std::string>& dirs, const std::string& against) {
+int report_against(const std::vector<std::string>& dirs, const std::string& against, bool causes) {
   Reference ref;
   try {
     ref = against == "paper" ? paper_reference() : load_reference(against);
@@ -518,7 +515,7 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
   }
   std::vector<Report> reports;
   std::vector<std::size_t> set_end;  // reports[set_end[i-1], set_end[i]) came from dirs[i]
-  if (int rc = load_sets(dirs, reports, set_end); rc != kExitOk) return rc;
+  if (int rc = load_report_sets(dirs, reports, set_end); rc != kExitOk) return rc;
   std::fputs(format_comparison(compare(reports, ref), ref).c_str(), stdout);
   if (dirs.size() > 1) {  // several sets: each on its own too
     std::vector<SetColumn> sets;
@@ -531,6 +528,9 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
     }
     std::fputs(("\n" + format_per_set(sets)).c_str(), stdout);
   }
+  if (causes)
+    std::fputs(("\n" + format_failure_causes(failure_causes(reports, &ref), static_cast<int>(reports.size()), &ref)).c_str(),
+               stdout);
   return kExitOk;
 }
 

@@ -139,8 +139,13 @@ struct SetColumn {
 /// Every set must be compared with the same reference. "" for no set.
 std::string format_per_set(const std::vector<SetColumn>& sets);
 
-/// CLI: `report RUN_DIR... --against WHAT` (WHAT = paper or a reference file). RUN_DIRs
-/// without a report.json but with run directories inside are expanded. Exit code.
-int report_against(const std::vector<std::string>& dirs, const std::string& against);
+/// The reports of every run_dir argument (a run, or a folder of runs found at their depth), in
+/// order; reports[set_end[i-1], set_end[i]) came from dirs[i]. Exit code (bad input names the file).
+int load_report_sets(const std::vector<std::string>& dirs, std::vector<Report>& reports, std::vector<std::size_t>& set_end);
+
+/// CLI: `report RUN_DIR... --against WHAT [--causes]` (WHAT = paper or a reference file). RUN_DIRs
+/// without a report.json but with run directories inside are expanded; with `causes`, why the
+/// goals failed follows (bench/failure_causes.h). Exit code.
+int report_against(const std::vector<std::string>& dirs, const std::string& against, bool causes = false);
 
 }  // namespace rcll::bench

@@ -102,7 +102,7 @@ TEST(RenderCli, FiguresFromRun) {
   EXPECT_EQ(r.code, 2) << "a folder without report.json: " << r.output;
 }
 
-// Tests that figures (and report --against) find the runs of a batch directory at their depth (OUT/<scenario>/<layout>/
+// Tests that figures (and report --against, report --causes) find the runs of a batch directory at their depth (OUT/<scenario>/<layout>/
 // seedNNNN: it looked one level down only and refused every batch directory) and names each
 // Figure 7 by its path, as seeds repeat across layouts.
 TEST(RenderCli, FiguresFromBatchDirectory) {
@@ -123,6 +123,19 @@ TEST(RenderCli, FiguresFromBatchDirectory) {
   r = e2e::bench("report " + batch.string() + " --against paper");
   EXPECT_EQ(r.code == 0 || r.code == 1, true) << r.output;  // 1: a class off target
   EXPECT_NE(r.output.find("bench: 2 run(s), 2 team-games"), std::string::npos) << r.output;
+  // and so does report --causes, alone (pooled, no comparison) and after the comparison
+  r = e2e::bench("report " + batch.string() + " --causes");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("why goals failed, 2 run(s) pooled"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("bench: 2 run(s)"), std::string::npos) << r.output;
+  r = e2e::bench("report " + batch.string() + " --against paper --causes");
+  EXPECT_LT(r.output.find("bench: 2 run(s)"), r.output.find("why goals failed, 2 run(s) pooled")) << r.output;
+  r = e2e::bench("report " + short_run() + " --causes");  // one run: its report, then the causes
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_LT(r.output.find("goal class"), r.output.find("why goals failed, 1 run(s) pooled")) << r.output;
+  r = e2e::bench("report " + short_run() + " " + short_run());  // several need --against or --causes
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--causes"), std::string::npos) << r.output;
   fs::remove_all(batch);
   fs::remove_all(out);
 }

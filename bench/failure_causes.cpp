@@ -1,0 +1,179 @@
+#include "bench/failure_causes.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "bus/exit_codes.h"
+#include "domain/field.h"
+
+namespace rcll::bench {
+
+namespace {
+bool alnum(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; }
+bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+/// Where a name may begin: at the start or after a character that joins no name ('-' does:
+/// WAIT-C-RS2-INPUT keeps its C).
+bool name_starts(const std::string& s, std::size_t i) { return i == 0 || (!alnum(s[i - 1]) && s[i - 1] != '-'); }
+
+/// The end of the number at i (digits with at most one inner '.'), or i when none starts there.
+std::size_t number_end(const std::string& s, std::size_t i) {
+  std::size_t j = i;
+  bool dot = false;
+  while (j < s.size() && (digit(s[j]) || (!dot && s[j] == '.' && j + 1 < s.size() && digit(s[j + 1])))) {
+    dot |= s[j] == '.';
+    ++j;
+  }
+  return j;
+}
+}  // namespace
+
+std::string normalize_cause(const std::string& reason) {
+  if (reason.empty()) return "(no reason given)";
+  std::string out;
+  const std::size_t n = reason.size();
+  for (std::size_t i = 0; i < n;) {
+    const char c = reason[i];
+    if (name_starts(reason, i) && (c == 'C' || c == 'M') && i + 1 < n && reason[i + 1] == '-') {
+      std::size_t j = i + 2;
+      while (j < n && alnum(reason[j])) ++j;
+      if (domain::is_machine_name(reason.substr(i, j - i))) {  // C-CS1 -> CS1
+        out.append(reason, i + 2, j - i - 2);
+        i = j;
+        continue;
+      }
+    }
+    if (name_starts(reason, i) && (reason.compare(i, 3, "WP-") == 0 || reason.compare(i, 3, "CC-") == 0)) {
+      std::size_t j = i + 3;  // WP-C2-2bf0e6, WP-UNK-C-R1 -> WP
+      while (j < n && (alnum(reason[j]) || reason[j] == '-')) ++j;
+      out.append(reason, i, 2);
+      i = j;
+      continue;
+    }
+    const bool sign = c == '-' && i + 1 < n && digit(reason[i + 1]) && (i == 0 || !alnum(reason[i - 1]));
+    if ((digit(c) && (i == 0 || !alnum(reason[i - 1]))) || sign) {
+      const std::size_t j = number_end(reason, sign ? i + 1 : i);
+      if (j < n && alnum(reason[j])) {  // digits that begin a name (2bf0e6): kept
+        out.append(reason, i, j - i);
+      } else {
+        out += 'N';
+      }
+      i = j;
+      continue;
+    }
+    out += c;
+    ++i;
+  }
+  return out;
+}
+
+std::vector<ClassCauses> failure_causes(const std::vector<Report>& reports, const Reference* ref) {
+  std::map<std::string, GoalTally> tally;
+  std::map<std::string, std::map<std::string, CauseRow>> by_cause;
+  for (const auto& rep : reports)
+    for (const auto& g : rep.goals) {
+      tally[g.cls].add(g);
+      if (g.outcome != domain::GoalOutcome::Failed) continue;
+      const std::string cause = normalize_cause(g.reason.value_or(""));
+      CauseRow& row = by_cause[g.cls][cause];
+      row.cause = cause;
+      ++row.goals;
+      row.seconds += g.end - g.start;
+    }
+  auto make = [&](const std::string& cls) {
+    ClassCauses cc{cls, tally[cls], {}};
+    for (const auto& [cause, row] : by_cause[cls]) cc.causes.push_back(row);
+    std::stable_sort(cc.causes.begin(), cc.causes.end(),
+                     [](const CauseRow& a, const CauseRow& b) { return a.goals > b.goals; });  // map order breaks ties
+    return cc;
+  };
+  std::vector<ClassCauses> out;
+  std::vector<std::string> done;
+  if (ref)
+    for (const auto& rc : ref->order) {
+      const std::string cls = bench_class(rc);
+      if (tally.count(cls) && tally[cls].failed > 0 && std::find(done.begin(), done.end(), cls) == done.end()) {
+        out.push_back(make(cls));
+        done.push_back(cls);
+      }
+    }
+  std::vector<ClassCauses> rest;
+  for (const auto& [cls, t] : tally)
+    if (t.failed > 0 && std::find(done.begin(), done.end(), cls) == done.end()) rest.push_back(make(cls));
+  std::stable_sort(rest.begin(), rest.end(),
+                   [](const ClassCauses& a, const ClassCauses& b) { return a.tally.failed > b.tally.failed; });
+  out.insert(out.end(), rest.begin(), rest.end());
+  return out;
+}
+
+namespace {
+/// The reference's mean time of a failed goal of bench class `cls`, or -1.
+double reference_failed_time(const Reference& ref, const std::string& cls) {
+  for (const auto& rc : ref.order) {
+    if (bench_class(rc) != cls) continue;
+    auto it = ref.goals.find(rc);
+    if (it != ref.goals.end() && it->second.failed > 0) return it->second.t_failed / it->second.failed;
+  }
+  return -1;
+}
+
+std::string cause_line(double share, int goals, double seconds, const std::string& what) {
+  char b[512];
+  std::snprintf(b, sizeof b, "  %5.2f  %5d  %6.1fs  %s\n", share, goals, goals ? seconds / goals : 0.0, what.c_str());
+  return b;
+}
+}  // namespace
+
+std::string format_failure_causes(const std::vector<ClassCauses>& classes, int runs, const Reference* ref, int top) {
+  std::ostringstream os;
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "why goals failed, %d run(s) pooled: a failed goal's cause is its recorded reason (the failed action\n"
+                "and its error, or why the goal was aborted), numbers as N, machines without their team prefix;\n"
+                "share = of the class's finished and failed goals (the shares add up to its failure rate)\n",
+                runs);
+  os << b;
+  if (classes.empty()) os << "\nno goal failed\n";
+  for (const auto& cc : classes) {
+    const GoalTally& t = cc.tally;
+    std::snprintf(b, sizeof b, "\n%s: %d goals, %d failed (%.2f); a failed one took %.1f s on average", cc.cls.c_str(), t.n(),
+                  t.failed, t.failure_rate(), t.failed ? t.t_failed / t.failed : 0.0);
+    os << b;
+    const double rt = ref ? reference_failed_time(*ref, cc.cls) : -1;
+    if (rt >= 0) {
+      std::snprintf(b, sizeof b, " (%s: %.1f s)", ref->name.c_str(), rt);
+      os << b;
+    }
+    os << "\n  share  goals  t(fail)  cause\n";
+    const int n = t.n();
+    int more = 0, more_goals = 0;
+    double more_s = 0;
+    for (std::size_t k = 0; k < cc.causes.size(); ++k) {
+      const CauseRow& r = cc.causes[k];
+      if (static_cast<int>(k) < top) {
+        os << cause_line(n ? static_cast<double>(r.goals) / n : 0.0, r.goals, r.seconds, r.cause);
+      } else {
+        ++more;
+        more_goals += r.goals;
+        more_s += r.seconds;
+      }
+    }
+    if (more)
+      os << cause_line(n ? static_cast<double>(more_goals) / n : 0.0, more_goals, more_s,
+                       "(" + std::to_string(more) + " more cause" + (more > 1 ? "s" : "") + ")");
+  }
+  return os.str();
+}
+
+int report_causes(const std::vector<std::string>& dirs) {
+  std::vector<Report> reports;
+  std::vector<std::size_t> set_end;
+  if (int rc = load_report_sets(dirs, reports, set_end); rc != kExitOk) return rc;
+  std::fputs(format_failure_causes(failure_causes(reports), static_cast<int>(reports.size())).c_str(), stdout);
+  return kExitOk;
+}
+
+}  // namespace rcll::bench

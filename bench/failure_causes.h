@@ -1,0 +1,50 @@
+#pragma once
+// `rcll-bench report RUN_DIR... --causes`: why the goals of each class failed, pooled over one or
+// many runs. A failed goal's cause is the reason its agent recorded (the plan's failed action and
+// its error, "bs-dispense MACHINE-STUCK PROCESSING", or why the goal was aborted,
+// "MACHINE-BROKEN C-BS"), with numbers written as N and machines without their team prefix, so
+// that the same cause of both teams and of every game falls into one row. Each row says how many
+// goals it failed, its share of all finished and failed goals of the class (the shares add up to
+// the class's failure rate, the figure `--against` judges) and how long those goals ran: what a
+// team recalibrating a profile needs to see which physics makes a class fail.
+#include <string>
+#include <vector>
+
+#include "bench/paper_compare.h"
+#include "bench/report_schema.h"
+
+namespace rcll::bench {
+
+/// One cause of failed goals of a class: the normalized reason, how many goals, their seconds.
+struct CauseRow {
+  std::string cause;
+  int goals = 0;
+  double seconds = 0;  // summed end - start of those goals
+};
+
+/// The failed goals of one class by cause, the most frequent first (ties by cause text).
+struct ClassCauses {
+  std::string cls;
+  GoalTally tally;  // all finished and failed goals of the class
+  std::vector<CauseRow> causes;
+};
+
+/// A goal's reason as a cause: numbers (with a sign that no word precedes) -> N, a machine's team
+/// prefix dropped (C-BS -> BS), workpiece and cap carrier names -> WP / CC; "" -> "(no reason given)".
+std::string normalize_cause(const std::string& reason);
+
+/// Every class with at least one failed goal over `reports`: with a reference, in its order
+/// first (its classes measured on the bench's, MOUNT-CAP on PRODUCE-CX), then the others by
+/// failed goals, most first (ties by name).
+std::vector<ClassCauses> failure_causes(const std::vector<Report>& reports, const Reference* ref = nullptr);
+
+/// The causes as text: per class its goals, failures and mean time of a failed goal (with a
+/// reference: the reference's too), then at most `top` causes, the rest summed in one line.
+std::string format_failure_causes(const std::vector<ClassCauses>& classes, int runs, const Reference* ref = nullptr,
+                                  int top = 8);
+
+/// CLI: `report RUN_DIR... --causes` without --against: the causes of every run pooled (a
+/// RUN_DIR may be a folder of runs). Exit code.
+int report_causes(const std::vector<std::string>& dirs);
+
+}  // namespace rcll::bench

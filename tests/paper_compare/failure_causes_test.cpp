@@ -1,0 +1,133 @@
+// report --causes (bench/failure_causes.h): a failed goal's reason as a cause, the causes of each
+// class pooled over runs, and their text; on constructed goals and on the fixed recorded report.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "bench/failure_causes.h"
+
+namespace rcll::bench {
+namespace {
+
+GoalRecord goal(const std::string& cls, bool failed, double seconds, const std::string& reason = "") {
+  GoalRecord g;
+  g.cls = cls;
+  g.robot = "C-R1";
+  g.start = 100;
+  g.end = 100 + seconds;
+  g.outcome = failed ? GoalOutcome::Failed : GoalOutcome::Completed;
+  g.reason = reason;
+  return g;
+}
+
+const ClassCauses& of(const std::vector<ClassCauses>& v, const std::string& cls) {
+  for (const auto& c : v)
+    if (c.cls == cls) return c;
+  throw std::runtime_error("no class " + cls);
+}
+
+// Tests that numbers, team prefixes and workpiece names are folded and everything else is kept.
+TEST(FailureCauses, NormalizeFoldsNumbersTeamsAndNames) {
+  EXPECT_EQ(normalize_cause("move SKILL-FAILED target (-3.52, 4.1) is unreachable (injected)"),
+            "move SKILL-FAILED target (N, N) is unreachable (injected)");
+  EXPECT_EQ(normalize_cause("MACHINE-BROKEN M-BS"), "MACHINE-BROKEN BS");
+  EXPECT_EQ(normalize_cause("MACHINE-BROKEN C-BS"), "MACHINE-BROKEN BS");
+  EXPECT_EQ(normalize_cause("wp-get NOT-EXECUTABLE can-hold(R-1) wp-at(WP-C2-2bf0e6,C-RS2,OUTPUT)"),
+            "wp-get NOT-EXECUTABLE can-hold(R-N) wp-at(WP,RS2,OUTPUT)");
+  EXPECT_EQ(normalize_cause("wp-get-shelf SKILL-FAILED C-CS1 shelf slot 2 is empty"),
+            "wp-get-shelf SKILL-FAILED CS1 shelf slot N is empty");
+  EXPECT_EQ(normalize_cause("explore-zone SKILL-FAILED move timed out after 90.0 s"),
+            "explore-zone SKILL-FAILED move timed out after N s");
+  // a waiting point keeps its team letter (it names the point, not a machine of either team)
+  EXPECT_EQ(normalize_cause("go-wait WAIT-C-RS2-INPUT#2"), "go-wait WAIT-C-RS2-INPUT#N");
+  EXPECT_EQ(normalize_cause("C-XY is no machine, CS1 keeps its digit, 2bf0e6 too"),
+            "C-XY is no machine, CS1 keeps its digit, 2bf0e6 too");
+  EXPECT_EQ(normalize_cause(""), "(no reason given)");
+}
+
+// Tests the pooling: one row per cause over runs and teams, counts, seconds, the order of rows
+// and of classes, with and without a reference.
+TEST(FailureCauses, PooledOverRunsByCause) {
+  Report a, b;
+  a.goals = {goal("PRODUCE-C0", false, 80), goal("PRODUCE-C0", true, 60, "MACHINE-BROKEN C-BS"),
+             goal("PRODUCE-C0", true, 30, "wp-put SKILL-FAILED conveyor_put failed (injected)"),
+             goal("ZZZ", true, 5, "wait"), goal("ZZZ", true, 7, "wait"), goal("ZZZ", true, 9, "wait")};
+  b.goals = {goal("PRODUCE-C0", true, 40, "MACHINE-BROKEN M-BS"), goal("PRODUCE-CX", true, 10, "x 1"),
+             goal("PRODUCE-CX", false, 70), goal("FILL-CAP", false, 50)};
+  GoalRecord rejected = goal("FILL-CAP", true, 3, "resource");
+  rejected.outcome = GoalOutcome::Rejected;  // neither finished nor failed: not counted
+  b.goals.push_back(rejected);
+
+  const auto plain = failure_causes({a, b});
+  ASSERT_EQ(plain.size(), 3u);  // FILL-CAP never failed
+  EXPECT_EQ(plain[0].cls, "PRODUCE-C0");  // 3 failed, ahead of ZZZ's 3 by name; then PRODUCE-CX's 1
+  EXPECT_EQ(plain[1].cls, "ZZZ");
+  EXPECT_EQ(plain[2].cls, "PRODUCE-CX");
+  const ClassCauses& c0 = of(plain, "PRODUCE-C0");
+  EXPECT_EQ(c0.tally.finished, 1);
+  EXPECT_EQ(c0.tally.failed, 3);
+  ASSERT_EQ(c0.causes.size(), 2u);
+  EXPECT_EQ(c0.causes[0].cause, "MACHINE-BROKEN BS");  // both teams' BS in one row
+  EXPECT_EQ(c0.causes[0].goals, 2);
+  EXPECT_DOUBLE_EQ(c0.causes[0].seconds, 100);
+  EXPECT_EQ(c0.causes[1].goals, 1);
+  EXPECT_EQ(of(plain, "ZZZ").causes.size(), 1u);
+  EXPECT_EQ(of(plain, "ZZZ").causes[0].goals, 3);
+
+  // with the paper: its order first (PRODUCE-CX is measured as its MOUNT-CAP, before PRODUCE-C0)
+  const Reference paper = paper_reference();
+  const auto ordered = failure_causes({a, b}, &paper);
+  ASSERT_EQ(ordered.size(), 3u);
+  EXPECT_EQ(ordered[0].cls, "PRODUCE-CX");
+  EXPECT_EQ(ordered[1].cls, "PRODUCE-C0");
+  EXPECT_EQ(ordered[2].cls, "ZZZ");  // not the paper's: after its classes
+}
+
+// Tests the text: shares of the class's goals, mean times (the reference's beside them), and the
+// causes beyond `top` summed in one line.
+TEST(FailureCauses, TextFoldsTheRestAndShowsTheReference) {
+  Report a;
+  a.goals = {goal("PRODUCE-C0", false, 80), goal("PRODUCE-C0", true, 60, "a"), goal("PRODUCE-C0", true, 20, "a"),
+             goal("PRODUCE-C0", true, 30, "b"), goal("PRODUCE-C0", true, 10, "c 1"), goal("PRODUCE-C0", true, 50, "d")};
+  const Reference paper = paper_reference();
+  const std::string t = format_failure_causes(failure_causes({a}, &paper), 1, &paper, 2);
+  EXPECT_NE(t.find("why goals failed, 1 run(s) pooled"), std::string::npos) << t;
+  // 6 goals, 5 failed; 170 s / 5; the paper's failed PRODUCE-C0s: 1832.41 s / 32
+  EXPECT_NE(t.find("PRODUCE-C0: 6 goals, 5 failed (0.83); a failed one took 34.0 s on average (paper: 57.3 s)"),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("   0.33      2    40.0s  a\n"), std::string::npos) << t;
+  // b, c N and d failed one goal each: by name, b is shown and the other two are summed
+  EXPECT_NE(t.find("   0.17      1    30.0s  b\n"), std::string::npos) << t;
+  EXPECT_EQ(t.find("  d\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("   0.33      2    30.0s  (2 more causes)\n"), std::string::npos) << t;
+  EXPECT_NE(format_failure_causes({}, 3).find("no goal failed"), std::string::npos);
+}
+
+// Tests on the recorded robocup-2019 report that every failed goal lands in exactly one cause:
+// per class the causes' goals add up to its failures and their seconds to its failed time. The
+// fixture was trimmed of the goals' reasons, so each class has the one cause "(no reason given)".
+TEST(FailureCauses, EveryFailedGoalHasOneCause) {
+  std::ifstream in(std::string(RCLL_FIXTURES) + "/robocup-2019-seed1.json");
+  const Report rep = records_from_json(nlohmann::json::parse(in));
+  const auto classes = failure_causes({rep});
+  ASSERT_FALSE(classes.empty());
+  int failed = 0;
+  for (const auto& g : rep.goals) failed += g.outcome == GoalOutcome::Failed;
+  int counted = 0;
+  for (const auto& c : classes) {
+    int n = 0;
+    double s = 0;
+    for (const auto& r : c.causes) {
+      n += r.goals;
+      s += r.seconds;
+      EXPECT_EQ(r.cause, "(no reason given)");
+    }
+    EXPECT_EQ(n, c.tally.failed) << c.cls;
+    EXPECT_NEAR(s, c.tally.t_failed, 1e-6) << c.cls;
+    counted += n;
+  }
+  EXPECT_EQ(counted, failed);
+}
+
+}  // namespace
+}  // namespace rcll::bench
