@@ -9,6 +9,8 @@
 
 #include "bench/batch.h"
 #include "bench/cli_checks.h"
+#include "bench/paper_compare.h"
+#include "bench/report_schema.h"
 #include "bench/stats.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
@@ -149,14 +151,68 @@ void write_sweep_table(const SweepPlan& p, const std::string& metric, const Batc
   if (!numeric) chart.x_categories = ps[0].values;
   for (const auto& k : order2) chart.series.push_back(series[k]);
 }
+
+// fidelity.csv and its table on stdout: per grid point its games beside the reference (compare()).
+void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchOutcome& bo, const fs::path& csv) {
+  std::map<std::string, std::vector<Report>> reports;  // by grid point label
+  for (const auto& r : bo.rows)  // (a row's dir is the batch's: below spec.out)
+    if (r.ok()) reports[r.label].push_back(read_report_file((fs::path(p.spec.out) / r.dir / "report.json").string()));
+  const std::vector<SweepParam>& ps = p.ps;
+  std::ofstream f(csv);
+  f << ps[0].key;
+  if (ps.size() == 2) f << "," << ps[1].key;
+  f << ",runs,team_games,on_target,targets,score_mean";
+  for (const auto& c : ref.targets) f << "," << c << ".rate," << c << ".d_rate," << c << ".t_ratio," << c << ".ok";
+  f << "\n";
+  // column widths: the keys' short names and their values
+  const std::string k1 = short_key(ps[0].key), k2 = ps.size() == 2 ? short_key(ps[1].key) : "";
+  int w1 = static_cast<int>(k1.size()), w2 = static_cast<int>(k2.size());
+  for (const auto& g : p.grid) {
+    w1 = std::max(w1, static_cast<int>(g[0].size()));
+    if (g.size() == 2) w2 = std::max(w2, static_cast<int>(g[1].size()));
+  }
+  std::printf("\nagainst %s: goal classes on target, score mean, d-rate per target class (* off target, - no goal)\n%-*s %-*s %-9s %7s",
+              ref.name.c_str(), w1, k1.c_str(), w2, k2.c_str(), "on target", "score");
+  for (const auto& c : ref.targets) std::printf(" %*s", static_cast<int>(std::max<std::size_t>(6, c.size())), c.c_str());
+  std::printf("\n");
+  for (std::size_t i = 0; i < p.spec.scenarios.size(); ++i) {
+    const std::vector<std::string>& g = p.grid[i];
+    const std::vector<Report>& rs = reports[p.spec.scenarios[i].label];
+    const Comparison c = compare(rs, ref);
+    const auto [ok, targets] = classes_on_target(c);
+    f << g[0];
+    if (ps.size() == 2) f << "," << g[1];
+    f << "," << c.runs << "," << c.team_games << "," << ok << "," << targets << "," << c.score_mean;
+    char on[32];
+    std::snprintf(on, sizeof on, "%d of %d", ok, targets);
+    std::printf("%-*s %-*s %-9s %7.1f", w1, g[0].c_str(), w2, ps.size() == 2 ? g[1].c_str() : "",
+                rs.empty() ? "no games" : on, c.score_mean);
+    for (const auto& cls : ref.targets)
+      for (const auto& row : c.rows) {
+        if (row.cls != cls) continue;
+        char cell[32] = "-";  // no goal of the class at this point: no rate (empty in the csv)
+        if (row.bench.n() == 0) {
+          f << ",,,,";
+        } else {
+          f << "," << row.bench.failure_rate() << "," << row.rate_delta << "," << row.time_ratio << "," << (row.ok ? 1 : 0);
+          std::snprintf(cell, sizeof cell, "%+.2f%s", row.rate_delta, row.ok ? " " : "*");
+        }
+        std::printf(" %*s", static_cast<int>(std::max<std::size_t>(6, cls.size())), cell);
+      }
+    f << "\n";
+    std::printf("\n");
+  }
+}
 }  // namespace
 
 int cmd_sweep(const SweepOptions& o) {
   SweepPlan p;
+  Reference ref;
   try {
     if (!o.metric.empty() && !known_metric(o.metric))
       throw domain::InputError("--metric " + o.metric + ": unknown metric (expected " + kMetricNames + ")");
     plan_sweep(o, p);
+    if (!o.against.empty()) ref = o.against == "paper" ? paper_reference() : load_reference(o.against);
   } catch (const domain::InputError& e) {
     std::fprintf(stderr, "rcll-bench sweep: %s\n", e.what());
     return kExitBadInput;
@@ -173,6 +229,13 @@ int cmd_sweep(const SweepOptions& o) {
   const fs::path csv = fs::path(o.out) / "sweep.csv";
   render::ChartSpec chart;
   write_sweep_table(p, metric, bo, csv, chart);
+  const fs::path fid = fs::path(o.out) / "fidelity.csv";
+  if (!o.against.empty()) try {
+      write_fidelity_table(p, ref, bo, fid);
+    } catch (const std::exception& e) {  // a report the batch read went bad since
+      std::fprintf(stderr, "rcll-bench sweep: %s\n", e.what());
+      return kExitBadInput;
+    }
   std::string scen_name = p.jobs.empty() ? o.scenario : fs::path(o.scenario).stem().string();
   chart.title = scen_name + ": " + metric + " against " + p.ps[0].key;
   chart.subtitle = "mean and 95 % interval over " + std::to_string(parse_seeds(o.seeds, "--seeds").size()) +
@@ -187,7 +250,8 @@ int cmd_sweep(const SweepOptions& o) {
     std::fprintf(stderr, "rcll-bench sweep: no plot: %s\n", e.what());
     return kExitInternal;
   }
-  std::printf("sweep: %s, %s\n", csv.string().c_str(), png.string().c_str());
+  std::printf("sweep: %s, %s%s\n", csv.string().c_str(), png.string().c_str(),
+              o.against.empty() ? "" : (", " + fid.string()).c_str());
   return bo.exit_code;
 }
 
@@ -201,6 +265,9 @@ void add_sweep_command(CLI::App& app, std::function<int()>& selected) {
   s->add_option("--layouts", so->layouts, "also over every layout in DIR");
   s->add_option("--set", so->overrides, "fixed overrides for every grid point (repeatable)")->allow_extra_args(false);
   s->add_option("--metric", so->metric, "the metric to plot (default score_cyan)");
+  s->add_option("--against", so->against,
+                "'paper' or a reference YAML (as report --against): per grid point the goal classes on target, "
+                "score mean and each target class's rate, d-rate and t-ratio, in fidelity.csv and on stdout");
   s->add_option("-j,--jobs", so->jobs, "games at a time (default: the number of cores)")->check(whole_at_least(1));
   s->add_option("--out", so->out, "output directory (the batch, sweep.csv, sweep.png)")->required();
   s->add_flag("--frames", so->frames, "write each game's end-of-game PNG");

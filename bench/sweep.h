@@ -4,7 +4,10 @@
 // batch scenario with `--set k=v` overrides (all checked before any game starts); writes the
 // batch (results.csv, summary.json), sweep.csv (one row per grid point: n, mean, stdev, 95 %
 // interval, median, min, max of the metric) and sweep.png (the mean with its 95 % interval
-// against the first key, one line per value of the second).
+// against the first key, one line per value of the second). With `--against paper|FILE` also
+// fidelity.csv and its table: per grid point the games' goal classes and score held against the
+// reference as `report --against` does (classes on target; rate, d-rate and t-ratio per target
+// class): a recalibration's many-game statistics in one command.
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
@@ -21,6 +24,7 @@ SweepParam parse_sweep_param(const std::string& arg);
 
 struct SweepOptions {
   std::string scenario, seeds = "1-20", out, metric, layouts;
+  std::string against;  // "paper", a reference file, or "" (no fidelity table)
   std::vector<std::string> params, overrides;
   int jobs = 0;
   bool frames = false, multi_process = false, keep_logs = true;

@@ -186,6 +186,10 @@ std::string attribute_to_override(const std::string& message, const std::vector<
 }
 
 namespace {
+// Keys that take a name or a mapping with that name and keys below it (sim.profile: robotino-2019,
+// or {name: robotino-2019, machines: {...}}): an override below the name turns it into the mapping.
+const std::string kNamedMappings[] = {"sim.profile"};
+
 void apply_override(YAML::Node root, const Override& o) {
   auto bad = [&](const std::string& why) { throw InputError("--set " + o.arg + ": " + why); };
   YAML::Node value;
@@ -230,6 +234,13 @@ void apply_override(YAML::Node root, const Override& o) {
       if (index_next && (!next.IsDefined() || next.IsNull()))
         bad("key '" + (walked.empty() ? k : walked + "." + k) + "' is not in the scenario: index " + nk +
             " needs an existing sequence (give the whole list instead, e.g. " + k + "=[...])");
+      const std::string here = walked.empty() ? k : walked + "." + k;
+      if (next.IsScalar() && std::find(std::begin(kNamedMappings), std::end(kNamedMappings), here) != std::end(kNamedMappings)) {
+        YAML::Node m(YAML::NodeType::Map);  // robotino-2019 -> {name: robotino-2019}, then the key below
+        m["name"] = next.Scalar();
+        cur[k] = m;
+        next.reset(cur[k]);
+      }
       if (!next.IsDefined() || next.IsNull()) {
         cur[k] = YAML::Node(YAML::NodeType::Map);
         next.reset(cur[k]);

@@ -75,6 +75,30 @@ TEST(Overrides, ErrorsNameTheArgument) {
   EXPECT_NE(e.find("--set teams.cyan.robots=[1: the value is not valid YAML"), std::string::npos) << e;
 }
 
+// Tests that a key set below a profile given by name turns the name into its mapping (the
+// robocup-2019 scenario's `profile: robotino-2019`: a sweep over one of its levels refused every
+// value with "holds a value, not a mapping"), and that other scalars still refuse keys below them.
+TEST(Overrides, KeyBelowANamedProfile) {
+  const std::string named = kScenario + "sim: {profile: robotino-2019}\n";
+  d::Scenario s = d::load_scenario_string(named, "t.yaml", "", d::parse_overrides({"sim.profile.machines.stuck_dispense_p=0.1"}));
+  EXPECT_EQ(s.sim["profile"]["name"].as<std::string>(), "robotino-2019");
+  EXPECT_DOUBLE_EQ(s.sim["profile"]["machines"]["stuck_dispense_p"].as<double>(), 0.1);
+  // the resolved scenario is the mapping, and is read again as such
+  d::Scenario again = d::load_scenario_string(s.resolved_yaml(), "resolved.yaml", "");
+  EXPECT_EQ(again.sim["profile"]["name"].as<std::string>(), "robotino-2019");
+  // a second key keeps the first; the name itself may still be set
+  s = d::load_scenario_string(named, "t.yaml", "",
+                              d::parse_overrides({"sim.profile.machines.stuck_dispense_p=0.1", "sim.profile.robots.inoperable_per_h=0"}));
+  EXPECT_DOUBLE_EQ(s.sim["profile"]["machines"]["stuck_dispense_p"].as<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(s.sim["profile"]["robots"]["inoperable_per_h"].as<double>(), 0);
+  EXPECT_EQ(d::load_scenario_string(named, "t.yaml", "", d::parse_overrides({"sim.profile=ideal"})).sim["profile"].as<std::string>(),
+            "ideal");
+  const std::string e = rcll_test::refusal_of([&] {
+    d::load_scenario_string(named, "t.yaml", "", d::parse_overrides({"name.x=1"}));
+  });
+  EXPECT_NE(e.find("key 'name' holds a value"), std::string::npos) << e;
+}
+
 // Tests that component sections (read by sim, refbox, agent) check overridden values too and
 // name the argument.
 TEST(Overrides, ComponentSectionsChecked) {

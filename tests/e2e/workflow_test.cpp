@@ -158,7 +158,7 @@ TEST(Workflow, GnuParallel) {
 }
 
 // Tests sweep: one batch game per grid point and seed, sweep.csv with a row per value (n, mean
-// of the metric) and the chart; a metric results.csv cannot have and a value given twice are
+// of the metric) and the chart; with --against paper fidelity.csv; a metric results.csv cannot have and a value given twice are
 // refused before any game (the first plotted zeros for every point, the second played it twice).
 TEST(Workflow, Sweep) {
   std::string out = e2e::temp_dir("sweep");
@@ -171,12 +171,37 @@ TEST(Workflow, Sweep) {
   EXPECT_NE(csv.find("\n0.9,score_cyan,2,0,"), std::string::npos) << csv;
   EXPECT_TRUE(fs::exists(fs::path(out) / "sweep.png"));
   fs::remove_all(out);
+  // --against paper: per point the comparison of its games, in fidelity.csv; the jam level is
+  // set below the profile's name (scenarios/robocup-2019.yaml: `profile: robotino-2019`)
+  r = e2e::bench("sweep scenarios/robocup-2019.yaml --param sim.profile.machines.stuck_dispense_p=0,1 --seeds 1 -j 2 "
+                 "--set game.production_s=300 --set game.overtime_s=0 --against paper --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("against paper: goal classes on target"), std::string::npos) << r.output;
+  std::istringstream fid(slurp(fs::path(out) / "fidelity.csv"));
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(fid, line);) {
+    rows.emplace_back();
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) rows.back().push_back(cell);
+  }
+  ASSERT_EQ(rows.size(), 3u) << "header and the two values";
+  const auto col = std::find(rows[0].begin(), rows[0].end(), "PRODUCE-C0.rate") - rows[0].begin();
+  ASSERT_LT(col, static_cast<long>(rows[0].size()));
+  ASSERT_LT(col, static_cast<long>(rows[2].size()));
+  EXPECT_EQ(rows[1][0], "0");
+  EXPECT_EQ(rows[2][0], "1");
+  EXPECT_EQ(rows[2][1], "1") << "one run per point";
+  // every dispense jams: every PRODUCE-C0 fails; without jams some finish
+  EXPECT_EQ(rows[2][static_cast<std::size_t>(col)], "1");
+  EXPECT_LT(std::stod(rows[1][static_cast<std::size_t>(col)]), 1.0);
+  fs::remove_all(out);
   struct Case {
     std::string args, expect;
   };
   for (const Case& c : {Case{"--param sim.failures.shelf_get.p=0,0.9 --metric score_cyna",
                              "--metric score_cyna: unknown metric (expected score_<team>"},
-                        Case{"--param sim.failures.shelf_get.p=0,0,0.9", "value 0 given twice"}}) {
+                        Case{"--param sim.failures.shelf_get.p=0,0,0.9", "value 0 given twice"},
+                        Case{"--param sim.failures.shelf_get.p=0,0.9 --against /nonexistent/ref.yaml", "/nonexistent/ref.yaml"}}) {
     auto b = e2e::bench("sweep scenarios/paper-failures.yaml " + c.args + " --seeds 1 --out " + out);
     EXPECT_EQ(b.code, 2) << c.args << ": " << b.output;
     EXPECT_NE(b.output.find(c.expect), std::string::npos) << c.args << ": " << b.output;
