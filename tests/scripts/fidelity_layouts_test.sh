@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Tests `scripts/fidelity-check --layouts DIR`: seed k plays the ((k-1) mod n)-th refbox game
 # report of DIR in name order (a path with a space, a quote and '#' included), every game on its
-# setup, then the comparison with the paper; --sets S (S sets, each on its own in the report); and
-# that a missing or empty DIR is refused (exit 2) before any game.
+# setup, then the comparison with the paper; --sets S (S sets, each on its own in the report);
+# --set in every game and --causes in the report; and that a missing or empty DIR and a bad --set
+# are refused (exit 2) before any game.
 #   fidelity_layouts_test.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
 src="$1"; export RCLL_BENCH_BIN="$2"
@@ -24,19 +25,29 @@ done
 grep -q "^bench: 3 run(s), 6 team-games   reference: paper" "$tmp/report.txt" || fail "no comparison printed"
 grep -q "^PRODUCE-C0 " "$tmp/report.txt" || fail "no goal-class table"
 # --sets: two sets of one seed each, into runs/set1 and runs/set2 (an output path with a space),
-# reported pooled and then each on its own
+# reported pooled and then each on its own; every dispense jams (--set), the causes say so
 rc=0
 scripts/fidelity-check scenarios/robocup-2019.yaml 1 --sets 2 --layouts "$dir" --jobs 2 --out "$tmp/two sets" \
-  > "$tmp/sets.txt" 2> "$tmp/sets_err.txt" || rc=$?
+  --set sim.profile.machines.stuck_dispense_p=1 --causes > "$tmp/sets.txt" 2> "$tmp/sets_err.txt" || rc=$?
 [ $rc -eq 0 ] || { cat "$tmp/sets_err.txt" >&2; fail "--sets: exit $rc"; }
 [ -f "$tmp/two sets/runs/set1/seed1/report.json" ] && [ -f "$tmp/two sets/runs/set2/seed2/report.json" ] \
   || fail "--sets: runs not in runs/set1/seed1 and runs/set2/seed2"
 grep -q "^bench: 2 run(s)" "$tmp/sets.txt" || fail "--sets: no pooled comparison"
 grep -q "^S2 = $tmp/two sets/runs/set2: 1 run(s)" "$tmp/sets.txt" || fail "--sets: no per-set table"
+for k in 1 2; do
+  grep -q "^# resolved with --set sim.profile.machines.stuck_dispense_p=1" "$tmp/two sets/runs/set$k/seed$k/scenario.yaml" \
+    || fail "--set: not in the game of seed $k"
+done
+grep -q "^why goals failed, 2 run(s) pooled" "$tmp/sets.txt" || fail "--causes: no causes section"
+grep -q "^PRODUCE-C0: .*failed (1.00)" "$tmp/sets.txt" || fail "--set: with every dispense jammed a PRODUCE-C0 finished"
+grep -A3 "^PRODUCE-C0: " "$tmp/sets.txt" | grep -q "bs-dispense MACHINE-STUCK PROCESSING" || fail "--causes: no jam cause"
 set +e
 scripts/fidelity-check --layouts "$tmp/nothing" --out "$tmp/o2" 2> "$tmp/e2"; rc1=$?
 scripts/fidelity-check --layouts "$tmp/empty" --out "$tmp/o3" 2> "$tmp/e3"; rc2=$?
+scripts/fidelity-check scenarios/robocup-2019.yaml 1 --set sim.profile.machines.stuck_dispense_p=2 --out "$tmp/o4" 2> "$tmp/e4"; rc3=$?
 set -e
+[ $rc3 -eq 2 ] && grep -q "key 'sim.profile.machines.stuck_dispense_p'" "$tmp/e4" || fail "bad --set: exit $rc3, $(cat "$tmp/e4")"
+[ ! -e "$tmp/o4" ] || fail "a bad --set made its output folder"
 [ $rc1 -eq 2 ] && grep -q "no such directory" "$tmp/e2" || fail "missing DIR: exit $rc1, $(cat "$tmp/e2")"
 [ $rc2 -eq 2 ] && grep -q "no refbox game report" "$tmp/e3" || fail "empty DIR: exit $rc2, $(cat "$tmp/e3")"
 [ ! -e "$tmp/o2" ] && [ ! -e "$tmp/o3" ] || fail "a refused run made its output folder"
