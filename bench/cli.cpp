@@ -22,6 +22,7 @@
 #include "bench/paper_compare.h"
 #include "bench/render_cmd.h"
 #include "bench/report.h"
+#include "bench/run_dir.h"
 #include "bench/supervisor.h"
 #include "bus/log_reader.h"
 #include "domain/bounded_file.h"
@@ -119,6 +120,16 @@ int cmd_layout_generate(long long seed, const std::string& out) {
 
 namespace {
 int cmd_report(const std::string& dir, bool force, bool causes) {
+  if (!fs::exists(fs::path(dir) / "report.json")) {  // a batch or other folder of runs: say how to read them
+    const std::size_t n = find_report_dirs(dir).size();
+    if (n > 0) {
+      std::fprintf(stderr,
+                   "rcll-bench report: %s holds %zu run directories, not one run: pool them with --against paper or "
+                   "--causes, or tabulate them with `rcll-bench merge %s`\n",
+                   dir.c_str(), n, dir.c_str());
+      return kExitBadInput;
+    }
+  }
   Report rep;
   if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
   std::printf("%s (seed %llu): cyan %d, magenta %d; %zu point awards, %zu goals, %zu actions, %zu faults\n",

@@ -133,6 +133,9 @@ TEST(RenderCli, FiguresFromBatchDirectory) {
   r = e2e::bench("report " + short_run() + " --causes");  // one run: its report, then the causes
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_LT(r.output.find("goal class"), r.output.find("why goals failed, 1 run(s) pooled")) << r.output;
+  r = e2e::bench("report " + batch.string());  // a folder of runs alone: how to read it
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("holds 2 run directories, not one run"), std::string::npos) << r.output;
   r = e2e::bench("report " + short_run() + " " + short_run());  // several need --against or --causes
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--causes"), std::string::npos) << r.output;
