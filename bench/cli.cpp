@@ -331,6 +331,10 @@ struct ReportArgs {
 
 int cmd_report_args(const ReportArgs& r) {
   if (r.print_reference) return std::fputs(reference_yaml(paper_reference()).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
+  if (r.dirs.empty()) {  // (--against and --causes printed empty tables of 0 runs)
+    std::fprintf(stderr, "rcll-bench report: expected a run directory (or several, or a folder of runs)\n");
+    return kExitBadInput;
+  }
   if (!r.against.empty()) return report_against(r.dirs, r.against, r.causes);
   // several runs, or a folder of them: only the causes, pooled
   if (r.causes && (r.dirs.size() != 1 || !fs::exists(fs::path(r.dirs[0]) / "report.json"))) return report_causes(r.dirs);

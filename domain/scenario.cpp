@@ -231,10 +231,10 @@ void apply_override(YAML::Node root, const Override& o) {
       YAML::Node next = cur[k];
       const std::string& nk = seg[i + 1];
       const bool index_next = std::all_of(nk.begin(), nk.end(), [](char c) { return c >= '0' && c <= '9'; });
-      if (index_next && (!next.IsDefined() || next.IsNull()))
-        bad("key '" + (walked.empty() ? k : walked + "." + k) + "' is not in the scenario: index " + nk +
-            " needs an existing sequence (give the whole list instead, e.g. " + k + "=[...])");
       const std::string here = walked.empty() ? k : walked + "." + k;
+      if (index_next && (!next.IsDefined() || next.IsNull()))
+        bad("key '" + here + "' is not in the scenario: index " + nk +
+            " needs an existing sequence (give the whole list instead, e.g. " + k + "=[...])");
       if (next.IsScalar() && std::find(std::begin(kNamedMappings), std::end(kNamedMappings), here) != std::end(kNamedMappings)) {
         YAML::Node m(YAML::NodeType::Map);  // robotino-2019 -> {name: robotino-2019}, then the key below
         m["name"] = next.Scalar();

@@ -136,6 +136,11 @@ TEST(RenderCli, FiguresFromBatchDirectory) {
   r = e2e::bench("report " + batch.string());  // a folder of runs alone: how to read it
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("holds 2 run directories, not one run"), std::string::npos) << r.output;
+  for (const char* none : {"report --causes", "report --against paper"}) {  // no run at all
+    r = e2e::bench(none);
+    EXPECT_EQ(r.code, 2) << none << ": " << r.output;
+    EXPECT_NE(r.output.find("expected a run directory"), std::string::npos) << none << ": " << r.output;
+  }
   r = e2e::bench("report " + short_run() + " " + short_run());  // several need --against or --causes
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--causes"), std::string::npos) << r.output;
