@@ -120,16 +120,6 @@ int cmd_layout_generate(long long seed, const std::string& out) {
 
 namespace {
 int cmd_report(const std::string& dir, bool force, bool causes) {
-  if (!fs::exists(fs::path(dir) / "report.json")) {  // a batch or other folder of runs: say how to read them
-    const std::size_t n = find_report_dirs(dir).size();
-    if (n > 0) {
-      std::fprintf(stderr,
-                   "rcll-bench report: %s holds %zu run directories, not one run: pool them with --against paper or "
-                   "--causes, or tabulate them with `rcll-bench merge %s`\n",
-                   dir.c_str(), n, dir.c_str());
-      return kExitBadInput;
-    }
-  }
   Report rep;
   if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
   std::printf("%s (seed %llu): cyan %d, magenta %d; %zu point awards, %zu goals, %zu actions, %zu faults\n",
@@ -336,8 +326,15 @@ int cmd_report_args(const ReportArgs& r) {
     return kExitBadInput;
   }
   if (!r.against.empty()) return report_against(r.dirs, r.against, r.causes);
-  // several runs, or a folder of them: only the causes, pooled
-  if (r.causes && (r.dirs.size() != 1 || !fs::exists(fs::path(r.dirs[0]) / "report.json"))) return report_causes(r.dirs);
+  const bool one_run = r.dirs.size() == 1 && fs::exists(fs::path(r.dirs[0]) / "report.json");
+  if (r.causes && !one_run) return report_causes(r.dirs);  // several runs, or a folder of them: pooled
+  if (const std::size_t n = r.dirs.size() == 1 && !one_run ? find_report_dirs(r.dirs[0]).size() : 0; n > 0) {
+    std::fprintf(stderr,  // a batch or other folder of runs: say how to read it
+                 "rcll-bench report: %s holds %zu run directories, not one run: pool them with --against paper or "
+                 "--causes, or tabulate them with `rcll-bench merge %s`\n",
+                 r.dirs[0].c_str(), n, r.dirs[0].c_str());
+    return kExitBadInput;
+  }
   if (r.dirs.size() != 1) {
     std::fprintf(stderr, "rcll-bench report: expected one run directory (several only with --against or --causes)\n");
     return kExitBadInput;

@@ -115,7 +115,7 @@ double reference_failed_time(const Reference& ref, const std::string& cls) {
   for (const auto& rc : ref.order) {
     if (bench_class(rc) != cls) continue;
     auto it = ref.goals.find(rc);
-    if (it != ref.goals.end() && it->second.failed > 0) return it->second.t_failed / it->second.failed;
+    if (it != ref.goals.end() && it->second.failed > 0) return it->second.mean_failed();
   }
   return -1;
 }
@@ -140,7 +140,7 @@ std::string format_failure_causes(const std::vector<ClassCauses>& classes, int r
   for (const auto& cc : classes) {
     const GoalTally& t = cc.tally;
     std::snprintf(b, sizeof b, "\n%s: %d goals, %d failed (%.2f); a failed one took %.1f s on average", cc.cls.c_str(), t.n(),
-                  t.failed, t.failure_rate(), t.failed ? t.t_failed / t.failed : 0.0);
+                  t.failed, t.failure_rate(), t.mean_failed());
     os << b;
     const double rt = ref ? reference_failed_time(*ref, cc.cls) : -1;
     if (rt >= 0) {

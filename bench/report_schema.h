@@ -92,6 +92,7 @@ struct GoalTally {
   int n() const { return finished + failed; }
   double failure_rate() const { return n() ? static_cast<double>(failed) / n() : 0.0; }
   double mean_finished() const { return finished ? t_finished / finished : 0.0; }
+  double mean_failed() const { return failed ? t_failed / failed : 0.0; }
   double mean_all() const { return n() ? (t_finished + t_failed) / n() : 0.0; }
   GoalTally& operator+=(const GoalTally& o) {
     finished += o.finished;
