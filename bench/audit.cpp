@@ -57,6 +57,8 @@ struct VoteAudit {
   // (team, mutex, owner) -> highest request id of the owner's RELEASEs so far: a vote given
   // later for an older request is freed by it as soon as the voter reads it
   std::map<std::tuple<int, std::string, int>, int64_t> released;
+  // (team, mutex, requester) -> start time of its current session (a REQUEST's time field)
+  std::map<std::tuple<int, std::string, int>, double> session_start;
   std::vector<std::string> broken;
   int64_t grants = 0, sessions = 0;
   std::set<std::string> names;
@@ -101,11 +103,17 @@ struct VoteAudit {
         break;
       case rcll::mutex_t::REQUEST: {
         if (m.owner != m.sender) break;
-        auto rj = rejoin_until.find({team, m.sender});
-        if (rj != rejoin_until.end() && t < rj->second) break;  // a rejoining agent does not vote
         auto key = std::make_tuple(team, m.name, m.sender);
+        // A REQUEST carries its session's start time: a resend (the same session, not released
+        // since) keeps the session's vote as it is, wherever the voter has given it meanwhile.
+        auto [st, fresh] = session_start.try_emplace(key, m.time);
+        if (!fresh && st->second == m.time) break;
+        st->second = m.time;
+        // A session a rejoining agent began inside its quiet time has no vote of its own, also
+        // when it is resent after that time (the agent votes for itself only when it begins one).
+        auto rj = rejoin_until.find({team, m.sender});
+        if (rj != rejoin_until.end() && m.time < rj->second) break;
         auto it = promises.find(key);
-        // resends of a pending request keep the session's vote as it is
         if (it != promises.end() && it->second.owner == m.sender && active(it->second, t)) break;
         ++sessions;
         take(team, m.name, m.sender, m.sender, m.request_id, t, false);
@@ -119,6 +127,7 @@ struct VoteAudit {
       }
       case rcll::mutex_t::RELEASE: {
         if (m.owner != m.sender) break;
+        session_start.erase(std::make_tuple(team, m.name, m.sender));  // its session has ended
         {
           int64_t& r = released[std::make_tuple(team, m.name, m.sender)];
           r = std::max(r, m.request_id);
@@ -137,6 +146,8 @@ struct VoteAudit {
   void kill(int team, int robot, double t, double restart_t) {
     for (auto& [key, p] : promises)
       if (std::get<0>(key) == team && (std::get<2>(key) == robot || p.owner == robot)) p.end = std::min(p.end, t);
+    for (auto it = session_start.begin(); it != session_start.end();)
+      it = std::get<0>(it->first) == team && std::get<2>(it->first) == robot ? session_start.erase(it) : std::next(it);
     killed_at[{team, robot}] = t;
     if (restart_t >= 0) rejoin_until[{team, robot}] = restart_t + max_age_s + 1.0;
   }

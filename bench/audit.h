@@ -15,6 +15,9 @@
 // - mutexes (agent/coord majority leases): a vote is promised to one owner at a time (each
 //   GRANT, and an agent's vote for its own request, lasts until the owner's RELEASE or 30 s after
 //   it was given or renewed); with a majority needed, no two agents ever hold a mutex at once.
+//   An agent votes for itself when it begins a request session (the REQUEST's time field is the
+//   session's start), not at its resends, and not in a session begun in its quiet time after a
+//   restart (max_age_s: it may have forgotten a promise).
 //   The log shows when votes were sent; a vote's interval taken from it is never longer than
 //   the voter's own, so a reported overlap is a real one.
 #include <memory>

@@ -206,6 +206,41 @@ TEST(Audit, MutexVotesHaveOneOwnerAtATime) {
   }
 }
 
+// Tests that an agent restarted mid-game votes again only in sessions it began after its quiet
+// time: the resends of a session it began inside it, sent after it, are not a vote of its own
+// (fault scenario 5247 of scripts/fault-scenarios: a false "two holders possible"), while a
+// session it begins later with its vote promised elsewhere still is a conflict.
+TEST(Audit, RejoinedAgentsResendsAreNotItsVote) {
+  using M = rcll::mutex_t;
+  auto at = [](int sender, int8_t kind, int owner, int64_t id, double session) {
+    auto m = mutex(sender, kind, owner, id, "res:WAIT");
+    m.time = session;
+    return m;
+  };
+  auto s = rcll::domain::load_scenario_string(
+      "teams: {cyan: {name: A, robots: 3}}\nfield: {machines: {C-BS: {zone: C_Z44, rotation: 90}}}\n"
+      "restarts: [{node: agent-cyan-1, kill_at_s: 450, restart_after_s: 60}]\n",
+      "t.yaml", "");
+  for (bool later_session : {false, true}) {
+    LogWriter w(later_session ? "rejoin-bad" : "rejoin-ok");
+    w.add("WORLD_STATE", 0.2, world({}));
+    w.add("GAME_STATE", 0.2, game(0));
+    w.add("CYAN/MUTEX", 539.8, at(1, M::REQUEST, 1, 5001, 539.8));  // quiet until 541: no own vote
+    w.add("CYAN/MUTEX", 540.0, at(2, M::REQUEST, 2, 626, 540.0));
+    w.add("CYAN/MUTEX", 540.2, at(1, M::GRANT, 2, 626, 540.2));     // its vote goes to R2
+    w.add("CYAN/MUTEX", 541.0, at(1, M::REQUEST, 1, 5002, 539.8));  // a resend, after the quiet time
+    w.add("CYAN/MUTEX", 541.4, at(1, M::GRANT, 2, 626, 541.4));
+    w.add("CYAN/MUTEX", 541.8, at(1, M::RELEASE, 1, 5003, 541.8));
+    if (later_session) w.add("CYAN/MUTEX", 542.0, at(1, M::REQUEST, 1, 5004, 542.0));
+    Audit a = audit_game(s, w.close(), points({}));
+    if (later_session)
+      EXPECT_TRUE(mentions(a, "mutex res:WAIT: C-R1 gave its vote to C-R1 at 542.0 s while it was promised to C-R2"))
+          << a.summary();
+    else
+      EXPECT_TRUE(a.ok()) << a.summary();
+  }
+}
+
 // Tests that an agent section (with or without peer_locks) is read for the mutex check.
 TEST(Audit, PeerLocksAreNotVoteAudited) {
   LogWriter w("peer");
