@@ -170,25 +170,37 @@ void World::drive_for_skill(std::size_t i, const MachineState* m) {
   } else if (c.skill == skill::kMoveToPoint) {
     goal = domain::Pose2{c.x, c.y, c.ori};
   } else if (c.skill == skill::kExplore) {
-    // a look-out near the point: the free cell nearest to it (machines may stand there)
+    // a look-out near the point: the free cell nearest to it (machines may stand there), and
+    // if another robot stands on that spot or drives to it, the free spot nearest to it beside
+    // them (before, the robot pushed for the move timeout, 90 s, against one parked there:
+    // about 1 robocup-2019 game in 3 lost half an exploration so)
     auto spot = planner_->nearest_free(Vec2{c.x, c.y});
+    const std::vector<Vec2> others = others_and_goals(i);
+    const double keep_off = 2 * cfg_.robot.radius + 0.15;
+    if (spot && std::any_of(others.begin(), others.end(), [&](Vec2 o) { return geom::distance(o, *spot) < keep_off; }))
+      if (auto beside = planner_->nearest_free(Vec2{c.x, c.y}, others, keep_off)) spot = beside;
     if (!spot) return finish_skill(i, false, "no free spot near (" + fmt(c.x) + ", " + fmt(c.y) + ")",
                                   skill_error::kUnreachable);
     goal = domain::Pose2{spot->x, spot->y, c.ori};
     r.seen.clear();
   } else {  // ENTER_FIELD: the free spot nearest to just in front of the robot's start box
-    std::vector<Vec2> others;
-    for (std::size_t j = 0; j < robots_.size(); ++j) {
-      if (j == i) continue;
-      domain::Pose2 q = robot_pose(j);
-      others.push_back(Vec2{q.x, q.y});
-      if (robots_[j].phase == RobotState::Phase::Drive) others.push_back(Vec2{robots_[j].goal.x, robots_[j].goal.y});
-    }
+    const std::vector<Vec2> others = others_and_goals(i);
     auto spot = planner_->nearest_free(Vec2{r.start.x, 1.6}, others, 2 * cfg_.robot.radius + 0.15);
     if (!spot) return finish_skill(i, false, "no free spot to enter the field", skill_error::kUnreachable);
     goal = domain::Pose2{spot->x, spot->y, M_PI / 2};
   }
   start_drive(i, goal);
+}
+
+std::vector<Vec2> World::others_and_goals(std::size_t i) const {
+  std::vector<Vec2> others;
+  for (std::size_t j = 0; j < robots_.size(); ++j) {
+    if (j == i) continue;
+    domain::Pose2 q = robot_pose(j);
+    others.push_back(Vec2{q.x, q.y});
+    if (robots_[j].phase == RobotState::Phase::Drive) others.push_back(Vec2{robots_[j].goal.x, robots_[j].goal.y});
+  }
+  return others;
 }
 
 void World::start_drive(std::size_t i, domain::Pose2 goal) {

@@ -269,6 +269,30 @@ TEST(Skills, ExploreReportsMachinesInSight) {
   EXPECT_TRUE(s.seen.empty());
 }
 
+// Tests that EXPLORE looks out from beside a robot parked on its spot: before, it pushed against
+// it for the whole move timeout (90 s) and failed (robocup-2019: a robot idle after its own
+// exploration on a look-out of the other team).
+TEST(Skills, ExploreLooksOutBesideAParkedRobot) {
+  Harness h(make_scenario("", 2));
+  const double x = 2.5, y = 2.5;  // C_Z33, free in this layout
+  ASSERT_TRUE(h.world.planner().free(x, y));
+  SkillStatus parked = h.skill(move_to_point(x, y, 0), 120, 2);
+  ASSERT_EQ(parked.status, skill::kSucceeded) << parked.reason;
+  SkillCommand c;
+  c.skill = skill::kExplore;
+  c.x = x;
+  c.y = y;
+  const double t0 = h.world.time();
+  SkillStatus s = h.skill(c, 120, 1);
+  ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+  EXPECT_LT(h.world.time() - t0, 60.0);
+  const auto p1 = h.world.robot_pose(h.index(domain::Team::Cyan, 1));
+  const auto p2 = h.world.robot_pose(h.index(domain::Team::Cyan, 2));
+  EXPECT_GE(std::hypot(p1.x - p2.x, p1.y - p2.y), 2 * 0.23);
+  EXPECT_LE(std::hypot(p1.x - x, p1.y - y), 1.0);  // still a look-out near the point
+  EXPECT_LE(std::hypot(p2.x - x, p2.y - y), 0.2);  // the parked robot was not pushed away
+}
+
 }  // namespace
 }  // namespace rcll::sim
 
