@@ -105,9 +105,33 @@ void World::wait_for_blocker(std::size_t i, const control::Blocker& blk) {
   if (replan && now_ >= r.next_replan) {
     r.next_replan = now_ + cfg_.nav.replan_after_s;
     const RobotState& o = robots_[blk.index];
+    if (r.cmd.skill == skill::kExplore && !r.detour && move_look_out(i, blk.index)) return;
     if (!plan_path(i, true) && o.phase == RobotState::Phase::Drive && o.blocked_since >= 0)
       retreat(i, blk.index);  // a deadlock (e.g. each stands on the other's way out)
   }
+}
+
+// An EXPLORE blocked by a robot that stands on its look-out or drives to it: the free spot
+// nearest the point beside the others (a look-out only needs to see the zone).
+bool World::move_look_out(std::size_t i, std::size_t blocker) {
+  RobotState& r = robots_[i];
+  const double keep_off = 2 * cfg_.robot.radius + 0.15;
+  const b2Vec2 q = bodies_[blocker]->GetPosition();
+  const RobotState& o = robots_[blocker];
+  const Vec2 goal{r.goal.x, r.goal.y};
+  const bool on_it = geom::distance(Vec2{q.x, q.y}, goal) < keep_off;
+  const bool for_it = o.phase == RobotState::Phase::Drive && geom::distance(Vec2{o.goal.x, o.goal.y}, goal) < keep_off;
+  if (!on_it && !for_it) return false;
+  auto spot = planner_->nearest_free(Vec2{r.cmd.x, r.cmd.y}, others_and_goals(i), keep_off);
+  if (!spot || geom::distance(*spot, goal) < 0.05) return false;
+  const domain::Pose2 before = r.goal;
+  r.goal = domain::Pose2{spot->x, spot->y, r.goal.ori};
+  if (plan_path(i, false)) {
+    r.blocked_since = -1;
+    return true;
+  }
+  r.goal = before;
+  return false;
 }
 
 bool World::inject_move_failure(std::size_t i, const domain::Pose2& p) {

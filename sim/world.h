@@ -280,6 +280,7 @@ class World {
   void look_around(std::size_t i);  // EXPLORE arrival: the machines within nav.explore_range
   // where the other robots stand, and the goals of those that drive (spots to keep off)
   std::vector<Vec2> others_and_goals(std::size_t i) const;
+  bool move_look_out(std::size_t i, std::size_t blocker);  // EXPLORE: a new look-out if `blocker` holds ours
   // driving (driving.cpp): the controller (sim/controller.h) applied to the bodies
   void control_robot(std::size_t i, double h);
   control::Twist drive(std::size_t i, double h, double speed);  // the target velocity of a driving robot

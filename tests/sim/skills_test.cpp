@@ -293,6 +293,39 @@ TEST(Skills, ExploreLooksOutBesideAParkedRobot) {
   EXPECT_LE(std::hypot(p2.x - x, p2.y - y), 0.2);  // the parked robot was not pushed away
 }
 
+// Tests that an EXPLORE whose look-out another robot takes while it drives there (robot 2 parks
+// on it first) looks out from beside it instead of waiting for the 90 s move timeout.
+TEST(Skills, ExploreMovesItsLookOutWhenARobotParksOnIt) {
+  Harness h(make_scenario("", 2));
+  const double x = 2.5, y = 4.5;  // C_Z35, free in this layout
+  ASSERT_TRUE(h.world.planner().free(x, y));
+  ASSERT_TRUE(h.world.planner().free(x, y - 1.5));
+  ASSERT_EQ(h.skill(move_to_point(x, y - 1.5, 0), 120, 2).status, skill::kSucceeded);
+  SkillCommand e;
+  e.skill = skill::kExplore;
+  e.x = x;
+  e.y = y;
+  e.team = domain::Team::Cyan;
+  e.robot = 1;
+  e.id = h.next_id++;
+  SkillCommand m = move_to_point(x, y, 0);
+  m.team = domain::Team::Cyan;
+  m.robot = 2;
+  m.id = h.next_id++;
+  h.tick({e});  // robot 1 picks the free look-out (x, y) ...
+  h.tick({m});  // ... and robot 2, 1.5 m from it, takes it first
+  const int r1 = h.index(domain::Team::Cyan, 1), r2 = h.index(domain::Team::Cyan, 2);
+  const double t0 = h.world.time();
+  for (int k = 0; k < 1200 && h.world.status(r1).status == skill::kRunning; ++k) h.tick();
+  ASSERT_EQ(h.world.status(r2).status, skill::kSucceeded) << h.world.status(r2).reason;
+  ASSERT_EQ(h.world.status(r1).status, skill::kSucceeded) << h.world.status(r1).reason;
+  EXPECT_LT(h.world.time() - t0, 60.0);
+  const auto p1 = h.world.robot_pose(r1), p2 = h.world.robot_pose(r2);
+  EXPECT_LE(std::hypot(p2.x - x, p2.y - y), 0.2);
+  EXPECT_GE(std::hypot(p1.x - p2.x, p1.y - p2.y), 2 * 0.23);
+  EXPECT_LE(std::hypot(p1.x - x, p1.y - y), 1.0);
+}
+
 }  // namespace
 }  // namespace rcll::sim
 
