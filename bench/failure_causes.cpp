@@ -70,12 +70,56 @@ std::string normalize_cause(const std::string& reason) {
   return out;
 }
 
+std::string pickup_param(const std::string& cls) {
+  if (cls == "PRODUCE-C0" || cls == "MOUNT-FIRST-RING") return "bs";
+  if (cls == "PRODUCE-CX") return "rs";
+  if (cls == "MOUNT-NEXT-RING") return "prev-rs";
+  if (cls == "DELIVER") return "mps";
+  return "";
+}
+
+bool went_to(const GoalRecord& g, const std::string& machine, const std::vector<const ActionRecord*>& robot_actions) {
+  const std::string wait = "WAIT-" + machine + "-";
+  auto it = std::lower_bound(robot_actions.begin(), robot_actions.end(), g.start - 0.01,
+                             [](const ActionRecord* a, double t) { return a->start < t; });
+  for (; it != robot_actions.end() && (*it)->start <= g.end + 0.01; ++it) {
+    if (!(*it)->params) continue;
+    for (const char* key : {"m", "name", "point"}) {
+      auto p = (*it)->params->find(key);
+      if (p != (*it)->params->end() && (p->second == machine || p->second.compare(0, wait.size(), wait) == 0))
+        return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+/// The actions of each robot of a report, by start time (ties in the report's order).
+std::map<std::string, std::vector<const ActionRecord*>> actions_by_robot(const Report& rep) {
+  std::map<std::string, std::vector<const ActionRecord*>> by;
+  for (const auto& a : rep.actions)
+    if (a.robot) by[*a.robot].push_back(&a);
+  for (auto& [robot, v] : by)
+    std::stable_sort(v.begin(), v.end(), [](const ActionRecord* a, const ActionRecord* b) { return a->start < b->start; });
+  return by;
+}
+}  // namespace
+
 std::vector<ClassCauses> failure_causes(const std::vector<Report>& reports, const Reference* ref) {
   std::map<std::string, GoalTally> tally;
+  std::map<std::string, std::pair<GoalTally, GoalTally>> split;  // fetched, held
   std::map<std::string, std::map<std::string, CauseRow>> by_cause;
-  for (const auto& rep : reports)
+  const std::vector<const ActionRecord*> none;
+  for (const auto& rep : reports) {
+    const auto by_robot = actions_by_robot(rep);
     for (const auto& g : rep.goals) {
       tally[g.cls].add(g);
+      const std::string key = pickup_param(g.cls);
+      if (!key.empty() && g.params && g.params->count(key) && g.robot) {
+        auto r = by_robot.find(*g.robot);
+        const bool fetched = went_to(g, g.params->at(key), r == by_robot.end() ? none : r->second);
+        (fetched ? split[g.cls].first : split[g.cls].second).add(g);
+      }
       if (g.outcome != domain::GoalOutcome::Failed) continue;
       const std::string cause = normalize_cause(g.reason.value_or(""));
       CauseRow& row = by_cause[g.cls][cause];
@@ -83,8 +127,9 @@ std::vector<ClassCauses> failure_causes(const std::vector<Report>& reports, cons
       ++row.goals;
       row.seconds += g.end - g.start;
     }
+  }
   auto make = [&](const std::string& cls) {
-    ClassCauses cc{cls, tally[cls], {}};
+    ClassCauses cc{cls, tally[cls], {}, split[cls].first, split[cls].second};
     for (const auto& [cause, row] : by_cause[cls]) cc.causes.push_back(row);
     std::stable_sort(cc.causes.begin(), cc.causes.end(),
                      [](const CauseRow& a, const CauseRow& b) { return a.goals > b.goals; });  // map order breaks ties
@@ -146,6 +191,15 @@ std::string format_failure_causes(const std::vector<ClassCauses>& classes, int r
     if (rt >= 0) {
       std::snprintf(b, sizeof b, " (%s: %.1f s)", ref->name.c_str(), rt);
       os << b;
+    }
+    if (const std::string key = pickup_param(cc.cls); !key.empty() && cc.fetched.n() + cc.held.n() > 0) {
+      auto part = [&](const char* what, const GoalTally& p) {
+        std::snprintf(b, sizeof b, "\n  %s: %d goals, %d failed (%.2f), a failed one %.1f s, a finished one %.1f s", what,
+                      p.n(), p.failed, p.failure_rate(), p.mean_failed(), p.mean_finished());
+        os << b;
+      };
+      part(("fetched its workpiece (went to its '" + key + "')").c_str(), cc.fetched);
+      part("held it already (skipped the pick-up)", cc.held);
     }
     os << "\n  share  goals  t(fail)  cause\n";
     const int n = t.n();

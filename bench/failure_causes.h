@@ -6,7 +6,9 @@
 // that the same cause of both teams and of every game falls into one row. Each row says how many
 // goals it failed, its share of all finished and failed goals of the class (the shares add up to
 // the class's failure rate, the figure `--against` judges) and how long those goals ran: what a
-// team recalibrating a profile needs to see which physics makes a class fail.
+// team recalibrating a profile needs to see which physics makes a class fail. A class whose plan
+// fetches its workpiece unless the robot holds it already (PRODUCE-C0, MOUNT-FIRST-RING, ...) is
+// also split into the goals that fetched it and those that skipped the pick-up.
 #include <string>
 #include <vector>
 
@@ -27,7 +29,20 @@ struct ClassCauses {
   std::string cls;
   GoalTally tally;  // all finished and failed goals of the class
   std::vector<CauseRow> causes;
+  // Classes whose plan fetches the workpiece unless the robot already holds it (pickup_param):
+  // the goals whose robot went to the pick-up machine, and those that skipped the pick-up.
+  GoalTally fetched, held;
 };
+
+/// The goal parameter that names where a class fetches its workpiece when the robot does not
+/// hold it yet (cx-agent-2019.md: PRODUCE-C0 and MOUNT-FIRST-RING "bs", PRODUCE-CX "rs",
+/// MOUNT-NEXT-RING "prev-rs", DELIVER "mps"); "" for the other classes.
+std::string pickup_param(const std::string& cls);
+
+/// Whether the goal's robot went to the pick-up machine `machine`: one of its actions that began
+/// while the goal ran names it (parameter m or name, or a waiting point WAIT-<machine>-...).
+/// `robot_actions`: the actions of the goal's robot, by start time.
+bool went_to(const GoalRecord& g, const std::string& machine, const std::vector<const ActionRecord*>& robot_actions);
 
 /// A goal's reason as a cause: numbers (with a sign that no word precedes) -> N, a machine's team
 /// prefix dropped (C-BS -> BS), workpiece and cap carrier names -> WP / CC; "" -> "(no reason given)".

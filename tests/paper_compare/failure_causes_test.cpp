@@ -129,5 +129,64 @@ TEST(FailureCauses, EveryFailedGoalHasOneCause) {
   EXPECT_EQ(counted, failed);
 }
 
+ActionRecord action(const std::string& robot, const std::string& name, double start, RecordParams params) {
+  ActionRecord a;
+  a.name = name;
+  a.robot = robot;
+  a.start = start;
+  a.end = start + 1;
+  a.params = std::move(params);
+  return a;
+}
+
+// Tests the split of goals that may skip their pick-up: a goal whose robot went to its 'bs'
+// (a waiting point of it, a location lock on it) fetched its base; one whose actions in its time
+// name only the destination held it; another robot's visit, a visit before the goal and a class
+// with no pick-up do not count; the text shows both parts.
+TEST(FailureCauses, FetchedOrHeld) {
+  Report r;
+  auto g = [&](bool failed, double start, double seconds, const std::string& robot) {
+    GoalRecord x = goal("PRODUCE-C0", failed, seconds, failed ? "x" : "");
+    x.start = start;
+    x.end = start + seconds;
+    x.robot = robot;
+    x.params = RecordParams{{"bs", "C-BS"}, {"mps", "C-CS1"}};
+    return x;
+  };
+  r.goals = {g(true, 100, 60, "C-R1"),    // went to WAIT-C-BS-OUTPUT: fetched
+             g(false, 200, 90, "C-R1"),   // location-lock on C-BS: fetched
+             g(true, 300, 25, "C-R1"),    // only C-CS1 (and C-R2 at the BS): held
+             g(false, 400, 40, "C-R1"),   // only C-CS1 (C-BS visited before the goal): held
+             goal("FILL-CAP", true, 5, "y")};
+  r.actions = {action("C-R1", "go-wait", 100.5, {{"point", "WAIT-C-BS-OUTPUT"}}),
+               action("C-R1", "location-lock", 201, {{"m", "C-BS"}, {"side", "INPUT"}}),
+               action("C-R2", "move", 301, {{"m", "C-BS"}, {"side", "OUTPUT"}}),
+               action("C-R1", "wp-put", 310, {{"m", "C-CS1"}, {"wp", "WP-1"}}),
+               action("C-R1", "lock", 395, {{"name", "C-BS"}}),
+               action("C-R1", "go-wait", 401, {{"point", "WAIT-C-CS1-INPUT"}})};
+  const auto classes = failure_causes({r});
+  const ClassCauses& c0 = of(classes, "PRODUCE-C0");
+  EXPECT_EQ(c0.fetched.finished, 1);
+  EXPECT_EQ(c0.fetched.failed, 1);
+  EXPECT_EQ(c0.held.finished, 1);
+  EXPECT_EQ(c0.held.failed, 1);
+  EXPECT_DOUBLE_EQ(c0.held.mean_failed(), 25);
+  EXPECT_EQ(of(classes, "FILL-CAP").fetched.n() + of(classes, "FILL-CAP").held.n(), 0);
+  const std::string text = format_failure_causes(classes, 1);
+  EXPECT_NE(text.find("fetched its workpiece (went to its 'bs'): 2 goals, 1 failed (0.50), a failed one 60.0 s, a "
+                      "finished one 90.0 s"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("held it already (skipped the pick-up): 2 goals, 1 failed (0.50), a failed one 25.0 s"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("FILL-CAP: 1 goals, 1 failed (1.00); a failed one took 5.0 s on average\n  fetched"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(pickup_param("MOUNT-NEXT-RING"), "prev-rs");
+  EXPECT_EQ(pickup_param("DELIVER"), "mps");
+  EXPECT_EQ(pickup_param("FILL-RS"), "");
+}
+
 }  // namespace
 }  // namespace rcll::bench

@@ -40,7 +40,7 @@ for k in 1 2; do
 done
 grep -q "^why goals failed, 2 run(s) pooled" "$tmp/sets.txt" || fail "--causes: no causes section"
 grep -q "^PRODUCE-C0: .*failed (1.00)" "$tmp/sets.txt" || fail "--set: with every dispense jammed a PRODUCE-C0 finished"
-grep -A3 "^PRODUCE-C0: " "$tmp/sets.txt" | grep -q "bs-dispense MACHINE-STUCK PROCESSING" || fail "--causes: no jam cause"
+grep -A5 "^PRODUCE-C0: " "$tmp/sets.txt" | grep -q "bs-dispense MACHINE-STUCK PROCESSING" || fail "--causes: no jam cause"
 set +e
 scripts/fidelity-check --layouts "$tmp/nothing" --out "$tmp/o2" 2> "$tmp/e2"; rc1=$?
 scripts/fidelity-check --layouts "$tmp/empty" --out "$tmp/o3" 2> "$tmp/e3"; rc2=$?
