@@ -104,6 +104,9 @@ struct VoteAudit {
       case rcll::mutex_t::REQUEST: {
         if (m.owner != m.sender) break;
         auto key = std::make_tuple(team, m.name, m.sender);
+        // sent before a RELEASE of its sender that the log shows first (a delayed message): its
+        // session is over, it is no vote
+        if (auto rel = released.find(key); rel != released.end() && rel->second > m.request_id) break;
         // A REQUEST carries its session's start time: a resend (the same session, not released
         // since) keeps the session's vote as it is, wherever the voter has given it meanwhile.
         auto [st, fresh] = session_start.try_emplace(key, m.time);

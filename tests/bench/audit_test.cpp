@@ -208,8 +208,9 @@ TEST(Audit, MutexVotesHaveOneOwnerAtATime) {
 
 // Tests that an agent restarted mid-game votes again only in sessions it began after its quiet
 // time: the resends of a session it began inside it, sent after it, are not a vote of its own
-// (fault scenario 5247 of scripts/fault-scenarios: a false "two holders possible"), while a
-// session it begins later with its vote promised elsewhere still is a conflict.
+// (fault scenario 5247 of scripts/fault-scenarios: a false "two holders possible"), nor is a
+// resend that the log shows after its sender's RELEASE; a session it begins later with its vote
+// promised elsewhere still is a conflict.
 TEST(Audit, RejoinedAgentsResendsAreNotItsVote) {
   using M = rcll::mutex_t;
   auto at = [](int sender, int8_t kind, int owner, int64_t id, double session) {
@@ -231,10 +232,18 @@ TEST(Audit, RejoinedAgentsResendsAreNotItsVote) {
     w.add("CYAN/MUTEX", 541.0, at(1, M::REQUEST, 1, 5002, 539.8));  // a resend, after the quiet time
     w.add("CYAN/MUTEX", 541.4, at(1, M::GRANT, 2, 626, 541.4));
     w.add("CYAN/MUTEX", 541.8, at(1, M::RELEASE, 1, 5003, 541.8));
-    if (later_session) w.add("CYAN/MUTEX", 542.0, at(1, M::REQUEST, 1, 5004, 542.0));
+    // R3 (never restarted): a resend that the bus delayed past its RELEASE, when R3's vote has
+    // gone to R2, is no vote
+    w.add("CYAN/MUTEX", 541.8, at(3, M::REQUEST, 3, 7001, 541.8));
+    w.add("CYAN/MUTEX", 542.0, at(3, M::REQUEST, 3, 7002, 541.8));
+    w.add("CYAN/MUTEX", 542.0, at(3, M::RELEASE, 3, 7003, 542.0));
+    w.add("CYAN/MUTEX", 542.0, at(2, M::REQUEST, 2, 640, 542.0));
+    w.add("CYAN/MUTEX", 542.0, at(3, M::GRANT, 2, 640, 542.0));
+    w.add("CYAN/MUTEX", 542.2, at(3, M::REQUEST, 3, 7002, 541.8));
+    if (later_session) w.add("CYAN/MUTEX", 542.4, at(1, M::REQUEST, 1, 5004, 542.4));
     Audit a = audit_game(s, w.close(), points({}));
     if (later_session)
-      EXPECT_TRUE(mentions(a, "mutex res:WAIT: C-R1 gave its vote to C-R1 at 542.0 s while it was promised to C-R2"))
+      EXPECT_TRUE(mentions(a, "mutex res:WAIT: C-R1 gave its vote to C-R1 at 542.4 s while it was promised to C-R2"))
           << a.summary();
     else
       EXPECT_TRUE(a.ok()) << a.summary();
