@@ -2,3 +2,6 @@
 add_test(NAME Scripts.FidelityCheckLayoutsAndSets
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_layouts_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:rcll-bench>)
 set_tests_properties(Scripts.FidelityCheckLayoutsAndSets PROPERTIES TIMEOUT 300)
+add_test(NAME Scripts.FaultScenariosValidAndClean
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fault_scenarios_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:rcll-bench>)
+set_tests_properties(Scripts.FaultScenariosValidAndClean PROPERTIES TIMEOUT 300)
