@@ -139,6 +139,8 @@ class FakeWorld {
       s.status = skill_status_t::RUNNING;
       s.holding = status_[c.robot].holding;
       s.active = !active_.count(c.robot) || active_[c.robot];
+      s.x = status_[c.robot].x;  // where the robot stands (moved by MOVE_TO_POINT only)
+      s.y = status_[c.robot].y;
       status_[c.robot] = s;
       running_[c.robot] = {c, now + skill_time};
     }
@@ -236,6 +238,10 @@ class FakeWorld {
     }
     s.status = skill_status_t::SUCCEEDED;
     s.error = skill_status_t::ERR_NONE;
+    if (c.skill == skill_command_t::MOVE_TO_POINT) {  // a go-wait arrives at its waiting point
+      s.x = c.x;
+      s.y = c.y;
+    }
     s.seen_machine.clear();
     s.seen_zone.clear();
     s.seen_rotation.clear();

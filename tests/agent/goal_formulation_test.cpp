@@ -72,6 +72,32 @@ TEST_F(Formulation, WorkpieceViewIsTyped) {
   EXPECT_EQ(code(domain::CapColor::Grey), "2");
 }
 
+// Tests that WAIT is formulated only where the robot stands at its wait zone: a go-wait whose
+// move failed on the way is accepted and names the zone as the robot's place, but the robot's
+// pose is elsewhere; then GO-WAIT to that zone is formulated again instead (paper-failures
+// seed 38: a robot WAITed in front of C-RS1's output, two 90 s move timeouts of a teammate).
+TEST_F(Formulation, WaitOnlyWhereTheRobotStands) {
+  st().geometry.update({domain::MachinePlacement{"C-BS", *domain::zone_from_name("C_Z44"), 90, 0}}, domain::Team::Cyan);
+  ASSERT_FALSE(st().geometry.wait_zones().empty());
+  const Place z = st().geometry.wait_zones().front();
+  st().at_place = RobotPlace{z.name, "WAIT"};
+  st().pose = z.pose;
+  st().pose_known = true;
+  auto names = [&](const char* cls) {
+    std::vector<std::string> out;
+    for (const auto& c : formulate(cls)) out.push_back(c.goal.params.at("point"));
+    return out;
+  };
+  auto has = [](const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); };
+  EXPECT_EQ(names("WAIT"), std::vector<std::string>{z.name});
+  EXPECT_FALSE(has(names("GO-WAIT"), z.name));
+  st().pose.x += 0.3;  // pushed a little: still there
+  EXPECT_EQ(names("WAIT"), std::vector<std::string>{z.name});
+  st().pose.x += 1.2;  // the go-wait's move failed 1.5 m short
+  EXPECT_TRUE(names("WAIT").empty());
+  EXPECT_TRUE(has(names("GO-WAIT"), z.name));
+}
+
 TEST_F(Formulation, ResetMpsFromTheSyncedRequest) {
   EXPECT_TRUE(formulate("RESET-MPS").empty());
   st().wm.assert_fact(F("reset-mps(C-CS2)"));
