@@ -115,14 +115,13 @@ void World::wait_for_blocker(std::size_t i, const control::Blocker& blk) {
 // nearest the point beside the others (a look-out only needs to see the zone).
 bool World::move_look_out(std::size_t i, std::size_t blocker) {
   RobotState& r = robots_[i];
-  const double keep_off = 2 * cfg_.robot.radius + 0.15;
   const b2Vec2 q = bodies_[blocker]->GetPosition();
   const RobotState& o = robots_[blocker];
   const Vec2 goal{r.goal.x, r.goal.y};
-  const bool on_it = geom::distance(Vec2{q.x, q.y}, goal) < keep_off;
-  const bool for_it = o.phase == RobotState::Phase::Drive && geom::distance(Vec2{o.goal.x, o.goal.y}, goal) < keep_off;
+  const bool on_it = geom::distance(Vec2{q.x, q.y}, goal) < keep_off_m();
+  const bool for_it = o.phase == RobotState::Phase::Drive && geom::distance(Vec2{o.goal.x, o.goal.y}, goal) < keep_off_m();
   if (!on_it && !for_it) return false;
-  auto spot = planner_->nearest_free(Vec2{r.cmd.x, r.cmd.y}, others_and_goals(i), keep_off);
+  auto spot = free_spot_beside_others(i, Vec2{r.cmd.x, r.cmd.y});
   if (!spot || geom::distance(*spot, goal) < 0.05) return false;
   const domain::Pose2 before = r.goal;
   r.goal = domain::Pose2{spot->x, spot->y, r.goal.ori};
@@ -176,7 +175,7 @@ void World::retreat(std::size_t i, std::size_t j) {
     prev = nx;
   }
   domain::Pose2 p = robot_pose(i);
-  auto spot = planner_->nearest_free(Vec2{p.x, p.y}, keep, 2 * cfg_.robot.radius + 0.15);
+  auto spot = planner_->nearest_free(Vec2{p.x, p.y}, keep, keep_off_m());
   if (!spot) return;
   auto path = planner_->plan(Vec2{p.x, p.y}, *spot);
   if (!path) return;

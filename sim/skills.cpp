@@ -176,20 +176,22 @@ void World::drive_for_skill(std::size_t i, const MachineState* m) {
     // about 1 robocup-2019 game in 3 lost half an exploration so)
     auto spot = planner_->nearest_free(Vec2{c.x, c.y});
     const std::vector<Vec2> others = others_and_goals(i);
-    const double keep_off = 2 * cfg_.robot.radius + 0.15;
-    if (spot && std::any_of(others.begin(), others.end(), [&](Vec2 o) { return geom::distance(o, *spot) < keep_off; }))
-      if (auto beside = planner_->nearest_free(Vec2{c.x, c.y}, others, keep_off)) spot = beside;
+    if (spot && std::any_of(others.begin(), others.end(), [&](Vec2 o) { return geom::distance(o, *spot) < keep_off_m(); }))
+      if (auto beside = free_spot_beside_others(i, Vec2{c.x, c.y})) spot = beside;
     if (!spot) return finish_skill(i, false, "no free spot near (" + fmt(c.x) + ", " + fmt(c.y) + ")",
                                   skill_error::kUnreachable);
     goal = domain::Pose2{spot->x, spot->y, c.ori};
     r.seen.clear();
   } else {  // ENTER_FIELD: the free spot nearest to just in front of the robot's start box
-    const std::vector<Vec2> others = others_and_goals(i);
-    auto spot = planner_->nearest_free(Vec2{r.start.x, 1.6}, others, 2 * cfg_.robot.radius + 0.15);
+    auto spot = free_spot_beside_others(i, Vec2{r.start.x, 1.6});
     if (!spot) return finish_skill(i, false, "no free spot to enter the field", skill_error::kUnreachable);
     goal = domain::Pose2{spot->x, spot->y, M_PI / 2};
   }
   start_drive(i, goal);
+}
+
+std::optional<Vec2> World::free_spot_beside_others(std::size_t i, Vec2 p) const {
+  return planner_->nearest_free(p, others_and_goals(i), keep_off_m());
 }
 
 std::vector<Vec2> World::others_and_goals(std::size_t i) const {

@@ -280,6 +280,10 @@ class World {
   void look_around(std::size_t i);  // EXPLORE arrival: the machines within nav.explore_range
   // where the other robots stand, and the goals of those that drive (spots to keep off)
   std::vector<Vec2> others_and_goals(std::size_t i) const;
+  // how far a spot a robot is sent to keeps from those: two radii and a margin, m
+  double keep_off_m() const { return 2 * cfg_.robot.radius + 0.15; }
+  // the free spot nearest p that keeps off them (ENTER_FIELD, an EXPLORE look-out)
+  std::optional<Vec2> free_spot_beside_others(std::size_t i, Vec2 p) const;
   bool move_look_out(std::size_t i, std::size_t blocker);  // EXPLORE: a new look-out if `blocker` holds ours
   // driving (driving.cpp): the controller (sim/controller.h) applied to the bodies
   void control_robot(std::size_t i, double h);
