@@ -27,7 +27,7 @@ void start(ActionCtx& c, double limit) {
   c.set_state(ActionState::Waiting);
 }
 
-enum class OnFailure { Fail, Retry, Accept };
+enum class OnFailure { Fail, Retry, Accept, RetryThenAccept };
 
 /// WAITING / RUNNING: follows the skill's status (of this command only).
 void follow(ActionCtx& c, OnFailure on_failure) {
@@ -40,7 +40,12 @@ void follow(ActionCtx& c, OnFailure on_failure) {
     if (on_failure == OnFailure::Retry && a.retries < kMaxRetriesPick) {
       ++a.retries;  // MAX-RETRIES-PICK: back to PENDING
       c.set_state(ActionState::Pending);
-    } else if (on_failure == OnFailure::Accept) {
+    } else if (on_failure == OnFailure::RetryThenAccept && a.retries < kMaxRetriesGoWaitBeforeLock &&
+               (st.skill.error == skill_status_t::ERR_UNREACHABLE || st.skill.error == skill_status_t::ERR_MOVE_FAILED)) {
+      // a passing failure (not a 90 s move blocked by other robots, which trying again would repeat)
+      ++a.retries;
+      c.set_state(ActionState::Pending);
+    } else if (on_failure == OnFailure::Accept || on_failure == OnFailure::RetryThenAccept) {
       a.error = "SKILL-FAILED " + st.skill.reason;
       c.finish(true);
     } else {
@@ -79,7 +84,12 @@ void go_wait(ActionCtx& c) {
     c.finish(true);  // nowhere known to wait: nothing to do
     return;
   }
-  run(c, kActionTimeout, OnFailure::Accept);  // waiting points are a courtesy: go on
+  // waiting points are a courtesy: go on, but not before a location lock, where a robot that
+  // stopped short of its waiting point may wait for the lock on the holder's way to the side
+  bool lock_next = false;
+  for (std::size_t k = 0; k + 1 < c.plan.size(); ++k)
+    if (&c.plan[k] == &c.a) lock_next = c.plan[k + 1].name == "location-lock";
+  run(c, kActionTimeout, lock_next ? OnFailure::RetryThenAccept : OnFailure::Accept);
 }
 
 void explore_zone(ActionCtx& c) {

@@ -24,6 +24,9 @@ constexpr double kResetResend = 1;
 constexpr double kRefboxAbort = 30;
 constexpr double kUnlockDistance = 0.5;
 constexpr int kMaxRetriesPick = 2;
+// a go-wait to the waiting point of a side the plan locks next is tried again this often before
+// the robot waits for the lock where it stopped (there it may stand on the holder's way in)
+constexpr int kMaxRetriesGoWaitBeforeLock = 3;
 constexpr double kLockMaxAge = 30;
 
 inline std::string P(const Params& p, const char* k) {

@@ -125,6 +125,49 @@ TEST(Executive, WpGetRetriedTwice) {
   EXPECT_EQ(failed_gets, 0);  // the retries are inside one action
 }
 
+// The go-waits a robot sent before its first move to a machine side (the first plan's S(m, s):
+// go-wait to the side's waiting point, location-lock, move), and whether that move went out.
+std::pair<int, bool> go_waits_before_first_side_move(FakeWorld& w, int8_t error, int failures) {
+  w.add_order(1, 0, 1, 2);
+  w.fail_next[skill_command_t::MOVE_TO_POINT] = failures;
+  w.fail_error[skill_command_t::MOVE_TO_POINT] = error;
+  Executive ex(test::single_robot_config());
+  w.run(ex, 120.0);
+  int n = 0;
+  for (const auto& c : w.skill_log) {
+    if (c.skill == skill_command_t::MOVE_TO_MACHINE) return {n, true};
+    n += c.skill == skill_command_t::MOVE_TO_POINT;
+  }
+  return {n, false};
+}
+
+// Tests that a go-wait to the waiting point of a side the plan locks next is tried again (three
+// times) when it failed in passing (unreachable for now, an injected move failure): a robot that
+// waited for the lock where it had stopped stood on the lock holder's way in (robocup-2019 seed
+// 11: 90 s until the holder's move timed out). A go-wait that failed because the way was blocked
+// for the whole move timeout, or that still fails after the retries, is accepted as before:
+// the plan goes on from where the robot stands.
+TEST(Executive, GoWaitBeforeALocationLockIsTriedAgain) {
+  {
+    FakeWorld w;
+    auto [n, moved] = go_waits_before_first_side_move(w, skill_status_t::ERR_UNREACHABLE, 2);
+    EXPECT_EQ(n, 3);  // failed, failed, arrived
+    EXPECT_TRUE(moved);
+  }
+  {
+    FakeWorld w;
+    auto [n, moved] = go_waits_before_first_side_move(w, skill_status_t::ERR_MOVE_FAILED, 10);
+    EXPECT_EQ(n, 4);  // the go-wait and three retries, then accepted
+    EXPECT_TRUE(moved);
+  }
+  {
+    FakeWorld w;
+    auto [n, moved] = go_waits_before_first_side_move(w, skill_status_t::ERR_MOVE_TIMEOUT, 1);
+    EXPECT_EQ(n, 1);  // blocked for 90 s: trying again would repeat it
+    EXPECT_TRUE(moved);
+  }
+}
+
 // Tests that a wp-get failing three times fails the goal and leads to RESET-MPS of that machine.
 TEST(Executive, WpGetExhaustedResetsMachine) {
   FakeWorld w;

@@ -32,6 +32,7 @@ class FakeWorld {
   double skill_time = 1.0;        // seconds a skill takes
   double process_time = 2.0;      // seconds a machine processes
   std::map<int8_t, int> fail_next;   // skill constant -> how many of the next commands fail
+  std::map<int8_t, int8_t> fail_error;  // skill constant -> the ERR_* of those failures (default ERR_HANDLING_FAILED)
   std::map<std::string, FakeMachine> machines;
   std::map<int, order_t> orders;
   std::vector<skill_command_t> skill_log;
@@ -233,7 +234,8 @@ class FakeWorld {
       --f->second;
       s.status = skill_status_t::FAILED;
       s.reason = "injected";
-      s.error = skill_status_t::ERR_HANDLING_FAILED;
+      auto e = fail_error.find(c.skill);
+      s.error = e == fail_error.end() ? skill_status_t::ERR_HANDLING_FAILED : e->second;
       return;
     }
     s.status = skill_status_t::SUCCEEDED;
