@@ -2,8 +2,9 @@
 # Tests `scripts/fidelity-check --layouts DIR`: seed k plays the ((k-1) mod n)-th refbox game
 # report of DIR in name order (a path with a space, a quote and '#' included), every game on its
 # setup, then the comparison with the paper; --sets S (S sets, each on its own in the report);
-# --set in every game and --causes in the report; and that a missing or empty DIR and a bad --set
-# are refused (exit 2) before any game.
+# --set in every game and --causes in the report; that a missing or empty DIR, a DIR with a bad
+# refbox game report and a bad --set are refused (exit 2) before any game; and that a game that
+# fails is named, the others reported, and the script exits 1.
 #   fidelity_layouts_test.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
 src="$1"; export RCLL_BENCH_BIN="$2"
@@ -51,4 +52,22 @@ set -e
 [ $rc1 -eq 2 ] && grep -q "no such directory" "$tmp/e2" || fail "missing DIR: exit $rc1, $(cat "$tmp/e2")"
 [ $rc2 -eq 2 ] && grep -q "no refbox game report" "$tmp/e3" || fail "empty DIR: exit $rc2, $(cat "$tmp/e3")"
 [ ! -e "$tmp/o2" ] && [ ! -e "$tmp/o3" ] || fail "a refused run made its output folder"
+# a bad report among good ones: refused before any game, naming the file and the place
+bad="$tmp/bad setups"; mkdir -p "$bad"; cp "$dir/a.json" "$bad/a.json"; echo '{"machines": [' > "$bad/z.json"
+rc=0; scripts/fidelity-check scenarios/robocup-2019.yaml 2 --layouts "$bad" --out "$tmp/o5" 2> "$tmp/e5" || rc=$?
+[ $rc -eq 2 ] && grep -q "^fidelity-check: --layouts: .*/bad setups/z.json: JSON syntax.* line 2, column 1" "$tmp/e5" \
+  || fail "bad report: exit $rc, $(cat "$tmp/e5")"
+[ ! -e "$tmp/o5" ] || fail "a refused run made its output folder"
+# a game that fails (a stand-in rcll-bench whose run of seed 2 fails): named, the other reported, exit 1
+fake="$tmp/fake bin"; mkdir -p "$fake"
+printf '#!/usr/bin/env bash\nif [ "$1" = run ] && [[ " $* " == *" --seed 2 "* ]]; then echo boom >&2; exit 1; fi\nexec %q "$@"\n' \
+  "$RCLL_BENCH_BIN/rcll-bench" > "$fake/rcll-bench"
+chmod +x "$fake/rcll-bench"
+rc=0
+RCLL_BENCH_BIN="$fake" scripts/fidelity-check scenarios/robocup-2019.yaml 2 --layouts "$dir" --jobs 2 --out "$tmp/f1" \
+  > "$tmp/f1.txt" 2> "$tmp/f1_err.txt" || rc=$?
+[ $rc -eq 1 ] || { cat "$tmp/f1_err.txt" >&2; fail "a failed game: exit $rc"; }
+grep -q "^fidelity-check: failed: .*--seed 2 " "$tmp/f1_err.txt" || fail "the failed game is not named: $(cat "$tmp/f1_err.txt")"
+grep -q "^fidelity-check: some games failed" "$tmp/f1_err.txt" || fail "no summary of the failure"
+grep -q "^bench: 1 run(s)" "$tmp/f1.txt" || fail "the game that played is not reported"
 echo "ok"
