@@ -37,13 +37,13 @@ void follow(ActionCtx& c, OnFailure on_failure) {
   if (mine && st.skill.status == skill_status_t::SUCCEEDED) {
     c.finish(true);
   } else if (mine && st.skill.status == skill_status_t::FAILED) {
-    if (on_failure == OnFailure::Retry && a.retries < kMaxRetriesPick) {
-      ++a.retries;  // MAX-RETRIES-PICK: back to PENDING
-      c.set_state(ActionState::Pending);
-    } else if (on_failure == OnFailure::RetryThenAccept && a.retries < kMaxRetriesGoWaitBeforeLock &&
-               (st.skill.error == skill_status_t::ERR_UNREACHABLE || st.skill.error == skill_status_t::ERR_MOVE_FAILED)) {
-      // a passing failure (not a 90 s move blocked by other robots, which trying again would repeat)
-      ++a.retries;
+    // RetryThenAccept: only a passing failure (not a 90 s move blocked by other robots, which
+    // trying again would repeat)
+    const bool passing = st.skill.error == skill_status_t::ERR_UNREACHABLE || st.skill.error == skill_status_t::ERR_MOVE_FAILED;
+    const bool retry = on_failure == OnFailure::Retry ? a.retries < kMaxRetriesPick  // MAX-RETRIES-PICK
+                       : on_failure == OnFailure::RetryThenAccept && passing && a.retries < kMaxRetriesGoWaitBeforeLock;
+    if (retry) {
+      ++a.retries;  // back to PENDING
       c.set_state(ActionState::Pending);
     } else if (on_failure == OnFailure::Accept || on_failure == OnFailure::RetryThenAccept) {
       a.error = "SKILL-FAILED " + st.skill.reason;

@@ -177,7 +177,7 @@ void World::drive_for_skill(std::size_t i, const MachineState* m) {
     auto spot = planner_->nearest_free(Vec2{c.x, c.y});
     const std::vector<Vec2> others = others_and_goals(i);
     if (spot && std::any_of(others.begin(), others.end(), [&](Vec2 o) { return geom::distance(o, *spot) < keep_off_m(); }))
-      if (auto beside = free_spot_beside_others(i, Vec2{c.x, c.y})) spot = beside;
+      if (auto beside = planner_->nearest_free(Vec2{c.x, c.y}, others, keep_off_m())) spot = beside;  // beside them
     if (!spot) return finish_skill(i, false, "no free spot near (" + fmt(c.x) + ", " + fmt(c.y) + ")",
                                   skill_error::kUnreachable);
     goal = domain::Pose2{spot->x, spot->y, c.ori};
