@@ -134,7 +134,9 @@ int cmd_report(const std::string& dir, bool force, bool causes) {
   std::fputs(goal_table(rep).c_str(), stdout);
   std::printf("\n");
   std::fputs(action_table(rep).c_str(), stdout);
-  if (causes) std::fputs(("\n" + format_failure_causes(failure_causes({rep}), 1)).c_str(), stdout);
+  if (causes)
+    std::fputs(("\n" + format_failure_causes(failure_causes({rep}), 1) + format_reset_causes(reset_causes({rep}), 1)).c_str(),
+               stdout);
   return kExitOk;
 }
 

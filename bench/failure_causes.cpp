@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "bus/exit_codes.h"
@@ -222,11 +223,96 @@ std::string format_failure_causes(const std::vector<ClassCauses>& classes, int r
   return os.str();
 }
 
+namespace {
+/// The team letter of a goal's robot ("C-R1" -> 'C'), or 0.
+char team_of(const GoalRecord& g) { return g.robot && g.robot->size() > 1 && (*g.robot)[1] == '-' ? (*g.robot)[0] : 0; }
+
+bool names_machine(const GoalRecord& g, const std::string& machine) {
+  if (g.reason && g.reason->find(machine) != std::string::npos) return true;
+  if (g.params)
+    for (const auto& [key, value] : *g.params)
+      if (value == machine) return true;
+  return false;
+}
+}  // namespace
+
+ResetCauses reset_causes(const std::vector<Report>& reports) {
+  std::map<std::string, CauseRow> rows;
+  ResetCauses out;
+  for (const auto& rep : reports) {
+    std::set<char> teams;
+    for (const auto& g : rep.goals)
+      if (team_of(g)) teams.insert(team_of(g));
+    out.team_games += static_cast<int>(teams.size());
+    for (const auto& reset : rep.goals) {
+      if (reset.cls != "RESET-MPS" ||
+          (reset.outcome != domain::GoalOutcome::Completed && reset.outcome != domain::GoalOutcome::Failed))
+        continue;
+      ++out.resets;
+      const std::string machine =
+          reset.params && reset.params->count("m") ? reset.params->at("m") : std::string();
+      const GoalRecord* why = nullptr;
+      for (const auto& g : rep.goals) {
+        if (g.outcome != domain::GoalOutcome::Failed || &g == &reset || team_of(g) != team_of(reset)) continue;
+        if (g.end > reset.start + 0.01 || g.end < reset.start - kResetLookbackS) continue;
+        if (machine.empty() || !names_machine(g, machine)) continue;
+        if (!why || g.end >= why->end) why = &g;
+      }
+      const std::string cause = why ? why->cls + ": " + normalize_cause(why->reason.value_or("")) : kNoResetCause;
+      CauseRow& row = rows[cause];
+      row.cause = cause;
+      ++row.goals;
+      row.seconds += reset.end - reset.start;
+    }
+  }
+  for (const auto& [cause, row] : rows) out.after.push_back(row);
+  std::stable_sort(out.after.begin(), out.after.end(),
+                   [](const CauseRow& a, const CauseRow& b) { return a.goals > b.goals; });  // map order breaks ties
+  return out;
+}
+
+std::string format_reset_causes(const ResetCauses& rc, int runs, const Reference* ref, int top) {
+  if (rc.resets == 0) return "";
+  std::ostringstream os;
+  char b[512];
+  std::snprintf(b, sizeof b, "\nmachine resets (RESET-MPS): %d in %d run(s) of %d team-games, %.1f per team-game", rc.resets,
+                runs, rc.team_games, rc.team_games ? static_cast<double>(rc.resets) / rc.team_games : 0.0);
+  os << b;
+  if (ref) {
+    auto it = ref->goals.find("RESET-MPS");
+    if (it != ref->goals.end() && it->second.n() > 0) {
+      std::snprintf(b, sizeof b, " (%s: %d RESET-MPS goals in all)", ref->name.c_str(), it->second.n());
+      os << b;
+    }
+  }
+  os << "\n  what asked for them: the failed goal of the team on that machine that ended last in the "
+     << static_cast<int>(kResetLookbackS) << " s before\n  share  resets  cause\n";
+  int more = 0, more_n = 0;
+  for (std::size_t k = 0; k < rc.after.size(); ++k) {
+    const CauseRow& r = rc.after[k];
+    if (static_cast<int>(k) >= top) {
+      ++more;
+      more_n += r.goals;
+      continue;
+    }
+    std::snprintf(b, sizeof b, "  %5.2f  %6d  %s\n", static_cast<double>(r.goals) / rc.resets, r.goals, r.cause.c_str());
+    os << b;
+  }
+  if (more) {
+    std::snprintf(b, sizeof b, "  %5.2f  %6d  (%d more cause%s)\n", static_cast<double>(more_n) / rc.resets, more_n, more,
+                  more > 1 ? "s" : "");
+    os << b;
+  }
+  return os.str();
+}
+
 int report_causes(const std::vector<std::string>& dirs) {
   std::vector<Report> reports;
   std::vector<std::size_t> set_end;
   if (int rc = load_report_sets(dirs, reports, set_end); rc != kExitOk) return rc;
-  std::fputs(format_failure_causes(failure_causes(reports), static_cast<int>(reports.size())).c_str(), stdout);
+  const int runs = static_cast<int>(reports.size());
+  std::fputs((format_failure_causes(failure_causes(reports), runs) + format_reset_causes(reset_causes(reports), runs)).c_str(),
+             stdout);
   return kExitOk;
 }
 

@@ -58,6 +58,26 @@ std::vector<ClassCauses> failure_causes(const std::vector<Report>& reports, cons
 std::string format_failure_causes(const std::vector<ClassCauses>& classes, int runs, const Reference* ref = nullptr,
                                   int top = 8);
 
+/// What asked for the machine resets: the CX resets a machine after a goal failed on it (a wp-get
+/// failed after its retries, an exogenous machine step failed: cx-agent-2019.md "Re-evaluating"),
+/// as an URGENT RESET-MPS goal of the team. Each finished or failed RESET-MPS goal is put down to
+/// the failed goal of the same team that ended last in the kResetLookbackS before the reset began
+/// and names the machine (in its reason or a parameter), as "<class>: <normalized cause>", or to
+/// kNoResetCause. The paper counts 66 RESET-MPS goals over its games (Figure 6): the bench resets
+/// far more often, and this says which physics asks for the resets.
+inline constexpr double kResetLookbackS = 5.0;
+inline constexpr const char* kNoResetCause = "(no failed goal on the machine just before)";
+struct ResetCauses {
+  int resets = 0;
+  int team_games = 0;           // per run, the teams whose robots ran goals
+  std::vector<CauseRow> after;  // most first (ties by text); seconds: the resets' own durations
+};
+ResetCauses reset_causes(const std::vector<Report>& reports);
+
+/// The resets as text (nothing when there were none): the count per team-game, with a reference its
+/// RESET-MPS goals, then at most `top` causes, the rest summed in one line.
+std::string format_reset_causes(const ResetCauses& rc, int runs, const Reference* ref = nullptr, int top = 8);
+
 /// CLI: `report RUN_DIR... --causes` without --against: the causes of every run pooled (a
 /// RUN_DIR may be a folder of runs). Exit code.
 int report_causes(const std::vector<std::string>& dirs);

@@ -528,9 +528,13 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
     }
     std::fputs(("\n" + format_per_set(sets)).c_str(), stdout);
   }
-  if (causes)
-    std::fputs(("\n" + format_failure_causes(failure_causes(reports, &ref), static_cast<int>(reports.size()), &ref)).c_str(),
+  if (causes) {
+    const int runs = static_cast<int>(reports.size());
+    std::fputs(("\n" + format_failure_causes(failure_causes(reports, &ref), runs, &ref) +
+                format_reset_causes(reset_causes(reports), runs, &ref))
+                   .c_str(),
                stdout);
+  }
   return kExitOk;
 }
 

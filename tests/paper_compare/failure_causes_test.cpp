@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 #include "bench/failure_causes.h"
 
@@ -186,6 +187,79 @@ TEST(FailureCauses, FetchedOrHeld) {
   EXPECT_EQ(pickup_param("MOUNT-NEXT-RING"), "prev-rs");
   EXPECT_EQ(pickup_param("DELIVER"), "mps");
   EXPECT_EQ(pickup_param("FILL-RS"), "");
+}
+
+// Tests what a machine reset is put down to: the team's failed goal on that machine that ended
+// last within the look-back (its robot or another of the team), not the other team's, not one that
+// ended too early or after the reset began, not one on another machine; a reset with none is
+// counted as such; rejected resets are not counted; the text gives the count and the paper's.
+TEST(FailureCauses, ResetsPutDownToTheFailedGoalBefore) {
+  auto g = [](const std::string& cls, const std::string& robot, double end, bool failed, const std::string& reason,
+              RecordParams params) {
+    GoalRecord x = goal(cls, failed, 10, reason);
+    x.robot = robot;
+    x.start = end - 10;
+    x.end = end;
+    x.params = std::move(params);
+    return x;
+  };
+  auto reset = [&](const std::string& robot, double start, const std::string& m) {
+    GoalRecord x = g("RESET-MPS", robot, start + 2, false, "", {{"m", m}});
+    x.start = start;
+    return x;
+  };
+  Report r;
+  r.goals = {
+      g("GET-BASE-TO-FILL-RS", "C-R1", 99.2, true, "bs-dispense MACHINE-STUCK PROCESSING", {{"bs", "C-BS"}}),
+      g("PRODUCE-C0", "C-R2", 97.0, true, "MACHINE-BROKEN C-BS", {{"bs", "C-BS"}}),  // earlier: not it
+      g("PRODUCE-C0", "M-R1", 99.5, true, "bs-dispense MACHINE-STUCK PROCESSING", {{"bs", "M-BS"}}),  // other team
+      reset("C-R1", 100.0, "C-BS"),
+      // another robot of the team failed on C-CS1 (named in the reason only); C-R3's own failure
+      // was on C-RS1 and the one on C-CS1 after the reset began does not count
+      g("CLEAR-MPS", "C-R2", 198.0, true, "wp-get SKILL-FAILED no workpiece at C-CS1 OUTPUT", {}),
+      g("FILL-RS", "C-R3", 199.0, true, "x", {{"mps", "C-RS1"}}),
+      g("CLEAR-MPS", "C-R1", 201.0, true, "wp-get SKILL-FAILED no workpiece at C-CS1 OUTPUT", {}),
+      reset("C-R3", 200.0, "C-CS1"),
+      // the only failure on C-CS2 ended more than the look-back before
+      g("CLEAR-MPS", "C-R1", 300.0 - kResetLookbackS - 0.5, true, "y", {{"mps", "C-CS2"}}),
+      reset("C-R1", 300.0, "C-CS2"),
+      reset("M-R1", 100.0, "M-BS"),
+  };
+  GoalRecord rejected = reset("C-R2", 400.0, "C-BS");
+  rejected.outcome = GoalOutcome::Rejected;
+  r.goals.push_back(rejected);
+
+  const ResetCauses rc = reset_causes({r});
+  EXPECT_EQ(rc.resets, 4);
+  std::map<std::string, int> by;
+  for (const auto& row : rc.after) by[row.cause] = row.goals;
+  ASSERT_EQ(by.size(), 4u);
+  EXPECT_EQ(by["GET-BASE-TO-FILL-RS: bs-dispense MACHINE-STUCK PROCESSING"], 1);  // not C-R2's earlier one
+  EXPECT_EQ(by["PRODUCE-C0: bs-dispense MACHINE-STUCK PROCESSING"], 1);           // M-R1's, for M-BS
+  EXPECT_EQ(by["CLEAR-MPS: wp-get SKILL-FAILED no workpiece at CS1 OUTPUT"], 1);  // C-R2's, for C-R3's reset
+  EXPECT_EQ(by[kNoResetCause], 1);                                                // C-CS2's
+  EXPECT_DOUBLE_EQ(rc.after[0].seconds, 2.0);
+  EXPECT_EQ(rc.team_games, 2);  // cyan and magenta ran goals
+  EXPECT_EQ(reset_causes({r, Report{}}).resets, 4);
+  EXPECT_EQ(reset_causes({r, Report{}}).team_games, 2);  // a run without goals adds no team-game
+
+  // two teams' resets after the same cause fold into one row, the most frequent first
+  Report twice = r;
+  twice.goals.push_back(g("PRODUCE-C0", "C-R2", 499.0, true, "bs-dispense MACHINE-STUCK PROCESSING", {{"bs", "C-BS"}}));
+  twice.goals.push_back(reset("C-R2", 500.0, "C-BS"));
+  const ResetCauses rc2 = reset_causes({twice});
+  ASSERT_FALSE(rc2.after.empty());
+  EXPECT_EQ(rc2.after[0].cause, "PRODUCE-C0: bs-dispense MACHINE-STUCK PROCESSING");
+  EXPECT_EQ(rc2.after[0].goals, 2);
+
+  const Reference paper = paper_reference();
+  const std::string t = format_reset_causes(rc2, 2, &paper, 2);
+  EXPECT_NE(t.find("machine resets (RESET-MPS): 5 in 2 run(s) of 2 team-games, 2.5 per team-game (paper: 66 RESET-MPS goals in all)"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("   0.40       2  PRODUCE-C0: bs-dispense MACHINE-STUCK PROCESSING\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("   0.40       2  (2 more causes)\n"), std::string::npos) << t;
+  EXPECT_EQ(format_reset_causes(ResetCauses{}, 1), "");
 }
 
 }  // namespace
