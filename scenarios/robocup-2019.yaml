@@ -27,5 +27,10 @@ sim:
   # slot only if it never found it empty; its gets still find slots empty whose carrier an
   # earlier failed get knocked down (~35 per 20 games)
   shelf_refill_s: 20
+  # a go-wait to a waiting point another robot already stands on ends beside it (the per-side
+  # waiting points of neighbouring machines can be one zone, and plans do not reserve them:
+  # cx-agent-2019.md "Waiting positions"); the paper's GO-WAITs took 9.7 s finished, 0.6 s
+  # failed, none the 90 s move timeout (without it: 7 go-wait timeouts in 240 games)
+  nav: {wait_beside_taken_point: true}
 agent:
   action_latency_s: 0.6

@@ -80,6 +80,7 @@ void read_nav(YamlMap& m, NavParams& nav) {
   nav.explore_range = positive(n, "explore_range", nav.explore_range);
   if (nav.tight_clearance > nav.clearance) n.fail("tight_clearance", "expected at most clearance");
   read_positive(n, {{"move_timeout_s", &nav.move_timeout_s}, {"replan_after_s", &nav.replan_after_s}});
+  nav.wait_beside_taken_point = n.get<bool>("wait_beside_taken_point", nav.wait_beside_taken_point);
   n.finish();
 }
 

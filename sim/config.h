@@ -5,7 +5,8 @@
 //   sim:
 //     physics_hz: 40              # Box2D steps per simulated second (sub-steps of a tick)
 //     robot: {radius: 0.23, max_speed: 1.0, max_omega: 1.0, max_accel: 1.0, max_alpha: 2.0}
-//     nav: {cell: 0.1, clearance: 0.07, tight_clearance: 0.02, explore_range: 2.0, move_timeout_s: 90, replan_after_s: 1.5}
+//     nav: {cell: 0.1, clearance: 0.07, tight_clearance: 0.02, explore_range: 2.0, move_timeout_s: 90, replan_after_s: 1.5,
+//           wait_beside_taken_point: false}
 //     durations: {conveyor_get: 10, shelf_get: 10, conveyor_put: 8, slide_put: 8, discard: 2,
 //                 in_to_mid: 1.538, mid_to_out: 2.656, cap: 17.5, ring: 17.308, dispense: 1.1,
 //                 ss_retrieve: 5, ds_gates: [3.746, 4.746, 3.983]}
@@ -62,6 +63,11 @@ struct NavParams {
   double explore_range = 2.0;    // EXPLORE sees the machines whose centre is this close, m
   double move_timeout_s = 90;    // a move that has not arrived by then fails
   double replan_after_s = 1.5;   // a blocked robot replans around robots after this
+  // A MOVE_TO_POINT (go-wait) whose point another robot stands on, or drives to, ends at the free
+  // spot nearest the point beside the robots, as an EXPLORE look-out does; off: it pushes for
+  // the move timeout. Per-side waiting points of neighbouring machines can be one zone and plans
+  // do not reserve them (cx-agent-2019.md "Waiting positions").
+  bool wait_beside_taken_point = false;
 };
 
 struct Durations {

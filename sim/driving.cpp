@@ -105,14 +105,17 @@ void World::wait_for_blocker(std::size_t i, const control::Blocker& blk) {
   if (replan && now_ >= r.next_replan) {
     r.next_replan = now_ + cfg_.nav.replan_after_s;
     const RobotState& o = robots_[blk.index];
-    if (r.cmd.skill == skill::kExplore && !r.detour && move_look_out(i, blk.index)) return;
+    const bool beside = r.cmd.skill == skill::kExplore ||
+                        (r.cmd.skill == skill::kMoveToPoint && cfg_.nav.wait_beside_taken_point);
+    if (beside && !r.detour && move_look_out(i, blk.index)) return;
     if (!plan_path(i, true) && o.phase == RobotState::Phase::Drive && o.blocked_since >= 0)
       retreat(i, blk.index);  // a deadlock (e.g. each stands on the other's way out)
   }
 }
 
 // An EXPLORE blocked by a robot that stands on its look-out or drives to it: the free spot
-// nearest the point beside the others (a look-out only needs to see the zone).
+// nearest the point beside the others (a look-out only needs to see the zone). The same for a
+// MOVE_TO_POINT with nav.wait_beside_taken_point (a waiting position only asks to wait there).
 bool World::move_look_out(std::size_t i, std::size_t blocker) {
   RobotState& r = robots_[i];
   const b2Vec2 q = bodies_[blocker]->GetPosition();

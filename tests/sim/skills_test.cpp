@@ -326,6 +326,34 @@ TEST(Skills, ExploreMovesItsLookOutWhenARobotParksOnIt) {
   EXPECT_LE(std::hypot(p1.x - x, p1.y - y), 1.0);
 }
 
+// Tests sim.nav.wait_beside_taken_point: a go-wait (MOVE_TO_POINT) to a point another robot
+// stands on ends beside it, within 1 m and without pushing it; without the option it pushes
+// for the whole move timeout and fails (robocup-2019: the waiting points of neighbouring machine
+// sides can be one zone, where a robot of the team already waits).
+TEST(Skills, GoWaitWaitsBesideARobotOnItsPoint) {
+  for (bool beside : {true, false}) {
+    Harness h(make_scenario(beside ? "  nav: {wait_beside_taken_point: true}\n" : "", 2));
+    const double x = 2.5, y = 2.5;  // C_Z33, free in this layout
+    ASSERT_TRUE(h.world.planner().free(x, y));
+    ASSERT_EQ(h.skill(move_to_point(x, y, 0), 120, 2).status, skill::kSucceeded);
+    const double t0 = h.world.time();
+    SkillStatus s = h.skill(move_to_point(x, y, 0), 120, 1);
+    const auto p1 = h.world.robot_pose(h.index(domain::Team::Cyan, 1));
+    const auto p2 = h.world.robot_pose(h.index(domain::Team::Cyan, 2));
+    EXPECT_LE(std::hypot(p2.x - x, p2.y - y), 0.2);  // the robot on the point was not pushed away
+    if (beside) {
+      ASSERT_EQ(s.status, skill::kSucceeded) << s.reason;
+      EXPECT_LT(h.world.time() - t0, 60.0);
+      EXPECT_GE(std::hypot(p1.x - p2.x, p1.y - p2.y), 2 * 0.23);
+      EXPECT_LE(std::hypot(p1.x - x, p1.y - y), 1.0);
+    } else {
+      EXPECT_EQ(s.status, skill::kFailed);
+      EXPECT_EQ(s.error, skill_error::kMoveTimeout) << s.reason;
+      EXPECT_GE(h.world.time() - t0, 90.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rcll::sim
 
