@@ -284,7 +284,7 @@ class World {
   double keep_off_m() const { return 2 * cfg_.robot.radius + 0.15; }
   // the free spot nearest p that keeps off them (ENTER_FIELD, an EXPLORE look-out)
   std::optional<Vec2> free_spot_beside_others(std::size_t i, Vec2 p) const;
-  bool move_look_out(std::size_t i, std::size_t blocker);  // EXPLORE: a new look-out if `blocker` holds ours
+  bool move_look_out(std::size_t i, std::size_t blocker);  // EXPLORE, MOVE_TO_POINT: a new spot if `blocker` holds ours
   // driving (driving.cpp): the controller (sim/controller.h) applied to the bodies
   void control_robot(std::size_t i, double h);
   control::Twist drive(std::size_t i, double h, double speed);  // the target velocity of a driving robot
