@@ -425,25 +425,16 @@ void f_wait_for_process(const Ctx& c, std::vector<Candidate>& out) {
                  "WAIT-FOR-PROCESS"});
 }
 
-// The robot stands at wait zone z: its last place is z, and its pose says so too. A go-wait
-// whose move failed on the way is accepted (waiting points are a courtesy) and leaves the place
-// named without the robot there; WAITing there would stand wherever it stopped, perhaps in front
-// of a machine side that a teammate needs (paper-failures seed 38: two 90 s move timeouts).
-bool at_zone(const Ctx& c, const Place& z) {
-  constexpr double kAtZoneM = 0.5;  // a go-wait ends within a few cm; contacts may push a little
-  return c.st.at_place.name() == z.name && (!c.st.pose_known || domain::geom::distance(c.st.pose, z.pose) <= kAtZoneM);
-}
-
 void f_wait(const Ctx& c, std::vector<Candidate>& out) {
   for (const auto& z : c.st.geometry.wait_zones())
-    if (at_zone(c, z))
+    if (c.stands_at(z.name))
       out.push_back({leaf("WAIT", base("WAIT"), {{"r", c.robot()}, {"point", z.name}}, {z.name}), "NO-PROGRESS"});
 }
 
 void f_go_wait(const Ctx& c, std::vector<Candidate>& out) {
   const auto& zones = c.st.geometry.wait_zones();
   for (std::size_t i = 0; i < zones.size(); ++i) {
-    if (at_zone(c, zones[i])) continue;
+    if (c.stands_at(zones[i].name)) continue;
     // nearer zones first
     out.push_back({leaf("GO-WAIT", base("GO-WAIT") + 0.01 * c.d(zones[i].name), {{"r", c.robot()}, {"point", zones[i].name}}, {zones[i].name}),
                    "NO-PROGRESS"});

@@ -80,6 +80,13 @@ struct Ctx {
   /// A cap of this colour can still be had: buffered in a CS or a carrier on a shelf of its colour.
   bool cap_available(domain::CapColor color) const;
   double d(const std::string& place) const;        // distance factor (0, 1]
+  /// The robot stands at the waiting place `name`: its last place is it, and its pose is within
+  /// 0.5 m of it. A go-wait whose move failed on the way is accepted (waiting points are a
+  /// courtesy) and leaves the place named without the robot there; waiting then would stand
+  /// wherever it stopped, perhaps in front of a machine side a robot needs (paper-failures
+  /// seed 38: two 90 s move timeouts; robocup-2019 real setup 69: a robot waited for a process
+  /// 3 m from its zone, in front of the other team's RS input, for 150 s).
+  bool stands_at(const std::string& name) const;
 };
 
 /// One formulated goal and the tree node it goes under.

@@ -168,7 +168,7 @@ void add_resource_plans(std::map<std::string, PlanEntry>& r) {
     s.a("request-cs-retrieve-cap", {{"m", cs}, {"wp", cc}, {"color", P(g, "cap-color")}}).L(cs, "INPUT");
   });
   add(r, "WAIT-FOR-MPS-PROCESS", "wait 5 s at pos, else go-wait pos", [](const Goal& g, const Ctx& c, Seq& s) {
-    if (c.st.at_place.name() == P(g, "pos")) s.a("wait", {{"duration", "5"}});
+    if (c.stands_at(P(g, "pos"))) s.a("wait", {{"duration", "5"}});
     else s.a("go-wait", {{"point", P(g, "pos")}});
   });
   add(r, "GET-BASE-TO-FILL-RS", "GB (the robot keeps the base)", [](const Goal& g, const Ctx&, Seq& s) {

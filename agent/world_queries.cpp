@@ -6,6 +6,7 @@
 
 #include "agent/executive.h"
 #include "agent/goal_classes.h"
+#include "domain/geometry2d.h"
 
 namespace rcll::agent {
 
@@ -164,5 +165,13 @@ bool Ctx::cap_available(domain::CapColor color) const {
 }
 
 double Ctx::d(const std::string& place) const { return ex.dist_factor(place); }
+
+bool Ctx::stands_at(const std::string& name) const {
+  constexpr double kAtZoneM = 0.5;  // a go-wait ends within a few cm; contacts may push a little
+  if (st.at_place.name() != name) return false;
+  if (!st.pose_known) return true;
+  const auto z = st.geometry.place(name, cfg.robot);
+  return !z || domain::geom::distance(st.pose, z->pose) <= kAtZoneM;
+}
 
 }  // namespace rcll::agent

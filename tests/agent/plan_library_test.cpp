@@ -95,6 +95,34 @@ TEST_F(PlanFixture, FillCapWhenHoldingCarrier) {
 }
 
 // Tests that every production leaf class is registered with documentation and a plan.
+// Tests that WAIT-FOR-MPS-PROCESS waits only where the robot stands at its zone: a go-wait whose
+// move failed on the way is accepted and names the zone as the robot's place, but the robot
+// stands elsewhere; then the plan goes there (go-wait) instead of waiting where it stopped
+// (robocup-2019 real setup 69: 150 s in front of the other team's RS input, whose robot's move
+// there timed out).
+TEST_F(PlanFixture, WaitForProcessWaitsOnlyWhereTheRobotStands) {
+  ExecState& st = ex.mutable_state();
+  ASSERT_FALSE(st.geometry.wait_zones().empty());
+  const Place z = st.geometry.wait_zones().front();
+  st.at_place = RobotPlace{z.name, "WAIT"};
+  st.pose = z.pose;
+  st.pose_known = true;
+  const Goal g = goal("WAIT-FOR-MPS-PROCESS", {{"robot", "R-1"}, {"pos", z.name}});
+  EXPECT_EQ(names(expand_plan(g, ctx())), std::vector<std::string>{"wait"});
+  st.pose.x += 0.3;  // pushed a little: still there
+  EXPECT_EQ(names(expand_plan(g, ctx())), std::vector<std::string>{"wait"});
+  st.pose.x += 2.7;  // the go-wait's move failed 3 m short
+  auto plan = expand_plan(g, ctx());
+  ASSERT_EQ(names(plan), std::vector<std::string>{"go-wait"});
+  EXPECT_EQ(plan[0].params.at("point"), z.name);
+  st.pose = z.pose;
+  st.at_place = RobotPlace{"C-BS", "INPUT"};  // elsewhere by its place
+  EXPECT_EQ(names(expand_plan(g, ctx())), std::vector<std::string>{"go-wait"});
+  st.at_place = RobotPlace{z.name, "WAIT"};
+  st.pose_known = false;  // no pose yet: the place decides
+  EXPECT_EQ(names(expand_plan(g, ctx())), std::vector<std::string>{"wait"});
+}
+
 TEST(GoalClasses, RegistryIsComplete) {
   for (const char* c : {"RESET-MPS", "CLEAR-MPS", "DELIVER", "PRODUCE-C0", "MOUNT-FIRST-RING", "MOUNT-NEXT-RING",
                         "PRODUCE-CX", "FILL-CAP", "WAIT-FOR-MPS-PROCESS", "GET-BASE-TO-FILL-RS", "GET-SHELF-TO-FILL-RS",
