@@ -166,6 +166,25 @@ double reference_failed_time(const Reference& ref, const std::string& cls) {
   return -1;
 }
 
+/// The first `top` rows as they are, then the rest summed in one row "(K more causes)".
+std::vector<CauseRow> fold_rows(const std::vector<CauseRow>& rows, int top) {
+  std::vector<CauseRow> out;
+  CauseRow rest;
+  int more = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (static_cast<int>(k) < top) {
+      out.push_back(rows[k]);
+    } else {
+      ++more;
+      rest.goals += rows[k].goals;
+      rest.seconds += rows[k].seconds;
+    }
+  }
+  rest.cause = "(" + std::to_string(more) + " more cause" + (more > 1 ? "s" : "") + ")";
+  if (more) out.push_back(rest);
+  return out;
+}
+
 std::string cause_line(double share, int goals, double seconds, const std::string& what) {
   char b[512];
   std::snprintf(b, sizeof b, "  %5.2f  %5d  %6.1fs  %s\n", share, goals, goals ? seconds / goals : 0.0, what.c_str());
@@ -204,29 +223,13 @@ std::string format_failure_causes(const std::vector<ClassCauses>& classes, int r
     }
     os << "\n  share  goals  t(fail)  cause\n";
     const int n = t.n();
-    int more = 0, more_goals = 0;
-    double more_s = 0;
-    for (std::size_t k = 0; k < cc.causes.size(); ++k) {
-      const CauseRow& r = cc.causes[k];
-      if (static_cast<int>(k) < top) {
-        os << cause_line(n ? static_cast<double>(r.goals) / n : 0.0, r.goals, r.seconds, r.cause);
-      } else {
-        ++more;
-        more_goals += r.goals;
-        more_s += r.seconds;
-      }
-    }
-    if (more)
-      os << cause_line(n ? static_cast<double>(more_goals) / n : 0.0, more_goals, more_s,
-                       "(" + std::to_string(more) + " more cause" + (more > 1 ? "s" : "") + ")");
+    for (const CauseRow& r : fold_rows(cc.causes, top))
+      os << cause_line(n ? static_cast<double>(r.goals) / n : 0.0, r.goals, r.seconds, r.cause);
   }
   return os.str();
 }
 
 namespace {
-/// The team letter of a goal's robot ("C-R1" -> 'C'), or 0.
-char team_of(const GoalRecord& g) { return g.robot && g.robot->size() > 1 && (*g.robot)[1] == '-' ? (*g.robot)[0] : 0; }
-
 bool names_machine(const GoalRecord& g, const std::string& machine) {
   if (g.reason && g.reason->find(machine) != std::string::npos) return true;
   if (g.params)
@@ -240,9 +243,9 @@ ResetCauses reset_causes(const std::vector<Report>& reports) {
   std::map<std::string, CauseRow> rows;
   ResetCauses out;
   for (const auto& rep : reports) {
-    std::set<char> teams;
+    std::set<std::string> teams;
     for (const auto& g : rep.goals)
-      if (team_of(g)) teams.insert(team_of(g));
+      if (const std::string t = robot_team(g); !t.empty()) teams.insert(t);
     out.team_games += static_cast<int>(teams.size());
     for (const auto& reset : rep.goals) {
       if (reset.cls != "RESET-MPS" ||
@@ -253,7 +256,7 @@ ResetCauses reset_causes(const std::vector<Report>& reports) {
           reset.params && reset.params->count("m") ? reset.params->at("m") : std::string();
       const GoalRecord* why = nullptr;
       for (const auto& g : rep.goals) {
-        if (g.outcome != domain::GoalOutcome::Failed || &g == &reset || team_of(g) != team_of(reset)) continue;
+        if (g.outcome != domain::GoalOutcome::Failed || &g == &reset || robot_team(g) != robot_team(reset)) continue;
         if (g.end > reset.start + 0.01 || g.end < reset.start - kResetLookbackS) continue;
         if (machine.empty() || !names_machine(g, machine)) continue;
         if (!why || g.end >= why->end) why = &g;
@@ -287,20 +290,8 @@ std::string format_reset_causes(const ResetCauses& rc, int runs, const Reference
   }
   os << "\n  what asked for them: the failed goal of the team on that machine that ended last in the "
      << static_cast<int>(kResetLookbackS) << " s before\n  share  resets  cause\n";
-  int more = 0, more_n = 0;
-  for (std::size_t k = 0; k < rc.after.size(); ++k) {
-    const CauseRow& r = rc.after[k];
-    if (static_cast<int>(k) >= top) {
-      ++more;
-      more_n += r.goals;
-      continue;
-    }
+  for (const CauseRow& r : fold_rows(rc.after, top)) {
     std::snprintf(b, sizeof b, "  %5.2f  %6d  %s\n", static_cast<double>(r.goals) / rc.resets, r.goals, r.cause.c_str());
-    os << b;
-  }
-  if (more) {
-    std::snprintf(b, sizeof b, "  %5.2f  %6d  (%d more cause%s)\n", static_cast<double>(more_n) / rc.resets, more_n, more,
-                  more > 1 ? "s" : "");
     os << b;
   }
   return os.str();

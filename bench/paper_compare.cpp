@@ -175,6 +175,8 @@ std::string team_of_robot(const std::string& robot) {
 }
 }  // namespace
 
+std::string robot_team(const GoalRecord& g) { return team_of_robot(g.robot.value_or("")); }
+
 namespace {
 // section 7 "Action Level" distinguishes three task types: moves (well below 10 %), conveyor
 // belt operations and discards (around 15 %), CS shelf and RS slide operations (more than 35 %).
@@ -212,7 +214,6 @@ void count_actions(const Report& rep, Comparison& c) {
   }
 }
 
-std::string robot_team(const GoalRecord& g) { return team_of_robot(g.robot.value_or("")); }
 std::string order_param(const GoalRecord& g) {
   if (!g.params) return "";
   auto it = g.params->find("order");

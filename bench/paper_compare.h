@@ -40,6 +40,9 @@ struct Reference {
   std::map<std::string, GoalTally> actions;    // by action name: finished = executed successfully
 };
 
+/// The team of a goal's robot by its prefix: "cyan" (C-), "magenta" (M-), "" otherwise.
+std::string robot_team(const GoalRecord& g);
+
 /// The paper's Figure 6 and section 7 (Carologistics, RoboCup 2019).
 Reference paper_reference();
 /// A reference file in the format above; throws domain::InputError (file:line:col: key ...).
