@@ -383,6 +383,14 @@ std::pair<int, int> classes_on_target(const Comparison& c) {
   return {ok, targets};
 }
 
+GameTargets game_targets(const Comparison& c, const Reference& ref) {
+  GameTargets t;
+  t.score = std::fabs(c.score_mean - ref.score_mean) <= 30;
+  t.reldev = c.score_reldev >= 0.30 && c.score_reldev <= 0.60;
+  t.c0 = c.c0_in_range > 0.5;
+  return t;
+}
+
 namespace {
 // One goal class's line of the table: counts, rates and times of bench and reference, the
 // deltas and verdict, the bench's over-games interval and the reference's Wilson interval.
@@ -439,8 +447,9 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   }
   os << "\n\n" << format_action_refs(c, ref);
   os << "game figures        bench        " << ref.name << "\n";
+  const GameTargets game = game_targets(c, ref);
   std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s", c.score_mean, ref.score_mean,
-                std::fabs(c.score_mean - ref.score_mean) <= 30 ? "ok (within 30)" : "MISS (target within 30)");
+                game.score ? "ok (within 30)" : "MISS (target within 30)");
   os << b;
   if (c.score_lo >= 0) {
     std::snprintf(b, sizeof b, "   bench 95 %% over games %.1f..%.1f", c.score_lo, c.score_hi);
@@ -450,7 +459,7 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   std::snprintf(b, sizeof b, "score median        %7.1f      %7.1f\n", c.score_median, ref.score_median);
   os << b;
   std::snprintf(b, sizeof b, "relative deviation  %6.0f %%     %6.0f %%   %s\n", 100 * c.score_reldev, 100 * ref.score_reldev,
-                c.score_reldev >= 0.30 && c.score_reldev <= 0.60 ? "ok (30..60 %)" : "MISS (target 30..60 %)");
+                game.reldev ? "ok (30..60 %)" : "MISS (target 30..60 %)");
   os << b;
   int bench_total = 0, ref_total = 0;
   for (const auto& [k, n] : c.deliveries) bench_total += n;
@@ -465,7 +474,10 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   }
   std::snprintf(b, sizeof b, "C0 production       median %.0f s (%zu), %.0f %% in %.0f..%.0f s   mostly %.0f..%.0f s   %s\n",
                 median(c.c0_times), c.c0_times.size(), 100 * c.c0_in_range, ref.c0_lo, ref.c0_hi, ref.c0_lo, ref.c0_hi,
-                c.c0_in_range > 0.5 ? "ok" : "MISS (target: most in range)");
+                game.c0 ? "ok" : "MISS (target: most in range)");
+  os << b;
+  std::snprintf(b, sizeof b, "targets met: %d of %d (goal classes %d of %d, game figures %d of %d)\n",
+                ok + game.met(), targets + GameTargets::kCount, ok, targets, game.met(), GameTargets::kCount);
   os << b;
   return os.str();
 }
@@ -527,7 +539,7 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
       sets.push_back({dirs[i], compare(part, ref)});
       from = set_end[i];
     }
-    std::fputs(("\n" + format_per_set(sets)).c_str(), stdout);
+    std::fputs(("\n" + format_per_set(sets, ref)).c_str(), stdout);
   }
   if (causes) {
     const int runs = static_cast<int>(reports.size());

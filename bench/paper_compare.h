@@ -130,6 +130,15 @@ std::string reference_actions_yaml(const Reference& r);
 Comparison compare(const std::vector<Report>& reports, const Reference& ref);
 /// The target classes of a comparison and how many of them are on target: {on target, targets}.
 std::pair<int, int> classes_on_target(const Comparison& c);
+/// The three game-level targets of a comparison: the score mean within 30 of the
+/// reference's, the score's relative deviation within 30..60 %, and most (over half) of the
+/// delivered C0s produced within the reference's C0 range (none delivered: a miss).
+struct GameTargets {
+  bool score = false, reldev = false, c0 = false;
+  static constexpr int kCount = 3;
+  int met() const { return int(score) + int(reldev) + int(c0); }
+};
+GameTargets game_targets(const Comparison& c, const Reference& ref);
 std::string format_comparison(const Comparison& c, const Reference& ref);
 
 /// One set of games of `report --against` (a run_dir argument) and its own comparison.
@@ -138,9 +147,10 @@ struct SetColumn {
   Comparison c;
 };
 /// The per-set table (bench/per_set.cpp): per target class the d-rate on each set, a miss marked,
-/// and the spread of the rate between sets; then classes on target and score mean per set.
-/// Every set must be compared with the same reference. "" for no set.
-std::string format_per_set(const std::vector<SetColumn>& sets);
+/// and the spread of the rate between sets; then classes on target, the game figures with their
+/// verdicts (game_targets) and all targets met, per set and summed over the sets.
+/// Every set must be compared with `ref`. "" for no set.
+std::string format_per_set(const std::vector<SetColumn>& sets, const Reference& ref);
 
 /// The reports of every run_dir argument (a run, or a folder of runs found at their depth), in
 /// order; reports[set_end[i-1], set_end[i]) came from dirs[i]. Exit code (bad input names the file).

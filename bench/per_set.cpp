@@ -9,13 +9,66 @@
 
 namespace rcll::bench {
 
-std::string format_per_set(const std::vector<SetColumn>& sets) {
+namespace {
+// The rows under the classes: classes on target, the game figures (a miss marked) and all
+// targets met, per set, with the sums over the sets in the last column.
+void summary_rows(std::ostringstream& os, const std::vector<SetColumn>& sets, const Reference& ref) {
+  // one row of per-set cells, then its end (the sum over the sets, or nothing)
+  auto row = [&](const char* head, auto cell, const std::string& end) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%-17s |", head);
+    os << b;
+    for (const auto& s : sets) os << cell(s);
+    os << " |" << end << "\n";
+  };
+  auto text = [](const std::string& t) {  // a cell, as wide as the d-rate cells above
+    char c[64];
+    std::snprintf(c, sizeof c, " %7s", t.c_str());
+    return std::string(c);
+  };
+  // a figure's cell: its value, '*' when it misses its target
+  auto figure = [&text](double v, int decimals, const char* unit, bool ok) {
+    char c[32];
+    std::snprintf(c, sizeof c, "%.*f%s", decimals, v, unit);
+    return text(std::string(c) + (ok ? ' ' : '*'));
+  };
+  int classes_ok = 0, classes = 0, game_ok = 0, all_ok = 0;
+  for (const auto& s : sets) {
+    const auto [ok, n] = classes_on_target(s.c);
+    const int g = game_targets(s.c, ref).met();
+    classes_ok += ok;
+    classes += n;
+    game_ok += g;
+    all_ok += ok + g;
+  }
+  const int all = classes + static_cast<int>(sets.size()) * GameTargets::kCount;
+  row("on target", [&](const SetColumn& s) {
+    const auto [ok, n] = classes_on_target(s.c);
+    return text(std::to_string(ok) + "/" + std::to_string(n) + " ");
+  }, " " + std::to_string(classes_ok) + " of " + std::to_string(classes));
+  row("score mean", [&](const SetColumn& s) { return figure(s.c.score_mean, 1, "", game_targets(s.c, ref).score); }, "");
+  row("rel. deviation", [&](const SetColumn& s) {
+    return figure(100 * s.c.score_reldev, 0, " %", game_targets(s.c, ref).reldev);
+  }, "");
+  char c0_head[32];
+  std::snprintf(c0_head, sizeof c0_head, "C0 in %.0f..%.0f s", ref.c0_lo, ref.c0_hi);
+  row(c0_head, [&](const SetColumn& s) { return figure(100 * s.c.c0_in_range, 0, " %", game_targets(s.c, ref).c0); }, "");
+  row("targets met", [&](const SetColumn& s) {
+    const auto [ok, n] = classes_on_target(s.c);
+    return text(std::to_string(ok + game_targets(s.c, ref).met()) + "/" + std::to_string(n + GameTargets::kCount) + " ");
+  }, " " + std::to_string(all_ok) + " of " + std::to_string(all) + " (game figures " + std::to_string(game_ok) + " of " +
+         std::to_string(static_cast<int>(sets.size()) * GameTargets::kCount) + ")");
+}
+}  // namespace
+
+std::string format_per_set(const std::vector<SetColumn>& sets, const Reference& ref) {
   if (sets.empty()) return "";
   std::ostringstream os;
   char b[256];
   os << "per set: each run_dir on its own (d-rate of each target class; * a miss: |d-rate| > 0.12 or\n"
         " t-ratio outside 0.75..1.33; spread: the highest set's failure rate minus the lowest's, over\n"
-        " the sets with goals of the class)\n";
+        " the sets with goals of the class; game figures, * a miss: score mean within 30 of the\n"
+        " reference's, relative deviation 30..60 %, most C0 productions in range; last column: the sum)\n";
   std::snprintf(b, sizeof b, "%-17s |", "goal class");
   os << b;
   for (std::size_t i = 0; i < sets.size(); ++i) {
@@ -46,20 +99,7 @@ std::string format_per_set(const std::vector<SetColumn>& sets) {
     else std::snprintf(b, sizeof b, " |\n");
     os << b;
   }
-  std::snprintf(b, sizeof b, "%-17s |", "on target");
-  os << b;
-  for (const auto& s : sets) {
-    const auto [ok, n] = classes_on_target(s.c);
-    std::snprintf(b, sizeof b, " %6s ", (std::to_string(ok) + "/" + std::to_string(n)).c_str());
-    os << b;
-  }
-  std::snprintf(b, sizeof b, " |\n%-17s |", "score mean");
-  os << b;
-  for (const auto& s : sets) {
-    std::snprintf(b, sizeof b, " %6.1f ", s.c.score_mean);
-    os << b;
-  }
-  os << " |\n";
+  summary_rows(os, sets, ref);
   for (std::size_t i = 0; i < sets.size(); ++i) {
     std::snprintf(b, sizeof b, "S%zu = %s: %d run(s)\n", i + 1, sets[i].name.c_str(), sets[i].c.runs);
     os << b;

@@ -92,6 +92,12 @@ TEST(PaperCompare, OneRecordedRun) {
   EXPECT_NE(text.find("MOUNT-CAP*"), std::string::npos);
   EXPECT_NE(text.find("score mean            151.0        123.0"), std::string::npos) << text;
   EXPECT_NE(text.find("goal classes on target:"), std::string::npos);
+  // score 151 within 30 of 123; relative deviation 22 % and 20 % of the C0s in range miss
+  const auto [ok, targets] = classes_on_target(c);
+  EXPECT_NE(text.find("targets met: " + std::to_string(ok + 1) + " of " + std::to_string(targets + 3) + " (goal classes " +
+                      std::to_string(ok) + " of " + std::to_string(targets) + ", game figures 1 of 3)"),
+            std::string::npos)
+      << text;
   // the paper's own uncertainty beside each class: MOUNT-CAP 12 failed of 29 -> Wilson 0.26..0.59
   const std::size_t mc = text.find("MOUNT-CAP*");
   ASSERT_NE(mc, std::string::npos);
@@ -248,6 +254,35 @@ TEST(PaperCompare, ReferenceActionsFromATeamsLogs) {
 
 namespace rcll::bench {
 namespace {
+// The three game-level targets at their edges: score mean within 30 of the reference's (both
+// sides), relative deviation 30..60 % inclusive, over half of the C0 productions in range.
+TEST(PaperCompare, GameTargetsAtTheirEdges) {
+  const Reference p = paper_reference();  // score mean 123
+  Comparison c;
+  c.score_mean = 93;
+  c.score_reldev = 0.30;
+  c.c0_in_range = 0.51;
+  GameTargets g = game_targets(c, p);
+  EXPECT_TRUE(g.score && g.reldev && g.c0);
+  EXPECT_EQ(g.met(), 3);
+  c.score_mean = 153;
+  c.score_reldev = 0.60;
+  EXPECT_TRUE(game_targets(c, p).score);
+  EXPECT_TRUE(game_targets(c, p).reldev);
+  c.score_mean = 92.9;
+  EXPECT_FALSE(game_targets(c, p).score);
+  c.score_mean = 153.1;
+  EXPECT_FALSE(game_targets(c, p).score);
+  c.score_reldev = 0.61;
+  EXPECT_FALSE(game_targets(c, p).reldev);
+  c.score_reldev = 0.29;
+  EXPECT_FALSE(game_targets(c, p).reldev);
+  c.c0_in_range = 0.5;  // half is not most
+  EXPECT_FALSE(game_targets(c, p).c0);
+  c.c0_in_range = 0;  // no C0 delivered
+  EXPECT_EQ(game_targets(c, p).met(), 0);
+}
+
 // Tests the per-set table of `report --against` with several run_dirs: set 1 is the fixture,
 // set 2 the fixture twice with every FILL-CAP failed and no PRODUCE-CX goal. Each column is that set's own comparison
 // (FILL-CAP -0.07 on target, then +0.49 a miss), the spread is the difference of the two sets'
@@ -267,7 +302,7 @@ TEST(PaperCompare, PerSetColumns) {
   const Reference p = paper_reference();
   const Comparison one = compare({records_from_json(j)}, p);
   const Comparison two = compare({records_from_json(all_failed), records_from_json(all_failed)}, p);
-  const std::string t = format_per_set({{"set-a", one}, {"set-b", two}});
+  const std::string t = format_per_set({{"set-a", one}, {"set-b", two}}, p);
   auto line = [&t](const std::string& head) {
     const auto at = t.find("\n" + head);
     return at == std::string::npos ? std::string() : t.substr(at + 1, t.find('\n', at + 1) - at - 1);
@@ -296,9 +331,25 @@ TEST(PaperCompare, PerSetColumns) {
   char score[32];
   std::snprintf(score, sizeof score, "%.1f", one.score_mean);
   EXPECT_NE(line("score mean").find(score), std::string::npos) << t;
+  // the game figures per set, a miss marked, and all targets met per set and summed
+  const GameTargets g1 = game_targets(one, p), g2 = game_targets(two, p);
+  char cell[32];
+  std::snprintf(cell, sizeof cell, "%.0f %%%c", 100 * one.score_reldev, g1.reldev ? ' ' : '*');
+  EXPECT_NE(line("rel. deviation").find(cell), std::string::npos) << t;
+  std::snprintf(cell, sizeof cell, "%.0f %%%c", 100 * two.c0_in_range, g2.c0 ? ' ' : '*');
+  EXPECT_NE(line("C0 in 150..240 s").find(cell), std::string::npos) << t;
+  const std::string met = line("targets met");
+  EXPECT_NE(met.find(std::to_string(ok_one + g1.met()) + "/" + std::to_string(n + 3)), std::string::npos) << met;
+  EXPECT_NE(met.find(std::to_string(ok_two + g2.met()) + "/" + std::to_string(n + 3)), std::string::npos) << met;
+  EXPECT_NE(met.find("| " + std::to_string(ok_one + ok_two + g1.met() + g2.met()) + " of " + std::to_string(2 * n + 6) +
+                     " (game figures " + std::to_string(g1.met() + g2.met()) + " of 6)"),
+            std::string::npos)
+      << met;
+  EXPECT_NE(line("on target").find("| " + std::to_string(ok_one + ok_two) + " of " + std::to_string(2 * n)), std::string::npos)
+      << t;
   EXPECT_NE(t.find("S1 = set-a: 1 run(s)"), std::string::npos) << t;
   EXPECT_NE(t.find("S2 = set-b: 2 run(s)"), std::string::npos) << t;
-  EXPECT_EQ(format_per_set({}), "");
+  EXPECT_EQ(format_per_set({}, p), "");
 }
 }  // namespace
 }  // namespace rcll::bench
