@@ -163,7 +163,7 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
   if (ps.size() == 2) f << "," << ps[1].key;
   f << ",runs,team_games,on_target,targets,score_mean";
   for (const auto& c : ref.targets) f << "," << c << ".rate," << c << ".d_rate," << c << ".t_ratio," << c << ".ok";
-  f << "\n";
+  f << ",score_reldev,c0_in_range,game_targets_met,targets_met,targets_all\n";
   // column widths: the keys' short names and their values
   const std::string k1 = short_key(ps[0].key), k2 = ps.size() == 2 ? short_key(ps[1].key) : "";
   int w1 = static_cast<int>(k1.size()), w2 = static_cast<int>(k2.size());
@@ -171,8 +171,9 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
     w1 = std::max(w1, static_cast<int>(g[0].size()));
     if (g.size() == 2) w2 = std::max(w2, static_cast<int>(g[1].size()));
   }
-  std::printf("\nagainst %s: goal classes on target, score mean, d-rate per target class (* off target, - no goal)\n%-*s %-*s %-9s %7s",
-              ref.name.c_str(), w1, k1.c_str(), w2, k2.c_str(), "on target", "score");
+  std::printf("\nagainst %s: goal classes on target, all targets met (classes, score mean, relative deviation, C0 time),\n"
+              "score mean, d-rate per target class (* off target, - no goal)\n%-*s %-*s %-9s %-9s %7s",
+              ref.name.c_str(), w1, k1.c_str(), w2, k2.c_str(), "on target", "targets", "score");
   for (const auto& c : ref.targets) std::printf(" %*s", static_cast<int>(std::max<std::size_t>(6, c.size())), c.c_str());
   std::printf("\n");
   for (std::size_t i = 0; i < p.spec.scenarios.size(); ++i) {
@@ -183,10 +184,12 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
     f << g[0];
     if (ps.size() == 2) f << "," << g[1];
     f << "," << c.runs << "," << c.team_games << "," << ok << "," << targets << "," << c.score_mean;
-    char on[32];
+    const GameTargets game = game_targets(c, ref);
+    char on[32], met[32];
     std::snprintf(on, sizeof on, "%d of %d", ok, targets);
-    std::printf("%-*s %-*s %-9s %7.1f", w1, g[0].c_str(), w2, ps.size() == 2 ? g[1].c_str() : "",
-                rs.empty() ? "no games" : on, c.score_mean);
+    std::snprintf(met, sizeof met, "%d of %d", ok + game.met(), targets + GameTargets::kCount);
+    std::printf("%-*s %-*s %-9s %-9s %7.1f", w1, g[0].c_str(), w2, ps.size() == 2 ? g[1].c_str() : "",
+                rs.empty() ? "no games" : on, rs.empty() ? "" : met, c.score_mean);
     for (const auto& cls : ref.targets)
       for (const auto& row : c.rows) {
         if (row.cls != cls) continue;
@@ -199,7 +202,8 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
         }
         std::printf(" %*s", static_cast<int>(std::max<std::size_t>(6, cls.size())), cell);
       }
-    f << "\n";
+    f << "," << c.score_reldev << "," << c.c0_in_range << "," << game.met() << "," << ok + game.met() << ","
+      << targets + GameTargets::kCount << "\n";
     std::printf("\n");
   }
 }

@@ -7,7 +7,8 @@
 // against the first key, one line per value of the second). With `--against paper|FILE` also
 // fidelity.csv and its table: per grid point the games' goal classes and score held against the
 // reference as `report --against` does (classes on target; rate, d-rate and t-ratio per target
-// class): a recalibration's many-game statistics in one command.
+// class; relative deviation, C0 productions in range, and all targets met, game_targets()): a
+// recalibration's many-game statistics in one command.
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>

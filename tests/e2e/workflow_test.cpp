@@ -194,6 +194,20 @@ TEST(Workflow, Sweep) {
   // every dispense jams: every PRODUCE-C0 fails; without jams some finish
   EXPECT_EQ(rows[2][static_cast<std::size_t>(col)], "1");
   EXPECT_LT(std::stod(rows[1][static_cast<std::size_t>(col)]), 1.0);
+  // all targets met: the classes on target plus the three game figures' (score, deviation, C0)
+  auto at = [&rows](std::size_t row, const std::string& name) {
+    const auto k = static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+    return k < rows[row].size() ? std::stoi(rows[row][k]) : -1;
+  };
+  for (std::size_t row : {1u, 2u}) {
+    EXPECT_EQ(at(row, "targets_met"), at(row, "on_target") + at(row, "game_targets_met")) << row;
+    EXPECT_EQ(at(row, "targets_all"), at(row, "targets") + 3) << row;
+    EXPECT_GE(at(row, "game_targets_met"), 0) << row;
+    EXPECT_LE(at(row, "game_targets_met"), 3) << row;
+  }
+  EXPECT_NE(r.output.find(std::to_string(at(2, "targets_met")) + " of " + std::to_string(at(2, "targets_all"))),
+            std::string::npos)
+      << r.output;
   fs::remove_all(out);
   struct Case {
     std::string args, expect;
