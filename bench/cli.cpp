@@ -17,6 +17,7 @@
 #include "bench/cli_checks.h"
 #include "bench/failure_causes.h"
 #include "bench/game.h"
+#include "bench/layout_split.h"
 #include "bench/process.h"
 #include "bench/proto_cmd.h"
 #include "bench/paper_compare.h"
@@ -292,12 +293,22 @@ void add_check_command(CLI::App& app, Selected& selected) {
 }
 
 void add_layout_commands(CLI::App& app, Selected& selected) {
-  auto* layout = app.add_subcommand("layout", "field layouts: check or generate");
+  auto* layout = app.add_subcommand("layout", "field layouts: check, generate, or split a mongoexport of refbox game reports");
   layout->require_subcommand(1);
   auto files = std::make_shared<std::vector<std::string>>();
   auto* lcheck = layout->add_subcommand("check", "check layouts against the refbox placement rules (exit 0 if valid)");
   lcheck->add_option("files", *files, "YAML layouts or refbox game report JSON files")->required();
   lcheck->callback([&selected, files] { selected = [files] { return cmd_layout_check(*files); }; });
+  auto reports = std::make_shared<std::string>();
+  auto split_out = std::make_shared<std::string>();
+  auto* lsplit = layout->add_subcommand("split", "one refbox game report file per game from a mongoexport of a refbox's "
+                                                 "game_report collection (documents one per line or --pretty ones one "
+                                                 "after another, or --jsonArray), each read as a game setup first");
+  lsplit->add_option("reports", *reports, "the mongoexport (JSON)")->required();
+  lsplit->add_option("--out", *split_out, "directory for NNN-<report-name>.json (new or empty)")->required();
+  lsplit->callback([&selected, reports, split_out] {
+    selected = [reports, split_out] { return cmd_layout_split(*reports, *split_out); };
+  });
   auto seed = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto* lgen = layout->add_subcommand("generate", "generate a layout from a seed under the refbox's constraints");

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "domain/bounded_file.h"
 #include "domain/error.h"
@@ -194,14 +195,16 @@ json parse_report(const std::string& file) {
     if (docs > 1)
       throw InputError(format_location(file, 0, 0, "", "holds " + std::to_string(docs) +
                                                            " documents, one per line (a mongoexport of several game reports): "
-                                                           "expected one game report; keep the line of the game to play"));
+                                                           "expected one game report; keep the line of the game to play, or split the "
+                                                           "export: rcll-bench layout split FILE --out DIR"));
     throw InputError(format_location(file, 0, 0, "", std::string("JSON syntax: ") + e.what()));
   }
   // mongoexport --jsonArray of a single game report
   if (root.is_array() && root.size() == 1 && root[0].is_object()) return root[0];
   if (root.is_array())
     throw InputError(format_location(file, 0, 0, "", "holds an array of " + std::to_string(root.size()) +
-                                                         " elements (mongoexport --jsonArray?): expected one game report"));
+                                                         " elements (mongoexport --jsonArray?): expected one game report (rcll-bench layout "
+                                                         "split FILE --out DIR writes one file per element)"));
   if (!root.is_object()) throw InputError(format_location(file, 0, 0, "", "expected a JSON object at the top level"));
   return root;
 }
@@ -261,8 +264,8 @@ Order read_report_order(const json& o, const std::string& file, const std::strin
 }
 }  // namespace
 
-GameSetup load_refbox_report(const std::string& file) {
-  const json root = parse_report(file);
+namespace {
+GameSetup setup_from_report(const json& root, const std::string& file) {
   GameSetup g;
   g.layout.source = file;
   read_report_machines(root, file, g);
@@ -282,6 +285,107 @@ GameSetup load_refbox_report(const std::string& file) {
     std::sort(g.orders.begin(), g.orders.end(), [](const Order& a, const Order& b) { return a.id < b.id; });
   }
   return g;
+}
+
+// nesting bounded as in parse_report
+json parse_bounded(const std::string& text) {
+  return json::parse(text, [](int depth, json::parse_event_t, json&) {
+    if (depth > 32) throw std::length_error("JSON nested deeper than 32 levels");
+    return true;
+  });
+}
+
+ReportDocument split_document(json doc, const std::string& where) {
+  if (!doc.is_object()) throw InputError(where + ": expected a game report (a JSON object)");
+  ReportDocument d;
+  d.where = where;
+  if (doc.contains("report-name") && doc["report-name"].is_string()) d.name = doc["report-name"].get<std::string>();
+  d.json = doc.dump(1);
+  const GameSetup g = refbox_report_from_text(d.json, where);  // one game report, or the error names where
+  d.machines = static_cast<int>(g.layout.machines.size());
+  d.orders = static_cast<int>(g.orders.size());
+  return d;
+}
+}  // namespace
+
+GameSetup load_refbox_report(const std::string& file) { return setup_from_report(parse_report(file), file); }
+
+GameSetup refbox_report_from_text(const std::string& text, const std::string& where) {
+  json root;
+  try {
+    root = parse_bounded(text);
+  } catch (const std::exception& e) {
+    throw InputError(format_location(where, 0, 0, "", std::string("JSON syntax: ") + e.what()));
+  }
+  if (!root.is_object()) throw InputError(format_location(where, 0, 0, "", "expected a JSON object at the top level"));
+  return setup_from_report(root, where);
+}
+
+namespace {
+// The top-level JSON values of a text, one after another (mongoexport writes one per line, or
+// --pretty ones over several lines), with the line each starts on: braces and brackets are
+// matched outside strings, nesting bounded at 32. Throws InputError naming file:line.
+struct TopValue {
+  std::size_t begin, end;
+  int line;
+};
+std::vector<TopValue> top_values(const std::string& text, const std::string& file) {
+  std::vector<TopValue> out;
+  int line = 1, depth = 0, start_line = 0;
+  bool in_string = false, escaped = false;
+  std::size_t begin = 0;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (depth == 0 && (c == ' ' || c == '\t' || c == '\r' || c == '\n')) continue;
+    if (depth == 0 && c != '{' && c != '[')
+      throw InputError(format_location(file, line, 0, "", "expected a game report (a JSON object) or an array of them, "
+                                                           "found '" + std::string(1, c) + "'"));
+    if (c == '"') in_string = true;
+    else if (c == '{' || c == '[') {
+      if (depth == 0) begin = k, start_line = line;
+      if (++depth > 32) throw InputError(format_location(file, line, 0, "", "JSON nested deeper than 32 levels"));
+    } else if (c == '}' || c == ']') {
+      if (--depth == 0) {
+        if (out.size() >= kMaxSplitDocuments)
+          throw InputError(file + ": more than " + std::to_string(kMaxSplitDocuments) + " documents");
+        out.push_back({begin, k + 1, start_line});
+      }
+    }
+  }
+  if (depth > 0 || in_string)
+    throw InputError(format_location(file, start_line, 0, "", "JSON syntax: the document starting here does not end"));
+  return out;
+}
+}  // namespace
+
+std::vector<ReportDocument> split_refbox_reports(const std::string& file) {
+  const std::string text = read_bounded_file(file, "mongoexport of game reports", kMaxSplitBytes);
+  const std::vector<TopValue> values = top_values(text, file);
+  auto parse = [&](const TopValue& v) {
+    try {
+      return parse_bounded(text.substr(v.begin, v.end - v.begin));
+    } catch (const std::exception& e) {
+      throw InputError(format_location(file, v.line, 0, "", std::string("JSON syntax: ") + e.what()));
+    }
+  };
+  std::vector<ReportDocument> docs;
+  if (values.size() == 1 && text[values[0].begin] == '[') {  // mongoexport --jsonArray
+    json all = parse(values[0]);
+    if (all.size() > kMaxSplitDocuments) throw InputError(file + ": more than " + std::to_string(kMaxSplitDocuments) + " documents");
+    for (std::size_t k = 0; k < all.size(); ++k) docs.push_back(split_document(std::move(all[k]), file + ": element " + std::to_string(k + 1)));
+  } else {
+    for (const TopValue& v : values)
+      docs.push_back(split_document(parse(v), values.size() == 1 ? file : file + ":" + std::to_string(v.line)));
+  }
+  if (docs.empty()) throw InputError(file + ": no game report in it");
+  return docs;
 }
 
 GameSetup load_game_setup(const std::string& file) {

@@ -1,6 +1,9 @@
 // End-to-end: bad input gets a clear message and a non-zero exit, and no game starts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "e2e_util.h"
@@ -201,4 +204,37 @@ TEST(Cli, BadPddlDomain) {
   EXPECT_EQ(ok.code, 0) << ok.output;
   fs::remove(bad_pddl);
   fs::remove(lacking_pddl);
+}
+
+// Tests `layout split`: a mongoexport with one game report per line becomes one file per game,
+// named by its order and report-name, each a setup `layout check` and a scenario accept; an
+// output directory that is not empty and an export with a bad document are refused (exit 2, the
+// document's line named) before anything is written.
+TEST(Cli, LayoutSplit) {
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string dir = RCLL_SOURCE_DIR "/field-layouts/refbox-2019/";
+  std::string a = slurp(dir + "benchmark_001.json"), b = slurp(dir + "benchmark_002.json");
+  for (std::string* s : {&a, &b}) s->erase(std::remove(s->begin(), s->end(), '\n'), s->end());  // one line each
+  const std::string exp = e2e::write_temp("export.json", a + "\n" + b + "\n");
+  const std::string out = e2e::temp_dir("split");
+  auto r = e2e::bench("layout split " + exp + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string f1 = out + "/001-benchmark_1.json", f2 = out + "/002-benchmark_2.json";
+  ASSERT_TRUE(fs::exists(f1) && fs::exists(f2)) << r.output;
+  EXPECT_NE(r.output.find(exp + ":2, 14 machines, 9 orders"), std::string::npos) << r.output;
+  auto c = e2e::bench("layout check " + f1 + " " + f2);
+  EXPECT_EQ(c.code, 0) << c.output;
+  auto s = e2e::bench("check " RCLL_SOURCE_DIR "/scenarios/robocup-2019.yaml --set field.layout=" + f2);
+  EXPECT_EQ(s.code, 0) << s.output;
+  expect_refused(e2e::bench("layout split " + exp + " --out " + out), "not an empty directory", "split into a full dir");
+  const std::string bad = e2e::write_temp("export-bad.json", a + "\n{\"machines\": 3}\n");
+  const std::string out2 = e2e::temp_dir("split-bad");
+  expect_refused(e2e::bench("layout split " + bad + " --out " + out2), bad + ":2: key 'machines': expected an array",
+                 "a bad document");
+  EXPECT_FALSE(fs::exists(out2)) << "nothing written on bad input";
+  fs::remove_all(out);
+  for (const auto& p : {exp, bad}) fs::remove(p);
 }
