@@ -4,7 +4,8 @@
 # setup, then the comparison with the paper; --sets S (S sets, each on its own in the report);
 # --set in every game and --causes in the report; that a missing or empty DIR, a DIR with a bad
 # refbox game report and a bad --set are refused (exit 2) before any game; and that a game that
-# fails is named, the others reported, and the script exits 1.
+# fails is named, the others reported, and the script exits 1; --layouts EXPORT (a mongoexport of
+# several reports) plays its games split into OUT/setups, and a bad document is refused.
 #   fidelity_layouts_test.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
 src="$1"; export RCLL_BENCH_BIN="$2"
@@ -70,4 +71,23 @@ RCLL_BENCH_BIN="$fake" scripts/fidelity-check scenarios/robocup-2019.yaml 2 --la
 grep -q "^fidelity-check: failed: .*--seed 2 " "$tmp/f1_err.txt" || fail "the failed game is not named: $(cat "$tmp/f1_err.txt")"
 grep -q "^fidelity-check: some games failed" "$tmp/f1_err.txt" || fail "no summary of the failure"
 grep -q "^bench: 1 run(s)" "$tmp/f1.txt" || fail "the game that played is not reported"
+# --layouts EXPORT: a mongoexport of the game_report collection (one report per line), its games
+# split into OUT/setups in the export's order and played; a bad document refused before any game
+exp="$tmp/export #1.json"
+for f in "$dir/b.json" "$dir/a.json"; do tr -d '\n' < "$f"; echo; done > "$exp"
+rc=0
+scripts/fidelity-check scenarios/robocup-2019.yaml 2 --layouts "$exp" --jobs 2 --out "$tmp/ex" > "$tmp/ex.txt" 2> "$tmp/ex_err.txt" || rc=$?
+[ $rc -eq 0 ] || { cat "$tmp/ex_err.txt" >&2; fail "--layouts EXPORT: exit $rc"; }
+ls "$tmp/ex/setups" | grep -q "^001-benchmark_12.json$" || fail "--layouts EXPORT: no 001-benchmark_12.json in setups: $(ls "$tmp/ex/setups")"
+for k in 1 2; do
+  want=$([ $k -eq 1 ] && echo 001-benchmark_12.json || echo 002-benchmark_5.json)
+  got=$(sed -n 's/^ *layout: *//p' "$tmp/ex/runs/seed$k/scenario.yaml")
+  case "$got" in *"/ex/setups/$want"*) ;; *) fail "--layouts EXPORT: seed $k played '$got', expected $want" ;; esac
+done
+grep -q "^bench: 2 run(s)" "$tmp/ex.txt" || fail "--layouts EXPORT: no comparison"
+{ tr -d '\n' < "$dir/a.json"; echo; echo '{"machines": 3}'; } > "$tmp/export-bad.json"
+rc=0; scripts/fidelity-check scenarios/robocup-2019.yaml 2 --layouts "$tmp/export-bad.json" --out "$tmp/o6" 2> "$tmp/e6" || rc=$?
+[ $rc -eq 2 ] && grep -q "^fidelity-check: --layouts: .*export-bad.json:2: key 'machines': expected an array" "$tmp/e6" \
+  || fail "bad export: exit $rc, $(cat "$tmp/e6")"
+[ ! -e "$tmp/o6" ] || fail "a refused export made its output folder"
 echo "ok"
