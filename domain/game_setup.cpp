@@ -334,7 +334,8 @@ std::vector<TopValue> top_values(const std::string& text, const std::string& fil
   int line = 1, depth = 0, start_line = 0;
   bool in_string = false, escaped = false;
   std::size_t begin = 0;
-  for (std::size_t k = 0; k < text.size(); ++k) {
+  const std::size_t from = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;  // a UTF-8 byte order mark, as json::parse skips it
+  for (std::size_t k = from; k < text.size(); ++k) {
     const char c = text[k];
     if (c == '\n') ++line;
     if (in_string) {

@@ -75,6 +75,12 @@ TEST(ReportSplit, OneSetupPerGameInExportOrder) {
   EXPECT_EQ(g[1].where, pretty + ":" + std::to_string(std::count(pa.begin(), pa.end(), '\n') + 2));
   EXPECT_EQ(g[1].name, "final } of \"2019\" {");
   EXPECT_EQ(machines(refbox_report_from_text(g[1].json, "x")), machines(refbox_report_from_text(b.dump(), "y")));
+  // Windows line ends and a UTF-8 byte order mark, as some tools write them
+  const std::string crlf = write("export-crlf.json", "\xEF\xBB\xBF" + a.dump() + "\r\n" + c.dump() + "\r\n");
+  const std::vector<ReportDocument> h = split_refbox_reports(crlf);
+  ASSERT_EQ(h.size(), 2u);
+  EXPECT_EQ(h[1].where, crlf + ":2");
+  EXPECT_EQ(h[1].name, c["report-name"].get<std::string>());
   const std::string one = write("export-one.json", b.dump(1));
   const std::vector<ReportDocument> f = split_refbox_reports(one);
   ASSERT_EQ(f.size(), 1u);
