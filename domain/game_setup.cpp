@@ -322,20 +322,23 @@ GameSetup refbox_report_from_text(const std::string& text, const std::string& wh
 }
 
 namespace {
-// The top-level JSON values of a text, one after another (mongoexport writes one per line, or
-// --pretty ones over several lines), with the line each starts on: braces and brackets are
-// matched outside strings, nesting bounded at 32. Throws InputError naming file:line.
-struct TopValue {
+// The JSON values of text[from, to), one after another (mongoexport writes one per line, or
+// --pretty ones over several lines; inside an array, separated by single commas), with the line
+// each starts on (`line`: the line at `from`): braces and brackets are matched outside strings,
+// nesting bounded at 32. Only objects and arrays are values here. Throws InputError naming
+// file:line.
+struct Span {
   std::size_t begin, end;
   int line;
 };
-std::vector<TopValue> top_values(const std::string& text, const std::string& file) {
-  std::vector<TopValue> out;
-  int line = 1, depth = 0, start_line = 0;
-  bool in_string = false, escaped = false;
+std::vector<Span> scan_values(const std::string& text, std::size_t from, std::size_t to, int line, bool commas,
+                              const std::string& file) {
+  std::vector<Span> out;
+  int depth = 0, start_line = line;
+  bool in_string = false, escaped = false, need_comma = false;
   std::size_t begin = 0;
-  const std::size_t from = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;  // a UTF-8 byte order mark, as json::parse skips it
-  for (std::size_t k = from; k < text.size(); ++k) {
+  auto fail = [&file](int at, const std::string& why) { throw InputError(format_location(file, at, 0, "", why)); };
+  for (std::size_t k = from; k < to; ++k) {
     const char c = text[k];
     if (c == '\n') ++line;
     if (in_string) {
@@ -344,46 +347,55 @@ std::vector<TopValue> top_values(const std::string& text, const std::string& fil
       else if (c == '"') in_string = false;
       continue;
     }
-    if (depth == 0 && (c == ' ' || c == '\t' || c == '\r' || c == '\n')) continue;
-    if (depth == 0 && c != '{' && c != '[')
-      throw InputError(format_location(file, line, 0, "", "expected a game report (a JSON object) or an array of them, "
-                                                           "found '" + std::string(1, c) + "'"));
+    if (depth == 0) {
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\n') continue;
+      if (commas && c == ',') {
+        if (!need_comma) fail(line, "JSON syntax: a ',' where a game report was expected");
+        need_comma = false;
+        continue;
+      }
+      if (c != '{' && c != '[')
+        fail(line, "expected a game report (a JSON object) or an array of them, found '" + std::string(1, c) + "'");
+      if (need_comma) fail(line, "JSON syntax: expected ',' between the array's game reports");
+      begin = k, start_line = line;
+    }
     if (c == '"') in_string = true;
     else if (c == '{' || c == '[') {
-      if (depth == 0) begin = k, start_line = line;
-      if (++depth > 32) throw InputError(format_location(file, line, 0, "", "JSON nested deeper than 32 levels"));
-    } else if (c == '}' || c == ']') {
-      if (--depth == 0) {
-        if (out.size() >= kMaxSplitDocuments)
-          throw InputError(file + ": more than " + std::to_string(kMaxSplitDocuments) + " documents");
-        out.push_back({begin, k + 1, start_line});
-      }
+      if (++depth > 32) fail(line, "JSON nested deeper than 32 levels");
+    } else if ((c == '}' || c == ']') && --depth == 0) {
+      if (out.size() >= kMaxSplitDocuments) throw InputError(file + ": more than " + std::to_string(kMaxSplitDocuments) + " documents");
+      out.push_back({begin, k + 1, start_line});
+      need_comma = commas;
     }
   }
-  if (depth > 0 || in_string)
-    throw InputError(format_location(file, start_line, 0, "", "JSON syntax: the document starting here does not end"));
+  if (depth > 0 || in_string) fail(start_line, "JSON syntax: the document starting here does not end");
+  if (commas && !need_comma && !out.empty()) fail(line, "JSON syntax: a ',' after the array's last game report");
   return out;
 }
 }  // namespace
 
 std::vector<ReportDocument> split_refbox_reports(const std::string& file) {
   const std::string text = read_bounded_file(file, "mongoexport of game reports", kMaxSplitBytes);
-  const std::vector<TopValue> values = top_values(text, file);
-  auto parse = [&](const TopValue& v) {
-    try {
-      return parse_bounded(text.substr(v.begin, v.end - v.begin));
-    } catch (const std::exception& e) {
-      throw InputError(format_location(file, v.line, 0, "", std::string("JSON syntax: ") + e.what()));
-    }
-  };
-  std::vector<ReportDocument> docs;
-  if (values.size() == 1 && text[values[0].begin] == '[') {  // mongoexport --jsonArray
-    json all = parse(values[0]);
-    if (all.size() > kMaxSplitDocuments) throw InputError(file + ": more than " + std::to_string(kMaxSplitDocuments) + " documents");
-    for (std::size_t k = 0; k < all.size(); ++k) docs.push_back(split_document(std::move(all[k]), file + ": element " + std::to_string(k + 1)));
+  const std::size_t from = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;  // a UTF-8 byte order mark, as json::parse skips it
+  std::vector<Span> values = scan_values(text, from, text.size(), 1, false, file);
+  std::vector<std::string> where;
+  if (values.size() == 1 && text[values[0].begin] == '[') {  // mongoexport --jsonArray: its elements, one at a time
+    const Span a = values[0];
+    values = scan_values(text, a.begin + 1, a.end - 1, a.line, true, file);
+    for (std::size_t k = 0; k < values.size(); ++k)
+      where.push_back(file + ":" + std::to_string(values[k].line) + " (element " + std::to_string(k + 1) + ")");
   } else {
-    for (const TopValue& v : values)
-      docs.push_back(split_document(parse(v), values.size() == 1 ? file : file + ":" + std::to_string(v.line)));
+    for (const Span& v : values) where.push_back(values.size() == 1 ? file : file + ":" + std::to_string(v.line));
+  }
+  std::vector<ReportDocument> docs;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    json doc;
+    try {
+      doc = parse_bounded(text.substr(values[k].begin, values[k].end - values[k].begin));
+    } catch (const std::exception& e) {
+      throw InputError(format_location(where[k], 0, 0, "", std::string("JSON syntax: ") + e.what()));
+    }
+    docs.push_back(split_document(std::move(doc), where[k]));
   }
   if (docs.empty()) throw InputError(file + ": no game report in it");
   return docs;

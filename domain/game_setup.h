@@ -77,7 +77,7 @@ GameSetup refbox_report_from_text(const std::string& text, const std::string& wh
 
 /// One game report of a mongoexport of several.
 struct ReportDocument {
-  std::string where;  // "FILE:LINE" (one document per line), "FILE: element K" (an array) or "FILE"
+  std::string where;  // "FILE:LINE" (documents one after another), "FILE:LINE (element K)" (an array) or "FILE"
   std::string name;   // its `report-name`, "" if it has none
   std::string json;   // the document, pretty-printed (keys sorted, indent 1, as the shipped reports)
   int machines = 0, orders = 0;  // of its setup

@@ -59,10 +59,11 @@ TEST(ReportSplit, OneSetupPerGameInExportOrder) {
     ++k;
   }
   EXPECT_NE(machines(refbox_report_from_text(d[0].json, "x")), machines(refbox_report_from_text(d[1].json, "y")));
-  const std::string arr = write("export-array.json", nlohmann::json::array({c, a}).dump(1));
+  const std::string arr = write("export-array.json", "[" + c.dump() + ",\n " + a.dump() + "\n]\n");
   const std::vector<ReportDocument> e = split_refbox_reports(arr);
   ASSERT_EQ(e.size(), 2u);
-  EXPECT_EQ(e[0].where, arr + ": element 1");
+  EXPECT_EQ(e[0].where, arr + ":1 (element 1)");
+  EXPECT_EQ(e[1].where, arr + ":2 (element 2)");
   EXPECT_EQ(e[1].name, a["report-name"].get<std::string>());
   // mongoexport --pretty: documents over several lines one after another; a brace or quote
   // inside a string does not end a document
@@ -100,8 +101,12 @@ TEST(ReportSplit, BadDocumentsNamedByLine) {
                         Case{"bad-zone.json", a.dump() + "\n" + a.dump() + "\n" + bad_zone.dump() + "\n", ":3: ",
                              "machines[0].zone"},
                         Case{"bad-kind.json", a.dump() + "\n[1, 2]\n", ":2: ", "expected a game report"},
-                        Case{"bad-element.json", nlohmann::json::array({a, 7}).dump(), "element 2",
+                        Case{"bad-element.json", nlohmann::json::array({a, 7}).dump(), ":1: ",
                              "expected a game report"},
+                        Case{"bad-element2.json", "[" + a.dump() + ",\n[1]]", ":2 (element 2): ", "expected a game report"},
+                        Case{"bad-comma.json", "[" + a.dump() + "\n" + a.dump() + "]", ":2: ", "expected ','"},
+                        Case{"bad-trailing.json", "[" + a.dump() + ",\n]", ":2: ", "after the array's last"},
+                        Case{"bad-leading.json", "[,\n" + a.dump() + "]", ":1: ", "where a game report was expected"},
                         Case{"bad-missing.json", nlohmann::json::array({a, {{"orders", nlohmann::json::array()}}}).dump(),
                              "element 2", "machines"},
                         Case{"bad-scalar.json", a.dump() + "\n42\n", ":2: ", "expected a game report"},
