@@ -182,7 +182,7 @@ void Canvas::draw_ticker(const Scene& sc) {
   const int n = int(Scene::kTickerLines);
   const int size = std::clamp(int(avail / (n + 1) / 1.35), 7, 14);
   const double lh = size * 1.35;
-  label("EVENTS", 12, y0 + 4 + lh * 0.5, size, kTitle, true, Align::Left);
+  label("EVENTS  (sim time, min:s)", 12, y0 + 4 + lh * 0.5, size, kTitle, true, Align::Left);
   double y = y0 + 4 + lh * 1.5;
   if (sc.ticker.empty()) label("none yet", 12, y, size, kDim, false, Align::Left);
   // newest first

@@ -100,7 +100,7 @@ TEST(Frame, FullFrameGolden) {
   if (!render::text_available()) GTEST_SKIP() << "golden image needs FreeType and DejaVuSans";
   // Golden value for Mesa 22.3.6 llvmpipe + FreeType 2.12 + DejaVu 2.37 (Debian 12); update
   // deliberately (render_bench writes the frame to /tmp/rcll_render_bench/frame.png to look at).
-  EXPECT_EQ(fnv1a(a), 0x17d4270816f57118ull) << std::hex << "0x" << fnv1a(a);
+  EXPECT_EQ(fnv1a(a), 0xdaa67bcd77ccea21ull) << std::hex << "0x" << fnv1a(a);
 }
 
 // Tests that the figures draw plain data: a row per robot in the schedule, a row per class

@@ -189,7 +189,7 @@ TEST(Render, DeterministicGoldenHash) {
   EXPECT_EQ(a, b);
   if (!render::text_available()) GTEST_SKIP() << "golden hash needs FreeType and DejaVuSans";
   // Golden value for Mesa 22.3.6 llvmpipe + DejaVuSans (Debian 12); update deliberately.
-  EXPECT_EQ(fnv1a(a), 0x89d7ad8f8c770bcaull) << std::hex << fnv1a(a);
+  EXPECT_EQ(fnv1a(a), 0xb44f1e9f6cee74f7ull) << std::hex << fnv1a(a);
 }
 
 // Tests that labels change the frame and the header band is drawn.
