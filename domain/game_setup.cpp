@@ -174,15 +174,22 @@ std::vector<RingColor> jrings(const json& j, const std::string& key, const std::
   return out;
 }
 
+// refbox reports nest 4 levels; anything deeper than this is refused (std::length_error)
+constexpr int kMaxJsonDepth = 32;
+json parse_bounded(const std::string& text) {
+  return json::parse(text, [](int depth, json::parse_event_t, json&) {
+    if (depth > kMaxJsonDepth) throw std::length_error("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    return true;
+  });
+}
+
 json parse_report(const std::string& file) {
   const std::string text = read_bounded_file(file, "refbox game report");
   json root;
   try {
-    // refbox reports nest 4 levels; the callback bounds the depth of anything else
-    root = json::parse(text, [&](int depth, json::parse_event_t, json&) {
-      if (depth > 32) throw InputError(format_location(file, 0, 0, "", "JSON nested deeper than 32 levels"));
-      return true;
-    });
+    root = parse_bounded(text);
+  } catch (const std::length_error& e) {
+    throw InputError(format_location(file, 0, 0, "", e.what()));
   } catch (const json::exception& e) {
     // mongoexport writes one document per line: name that case instead of a syntax error at line 2
     std::size_t docs = 0;
@@ -287,14 +294,6 @@ GameSetup setup_from_report(const json& root, const std::string& file) {
   return g;
 }
 
-// nesting bounded as in parse_report
-json parse_bounded(const std::string& text) {
-  return json::parse(text, [](int depth, json::parse_event_t, json&) {
-    if (depth > 32) throw std::length_error("JSON nested deeper than 32 levels");
-    return true;
-  });
-}
-
 ReportDocument split_document(json doc, const std::string& where) {
   if (!doc.is_object()) throw InputError(where + ": expected a game report (a JSON object)");
   ReportDocument d;
@@ -325,8 +324,8 @@ namespace {
 // The JSON values of text[from, to), one after another (mongoexport writes one per line, or
 // --pretty ones over several lines; inside an array, separated by single commas), with the line
 // each starts on (`line`: the line at `from`): braces and brackets are matched outside strings,
-// nesting bounded at 32. Only objects and arrays are values here. Throws InputError naming
-// file:line.
+// nesting bounded at kMaxJsonDepth. Only objects and arrays are values here. Throws InputError
+// naming file:line.
 struct Span {
   std::size_t begin, end;
   int line;
@@ -361,7 +360,7 @@ std::vector<Span> scan_values(const std::string& text, std::size_t from, std::si
     }
     if (c == '"') in_string = true;
     else if (c == '{' || c == '[') {
-      if (++depth > 32) fail(line, "JSON nested deeper than 32 levels");
+      if (++depth > kMaxJsonDepth) fail(line, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     } else if ((c == '}' || c == ']') && --depth == 0) {
       if (out.size() >= kMaxSplitDocuments) throw InputError(file + ": more than " + std::to_string(kMaxSplitDocuments) + " documents");
       out.push_back({begin, k + 1, start_line});
