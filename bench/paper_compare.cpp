@@ -391,6 +391,11 @@ GameTargets game_targets(const Comparison& c, const Reference& ref) {
   return t;
 }
 
+std::pair<int, int> targets_met(const Comparison& c, const Reference& ref) {
+  const auto [ok, targets] = classes_on_target(c);
+  return {ok + game_targets(c, ref).met(), targets + GameTargets::kCount};
+}
+
 namespace {
 // One goal class's line of the table: counts, rates and times of bench and reference, the
 // deltas and verdict, the bench's over-games interval and the reference's Wilson interval.
@@ -476,8 +481,9 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
                 median(c.c0_times), c.c0_times.size(), 100 * c.c0_in_range, ref.c0_lo, ref.c0_hi, ref.c0_lo, ref.c0_hi,
                 game.c0 ? "ok" : "MISS (target: most in range)");
   os << b;
-  std::snprintf(b, sizeof b, "targets met: %d of %d (goal classes %d of %d, game figures %d of %d)\n",
-                ok + game.met(), targets + GameTargets::kCount, ok, targets, game.met(), GameTargets::kCount);
+  const auto [met, all] = targets_met(c, ref);
+  std::snprintf(b, sizeof b, "targets met: %d of %d (goal classes %d of %d, game figures %d of %d)\n", met, all, ok,
+                targets, game.met(), GameTargets::kCount);
   os << b;
   return os.str();
 }

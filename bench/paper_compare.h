@@ -139,6 +139,9 @@ struct GameTargets {
   int met() const { return int(score) + int(reldev) + int(c0); }
 };
 GameTargets game_targets(const Comparison& c, const Reference& ref);
+/// All targets of a comparison and how many of them are met: the classes on target and the game
+/// targets together, {met, targets}.
+std::pair<int, int> targets_met(const Comparison& c, const Reference& ref);
 std::string format_comparison(const Comparison& c, const Reference& ref);
 
 /// One set of games of `report --against` (a run_dir argument) and its own comparison.

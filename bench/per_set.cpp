@@ -13,12 +13,12 @@ namespace {
 // The rows under the classes: classes on target, the game figures (a miss marked) and all
 // targets met, per set, with the sums over the sets in the last column.
 void summary_rows(std::ostringstream& os, const std::vector<SetColumn>& sets, const Reference& ref) {
-  // one row of per-set cells, then its end (the sum over the sets, or nothing)
+  // one row of per-set cells (cell(k) for set k), then its end (the sum over the sets, or nothing)
   auto row = [&](const char* head, auto cell, const std::string& end) {
     char b[64];
     std::snprintf(b, sizeof b, "%-17s |", head);
     os << b;
-    for (const auto& s : sets) os << cell(s);
+    for (std::size_t k = 0; k < sets.size(); ++k) os << cell(k);
     os << " |" << end << "\n";
   };
   auto text = [](const std::string& t) {  // a cell, as wide as the d-rate cells above
@@ -32,32 +32,32 @@ void summary_rows(std::ostringstream& os, const std::vector<SetColumn>& sets, co
     std::snprintf(c, sizeof c, "%.*f%s", decimals, v, unit);
     return text(std::string(c) + (ok ? ' ' : '*'));
   };
-  int classes_ok = 0, classes = 0, game_ok = 0, all_ok = 0;
+  struct Verdicts {  // a set's targets, counted once
+    int ok, n, met, all;
+    GameTargets game;
+  };
+  std::vector<Verdicts> v;
+  int classes_ok = 0, classes = 0, game_ok = 0, all_ok = 0, all = 0;
   for (const auto& s : sets) {
     const auto [ok, n] = classes_on_target(s.c);
-    const int g = game_targets(s.c, ref).met();
+    const auto [met, targets] = targets_met(s.c, ref);
+    v.push_back({ok, n, met, targets, game_targets(s.c, ref)});
     classes_ok += ok;
     classes += n;
-    game_ok += g;
-    all_ok += ok + g;
+    game_ok += v.back().game.met();
+    all_ok += met;
+    all += targets;
   }
-  const int all = classes + static_cast<int>(sets.size()) * GameTargets::kCount;
-  row("on target", [&](const SetColumn& s) {
-    const auto [ok, n] = classes_on_target(s.c);
-    return text(std::to_string(ok) + "/" + std::to_string(n) + " ");
-  }, " " + std::to_string(classes_ok) + " of " + std::to_string(classes));
-  row("score mean", [&](const SetColumn& s) { return figure(s.c.score_mean, 1, "", game_targets(s.c, ref).score); }, "");
-  row("rel. deviation", [&](const SetColumn& s) {
-    return figure(100 * s.c.score_reldev, 0, " %", game_targets(s.c, ref).reldev);
-  }, "");
+  row("on target", [&](std::size_t k) { return text(std::to_string(v[k].ok) + "/" + std::to_string(v[k].n) + " "); },
+      " " + std::to_string(classes_ok) + " of " + std::to_string(classes));
+  row("score mean", [&](std::size_t k) { return figure(sets[k].c.score_mean, 1, "", v[k].game.score); }, "");
+  row("rel. deviation", [&](std::size_t k) { return figure(100 * sets[k].c.score_reldev, 0, " %", v[k].game.reldev); }, "");
   char c0_head[32];
   std::snprintf(c0_head, sizeof c0_head, "C0 in %.0f..%.0f s", ref.c0_lo, ref.c0_hi);
-  row(c0_head, [&](const SetColumn& s) { return figure(100 * s.c.c0_in_range, 0, " %", game_targets(s.c, ref).c0); }, "");
-  row("targets met", [&](const SetColumn& s) {
-    const auto [ok, n] = classes_on_target(s.c);
-    return text(std::to_string(ok + game_targets(s.c, ref).met()) + "/" + std::to_string(n + GameTargets::kCount) + " ");
-  }, " " + std::to_string(all_ok) + " of " + std::to_string(all) + " (game figures " + std::to_string(game_ok) + " of " +
-         std::to_string(static_cast<int>(sets.size()) * GameTargets::kCount) + ")");
+  row(c0_head, [&](std::size_t k) { return figure(100 * sets[k].c.c0_in_range, 0, " %", v[k].game.c0); }, "");
+  row("targets met", [&](std::size_t k) { return text(std::to_string(v[k].met) + "/" + std::to_string(v[k].all) + " "); },
+      " " + std::to_string(all_ok) + " of " + std::to_string(all) + " (game figures " + std::to_string(game_ok) + " of " +
+          std::to_string(static_cast<int>(sets.size()) * GameTargets::kCount) + ")");
 }
 }  // namespace
 

@@ -187,7 +187,8 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
     const GameTargets game = game_targets(c, ref);
     char on[32], met[32];
     std::snprintf(on, sizeof on, "%d of %d", ok, targets);
-    std::snprintf(met, sizeof met, "%d of %d", ok + game.met(), targets + GameTargets::kCount);
+    const auto [all_ok, all] = targets_met(c, ref);
+    std::snprintf(met, sizeof met, "%d of %d", all_ok, all);
     std::printf("%-*s %-*s %-9s %-9s %7.1f", w1, g[0].c_str(), w2, ps.size() == 2 ? g[1].c_str() : "",
                 rs.empty() ? "no games" : on, rs.empty() ? "" : met, c.score_mean);
     for (const auto& cls : ref.targets)
@@ -202,8 +203,7 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
         }
         std::printf(" %*s", static_cast<int>(std::max<std::size_t>(6, cls.size())), cell);
       }
-    f << "," << c.score_reldev << "," << c.c0_in_range << "," << game.met() << "," << ok + game.met() << ","
-      << targets + GameTargets::kCount << "\n";
+    f << "," << c.score_reldev << "," << c.c0_in_range << "," << game.met() << "," << all_ok << "," << all << "\n";
     std::printf("\n");
   }
 }
