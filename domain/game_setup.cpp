@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "domain/bounded_file.h"
 #include "domain/error.h"
@@ -183,6 +184,57 @@ json parse_bounded(const std::string& text) {
   });
 }
 
+// The JSON values of text[from, to), one after another (mongoexport writes one per line, or
+// --pretty ones over several lines; inside an array, separated by single commas), with the line
+// each starts on (`line`: the line at `from`): braces and brackets are matched outside strings,
+// nesting bounded at kMaxJsonDepth. Only objects and arrays are values here. Throws InputError
+// naming file:line.
+struct Span {
+  std::size_t begin, end;
+  int line;
+};
+std::vector<Span> scan_values(const std::string& text, std::size_t from, std::size_t to, int line, bool commas,
+                              const std::string& file) {
+  std::vector<Span> out;
+  int depth = 0, start_line = line;
+  bool in_string = false, escaped = false, need_comma = false;
+  std::size_t begin = 0;
+  auto fail = [&file](int at, const std::string& why) { throw InputError(format_location(file, at, 0, "", why)); };
+  for (std::size_t k = from; k < to; ++k) {
+    const char c = text[k];
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (depth == 0) {
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\n') continue;
+      if (commas && c == ',') {
+        if (!need_comma) fail(line, "JSON syntax: a ',' where a game report was expected");
+        need_comma = false;
+        continue;
+      }
+      if (c != '{' && c != '[')
+        fail(line, "expected a game report (a JSON object) or an array of them, found '" + std::string(1, c) + "'");
+      if (need_comma) fail(line, "JSON syntax: expected ',' between the array's game reports");
+      begin = k, start_line = line;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '{' || c == '[') {
+      if (++depth > kMaxJsonDepth) fail(line, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    } else if ((c == '}' || c == ']') && --depth == 0) {
+      if (out.size() >= kMaxSplitDocuments) throw InputError(file + ": more than " + std::to_string(kMaxSplitDocuments) + " documents");
+      out.push_back({begin, k + 1, start_line});
+      need_comma = commas;
+    }
+  }
+  if (depth > 0 || in_string) fail(start_line, "JSON syntax: the document starting here does not end");
+  if (commas && !need_comma && !out.empty()) fail(line, "JSON syntax: a ',' after the array's last game report");
+  return out;
+}
+
 json parse_report(const std::string& file) {
   const std::string text = read_bounded_file(file, "refbox game report");
   json root;
@@ -191,19 +243,27 @@ json parse_report(const std::string& file) {
   } catch (const std::length_error& e) {
     throw InputError(format_location(file, 0, 0, "", e.what()));
   } catch (const json::exception& e) {
-    // mongoexport writes one document per line: name that case instead of a syntax error at line 2
-    std::size_t docs = 0;
-    std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      if (!json::accept(line)) { docs = 0; break; }
-      ++docs;
+    // a mongoexport of several reports (one per line, or --pretty ones one after another): name
+    // that case instead of a syntax error where the second document starts
+    std::vector<Span> docs;
+    try {
+      docs = scan_values(text, text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0, text.size(), 1, false, file);
+    } catch (const InputError&) {
+      docs.clear();  // not a run of complete documents: the syntax error below says where
     }
-    if (docs > 1)
-      throw InputError(format_location(file, 0, 0, "", "holds " + std::to_string(docs) +
-                                                           " documents, one per line (a mongoexport of several game reports): "
-                                                           "expected one game report; keep the line of the game to play, or split the "
-                                                           "export: rcll-bench layout split FILE --out DIR"));
+    bool all_json = docs.size() > 1, one_per_line = true;
+    for (const Span& d : docs) {
+      const std::string_view v(text.data() + d.begin, d.end - d.begin);
+      all_json = all_json && json::accept(v);
+      one_per_line = one_per_line && v.find('\n') == std::string_view::npos;
+    }
+    if (all_json)
+      throw InputError(format_location(file, 0, 0, "", "holds " + std::to_string(docs.size()) + " documents, " +
+                                                           (one_per_line ? "one per line" : "one after another (mongoexport --pretty?)") +
+                                                           " (a mongoexport of several game reports): "
+                                                           "expected one game report; keep the " +
+                                                           (one_per_line ? "line" : "document") +
+                                                           " of the game to play, or split the export: rcll-bench layout split FILE --out DIR"));
     throw InputError(format_location(file, 0, 0, "", std::string("JSON syntax: ") + e.what()));
   }
   // mongoexport --jsonArray of a single game report
@@ -320,58 +380,6 @@ GameSetup refbox_report_from_text(const std::string& text, const std::string& wh
   return setup_from_report(root, where);
 }
 
-namespace {
-// The JSON values of text[from, to), one after another (mongoexport writes one per line, or
-// --pretty ones over several lines; inside an array, separated by single commas), with the line
-// each starts on (`line`: the line at `from`): braces and brackets are matched outside strings,
-// nesting bounded at kMaxJsonDepth. Only objects and arrays are values here. Throws InputError
-// naming file:line.
-struct Span {
-  std::size_t begin, end;
-  int line;
-};
-std::vector<Span> scan_values(const std::string& text, std::size_t from, std::size_t to, int line, bool commas,
-                              const std::string& file) {
-  std::vector<Span> out;
-  int depth = 0, start_line = line;
-  bool in_string = false, escaped = false, need_comma = false;
-  std::size_t begin = 0;
-  auto fail = [&file](int at, const std::string& why) { throw InputError(format_location(file, at, 0, "", why)); };
-  for (std::size_t k = from; k < to; ++k) {
-    const char c = text[k];
-    if (c == '\n') ++line;
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
-      continue;
-    }
-    if (depth == 0) {
-      if (c == ' ' || c == '\t' || c == '\r' || c == '\n') continue;
-      if (commas && c == ',') {
-        if (!need_comma) fail(line, "JSON syntax: a ',' where a game report was expected");
-        need_comma = false;
-        continue;
-      }
-      if (c != '{' && c != '[')
-        fail(line, "expected a game report (a JSON object) or an array of them, found '" + std::string(1, c) + "'");
-      if (need_comma) fail(line, "JSON syntax: expected ',' between the array's game reports");
-      begin = k, start_line = line;
-    }
-    if (c == '"') in_string = true;
-    else if (c == '{' || c == '[') {
-      if (++depth > kMaxJsonDepth) fail(line, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-    } else if ((c == '}' || c == ']') && --depth == 0) {
-      if (out.size() >= kMaxSplitDocuments) throw InputError(file + ": more than " + std::to_string(kMaxSplitDocuments) + " documents");
-      out.push_back({begin, k + 1, start_line});
-      need_comma = commas;
-    }
-  }
-  if (depth > 0 || in_string) fail(start_line, "JSON syntax: the document starting here does not end");
-  if (commas && !need_comma && !out.empty()) fail(line, "JSON syntax: a ',' after the array's last game report");
-  return out;
-}
-}  // namespace
 
 std::vector<ReportDocument> split_refbox_reports(const std::string& file) {
   const std::string text = read_bounded_file(file, "mongoexport of game reports", kMaxSplitBytes);

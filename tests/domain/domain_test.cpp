@@ -133,6 +133,15 @@ TEST(GameSetup, ImportsMongoExportForms) {
   const std::string lines_path = rcll_test::scratch("report-lines.json").string();
   std::ofstream(lines_path) << doc.dump() << "\n" << doc.dump() << "\n";
   EXPECT_NE(load_error(lines_path).find("holds 2 documents, one per line"), std::string::npos) << load_error(lines_path);
+  // mongoexport --pretty: the documents over several lines each, one after another
+  const std::string pretty_path = rcll_test::scratch("report-pretty.json").string();
+  std::ofstream(pretty_path) << doc.dump(2) << "\n" << doc.dump(2) << "\n" << doc.dump(2) << "\n";
+  EXPECT_NE(load_error(pretty_path).find("holds 3 documents, one after another"), std::string::npos) << load_error(pretty_path);
+  EXPECT_NE(load_error(pretty_path).find("layout split"), std::string::npos) << load_error(pretty_path);
+  // a second document that is broken is a syntax error, not a count of documents
+  const std::string broken_path = rcll_test::scratch("report-broken2.json").string();
+  std::ofstream(broken_path) << doc.dump(2) << "\n{\"machines\": [1,}\n";
+  EXPECT_NE(load_error(broken_path).find("JSON syntax"), std::string::npos) << load_error(broken_path);
   const std::string two_path = rcll_test::scratch("report-array2.json").string();
   std::ofstream(two_path) << nlohmann::json::array({doc, doc}).dump();
   EXPECT_NE(load_error(two_path).find("array of 2 elements"), std::string::npos) << load_error(two_path);
