@@ -18,6 +18,7 @@
 #include "bench/failure_causes.h"
 #include "bench/game.h"
 #include "bench/layout_split.h"
+#include "bench/log_diff.h"
 #include "bench/process.h"
 #include "bench/proto_cmd.h"
 #include "bench/paper_compare.h"
@@ -385,6 +386,18 @@ void add_bench_command(CLI::App& app, Selected& selected) {
   bench->callback([&selected, scen, n, out] { selected = [scen, n, out] { return cmd_bench(*scen, *n, *out); }; });
 }
 
+void add_diff_command(CLI::App& app, Selected& selected) {
+  auto ab = std::make_shared<std::vector<std::string>>();
+  auto context = std::make_shared<int>(2);
+  auto* d = app.add_subcommand("diff", "where two game logs part: the first differing event, the first differing report "
+                                       "records (goals, actions, faults, points) with those before them, the channels "
+                                       "whose counts differ, both scores; exit 0 identical, 1 they differ");
+  d->add_option("logs", *ab, "two run directories or game.lcmlog files (A B)")->required()->expected(2);
+  d->add_option("--context", *context, "identical report records to show before the first differing one (default 2)")
+      ->check(whole_within(0, 1000));
+  d->callback([&selected, ab, context] { selected = [ab, context] { return cmd_diff((*ab)[0], (*ab)[1], *context); }; });
+}
+
 int dispatch(int argc, char** argv) {
   CLI::App app{"rcll-bench: simulation-in-the-loop test bench for the RoboCup Logistics League", "rcll-bench"};
   app.require_subcommand(1);
@@ -399,6 +412,7 @@ int dispatch(int argc, char** argv) {
   FiguresArgs figures_args;
   auto* figures = add_figures_command(app, figures_args);
   add_bench_command(app, selected);
+  add_diff_command(app, selected);
   add_workflow_commands(app, selected);
   CLI::App* proto = add_proto_command(app);
 

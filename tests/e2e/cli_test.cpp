@@ -87,7 +87,7 @@ TEST(Cli, BadArguments) {
   EXPECT_EQ(r2.code, 2) << r2.output;
   // a path the system refuses (a name over NAME_MAX) is the user's to fix: exit 2 naming it
   const std::string too_long = "/tmp/" + std::string(300, 'y');
-  for (const std::string cmd : {"figures ", "render --at 1 ", "report "}) {
+  for (const std::string cmd : {"figures ", "render --at 1 ", "report ", "diff /dev/null "}) {
     auto rl = e2e::bench(cmd + too_long);
     EXPECT_EQ(rl.code, 2) << cmd << rl.output;
     EXPECT_NE(rl.output.find("File name too long"), std::string::npos) << cmd << rl.output;
@@ -115,7 +115,9 @@ TEST(Cli, NumericOptionsSayWhatTheyExpect) {
                         Refusal{"proto observe --port 70000", "--port: out of range: expected a whole number 1..65535"},
                         Refusal{"proto observe --duration -1", "--duration: out of range: expected a number > 0"},
                         Refusal{"layout generate --seed 99999999999999999999", "--seed 99999999999999999999: out of range"},
-                        Refusal{"layout generate --seed 0x10", "--seed 0x10: expected an integer"}}) {
+                        Refusal{"layout generate --seed 0x10", "--seed 0x10: expected an integer"},
+                        Refusal{"diff " + out + " " + out + " --context -1", "--context: out of range: expected a whole number 0..1000"},
+                        Refusal{"diff " + out, "logs: At least 2 required"}}) {
     auto r = e2e::bench(c.args);
     expect_refused(r, c.expect, c.args);
     EXPECT_EQ(r.output.find("179769"), std::string::npos) << c.args << ": " << r.output;

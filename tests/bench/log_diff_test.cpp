@@ -1,0 +1,186 @@
+// Tests of `rcll-bench diff` (bench/log_diff.h) on small hand-made logs: identical logs, logs
+// that part at a payload byte and at a report record, a log that is a prefix of the other, a
+// truncated log, and the command's refusals.
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/log_diff.h"
+#include "bus/exit_codes.h"
+#include "rcll/game_state_t.hpp"
+#include "rcll/report_event_t.hpp"
+#include "rcll/world_state_t.hpp"
+#include "tests/common/scratch.h"
+
+using namespace rcll::bench;
+
+namespace {
+class Log {
+ public:
+  explicit Log(const std::string& name) : path_(rcll_test::scratch("diff-" + name).string()) {
+    f_ = std::make_unique<lcm::LogFile>(path_, "w");
+  }
+  template <class T>
+  Log& add(const std::string& channel, double t_s, const T& m) {
+    std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(b.data(), 0, static_cast<int>(b.size()));
+    lcm::LogEvent ev{};
+    ev.eventnum = n_++;
+    ev.timestamp = static_cast<int64_t>(t_s * 1e6);
+    ev.channel = channel;
+    ev.datalen = static_cast<int32_t>(b.size());
+    ev.data = b.data();
+    f_->writeEvent(&ev);
+    return *this;
+  }
+  // dx moves the payload (its time field), not the event's time
+  Log& world(double t, double dx) {
+    rcll::world_state_t w{};
+    w.time_us = static_cast<int64_t>((t + dx) * 1e6);
+    return add("WORLD_STATE", t, w);
+  }
+  Log& record(double t, const std::string& section, const std::string& json) {
+    rcll::report_event_t r;
+    r.section = section;
+    r.t = t;
+    r.json = json;
+    return add("REPORT", t, r);
+  }
+  Log& score(double t, int cyan, int magenta) {
+    rcll::game_state_t g{};
+    g.points_cyan = cyan;
+    g.points_magenta = magenta;
+    return add("GAME_STATE", t, g);
+  }
+  const std::string& close() {
+    f_.reset();
+    return path_;
+  }
+
+ private:
+  std::string path_;
+  std::unique_ptr<lcm::LogFile> f_;
+  int64_t n_ = 0;
+};
+
+// A game of five ticks: a world state each 0.2 s, three report records, the score at the end.
+Log& game(Log& l, double second_world_x = 0, const std::string& third_record = R"({"class":"DELIVER","outcome":"COMPLETED"})") {
+  l.world(0.2, 0).record(0.2, "points", R"({"points":1})");
+  l.world(0.4, second_world_x).record(0.4, "actions", R"({"name":"move","outcome":"FINAL"})");
+  l.world(0.6, 0).record(0.6, "goals", third_record);
+  l.world(0.8, 0).score(0.8, 20, 5);
+  return l;
+}
+}  // namespace
+
+TEST(LogDiff, IdenticalLogs) {
+  Log a("same-a"), b("same-b");
+  const std::string pa = game(a).close(), pb = game(b).close();
+  const LogDiff d = diff_logs(pa, pb, 2);
+  EXPECT_TRUE(d.identical);
+  EXPECT_EQ(d.common_events, 8u);
+  EXPECT_EQ(d.a.records, 3u);
+  EXPECT_FALSE(d.records_differ);
+  EXPECT_TRUE(d.channel_counts.empty());
+  EXPECT_NE(format_log_diff(d).find("identical: the same 8 events"), std::string::npos) << format_log_diff(d);
+  EXPECT_EQ(cmd_diff(pa, pb, 2), rcll::kExitOk);
+}
+
+TEST(LogDiff, NamesTheFirstDifferingEventAndRecord) {
+  Log a("part-a"), b("part-b");
+  const std::string pa = game(a).close();
+  const std::string pb = game(b, 0.5, R"({"class":"DELIVER","outcome":"FAILED"})").close();
+  const LogDiff d = diff_logs(pa, pb, 1);
+  EXPECT_FALSE(d.identical);
+  // events: 1 world, 2 record, 3 world (differs in its payload only)
+  EXPECT_EQ(d.common_events, 2u);
+  ASSERT_TRUE(d.event_a.present && d.event_b.present);
+  EXPECT_EQ(d.event_a.index, 3);
+  EXPECT_EQ(d.event_a.channel, "WORLD_STATE");
+  EXPECT_DOUBLE_EQ(d.event_a.t, 0.4);
+  EXPECT_GE(d.first_byte, 0);
+  // records: the third one (the goal's outcome) differs, after two identical ones; context 1
+  EXPECT_TRUE(d.records_differ);
+  EXPECT_EQ(d.common_records, 2u);
+  ASSERT_EQ(d.context.size(), 1u);
+  EXPECT_EQ(d.context[0].channel, "actions");
+  EXPECT_EQ(d.record_a.index, 3);
+  EXPECT_NE(d.record_a.text.find("COMPLETED"), std::string::npos);
+  EXPECT_NE(d.record_b.text.find("FAILED"), std::string::npos);
+  const std::string text = format_log_diff(d);
+  EXPECT_NE(text.find("the logs part at event 3, after 2 identical events"), std::string::npos) << text;
+  EXPECT_NE(text.find("payloads first differ at byte"), std::string::npos) << text;
+  EXPECT_NE(text.find("B record 3: goals, sim 0.6 s: {\"class\":\"DELIVER\",\"outcome\":\"FAILED\"}"), std::string::npos) << text;
+  EXPECT_NE(text.find("final score: A cyan 20, magenta 5; B cyan 20, magenta 5"), std::string::npos) << text;
+  EXPECT_EQ(cmd_diff(pa, pb, 1), rcll::kExitFailure);
+}
+
+TEST(LogDiff, OneLogGoesOn) {
+  Log a("long-a"), b("long-b");
+  const std::string pa = game(a).close();
+  game(b).record(1.0, "points", R"({"points":20})").score(1.0, 40, 5);
+  const std::string pb = b.close();
+  const LogDiff d = diff_logs(pa, pb, 2);
+  EXPECT_FALSE(d.identical);
+  EXPECT_EQ(d.common_events, 8u);
+  EXPECT_FALSE(d.event_a.present);
+  ASSERT_TRUE(d.event_b.present);
+  EXPECT_EQ(d.event_b.channel, "REPORT");
+  EXPECT_TRUE(d.records_differ);
+  EXPECT_FALSE(d.record_a.present);
+  EXPECT_EQ(d.record_b.index, 4);
+  EXPECT_EQ(d.channel_counts.at("REPORT"), std::make_pair(uint64_t{3}, uint64_t{4}));
+  EXPECT_EQ(d.channel_counts.at("GAME_STATE"), std::make_pair(uint64_t{1}, uint64_t{2}));
+  EXPECT_EQ(d.channel_counts.count("WORLD_STATE"), 0u);
+  const std::string text = format_log_diff(d);
+  EXPECT_NE(text.find("A: (no more events)"), std::string::npos) << text;
+  EXPECT_NE(text.find("A record 4: (no more records)"), std::string::npos) << text;
+  EXPECT_NE(text.find("B cyan 40, magenta 5"), std::string::npos) << text;
+}
+
+TEST(LogDiff, TruncatedLogIsComparedUpToItsEnd) {
+  Log a("cut-a"), b("cut-b");
+  const std::string pa = game(a).close(), pb = game(b).close();
+  std::filesystem::resize_file(pb, std::filesystem::file_size(pb) - 10);  // inside the last event
+  const LogDiff d = diff_logs(pa, pb, 2);
+  EXPECT_FALSE(d.identical);
+  EXPECT_EQ(d.common_events, 7u);
+  EXPECT_NE(d.b.problem.find("truncated"), std::string::npos) << d.b.problem;
+  const std::string text = format_log_diff(d);
+  EXPECT_NE(text.find("the log stops: truncated"), std::string::npos) << text;
+  EXPECT_EQ(cmd_diff(pa, pb, 2), rcll::kExitFailure);
+}
+
+TEST(LogDiff, RefusesWhatIsNoLog) {
+  Log a("ref-a");
+  const std::string pa = game(a).close();
+  const std::string dir = rcll_test::scratch("diff-empty-run").string();
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(cmd_diff(pa, dir, 2), rcll::kExitBadInput);             // a folder without game.lcmlog
+  EXPECT_EQ(cmd_diff(pa, dir + "/nope.lcmlog", 2), rcll::kExitBadInput);  // no such file
+  const std::string text = rcll_test::scratch("diff-not-a-log.txt").string();
+  std::ofstream(text) << "machines:\n  C-BS: {zone: C_Z11}\n";
+  EXPECT_EQ(cmd_diff(pa, text, 2), rcll::kExitBadInput);  // a file that is no game log
+  // a run directory is read through its game.lcmlog
+  std::filesystem::copy_file(pa, std::filesystem::path(dir) / "game.lcmlog");
+  EXPECT_EQ(cmd_diff(pa, dir, 2), rcll::kExitOk);
+}
+
+TEST(LogDiff, LongRecordsShowWhereTheyDiffer) {
+  const std::string pad(800, 'x');
+  Log a("wide-a"), b("wide-b");
+  a.record(0.2, "faults", "{\"detail\":\"" + pad + "\",\"effect\":\"drop\"}");
+  b.record(0.2, "faults", "{\"detail\":\"" + pad + "\",\"effect\":\"retry\"}");
+  const LogDiff d = diff_logs(a.close(), b.close(), 2);
+  const std::string text = format_log_diff(d);
+  // 11 + 800 + 12 characters agree; the window around character 824 is shown, not the first 400 characters of padding
+  EXPECT_NE(text.find("\"effect\":\"drop\"}"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"effect\":\"retry\"}"), std::string::npos) << text;
+  EXPECT_NE(text.find("first differ at character 824"), std::string::npos) << text;
+}
