@@ -391,8 +391,9 @@ void add_diff_command(CLI::App& app, Selected& selected) {
   auto context = std::make_shared<int>(2);
   auto* d = app.add_subcommand("diff", "where two game logs part: the first differing event, the first differing report "
                                        "records (goals, actions, faults, points) with those before them, the channels "
-                                       "whose counts differ, both scores; exit 0 identical, 1 they differ");
-  d->add_option("logs", *ab, "two run directories or game.lcmlog files (A B)")->required()->expected(2);
+                                       "whose counts differ, both scores (two folders of run directories: their games paired "
+                                       "by scenario, layout and seed, compared by log hash); exit 0 identical, 1 they differ");
+  d->add_option("logs", *ab, "two run directories or game.lcmlog files, or two folders of run directories (A B)")->required()->expected(2);
   d->add_option("--context", *context, "identical report records to show before the first differing one (default 2)")
       ->check(whole_within(0, 1000));
   d->callback([&selected, ab, context] { selected = [ab, context] { return cmd_diff((*ab)[0], (*ab)[1], *context); }; });

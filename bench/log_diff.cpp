@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "bench/results.h"
 #include "bus/channels.h"
 #include "bus/exit_codes.h"
 #include "bus/log_reader.h"
@@ -218,7 +219,97 @@ std::string format_log_diff(const LogDiff& d) {
   return o.str();
 }
 
+namespace {
+bool is_folder_of_runs(const std::string& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec) && !fs::exists(fs::path(p) / "game.lcmlog", ec) &&
+         !fs::exists(fs::path(p) / "report.json", ec);
+}
+
+std::string short_hash(const std::string& h) { return h.empty() ? std::string("(no log hash)") : h.substr(0, 16); }
+
+/// Two folders of games (batches, sweeps, any folder of run directories), paired as `compare`
+/// pairs them (scenario label, layout, seed), by their logs' hashes; the first differing pair
+/// whose logs are both kept is diffed in full.
+int diff_folders(const std::string& a, const std::string& b, int context) {
+  std::vector<GameRow> rows[2];
+  std::vector<Gap> gaps[2];
+  std::map<std::string, const GameRow*> by_key[2];
+  const std::string root[2] = {a, b};
+  for (int k = 0; k < 2; ++k) {
+    collect({root[k]}, rows[k], gaps[k]);
+    if (rows[k].empty()) {
+      std::fprintf(stderr, "rcll-bench diff: %s: no run directories in it (nor a game.lcmlog)\n", root[k].c_str());
+      return kExitBadInput;
+    }
+    for (const GameRow& r : rows[k]) by_key[k].emplace(r.label + " " + r.key(), &r);  // the first of a duplicate
+  }
+  std::vector<std::pair<const GameRow*, const GameRow*>> differ;
+  std::vector<std::string> only[2];
+  std::size_t pairs = 0;
+  for (const auto& [key, ra] : by_key[0]) {
+    auto it = by_key[1].find(key);
+    if (it == by_key[1].end()) {
+      only[0].push_back(key);
+      continue;
+    }
+    ++pairs;
+    if (ra->log_sha256.empty() || ra->log_sha256 != it->second->log_sha256) differ.emplace_back(ra, it->second);
+  }
+  for (const auto& [key, rb] : by_key[1])
+    if (!by_key[0].count(key)) only[1].push_back(key);
+  std::ostringstream o;
+  for (int k = 0; k < 2; ++k) {
+    o << (k ? "B " : "A ") << root[k] << ": " << rows[k].size() << " games";
+    if (!gaps[k].empty()) o << ", " << gaps[k].size() << " run directories missing or unreadable (first: " << gaps[k][0].dir << ": " << gaps[k][0].why << ")";
+    o << "\n";
+  }
+  o << pairs << " pairs (by scenario, layout and seed): " << pairs - differ.size() << " with identical logs, " << differ.size()
+    << " differ\n";
+  constexpr std::size_t kList = 20;
+  for (std::size_t k = 0; k < differ.size() && k < kList; ++k)
+    o << "  " << differ[k].first->label << " " << differ[k].first->key() << ": A " << short_hash(differ[k].first->log_sha256)
+      << ", B " << short_hash(differ[k].second->log_sha256) << "  (" << differ[k].first->dir << " | " << differ[k].second->dir
+      << ")\n";
+  if (differ.size() > kList) o << "  ... and " << differ.size() - kList << " more\n";
+  for (int k = 0; k < 2; ++k)
+    if (!only[k].empty())
+      o << "only in " << (k ? "B" : "A") << " (" << only[k].size() << "): " << only[k][0]
+        << (only[k].size() > 1 ? ", ..." : "") << "\n";
+  const bool same = differ.empty() && only[0].empty() && only[1].empty() && gaps[0].empty() && gaps[1].empty();
+  for (const auto& [ra, rb] : differ) {
+    const std::string la = (fs::path(ra->dir) / "game.lcmlog").string(), lb = (fs::path(rb->dir) / "game.lcmlog").string();
+    std::error_code ec;
+    if (!fs::exists(la, ec) || !fs::exists(lb, ec)) continue;
+    o << "\nthe first pair whose logs are kept, " << ra->label << " " << ra->key() << ":\n";
+    try {
+      o << format_log_diff(diff_logs(la, lb, context));
+    } catch (const bus::LogReadError& e) {
+      o << "  (cannot read: " << e.what() << ")\n";
+    }
+    break;
+  }
+  if (!differ.empty() && o.str().find("the first pair whose logs are kept") == std::string::npos)
+    o << "(no differing pair has both logs kept, e.g. batch --no-logs: only the hashes are compared)\n";
+  std::fputs(o.str().c_str(), stdout);
+  return same ? kExitOk : kExitFailure;
+}
+}  // namespace
+
 int cmd_diff(const std::string& a, const std::string& b, int context) {
+  if (is_folder_of_runs(a) || is_folder_of_runs(b)) {
+    if (!(is_folder_of_runs(a) && is_folder_of_runs(b))) {
+      std::fprintf(stderr, "rcll-bench diff: give two logs (run directories or game.lcmlog files) or two folders of run "
+                           "directories, not one of each\n");
+      return kExitBadInput;
+    }
+    try {
+      return diff_folders(a, b, context);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rcll-bench diff: %s\n", e.what());
+      return kExitBadInput;
+    }
+  }
   const std::string la = log_path(a), lb = log_path(b);
   for (const auto& [given, path] : {std::pair{a, la}, std::pair{b, lb}}) {
     std::error_code ec;

@@ -54,8 +54,10 @@ struct LogDiff {
 LogDiff diff_logs(const std::string& a, const std::string& b, int context);
 /// The diff as text (what `rcll-bench diff` prints).
 std::string format_log_diff(const LogDiff& d);
-/// `rcll-bench diff A B`: A and B are run directories or game.lcmlog files. Exit 0 identical,
-/// 1 they differ, 2 bad input (a path that is no log or run directory, an unreadable file).
+/// `rcll-bench diff A B`: A and B are run directories or game.lcmlog files, or two folders of run
+/// directories (paired by scenario label, layout and seed, compared by log hash). Exit 0
+/// identical, 1 they differ, 2 bad input (a path that is no log or run directory, an unreadable
+/// file, a folder without games, a folder against a log).
 int cmd_diff(const std::string& a, const std::string& b, int context);
 
 }  // namespace rcll::bench

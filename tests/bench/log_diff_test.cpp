@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "bench/log_diff.h"
+
+#include <nlohmann/json.hpp>
 #include "bus/exit_codes.h"
 #include "rcll/game_state_t.hpp"
 #include "rcll/report_event_t.hpp"
@@ -183,4 +185,54 @@ TEST(LogDiff, LongRecordsShowWhereTheyDiffer) {
   EXPECT_NE(text.find("\"effect\":\"drop\"}"), std::string::npos) << text;
   EXPECT_NE(text.find("\"effect\":\"retry\"}"), std::string::npos) << text;
   EXPECT_NE(text.find("first differ at character 824"), std::string::npos) << text;
+}
+
+namespace {
+// A run directory as `batch` leaves it (status.json, report.json with the log's hash), with a
+// copy of `log` as its game.lcmlog when one is given.
+void run_dir(const std::filesystem::path& dir, long long seed, const std::string& hash, const std::string& log = "") {
+  std::filesystem::create_directories(dir);
+  const nlohmann::json st = {{"label", "robocup-2019"}, {"layout", "benchmark_007"}, {"seed", seed}, {"exit_code", 0},
+                             {"status", "ok"}, {"message", ""}, {"wall_s", 1.0}, {"peak_rss_kb", 40000}};
+  std::ofstream(dir / "status.json") << st.dump();
+  std::ofstream(dir / "scenario.yaml") << "teams: {cyan: {name: C, robots: 3}, magenta: {name: '', robots: 0}}\n";
+  const nlohmann::json rep = {{"scenario", "robocup-2019"}, {"seed", seed}, {"log_sha256", hash},
+                              {"sim_seconds", 1.0}, {"wall_seconds", 1.0}, {"realtime_factor", 1.0},
+                              {"processes", nlohmann::json::array({{{"name", "bench"}, {"max_rss_kb", 40000}}})},
+                              {"score", {{"cyan", 20}, {"magenta", 0}}}};
+  std::ofstream(dir / "report.json") << rep.dump();
+  if (!log.empty()) std::filesystem::copy_file(log, dir / "game.lcmlog");
+}
+}  // namespace
+
+// Two folders of games: paired by scenario, layout and seed, compared by their logs' hashes; the
+// first differing pair with both logs kept is diffed in full; games on one side only are named.
+TEST(LogDiff, FoldersOfGamesPairedBySeed) {
+  Log la("fold-a"), lb("fold-b");
+  const std::string pa = game(la).close(), pb = game(lb, 0.5).close();
+  const auto a = rcll_test::scratch_dir("diff-batch-a"), b = rcll_test::scratch_dir("diff-batch-b");
+  run_dir(a / "s1", 1, std::string(64, '1'));
+  run_dir(b / "s1", 1, std::string(64, '1'));
+  run_dir(a / "s2", 2, std::string(64, '2'), pa);  // differs, logs kept
+  run_dir(b / "s2", 2, std::string(64, '3'), pb);
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(cmd_diff(a.string(), b.string(), 1), rcll::kExitFailure);
+  std::string out = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("2 pairs (by scenario, layout and seed): 1 with identical logs, 1 differ"), std::string::npos) << out;
+  EXPECT_NE(out.find("robocup-2019 benchmark_007/seed2: A 2222222222222222, B 3333333333333333"), std::string::npos) << out;
+  EXPECT_NE(out.find("the logs part at event 3"), std::string::npos) << out;
+  // a game only one side has
+  run_dir(b / "s9", 9, std::string(64, '9'));
+  ::testing::internal::CaptureStdout();
+  cmd_diff(a.string(), b.string(), 1);
+  out = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("only in B (1): robocup-2019 benchmark_007/seed9"), std::string::npos) << out;
+  // the same folder against itself: identical
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(cmd_diff(a.string(), a.string(), 1), rcll::kExitOk);
+  out = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("2 with identical logs, 0 differ"), std::string::npos) << out;
+  // a folder against a log, and a folder without games
+  EXPECT_EQ(cmd_diff(a.string(), pa, 1), rcll::kExitBadInput);
+  EXPECT_EQ(cmd_diff(a.string(), rcll_test::scratch_dir("diff-no-games").string(), 1), rcll::kExitBadInput);
 }
