@@ -5,8 +5,8 @@ find_package(Protobuf REQUIRED)
 add_subdirectory(protogen)
 # The files of msgs/llsf_msgs.yaml (rcll-protogen fails if the two lists differ).
 set(GATEWAY_MSG_FILES AttentionMessage BeaconSignal GameInfo GameState MachineCommands MachineDescription MachineInfo
-    MachineInstructions MachineReport OrderInfo Pose2D ProductColor RingInfo RobotCommands RobotInfo Team Time
-    VersionInfo Zone)
+    MachineInstructions MachineReport OrderInfo Pose2D ProductColor RingInfo RobotCommands RobotInfo SimTimeSync Team
+    Time VersionInfo WorkpieceInfo Zone)
 set(GATEWAY_PROTO_DIR ${CMAKE_CURRENT_BINARY_DIR}/msgs)
 file(MAKE_DIRECTORY ${GATEWAY_PROTO_DIR})
 set(GATEWAY_PROTOS "")

@@ -34,6 +34,10 @@ void GatewayNode::frame_in(Channel ch, const std::string& via, const Frame& f) {
                 msg->InitializationErrorString() + ")");
     return;
   }
+  if (const std::string no = bench_refusal(msg->GetDescriptor()->full_name()); !no.empty()) {
+    refused(via, "not taken by the bench", type + ": " + no);
+    return;
+  }
   const std::string why = channel_refusal(msg->GetDescriptor()->full_name(), ch);
   if (!why.empty()) {
     refused(via, "wrong channel", type + " on " + to_string(ch) + ": " + why);

@@ -14,7 +14,9 @@
 #include "RingInfo.pb.h"
 #include "RobotCommands.pb.h"
 #include "RobotInfo.pb.h"
+#include "SimTimeSync.pb.h"
 #include "VersionInfo.pb.h"
+#include "WorkpieceInfo.pb.h"
 
 namespace rcll::gateway {
 
@@ -61,7 +63,9 @@ Registry::Registry() {
       &MachineReportInfo::default_instance(), &GameInfo::default_instance(),
       &SetTeamName::default_instance(),      &SetRobotMaintenance::default_instance(),
       &PrepareMachine::default_instance(),   &ResetMachine::default_instance(),
-      &RingInfo::default_instance(),
+      &RingInfo::default_instance(),         &Workpiece::default_instance(),
+      &WorkpieceInfo::default_instance(),    &WorkpieceAddRing::default_instance(),
+      &SimTimeSync::default_instance(),
   };
   for (const auto* m : all) {
     uint16_t c = 0, t = 0;
@@ -98,6 +102,14 @@ std::string channel_refusal(const std::string& n, Channel c) {
     return team ? "" : "accepted on the team's own (encrypted) peer only";
   if (n == "llsf_msgs.MachineReport") return "";  // any channel, the team comes from team_color
   return "not accepted by the refbox (it only sends this type)";
+}
+
+std::string bench_refusal(const std::string& n) {
+  if (n == "llsf_msgs.Workpiece" || n == "llsf_msgs.WorkpieceAddRing")
+    return "the bench's machines scan every workpiece themselves (the sim is the field): an outside scan would "
+           "report a piece the sim does not have";
+  if (n == "llsf_msgs.SimTimeSync") return "the bench's lockstep clock is the game's time: an outside simulator cannot set it";
+  return "";
 }
 
 }  // namespace rcll::gateway

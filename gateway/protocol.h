@@ -39,5 +39,9 @@ class Registry {
 /// Why a message from outside is refused although it decoded (counted, logged).
 /// "" = the refbox accepts `type_name` on channel `c`.
 std::string channel_refusal(const std::string& type_name, Channel c);
+/// Why a message the 2019 refbox takes (on any channel) is refused by the bench, which plays the
+/// field itself: barcode scans (Workpiece, WorkpieceAddRing) and a simulator's clock
+/// (SimTimeSync). "" for every other type. Counted as "not taken by the bench".
+std::string bench_refusal(const std::string& type_name);
 
 }  // namespace rcll::gateway

@@ -360,6 +360,18 @@ RobotInfo:
       fields:
         - repeated Robot robots = 1
 
+SimTimeSync:
+  import: [Time]
+  messages:
+    # From a simulator to the refbox over TCP (only with the refbox's simulation/time-sync): the
+    # simulation's clock. The bench refuses it: its lockstep clock is the game's time.
+    SimTimeSync:
+      type: 327
+      fields:
+        - required Time sim_time = 1
+        - required float real_time_factor = 2
+        - required bool paused = 3
+
 Team:
   enums:
     # Team colour of robots, machines and messages.
@@ -384,6 +396,33 @@ VersionInfo:
         - required uint32 version_minor = 2
         - required uint32 version_micro = 3
         - required string version_string = 4
+
+WorkpieceInfo:
+  import: [Team, ProductColor]
+  messages:
+    # A barcode scan at a machine (scanner or simulator -> refbox, any channel). The bench refuses
+    # it: its own machines scan every workpiece (the sim is the field).
+    Workpiece:
+      type: 55
+      fields:
+        - required uint32 id = 1
+        - required string at_machine = 2  # the machine that saw it
+        - optional bool visible = 3  # still visible there
+        - optional Team team_color = 4
+        - optional BaseColor base_color = 5
+        - repeated RingColor ring_colors = 6
+        - optional CapColor cap_color = 7
+    # The refbox's known workpieces, over TCP every 2 s (only with workpiece-tracking/broadcast).
+    WorkpieceInfo:
+      type: 56
+      fields:
+        - repeated Workpiece workpieces = 1
+    # A ring mounted on a scanned workpiece (-> refbox). Refused like Workpiece.
+    WorkpieceAddRing:
+      type: 57
+      fields:
+        - required uint32 id = 1
+        - required RingColor ring_color = 2
 
 Zone:
   enums:

@@ -142,12 +142,13 @@ TEST(Frame, StreamReader) {
 // Tests the registry (types read from each CompType) and the channel rules of the 2019 refbox.
 TEST(Protocol, RegistryAndChannels) {
   const auto& reg = Registry::instance();
-  EXPECT_GE(reg.size(), 29u);
+  EXPECT_GE(reg.size(), 33u);
   for (auto [t, name] : {std::pair<int, const char*>{1, "BeaconSignal"}, {3, "VersionInfo"}, {13, "MachineInfo"},
                          {17, "SetMachineState"}, {19, "SetMachineLights"}, {20, "GameState"}, {22, "SetGamePhase"},
                          {41, "OrderInfo"}, {46, "ConfirmDelivery"}, {61, "MachineReport"}, {81, "GameInfo"},
                          {82, "SetTeamName"}, {91, "SetRobotMaintenance"}, {101, "PrepareMachine"},
-                         {104, "ResetMachine"}, {110, "RingInfo"}}) {
+                         {104, "ResetMachine"}, {110, "RingInfo"}, {55, "Workpiece"}, {56, "WorkpieceInfo"},
+                         {57, "WorkpieceAddRing"}, {327, "SimTimeSync"}}) {
     auto m = reg.make(2000, static_cast<uint16_t>(t));
     ASSERT_TRUE(m) << t;
     EXPECT_EQ(m->GetDescriptor()->name(), name);
@@ -163,6 +164,9 @@ TEST(Protocol, RegistryAndChannels) {
   EXPECT_EQ(channel_refusal("llsf_msgs.BeaconSignal", Channel::Public), "");
   EXPECT_EQ(channel_refusal("llsf_msgs.MachineReport", Channel::Public), "");
   EXPECT_NE(channel_refusal("llsf_msgs.GameState", Channel::Stream), "");
+  EXPECT_NE(bench_refusal("llsf_msgs.Workpiece"), "");
+  EXPECT_NE(bench_refusal("llsf_msgs.SimTimeSync"), "");
+  EXPECT_EQ(bench_refusal("llsf_msgs.PrepareMachine"), "");
 }
 
 }  // namespace

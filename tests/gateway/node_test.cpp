@@ -12,7 +12,9 @@
 #include "GameState.pb.h"
 #include "MachineInfo.pb.h"
 #include "MachineInstructions.pb.h"
+#include "SimTimeSync.pb.h"
 #include "VersionInfo.pb.h"
+#include "WorkpieceInfo.pb.h"
 #include "gateway/client.h"
 #include "gateway/gateway_node.h"
 #include "rcll/beacon_t.hpp"
@@ -366,6 +368,47 @@ TEST(GatewayNode, RobustToBadInput) {
   ASSERT_TRUE(h.step_until([&] { return !h.published<rcll::referee_command_t>("REFEREE").empty(); }));
   // nothing but REFEREE and REPORT was published on the bus
   for (const auto& [ch, d] : h.all) EXPECT_TRUE(ch == "REFEREE" || ch == "REPORT") << ch;
+}
+
+// Tests the 2019 messages the bench does not take although the refbox would: a barcode scan
+// (Workpiece, WorkpieceAddRing, as the refbox's own workpiece tool or a simulator sends them) and a
+// simulator's clock (SimTimeSync) decode and are refused as "not taken by the bench", naming the
+// type, on any channel; WorkpieceInfo, which only the refbox sends, is a wrong channel. Nothing
+// reaches the bus but the report lines.
+TEST(GatewayNode, ScansAndSimClockNotTaken) {
+  Harness h;
+  h.step();
+  TcpClient c("127.0.0.1", h.p.tcp());
+  llsf_msgs::Workpiece wp;
+  wp.set_id(1001);
+  wp.set_at_machine("C-CS1");
+  wp.set_visible(true);
+  wp.set_base_color(llsf_msgs::BASE_RED);
+  c.send(wp);
+  llsf_msgs::WorkpieceAddRing ring;
+  ring.set_id(1001);
+  ring.set_ring_color(llsf_msgs::RING_BLUE);
+  c.send(ring);
+  llsf_msgs::SimTimeSync sync;
+  sync.mutable_sim_time()->set_sec(10);
+  sync.mutable_sim_time()->set_nsec(0);
+  sync.set_real_time_factor(1.0F);
+  sync.set_paused(false);
+  c.send(sync);
+  llsf_msgs::WorkpieceInfo info;
+  *info.add_workpieces() = wp;
+  c.send(info);
+  ASSERT_TRUE(h.step_until([&] { return h.rejected("not taken by the bench") == 3 && h.rejected("wrong channel") == 1; }));
+  PeerClient pub("127.0.0.1", h.p.pub_send(), h.p.pub_recv());
+  pub.send(wp);
+  ASSERT_TRUE(h.step_until([&] { return h.rejected("not taken by the bench") == 4; }));
+  EXPECT_EQ(h.rejected("unknown message type"), 0);
+  bool named = false;
+  for (const auto& j : h.reports("gateway"))
+    if (j.value("reason", "") == "not taken by the bench" && j.value("detail", "").rfind("Workpiece: the bench's machines", 0) == 0)
+      named = true;
+  EXPECT_TRUE(named);
+  for (const auto& [ch, d] : h.all) EXPECT_EQ(ch, "REPORT");
 }
 
 }  // namespace

@@ -56,13 +56,13 @@ TEST(Protogen, ShippedTable) {
   const auto files = generate(domain::read_bounded_file(path, "message table"), "llsf_msgs.yaml");
   std::set<std::string> names;
   for (const auto& f : files) names.insert(f.name);
-  EXPECT_EQ(names.size(), 19u);
+  EXPECT_EQ(names.size(), 21u);
   for (const char* n : {"GameState", "MachineInfo", "OrderInfo", "BeaconSignal", "Zone"}) EXPECT_TRUE(names.count(n)) << n;
   std::multiset<std::string> types;
   for (const auto& f : files)
     for (std::size_t at = f.text.find("MSG_TYPE = "); at != std::string::npos; at = f.text.find("MSG_TYPE = ", at + 1))
       types.insert(f.text.substr(at, f.text.find(';', at) - at));
-  EXPECT_EQ(types.size(), 29u);
+  EXPECT_EQ(types.size(), 33u);
   for (const auto& t : types) EXPECT_EQ(types.count(t), 1u) << t;
 }
 
