@@ -11,6 +11,7 @@
 
 #include "bench/audit.h"
 #include "tests/common/lcm_messages.h"
+#include "tests/common/log_writer.h"
 #include "rcll/game_state_t.hpp"
 #include "rcll/mutex_t.hpp"
 #include "rcll/world_state_t.hpp"
@@ -20,35 +21,18 @@ using namespace rcll::bench;
 using nlohmann::json;
 
 namespace {
-class LogWriter {
+// removes its log when the test is done
+class LogWriter : public rcll::test::LogWriter {
  public:
-  explicit LogWriter(const std::string& name)
-      : path_(rcll_test::scratch("audit-" + name).string()) {
-    std::filesystem::remove(path_);
-    f_ = std::make_unique<lcm::LogFile>(path_, "w");
-  }
-  ~LogWriter() { std::filesystem::remove(path_); }
-  template <class T>
-  void add(const std::string& channel, double t_s, const T& m) {
-    std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-    m.encode(b.data(), 0, static_cast<int>(b.size()));
-    lcm::LogEvent ev{};
-    ev.eventnum = n_++;
-    ev.timestamp = static_cast<int64_t>(t_s * 1e6);
-    ev.channel = channel;
-    ev.datalen = static_cast<int32_t>(b.size());
-    ev.data = b.data();
-    f_->writeEvent(&ev);
-  }
-  const std::string& close() {
-    f_.reset();
-    return path_;
-  }
+  explicit LogWriter(const std::string& name) : rcll::test::LogWriter(fresh_path("audit-" + name)) {}
+  ~LogWriter() { std::filesystem::remove(path()); }
 
  private:
-  std::string path_;
-  std::unique_ptr<lcm::LogFile> f_;
-  int64_t n_ = 0;
+  static std::string fresh_path(const std::string& name) {
+    const std::string p = rcll_test::scratch(name).string();
+    std::filesystem::remove(p);
+    return p;
+  }
 };
 
 rcll::workpiece_t wp(int id, int8_t at, const std::string& holder, int8_t slot = 0) {

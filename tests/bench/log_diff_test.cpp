@@ -18,30 +18,20 @@
 #include "rcll/game_state_t.hpp"
 #include "rcll/report_event_t.hpp"
 #include "rcll/world_state_t.hpp"
+#include "tests/common/log_writer.h"
 #include "tests/common/scratch.h"
 
 using namespace rcll::bench;
 
 namespace {
-class Log {
+class Log : public rcll::test::LogWriter {
  public:
-  explicit Log(const std::string& name) : path_(rcll_test::scratch("diff-" + name).string()) {
-    f_ = std::make_unique<lcm::LogFile>(path_, "w");
-  }
+  explicit Log(const std::string& name) : rcll::test::LogWriter(rcll_test::scratch("diff-" + name).string()) {}
   template <class T>
   Log& add(const std::string& channel, double t_s, const T& m) {
-    std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-    m.encode(b.data(), 0, static_cast<int>(b.size()));
-    lcm::LogEvent ev{};
-    ev.eventnum = n_++;
-    ev.timestamp = static_cast<int64_t>(t_s * 1e6);
-    ev.channel = channel;
-    ev.datalen = static_cast<int32_t>(b.size());
-    ev.data = b.data();
-    f_->writeEvent(&ev);
+    rcll::test::LogWriter::add(channel, t_s, m);
     return *this;
   }
-  // dx moves the payload (its time field), not the event's time
   Log& world(double t, double dx) {
     rcll::world_state_t w{};
     w.time_us = static_cast<int64_t>((t + dx) * 1e6);
@@ -60,15 +50,6 @@ class Log {
     g.points_magenta = magenta;
     return add("GAME_STATE", t, g);
   }
-  const std::string& close() {
-    f_.reset();
-    return path_;
-  }
-
- private:
-  std::string path_;
-  std::unique_ptr<lcm::LogFile> f_;
-  int64_t n_ = 0;
 };
 
 // A game of five ticks: a world state each 0.2 s, three report records, the score at the end.
