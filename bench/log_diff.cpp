@@ -34,8 +34,16 @@ void diff_events(bus::LogReader& ra, bus::LogReader& rb, LogDiff& d) {
   for (;;) {
     const bool ha = ra.next(ea), hb = rb.next(eb);
     if (!ha && !hb) break;
-    if (ha) ++counts[ea.channel].first, d.a.last_t = seconds(ea.timestamp_us), score(ea, d.a);
-    if (hb) ++counts[eb.channel].second, d.b.last_t = seconds(eb.timestamp_us), score(eb, d.b);
+    if (ha) {
+      ++counts[ea.channel].first;
+      d.a.last_t = seconds(ea.timestamp_us);
+      score(ea, d.a);
+    }
+    if (hb) {
+      ++counts[eb.channel].second;
+      d.b.last_t = seconds(eb.timestamp_us);
+      score(eb, d.b);
+    }
     if (parted) continue;
     if (ha && hb && ea.channel == eb.channel && ea.timestamp_us == eb.timestamp_us && ea.data == eb.data) {
       ++d.common_events;
