@@ -389,6 +389,7 @@ void add_bench_command(CLI::App& app, Selected& selected) {
 void add_diff_command(CLI::App& app, Selected& selected) {
   auto ab = std::make_shared<std::vector<std::string>>();
   auto context = std::make_shared<int>(2);
+  auto json_out = std::make_shared<std::string>();
   auto* d = app.add_subcommand("diff", "where two game logs part: the first differing event, the first differing report "
                                        "records (goals, actions, faults, points) with those before them, the channels "
                                        "whose counts differ, both scores (two folders of run directories: their games paired "
@@ -396,7 +397,10 @@ void add_diff_command(CLI::App& app, Selected& selected) {
   d->add_option("logs", *ab, "two run directories or game.lcmlog files, or two folders of run directories (A B)")->required()->expected(2);
   d->add_option("--context", *context, "identical report records to show before the first differing one (default 2)")
       ->check(whole_within(0, 1000));
-  d->callback([&selected, ab, context] { selected = [ab, context] { return cmd_diff((*ab)[0], (*ab)[1], *context); }; });
+  d->add_option("--json", *json_out, "also write the result as JSON to FILE");
+  d->callback([&selected, ab, context, json_out] {
+    selected = [ab, context, json_out] { return cmd_diff((*ab)[0], (*ab)[1], *context, *json_out); };
+  });
 }
 
 int dispatch(int argc, char** argv) {

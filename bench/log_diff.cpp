@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "bench/results.h"
@@ -228,6 +230,44 @@ std::string format_log_diff(const LogDiff& d) {
 }
 
 namespace {
+nlohmann::json side_json(const DiffSide& s) {
+  if (!s.present) return nullptr;
+  nlohmann::json j{{"index", s.index}, {"t", s.t}, {"channel", s.channel}};
+  if (s.text.empty()) j["bytes"] = s.bytes;
+  else j["record"] = s.text;
+  return j;
+}
+
+nlohmann::json summary_json(const LogSideSummary& s) {
+  nlohmann::json j{{"path", s.path}, {"events", s.events}, {"records", s.records}, {"last_t", s.last_t}, {"problem", s.problem}};
+  if (s.have_score) j["score"] = {{"cyan", s.score_cyan}, {"magenta", s.score_magenta}};
+  return j;
+}
+
+/// Writes j to `path` ("" = nothing); false (with a message) if it cannot.
+bool write_json(const std::string& path, const nlohmann::json& j) {
+  if (path.empty()) return true;
+  std::ofstream f(path);
+  if (f) f << j.dump(1) << "\n";
+  if (f) return true;
+  std::fprintf(stderr, "rcll-bench diff: --json %s: cannot write\n", path.c_str());
+  return false;
+}
+}  // namespace
+
+nlohmann::json log_diff_json(const LogDiff& d) {
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& [ch, n] : d.channel_counts) counts[ch] = {n.first, n.second};
+  nlohmann::json context = nlohmann::json::array();
+  for (const DiffSide& c : d.context) context.push_back(side_json(c));
+  return {{"identical", d.identical}, {"a", summary_json(d.a)}, {"b", summary_json(d.b)},
+          {"common_events", d.common_events}, {"first_event", {{"a", side_json(d.event_a)}, {"b", side_json(d.event_b)}}},
+          {"first_byte", d.first_byte}, {"common_records", d.common_records}, {"context", context},
+          {"first_record", {{"a", side_json(d.record_a)}, {"b", side_json(d.record_b)}}},
+          {"records_differ", d.records_differ}, {"channel_counts", counts}};
+}
+
+namespace {
 bool is_folder_of_runs(const std::string& p) {
   std::error_code ec;
   return fs::is_directory(p, ec) && !fs::exists(fs::path(p) / "game.lcmlog", ec) &&
@@ -239,7 +279,7 @@ std::string short_hash(const std::string& h) { return h.empty() ? std::string("(
 /// Two folders of games (batches, sweeps, any folder of run directories), paired as `compare`
 /// pairs them (scenario label, layout, seed), by their logs' hashes; the first differing pair
 /// whose logs are both kept is diffed in full.
-int diff_folders(const std::string& a, const std::string& b, int context) {
+int diff_folders(const std::string& a, const std::string& b, int context, const std::string& json_out) {
   std::vector<GameRow> rows[2];
   std::vector<Gap> gaps[2];
   std::map<std::string, const GameRow*> by_key[2];
@@ -285,13 +325,24 @@ int diff_folders(const std::string& a, const std::string& b, int context) {
       o << "only in " << (k ? "B" : "A") << " (" << only[k].size() << "): " << only[k][0]
         << (only[k].size() > 1 ? ", ..." : "") << "\n";
   const bool same = differ.empty() && only[0].empty() && only[1].empty() && gaps[0].empty() && gaps[1].empty();
+  nlohmann::json jd = nlohmann::json::array(), jonly[2] = {nlohmann::json::array(), nlohmann::json::array()};
+  for (const auto& [ra, rb] : differ)
+    jd.push_back({{"game", ra->label + " " + ra->key()}, {"a", {{"dir", ra->dir}, {"log_sha256", ra->log_sha256}}},
+                  {"b", {{"dir", rb->dir}, {"log_sha256", rb->log_sha256}}}});
+  for (int k = 0; k < 2; ++k)
+    for (const auto& key : only[k]) jonly[k].push_back(key);
+  nlohmann::json j{{"identical", same}, {"games", {rows[0].size(), rows[1].size()}}, {"pairs", pairs},
+                   {"differ", jd}, {"only_in_a", jonly[0]}, {"only_in_b", jonly[1]},
+                   {"gaps", {gaps[0].size(), gaps[1].size()}}};
   for (const auto& [ra, rb] : differ) {
     const std::string la = (fs::path(ra->dir) / "game.lcmlog").string(), lb = (fs::path(rb->dir) / "game.lcmlog").string();
     std::error_code ec;
     if (!fs::exists(la, ec) || !fs::exists(lb, ec)) continue;
     o << "\nthe first pair whose logs are kept, " << ra->label << " " << ra->key() << ":\n";
     try {
-      o << format_log_diff(diff_logs(la, lb, context));
+      const LogDiff d = diff_logs(la, lb, context);
+      o << format_log_diff(d);
+      j["first_pair"] = log_diff_json(d);
     } catch (const bus::LogReadError& e) {
       o << "  (cannot read: " << e.what() << ")\n";
     }
@@ -300,11 +351,12 @@ int diff_folders(const std::string& a, const std::string& b, int context) {
   if (!differ.empty() && o.str().find("the first pair whose logs are kept") == std::string::npos)
     o << "(no differing pair has both logs kept, e.g. batch --no-logs: only the hashes are compared)\n";
   std::fputs(o.str().c_str(), stdout);
+  if (!write_json(json_out, j)) return kExitBadInput;
   return same ? kExitOk : kExitFailure;
 }
 }  // namespace
 
-int cmd_diff(const std::string& a, const std::string& b, int context) {
+int cmd_diff(const std::string& a, const std::string& b, int context, const std::string& json_out) {
   if (is_folder_of_runs(a) || is_folder_of_runs(b)) {
     if (!(is_folder_of_runs(a) && is_folder_of_runs(b))) {
       std::fprintf(stderr, "rcll-bench diff: give two logs (run directories or game.lcmlog files) or two folders of run "
@@ -312,7 +364,7 @@ int cmd_diff(const std::string& a, const std::string& b, int context) {
       return kExitBadInput;
     }
     try {
-      return diff_folders(a, b, context);
+      return diff_folders(a, b, context, json_out);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "rcll-bench diff: %s\n", e.what());
       return kExitBadInput;
@@ -338,6 +390,7 @@ int cmd_diff(const std::string& a, const std::string& b, int context) {
         return kExitBadInput;
       }
     std::fputs(format_log_diff(d).c_str(), stdout);
+    if (!write_json(json_out, log_diff_json(d))) return kExitBadInput;
     return d.identical ? kExitOk : kExitFailure;
   } catch (const bus::LogReadError& e) {
     std::fprintf(stderr, "rcll-bench diff: %s\n", e.what());

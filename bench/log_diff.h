@@ -12,6 +12,7 @@
 // compared up to its problem, which is named.
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -54,10 +55,13 @@ struct LogDiff {
 LogDiff diff_logs(const std::string& a, const std::string& b, int context);
 /// The diff as text (what `rcll-bench diff` prints).
 std::string format_log_diff(const LogDiff& d);
+/// The diff as JSON (`--json FILE`): the fields of LogDiff; absent sides are null.
+nlohmann::json log_diff_json(const LogDiff& d);
 /// `rcll-bench diff A B`: A and B are run directories or game.lcmlog files, or two folders of run
 /// directories (paired by scenario label, layout and seed, compared by log hash). Exit 0
 /// identical, 1 they differ, 2 bad input (a path that is no log or run directory, an unreadable
 /// file, a folder without games, a folder against a log).
-int cmd_diff(const std::string& a, const std::string& b, int context);
+/// json_out: also write the result as JSON there ("" = no); a file that cannot be written is exit 2.
+int cmd_diff(const std::string& a, const std::string& b, int context, const std::string& json_out = "");
 
 }  // namespace rcll::bench

@@ -102,6 +102,17 @@ TEST(LogDiff, NamesTheFirstDifferingEventAndRecord) {
   EXPECT_NE(text.find("B record 3: goals, sim 0.6 s: {\"class\":\"DELIVER\",\"outcome\":\"FAILED\"}"), std::string::npos) << text;
   EXPECT_NE(text.find("final score: A cyan 20, magenta 5; B cyan 20, magenta 5"), std::string::npos) << text;
   EXPECT_EQ(cmd_diff(pa, pb, 1), rcll::kExitFailure);
+  // --json: the same facts for tools
+  const std::string jpath = rcll_test::scratch("diff-part.json").string();
+  EXPECT_EQ(cmd_diff(pa, pb, 1, jpath), rcll::kExitFailure);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(jpath));
+  EXPECT_EQ(j["identical"], false);
+  EXPECT_EQ(j["common_events"], 2);
+  EXPECT_EQ(j["first_event"]["a"]["channel"], "WORLD_STATE");
+  EXPECT_EQ(j["first_record"]["b"]["record"], R"({"class":"DELIVER","outcome":"FAILED"})");
+  EXPECT_EQ(j["context"].size(), 1u);
+  EXPECT_EQ(j["b"]["score"]["cyan"], 20);
+  EXPECT_EQ(cmd_diff(pa, pb, 1, rcll_test::scratch("no-such-dir").string() + "/x.json"), rcll::kExitBadInput);
 }
 
 TEST(LogDiff, OneLogGoesOn) {
@@ -213,6 +224,17 @@ TEST(LogDiff, FoldersOfGamesPairedBySeed) {
   EXPECT_EQ(cmd_diff(a.string(), a.string(), 1), rcll::kExitOk);
   out = ::testing::internal::GetCapturedStdout();
   EXPECT_NE(out.find("2 with identical logs, 0 differ"), std::string::npos) << out;
+  // --json of two folders: the pairs that differ, the games one side lacks, the first pair in full
+  const std::string jpath = rcll_test::scratch("diff-folders.json").string();
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(cmd_diff(a.string(), b.string(), 1, jpath), rcll::kExitFailure);
+  ::testing::internal::GetCapturedStdout();
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(jpath));
+  EXPECT_EQ(j["pairs"], 2);
+  ASSERT_EQ(j["differ"].size(), 1u);
+  EXPECT_EQ(j["differ"][0]["game"], "robocup-2019 benchmark_007/seed2");
+  EXPECT_EQ(j["only_in_b"], nlohmann::json::array({"robocup-2019 benchmark_007/seed9"}));
+  EXPECT_EQ(j["first_pair"]["common_events"], 2);
   // a folder against a log, and a folder without games
   EXPECT_EQ(cmd_diff(a.string(), pa, 1), rcll::kExitBadInput);
   EXPECT_EQ(cmd_diff(a.string(), rcll_test::scratch_dir("diff-no-games").string(), 1), rcll::kExitBadInput);
