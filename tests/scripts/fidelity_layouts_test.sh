@@ -5,7 +5,8 @@
 # --set in every game and --causes in the report; that a missing or empty DIR, a DIR with a bad
 # refbox game report and a bad --set are refused (exit 2) before any game; and that a game that
 # fails is named, the others reported, and the script exits 1; --layouts EXPORT (a mongoexport of
-# several reports) plays its games split into OUT/setups, and a bad document is refused.
+# several reports) plays its games split into OUT/setups, and a bad document is refused; --held-out
+# plays its six sets (real and generated), and a preset with other set choices is refused.
 #   fidelity_layouts_test.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
 src="$1"; export RCLL_BENCH_BIN="$2"
@@ -90,4 +91,20 @@ rc=0; scripts/fidelity-check scenarios/robocup-2019.yaml 2 --layouts "$tmp/expor
 [ $rc -eq 2 ] && grep -q "^fidelity-check: --layouts: .*export-bad.json:2: key 'machines': expected an array" "$tmp/e6" \
   || fail "bad export: exit $rc, $(cat "$tmp/e6")"
 [ ! -e "$tmp/o6" ] || fail "a refused export made its output folder"
+# --held-out (and --calibration, the same code with twelve sets): its sets, one game each here,
+# real-81 on benchmark_001 and generated-901 ... generated-1301 on generated setups, pooled and
+# then each on its own; no other choice of sets with it
+rc=0
+scripts/fidelity-check scenarios/robocup-2019.yaml 1 --held-out --jobs 2 --out "$tmp/ho" > "$tmp/ho.txt" 2> "$tmp/ho_err.txt" || rc=$?
+[ $rc -eq 0 ] || { cat "$tmp/ho_err.txt" >&2; fail "--held-out: exit $rc"; }
+grep -q "benchmark_001.json" "$tmp/ho/runs/real-81/seed81/scenario.yaml" || fail "--held-out: real-81 not on benchmark_001"
+for k in 901 1001 1101 1201 1301; do
+  f="$tmp/ho/runs/generated-$k/seed$k/scenario.yaml"  # the resolved scenario holds the generated field
+  grep -q "^  machines:" "$f" && ! grep -q "^ *layout: " "$f" || fail "--held-out: generated-$k not on a generated setup"
+done
+grep -q "^bench: 6 run(s)" "$tmp/ho.txt" || fail "--held-out: no pooled comparison of 6 games"
+grep -q "^S6 = $tmp/ho/runs/generated-1301: 1 run(s)" "$tmp/ho.txt" || fail "--held-out: no per-set table"
+rc=0; scripts/fidelity-check --calibration --first-seed 5 --out "$tmp/o7" 2> "$tmp/e7" || rc=$?
+[ $rc -eq 2 ] && grep -q "chooses its own sets" "$tmp/e7" || fail "--calibration with --first-seed: exit $rc, $(cat "$tmp/e7")"
+[ ! -e "$tmp/o7" ] || fail "a refused preset made its output folder"
 echo "ok"
