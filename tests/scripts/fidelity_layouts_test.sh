@@ -107,4 +107,6 @@ grep -q "^S6 = $tmp/ho/runs/generated-1301: 1 run(s)" "$tmp/ho.txt" || fail "--h
 rc=0; scripts/fidelity-check --calibration --first-seed 5 --out "$tmp/o7" 2> "$tmp/e7" || rc=$?
 [ $rc -eq 2 ] && grep -q "chooses its own sets" "$tmp/e7" || fail "--calibration with --first-seed: exit $rc, $(cat "$tmp/e7")"
 [ ! -e "$tmp/o7" ] || fail "a refused preset made its output folder"
+rc=0; scripts/fidelity-check --calibration --held-out --out "$tmp/o8" 2> "$tmp/e8" || rc=$?
+[ $rc -eq 2 ] && grep -q "give one" "$tmp/e8" || fail "--calibration with --held-out: exit $rc, $(cat "$tmp/e8")"
 echo "ok"
