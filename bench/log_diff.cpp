@@ -292,7 +292,11 @@ int diff_folders(const std::string& a, const std::string& b, int context, const 
     }
     for (const GameRow& r : rows[k]) by_key[k].emplace(r.label + " " + r.key(), &r);  // the first of a duplicate
   }
-  std::vector<std::pair<const GameRow*, const GameRow*>> differ;
+  struct Differ {
+    std::string game;  // the pairing key: label, layout and seed
+    const GameRow *a, *b;
+  };
+  std::vector<Differ> differ;
   std::vector<std::string> only[2];
   std::size_t pairs = 0;
   for (const auto& [key, ra] : by_key[0]) {
@@ -302,7 +306,7 @@ int diff_folders(const std::string& a, const std::string& b, int context, const 
       continue;
     }
     ++pairs;
-    if (ra->log_sha256.empty() || ra->log_sha256 != it->second->log_sha256) differ.emplace_back(ra, it->second);
+    if (ra->log_sha256.empty() || ra->log_sha256 != it->second->log_sha256) differ.push_back({key, ra, it->second});
   }
   for (const auto& [key, rb] : by_key[1])
     if (!by_key[0].count(key)) only[1].push_back(key);
@@ -316,9 +320,8 @@ int diff_folders(const std::string& a, const std::string& b, int context, const 
     << " differ\n";
   constexpr std::size_t kList = 20;
   for (std::size_t k = 0; k < differ.size() && k < kList; ++k)
-    o << "  " << differ[k].first->label << " " << differ[k].first->key() << ": A " << short_hash(differ[k].first->log_sha256)
-      << ", B " << short_hash(differ[k].second->log_sha256) << "  (" << differ[k].first->dir << " | " << differ[k].second->dir
-      << ")\n";
+    o << "  " << differ[k].game << ": A " << short_hash(differ[k].a->log_sha256) << ", B "
+      << short_hash(differ[k].b->log_sha256) << "  (" << differ[k].a->dir << " | " << differ[k].b->dir << ")\n";
   if (differ.size() > kList) o << "  ... and " << differ.size() - kList << " more\n";
   for (int k = 0; k < 2; ++k)
     if (!only[k].empty())
@@ -326,19 +329,21 @@ int diff_folders(const std::string& a, const std::string& b, int context, const 
         << (only[k].size() > 1 ? ", ..." : "") << "\n";
   const bool same = differ.empty() && only[0].empty() && only[1].empty() && gaps[0].empty() && gaps[1].empty();
   nlohmann::json jd = nlohmann::json::array(), jonly[2] = {nlohmann::json::array(), nlohmann::json::array()};
-  for (const auto& [ra, rb] : differ)
-    jd.push_back({{"game", ra->label + " " + ra->key()}, {"a", {{"dir", ra->dir}, {"log_sha256", ra->log_sha256}}},
-                  {"b", {{"dir", rb->dir}, {"log_sha256", rb->log_sha256}}}});
+  for (const Differ& p : differ)
+    jd.push_back({{"game", p.game}, {"a", {{"dir", p.a->dir}, {"log_sha256", p.a->log_sha256}}},
+                  {"b", {{"dir", p.b->dir}, {"log_sha256", p.b->log_sha256}}}});
   for (int k = 0; k < 2; ++k)
     for (const auto& key : only[k]) jonly[k].push_back(key);
   nlohmann::json j{{"identical", same}, {"games", {rows[0].size(), rows[1].size()}}, {"pairs", pairs},
                    {"differ", jd}, {"only_in_a", jonly[0]}, {"only_in_b", jonly[1]},
                    {"gaps", {gaps[0].size(), gaps[1].size()}}};
-  for (const auto& [ra, rb] : differ) {
-    const std::string la = (fs::path(ra->dir) / "game.lcmlog").string(), lb = (fs::path(rb->dir) / "game.lcmlog").string();
+  bool diffed = false;  // the first differing pair whose logs are both kept, in full
+  for (const Differ& p : differ) {
+    const std::string la = log_path(p.a->dir), lb = log_path(p.b->dir);
     std::error_code ec;
     if (!fs::exists(la, ec) || !fs::exists(lb, ec)) continue;
-    o << "\nthe first pair whose logs are kept, " << ra->label << " " << ra->key() << ":\n";
+    diffed = true;
+    o << "\nthe first pair whose logs are kept, " << p.game << ":\n";
     try {
       const LogDiff d = diff_logs(la, lb, context);
       o << format_log_diff(d);
@@ -348,7 +353,7 @@ int diff_folders(const std::string& a, const std::string& b, int context, const 
     }
     break;
   }
-  if (!differ.empty() && o.str().find("the first pair whose logs are kept") == std::string::npos)
+  if (!differ.empty() && !diffed)
     o << "(no differing pair has both logs kept, e.g. batch --no-logs: only the hashes are compared)\n";
   std::fputs(o.str().c_str(), stdout);
   if (!write_json(json_out, j)) return kExitBadInput;
