@@ -3,7 +3,7 @@
 # writes each game's run directory with a fixed log hash. With the golden hashes the guard passes
 # and keeps the ten run directories in DIR; with a stand-in whose hash differs it fails (exit 1),
 # names the game and points to `rcll-bench diff`; a DIR that is not empty, and an unknown
-# argument, are refused (exit 2) before any game.
+# argument, and --keep without a folder, are refused (exit 2) before any game.
 #   hash_guard_test.sh SOURCE_DIR
 set -euo pipefail
 src="$1"
@@ -32,4 +32,6 @@ rc=0; scripts/hash-guard --bench "$tmp/bench" --keep "$tmp/kept" > "$tmp/out3" 2
 [ $rc -eq 2 ] && grep -q "exists and is not an empty folder" "$tmp/out3" || fail "non-empty --keep: exit $rc, $(cat "$tmp/out3")"
 rc=0; scripts/hash-guard --frobnicate > "$tmp/out4" 2>&1 || rc=$?
 [ $rc -eq 2 ] || fail "unknown argument: exit $rc"
+rc=0; scripts/hash-guard --keep > "$tmp/out5" 2>&1 || rc=$?
+[ $rc -eq 2 ] && grep -q "^hash-guard: --keep needs a value" "$tmp/out5" || fail "--keep without DIR: exit $rc, $(cat "$tmp/out5")"
 echo "hash_guard_test: ok"
