@@ -276,8 +276,8 @@ bool is_folder_of_runs(const std::string& p) {
 
 std::string short_hash(const std::string& h) { return h.empty() ? std::string("(no log hash)") : h.substr(0, 16); }
 
-/// Two folders of games (batches, sweeps, any folder of run directories), paired as `compare`
-/// pairs them (scenario label, layout, seed), by their logs' hashes; the first differing pair
+/// Two folders of games (batches, sweeps, any folder of run directories), paired by scenario
+/// label, layout and seed (compare's key plus the label), by their logs' hashes; the first differing pair
 /// whose logs are both kept is diffed in full.
 int diff_folders(const std::string& a, const std::string& b, int context, const std::string& json_out) {
   std::vector<GameRow> rows[2];
