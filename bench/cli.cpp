@@ -329,17 +329,22 @@ void add_layout_commands(CLI::App& app, Selected& selected) {
 
 struct ReportArgs {
   std::vector<std::string> dirs;
-  std::string against;
-  bool print_reference = false, force = false, causes = false;
+  std::string against, json_out;
+  bool print_reference = false, force = false, causes = false, json_given = false;
 };
 
 int cmd_report_args(const ReportArgs& r) {
+  if (r.json_given && (r.against.empty() || r.json_out.empty())) {
+    std::fprintf(stderr, "rcll-bench report: --json FILE writes the comparison of --against paper|REFERENCE; %s\n",
+                 r.json_out.empty() ? "give it a file name" : "give --against too");
+    return kExitBadInput;
+  }
   if (r.print_reference) return std::fputs(reference_yaml(paper_reference()).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
   if (r.dirs.empty()) {  // (--against and --causes printed empty tables of 0 runs)
     std::fprintf(stderr, "rcll-bench report: expected a run directory (or several, or a folder of runs)\n");
     return kExitBadInput;
   }
-  if (!r.against.empty()) return report_against(r.dirs, r.against, r.causes);
+  if (!r.against.empty()) return report_against(r.dirs, r.against, r.causes, r.json_out);
   const bool one_run = r.dirs.size() == 1 && fs::exists(fs::path(r.dirs[0]) / "report.json");
   if (r.causes && !one_run) return report_causes(r.dirs);  // several runs, or a folder of them: pooled
   if (const std::size_t n = r.dirs.size() == 1 && !one_run ? find_report_dirs(r.dirs[0]).size() : 0; n > 0) {
@@ -371,7 +376,12 @@ void add_report_command(CLI::App& app, Selected& selected) {
                    "then why the goals of each class failed: per cause (the failed action and its error, or the "
                    "abort) its goals, share of the class and mean time; several run directories (or folders of "
                    "them) are pooled");
-  report->callback([&selected, r] { selected = [r] { return cmd_report_args(*r); }; });
+  report->add_option("--json", r->json_out,
+                     "with --against: also write the comparison (pooled, and each run_dir on its own) as JSON to FILE");
+  report->callback([&selected, r, report] {
+    r->json_given = report->count("--json") > 0;
+    selected = [r] { return cmd_report_args(*r); };
+  });
 }
 
 void add_bench_command(CLI::App& app, Selected& selected) {

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bench/json_file.h"
 #include "bench/results.h"
 #include "bus/channels.h"
 #include "bus/exit_codes.h"
@@ -244,15 +244,6 @@ nlohmann::json summary_json(const LogSideSummary& s) {
   return j;
 }
 
-/// Writes j to `path` ("" = nothing); false (with a message) if it cannot.
-bool write_json(const std::string& path, const nlohmann::json& j) {
-  if (path.empty()) return true;
-  std::ofstream f(path);
-  if (f) f << j.dump(1) << "\n";
-  if (f) return true;
-  std::fprintf(stderr, "rcll-bench diff: --json %s: cannot write\n", path.c_str());
-  return false;
-}
 }  // namespace
 
 nlohmann::json log_diff_json(const LogDiff& d) {
@@ -356,7 +347,7 @@ int diff_folders(const std::string& a, const std::string& b, int context, const 
   if (!differ.empty() && !diffed)
     o << "(no differing pair has both logs kept, e.g. batch --no-logs: only the hashes are compared)\n";
   std::fputs(o.str().c_str(), stdout);
-  if (!write_json(json_out, j)) return kExitBadInput;
+  if (!write_json_file(json_out, j, "rcll-bench diff")) return kExitBadInput;
   return same ? kExitOk : kExitFailure;
 }
 }  // namespace
@@ -395,7 +386,7 @@ int cmd_diff(const std::string& a, const std::string& b, int context, const std:
         return kExitBadInput;
       }
     std::fputs(format_log_diff(d).c_str(), stdout);
-    if (!write_json(json_out, log_diff_json(d))) return kExitBadInput;
+    if (!write_json_file(json_out, log_diff_json(d), "rcll-bench diff")) return kExitBadInput;
     return d.identical ? kExitOk : kExitFailure;
   } catch (const bus::LogReadError& e) {
     std::fprintf(stderr, "rcll-bench diff: %s\n", e.what());

@@ -14,6 +14,7 @@
 
 #include "agent/goal_classes.h"
 #include "bench/failure_causes.h"
+#include "bench/json_file.h"
 #include "bench/report_schema.h"
 #include "bench/run_dir.h"
 #include "bus/exit_codes.h"
@@ -524,7 +525,8 @@ int load_report_sets(const std::vector<std::string>& dirs, std::vector<Report>& 
   return kExitOk;
 }
 
-int report_against(const std::vector<std::string>& dirs, const std::string& against, bool causes) {
+int report_against(const std::vector<std::string>& dirs, const std::string& against, bool causes,
+                   const std::string& json_out) {
   Reference ref;
   try {
     ref = against == "paper" ? paper_reference() : load_reference(against);
@@ -535,9 +537,10 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
   std::vector<Report> reports;
   std::vector<std::size_t> set_end;  // reports[set_end[i-1], set_end[i]) came from dirs[i]
   if (int rc = load_report_sets(dirs, reports, set_end); rc != kExitOk) return rc;
-  std::fputs(format_comparison(compare(reports, ref), ref).c_str(), stdout);
+  const Comparison pooled = compare(reports, ref);
+  std::fputs(format_comparison(pooled, ref).c_str(), stdout);
+  std::vector<SetColumn> sets;
   if (dirs.size() > 1) {  // several sets: each on its own too
-    std::vector<SetColumn> sets;
     std::size_t from = 0;
     for (std::size_t i = 0; i < dirs.size(); ++i) {
       const std::vector<Report> part(reports.begin() + static_cast<std::ptrdiff_t>(from),
@@ -554,7 +557,8 @@ int report_against(const std::vector<std::string>& dirs, const std::string& agai
                    .c_str(),
                stdout);
   }
-  return kExitOk;
+  std::fflush(stdout);  // the tables stand before a --json error
+  return write_json_file(json_out, against_json(pooled, sets, ref), "rcll-bench report") ? kExitOk : kExitBadInput;
 }
 
 }  // namespace rcll::bench

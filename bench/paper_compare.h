@@ -155,13 +155,24 @@ struct SetColumn {
 /// Every set must be compared with `ref`. "" for no set.
 std::string format_per_set(const std::vector<SetColumn>& sets, const Reference& ref);
 
+/// `report --against ... --json FILE` (bench/paper_compare_json.cpp): the numbers the tables print,
+/// from the same Comparison. One comparison: runs, team_games, classes (bench and reference tallies
+/// with their 95 % intervals, time_ratio (null without data), rate_delta, target, ok), task_types,
+/// skills, reference_actions, game (each figure with its reference and verdict), targets (met, of).
+nlohmann::json comparison_json(const Comparison& c, const Reference& ref);
+/// {reference, pooled}; with sets also `sets` (each a comparison_json with its name) and
+/// `sets_targets`, the targets met summed over the sets as the per-set table's last column.
+nlohmann::json against_json(const Comparison& pooled, const std::vector<SetColumn>& sets, const Reference& ref);
+
 /// The reports of every run_dir argument (a run, or a folder of runs found at their depth), in
 /// order; reports[set_end[i-1], set_end[i]) came from dirs[i]. Exit code (bad input names the file).
 int load_report_sets(const std::vector<std::string>& dirs, std::vector<Report>& reports, std::vector<std::size_t>& set_end);
 
 /// CLI: `report RUN_DIR... --against WHAT [--causes]` (WHAT = paper or a reference file). RUN_DIRs
 /// without a report.json but with run directories inside are expanded; with `causes`, why the
-/// goals failed follows (bench/failure_causes.h). Exit code.
-int report_against(const std::vector<std::string>& dirs, const std::string& against, bool causes = false);
+/// goals failed follows (bench/failure_causes.h); with `json_out`, against_json() is written there
+/// too (a FILE that cannot be written: exit 2, after the tables). Exit code.
+int report_against(const std::vector<std::string>& dirs, const std::string& against, bool causes = false,
+                   const std::string& json_out = "");
 
 }  // namespace rcll::bench

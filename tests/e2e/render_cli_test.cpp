@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "e2e_util.h"
 
@@ -100,6 +101,43 @@ TEST(RenderCli, FiguresFromRun) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   r = e2e::bench("figures " + out);
   EXPECT_EQ(r.code, 2) << "a folder without report.json: " << r.output;
+}
+
+// Tests `report --against paper --json FILE` as a tool reads it: the file holds the pooled
+// comparison and, with two run_dirs, each on its own, with the same targets met as the printed
+// tables; --json without --against, or without a file name, and a FILE that cannot be written
+// are exit 2, the last after the tables, naming the file and the OS's reason.
+TEST(ReportCli, AgainstWritesJson) {
+  const std::string out = e2e::temp_dir("report-json");
+  fs::create_directories(out);
+  const std::string f = out + "/cmp.json";
+  auto r = e2e::bench("report " + short_run() + " " + short_run() + " --against paper --json " + f);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(f);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["reference"], "paper");
+  EXPECT_EQ(j["pooled"]["runs"], 2);
+  ASSERT_EQ(j["sets"].size(), 2u);
+  EXPECT_EQ(j["sets"][0]["name"], short_run());
+  const int met = j["pooled"]["targets"]["met"], of = j["pooled"]["targets"]["of"];
+  EXPECT_NE(r.output.find("targets met: " + std::to_string(met) + " of " + std::to_string(of)), std::string::npos)
+      << r.output;
+  const int sum = j["sets_targets"]["met"];
+  EXPECT_EQ(sum, 2 * j["sets"][0]["targets"]["met"].get<int>());
+  EXPECT_NE(r.output.find(std::to_string(sum) + " of " + std::to_string(2 * of)), std::string::npos) << r.output;
+  r = e2e::bench("report " + short_run() + " --json " + f);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("give --against too"), std::string::npos) << r.output;
+  r = e2e::bench("report " + short_run() + " --against paper --json ''");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("give it a file name"), std::string::npos) << r.output;
+  r = e2e::bench("report " + short_run() + " --against paper --json " + out + "/no/such/dir/cmp.json");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--json " + out + "/no/such/dir/cmp.json: cannot write (No such file or directory)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("targets met:"), std::string::npos) << "the tables stand: " << r.output;
+  fs::remove_all(out);
 }
 
 // Tests that figures (and report --against, report --causes) find the runs of a batch directory at their depth (OUT/<scenario>/<layout>/

@@ -351,5 +351,79 @@ TEST(PaperCompare, PerSetColumns) {
   EXPECT_NE(t.find("S2 = set-b: 2 run(s)"), std::string::npos) << t;
   EXPECT_EQ(format_per_set({}, p), "");
 }
+
+// Tests that `report --against --json` carries the numbers the tables print, from the same
+// comparison: one recorded run (a class on target, a class measured on its bench name, a class
+// without a target, the reference's Wilson interval, no over-games interval for one run, the game
+// figures and their verdicts, the targets met), a run without goals (time ratios without data are
+// null, not 0), and two sets (each set's own comparison, the targets met summed).
+TEST(PaperCompare, JsonCarriesTheTablesNumbers) {
+  const Reference p = paper_reference();
+  const Comparison c = compare({fixture()}, p);
+  const nlohmann::json j = comparison_json(c, p);
+  EXPECT_EQ(j["runs"], 1);
+  EXPECT_EQ(j["team_games"], 2);
+  auto cls = [](const nlohmann::json& cmp, const std::string& name) {
+    for (const auto& x : cmp["classes"])
+      if (x["class"] == name) return x;
+    throw std::runtime_error("no class " + name);
+  };
+  ASSERT_EQ(j["classes"].size(), c.rows.size());
+  const auto fc = cls(j, "FILL-CAP");
+  const auto& fr = row(c, "FILL-CAP");
+  EXPECT_EQ(fc["bench"]["finished"], 9);
+  EXPECT_EQ(fc["bench"]["failed"], 7);
+  EXPECT_NEAR(fc["bench"]["time_finished_mean_s"].get<double>(), 568.4 / 9, 1e-6);
+  EXPECT_EQ(fc["reference"]["finished"], 108);
+  EXPECT_NEAR(fc["time_ratio"].get<double>(), fr.time_ratio, 1e-12);
+  EXPECT_NEAR(fc["rate_delta"].get<double>(), 7.0 / 16 - 113.0 / 221, 1e-9);
+  EXPECT_EQ(fc["target"], true);
+  EXPECT_EQ(fc["ok"], true);
+  EXPECT_TRUE(fc["bench"]["failure_rate_95"].is_null()) << "one run: no interval over games";
+  const auto [lo, hi] = wilson_interval(113, 108);
+  EXPECT_NEAR(fc["reference"]["failure_rate_95"][0].get<double>(), lo, 1e-12);
+  EXPECT_NEAR(fc["reference"]["failure_rate_95"][1].get<double>(), hi, 1e-12);
+  EXPECT_EQ(cls(j, "MOUNT-CAP")["bench_class"], "PRODUCE-CX");
+  EXPECT_EQ(cls(j, "MOUNT-CAP")["bench"]["finished"], row(c, "MOUNT-CAP").bench.finished);
+  EXPECT_EQ(cls(j, "WAIT")["target"], false);
+  EXPECT_FALSE(cls(j, "WAIT").contains("ok")) << "a class without a target has no verdict";
+  const auto [met, all] = targets_met(c, p);
+  const auto [ok, n] = classes_on_target(c);
+  EXPECT_EQ(j["targets"]["met"], met);
+  EXPECT_EQ(j["targets"]["of"], all);
+  EXPECT_EQ(j["targets"]["classes_on_target"], ok);
+  EXPECT_EQ(j["targets"]["classes"], n);
+  const GameTargets g = game_targets(c, p);
+  EXPECT_NEAR(j["game"]["score_mean"]["bench"].get<double>(), c.score_mean, 1e-12);
+  EXPECT_EQ(j["game"]["score_mean"]["reference"], 123.0);
+  EXPECT_EQ(j["game"]["score_mean"]["ok"], g.score);
+  EXPECT_EQ(j["game"]["relative_deviation"]["ok"], g.reldev);
+  EXPECT_EQ(j["game"]["c0_production"]["ok"], g.c0);
+  EXPECT_EQ(j["game"]["c0_production"]["productions"], c.c0_times.size());
+  EXPECT_EQ(j["game"]["deliveries"]["C0"]["reference"], 33);
+  EXPECT_EQ(j["game"]["deliveries"]["C0"]["bench"], c.deliveries.count("C0") ? c.deliveries.at("C0") : 0);
+  ASSERT_EQ(j["task_types"].size(), 3u);
+  EXPECT_EQ(j["task_types"][0]["group"], "move");
+  EXPECT_EQ(j["task_types"][0]["actions"], c.actions[0].n);
+  EXPECT_EQ(j["task_types"][0]["ok"], c.actions[0].ok());
+  EXPECT_FALSE(j["skills"][0].contains("ok")) << "the skills are for reading, not judged";
+  EXPECT_FALSE(j.contains("reference_actions")) << "the paper has no actions of its own";
+
+  const nlohmann::json none = comparison_json(compare({}, p), p);
+  EXPECT_TRUE(cls(none, "FILL-CAP")["time_ratio"].is_null());
+  EXPECT_NEAR(cls(none, "FILL-CAP")["rate_delta"].get<double>(), -113.0 / 221, 1e-9);
+  EXPECT_EQ(cls(none, "FILL-CAP")["ok"], false);
+
+  const Comparison two = compare({fixture(), fixture()}, p);
+  const nlohmann::json a = against_json(two, {{"set-a", c}, {"set-b", c}}, p);
+  EXPECT_EQ(a["reference"], "paper");
+  EXPECT_EQ(a["pooled"]["runs"], 2);
+  ASSERT_EQ(a["sets"].size(), 2u);
+  EXPECT_EQ(a["sets"][1]["name"], "set-b");
+  EXPECT_EQ(a["sets"][1]["runs"], 1);
+  EXPECT_EQ(a["sets_targets"]["met"], 2 * met);
+  EXPECT_EQ(a["sets_targets"]["of"], 2 * all);
+  EXPECT_FALSE(against_json(c, {}, p).contains("sets"));
+}
 }  // namespace
 }  // namespace rcll::bench

@@ -104,6 +104,17 @@ for k in 901 1001 1101 1201 1301; do
 done
 grep -q "^bench: 6 run(s)" "$tmp/ho.txt" || fail "--held-out: no pooled comparison of 6 games"
 grep -q "^S6 = $tmp/ho/runs/generated-1301: 1 run(s)" "$tmp/ho.txt" || fail "--held-out: no per-set table"
+# the report kept with the runs: the text as printed, and its numbers as JSON
+cmp -s "$tmp/ho.txt" "$tmp/ho/report.txt" || fail "--held-out: OUT/report.txt is not the printed report"
+python3 - "$tmp/ho/report.json" "$tmp/ho.txt" <<'PY' || fail "--held-out: OUT/report.json does not match the report"
+import json, re, sys
+j = json.load(open(sys.argv[1])); t = open(sys.argv[2]).read()
+assert j["pooled"]["runs"] == 6 and len(j["sets"]) == 6, (j["pooled"]["runs"], len(j["sets"]))
+p = j["pooled"]["targets"]
+assert "targets met: %d of %d" % (p["met"], p["of"]) in t, p
+s = j["sets_targets"]
+assert re.search(r"\| %d of %d \(game figures" % (s["met"], s["of"]), t), s
+PY
 rc=0; scripts/fidelity-check --calibration --first-seed 5 --out "$tmp/o7" 2> "$tmp/e7" || rc=$?
 [ $rc -eq 2 ] && grep -q "chooses its own sets" "$tmp/e7" || fail "--calibration with --first-seed: exit $rc, $(cat "$tmp/e7")"
 [ ! -e "$tmp/o7" ] || fail "a refused preset made its output folder"

@@ -1,0 +1,135 @@
+// `report --against ... --json FILE`: the numbers of the printed comparison as JSON, for tools
+// (a CI job that holds a profile to its targets, a notebook that plots the sets). The same
+// Comparison the tables print from, so the two cannot disagree.
+#include <cmath>
+
+#include "bench/paper_compare.h"
+#include "bench/stats.h"
+
+namespace rcll::bench {
+
+namespace {
+using nlohmann::json;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+// an interval, or null where there is none (fewer than two runs, no goals: {-1, -1})
+json interval(double lo, double hi) { return lo >= 0 ? json::array({number(lo), number(hi)}) : json(nullptr); }
+
+json tally_json(const GoalTally& t) {
+  return {{"finished", t.finished},
+          {"failed", t.failed},
+          {"failure_rate", number(t.failure_rate())},
+          {"time_finished_mean_s", number(t.mean_finished())},
+          {"time_all_mean_s", number(t.mean_all())},
+          {"time_finished_total_s", number(t.t_finished)},
+          {"time_failed_total_s", number(t.t_failed)}};
+}
+
+json class_json(const Comparison::Row& r) {
+  json bench = tally_json(r.bench);
+  bench["failure_rate_95"] = interval(r.rate_lo, r.rate_hi);
+  json ref = tally_json(r.ref);
+  const auto [ref_lo, ref_hi] = wilson_interval(r.ref.failed, r.ref.finished);
+  ref["failure_rate_95"] = interval(ref_lo, ref_hi);
+  json j{{"class", r.cls},       {"bench_class", bench_class(r.cls)},
+         {"bench", bench},       {"reference", ref},
+         {"target", r.target},   {"time_ratio", r.time_ratio > 0 ? number(r.time_ratio) : json(nullptr)},
+         {"rate_delta", number(r.rate_delta)}};
+  if (r.target) j["ok"] = r.ok;
+  return j;
+}
+
+json action_json(const Comparison::ActionRow& a, bool judged) {
+  json j{{"group", a.group},
+         {"actions", a.n},
+         {"failed", a.failed},
+         {"failure_rate", number(a.rate())},
+         {"time_mean_s", number(a.n ? a.time / a.n : 0.0)}};
+  if (judged) {
+    j["reference_range"] = json::array({a.lo, a.hi});
+    j["ok"] = a.ok();
+  }
+  return j;
+}
+
+json action_ref_json(const Comparison::ActionRefRow& a) {
+  return {{"action", a.action},
+          {"bench", tally_json(a.bench)},
+          {"reference", tally_json(a.ref)},
+          {"time_ratio", a.time_ratio > 0 ? number(a.time_ratio) : json(nullptr)},
+          {"rate_delta", number(a.rate_delta)},
+          {"ok", a.ok}};
+}
+
+json game_json(const Comparison& c, const Reference& ref) {
+  const GameTargets t = game_targets(c, ref);
+  int bench_total = 0, ref_total = 0;
+  for (const auto& [k, n] : c.deliveries) bench_total += n;
+  for (const auto& [k, n] : ref.deliveries) ref_total += n;
+  json deliveries = json::object();
+  for (const char* k : {"C0", "C1", "C2", "C3"}) {
+    const int bn = c.deliveries.count(k) ? c.deliveries.at(k) : 0;
+    const int rn = ref.deliveries.count(k) ? ref.deliveries.at(k) : 0;
+    deliveries[k] = {{"bench", bn},
+                     {"bench_per_team_game", number(c.team_games ? static_cast<double>(bn) / c.team_games : 0.0)},
+                     {"bench_share", number(bench_total ? static_cast<double>(bn) / bench_total : 0.0)},
+                     {"reference", rn},
+                     {"reference_share", number(ref_total ? static_cast<double>(rn) / ref_total : 0.0)}};
+  }
+  return {{"score_mean", {{"bench", number(c.score_mean)}, {"reference", number(ref.score_mean)},
+                          {"bench_95", interval(c.score_lo, c.score_hi)}, {"ok", t.score}}},
+          {"score_median", {{"bench", number(c.score_median)}, {"reference", number(ref.score_median)}}},
+          {"relative_deviation", {{"bench", number(c.score_reldev)}, {"reference", number(ref.score_reldev)}, {"ok", t.reldev}}},
+          {"deliveries", deliveries},
+          {"c0_production", {{"productions", c.c0_times.size()},
+                             {"median_s", number(stats::summarize(c.c0_times).median)},
+                             {"share_in_range", number(c.c0_in_range)},
+                             {"reference_range_s", json::array({ref.c0_lo, ref.c0_hi})},
+                             {"ok", t.c0}}}};
+}
+
+json targets_json(const Comparison& c, const Reference& ref) {
+  const auto [ok, classes] = classes_on_target(c);
+  const auto [met, all] = targets_met(c, ref);
+  return {{"met", met},
+          {"of", all},
+          {"classes_on_target", ok},
+          {"classes", classes},
+          {"game_figures_met", game_targets(c, ref).met()},
+          {"game_figures", GameTargets::kCount}};
+}
+}  // namespace
+
+nlohmann::json comparison_json(const Comparison& c, const Reference& ref) {
+  json classes = json::array(), actions = json::array(), skills = json::array(), refs = json::array();
+  for (const auto& r : c.rows) classes.push_back(class_json(r));
+  for (const auto& a : c.actions) actions.push_back(action_json(a, true));
+  for (const auto& a : c.action_skills) skills.push_back(action_json(a, false));
+  for (const auto& a : c.action_refs) refs.push_back(action_ref_json(a));
+  json j{{"runs", c.runs},         {"team_games", c.team_games}, {"classes", classes},
+         {"task_types", actions},  {"skills", skills},           {"game", game_json(c, ref)},
+         {"targets", targets_json(c, ref)}};
+  if (!refs.empty()) j["reference_actions"] = refs;
+  return j;
+}
+
+nlohmann::json against_json(const Comparison& pooled, const std::vector<SetColumn>& sets, const Reference& ref) {
+  json j{{"reference", ref.name}, {"pooled", comparison_json(pooled, ref)}};
+  if (sets.empty()) return j;
+  json arr = json::array();
+  int met = 0, all = 0, classes_ok = 0, classes = 0;
+  for (const auto& s : sets) {
+    json one = comparison_json(s.c, ref);
+    one["name"] = s.name;
+    met += one["targets"]["met"].get<int>();
+    all += one["targets"]["of"].get<int>();
+    classes_ok += one["targets"]["classes_on_target"].get<int>();
+    classes += one["targets"]["classes"].get<int>();
+    arr.push_back(std::move(one));
+  }
+  j["sets"] = std::move(arr);
+  j["sets_targets"] = {{"met", met}, {"of", all}, {"classes_on_target", classes_ok}, {"classes", classes}};
+  return j;
+}
+
+}  // namespace rcll::bench
