@@ -57,6 +57,9 @@ Reference paper_reference() {
   r.deliveries = {{"C0", 33}, {"C1", 3}, {"C2", 6}, {"C3", 0}};
   r.c0_lo = 150;
   r.c0_hi = 240;
+  // section 7 "Execution Monitoring": 134 plans with an action retry, 22 % of them succeeded;
+  // 422 stuck actions aborted, 83 % of them machine assembly steps
+  r.monitoring = {true, 134, 0.22, 422, 0.83};
   return r;
 }
 
@@ -133,6 +136,7 @@ Reference load_reference(const std::string& file) {
   }
   game.finish();
   read_reference_actions(root, r);
+  read_reference_monitoring(root, r);
   root.finish();
   return r;
 }
@@ -159,7 +163,7 @@ std::string reference_yaml(const Reference& r) {
   }
   os << "}\n";
   std::snprintf(b, sizeof b, "  c0_production_s: [%g, %g]\n", r.c0_lo, r.c0_hi);
-  os << b << reference_actions_yaml(r);
+  os << b << reference_actions_yaml(r) << reference_monitoring_yaml(r);
   return os.str();
 }
 
@@ -352,6 +356,7 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   for (const auto& rep : reports) {
     ++c.runs;
     count_actions(rep, c);
+    add_monitoring(rep, c);
     std::set<std::string> teams;
     const auto& goals = rep.goals;
     auto& run = per_run.emplace_back();
@@ -370,6 +375,7 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   goal_rows(ref, bench, per_run, c);
   game_figures(ref, c);
   c.action_refs = action_ref_rows(reports, ref);
+  finish_monitoring(c);
   std::tie(c.score_lo, c.score_hi) = ratio_interval(run_scores, 2000);
   return c;
 }
@@ -451,7 +457,7 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
     std::snprintf(b, sizeof b, " %s %d, %.2f;", a.group.c_str(), a.n, a.rate());
     os << b;
   }
-  os << "\n\n" << format_action_refs(c, ref);
+  os << "\n\n" << format_monitoring(c, ref) << format_action_refs(c, ref);
   os << "game figures        bench        " << ref.name << "\n";
   const GameTargets game = game_targets(c, ref);
   std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s", c.score_mean, ref.score_mean,

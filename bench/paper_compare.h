@@ -15,6 +15,11 @@
 //   actions:                   # optional, a team's own skill logs: per action of the bench
 //     wp-get: {finished: 480, failed: 90, time_finished: 8100, time_failed: 1400}
 //     ...                      # (finished = executed successfully; times: summed seconds)
+//   monitoring:                # optional, the paper's section 7 "Execution Monitoring"
+//     retried_plans: 134       # plans with at least one action retry
+//     retried_finished_share: 0.22   # of those, the share whose goal succeeded
+//     stuck_actions: 422       # actions aborted as stuck (preconditions not met before the timeout)
+//     stuck_machine_share: 0.83      # of those, machine steps
 //
 // `rcll-bench report --print-reference` writes the paper's numbers in that format.
 #include <map>
@@ -28,6 +33,19 @@
 
 namespace rcll::bench {
 
+/// The paper's section 7 "Execution Monitoring" figures (bench/monitoring.cpp), for reading (no
+/// target): plans with at least one action retry (a goal whose wp-get was tried again, the one
+/// action the 2019 agent retries) and the share of those goals that finished; actions aborted
+/// as stuck (their preconditions or the machine's state did not come before the timeout) and the
+/// share of them that are machine steps (the exogenous operators: bs-dispense, cs-mount-cap, ...).
+struct Monitoring {
+  bool given = false;               // a reference file without `monitoring:` has none
+  int retried_plans = 0;
+  double retried_finished_share = 0;
+  int stuck = 0;
+  double stuck_machine_share = 0;
+};
+
 struct Reference {
   std::string name;                            // "paper" or the file
   std::vector<std::string> order;              // goal classes in table order
@@ -38,6 +56,7 @@ struct Reference {
   double c0_lo = 0, c0_hi = 0;                 // most C0 productions lie in [lo, hi] s
   std::vector<std::string> action_order;       // the reference's own actions (none in the paper's)
   std::map<std::string, GoalTally> actions;    // by action name: finished = executed successfully
+  Monitoring monitoring;                       // the paper's: 134 plans with a retry, 22 % finished; 422 stuck, 83 % machine steps
 };
 
 /// The team of a goal's robot by its prefix: "cyan" (C-), "magenta" (M-), "" otherwise.
@@ -103,6 +122,10 @@ struct Comparison {
     bool ok = false;
   };
   std::vector<ActionRefRow> action_refs;
+  /// The bench's execution monitoring, summed over the runs (given is true; the shares from the
+  /// counts below).
+  Monitoring monitoring;
+  int retried_finished = 0, stuck_machine = 0;
 };
 
 /// The 95 % percentile bootstrap interval of a pooled failure rate, resampling whole runs
@@ -125,6 +148,18 @@ void read_reference_actions(domain::YamlMap& root, Reference& r);
 std::vector<Comparison::ActionRefRow> action_ref_rows(const std::vector<Report>& reports, const Reference& ref);
 std::string format_action_refs(const Comparison& c, const Reference& ref);
 std::string reference_actions_yaml(const Reference& r);
+
+/// Execution monitoring (bench/monitoring.cpp): adds one game's retried plans and stuck actions
+/// to c (its shares are set by finish_monitoring); the per-production-goal rates, both sides
+/// divided by their finished and failed goals of the reference's classes but WAIT, GO-WAIT and
+/// WAIT-FOR-MPS (the paper's 1132); the block of format_comparison; the reference file's
+/// optional `monitoring:` (read, checked, written).
+void add_monitoring(const Report& rep, Comparison& c);
+void finish_monitoring(Comparison& c);
+int production_goals(const std::vector<Comparison::Row>& rows, bool bench);
+std::string format_monitoring(const Comparison& c, const Reference& ref);
+void read_reference_monitoring(domain::YamlMap& root, Reference& r);
+std::string reference_monitoring_yaml(const Reference& r);
 
 /// Aggregates report.json objects (teams that scored or acted count as team-games).
 Comparison compare(const std::vector<Report>& reports, const Reference& ref);

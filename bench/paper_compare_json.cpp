@@ -88,6 +88,20 @@ json game_json(const Comparison& c, const Reference& ref) {
                              {"ok", t.c0}}}};
 }
 
+json monitoring_json(const Comparison& c, const Reference& ref) {
+  auto side = [](const Monitoring& m, int goals) {
+    return json{{"retried_plans", m.retried_plans},
+                {"retried_plans_per_goal", number(goals ? static_cast<double>(m.retried_plans) / goals : 0.0)},
+                {"retried_finished_share", number(m.retried_finished_share)},
+                {"stuck_actions", m.stuck},
+                {"stuck_actions_per_goal", number(goals ? static_cast<double>(m.stuck) / goals : 0.0)},
+                {"stuck_machine_share", number(m.stuck_machine_share)},
+                {"production_goals", goals}};
+  };
+  return {{"bench", side(c.monitoring, production_goals(c.rows, true))},
+          {"reference", ref.monitoring.given ? side(ref.monitoring, production_goals(c.rows, false)) : json(nullptr)}};
+}
+
 json targets_json(const Comparison& c, const Reference& ref) {
   const auto [ok, classes] = classes_on_target(c);
   const auto [met, all] = targets_met(c, ref);
@@ -108,6 +122,7 @@ nlohmann::json comparison_json(const Comparison& c, const Reference& ref) {
   for (const auto& a : c.action_refs) refs.push_back(action_ref_json(a));
   json j{{"runs", c.runs},         {"team_games", c.team_games}, {"classes", classes},
          {"task_types", actions},  {"skills", skills},           {"game", game_json(c, ref)},
+         {"monitoring", monitoring_json(c, ref)},
          {"targets", targets_json(c, ref)}};
   if (!refs.empty()) j["reference_actions"] = refs;
   return j;

@@ -235,7 +235,7 @@ TEST(PaperCompare, ReferenceActionsFromATeamsLogs) {
   // the paper has none: no table, and its file has no actions section
   EXPECT_EQ(format_comparison(compare({fixture()}, paper_reference()), paper_reference()).find("actions beside"),
             std::string::npos);
-  EXPECT_EQ(reference_yaml(paper_reference()).find("actions:"), std::string::npos);
+  EXPECT_EQ(reference_yaml(paper_reference()).find("\nactions:"), std::string::npos);
   // an action the bench does not have, and a negative count, are refused with file, line, key
   std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 1, time_finished: 6}\nactions:\n  wp-grab: {finished: 4, time_finished: 40}\n";
   std::string m = rcll_test::refusal_of([&] { load_reference(f); });
