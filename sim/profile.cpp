@@ -230,6 +230,10 @@ Profile robotino_2019() {
   // 54 against 46 at 0.25 (README "What is left"). On eight sets of 20 (seeds 1, 21, 101, ...,
   // 601; before the exploration fixes of 2931e80): 0.10 gave 58 of 72 set-classes on target,
   // 0.25 60; the goals that fetch their base fail 0.46 at 0.10 and 0.61 at 0.25 (report --causes).
+  // At the action level [P7s] (`report --against`'s execution monitoring, real setups 1-40): at
+  // 0.25 the agents abort 0.10-0.11 stuck actions per production goal, 77-78 % of them machine
+  // steps; at 0.10 0.06 and 64 % (paper 0.37 and 83 %): the stuck count speaks for the higher
+  // level too, and neither reaches the paper's.
   p.stuck_dispense_p = 0.25;  // the score stays in 123 +- 30
   // [P7 "alignment issues"] a cap retrieval can leave the carrier tilted at the output, and the
   // grasp knocks it off [F: CLEAR-MPS, which clears those carriers, fails 0.47 in [P6], quickly
