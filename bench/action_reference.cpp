@@ -67,10 +67,10 @@ std::string format_action_refs(const Comparison& c, const Reference& ref) {
     const auto [lo, hi] = wilson_interval(r.ref.failed, r.ref.finished);
     char interval[32] = "";
     if (lo >= 0) std::snprintf(interval, sizeof interval, "%.2f..%.2f", lo, hi);
-    std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs | %5d %5d %5.2f %6.1fs | %6.2f %+6.2f  %-5s %s\n",
+    std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs | %5d %5d %5.2f %6.1fs | %6s %6s  %-5s %s\n",
                   r.action.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
-                  r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(), r.time_ratio,
-                  r.rate_delta, r.ok ? "ok" : "off", interval);
+                  r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(), ratio_text(r.time_ratio).c_str(),
+                  delta_text(r.rate_delta).c_str(), r.ok ? "ok" : "off", interval);
     os << b;
   }
   os << "(ok: t-ratio in 0.75..1.33 and |d-rate| <= 0.12, as for a goal class; reference 95 %: the Wilson interval "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -63,9 +64,24 @@ Reference paper_reference() {
   return r;
 }
 
-bool on_target(double time_ratio, double rate_delta) {
-  return time_ratio >= 0.75 && time_ratio <= 1.33 && std::fabs(rate_delta) <= 0.12 + 1e-12;
+namespace {
+bool ratio_on_target(double r) { return r >= 0.75 && r <= 1.33; }
+bool delta_on_target(double d) { return std::fabs(d) <= 0.12 + 1e-12; }
+
+// v with the fewest decimals (2..6) whose printed value is on v's side of the target
+std::string on_its_side(double v, bool sign, bool (*inside)(double)) {
+  char b[32] = "";
+  for (int decimals = 2; decimals <= 6; ++decimals) {
+    std::snprintf(b, sizeof b, sign ? "%+.*f" : "%.*f", decimals, v);
+    if (inside(std::strtod(b, nullptr)) == inside(v)) break;
+  }
+  return b;
 }
+}  // namespace
+
+bool on_target(double time_ratio, double rate_delta) { return ratio_on_target(time_ratio) && delta_on_target(rate_delta); }
+std::string delta_text(double rate_delta) { return on_its_side(rate_delta, true, delta_on_target); }
+std::string ratio_text(double time_ratio) { return on_its_side(time_ratio, false, ratio_on_target); }
 
 double time_ratio(const GoalTally& bench, const GoalTally& ref) {
   return ref.mean_finished() > 0 && bench.finished ? bench.mean_finished() / ref.mean_finished() : 0;
@@ -417,10 +433,10 @@ std::string goal_row(const Comparison::Row& r) {
   if (ref_lo >= 0)
     std::snprintf(interval + std::strlen(interval), sizeof interval - std::strlen(interval), "   %.2f..%.2f", ref_lo, ref_hi);
   char b[512];
-  std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6.2f %+6.2f  %-5s %s\n",
+  std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6s %6s  %-5s %s\n",
                 name.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
                 r.bench.mean_all(), r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(),
-                r.ref.mean_all(), r.time_ratio, r.rate_delta, mark, interval);
+                r.ref.mean_all(), ratio_text(r.time_ratio).c_str(), delta_text(r.rate_delta).c_str(), mark, interval);
   return b;
 }
 }  // namespace

@@ -72,6 +72,11 @@ std::string reference_yaml(const Reference& r);
 /// The target for a goal class (and the mark of an action row): the bench's mean time of
 /// finished ones within 0.75..1.33 of the reference's and its failure rate within 0.12.
 bool on_target(double time_ratio, double rate_delta);
+/// A d-rate and a t-ratio as the tables print them: two decimals, or as many more (up to six) as
+/// it takes for the printed value to fall on the same side of the target as the value itself
+/// (a d-rate of -0.124 misses |d-rate| <= 0.12: "-0.124", not "-0.12").
+std::string delta_text(double rate_delta);
+std::string ratio_text(double time_ratio);
 /// bench / reference mean time of the finished ones (0 when either has none).
 double time_ratio(const GoalTally& bench, const GoalTally& ref);
 

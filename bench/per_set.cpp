@@ -92,7 +92,7 @@ std::string format_per_set(const std::vector<SetColumn>& sets, const Reference& 
       ++with_goals;
       lo = std::min(lo, r.bench.failure_rate());
       hi = std::max(hi, r.bench.failure_rate());
-      std::snprintf(b, sizeof b, " %+6.2f%c", r.rate_delta, r.ok ? ' ' : '*');
+      std::snprintf(b, sizeof b, " %6s%c", delta_text(r.rate_delta).c_str(), r.ok ? ' ' : '*');
       os << b;
     }
     if (with_goals >= 2) std::snprintf(b, sizeof b, " | %5.2f\n", hi - lo);

@@ -199,7 +199,7 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
           f << ",,,,";
         } else {
           f << "," << row.bench.failure_rate() << "," << row.rate_delta << "," << row.time_ratio << "," << (row.ok ? 1 : 0);
-          std::snprintf(cell, sizeof cell, "%+.2f%s", row.rate_delta, row.ok ? " " : "*");
+          std::snprintf(cell, sizeof cell, "%s%s", delta_text(row.rate_delta).c_str(), row.ok ? " " : "*");
         }
         std::printf(" %*s", static_cast<int>(std::max<std::size_t>(6, cls.size())), cell);
       }

@@ -425,5 +425,29 @@ TEST(PaperCompare, JsonCarriesTheTablesNumbers) {
   EXPECT_EQ(a["sets_targets"]["of"], 2 * all);
   EXPECT_FALSE(against_json(c, {}, p).contains("sets"));
 }
+
+// Tests that a d-rate or t-ratio just outside its target is printed with the decimals that show
+// it (-0.124, not -0.12 beside a MISS), the rest with two, in the table as in the helpers: the
+// fixture's FILL-CAP (7 of 16 failed, 63.2 s) against a reference failing 0.5615 of its goals.
+TEST(PaperCompare, EdgeValuesPrintOnTheirSide) {
+  EXPECT_EQ(delta_text(-0.124), "-0.124");
+  EXPECT_EQ(delta_text(0.1204), "+0.1204");
+  EXPECT_EQ(delta_text(-0.12), "-0.12");
+  EXPECT_EQ(delta_text(0.05), "+0.05");
+  EXPECT_EQ(ratio_text(1.334), "1.334");
+  EXPECT_EQ(ratio_text(0.7499), "0.7499");
+  EXPECT_EQ(ratio_text(1.0), "1.00");
+  EXPECT_EQ(ratio_text(0), "0.00");
+  const auto dir = rcll_test::scratch_root();
+  const std::string f = (dir / "rcll-edge-ref.yaml").string();
+  std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 4385, failed: 5615, time_finished: " << 4385 * (568.4 / 9) << "}\n";
+  const Reference ref = load_reference(f);
+  const Comparison c = compare({fixture()}, ref);
+  EXPECT_FALSE(row(c, "FILL-CAP").ok);
+  const std::string t = format_comparison(c, ref);
+  EXPECT_NE(t.find("  1.00 -0.124  MISS"), std::string::npos) << t;
+  EXPECT_NE(format_per_set({{"a", c}}, ref).find("-0.124*"), std::string::npos) << format_per_set({{"a", c}}, ref);
+  std::remove(f.c_str());
+}
 }  // namespace
 }  // namespace rcll::bench
