@@ -163,7 +163,8 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
   if (ps.size() == 2) f << "," << ps[1].key;
   f << ",runs,team_games,on_target,targets,score_mean";
   for (const auto& c : ref.targets) f << "," << c << ".rate," << c << ".d_rate," << c << ".t_ratio," << c << ".ok";
-  f << ",score_reldev,c0_in_range,game_targets_met,targets_met,targets_all\n";
+  f << ",score_reldev,c0_in_range,game_targets_met,targets_met,targets_all"
+       ",retried_plans_per_goal,retried_finished_share,stuck_actions_per_goal,stuck_machine_share\n";
   // column widths: the keys' short names and their values
   const std::string k1 = short_key(ps[0].key), k2 = ps.size() == 2 ? short_key(ps[1].key) : "";
   int w1 = static_cast<int>(k1.size()), w2 = static_cast<int>(k2.size());
@@ -203,7 +204,12 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
         }
         std::printf(" %*s", static_cast<int>(std::max<std::size_t>(6, cls.size())), cell);
       }
-    f << "," << c.score_reldev << "," << c.c0_in_range << "," << game.met() << "," << all_ok << "," << all << "\n";
+    f << "," << c.score_reldev << "," << c.c0_in_range << "," << game.met() << "," << all_ok << "," << all;
+    // the execution monitoring (report --against's block), per production goal of the point
+    const int goals = production_goals(c.rows, true);
+    auto per_goal = [goals](int n) { return goals ? static_cast<double>(n) / goals : 0.0; };
+    f << "," << per_goal(c.monitoring.retried_plans) << "," << c.monitoring.retried_finished_share << ","
+      << per_goal(c.monitoring.stuck) << "," << c.monitoring.stuck_machine_share << "\n";
     std::printf("\n");
   }
 }

@@ -208,6 +208,15 @@ TEST(Workflow, Sweep) {
   EXPECT_NE(r.output.find(std::to_string(at(2, "targets_met")) + " of " + std::to_string(at(2, "targets_all"))),
             std::string::npos)
       << r.output;
+  // the execution monitoring: a jammed dispense is a stuck machine step, so every dispense
+  // jamming aborts more stuck actions per goal, and more of them at machines
+  auto num = [&rows](std::size_t row, const std::string& name) {
+    const auto k = static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+    return k < rows[row].size() ? std::stod(rows[row][k]) : -1.0;
+  };
+  EXPECT_GT(num(2, "stuck_actions_per_goal"), num(1, "stuck_actions_per_goal"));
+  EXPECT_GT(num(2, "stuck_machine_share"), num(1, "stuck_machine_share"));
+  EXPECT_GE(num(1, "retried_finished_share"), 0.0);
   fs::remove_all(out);
   struct Case {
     std::string args, expect;
