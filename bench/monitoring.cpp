@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "agent/action_registry.h"
+#include "agent/goal_classes.h"
 #include "bench/paper_compare.h"
 
 namespace rcll::bench {
@@ -50,6 +51,13 @@ bool retried_get(const ActionRecord& a, const std::vector<FaultRecord>& faults) 
 }
 
 double share(int part, int whole) { return whole ? static_cast<double>(part) / whole : 0.0; }
+
+// a goal of the production tree: its robot runs one such plan at a time (the machines' own
+// PROCESS-MPS and the other maintained goals run beside it)
+bool production_plan(const std::string& cls) {
+  const agent::GoalClass* gc = agent::find_goal_class(cls);
+  return gc && !gc->node.empty();
+}
 }  // namespace
 
 void add_monitoring(const Report& rep, Comparison& c) {
@@ -62,10 +70,11 @@ void add_monitoring(const Report& rep, Comparison& c) {
     }
     if (retried_get(a, rep.faults)) retried[a.robot.value_or("")].emplace_back(a.start, a.end);
   }
-  // a plan with a retry: a finished or failed goal of the robot during which one of its wp-gets
-  // ran (a robot runs one plan at a time; wp-get stands only in production plans)
+  // a plan with a retry: a finished or failed production goal of the robot during which one of
+  // its wp-gets ran
   for (const auto& g : rep.goals) {
     if (g.outcome != GoalOutcome::Completed && g.outcome != GoalOutcome::Failed) continue;
+    if (!production_plan(g.cls)) continue;
     const auto it = retried.find(g.robot.value_or(""));
     if (it == retried.end()) continue;
     for (const auto& [start, end] : it->second)

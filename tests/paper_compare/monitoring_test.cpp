@@ -48,7 +48,8 @@ FaultRecord fault(const std::string& kind, const std::string& robot, double t) {
 // then worked, its goal finished; C-R2's wp-get failed its skill in the end (three tries), the
 // goal failed; C-R3's wp-get saw no grasp fault of its own (one of another robot, one of a put);
 // M-R1's grasp failed and the retry waited for a machine state that never came (stuck). M-R2's
-// retried wp-get lies in a rejected goal. Stuck besides: a jammed bs-dispense and a ring mount
+// retried wp-get lies in a rejected goal, and C-R1's in a PROCESS-MPS its agent ran beside its
+// plan too (not a plan of the robot's: not counted twice). Stuck besides: a jammed bs-dispense and a ring mount
 // that timed out (machine steps); not stuck: a skill that ran too long, broken machines.
 Report game() {
   Report r;
@@ -57,7 +58,8 @@ Report game() {
              goal("FILL-CAP", "C-R3", 100, 150, GoalOutcome::Completed),
              goal("CLEAR-MPS", "M-R1", 200, 260, GoalOutcome::Failed),
              goal("MOUNT-FIRST-RING", "M-R2", 300, 300, GoalOutcome::Rejected),
-             goal("WAIT", "M-R3", 100, 105, GoalOutcome::Completed)};
+             goal("WAIT", "M-R3", 100, 105, GoalOutcome::Completed),
+             goal("PROCESS-MPS", "C-R1", 105, 125, GoalOutcome::Completed)};  // beside C-R1's plan
   r.actions = {action("wp-get", "C-R1", 110, 120),
                action("wp-get", "C-R2", 110, 130, "SKILL-FAILED no workpiece at C-CS1 OUTPUT"),
                action("wp-get", "C-R3", 110, 120),
