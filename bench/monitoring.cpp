@@ -107,15 +107,21 @@ std::string format_monitoring(const Comparison& c, const Reference& ref) {
   os << "execution monitoring (paper section 7; for reading, no target; per goal: per finished or failed goal of the\n"
         " classes above but WAIT, GO-WAIT and WAIT-FOR-MPS, bench "
      << bn << ", " << ref.name << " " << rn << ")\n";
+  // a share of none is no share: "-", not 0 %
+  auto percent = [](int n, double sh, const char* fmt, const char* none) {
+    char p[16];
+    std::snprintf(p, sizeof p, n > 0 ? fmt : none, 100 * sh);
+    return std::string(p);
+  };
   // one figure: the bench's count, per goal and share, then the reference's (if it has them)
   auto figure = [&](const char* head, int n, double sh, const char* what, int ref_n, double ref_sh) {
     char line[512];
-    std::snprintf(line, sizeof line, "  %-25s %6d, %.2f per goal, %3.0f %% %-25s", head, n, bn ? double(n) / bn : 0.0,
-                  100 * sh, what);
+    std::snprintf(line, sizeof line, "  %-25s %6d, %.2f per goal, %s %-25s", head, n, bn ? double(n) / bn : 0.0,
+                  percent(n, sh, "%3.0f %%", "    -").c_str(), what);
     os << line;
     if (r.given) {
-      std::snprintf(line, sizeof line, " %s: %d, %.2f, %.0f %%", ref.name.c_str(), ref_n, rn ? double(ref_n) / rn : 0.0,
-                    100 * ref_sh);
+      std::snprintf(line, sizeof line, " %s: %d, %.2f, %s", ref.name.c_str(), ref_n, rn ? double(ref_n) / rn : 0.0,
+                    percent(ref_n, ref_sh, "%.0f %%", "-").c_str());
       os << line;
     }
     os << "\n";

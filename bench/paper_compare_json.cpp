@@ -92,10 +92,10 @@ json monitoring_json(const Comparison& c, const Reference& ref) {
   auto side = [](const Monitoring& m, int goals) {
     return json{{"retried_plans", m.retried_plans},
                 {"retried_plans_per_goal", number(goals ? static_cast<double>(m.retried_plans) / goals : 0.0)},
-                {"retried_finished_share", number(m.retried_finished_share)},
+                {"retried_finished_share", m.retried_plans ? number(m.retried_finished_share) : json(nullptr)},
                 {"stuck_actions", m.stuck},
                 {"stuck_actions_per_goal", number(goals ? static_cast<double>(m.stuck) / goals : 0.0)},
-                {"stuck_machine_share", number(m.stuck_machine_share)},
+                {"stuck_machine_share", m.stuck ? number(m.stuck_machine_share) : json(nullptr)},
                 {"production_goals", goals}};
   };
   return {{"bench", side(c.monitoring, production_goals(c.rows, true))},

@@ -103,6 +103,11 @@ TEST(Monitoring, RetriedPlansAndStuckActions) {
   EXPECT_NEAR(j["bench"]["stuck_actions_per_goal"].get<double>(), 0.75, 1e-12);
   EXPECT_EQ(j["reference"]["stuck_actions"], 422);
   EXPECT_NEAR(j["reference"]["retried_finished_share"].get<double>(), 0.22, 1e-12);
+  // a game without retries or stuck actions: no share ("-", null), not 0 %
+  const Comparison quiet = compare({Report{}}, p);
+  const std::string q = format_comparison(quiet, p);
+  EXPECT_NE(q.find("plans with a wp-get retry      0, 0.00 per goal,     - of their goals finished"), std::string::npos) << q;
+  EXPECT_TRUE(comparison_json(quiet, p)["monitoring"]["bench"]["stuck_machine_share"].is_null());
   // two games: summed
   const Comparison two = compare({game(), game()}, p);
   EXPECT_EQ(two.monitoring.retried_plans, 6);
