@@ -98,6 +98,11 @@ int production_goals(const std::vector<Comparison::Row>& rows, bool bench) {
   return n;
 }
 
+double per_production_goal(const std::vector<Comparison::Row>& rows, int n, bool bench) {
+  const int goals = production_goals(rows, bench);
+  return goals ? static_cast<double>(n) / goals : 0.0;
+}
+
 std::string format_monitoring(const Comparison& c, const Reference& ref) {
   if (!c.monitoring.given) return "";
   const Monitoring& b = c.monitoring;
@@ -116,11 +121,11 @@ std::string format_monitoring(const Comparison& c, const Reference& ref) {
   // one figure: the bench's count, per goal and share, then the reference's (if it has them)
   auto figure = [&](const char* head, int n, double sh, const char* what, int ref_n, double ref_sh) {
     char line[512];
-    std::snprintf(line, sizeof line, "  %-25s %6d, %.2f per goal, %s %-25s", head, n, bn ? double(n) / bn : 0.0,
+    std::snprintf(line, sizeof line, "  %-25s %6d, %.2f per goal, %s %-25s", head, n, per_production_goal(c.rows, n, true),
                   percent(n, sh, "%3.0f %%", "    -").c_str(), what);
     os << line;
     if (r.given) {
-      std::snprintf(line, sizeof line, " %s: %d, %.2f, %s", ref.name.c_str(), ref_n, rn ? double(ref_n) / rn : 0.0,
+      std::snprintf(line, sizeof line, " %s: %d, %.2f, %s", ref.name.c_str(), ref_n, per_production_goal(c.rows, ref_n, false),
                     percent(ref_n, ref_sh, "%.0f %%", "-").c_str());
       os << line;
     }

@@ -309,6 +309,7 @@ void game_figures(const Reference& ref, Comparison& c) {
     c.score_reldev = c.score_mean != 0 ? sd / std::fabs(c.score_mean) : 0.0;
   }
   if (!c.c0_times.empty()) {
+    c.c0_median = median(c.c0_times);
     int in = 0;
     for (double t : c.c0_times) in += t >= ref.c0_lo && t <= ref.c0_hi;
     c.c0_in_range = static_cast<double>(in) / static_cast<double>(c.c0_times.size());
@@ -414,6 +415,23 @@ GameTargets game_targets(const Comparison& c, const Reference& ref) {
   return t;
 }
 
+std::vector<DeliveryShare> delivery_shares(const Comparison& c, const Reference& ref) {
+  int bench_total = 0, ref_total = 0;
+  for (const auto& [k, n] : c.deliveries) bench_total += n;
+  for (const auto& [k, n] : ref.deliveries) ref_total += n;
+  std::vector<DeliveryShare> out;
+  for (const char* k : {"C0", "C1", "C2", "C3"}) {
+    DeliveryShare d{k};
+    d.bench = c.deliveries.count(k) ? c.deliveries.at(k) : 0;
+    d.ref = ref.deliveries.count(k) ? ref.deliveries.at(k) : 0;
+    d.per_team_game = c.team_games ? static_cast<double>(d.bench) / c.team_games : 0.0;
+    d.bench_share = bench_total ? static_cast<double>(d.bench) / bench_total : 0.0;
+    d.ref_share = ref_total ? static_cast<double>(d.ref) / ref_total : 0.0;
+    out.push_back(d);
+  }
+  return out;
+}
+
 std::pair<int, int> targets_met(const Comparison& c, const Reference& ref) {
   const auto [ok, targets] = classes_on_target(c);
   return {ok + game_targets(c, ref).met(), targets + GameTargets::kCount};
@@ -489,19 +507,13 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
   std::snprintf(b, sizeof b, "relative deviation  %6.0f %%     %6.0f %%   %s\n", 100 * c.score_reldev, 100 * ref.score_reldev,
                 game.reldev ? "ok (30..60 %)" : "MISS (target 30..60 %)");
   os << b;
-  int bench_total = 0, ref_total = 0;
-  for (const auto& [k, n] : c.deliveries) bench_total += n;
-  for (const auto& [k, n] : ref.deliveries) ref_total += n;
-  for (const char* k : {"C0", "C1", "C2", "C3"}) {
-    const int bn = c.deliveries.count(k) ? c.deliveries.at(k) : 0;
-    const int rn = ref.deliveries.count(k) ? ref.deliveries.at(k) : 0;
-    std::snprintf(b, sizeof b, "deliveries %s       %5.2f/game %3.0f %%   %3d total %3.0f %%\n", k,
-                  c.team_games ? static_cast<double>(bn) / c.team_games : 0.0, bench_total ? 100.0 * bn / bench_total : 0.0,
-                  rn, ref_total ? 100.0 * rn / ref_total : 0.0);
+  for (const DeliveryShare& d : delivery_shares(c, ref)) {
+    std::snprintf(b, sizeof b, "deliveries %s       %5.2f/game %3.0f %%   %3d total %3.0f %%\n", d.complexity.c_str(),
+                  d.per_team_game, 100.0 * d.bench_share, d.ref, 100.0 * d.ref_share);
     os << b;
   }
   std::snprintf(b, sizeof b, "C0 production       median %.0f s (%zu), %.0f %% in %.0f..%.0f s   mostly %.0f..%.0f s   %s\n",
-                median(c.c0_times), c.c0_times.size(), 100 * c.c0_in_range, ref.c0_lo, ref.c0_hi, ref.c0_lo, ref.c0_hi,
+                c.c0_median, c.c0_times.size(), 100 * c.c0_in_range, ref.c0_lo, ref.c0_hi, ref.c0_lo, ref.c0_hi,
                 game.c0 ? "ok" : "MISS (target: most in range)");
   os << b;
   const auto [met, all] = targets_met(c, ref);

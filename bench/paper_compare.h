@@ -116,6 +116,7 @@ struct Comparison {
   /// gives its rates per task type only.
   std::vector<ActionRow> action_skills;
   std::vector<double> c0_times;                // production time of each delivered C0, s
+  double c0_median = 0;                        // of c0_times (0 without any)
   double c0_in_range = 0;                      // share of c0_times within the reference range
   /// Per action of the reference's own `actions:` (a team's skill logs): the bench's successful
   /// (FINAL) and failed ones beside the reference's; marked as a goal class would be (t-ratio of
@@ -162,6 +163,8 @@ std::string reference_actions_yaml(const Reference& r);
 void add_monitoring(const Report& rep, Comparison& c);
 void finish_monitoring(Comparison& c);
 int production_goals(const std::vector<Comparison::Row>& rows, bool bench);
+/// n per production goal of the bench's (or the reference's) side; 0 without goals.
+double per_production_goal(const std::vector<Comparison::Row>& rows, int n, bool bench);
 std::string format_monitoring(const Comparison& c, const Reference& ref);
 void read_reference_monitoring(domain::YamlMap& root, Reference& r);
 std::string reference_monitoring_yaml(const Reference& r);
@@ -179,6 +182,14 @@ struct GameTargets {
   int met() const { return int(score) + int(reldev) + int(c0); }
 };
 GameTargets game_targets(const Comparison& c, const Reference& ref);
+/// The deliveries of one complexity: the bench's count, per team-game and share of all its
+/// deliveries, beside the reference's count and share (the table's and the JSON's rows).
+struct DeliveryShare {
+  std::string complexity;  // C0..C3
+  int bench = 0, ref = 0;
+  double per_team_game = 0, bench_share = 0, ref_share = 0;
+};
+std::vector<DeliveryShare> delivery_shares(const Comparison& c, const Reference& ref);
 /// All targets of a comparison and how many of them are met: the classes on target and the game
 /// targets together, {met, targets}.
 std::pair<int, int> targets_met(const Comparison& c, const Reference& ref);

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "bench/paper_compare.h"
-#include "bench/stats.h"
 
 namespace rcll::bench {
 
@@ -63,43 +62,36 @@ json action_ref_json(const Comparison::ActionRefRow& a) {
 
 json game_json(const Comparison& c, const Reference& ref) {
   const GameTargets t = game_targets(c, ref);
-  int bench_total = 0, ref_total = 0;
-  for (const auto& [k, n] : c.deliveries) bench_total += n;
-  for (const auto& [k, n] : ref.deliveries) ref_total += n;
   json deliveries = json::object();
-  for (const char* k : {"C0", "C1", "C2", "C3"}) {
-    const int bn = c.deliveries.count(k) ? c.deliveries.at(k) : 0;
-    const int rn = ref.deliveries.count(k) ? ref.deliveries.at(k) : 0;
-    deliveries[k] = {{"bench", bn},
-                     {"bench_per_team_game", number(c.team_games ? static_cast<double>(bn) / c.team_games : 0.0)},
-                     {"bench_share", number(bench_total ? static_cast<double>(bn) / bench_total : 0.0)},
-                     {"reference", rn},
-                     {"reference_share", number(ref_total ? static_cast<double>(rn) / ref_total : 0.0)}};
-  }
+  for (const DeliveryShare& d : delivery_shares(c, ref))
+    deliveries[d.complexity] = {{"bench", d.bench},
+                                {"bench_per_team_game", number(d.per_team_game)},
+                                {"bench_share", number(d.bench_share)},
+                                {"reference", d.ref},
+                                {"reference_share", number(d.ref_share)}};
   return {{"score_mean", {{"bench", number(c.score_mean)}, {"reference", number(ref.score_mean)},
                           {"bench_95", interval(c.score_lo, c.score_hi)}, {"ok", t.score}}},
           {"score_median", {{"bench", number(c.score_median)}, {"reference", number(ref.score_median)}}},
           {"relative_deviation", {{"bench", number(c.score_reldev)}, {"reference", number(ref.score_reldev)}, {"ok", t.reldev}}},
           {"deliveries", deliveries},
           {"c0_production", {{"productions", c.c0_times.size()},
-                             {"median_s", number(stats::summarize(c.c0_times).median)},
+                             {"median_s", number(c.c0_median)},
                              {"share_in_range", number(c.c0_in_range)},
                              {"reference_range_s", json::array({ref.c0_lo, ref.c0_hi})},
                              {"ok", t.c0}}}};
 }
 
 json monitoring_json(const Comparison& c, const Reference& ref) {
-  auto side = [](const Monitoring& m, int goals) {
+  auto side = [&c](const Monitoring& m, bool bench) {
     return json{{"retried_plans", m.retried_plans},
-                {"retried_plans_per_goal", number(goals ? static_cast<double>(m.retried_plans) / goals : 0.0)},
+                {"retried_plans_per_goal", number(per_production_goal(c.rows, m.retried_plans, bench))},
                 {"retried_finished_share", m.retried_plans ? number(m.retried_finished_share) : json(nullptr)},
                 {"stuck_actions", m.stuck},
-                {"stuck_actions_per_goal", number(goals ? static_cast<double>(m.stuck) / goals : 0.0)},
+                {"stuck_actions_per_goal", number(per_production_goal(c.rows, m.stuck, bench))},
                 {"stuck_machine_share", m.stuck ? number(m.stuck_machine_share) : json(nullptr)},
-                {"production_goals", goals}};
+                {"production_goals", production_goals(c.rows, bench)}};
   };
-  return {{"bench", side(c.monitoring, production_goals(c.rows, true))},
-          {"reference", ref.monitoring.given ? side(ref.monitoring, production_goals(c.rows, false)) : json(nullptr)}};
+  return {{"bench", side(c.monitoring, true)}, {"reference", ref.monitoring.given ? side(ref.monitoring, false) : json(nullptr)}};
 }
 
 json targets_json(const Comparison& c, const Reference& ref) {

@@ -206,10 +206,8 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
       }
     f << "," << c.score_reldev << "," << c.c0_in_range << "," << game.met() << "," << all_ok << "," << all;
     // the execution monitoring (report --against's block), per production goal of the point
-    const int goals = production_goals(c.rows, true);
-    auto per_goal = [goals](int n) { return goals ? static_cast<double>(n) / goals : 0.0; };
-    f << "," << per_goal(c.monitoring.retried_plans) << "," << c.monitoring.retried_finished_share << ","
-      << per_goal(c.monitoring.stuck) << "," << c.monitoring.stuck_machine_share << "\n";
+    f << "," << per_production_goal(c.rows, c.monitoring.retried_plans, true) << "," << c.monitoring.retried_finished_share
+      << "," << per_production_goal(c.rows, c.monitoring.stuck, true) << "," << c.monitoring.stuck_machine_share << "\n";
     std::printf("\n");
   }
 }
