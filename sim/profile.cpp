@@ -227,7 +227,7 @@ Profile robotino_2019() {
   // failed goal against PRODUCE-C0's 57.3 s, quick failures as GO-WAIT's 0.6 s) and the rest, which
   // fail 0.38-0.47 of the goals left, as PRODUCE-C0: fitted to that, 0.10 gave PRODUCE-C0 on target
   // on six sets but MOUNT-FIRST-RING -0.15..-0.28 and MOUNT-CAP 0.19-0.39, 43 classes on target of
-  // 54 against 46 at 0.25 (README "What is left"). On eight sets of 20 (seeds 1, 21, 101, ...,
+  // 54 against 46 at 0.25 (docs/calibration.md "What is left"). On eight sets of 20 (seeds 1, 21, 101, ...,
   // 601; before the exploration fixes of 2931e80): 0.10 gave 58 of 72 set-classes on target,
   // 0.25 60; the goals that fetch their base fail 0.46 at 0.10 and 0.61 at 0.25 (report --causes).
   // At the action level [P7s] (`report --against`'s execution monitoring, real setups 1-40): at
