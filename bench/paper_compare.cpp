@@ -55,9 +55,8 @@ Reference paper_reference() {
   r.score_mean = 123;
   r.score_median = 135;
   r.score_reldev = 0.43;
-  r.deliveries = {{"C0", 33}, {"C1", 3}, {"C2", 6}, {"C3", 0}};
-  r.c0_lo = 150;
-  r.c0_hi = 240;
+  r.deliveries = std::map<std::string, int>{{"C0", 33}, {"C1", 3}, {"C2", 6}, {"C3", 0}};
+  r.c0_range = {150.0, 240.0};
   // section 7 "Execution Monitoring": 134 plans with an action retry, 22 % of them succeeded;
   // 422 stuck actions aborted, 83 % of them machine assembly steps
   r.monitoring = {true, 134, 0.22, 422, 0.83};
@@ -129,28 +128,7 @@ Reference load_reference(const std::string& file) {
     r.goals[k] = read_tally(g);
     if (std::find(paper.targets.begin(), paper.targets.end(), k) != paper.targets.end()) r.targets.push_back(k);
   }
-  YamlMap game = root.map_or_empty("game");
-  r.score_mean = game.get<double>("score_mean", 0.0);
-  r.score_median = game.get<double>("score_median", 0.0);
-  r.score_reldev = game.get<double>("score_reldev", 0.0);
-  if (!(r.score_reldev >= 0)) game.fail("score_reldev", "expected a fraction >= 0 (0.43 for 43 %)");
-  if (game.has("deliveries")) {
-    YamlMap d = game.map("deliveries");
-    for (const char* c : {"C0", "C1", "C2", "C3"}) {
-      r.deliveries[c] = d.get<int>(c, 0);
-      if (r.deliveries[c] < 0) d.fail(c, "expected a count >= 0");
-    }
-    d.finish();
-  } else {
-    game.touch("deliveries");
-  }
-  if (game.has("c0_production_s")) {
-    auto v = game.list<double>("c0_production_s");
-    if (v.size() != 2 || !(v[0] >= 0) || !(v[1] >= v[0])) game.fail("c0_production_s", "expected [lo, hi] seconds, 0 <= lo <= hi");
-    r.c0_lo = v[0];
-    r.c0_hi = v[1];
-  }
-  game.finish();
+  read_reference_game(root, r);
   read_reference_actions(root, r);
   read_reference_monitoring(root, r);
   root.finish();
@@ -167,28 +145,11 @@ std::string reference_yaml(const Reference& r) {
                   g.finished, g.failed, g.t_finished, g.t_failed);
     os << b;
   }
-  os << "game:\n";
-  std::snprintf(b, sizeof b, "  score_mean: %g\n  score_median: %g\n  score_reldev: %g\n", r.score_mean, r.score_median,
-                r.score_reldev);
-  os << b;
-  os << "  deliveries: {";
-  bool first = true;
-  for (const auto& [c, n] : r.deliveries) {
-    os << (first ? "" : ", ") << c << ": " << n;
-    first = false;
-  }
-  os << "}\n";
-  std::snprintf(b, sizeof b, "  c0_production_s: [%g, %g]\n", r.c0_lo, r.c0_hi);
-  os << b << reference_actions_yaml(r) << reference_monitoring_yaml(r);
+  os << reference_game_yaml(r) << reference_actions_yaml(r) << reference_monitoring_yaml(r);
   return os.str();
 }
 
 namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 std::string team_of_robot(const std::string& robot) {
   if (robot.rfind("C-", 0) == 0) return "cyan";
   if (robot.rfind("M-", 0) == 0) return "magenta";
@@ -297,24 +258,6 @@ void goal_rows(const Reference& ref, const std::map<std::string, GoalTally>& ben
   }
 }
 
-void game_figures(const Reference& ref, Comparison& c) {
-  if (!c.scores.empty()) {
-    double sum = 0;
-    for (double s : c.scores) sum += s;
-    c.score_mean = sum / static_cast<double>(c.scores.size());
-    c.score_median = median(c.scores);
-    double var = 0;
-    for (double s : c.scores) var += (s - c.score_mean) * (s - c.score_mean);
-    const double sd = c.scores.size() > 1 ? std::sqrt(var / static_cast<double>(c.scores.size() - 1)) : 0.0;
-    c.score_reldev = c.score_mean != 0 ? sd / std::fabs(c.score_mean) : 0.0;
-  }
-  if (!c.c0_times.empty()) {
-    c.c0_median = median(c.c0_times);
-    int in = 0;
-    for (double t : c.c0_times) in += t >= ref.c0_lo && t <= ref.c0_hi;
-    c.c0_in_range = static_cast<double>(in) / static_cast<double>(c.c0_times.size());
-  }
-}
 }  // namespace
 
 namespace {
@@ -407,36 +350,6 @@ std::pair<int, int> classes_on_target(const Comparison& c) {
   return {ok, targets};
 }
 
-GameTargets game_targets(const Comparison& c, const Reference& ref) {
-  GameTargets t;
-  t.score = std::fabs(c.score_mean - ref.score_mean) <= 30;
-  t.reldev = c.score_reldev >= 0.30 && c.score_reldev <= 0.60;
-  t.c0 = c.c0_in_range > 0.5;
-  return t;
-}
-
-std::vector<DeliveryShare> delivery_shares(const Comparison& c, const Reference& ref) {
-  int bench_total = 0, ref_total = 0;
-  for (const auto& [k, n] : c.deliveries) bench_total += n;
-  for (const auto& [k, n] : ref.deliveries) ref_total += n;
-  std::vector<DeliveryShare> out;
-  for (const char* k : {"C0", "C1", "C2", "C3"}) {
-    DeliveryShare d{k};
-    d.bench = c.deliveries.count(k) ? c.deliveries.at(k) : 0;
-    d.ref = ref.deliveries.count(k) ? ref.deliveries.at(k) : 0;
-    d.per_team_game = c.team_games ? static_cast<double>(d.bench) / c.team_games : 0.0;
-    d.bench_share = bench_total ? static_cast<double>(d.bench) / bench_total : 0.0;
-    d.ref_share = ref_total ? static_cast<double>(d.ref) / ref_total : 0.0;
-    out.push_back(d);
-  }
-  return out;
-}
-
-std::pair<int, int> targets_met(const Comparison& c, const Reference& ref) {
-  const auto [ok, targets] = classes_on_target(c);
-  return {ok + game_targets(c, ref).met(), targets + GameTargets::kCount};
-}
-
 namespace {
 // One goal class's line of the table: counts, rates and times of bench and reference, the
 // deltas and verdict, the bench's over-games interval and the reference's Wilson interval.
@@ -492,34 +405,7 @@ std::string format_comparison(const Comparison& c, const Reference& ref) {
     os << b;
   }
   os << "\n\n" << format_monitoring(c, ref) << format_action_refs(c, ref);
-  os << "game figures        bench        " << ref.name << "\n";
-  const GameTargets game = game_targets(c, ref);
-  std::snprintf(b, sizeof b, "score mean          %7.1f      %7.1f   %s", c.score_mean, ref.score_mean,
-                game.score ? "ok (within 30)" : "MISS (target within 30)");
-  os << b;
-  if (c.score_lo >= 0) {
-    std::snprintf(b, sizeof b, "   bench 95 %% over games %.1f..%.1f", c.score_lo, c.score_hi);
-    os << b;
-  }
-  os << "\n";
-  std::snprintf(b, sizeof b, "score median        %7.1f      %7.1f\n", c.score_median, ref.score_median);
-  os << b;
-  std::snprintf(b, sizeof b, "relative deviation  %6.0f %%     %6.0f %%   %s\n", 100 * c.score_reldev, 100 * ref.score_reldev,
-                game.reldev ? "ok (30..60 %)" : "MISS (target 30..60 %)");
-  os << b;
-  for (const DeliveryShare& d : delivery_shares(c, ref)) {
-    std::snprintf(b, sizeof b, "deliveries %s       %5.2f/game %3.0f %%   %3d total %3.0f %%\n", d.complexity.c_str(),
-                  d.per_team_game, 100.0 * d.bench_share, d.ref, 100.0 * d.ref_share);
-    os << b;
-  }
-  std::snprintf(b, sizeof b, "C0 production       median %.0f s (%zu), %.0f %% in %.0f..%.0f s   mostly %.0f..%.0f s   %s\n",
-                c.c0_median, c.c0_times.size(), 100 * c.c0_in_range, ref.c0_lo, ref.c0_hi, ref.c0_lo, ref.c0_hi,
-                game.c0 ? "ok" : "MISS (target: most in range)");
-  os << b;
-  const auto [met, all] = targets_met(c, ref);
-  std::snprintf(b, sizeof b, "targets met: %d of %d (goal classes %d of %d, game figures %d of %d)\n", met, all, ok,
-                targets, game.met(), GameTargets::kCount);
-  os << b;
+  os << format_game_figures(c, ref);
   return os.str();
 }
 

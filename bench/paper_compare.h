@@ -6,7 +6,7 @@
 //   goals:                     # per goal class (paper names; MOUNT-CAP = PRODUCE-CX,
 //     FILL-CAP: {finished: 108, failed: 113, time_finished: 7152.17, time_failed: 3474.16}
 //     ...                      # DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS)
-//   game:
+//   game:                      # each figure optional: one left out is shown, not judged
 //     score_mean: 123          # points per game of the team
 //     score_median: 135
 //     score_reldev: 0.43       # standard deviation / mean of the score per game
@@ -24,6 +24,7 @@
 // `rcll-bench report --print-reference` writes the paper's numbers in that format.
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,9 +52,10 @@ struct Reference {
   std::vector<std::string> order;              // goal classes in table order
   std::map<std::string, GoalTally> goals;      // by reference class name
   std::vector<std::string> targets;            // classes with the fidelity targets
-  double score_mean = 0, score_median = 0, score_reldev = 0;
-  std::map<std::string, int> deliveries;       // C0..C3 over all games
-  double c0_lo = 0, c0_hi = 0;                 // most C0 productions lie in [lo, hi] s
+  // The game figures (`game:`); a team's file may leave any out (not judged then, not 0).
+  std::optional<double> score_mean, score_median, score_reldev;
+  std::optional<std::map<std::string, int>> deliveries;   // C0..C3 over all games
+  std::optional<std::pair<double, double>> c0_range;      // most C0 productions lie in [lo, hi] s
   std::vector<std::string> action_order;       // the reference's own actions (none in the paper's)
   std::map<std::string, GoalTally> actions;    // by action name: finished = executed successfully
   Monitoring monitoring;                       // the paper's: 134 plans with a retry, 22 % finished; 422 stuck, 83 % machine steps
@@ -173,13 +175,20 @@ std::string reference_monitoring_yaml(const Reference& r);
 Comparison compare(const std::vector<Report>& reports, const Reference& ref);
 /// The target classes of a comparison and how many of them are on target: {on target, targets}.
 std::pair<int, int> classes_on_target(const Comparison& c);
+/// A game target's verdict; None when the reference gives no number to judge by.
+enum class Verdict { None, Ok, Miss };
 /// The three game-level targets of a comparison: the score mean within 30 of the
-/// reference's, the score's relative deviation within 30..60 %, and most (over half) of the
-/// delivered C0s produced within the reference's C0 range (none delivered: a miss).
+/// reference's; the score's relative deviation within the 30..60 % around the paper's
+/// 43 %, scaled to the reference's own deviation (exactly 30..60 % against the paper; 14..28 %
+/// against a team's 20 %); and most (over half) of the delivered C0s produced within the
+/// reference's C0 range (none delivered: a miss). Each is judged only when the reference has its
+/// figure (bench/game_figures.cpp).
 struct GameTargets {
-  bool score = false, reldev = false, c0 = false;
-  static constexpr int kCount = 3;
-  int met() const { return int(score) + int(reldev) + int(c0); }
+  static constexpr double kScoreBand = 30, kPaperReldev = 0.43, kReldevLo = 0.30, kReldevHi = 0.60;
+  Verdict score = Verdict::None, reldev = Verdict::None, c0 = Verdict::None;
+  double reldev_lo = 0, reldev_hi = 0;  // the deviation's band (with a reference deviation)
+  int met() const { return (score == Verdict::Ok) + (reldev == Verdict::Ok) + (c0 == Verdict::Ok); }
+  int count() const { return (score != Verdict::None) + (reldev != Verdict::None) + (c0 != Verdict::None); }
 };
 GameTargets game_targets(const Comparison& c, const Reference& ref);
 /// The deliveries of one complexity: the bench's count, per team-game and share of all its
@@ -194,6 +203,12 @@ std::vector<DeliveryShare> delivery_shares(const Comparison& c, const Reference&
 /// targets together, {met, targets}.
 std::pair<int, int> targets_met(const Comparison& c, const Reference& ref);
 std::string format_comparison(const Comparison& c, const Reference& ref);
+/// The game level (bench/game_figures.cpp): the reference's `game:` section read and written, the
+/// bench's score and C0 figures computed, and their lines with the targets met.
+void read_reference_game(domain::YamlMap& root, Reference& r);
+std::string reference_game_yaml(const Reference& r);
+void game_figures(const Reference& ref, Comparison& c);
+std::string format_game_figures(const Comparison& c, const Reference& ref);
 
 /// One set of games of `report --against` (a run_dir argument) and its own comparison.
 struct SetColumn {

@@ -60,6 +60,10 @@ json action_ref_json(const Comparison::ActionRefRow& a) {
           {"ok", a.ok}};
 }
 
+// a game target's verdict: true, false, or null where the reference gives no figure to judge by
+json verdict_json(Verdict v) { return v == Verdict::None ? json(nullptr) : json(v == Verdict::Ok); }
+json optional_json(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
+
 json game_json(const Comparison& c, const Reference& ref) {
   const GameTargets t = game_targets(c, ref);
   json deliveries = json::object();
@@ -67,18 +71,21 @@ json game_json(const Comparison& c, const Reference& ref) {
     deliveries[d.complexity] = {{"bench", d.bench},
                                 {"bench_per_team_game", number(d.per_team_game)},
                                 {"bench_share", number(d.bench_share)},
-                                {"reference", d.ref},
-                                {"reference_share", number(d.ref_share)}};
-  return {{"score_mean", {{"bench", number(c.score_mean)}, {"reference", number(ref.score_mean)},
-                          {"bench_95", interval(c.score_lo, c.score_hi)}, {"ok", t.score}}},
-          {"score_median", {{"bench", number(c.score_median)}, {"reference", number(ref.score_median)}}},
-          {"relative_deviation", {{"bench", number(c.score_reldev)}, {"reference", number(ref.score_reldev)}, {"ok", t.reldev}}},
+                                {"reference", ref.deliveries ? json(d.ref) : json(nullptr)},
+                                {"reference_share", ref.deliveries ? number(d.ref_share) : json(nullptr)}};
+  json reldev{{"bench", number(c.score_reldev)}, {"reference", optional_json(ref.score_reldev)}, {"ok", verdict_json(t.reldev)}};
+  if (t.reldev != Verdict::None) reldev["target_range"] = json::array({number(t.reldev_lo), number(t.reldev_hi)});
+  return {{"score_mean", {{"bench", number(c.score_mean)}, {"reference", optional_json(ref.score_mean)},
+                          {"bench_95", interval(c.score_lo, c.score_hi)}, {"ok", verdict_json(t.score)}}},
+          {"score_median", {{"bench", number(c.score_median)}, {"reference", optional_json(ref.score_median)}}},
+          {"relative_deviation", reldev},
           {"deliveries", deliveries},
           {"c0_production", {{"productions", c.c0_times.size()},
                              {"median_s", number(c.c0_median)},
-                             {"share_in_range", number(c.c0_in_range)},
-                             {"reference_range_s", json::array({ref.c0_lo, ref.c0_hi})},
-                             {"ok", t.c0}}}};
+                             {"share_in_range", ref.c0_range ? number(c.c0_in_range) : json(nullptr)},
+                             {"reference_range_s", ref.c0_range ? json::array({ref.c0_range->first, ref.c0_range->second})
+                                                                : json(nullptr)},
+                             {"ok", verdict_json(t.c0)}}}};
 }
 
 json monitoring_json(const Comparison& c, const Reference& ref) {
@@ -102,7 +109,7 @@ json targets_json(const Comparison& c, const Reference& ref) {
           {"classes_on_target", ok},
           {"classes", classes},
           {"game_figures_met", game_targets(c, ref).met()},
-          {"game_figures", GameTargets::kCount}};
+          {"game_figures", game_targets(c, ref).count()}};
 }
 }  // namespace
 

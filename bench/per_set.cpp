@@ -37,7 +37,7 @@ void summary_rows(std::ostringstream& os, const std::vector<SetColumn>& sets, co
     GameTargets game;
   };
   std::vector<Verdicts> v;
-  int classes_ok = 0, classes = 0, game_ok = 0, all_ok = 0, all = 0;
+  int classes_ok = 0, classes = 0, game_ok = 0, game_all = 0, all_ok = 0, all = 0;
   for (const auto& s : sets) {
     const auto [ok, n] = classes_on_target(s.c);
     const auto [met, targets] = targets_met(s.c, ref);
@@ -45,19 +45,26 @@ void summary_rows(std::ostringstream& os, const std::vector<SetColumn>& sets, co
     classes_ok += ok;
     classes += n;
     game_ok += v.back().game.met();
+    game_all += v.back().game.count();
     all_ok += met;
     all += targets;
   }
   row("on target", [&](std::size_t k) { return text(std::to_string(v[k].ok) + "/" + std::to_string(v[k].n) + " "); },
       " " + std::to_string(classes_ok) + " of " + std::to_string(classes));
-  row("score mean", [&](std::size_t k) { return figure(sets[k].c.score_mean, 1, "", v[k].game.score); }, "");
-  row("rel. deviation", [&](std::size_t k) { return figure(100 * sets[k].c.score_reldev, 0, " %", v[k].game.reldev); }, "");
-  char c0_head[32];
-  std::snprintf(c0_head, sizeof c0_head, "C0 in %.0f..%.0f s", ref.c0_lo, ref.c0_hi);
-  row(c0_head, [&](std::size_t k) { return figure(100 * sets[k].c.c0_in_range, 0, " %", v[k].game.c0); }, "");
+  // a figure the reference does not give is shown unmarked: nothing to miss
+  row("score mean", [&](std::size_t k) { return figure(sets[k].c.score_mean, 1, "", v[k].game.score != Verdict::Miss); }, "");
+  row("rel. deviation",
+      [&](std::size_t k) { return figure(100 * sets[k].c.score_reldev, 0, " %", v[k].game.reldev != Verdict::Miss); }, "");
+  if (ref.c0_range) {
+    char c0_head[32];
+    std::snprintf(c0_head, sizeof c0_head, "C0 in %.0f..%.0f s", ref.c0_range->first, ref.c0_range->second);
+    row(c0_head, [&](std::size_t k) { return figure(100 * sets[k].c.c0_in_range, 0, " %", v[k].game.c0 != Verdict::Miss); }, "");
+  } else {
+    row("C0 median", [&](std::size_t k) { return figure(sets[k].c.c0_median, 0, " s", true); }, "");
+  }
   row("targets met", [&](std::size_t k) { return text(std::to_string(v[k].met) + "/" + std::to_string(v[k].all) + " "); },
       " " + std::to_string(all_ok) + " of " + std::to_string(all) + " (game figures " + std::to_string(game_ok) + " of " +
-          std::to_string(static_cast<int>(sets.size()) * GameTargets::kCount) + ")");
+          std::to_string(game_all) + ")");
 }
 }  // namespace
 
@@ -65,10 +72,15 @@ std::string format_per_set(const std::vector<SetColumn>& sets, const Reference& 
   if (sets.empty()) return "";
   std::ostringstream os;
   char b[256];
+  // the deviation's band is the reference's (game_targets): 30..60 % against the paper
+  const GameTargets band = game_targets(sets[0].c, ref);
+  char reldev[48] = "relative deviation not judged";
+  if (band.reldev != Verdict::None)
+    std::snprintf(reldev, sizeof reldev, "relative deviation %.0f..%.0f %%", 100 * band.reldev_lo, 100 * band.reldev_hi);
   os << "per set: each run_dir on its own (d-rate of each target class; * a miss: |d-rate| > 0.12 or\n"
         " t-ratio outside 0.75..1.33; spread: the highest set's failure rate minus the lowest's, over\n"
         " the sets with goals of the class; game figures, * a miss: score mean within 30 of the\n"
-        " reference's, relative deviation 30..60 %, most C0 productions in range; last column: the sum)\n";
+        " reference's, " << reldev << ", most C0 productions in range; last column: the sum)\n";
   std::snprintf(b, sizeof b, "%-17s |", "goal class");
   os << b;
   for (std::size_t i = 0; i < sets.size(); ++i) {

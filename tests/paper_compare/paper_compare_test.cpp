@@ -176,8 +176,9 @@ TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
   EXPECT_EQ(r.order, paper_reference().order);
   EXPECT_EQ(r.goals.at("FILL-RS").failed, 88);
   EXPECT_NEAR(r.goals.at("FILL-RS").t_finished, 8576.59, 1e-9);
-  EXPECT_DOUBLE_EQ(r.score_median, 135);
-  EXPECT_DOUBLE_EQ(r.c0_hi, 240);
+  EXPECT_EQ(r.score_median, std::optional<double>(135));
+  ASSERT_TRUE(r.c0_range);
+  EXPECT_DOUBLE_EQ(r.c0_range->second, 240);
   EXPECT_EQ(r.targets.size(), 9u);
   const std::string bad = (dir / "rcll-paper-ref-bad.yaml").string();
   auto refusal = [&bad](const std::string& text) {  // "" when it loaded
@@ -263,24 +264,94 @@ TEST(PaperCompare, GameTargetsAtTheirEdges) {
   c.score_reldev = 0.30;
   c.c0_in_range = 0.51;
   GameTargets g = game_targets(c, p);
-  EXPECT_TRUE(g.score && g.reldev && g.c0);
+  EXPECT_EQ(g.score, Verdict::Ok);
+  EXPECT_EQ(g.reldev, Verdict::Ok);
+  EXPECT_EQ(g.c0, Verdict::Ok);
+  EXPECT_EQ(g.count(), 3);
   EXPECT_EQ(g.met(), 3);
   c.score_mean = 153;
   c.score_reldev = 0.60;
-  EXPECT_TRUE(game_targets(c, p).score);
-  EXPECT_TRUE(game_targets(c, p).reldev);
+  EXPECT_EQ(game_targets(c, p).score, Verdict::Ok);
+  EXPECT_EQ(game_targets(c, p).reldev, Verdict::Ok);
   c.score_mean = 92.9;
-  EXPECT_FALSE(game_targets(c, p).score);
+  EXPECT_EQ(game_targets(c, p).score, Verdict::Miss);
   c.score_mean = 153.1;
-  EXPECT_FALSE(game_targets(c, p).score);
+  EXPECT_EQ(game_targets(c, p).score, Verdict::Miss);
   c.score_reldev = 0.61;
-  EXPECT_FALSE(game_targets(c, p).reldev);
+  EXPECT_EQ(game_targets(c, p).reldev, Verdict::Miss);
   c.score_reldev = 0.29;
-  EXPECT_FALSE(game_targets(c, p).reldev);
+  EXPECT_EQ(game_targets(c, p).reldev, Verdict::Miss);
   c.c0_in_range = 0.5;  // half is not most
-  EXPECT_FALSE(game_targets(c, p).c0);
+  EXPECT_EQ(game_targets(c, p).c0, Verdict::Miss);
   c.c0_in_range = 0;  // no C0 delivered
   EXPECT_EQ(game_targets(c, p).met(), 0);
+}
+
+// Tests a team's reference that gives some game figures or none: a figure it leaves out is shown
+// ("-"), not judged and not among the targets (it was judged against 0: "score mean 0.0 MISS",
+// "0 % in 0..0 s MISS", and a deviation of 0 % "ok (30..60 %)"); the deviation's band follows the
+// reference's own deviation (the 30..60 % around the paper's 43 %); the file written back
+// keeps what was given; a negative score is refused with file, line and key.
+TEST(PaperCompare, GameFiguresTheReferenceLeavesOut) {
+  const auto dir = rcll_test::scratch_root();
+  const std::string f = (dir / "rcll-ref-no-game.yaml").string();
+  std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 10, failed: 10, time_finished: 600, time_failed: 300}\n";
+  const Reference none = load_reference(f);
+  EXPECT_FALSE(none.score_mean || none.score_median || none.score_reldev || none.deliveries || none.c0_range);
+  const Comparison c = compare({fixture()}, none);
+  EXPECT_GT(c.c0_times.size(), 0u) << "the fixture has C0 productions to show";
+  const GameTargets g = game_targets(c, none);
+  EXPECT_EQ(g.count(), 0);
+  EXPECT_EQ(g.met(), 0);
+  const auto [classes_ok, classes] = classes_on_target(c);
+  EXPECT_EQ(targets_met(c, none), std::make_pair(classes_ok, classes)) << "only the classes are targets";
+  const std::string t = format_comparison(c, none);
+  EXPECT_NE(t.find("      -   no target (not in the reference)"), std::string::npos) << t;
+  EXPECT_EQ(t.find("MISS (target within 30)"), std::string::npos) << t;
+  EXPECT_EQ(t.find("0..0 s"), std::string::npos) << t;
+  EXPECT_EQ(t.find("ok (30..60 %)"), std::string::npos) << t;
+  char c0[64];
+  std::snprintf(c0, sizeof c0, "C0 production       median %.0f s (%zu)   -   no target", c.c0_median, c.c0_times.size());
+  EXPECT_NE(t.find(c0), std::string::npos) << t;
+  EXPECT_NE(t.find("game figures 0 of 0)"), std::string::npos) << t;
+  const nlohmann::json j = comparison_json(c, none);
+  EXPECT_TRUE(j["game"]["score_mean"]["ok"].is_null()) << j["game"].dump();
+  EXPECT_TRUE(j["game"]["score_mean"]["reference"].is_null());
+  EXPECT_TRUE(j["game"]["c0_production"]["reference_range_s"].is_null());
+  EXPECT_TRUE(j["game"]["deliveries"]["C0"]["reference"].is_null());
+  EXPECT_EQ(j["targets"]["game_figures"], 0);
+  EXPECT_EQ(reference_yaml(none).find("game:"), std::string::npos) << reference_yaml(none);
+  const std::string per_set = format_per_set({{"a", c}}, none);
+  EXPECT_NE(per_set.find("relative deviation not judged"), std::string::npos) << per_set;
+  EXPECT_EQ(per_set.find("C0 in "), std::string::npos) << per_set;
+  EXPECT_NE(per_set.find("\nC0 median"), std::string::npos) << per_set;
+  // a team with a steadier score: 20 %, so its band is 14..28 %, not the paper's 30..60 %
+  std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 10, failed: 10, time_finished: 600}\ngame:\n  score_reldev: 0.20\n";
+  const Reference steady = load_reference(f);
+  Comparison s;
+  s.score_reldev = 0.25;
+  GameTargets gs = game_targets(s, steady);
+  EXPECT_EQ(gs.reldev, Verdict::Ok);
+  EXPECT_EQ(gs.score, Verdict::None);
+  EXPECT_EQ(gs.count(), 1);
+  EXPECT_NEAR(gs.reldev_lo, 0.20 * 30 / 43, 1e-12);
+  EXPECT_NEAR(gs.reldev_hi, 0.20 * 60 / 43, 1e-12);
+  s.score_reldev = 0.35;
+  EXPECT_EQ(game_targets(s, steady).reldev, Verdict::Miss) << "inside the paper's band, outside the team's";
+  EXPECT_EQ(game_targets(s, paper_reference()).reldev, Verdict::Ok);
+  EXPECT_NE(format_comparison(compare({fixture()}, steady), steady).find("14..28 %)"), std::string::npos);
+  std::ofstream back_file(dir / "rcll-ref-back.yaml");
+  back_file << reference_yaml(steady);
+  back_file.close();
+  const Reference back = load_reference((dir / "rcll-ref-back.yaml").string());
+  EXPECT_EQ(back.score_reldev, std::optional<double>(0.20));
+  EXPECT_FALSE(back.score_mean || back.c0_range || back.deliveries);
+  std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 1, time_finished: 60}\ngame:\n  score_mean: -5\n";
+  const std::string m = rcll_test::refusal_of([&] { load_reference(f); });
+  EXPECT_NE(m.find("rcll-ref-no-game.yaml:4:"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'game.score_mean'"), std::string::npos) << m;
+  std::remove(f.c_str());
+  std::filesystem::remove(dir / "rcll-ref-back.yaml");
 }
 
 // Tests the per-set table of `report --against` with several run_dirs: set 1 is the fixture,
@@ -334,9 +405,9 @@ TEST(PaperCompare, PerSetColumns) {
   // the game figures per set, a miss marked, and all targets met per set and summed
   const GameTargets g1 = game_targets(one, p), g2 = game_targets(two, p);
   char cell[32];
-  std::snprintf(cell, sizeof cell, "%.0f %%%c", 100 * one.score_reldev, g1.reldev ? ' ' : '*');
+  std::snprintf(cell, sizeof cell, "%.0f %%%c", 100 * one.score_reldev, g1.reldev == Verdict::Ok ? ' ' : '*');
   EXPECT_NE(line("rel. deviation").find(cell), std::string::npos) << t;
-  std::snprintf(cell, sizeof cell, "%.0f %%%c", 100 * two.c0_in_range, g2.c0 ? ' ' : '*');
+  std::snprintf(cell, sizeof cell, "%.0f %%%c", 100 * two.c0_in_range, g2.c0 == Verdict::Ok ? ' ' : '*');
   EXPECT_NE(line("C0 in 150..240 s").find(cell), std::string::npos) << t;
   const std::string met = line("targets met");
   EXPECT_NE(met.find(std::to_string(ok_one + g1.met()) + "/" + std::to_string(n + 3)), std::string::npos) << met;
@@ -396,9 +467,11 @@ TEST(PaperCompare, JsonCarriesTheTablesNumbers) {
   const GameTargets g = game_targets(c, p);
   EXPECT_NEAR(j["game"]["score_mean"]["bench"].get<double>(), c.score_mean, 1e-12);
   EXPECT_EQ(j["game"]["score_mean"]["reference"], 123.0);
-  EXPECT_EQ(j["game"]["score_mean"]["ok"], g.score);
-  EXPECT_EQ(j["game"]["relative_deviation"]["ok"], g.reldev);
-  EXPECT_EQ(j["game"]["c0_production"]["ok"], g.c0);
+  ASSERT_EQ(g.count(), 3) << "the paper gives every game figure";
+  EXPECT_EQ(j["game"]["score_mean"]["ok"], g.score == Verdict::Ok);
+  EXPECT_EQ(j["game"]["relative_deviation"]["ok"], g.reldev == Verdict::Ok);
+  EXPECT_EQ(j["game"]["relative_deviation"]["target_range"], nlohmann::json::array({0.30, 0.60}));
+  EXPECT_EQ(j["game"]["c0_production"]["ok"], g.c0 == Verdict::Ok);
   EXPECT_EQ(j["game"]["c0_production"]["productions"], c.c0_times.size());
   EXPECT_EQ(j["game"]["deliveries"]["C0"]["reference"], 33);
   EXPECT_EQ(j["game"]["deliveries"]["C0"]["bench"], c.deliveries.count("C0") ? c.deliveries.at("C0") : 0);
