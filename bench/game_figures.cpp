@@ -45,7 +45,9 @@ void read_reference_game(domain::YamlMap& root, Reference& r) {
   r.score_reldev.reset();
   if (game.has("score_reldev")) {
     r.score_reldev = game.get<double>("score_reldev");
-    if (!(*r.score_reldev >= 0)) game.fail("score_reldev", "expected a fraction >= 0 (0.43 for 43 %)");
+    // standard deviation / mean: above 3 (300 %) it is a percentage written as a number
+    if (!(*r.score_reldev >= 0 && *r.score_reldev <= 3))
+      game.fail("score_reldev", "expected a fraction in 0..3 (0.43 for 43 %)");
   }
   r.deliveries.reset();
   if (game.has("deliveries")) {

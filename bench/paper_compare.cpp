@@ -126,8 +126,10 @@ Reference load_reference(const std::string& file) {
     YamlMap g = goals.map(k);
     r.order.push_back(k);
     r.goals[k] = read_tally(g);
+    if (r.goals[k].n() == 0) goals.fail(k, "a class without finished or failed goals has no rate or time to compare (leave it out)");
     if (std::find(paper.targets.begin(), paper.targets.end(), k) != paper.targets.end()) r.targets.push_back(k);
   }
+  if (r.order.empty()) root.fail("goals", "expected at least one goal class");
   read_reference_game(root, r);
   read_reference_actions(root, r);
   read_reference_monitoring(root, r);

@@ -193,6 +193,15 @@ TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
   EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:3:"), std::string::npos) << m;
   EXPECT_NE(m.find("key 'goals.PRODUCE-CO': no goal class of the bench is called that"), std::string::npos) << m;
   EXPECT_NE(m.find("PRODUCE-C0"), std::string::npos) << "names the known classes: " << m;
+  // nothing to compare: no class at all, a class without goals; a deviation written in per cent
+  m = refusal("goals: {}\n");
+  EXPECT_NE(m.find("key 'goals': expected at least one goal class"), std::string::npos) << m;
+  m = refusal("goals:\n  FILL-CAP: {finished: 3, time_finished: 10}\n  DELIVER: {finished: 0, failed: 0, time_finished: 0}\n");
+  EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'goals.DELIVER': a class without finished or failed goals"), std::string::npos) << m;
+  m = refusal("goals:\n  FILL-CAP: {finished: 3, time_finished: 10}\ngame:\n  score_reldev: 43\n");
+  EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:4:"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'game.score_reldev': expected a fraction in 0..3 (0.43 for 43 %)"), std::string::npos) << m;
   std::ofstream(bad) << "goals:\n  MOUNT-CAP: {finished: 3, time_finished: 10}\n  DISCARD: {finished: 1, time_finished: 9}\n";
   EXPECT_EQ(load_reference(bad).goals.size(), 2u) << "the paper's names of bench classes are taken";
   std::remove(f.c_str());
