@@ -339,7 +339,16 @@ int cmd_report_args(const ReportArgs& r) {
                  r.json_out.empty() ? "give it a file name" : "give --against too");
     return kExitBadInput;
   }
-  if (r.print_reference) return std::fputs(reference_yaml(paper_reference()).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
+  if (r.print_reference) {  // the paper's numbers, or a team's file read and checked (a script's check before its games)
+    Reference ref;
+    try {
+      ref = r.against.empty() || r.against == "paper" ? paper_reference() : load_reference(r.against);
+    } catch (const domain::InputError& e) {
+      std::fprintf(stderr, "rcll-bench: %s\n", e.what());
+      return kExitBadInput;
+    }
+    return std::fputs(reference_yaml(ref).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
+  }
   if (r.dirs.empty()) {  // (--against and --causes printed empty tables of 0 runs)
     std::fprintf(stderr, "rcll-bench report: expected a run directory (or several, or a folder of runs)\n");
     return kExitBadInput;
@@ -370,7 +379,9 @@ void add_report_command(CLI::App& app, Selected& selected) {
   report->add_option("--against", r->against,
                      "'paper' (Figure 6 and section 7 of the 2019 CX paper) or a reference YAML of a team's own "
                      "numbers: goal classes and game figures side by side with deltas");
-  report->add_flag("--print-reference", r->print_reference, "print the paper's numbers in the reference-file format");
+  report->add_flag("--print-reference", r->print_reference,
+                   "print the paper's numbers in the reference-file format (with --against FILE: that file's, read "
+                   "and checked: a bad one is exit 2 with file, line and key)");
   report->add_flag("--force", r->force, "go on when game.lcmlog does not match the report's log_sha256");
   report->add_flag("--causes", r->causes,
                    "then why the goals of each class failed: per cause (the failed action and its error, or the "

@@ -4,7 +4,8 @@
 # setup, then the comparison with the paper; --sets S (S sets, each on its own in the report);
 # --set in every game and --causes in the report; that a missing or empty DIR, a DIR with a bad
 # refbox game report and a bad --set are refused (exit 2) before any game; and that a game that
-# fails is named, the others reported, and the script exits 1; --layouts EXPORT (a mongoexport of
+# fails is named, the others reported, and the script exits 1; a bad --against FILE is refused
+# before any game; --layouts EXPORT (a mongoexport of
 # several reports) plays its games split into OUT/setups, and a bad document is refused; --held-out
 # plays its six sets (real and generated), and a preset with other set choices is refused.
 #   fidelity_layouts_test.sh SOURCE_DIR BIN_DIR
@@ -51,6 +52,11 @@ scripts/fidelity-check scenarios/robocup-2019.yaml 1 --set sim.profile.machines.
 set -e
 [ $rc3 -eq 2 ] && grep -q "key 'sim.profile.machines.stuck_dispense_p'" "$tmp/e4" || fail "bad --set: exit $rc3, $(cat "$tmp/e4")"
 [ ! -e "$tmp/o4" ] || fail "a bad --set made its output folder"
+# a team's reference file that cannot be read is refused before any game (it was found after them all)
+printf 'goals:\n  FILL-CAP: {finished: 3, time_finished: 10}\ngame:\n  score_reldev: 43\n' > "$tmp/my ref.yaml"
+rc=0; scripts/fidelity-check scenarios/robocup-2019.yaml 1 --against "$tmp/my ref.yaml" --out "$tmp/o8" 2> "$tmp/e8" || rc=$?
+[ $rc -eq 2 ] && grep -q "my ref.yaml:4:.*key 'game.score_reldev'" "$tmp/e8" || fail "bad --against: exit $rc, $(cat "$tmp/e8")"
+[ ! -e "$tmp/o8" ] || fail "a bad --against made its output folder"
 [ $rc1 -eq 2 ] && grep -q "no such directory" "$tmp/e2" || fail "missing DIR: exit $rc1, $(cat "$tmp/e2")"
 [ $rc2 -eq 2 ] && grep -q "no refbox game report" "$tmp/e3" || fail "empty DIR: exit $rc2, $(cat "$tmp/e3")"
 [ ! -e "$tmp/o2" ] && [ ! -e "$tmp/o3" ] || fail "a refused run made its output folder"
