@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <iterator>
 
@@ -47,7 +48,12 @@ Dist read_dist(YamlMap& m, const std::string& key, const Dist& def) {
     return Dist::fixed(v);
   }
   YamlMap d = m.map(key);
-  const std::string kind = d.get<std::string>("dist");
+  // without `dist`: the profile's own distribution, the parameters given here changed (a
+  // recalibration's `duration: {mean: 20}` keeps the shape, sd and min it had)
+  const bool inherit = !d.has("dist");
+  static const char* const kKindNames[] = {"fixed", "uniform", "lognormal", "normal"};
+  const std::string kind = inherit ? kKindNames[static_cast<int>(def.kind)] : d.get<std::string>("dist");
+  auto num = [&](const char* k, double profile_value) { return inherit && !d.has(k) ? profile_value : d.get<double>(k); };
   // a key of another distribution (lo/hi for min/max, sd of a uniform) is named before a missing one
   const std::vector<std::string> allowed = kind == "fixed"     ? std::vector<std::string>{"dist", "value"}
                                            : kind == "uniform" ? std::vector<std::string>{"dist", "max", "min"}
@@ -60,25 +66,29 @@ Dist read_dist(YamlMap& m, const std::string& key, const Dist& def) {
         d.fail(k, "unknown key for a " + kind + " distribution (known here: " + known + ")");
   Dist r;
   if (kind == "fixed") {
-    r = Dist::fixed(d.get<double>("value"));
+    r = Dist::fixed(num("value", def.mean));
     if (!(r.mean >= 0)) d.fail("value", "expected a duration >= 0 s");
   } else if (kind == "uniform") {
-    double a = d.get<double>("min"), b = d.get<double>("max");
+    double a = num("min", def.min), b = num("max", def.max);
     if (!(a >= 0)) d.fail("min", "expected a duration >= 0 s (a uniform distribution must not produce negative times)");
     if (!(b >= a)) d.fail("max", "expected max >= min");
     r = Dist::uniform(a, b);
   } else if (kind == "lognormal") {
-    double mean = d.get<double>("mean"), sd = d.get<double>("sd"), off = d.get<double>("min", 0.0);
+    double mean = num("mean", def.mean), sd = num("sd", def.sd), off = inherit ? num("min", def.min) : d.get<double>("min", 0.0);
     if (!(off >= 0)) d.fail("min", "expected an offset >= 0 s (a lognormal shifted below 0 produces negative times)");
-    if (!(mean > off)) d.fail("mean", "expected a mean above min (" + std::to_string(off) + " s)");
+    if (!(mean > off)) {
+      char b[64];
+      std::snprintf(b, sizeof b, "expected a mean above min (%g s)", off);
+      d.fail("mean", b);
+    }
     if (!(sd >= 0)) d.fail("sd", "expected a standard deviation >= 0");
     r = Dist::lognormal(mean, sd, off);
   } else if (kind == "normal") {
-    double mean = d.get<double>("mean"), sd = d.get<double>("sd");
+    double mean = num("mean", def.mean), sd = num("sd", def.sd);
     if (!(sd >= 0)) d.fail("sd", "expected a standard deviation >= 0");
-    if (!d.has("min"))
+    if (!inherit && !d.has("min"))
       d.fail("min", "a normal distribution can produce negative times: give a truncation min >= 0 (or use lognormal)");
-    double lo = d.get<double>("min");
+    double lo = num("min", def.min);
     if (!(lo >= 0)) d.fail("min", "a normal distribution truncated below 0 can produce negative times: expected min >= 0");
     if (!(mean >= lo)) d.fail("mean", "expected a mean >= min");
     r = Dist{Dist::Kind::Normal, mean, sd, lo, 0};

@@ -143,6 +143,41 @@ TEST(Profile, BadParametersNameFileLineAndKey) {
   EXPECT_NE(m.find("bogus"), std::string::npos) << m;
 }
 
+// Tests that a distribution given without `dist` changes only the named parameters of the
+// profile's own (a recalibration's `duration: {mean: 20}`), and is checked as a whole afterwards.
+TEST(Profile, PartialDistributionKeepsTheProfilesShape) {
+  const std::string head = "  profile:\n    name: robotino-2019\n";
+  const Dist shipped = make_config("  profile: robotino-2019\n").profile.of(Handling::ConveyorGet).duration;
+  ASSERT_EQ(shipped.kind, Dist::Kind::LogNormal);
+  const Dist d = make_config(head + "    handling:\n      conveyor_get: {duration: {mean: 20}}\n").profile.of(Handling::ConveyorGet).duration;
+  EXPECT_EQ(d.kind, Dist::Kind::LogNormal);
+  EXPECT_DOUBLE_EQ(d.mean, 20);
+  EXPECT_DOUBLE_EQ(d.sd, shipped.sd);
+  EXPECT_DOUBLE_EQ(d.min, shipped.min);
+  const Dist a = make_config(head + "    drive: {align: {sd: 0.5}}\n").profile.align;
+  const Dist align = make_config("  profile: robotino-2019\n").profile.align;
+  EXPECT_EQ(a.kind, align.kind);
+  EXPECT_DOUBLE_EQ(a.mean, align.mean);
+  EXPECT_DOUBLE_EQ(a.sd, 0.5);
+  auto msg = [](const std::string& yaml) {
+    try {
+      make_config(yaml);
+    } catch (const domain::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // still checked: a mean below the kept min, a key the kept shape does not have
+  std::string m = msg(head + "    handling:\n      conveyor_get: {duration: {mean: 1}}\n");
+  EXPECT_NE(m.find("key 'sim.profile.handling.conveyor_get.duration.mean': expected a mean above min"), std::string::npos) << m;
+  m = msg(head + "    handling:\n      conveyor_get: {duration: {value: 3}}\n");
+  EXPECT_NE(m.find("key 'sim.profile.handling.conveyor_get.duration.value': unknown key for a lognormal distribution"),
+            std::string::npos) << m;
+  // with `dist` the distribution is given whole, as before
+  m = msg(head + "    handling:\n      conveyor_get: {duration: {dist: lognormal, mean: 20}}\n");
+  EXPECT_NE(m.find("duration.sd': required key is missing"), std::string::npos) << m;
+}
+
 // Tests that distributions never draw negative times and have about the configured mean.
 TEST(Profile, DistributionsArePositiveWithTheirMean) {
   domain::Rng rng(7, "test");
