@@ -53,11 +53,13 @@ Side load_side(const std::string& path) {
   return s;
 }
 
-std::string verdict_of(const stats::Test& t, int direction, double alpha) {
-  if (!(t.p < alpha) || t.diff == 0) return "no significant change";
+std::string verdict_at(double p, double diff, int direction, double alpha) {
+  if (!(p < alpha) || diff == 0) return "no significant change";
   if (direction == 0) return "changed";
-  return (t.diff > 0) == (direction > 0) ? "better" : "worse";
+  return (diff > 0) == (direction > 0) ? "better" : "worse";
 }
+
+std::string verdict_of(const stats::Test& t, int direction, double alpha) { return verdict_at(t.p, t.diff, direction, alpha); }
 
 MetricComparison compare_metric(const std::vector<const GameRow*>& a, const std::vector<const GameRow*>& b,
                                 const std::string& metric, double alpha) {
@@ -97,6 +99,7 @@ MetricComparison compare_metric(const std::vector<const GameRow*>& a, const std:
     c.test = stats::welch(va, vb, alpha);
     c.rank = stats::mann_whitney(va, vb);
   }
+  c.p_adjusted = c.test.p;
   c.verdict = verdict_of(c.test, c.direction, alpha);
   return c;
 }
@@ -171,6 +174,7 @@ void compare_moments(const Side& a, const Side& b, const std::string& x, const s
     c.mean_a = ma[k].mean;
     c.mean_b = mb[k].mean;
     c.test = stats::welch_moments(c.na, c.mean_a, ma[k].stdev, c.nb, c.mean_b, mb[k].stdev, o.alpha);
+    c.p_adjusted = c.test.p;
     c.verdict = verdict_of(c.test, c.direction, o.alpha);
     out.push_back(c);
   }
@@ -204,6 +208,8 @@ void compare_rows(const Side& a, const Side& b, const std::string& x, const std:
 }
 }  // namespace
 
+bool same_values(const MetricComparison& c) { return c.test.diff == 0 && c.test.ci_lo == 0 && c.test.ci_hi == 0; }
+
 std::vector<MetricComparison> compare_sides(const Side& a, const Side& b, const CompareOptions& o) {
   std::vector<std::pair<std::string, std::string>> pairs;
   auto la = a.labels(), lb = b.labels();
@@ -220,6 +226,21 @@ std::vector<MetricComparison> compare_sides(const Side& a, const Side& b, const 
     else
       compare_rows(a, b, x, y, o, out);
   }
+  if (o.holm) {  // the comparisons made here are one family: the verdicts on the adjusted p
+    std::vector<double> p;
+    std::vector<std::size_t> family;
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (!same_values(out[i])) {
+        family.push_back(i);
+        p.push_back(out[i].test.p);
+      }
+    const std::vector<double> adj = stats::holm_adjust(p);
+    for (std::size_t k = 0; k < family.size(); ++k) {
+      MetricComparison& c = out[family[k]];
+      c.p_adjusted = adj[k];
+      c.verdict = verdict_at(adj[k], c.test.diff, c.direction, o.alpha);
+    }
+  }
   // a metric asked for by name that neither scenario has on both sides (a typo) is no empty table
   for (const auto& m : o.metrics)
     if (std::none_of(out.begin(), out.end(), [&m](const MetricComparison& c) { return c.metric == m; }))
@@ -228,7 +249,7 @@ std::vector<MetricComparison> compare_sides(const Side& a, const Side& b, const 
   return out;
 }
 
-std::string compare_table(const std::vector<MetricComparison>& cs, const Side& a, const Side& b, double alpha) {
+std::string compare_table(const std::vector<MetricComparison>& cs, const Side& a, const Side& b, const CompareOptions& o) {
   std::string t;
   char line[512];
   bool paired = !cs.empty() && std::all_of(cs.begin(), cs.end(), [](const auto& c) { return c.paired; });
@@ -241,16 +262,28 @@ std::string compare_table(const std::vector<MetricComparison>& cs, const Side& a
     t += "paired by layout and seed: paired t test, Wilcoxon signed-rank as the rank test";
   else
     t += "unpaired: Welch's t test, Mann-Whitney U as the rank test";
-  std::snprintf(line, sizeof line, "; difference = B - A, 95%% CI; alpha %.3g\n\n", alpha);
+  std::snprintf(line, sizeof line, "; difference = B - A, 95%% CI; alpha %.3g\n", o.alpha);
+  t += line;
+  const auto same = static_cast<std::size_t>(std::count_if(cs.begin(), cs.end(), same_values));
+  char left_out[96] = "";
+  if (same)
+    std::snprintf(left_out, sizeof left_out, "; %zu with the same values on both sides cannot differ and are left out", same);
+  if (o.holm)
+    std::snprintf(line, sizeof line,
+                  "verdict: p adj, Holm-adjusted over the %zu comparisons%s; against alpha (--correction none: each p alone)\n\n",
+                  cs.size() - same, left_out);
+  else
+    std::snprintf(line, sizeof line, "verdict: each p alone against alpha (--correction none: no adjustment for the %zu comparisons)\n\n",
+                  cs.size());
   t += line;
   std::size_t wl = 8, wm = 6;
   for (const auto& c : cs) {
     wl = std::max(wl, (c.label_a == c.label_b ? c.label_a : c.label_a + " / " + c.label_b).size());
     wm = std::max(wm, c.metric.size());
   }
-  std::snprintf(line, sizeof line, "%-*s  %-*s %5s %5s %9s %9s %9s  %-21s %8s %8s  %s\n", static_cast<int>(wl),
+  std::snprintf(line, sizeof line, "%-*s  %-*s %5s %5s %9s %9s %9s  %-21s %8s %8s %8s  %s\n", static_cast<int>(wl),
                 "scenario", static_cast<int>(wm), "metric", "n A", "n B", "mean A", "mean B", "B - A", "95% CI",
-                "p", "p rank", "verdict");
+                "p", "p rank", "p adj", "verdict");
   t += line;
   for (const auto& c : cs) {
     std::string lab = c.label_a == c.label_b ? c.label_a : c.label_a + " / " + c.label_b;
@@ -260,19 +293,20 @@ std::string compare_table(const std::vector<MetricComparison>& cs, const Side& a
       std::snprintf(pr, sizeof pr, "-");
     else
       std::snprintf(pr, sizeof pr, "%.4f", c.rank.p);
-    std::snprintf(line, sizeof line, "%-*s  %-*s %5d %5d %9.2f %9.2f %+9.2f  %-21s %8.4f %8s  %s\n",
+    std::snprintf(line, sizeof line, "%-*s  %-*s %5d %5d %9.2f %9.2f %+9.2f  %-21s %8.4f %8s %8.4f  %s\n",
                   static_cast<int>(wl), lab.c_str(), static_cast<int>(wm), c.metric.c_str(), c.na, c.nb, c.mean_a,
-                  c.mean_b, c.test.diff, ci, c.test.p, pr, c.verdict.c_str());
+                  c.mean_b, c.test.diff, ci, c.test.p, pr, c.p_adjusted, c.verdict.c_str());
     t += line;
   }
   return t;
 }
 
-json compare_json(const std::vector<MetricComparison>& cs, const Side& a, const Side& b, double alpha) {
+json compare_json(const std::vector<MetricComparison>& cs, const Side& a, const Side& b, const CompareOptions& o) {
   json j;
   j["a"] = a.path;
   j["b"] = b.path;
-  j["alpha"] = alpha;
+  j["alpha"] = o.alpha;
+  j["correction"] = o.holm ? "holm" : "none";
   j["difference"] = "B - A";
   json arr = json::array();
   auto test_json = [](const stats::Test& t) {
@@ -286,7 +320,7 @@ json compare_json(const std::vector<MetricComparison>& cs, const Side& a, const 
               {"n_b", c.nb}, {"mean_a", c.mean_a}, {"mean_b", c.mean_b}, {"diff", c.test.diff},
               {"ci95", {c.test.ci_lo, c.test.ci_hi}}, {"paired", c.paired}, {"test", test_json(c.test)},
               {"direction", c.direction > 0 ? "higher is better" : c.direction < 0 ? "lower is better" : "neutral"},
-              {"verdict", c.verdict}};
+              {"p_adjusted", c.p_adjusted}, {"verdict", c.verdict}};
     if (!c.rank.name.empty()) m["rank_test"] = test_json(c.rank);
     arr.push_back(m);
   }
@@ -298,11 +332,11 @@ int cmd_compare(const std::string& pa, const std::string& pb, const CompareOptio
   try {
     Side a = load_side(pa), b = load_side(pb);
     auto cs = compare_sides(a, b, o);
-    std::fputs(compare_table(cs, a, b, o.alpha).c_str(), stdout);
+    std::fputs(compare_table(cs, a, b, o).c_str(), stdout);
     if (!json_out.empty()) {
       std::ofstream f(json_out);
       if (!f) throw std::runtime_error(json_out + ": cannot write");
-      f << compare_json(cs, a, b, o.alpha).dump(2) << "\n";
+      f << compare_json(cs, a, b, o).dump(2) << "\n";
     }
     int worse = 0;
     for (const auto& c : cs) worse += c.verdict == "worse";

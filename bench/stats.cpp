@@ -233,4 +233,19 @@ Test wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<double
   return t;
 }
 
+std::vector<double> holm_adjust(const std::vector<double>& p) {
+  const std::size_t m = p.size();
+  std::vector<std::size_t> order(m);
+  for (std::size_t i = 0; i < m; ++i) order[i] = i;
+  auto value = [&p](std::size_t i) { return std::isfinite(p[i]) ? std::clamp(p[i], 0.0, 1.0) : 1.0; };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return value(x) < value(y); });
+  std::vector<double> adj(m, 1.0);
+  double running = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    running = std::max(running, std::min(1.0, static_cast<double>(m - k) * value(order[k])));
+    adj[order[k]] = running;
+  }
+  return adj;
+}
+
 }  // namespace rcll::bench::stats

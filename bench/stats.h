@@ -44,5 +44,10 @@ Test mann_whitney(const std::vector<double>& a, const std::vector<double>& b);
 /// Wilcoxon signed-rank test of a - b (zero differences dropped): normal approximation with
 /// tie and continuity correction.
 Test wilcoxon_signed_rank(const std::vector<double>& a, const std::vector<double>& b);
+/// Holm's step-down adjustment of p values tested together (R's p.adjust(p, "holm")): the k-th
+/// smallest is multiplied by (m - k + 1), kept at least the previous adjusted one and at most 1;
+/// a family-wise error of at most alpha when each adjusted p is held against alpha. A p that is
+/// not a number counts as 1. In the order given.
+std::vector<double> holm_adjust(const std::vector<double>& p);
 
 }  // namespace rcll::bench::stats

@@ -59,6 +59,11 @@ void add_workflow_commands(CLI::App& app, std::function<int()>& selected) {
   cmp->add_option("--alpha", ca->o.alpha, "significance level (default 0.05)")->check(number_within(1e-9, 0.5));
   cmp->add_option("--json", ca->json_out, "also write the comparison as JSON to FILE");
   cmp->add_flag("--all", ca->o.all_metrics, "every metric (also points per kind and faults per kind)");
+  cmp->add_option_function<std::string>(
+         "--correction", [ca](const std::string& v) { ca->o.holm = v == "holm"; },
+         "holm (default): the verdicts on p values Holm-adjusted over all the comparisons, a false alarm at most "
+         "alpha over them all; none: each p alone against alpha")
+      ->check(CLI::IsMember({"holm", "none"}));
   cmp->add_option("--metrics", ca->metrics, "only these metrics, comma-separated (e.g. score_cyan,deliveries_cyan)");
   cmp->callback([&selected, ca] {
     selected = [ca] {

@@ -98,3 +98,22 @@ TEST(Stats, DegenerateSamples) {
   EXPECT_EQ(st::mann_whitney({1, 1}, {1, 1}).p, 1.0);
   EXPECT_EQ(st::wilcoxon_signed_rank(a, b).p, 1.0);
 }
+
+// Tests Holm's adjustment against R 4.x: p.adjust(c(0.01, 0.04, 0.03, 0.005), "holm") is
+// 0.03 0.06 0.06 0.02 (the step-down keeps 0.04 at the 0.06 before it); large products stop at 1;
+// a p that is not a number counts as 1 (one more test of the family).
+TEST(Stats, HolmAdjustAsR) {
+  const std::vector<double> adj = st::holm_adjust({0.01, 0.04, 0.03, 0.005});
+  ASSERT_EQ(adj.size(), 4u);
+  EXPECT_NEAR(adj[0], 0.03, 1e-12);
+  EXPECT_NEAR(adj[1], 0.06, 1e-12);
+  EXPECT_NEAR(adj[2], 0.06, 1e-12);
+  EXPECT_NEAR(adj[3], 0.02, 1e-12);
+  const std::vector<double> big = st::holm_adjust({0.5, 0.3, std::nan("")});  // (R would drop the NaN)
+  ASSERT_EQ(big.size(), 3u);
+  EXPECT_DOUBLE_EQ(big[0], 1.0);
+  EXPECT_NEAR(big[1], 0.9, 1e-12);
+  EXPECT_DOUBLE_EQ(big[2], 1.0);
+  EXPECT_TRUE(st::holm_adjust({}).empty());
+  EXPECT_EQ(st::holm_adjust({0.02}), std::vector<double>{0.02});
+}
