@@ -83,6 +83,16 @@ void expect_all_accounted(const World& w) {
     }
 }
 
+// The refusal of a sim section (its file:line:col message), or "accepted".
+std::string msg(const std::string& yaml) {
+  try {
+    make_config(yaml);
+  } catch (const domain::InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("accepted");
+}
+
 // Tests that the named profile is refused when unknown and that ideal stays the default.
 TEST(Profile, DefaultIsIdealAndNamesAreChecked) {
   EXPECT_FALSE(make_config().profile.active());
@@ -94,14 +104,6 @@ TEST(Profile, DefaultIsIdealAndNamesAreChecked) {
 
 // Tests that bad profile numbers are refused with file:line:col and the key path.
 TEST(Profile, BadParametersNameFileLineAndKey) {
-  auto msg = [](const std::string& yaml) {
-    try {
-      make_config(yaml);
-    } catch (const domain::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   const std::string head = "  profile:\n    name: robotino-2019\n";
   std::string m = msg(head + "    handling:\n      conveyor_get: {p: 1.5}\n");
   EXPECT_NE(m.find("test.yaml:"), std::string::npos) << m;
@@ -159,14 +161,6 @@ TEST(Profile, PartialDistributionKeepsTheProfilesShape) {
   EXPECT_EQ(a.kind, align.kind);
   EXPECT_DOUBLE_EQ(a.mean, align.mean);
   EXPECT_DOUBLE_EQ(a.sd, 0.5);
-  auto msg = [](const std::string& yaml) {
-    try {
-      make_config(yaml);
-    } catch (const domain::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   // still checked: a mean below the kept min, a key the kept shape does not have
   std::string m = msg(head + "    handling:\n      conveyor_get: {duration: {mean: 1}}\n");
   EXPECT_NE(m.find("key 'sim.profile.handling.conveyor_get.duration.mean': expected a mean above min"), std::string::npos) << m;
