@@ -317,6 +317,7 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   c.action_skills = task_skills();
   for (const auto& rep : reports) {
     ++c.runs;
+    ++c.scenarios[rep.scenario];
     count_actions(rep, c);
     add_monitoring(rep, c);
     std::set<std::string> teams;
@@ -377,8 +378,14 @@ std::string goal_row(const Comparison::Row& r) {
 std::string format_comparison(const Comparison& c, const Reference& ref) {
   std::ostringstream os;
   char b[512];
-  std::snprintf(b, sizeof b, "bench: %d run(s), %d team-games   reference: %s\n\n", c.runs, c.team_games, ref.name.c_str());
+  std::snprintf(b, sizeof b, "bench: %d run(s), %d team-games   reference: %s\n", c.runs, c.team_games, ref.name.c_str());
   os << b;
+  if (c.scenarios.size() > 1) {  // pooled games of different scenarios compare nothing in particular: say so
+    std::string list;
+    for (const auto& [name, n] : c.scenarios) list += (list.empty() ? "" : ", ") + name + " " + std::to_string(n);
+    os << "note: the runs are of " << c.scenarios.size() << " scenarios (" << list << "), pooled into one bench column\n";
+  }
+  os << "\n";
   std::snprintf(b, sizeof b, "%-17s | %5s %5s %5s %7s %7s | %5s %5s %5s %7s %7s | %6s %6s %-6s %s\n", "goal class",
                 "fin", "fail", "rate", "t(fin)", "t(all)", "fin", "fail", "rate", "t(fin)", "t(all)", "t-ratio",
                 "d-rate", "target", "bench rate 95 %, reference 95 %");

@@ -99,6 +99,7 @@ struct Comparison {
   };
   std::vector<Row> rows;
   int runs = 0, team_games = 0;
+  std::map<std::string, int> scenarios;        // runs per scenario name (several: a note that they are pooled)
   std::vector<double> scores;                  // per team and game
   double score_mean = 0, score_median = 0, score_reldev = 0;
   double score_lo = -1, score_hi = -1;         // the score mean's 95 % interval over the runs (as rate_lo)

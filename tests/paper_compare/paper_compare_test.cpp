@@ -296,6 +296,19 @@ TEST(PaperCompare, GameTargetsAtTheirEdges) {
   EXPECT_EQ(game_targets(c, p).met(), 0);
 }
 
+// Tests that runs of different scenarios pooled into one comparison are named in a note (one
+// scenario: no note).
+TEST(PaperCompare, PooledScenariosAreNamed) {
+  const Reference p = paper_reference();
+  Report other = fixture();
+  const std::string own = other.scenario;
+  other.scenario = "default";
+  EXPECT_EQ(format_comparison(compare({fixture(), fixture()}, p), p).find("note: the runs are of"), std::string::npos);
+  const std::string t = format_comparison(compare({fixture(), other, fixture()}, p), p);
+  EXPECT_NE(t.find("note: the runs are of 2 scenarios (default 1, " + own + " 2), pooled into one bench column"),
+            std::string::npos) << t;
+}
+
 // Tests a team's reference that gives some game figures or none: a figure it leaves out is shown
 // ("-"), not judged and not among the targets (it was judged against 0: "score mean 0.0 MISS",
 // "0 % in 0..0 s MISS", and a deviation of 0 % "ok (30..60 %)"); the deviation's band follows the
