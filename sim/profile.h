@@ -58,7 +58,8 @@ struct Dist {
   double sample(domain::Rng& rng) const;
 };
 
-/// Reads a distribution at `key` of `m` (a number or a mapping as above); throws
+/// Reads a distribution at `key` of `m` (a number or a mapping as above; a mapping without `dist`
+/// is `def` with the parameters it names changed, e.g. {mean: 20}); throws
 /// domain::InputError "file:line:col: key 'sim.profile....': ..." for bad or negative-time ones.
 Dist read_dist(domain::YamlMap& m, const std::string& key, const Dist& def);
 
