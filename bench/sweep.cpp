@@ -204,7 +204,9 @@ void write_fidelity_table(const SweepPlan& p, const Reference& ref, const BatchO
         }
         std::printf(" %*s", static_cast<int>(std::max<std::size_t>(6, cls.size())), cell);
       }
-    f << "," << c.score_reldev << "," << c.c0_in_range << "," << game.met() << "," << all_ok << "," << all;
+    f << "," << c.score_reldev << ",";
+    if (ref.c0_range) f << c.c0_in_range;  // a reference without a C0 range: no share in it (empty)
+    f << "," << game.met() << "," << all_ok << "," << all;
     // the execution monitoring (report --against's block), per production goal of the point
     f << "," << per_production_goal(c.rows, c.monitoring.retried_plans, true) << "," << c.monitoring.retried_finished_share
       << "," << per_production_goal(c.rows, c.monitoring.stuck, true) << "," << c.monitoring.stuck_machine_share << "\n";
