@@ -81,14 +81,8 @@ std::string format_action_refs(const Comparison& c, const Reference& ref) {
 std::string reference_actions_yaml(const Reference& r) {
   if (r.action_order.empty()) return "";
   std::ostringstream os;
-  char b[256];
   os << "actions:\n";
-  for (const auto& k : r.action_order) {
-    const GoalTally& t = r.actions.at(k);
-    std::snprintf(b, sizeof b, "  %s: {finished: %d, failed: %d, time_finished: %.2f, time_failed: %.2f}\n", k.c_str(),
-                  t.finished, t.failed, t.t_finished, t.t_failed);
-    os << b;
-  }
+  for (const auto& k : r.action_order) os << tally_yaml(k, r.actions.at(k));
   return os.str();
 }
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <set>
 #include <sstream>
@@ -98,11 +99,15 @@ GoalTally read_tally(domain::YamlMap& m) {
   s.finished = m.get<int>("finished");
   s.failed = m.get<int>("failed", 0);
   s.t_finished = m.get<double>("time_finished");
-  s.t_failed = m.get<double>("time_failed", 0.0);
   if (s.finished < 0) m.fail("finished", "expected a count >= 0");
   if (s.failed < 0) m.fail("failed", "expected a count >= 0");
   if (!(s.t_finished >= 0)) m.fail("time_finished", "expected summed seconds >= 0");
-  if (!(s.t_failed >= 0)) m.fail("time_failed", "expected summed seconds >= 0");
+  if (m.has("time_failed")) {
+    s.t_failed = m.get<double>("time_failed");
+    if (!(s.t_failed >= 0)) m.fail("time_failed", "expected summed seconds >= 0");
+  } else if (s.failed > 0) {
+    s.t_failed = std::numeric_limits<double>::quiet_NaN();  // not given: the failed goals have no time ("-", null)
+  }
   m.finish();
   return s;
 }
@@ -137,16 +142,22 @@ Reference load_reference(const std::string& file) {
   return r;
 }
 
+std::string tally_yaml(const std::string& name, const GoalTally& t) {
+  char b[256];
+  std::snprintf(b, sizeof b, "  %s: {finished: %d, failed: %d, time_finished: %.2f", name.c_str(), t.finished, t.failed,
+                t.t_finished);
+  std::string line = b;
+  if (std::isfinite(t.t_failed)) {  // a file that gave no time for its failed goals gets none back
+    std::snprintf(b, sizeof b, ", time_failed: %.2f", t.t_failed);
+    line += b;
+  }
+  return line + "}\n";
+}
+
 std::string reference_yaml(const Reference& r) {
   std::ostringstream os;
-  char b[256];
   os << "# reference numbers for rcll-bench report --against FILE (" << r.name << ")\n# times: summed seconds per class\ngoals:\n";
-  for (const auto& c : r.order) {
-    const GoalTally& g = r.goals.at(c);
-    std::snprintf(b, sizeof b, "  %s: {finished: %d, failed: %d, time_finished: %.2f, time_failed: %.2f}\n", c.c_str(),
-                  g.finished, g.failed, g.t_finished, g.t_failed);
-    os << b;
-  }
+  for (const auto& c : r.order) os << tally_yaml(c, r.goals.at(c));
   os << reference_game_yaml(r) << reference_actions_yaml(r) << reference_monitoring_yaml(r);
   return os.str();
 }
@@ -366,11 +377,12 @@ std::string goal_row(const Comparison::Row& r) {
   else std::snprintf(interval, sizeof interval, "%10s", "");
   if (ref_lo >= 0)
     std::snprintf(interval + std::strlen(interval), sizeof interval - std::strlen(interval), "   %.2f..%.2f", ref_lo, ref_hi);
-  char b[512];
-  std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %6.1fs | %6s %6s  %-5s %s\n",
+  char b[512], ref_all[16] = "      -";  // a reference without the failed goals' time has no mean of all
+  if (std::isfinite(r.ref.mean_all())) std::snprintf(ref_all, sizeof ref_all, "%6.1fs", r.ref.mean_all());
+  std::snprintf(b, sizeof b, "%-17s | %5d %5d %5.2f %6.1fs %6.1fs | %5d %5d %5.2f %6.1fs %7s | %6s %6s  %-5s %s\n",
                 name.c_str(), r.bench.finished, r.bench.failed, r.bench.failure_rate(), r.bench.mean_finished(),
                 r.bench.mean_all(), r.ref.finished, r.ref.failed, r.ref.failure_rate(), r.ref.mean_finished(),
-                r.ref.mean_all(), ratio_text(r.time_ratio).c_str(), delta_text(r.rate_delta).c_str(), mark, interval);
+                ref_all, ratio_text(r.time_ratio).c_str(), delta_text(r.rate_delta).c_str(), mark, interval);
   return b;
 }
 }  // namespace

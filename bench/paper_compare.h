@@ -5,7 +5,9 @@
 //
 //   goals:                     # per goal class (paper names; MOUNT-CAP = PRODUCE-CX,
 //     FILL-CAP: {finished: 108, failed: 113, time_finished: 7152.17, time_failed: 3474.16}
-//     ...                      # DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS)
+//     ...                      # DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS;
+//                              #  failed and time_failed optional: without time_failed, failed
+//                              #  goals have no time, shown as "-", never taken as 0 s)
 //   game:                      # each figure optional: one left out is shown, not judged
 //     score_mean: 123          # points per game of the team
 //     score_median: 135
@@ -70,6 +72,9 @@ Reference paper_reference();
 Reference load_reference(const std::string& file);
 /// The paper's reference in the file format.
 std::string reference_yaml(const Reference& r);
+/// One class's (or action's) line of the file format; without time_failed when the file that
+/// gave it had none for its failed goals (t_failed NaN: printed "-", null in the JSON).
+std::string tally_yaml(const std::string& name, const GoalTally& t);
 
 /// The target for a goal class (and the mark of an action row): the bench's mean time of
 /// finished ones within 0.75..1.33 of the reference's and its failure rate within 0.12.

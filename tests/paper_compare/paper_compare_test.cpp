@@ -4,10 +4,12 @@
 // numbers were counted from the file independently, with a short python script, when it was made.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "bench/failure_causes.h"
 #include "bench/paper_compare.h"
 #include "domain/error.h"
 #include "tests/common/refusal.h"
@@ -294,6 +296,41 @@ TEST(PaperCompare, GameTargetsAtTheirEdges) {
   EXPECT_EQ(game_targets(c, p).c0, Verdict::Miss);
   c.c0_in_range = 0;  // no C0 delivered
   EXPECT_EQ(game_targets(c, p).met(), 0);
+}
+
+// Tests a reference class with failed goals but no time_failed: the failed goals have no time
+// (they were taken as 0 s: the class's mean time of all goals and the causes' "a failed one took"
+// were the finished ones' diluted by zeros): "-" in the table, null in the JSON, nothing in the
+// causes, and the file written back has no time_failed either.
+TEST(PaperCompare, FailedTimesTheReferenceLeavesOut) {
+  const auto dir = rcll_test::scratch_root();
+  const std::string f = (dir / "rcll-ref-no-failed-time.yaml").string();
+  std::ofstream(f) << "goals:\n  FILL-CAP: {finished: 108, failed: 113, time_finished: 7152.17}\n"
+                      "  DELIVER: {finished: 38, time_finished: 3009.83}\n";
+  const Reference ref = load_reference(f);
+  EXPECT_TRUE(std::isnan(ref.goals.at("FILL-CAP").t_failed));
+  EXPECT_EQ(ref.goals.at("DELIVER").t_failed, 0) << "no failed goals: nothing is missing";
+  const Comparison c = compare({fixture()}, ref);
+  EXPECT_TRUE(row(c, "FILL-CAP").ok) << "the finished goals' time and the rate are all the target needs";
+  const std::string t = format_comparison(c, ref);
+  EXPECT_NE(t.find("|   108   113  0.51   66.2s       - |"), std::string::npos) << t;
+  EXPECT_EQ(t.find("nan"), std::string::npos) << t;
+  const nlohmann::json j = comparison_json(c, ref);
+  int found = 0;
+  for (const auto& cls : j["classes"])
+    if (cls["class"] == "FILL-CAP") {
+      ++found;
+      EXPECT_TRUE(cls["reference"]["time_all_mean_s"].is_null()) << cls.dump();
+      EXPECT_TRUE(cls["reference"]["time_failed_total_s"].is_null()) << cls.dump();
+    }
+  EXPECT_EQ(found, 1) << j["classes"].dump();
+  const std::string causes = format_failure_causes(failure_causes({fixture()}, &ref), 1, &ref);
+  const auto at = causes.find("\nFILL-CAP: ");
+  ASSERT_NE(at, std::string::npos) << causes;
+  EXPECT_EQ(causes.substr(at, causes.find('\n', at + 1) - at).find(f), std::string::npos) << "no reference time: " << causes;
+  const std::string back = reference_yaml(ref);
+  EXPECT_NE(back.find("  FILL-CAP: {finished: 108, failed: 113, time_finished: 7152.17}\n"), std::string::npos) << back;
+  std::remove(f.c_str());
 }
 
 // Tests that runs of different scenarios pooled into one comparison are named in a note (one
