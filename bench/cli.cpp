@@ -124,9 +124,16 @@ namespace {
 int cmd_report(const std::string& dir, bool force, bool causes) {
   Report rep;
   if (int rc = load_run_report(dir, force, rep); rc != kExitOk) return rc;
-  std::printf("%s (seed %llu): cyan %d, magenta %d; %zu point awards, %zu goals, %zu actions, %zu faults\n",
+  std::size_t finished = 0, failed = 0;  // the goal table's; the other records were rejected (or unknown)
+  for (const auto& g : rep.goals) {
+    finished += g.outcome == domain::GoalOutcome::Completed;
+    failed += g.outcome == domain::GoalOutcome::Failed;
+  }
+  std::printf("%s (seed %llu): cyan %d, magenta %d; %zu point awards, %zu goals (%zu finished, %zu failed, %zu rejected "
+              "or unknown), %zu actions, %zu faults\n",
               rep.scenario.c_str(), static_cast<unsigned long long>(rep.seed), rep.score.cyan, rep.score.magenta,
-              rep.points.size(), rep.goals.size(), rep.actions.size(), rep.faults.size());
+              rep.points.size(), rep.goals.size(), finished, failed, rep.goals.size() - finished - failed,
+              rep.actions.size(), rep.faults.size());
   if (rep.audit) {
     std::printf("audit: %s\n", rep.audit->ok ? "every invariant holds" : "BROKEN");
     if (!rep.audit->ok)
