@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -19,6 +20,41 @@
 namespace rcll::bench {
 namespace fs = std::filesystem;
 
+namespace {
+// "lo:hi:step" of three numbers (step > 0, lo <= hi): lo, lo + step, ... up to hi, written
+// as the shortest decimal that reads back as the value (0.3, not 0.30000000000000004); anything
+// else is no range (an empty vector), so a value with a colon in it stays a value.
+std::vector<std::string> expand_range(const std::string& x, const std::string& arg) {
+  double n[3];
+  std::size_t from = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t to = i < 2 ? x.find(':', from) : x.size();
+    if (to == std::string::npos) return {};
+    const std::string part = x.substr(from, to - from);
+    char* end = nullptr;
+    n[i] = std::strtod(part.c_str(), &end);
+    if (part.empty() || !end || *end != '\0' || !std::isfinite(n[i])) return {};
+    from = to + 1;
+  }
+  const double lo = n[0], hi = n[1], step = n[2];
+  if (!(step > 0) || !(hi >= lo))
+    throw domain::InputError("--param " + arg + ": range " + x + ": expected lo:hi:step with lo <= hi and step > 0");
+  const double count = std::floor((hi - lo) / step + 1e-9) + 1;
+  if (count > 1000) throw domain::InputError("--param " + arg + ": range " + x + " has more than 1000 values");
+  std::vector<std::string> out;
+  for (int k = 0; k < static_cast<int>(count); ++k) {
+    const double v = lo + k * step;
+    char b[32];
+    for (int digits = 1; digits <= 17; ++digits) {  // the shortest that reads back within a 1e-9 step
+      std::snprintf(b, sizeof b, "%.*g", digits, v);
+      if (std::fabs(std::strtod(b, nullptr) - v) <= 1e-9 * std::max(1.0, std::fabs(step))) break;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+}  // namespace
+
 SweepParam parse_sweep_param(const std::string& arg) {
   SweepParam p;
   auto eq = arg.find('=');
@@ -31,9 +67,13 @@ SweepParam parse_sweep_param(const std::string& arg) {
     if (e == std::string::npos) e = v.size();
     std::string x = v.substr(s, e - s);
     if (x.empty()) throw domain::InputError("--param " + arg + ": an empty value in the list");
-    if (std::find(p.values.begin(), p.values.end(), x) != p.values.end())
-      throw domain::InputError("--param " + arg + ": value " + x + " given twice");
-    p.values.push_back(x);
+    std::vector<std::string> xs = expand_range(x, arg);
+    if (xs.empty()) xs.push_back(x);
+    for (const auto& y : xs) {
+      if (std::find(p.values.begin(), p.values.end(), y) != p.values.end())
+        throw domain::InputError("--param " + arg + ": value " + y + " given twice");
+      p.values.push_back(y);
+    }
   }
   return p;
 }
@@ -270,7 +310,8 @@ void add_sweep_command(CLI::App& app, std::function<int()>& selected) {
   auto* s = app.add_subcommand("sweep", "failure-injection experiment over a grid of one or two scenario keys: "
                                         "sweep.csv and sweep.png (mean with 95 % interval)");
   s->add_option("scenario", so->scenario, "scenario YAML")->required();
-  s->add_option("--param", so->params, "key.path=v1,v2,... (once or twice; the second draws one line per value)")->required()->allow_extra_args(false);
+  s->add_option("--param", so->params, "key.path=v1,v2,... (a value lo:hi:step is a range: 0:0.5:0.1 = 0,0.1,...,0.5); once or twice, the second "
+                "draws one line per value")->required()->allow_extra_args(false);
   s->add_option("--seeds", so->seeds, "seeds per grid point (default 1-20)");
   s->add_option("--layouts", so->layouts, "also over every layout in DIR");
   s->add_option("--set", so->overrides, "fixed overrides for every grid point (repeatable)")->allow_extra_args(false);
