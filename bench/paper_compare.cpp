@@ -132,7 +132,9 @@ Reference load_reference(const std::string& file) {
     r.order.push_back(k);
     r.goals[k] = read_tally(g);
     if (r.goals[k].n() == 0) goals.fail(k, "a class without finished or failed goals has no rate or time to compare (leave it out)");
-    if (std::find(paper.targets.begin(), paper.targets.end(), k) != paper.targets.end()) r.targets.push_back(k);
+    // a target class under the paper's name or the bench's (MOUNT-CAP or PRODUCE-CX) alike
+    if (std::any_of(paper.targets.begin(), paper.targets.end(), [&k](const std::string& t) { return bench_class(t) == bench_class(k); }))
+      r.targets.push_back(k);
   }
   if (r.order.empty()) root.fail("goals", "expected at least one goal class");
   read_reference_game(root, r);

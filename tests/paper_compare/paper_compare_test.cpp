@@ -206,6 +206,11 @@ TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
   EXPECT_NE(m.find("key 'game.score_reldev': expected a fraction in 0..3 (0.43 for 43 %)"), std::string::npos) << m;
   std::ofstream(bad) << "goals:\n  MOUNT-CAP: {finished: 3, time_finished: 10}\n  DISCARD: {finished: 1, time_finished: 9}\n";
   EXPECT_EQ(load_reference(bad).goals.size(), 2u) << "the paper's names of bench classes are taken";
+  EXPECT_EQ(load_reference(bad).targets, (std::vector<std::string>{"MOUNT-CAP", "DISCARD"}));
+  // the same classes under the bench's names are the same targets; a class outside the nine is none
+  std::ofstream(bad) << "goals:\n  PRODUCE-CX: {finished: 3, time_finished: 10}\n  DISCARD-UNKNOWN: {finished: 1, time_finished: 9}\n"
+                        "  GET-BASE-TO-FILL-RS: {finished: 2, time_finished: 90}\n";
+  EXPECT_EQ(load_reference(bad).targets, (std::vector<std::string>{"PRODUCE-CX", "DISCARD-UNKNOWN"}));
   std::remove(f.c_str());
   std::remove(bad.c_str());
 }
