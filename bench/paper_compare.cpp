@@ -128,6 +128,9 @@ Reference load_reference(const std::string& file) {
       goals.fail(k, "no goal class of the bench is called that (paper names MOUNT-CAP, DISCARD and WAIT-FOR-MPS "
                     "stand for PRODUCE-CX, DISCARD-UNKNOWN and WAIT-FOR-MPS-PROCESS; the bench's: " + known + ")");
     }
+    for (const auto& earlier : r.order)  // MOUNT-CAP and PRODUCE-CX are one class: two rows of it would be counted twice
+      if (bench_class(earlier) == bench_class(k))
+        goals.fail(k, "the same goal class as '" + earlier + "' (both are the bench's " + bench_class(k) + "): give it once");
     YamlMap g = goals.map(k);
     r.order.push_back(k);
     r.goals[k] = read_tally(g);

@@ -211,6 +211,9 @@ TEST(PaperCompare, ReferenceFileRoundTripAndErrors) {
   std::ofstream(bad) << "goals:\n  PRODUCE-CX: {finished: 3, time_finished: 10}\n  DISCARD-UNKNOWN: {finished: 1, time_finished: 9}\n"
                         "  GET-BASE-TO-FILL-RS: {finished: 2, time_finished: 90}\n";
   EXPECT_EQ(load_reference(bad).targets, (std::vector<std::string>{"PRODUCE-CX", "DISCARD-UNKNOWN"}));
+  m = refusal("goals:\n  MOUNT-CAP: {finished: 3, time_finished: 10}\n  PRODUCE-CX: {finished: 3, time_finished: 10}\n");
+  EXPECT_NE(m.find("rcll-paper-ref-bad.yaml:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'goals.PRODUCE-CX': the same goal class as 'MOUNT-CAP'"), std::string::npos) << m;
   std::remove(f.c_str());
   std::remove(bad.c_str());
 }
