@@ -10,4 +10,9 @@ namespace rcll::bench {
 /// write (the OS's reason)" on stderr, if the file cannot be opened or written.
 bool write_json_file(const std::string& path, const nlohmann::json& j, const std::string& who);
 
+/// Whether a file could be written at `path`, checked without creating it, so that a command
+/// can refuse before its long work rather than after it: its folder exists and may be written,
+/// and the path is no folder (nor a file that may not be written). false with the reason in `why`.
+bool output_file_writable(const std::string& path, std::string& why);
+
 }  // namespace rcll::bench

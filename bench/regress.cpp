@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +13,7 @@
 
 #include "bench/cli_checks.h"
 #include "bench/compare.h"
+#include "bench/json_file.h"
 #include "bus/exit_codes.h"
 #include "domain/error.h"
 #include "domain/yaml_reader.h"
@@ -172,9 +175,10 @@ int write_baseline(const RegressOptions& o, const Suite& suite, const BatchOutco
       games.push_back({{"scenario", r.label}, {"layout", r.layout}, {"seed", r.seed}, {"log_sha256", r.log_sha256},
                        {"metrics", r.metrics}});
   b["games"] = games;
+  errno = 0;
   std::ofstream f(o.baseline);
   if (!f) {
-    std::fprintf(stderr, "%s: %s: cannot write\n", kMe, o.baseline.c_str());
+    std::fprintf(stderr, "%s: %s: cannot write (%s)\n", kMe, o.baseline.c_str(), errno ? std::strerror(errno) : "unknown reason");
     return kExitBadInput;
   }
   f << b.dump(1) << "\n";
@@ -305,9 +309,10 @@ void check_scenario(const RegressOptions& o, const Suite& suite, const std::stri
 
 bool write_junit(const std::string& path, const std::string& suite, const std::vector<Case>& cases, int failures,
                  double secs) {
+  errno = 0;
   std::ofstream x(path);
   if (!x) {
-    std::fprintf(stderr, "%s: %s: cannot write\n", kMe, path.c_str());
+    std::fprintf(stderr, "%s: %s: cannot write (%s)\n", kMe, path.c_str(), errno ? std::strerror(errno) : "unknown reason");
     return false;
   }
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -334,6 +339,15 @@ int cmd_regress(const RegressOptions& o) {
   Suite suite;
   std::vector<Job> jobs;
   if (!plan_suite(o, suite, jobs)) return kExitBadInput;
+  // the files written after the games, checked before them (a typo cost a whole suite's games)
+  for (const auto& [flag, file] : {std::pair<const char*, std::string>{"--baseline", o.update ? o.baseline : ""},
+                                   std::pair<const char*, std::string>{"--junit", o.junit}}) {
+    std::string why;
+    if (!file.empty() && !output_file_writable(file, why)) {
+      std::fprintf(stderr, "%s: %s %s: cannot write (%s)\n", kMe, flag, file.c_str(), why.c_str());
+      return kExitBadInput;
+    }
+  }
   json base;
   if (!o.update && !read_baseline(o.baseline, base)) return kExitBadInput;
   BatchSpec run;

@@ -95,7 +95,8 @@ TEST(Workflow, BadInputBeforeAnyGame) {
 }
 
 // Tests regress: a baseline is written, the same build passes, a worse baseline-relative score
-// fails with a table and JUnit XML, and --exact names the first game whose log hash differs.
+// fails with a table and JUnit XML, and --exact names the first game whose log hash differs;
+// a baseline or JUnit file that cannot be written is refused before any game.
 TEST(Workflow, Regress) {
   std::string dir = e2e::temp_dir("regress");
   fs::create_directories(dir);
@@ -122,6 +123,15 @@ TEST(Workflow, Regress) {
   EXPECT_NE(x.find("<testcase classname=\"mini.default\" name=\"score_cyan\""), std::string::npos) << x;
   EXPECT_NE(x.find("<failure type=\"regression\" message=\"score_cyan got worse"), std::string::npos) << x;
   EXPECT_NE(x.find("failures=\"2\""), std::string::npos) << x;
+  // files it cannot write are refused before any game (they were found after them all)
+  for (const auto& args : {std::string(" --baseline " + dir + "/no/such/dir/b.json --update-baseline"),
+                           std::string(" --baseline " + base + " --junit " + dir)}) {
+    fs::remove_all(out);
+    auto w = e2e::bench("regress " + suite + args + " -j 2 --out " + out);
+    EXPECT_EQ(w.code, 2) << w.output;
+    EXPECT_NE(w.output.find("cannot write ("), std::string::npos) << w.output;
+    EXPECT_EQ(w.output.find("regress mini: "), std::string::npos) << "no game was played: " << w.output;
+  }
   // a bad suite is named with file, line and key
   std::ofstream(suite) << "name: mini\nscenarios:\n  - file: " RCLL_SOURCE_DIR "/scenarios/default.yaml\n"
                           "metrics:\n  score_cyna: {tolerance: 5}\n";
