@@ -55,7 +55,7 @@ Reference paper_reference() {
   // Figure 5: 33 C0, 3 C1, 6 C2 deliveries; C0 deliveries took mostly 2.5 to 4 min
   r.score_mean = 123;
   r.score_median = 135;
-  r.score_reldev = 0.43;
+  r.score_reldev = GameTargets::kPaperReldev;  // 0.43
   r.deliveries = std::map<std::string, int>{{"C0", 33}, {"C1", 3}, {"C2", 6}, {"C3", 0}};
   r.c0_range = {150.0, 240.0};
   // section 7 "Execution Monitoring": 134 plans with an action retry, 22 % of them succeeded;

@@ -3,7 +3,7 @@
 // one or many runs beside reference numbers from real games — the paper's Figure 6 and
 // section 7 (built in), or a team's own numbers in the same format (a YAML file):
 //
-//   goals:                     # per goal class (paper names; MOUNT-CAP = PRODUCE-CX,
+//   goals:                     # per goal class, once (paper or bench names; MOUNT-CAP = PRODUCE-CX,
 //     FILL-CAP: {finished: 108, failed: 113, time_finished: 7152.17, time_failed: 3474.16}
 //     ...                      # DISCARD = DISCARD-UNKNOWN, WAIT-FOR-MPS = WAIT-FOR-MPS-PROCESS;
 //                              #  failed and time_failed optional: without time_failed, failed
@@ -190,6 +190,7 @@ enum class Verdict { None, Ok, Miss };
 /// reference's C0 range (none delivered: a miss). Each is judged only when the reference has its
 /// figure (bench/game_figures.cpp).
 struct GameTargets {
+  // the bands; kPaperReldev is the paper's score_reldev (section 7: 43 %, paper_reference())
   static constexpr double kScoreBand = 30, kPaperReldev = 0.43, kReldevLo = 0.30, kReldevHi = 0.60;
   Verdict score = Verdict::None, reldev = Verdict::None, c0 = Verdict::None;
   double reldev_lo = 0, reldev_hi = 0;  // the deviation's band (with a reference deviation)
