@@ -348,6 +348,19 @@ int cmd_report_args(const ReportArgs& r) {
   }
   if (r.print_reference) {  // the paper's numbers, or a team's file read and checked (a script's check before its games)
     Reference ref;
+    if (!r.dirs.empty()) {  // the runs' own numbers as a reference
+      if (!r.against.empty()) {
+        std::fprintf(stderr, "rcll-bench report: --print-reference prints run directories' numbers or --against's, not both\n");
+        return kExitBadInput;
+      }
+      std::vector<Report> reports;
+      std::vector<std::size_t> set_end;
+      if (int rc = load_report_sets(r.dirs, reports, set_end); rc != kExitOk) return rc;
+      std::string name = "runs:";
+      for (const auto& d : r.dirs) name += " " + d;
+      ref = reference_from_runs(reports, name);
+      return std::fputs(reference_yaml(ref).c_str(), stdout) < 0 ? kExitInternal : kExitOk;
+    }
     try {
       ref = r.against.empty() || r.against == "paper" ? paper_reference() : load_reference(r.against);
     } catch (const domain::InputError& e) {
@@ -388,7 +401,8 @@ void add_report_command(CLI::App& app, Selected& selected) {
                      "numbers: goal classes and game figures side by side with deltas");
   report->add_flag("--print-reference", r->print_reference,
                    "print the paper's numbers in the reference-file format (with --against FILE: that file's, read "
-                   "and checked: a bad one is exit 2 with file, line and key)");
+                   "and checked: a bad one is exit 2 with file, line and key; with run directories: theirs, to hold "
+                   "other runs against)");
   report->add_flag("--force", r->force, "go on when game.lcmlog does not match the report's log_sha256");
   report->add_flag("--causes", r->causes,
                    "then why the goals of each class failed: per cause (the failed action and its error, or the "

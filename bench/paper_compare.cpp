@@ -359,6 +359,37 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
   return c;
 }
 
+Reference reference_from_runs(const std::vector<Report>& reports, const std::string& name) {
+  const Reference paper = paper_reference();
+  const Comparison c = compare(reports, paper);  // its game figures and monitoring do not depend on the reference
+  Reference r;
+  r.name = name;
+  std::map<std::string, GoalTally> tallies;
+  std::set<std::string> teams;
+  for (const auto& rep : reports) count_goals(rep.goals, tallies, teams);
+  for (const auto& [cls, t] : tallies) {  // the bench's classes by their names; none without a goal
+    const agent::GoalClass* gc = agent::find_goal_class(cls);
+    if (!gc || gc->bookkeeping || t.n() == 0) continue;
+    r.order.push_back(cls);
+    r.goals[cls] = t;
+    if (std::any_of(paper.targets.begin(), paper.targets.end(), [&cls](const std::string& x) { return bench_class(x) == cls; }))
+      r.targets.push_back(cls);
+  }
+  if (!c.scores.empty()) {
+    r.score_mean = c.score_mean;
+    r.score_median = c.score_median;
+    r.score_reldev = c.score_reldev;
+  }
+  std::map<std::string, int> d;
+  for (const char* k : {"C0", "C1", "C2", "C3"}) d[k] = c.deliveries.count(k) ? c.deliveries.at(k) : 0;
+  r.deliveries = d;
+  // no C0 range: where "most" C0 productions should lie is a judgement, not a figure of the runs
+  if (c.monitoring.retried_plans > 0 && c.monitoring.stuck > 0)  // (a share of none has no value)
+    r.monitoring = {true, c.monitoring.retried_plans, c.monitoring.retried_finished_share, c.monitoring.stuck,
+                    c.monitoring.stuck_machine_share};
+  return r;
+}
+
 std::pair<int, int> classes_on_target(const Comparison& c) {
   int ok = 0, targets = 0;
   for (const auto& r : c.rows)

@@ -72,6 +72,11 @@ Reference paper_reference();
 Reference load_reference(const std::string& file);
 /// The paper's reference in the file format.
 std::string reference_yaml(const Reference& r);
+/// A reference made of the bench's own runs (`report RUN_DIR... --print-reference`): every goal
+/// class they have goals of, under the bench's names, the score figures, the deliveries and the
+/// execution monitoring (when it has retried plans and stuck actions); no C0 range. To freeze a
+/// calibration, or to hold another build's or agent's games against these.
+Reference reference_from_runs(const std::vector<Report>& reports, const std::string& name);
 /// One class's (or action's) line of the file format; without time_failed when the file that
 /// gave it had none for its failed goals (t_failed NaN: printed "-", null in the JSON).
 std::string tally_yaml(const std::string& name, const GoalTally& t);

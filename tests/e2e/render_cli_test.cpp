@@ -2,6 +2,8 @@
 // damaged logs).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -106,7 +108,8 @@ TEST(RenderCli, FiguresFromRun) {
 // Tests `report --against paper --json FILE` as a tool reads it: the file holds the pooled
 // comparison and, with two run_dirs, each on its own, with the same targets met as the printed
 // tables; --json without --against, or without a file name, and a FILE that cannot be written
-// are exit 2, the last after the tables, naming the file and the OS's reason.
+// are exit 2, the last after the tables, naming the file and the OS's reason; a run's own numbers
+// printed as a reference (--print-reference with a run directory) are met by the run.
 TEST(ReportCli, AgainstWritesJson) {
   const std::string out = e2e::temp_dir("report-json");
   fs::create_directories(out);
@@ -137,6 +140,20 @@ TEST(ReportCli, AgainstWritesJson) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("targets met:"), std::string::npos) << "the tables stand: " << r.output;
+  // a run's own numbers as a reference: printed, and the run held against them meets them all
+  r = e2e::bench("report " + short_run() + " --print-reference");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string own = out + "/own.yaml";
+  std::ofstream(own) << r.output;
+  r = e2e::bench("report " + short_run() + " --against " + own);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto at = r.output.find("targets met: ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  int m = -1, n = -2;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + at, "targets met: %d of %d", &m, &n), 2) << r.output;
+  EXPECT_EQ(m, n) << r.output;
+  r = e2e::bench("report " + short_run() + " --against paper --print-reference");
+  EXPECT_EQ(r.code, 2) << "runs or --against, not both: " << r.output;
   fs::remove_all(out);
 }
 

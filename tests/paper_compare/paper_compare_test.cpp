@@ -4,6 +4,7 @@
 // numbers were counted from the file independently, with a short python script, when it was made.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -338,6 +339,36 @@ TEST(PaperCompare, FailedTimesTheReferenceLeavesOut) {
   EXPECT_EQ(causes.substr(at, causes.find('\n', at + 1) - at).find(f), std::string::npos) << "no reference time: " << causes;
   const std::string back = reference_yaml(ref);
   EXPECT_NE(back.find("  FILL-CAP: {finished: 108, failed: 113, time_finished: 7152.17}\n"), std::string::npos) << back;
+  std::remove(f.c_str());
+}
+
+// Tests a reference made of the bench's own runs: its classes are the runs' (bench names, none
+// without a finished or failed goal, no bookkeeping), the runs held against it meet every target
+// it sets (t-ratio 1, d-rate 0, the same score), it has no C0 range to judge, and its file loads
+// back as written.
+TEST(PaperCompare, ReferenceFromRuns) {
+  const std::vector<Report> runs{fixture(), fixture()};
+  const Reference own = reference_from_runs(runs, "runs: fixture");
+  ASSERT_FALSE(own.order.empty());
+  EXPECT_NE(std::find(own.order.begin(), own.order.end(), "PRODUCE-CX"), own.order.end()) << "bench names";
+  for (const auto& cls : own.order) EXPECT_GT(own.goals.at(cls).n(), 0) << cls;
+  EXPECT_EQ(own.goals.at("FILL-CAP").finished, 18) << "the fixture's 9, twice";
+  EXPECT_EQ(own.goals.at("FILL-CAP").failed, 14);
+  EXPECT_FALSE(own.c0_range);
+  ASSERT_TRUE(own.score_mean);
+  const Comparison self = compare(runs, own);
+  const auto [met, all] = targets_met(self, own);
+  EXPECT_EQ(met, all) << format_comparison(self, own);
+  EXPECT_EQ(all, static_cast<int>(own.targets.size()) + 2) << "the classes, the score mean and the deviation";
+  const auto dir = rcll_test::scratch_root();
+  const std::string f = (dir / "rcll-own-ref.yaml").string();
+  std::ofstream(f) << reference_yaml(own);
+  const Reference back = load_reference(f);
+  EXPECT_EQ(back.order, own.order);
+  EXPECT_EQ(back.targets, own.targets);
+  EXPECT_EQ(back.goals.at("FILL-CAP").failed, 14);
+  EXPECT_NEAR(*back.score_reldev, *own.score_reldev, 1e-5);
+  EXPECT_EQ(*back.deliveries, *own.deliveries);
   std::remove(f.c_str());
 }
 
