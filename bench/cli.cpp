@@ -22,6 +22,7 @@
 #include "bench/process.h"
 #include "bench/proto_cmd.h"
 #include "bench/paper_compare.h"
+#include "bench/stats.h"
 #include "bench/render_cmd.h"
 #include "bench/report.h"
 #include "bench/run_dir.h"
@@ -149,12 +150,6 @@ int cmd_report(const std::string& dir, bool force, bool causes) {
   return kExitOk;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 // Each game runs as its own `rcll-bench run` process, so peak RSS figures are per game.
 int cmd_bench(const std::string& scenario, int n, const std::string& out_root) {
   std::error_code ec;
@@ -195,7 +190,7 @@ int cmd_bench(const std::string& scenario, int n, const std::string& out_root) {
                    walls.back(), rtfs.back());
     }
     std::printf("%-14s median wall %.3f s, median real-time factor %.0fx\n", inproc ? "in-process" : "multi-process",
-                median(walls), median(rtfs));
+                stats::median(walls), stats::median(rtfs));
     for (const auto& [name, kb] : rss) std::printf("    peak RSS %-26s %7.1f MB\n", name.c_str(), kb / 1024.0);
   }
   return kExitOk;

@@ -10,17 +10,12 @@
 #include <vector>
 
 #include "bench/paper_compare.h"
+#include "bench/stats.h"
 #include "domain/yaml_reader.h"
 
 namespace rcll::bench {
 
 namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 Verdict judge(bool ok) { return ok ? Verdict::Ok : Verdict::Miss; }
 
 // a reference figure: its value, or "-" when the reference has none
@@ -42,14 +37,12 @@ void read_reference_game(domain::YamlMap& root, Reference& r) {
   };
   r.score_mean = score("score_mean");
   r.score_median = score("score_median");
-  r.score_reldev.reset();
   if (game.has("score_reldev")) {
     r.score_reldev = game.get<double>("score_reldev");
     // standard deviation / mean: above 3 (300 %) it is a percentage written as a number
     if (!(*r.score_reldev >= 0 && *r.score_reldev <= 3))
       game.fail("score_reldev", "expected a fraction in 0..3 (0.43 for 43 %)");
   }
-  r.deliveries.reset();
   if (game.has("deliveries")) {
     domain::YamlMap d = game.map("deliveries");
     std::map<std::string, int> n;
@@ -60,7 +53,6 @@ void read_reference_game(domain::YamlMap& root, Reference& r) {
     d.finish();
     r.deliveries = n;
   }
-  r.c0_range.reset();
   if (game.has("c0_production_s")) {
     auto v = game.list<double>("c0_production_s");
     if (v.size() != 2 || !(v[0] >= 0) || !(v[1] >= v[0])) game.fail("c0_production_s", "expected [lo, hi] seconds, 0 <= lo <= hi");
@@ -102,14 +94,14 @@ void game_figures(const Reference& ref, Comparison& c) {
     double sum = 0;
     for (double s : c.scores) sum += s;
     c.score_mean = sum / static_cast<double>(c.scores.size());
-    c.score_median = median(c.scores);
+    c.score_median = stats::median(c.scores);
     double var = 0;
     for (double s : c.scores) var += (s - c.score_mean) * (s - c.score_mean);
     const double sd = c.scores.size() > 1 ? std::sqrt(var / static_cast<double>(c.scores.size() - 1)) : 0.0;
     c.score_reldev = c.score_mean != 0 ? sd / std::fabs(c.score_mean) : 0.0;
   }
   if (!c.c0_times.empty()) {
-    c.c0_median = median(c.c0_times);
+    c.c0_median = stats::median(c.c0_times);
     if (ref.c0_range) {
       int in = 0;
       for (double t : c.c0_times) in += t >= ref.c0_range->first && t <= ref.c0_range->second;

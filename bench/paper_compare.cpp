@@ -94,6 +94,13 @@ std::string bench_class(const std::string& c) {
   return c;
 }
 
+bool target_class(const std::string& cls) {
+  // under the paper's name or the bench's (MOUNT-CAP or PRODUCE-CX) alike
+  static const Reference paper = paper_reference();
+  return std::any_of(paper.targets.begin(), paper.targets.end(),
+                     [&cls](const std::string& t) { return bench_class(t) == bench_class(cls); });
+}
+
 GoalTally read_tally(domain::YamlMap& m) {
   GoalTally s;
   s.finished = m.get<int>("finished");
@@ -117,7 +124,6 @@ Reference load_reference(const std::string& file) {
   YamlMap root = YamlMap::load_file(file);
   Reference r;
   r.name = file;
-  const Reference paper = paper_reference();
   YamlMap goals = root.map("goals");
   for (const auto& k : goals.keys()) {
     // a class the bench has no goal of would be compared with nothing: a typo, or another agent's name
@@ -135,9 +141,7 @@ Reference load_reference(const std::string& file) {
     r.order.push_back(k);
     r.goals[k] = read_tally(g);
     if (r.goals[k].n() == 0) goals.fail(k, "a class without finished or failed goals has no rate or time to compare (leave it out)");
-    // a target class under the paper's name or the bench's (MOUNT-CAP or PRODUCE-CX) alike
-    if (std::any_of(paper.targets.begin(), paper.targets.end(), [&k](const std::string& t) { return bench_class(t) == bench_class(k); }))
-      r.targets.push_back(k);
+    if (target_class(k)) r.targets.push_back(k);
   }
   if (r.order.empty()) root.fail("goals", "expected at least one goal class");
   read_reference_game(root, r);
@@ -360,8 +364,7 @@ Comparison compare(const std::vector<Report>& reports, const Reference& ref) {
 }
 
 Reference reference_from_runs(const std::vector<Report>& reports, const std::string& name) {
-  const Reference paper = paper_reference();
-  const Comparison c = compare(reports, paper);  // its game figures and monitoring do not depend on the reference
+  const Comparison c = compare(reports, paper_reference());  // its game figures and monitoring do not depend on the reference
   Reference r;
   r.name = name;
   std::map<std::string, GoalTally> tallies;
@@ -372,8 +375,7 @@ Reference reference_from_runs(const std::vector<Report>& reports, const std::str
     if (!gc || gc->bookkeeping || t.n() == 0) continue;
     r.order.push_back(cls);
     r.goals[cls] = t;
-    if (std::any_of(paper.targets.begin(), paper.targets.end(), [&cls](const std::string& x) { return bench_class(x) == cls; }))
-      r.targets.push_back(cls);
+    if (target_class(cls)) r.targets.push_back(cls);
   }
   if (!c.scores.empty()) {
     r.score_mean = c.score_mean;

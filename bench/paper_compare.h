@@ -94,6 +94,8 @@ double time_ratio(const GoalTally& bench, const GoalTally& ref);
 
 /// The bench class a reference class is measured on (MOUNT-CAP -> PRODUCE-CX, ...).
 std::string bench_class(const std::string& reference_class);
+/// Whether a class (the paper's or the bench's name) is one of the nine target classes.
+bool target_class(const std::string& cls);
 
 struct Comparison {
   struct Row {

@@ -9,6 +9,9 @@
 namespace rcll::bench::stats {
 
 namespace {
+double median_of_sorted(const std::vector<double>& w) {
+  return w.size() % 2 ? w[w.size() / 2] : 0.5 * (w[w.size() / 2 - 1] + w[w.size() / 2]);
+}
 double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
@@ -88,6 +91,12 @@ Test t_result(const char* name, double diff, double se, double df, double alpha)
 }
 }  // namespace
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return median_of_sorted(v);
+}
+
 Summary summarize(const std::vector<double>& v) {
   Summary s;
   s.n = static_cast<int>(v.size());
@@ -95,7 +104,7 @@ Summary summarize(const std::vector<double>& v) {
   std::vector<double> w = v;
   std::sort(w.begin(), w.end());
   s.mean = mean_of(w);
-  s.median = w.size() % 2 ? w[w.size() / 2] : 0.5 * (w[w.size() / 2 - 1] + w[w.size() / 2]);
+  s.median = median_of_sorted(w);
   s.stdev = std::sqrt(var_of(w));
   s.min = w.front();
   s.max = w.back();

@@ -16,6 +16,8 @@ struct Summary {
   double ci_lo = 0, ci_hi = 0;             // 95 % interval of the mean (Student t); = mean when n < 2
 };
 Summary summarize(const std::vector<double>& v);
+/// The median (the mean of the middle two for an even count); 0 for none.
+double median(std::vector<double> v);
 
 double normal_cdf(double z);
 /// Regularized incomplete beta function I_x(a, b), a, b > 0, 0 <= x <= 1.
